@@ -1,0 +1,93 @@
+//! Reading and writing files or standard streams (`-`), and the human-readable report.
+
+use std::io::{Read, Write};
+
+use anyhow::{Context, Result};
+use sward_core::{Evaluation, Instance};
+
+/// Reads a whole file, or standard input for `-`.
+pub fn read_text(path: &str) -> Result<String> {
+    if path == "-" {
+        let mut text = String::new();
+        std::io::stdin()
+            .read_to_string(&mut text)
+            .context("reading standard input")?;
+        Ok(text)
+    } else {
+        std::fs::read_to_string(path).with_context(|| format!("reading {path}"))
+    }
+}
+
+/// Reads and checks an instance, noting physics fields filled from the defaults.
+pub fn read_instance(path: &str) -> Result<Instance> {
+    let text = read_text(path)?;
+    let loaded = Instance::from_json(&text).with_context(|| format!("instance {path}"))?;
+    if !loaded.defaulted_physics.is_empty() {
+        eprintln!(
+            "sward: note: instance {path} lacks physics fields {}; filled from MODEL.md's defaults",
+            loaded.defaulted_physics.join(", ")
+        );
+    }
+    Ok(loaded.instance)
+}
+
+/// Writes text (with a final newline) to a file, or standard output for `-`.
+pub fn write_text(path: &str, text: &str) -> Result<()> {
+    if path == "-" {
+        let mut out = std::io::stdout().lock();
+        out.write_all(text.as_bytes())?;
+        if !text.ends_with('\n') {
+            out.write_all(b"\n")?;
+        }
+        out.flush()?;
+        Ok(())
+    } else {
+        let mut body = text.to_string();
+        if !body.ends_with('\n') {
+            body.push('\n');
+        }
+        std::fs::write(path, body).with_context(|| format!("writing {path}"))
+    }
+}
+
+/// Whether an error is a closed pipe on standard output (`sward ... | head`).
+pub fn is_broken_pipe(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| {
+        c.downcast_ref::<std::io::Error>()
+            .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+    })
+}
+
+/// The terminal report of `sward eval`.
+pub fn describe(instance: &Instance, e: &Evaluation) -> String {
+    let m = &e.metrics;
+    let mut s = String::new();
+    s.push_str(&format!(
+        "instance {}: {} UAVs, {} regions, {} circles on offer\n",
+        instance.name,
+        instance.fleet.uavs,
+        instance.regions.len(),
+        m.circles_on_offer
+    ));
+    s.push_str(&format!(
+        "{}\nobjective {:.4}  circles {}  area {:.1} m2  regions {}  length {:.1} m  efficiency {:.4}\n",
+        if e.feasible { "feasible" } else { "INFEASIBLE" },
+        m.objective,
+        m.circles,
+        m.area_m2,
+        m.regions_served,
+        m.length_m,
+        m.energy_efficiency
+    ));
+    s.push_str("uav  stops circles   energy_J      left_J   payload_kg  length_m  mission_s\n");
+    for (u, um) in m.uavs.iter().enumerate() {
+        s.push_str(&format!(
+            "{u:>3} {:>6} {:>7} {:>10.4e} {:>11.4e} {:>12.3} {:>9.1} {:>10.1}\n",
+            um.stops, um.circles, um.energy_j, um.energy_left_j, um.payload_kg, um.length_m, um.mission_s
+        ));
+    }
+    for v in &e.violations {
+        s.push_str(&format!("violation: {v}\n"));
+    }
+    s
+}

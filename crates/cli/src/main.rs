@@ -1,0 +1,272 @@
+//! `sward`: the command line of FORMATS.md. Every failure ends in one line on standard
+//! error and a non-zero exit, never a panic or a backtrace.
+
+mod calibrate;
+mod io;
+
+use std::process::ExitCode;
+use std::time::Instant;
+
+use anyhow::{bail, Context, Result};
+use clap::{Parser, Subcommand};
+use sward_core::planner::{self, PlanOptions};
+use sward_core::{evaluate, GeoOrigin, Plan, Point, Problem, Scenario};
+
+use crate::io::{read_instance, read_text, write_text};
+
+#[derive(Parser, Debug)]
+#[command(name = "sward", version, about = "Plan aerial seeding of degraded grassland with a drone fleet")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Generate a paper scenario (U{m}-R{N}, workload, seed) as a sward-instance/1.
+    Generate {
+        #[arg(long)]
+        scenario: String,
+        /// Circles per region (10, 15, 20, 25, 30 or 35); without it drawn per region.
+        #[arg(long)]
+        workload: Option<u32>,
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Georeference the depot at LON,LAT.
+        #[arg(long, value_parser = parse_origin, allow_hyphen_values = true)]
+        origin: Option<GeoOrigin>,
+        /// End every route at X,Y (metres) instead of the depot.
+        #[arg(long, value_parser = parse_point, allow_hyphen_values = true)]
+        landing: Option<Point>,
+        /// Add this many regions outside the restorable band (not counted in N).
+        #[arg(long, default_value_t = 0)]
+        ineligible: usize,
+        /// Give every region a square polygon of its circles' area.
+        #[arg(long)]
+        polygons: bool,
+        #[arg(short, long, default_value = "-")]
+        output: String,
+    },
+    /// Plan an instance and print the sward-plan/1.
+    Solve {
+        instance: String,
+        #[arg(long, default_value = "greedy")]
+        planner: String,
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        #[arg(short, long, default_value = "-")]
+        output: String,
+    },
+    /// Check a plan against its instance and print its metrics; exit 1 if infeasible.
+    Eval {
+        instance: String,
+        plan: String,
+        #[arg(long)]
+        json: bool,
+    },
+    /// Export a plan as GeoJSON (RFC 7946, WGS84).
+    Export {
+        instance: String,
+        plan: String,
+        /// The depot's LON,LAT when the instance has no origin (or to override it).
+        #[arg(long, value_parser = parse_origin, allow_hyphen_values = true)]
+        origin: Option<GeoOrigin>,
+        #[arg(short, long, default_value = "-")]
+        output: String,
+    },
+    /// Convert a Chao team-orienteering file into a sward-instance/1.
+    ImportTop {
+        file: String,
+        /// Instance name (default: the file's stem).
+        #[arg(long)]
+        name: Option<String>,
+        #[arg(short, long, default_value = "-")]
+        output: String,
+    },
+    /// List the planners.
+    Planners,
+    /// Measure the calibration criteria of MODEL.md over the paper grid.
+    Calibrate(calibrate::Args),
+}
+
+fn parse_pair(s: &str) -> Result<(f64, f64), String> {
+    let (a, b) = s
+        .split_once(',')
+        .ok_or_else(|| format!("expected two numbers A,B, got {s:?}"))?;
+    let a: f64 = a.trim().parse().map_err(|_| format!("{a:?} is not a number"))?;
+    let b: f64 = b.trim().parse().map_err(|_| format!("{b:?} is not a number"))?;
+    if !(a.is_finite() && b.is_finite()) {
+        return Err(format!("{s:?} has a number that is not finite"));
+    }
+    Ok((a, b))
+}
+
+fn parse_origin(s: &str) -> Result<GeoOrigin, String> {
+    let (lon, lat) = parse_pair(s)?;
+    if !(-180.0..=180.0).contains(&lon) || !(-89.0..=89.0).contains(&lat) {
+        return Err(format!("origin {s:?} is not LON,LAT with |lon| <= 180 and |lat| <= 89"));
+    }
+    Ok(GeoOrigin { lon, lat })
+}
+
+fn parse_point(s: &str) -> Result<Point, String> {
+    parse_pair(s).map(|(x, y)| Point::new(x, y))
+}
+
+fn main() -> ExitCode {
+    // A last guard: should anything panic, say so in one line instead of a backtrace.
+    std::panic::set_hook(Box::new(|info| {
+        let msg = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "unknown".to_string());
+        eprintln!("sward: internal error: {msg}");
+    }));
+    let cli = Cli::parse();
+    match run(cli.command) {
+        Ok(code) => code,
+        Err(e) => {
+            if io::is_broken_pipe(&e) {
+                return ExitCode::SUCCESS;
+            }
+            eprintln!("sward: error: {}", one_line(&format!("{e:#}")));
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn one_line(s: &str) -> String {
+    s.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+fn run(command: Command) -> Result<ExitCode> {
+    match command {
+        Command::Generate {
+            scenario,
+            workload,
+            seed,
+            origin,
+            landing,
+            ineligible,
+            polygons,
+            output,
+        } => {
+            let scenario: Scenario = scenario.parse()?;
+            if let Some(w) = workload {
+                sward_core::scenario::check_workload(w)?;
+            }
+            let mut instance = scenario.generate(workload, seed);
+            instance.origin = origin;
+            instance.landing = landing;
+            sward_core::scenario::add_ineligible(&mut instance, ineligible, seed);
+            if polygons {
+                sward_core::scenario::add_square_polygons(&mut instance);
+            }
+            write_text(&output, &instance.to_json())?;
+        }
+        Command::Solve {
+            instance,
+            planner: name,
+            seed,
+            output,
+        } => {
+            let instance = read_instance(&instance)?;
+            let problem = Problem::new(&instance);
+            let start = Instant::now();
+            let solution = planner::solve(&name, &problem, PlanOptions { seed })?;
+            let ms = start.elapsed().as_secs_f64() * 1e3;
+            let plan = planner::to_plan(&problem, &name, &solution, ms);
+            let evaluation = evaluate(&instance, &plan);
+            if !evaluation.feasible {
+                bail!(
+                    "planner {name} produced an infeasible plan ({}); please report this",
+                    evaluation.violations[0]
+                );
+            }
+            write_text(&output, &plan.to_json())?;
+            let m = &evaluation.metrics;
+            eprintln!(
+                "sward: {name}: objective {:.2}, {} circles in {} regions, {:.1} ms",
+                m.objective, m.circles, m.regions_served, ms
+            );
+        }
+        Command::Eval {
+            instance,
+            plan,
+            json,
+        } => {
+            if instance == "-" && plan == "-" {
+                bail!("only one of INSTANCE and PLAN can be read from standard input");
+            }
+            let instance = read_instance(&instance)?;
+            let plan_text = read_text(&plan)?;
+            let plan = Plan::from_json(&plan_text).with_context(|| format!("plan {plan}"))?;
+            if plan.instance != instance.name {
+                eprintln!(
+                    "sward: note: the plan names instance {:?}, the instance is {:?}",
+                    plan.instance, instance.name
+                );
+            }
+            let evaluation = evaluate(&instance, &plan);
+            if let Some(stored) = &plan.metrics {
+                let recomputed = &evaluation.metrics;
+                let rel = (stored.objective - recomputed.objective).abs()
+                    / recomputed.objective.abs().max(1e-12);
+                if rel > 1e-6 || stored.circles != recomputed.circles {
+                    eprintln!(
+                        "sward: note: the plan's stored metrics (objective {}) disagree with the recomputation ({})",
+                        stored.objective, recomputed.objective
+                    );
+                }
+            }
+            if json {
+                let text = serde_json::to_string_pretty(&evaluation)?;
+                write_text("-", &text)?;
+            } else {
+                write_text("-", &io::describe(&instance, &evaluation))?;
+            }
+            if !evaluation.feasible {
+                return Ok(ExitCode::from(1));
+            }
+        }
+        Command::Export {
+            instance,
+            plan,
+            origin,
+            output,
+        } => {
+            if instance == "-" && plan == "-" {
+                bail!("only one of INSTANCE and PLAN can be read from standard input");
+            }
+            let instance = read_instance(&instance)?;
+            let plan_text = read_text(&plan)?;
+            let plan = Plan::from_json(&plan_text).with_context(|| format!("plan {plan}"))?;
+            let text = sward_core::geojson_export::export_string(&instance, &plan, origin)?;
+            write_text(&output, &text)?;
+        }
+        Command::ImportTop { file, name, output } => {
+            let text = read_text(&file)?;
+            let name = name.unwrap_or_else(|| {
+                std::path::Path::new(&file)
+                    .file_stem()
+                    .and_then(|s| s.to_str())
+                    .map(|s| s.trim_end_matches(".txt").to_string())
+                    .unwrap_or_else(|| "top".to_string())
+            });
+            let instance = sward_core::top::import_top(&name, &text)
+                .with_context(|| format!("TOP file {file}"))?;
+            write_text(&output, &instance.to_json())?;
+        }
+        Command::Planners => {
+            let mut text = String::new();
+            for (name, about) in planner::PLANNERS {
+                text.push_str(&format!("{name:<10} {about}\n"));
+            }
+            write_text("-", &text)?;
+        }
+        Command::Calibrate(args) => calibrate::run(args)?,
+    }
+    Ok(ExitCode::SUCCESS)
+}

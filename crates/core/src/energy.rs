@@ -1,0 +1,60 @@
+//! The energy model of MODEL.md: seed mass and task energy per circle, and the
+//! load-dependent flight energy per metre of Dorling et al. (the paper's Eq. 4-5).
+
+use crate::model::{Physics, Region};
+
+impl Physics {
+    /// `sqrt(g^3 / (2 rho varsigma h))`, the load-independent factor of `f(L)`.
+    pub fn flight_factor(&self) -> f64 {
+        (self.gravity.powi(3) / (2.0 * self.air_density * self.rotor_area_m2 * self.rotors as f64))
+            .sqrt()
+    }
+
+    /// Flight energy per metre with `load_kg` of seed on board:
+    /// `f(L) = (M + L)^{3/2} sqrt(g^3 / (2 rho varsigma h))` J/m.
+    pub fn flight_j_per_m(&self, load_kg: f64) -> f64 {
+        flight_j_per_m(self.tare_kg, self.flight_factor(), load_kg)
+    }
+
+    /// Seed mass per circle of a region: `q = kappa (1 + l)^gamma` kg.
+    pub fn seed_kg_per_circle_at(&self, degradation: f64) -> f64 {
+        self.seed_kg_per_circle * (1.0 + degradation).powf(self.gamma)
+    }
+
+    /// Task energy per circle: seeding `eta q` plus photography `e_ap`, in J.
+    pub fn task_j_per_circle_at(&self, degradation: f64) -> f64 {
+        self.seeding_j_per_kg * self.seed_kg_per_circle_at(degradation) + self.photo_j_per_circle
+    }
+
+    /// Task energy per circle of a region.
+    pub fn task_j_per_circle(&self, region: &Region) -> f64 {
+        self.task_j_per_circle_at(region.degradation)
+    }
+}
+
+/// `f(L)` from a precomputed factor; `x^{3/2}` as `x sqrt(x)`, which is correctly
+/// rounded on every target (unlike `powf`), so planners agree across native and wasm32.
+#[inline]
+pub fn flight_j_per_m(tare_kg: f64, factor: f64, load_kg: f64) -> f64 {
+    let mass = tare_kg + load_kg;
+    mass * mass.sqrt() * factor
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn empty_flight_matches_hand_computation() {
+        let p = Physics::default();
+        // 1.5^1.5 * sqrt(9.8^3 / (2 * 1.024 * 0.2 * 6))
+        let expected = 1.5f64.powf(1.5) * (941.192f64 / 2.4576).sqrt();
+        assert!((p.flight_j_per_m(0.0) - expected).abs() < 1e-9 * expected);
+    }
+
+    #[test]
+    fn flight_energy_grows_with_load() {
+        let p = Physics::default();
+        assert!(p.flight_j_per_m(5.0) > p.flight_j_per_m(1.0));
+    }
+}

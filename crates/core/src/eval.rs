@@ -1,0 +1,256 @@
+//! The evaluator and validator: every metric of MODEL.md for a plan, and every violated
+//! constraint (not only the first), computed with [`Problem::route_cost`].
+
+use std::collections::HashMap;
+use std::fmt;
+
+use serde::{Deserialize, Serialize};
+
+use crate::model::Instance;
+use crate::plan::Plan;
+use crate::problem::{IndexedStop, Problem};
+
+/// Per-UAV metrics.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct UavMetrics {
+    pub energy_j: f64,
+    pub energy_left_j: f64,
+    pub payload_kg: f64,
+    pub mission_s: f64,
+    #[serde(default)]
+    pub length_m: f64,
+    #[serde(default)]
+    pub circles: u64,
+    #[serde(default)]
+    pub objective: f64,
+    #[serde(default)]
+    pub stops: usize,
+}
+
+/// The metrics of a plan (FORMATS.md's `metrics`, plus a few more fields).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Metrics {
+    pub objective: f64,
+    pub circles: u64,
+    #[serde(default)]
+    pub area_m2: f64,
+    pub length_m: f64,
+    pub energy_efficiency: f64,
+    #[serde(default)]
+    pub task_energy_j: f64,
+    #[serde(default)]
+    pub total_energy_j: f64,
+    #[serde(default)]
+    pub regions_served: usize,
+    #[serde(default)]
+    pub circles_on_offer: u64,
+    /// Wall time of planning, filled by whoever ran the planner (the core reads no clock).
+    pub planning_ms: f64,
+    pub uavs: Vec<UavMetrics>,
+}
+
+/// One violated constraint of a plan.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Violation {
+    RouteCount { expected: usize, found: usize },
+    UavIndex { position: usize, uav: usize },
+    UnknownRegion { uav: usize, region: String },
+    RepeatedRegion { region: String, first_uav: usize, uav: usize },
+    CirclesOutOfRange { uav: usize, region: String, circles: u32, max: u32 },
+    IneligibleRegion { uav: usize, region: String, degradation: f64 },
+    Payload { uav: usize, load_kg: f64, capacity_kg: f64 },
+    Energy { uav: usize, energy_j: f64, capacity_j: f64 },
+}
+
+impl fmt::Display for Violation {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Violation::RouteCount { expected, found } => {
+                write!(f, "the plan has {found} routes, the fleet {expected} UAVs")
+            }
+            Violation::UavIndex { position, uav } => write!(
+                f,
+                "routes[{position}] is for uav {uav}: each uav 0..m needs exactly one route"
+            ),
+            Violation::UnknownRegion { uav, region } => {
+                write!(f, "uav {uav} visits unknown region {region:?}")
+            }
+            Violation::RepeatedRegion { region, first_uav, uav } => write!(
+                f,
+                "region {region:?} is visited again by uav {uav} (first by uav {first_uav})"
+            ),
+            Violation::CirclesOutOfRange { uav, region, circles, max } => write!(
+                f,
+                "uav {uav} seeds {circles} circles in region {region:?}, which allows 1 to {max}"
+            ),
+            Violation::IneligibleRegion { uav, region, degradation } => write!(
+                f,
+                "uav {uav} serves region {region:?} of degradation {degradation}, outside [0.3, 0.8]"
+            ),
+            Violation::Payload { uav, load_kg, capacity_kg } => write!(
+                f,
+                "uav {uav} takes off with {load_kg} kg of seed, over its {capacity_kg} kg payload"
+            ),
+            Violation::Energy { uav, energy_j, capacity_j } => write!(
+                f,
+                "uav {uav} needs {energy_j} J, over its {capacity_j} J battery"
+            ),
+        }
+    }
+}
+
+/// What the evaluator found: metrics (over the stops it could resolve) and violations.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Evaluation {
+    pub feasible: bool,
+    pub violations: Vec<Violation>,
+    pub metrics: Metrics,
+}
+
+/// Resolves a plan's stops to site indices, recording what cannot be resolved.
+pub fn index_plan(instance: &Instance, plan: &Plan) -> (Vec<Vec<IndexedStop>>, Vec<Violation>) {
+    let m = instance.fleet.uavs;
+    let by_id: HashMap<&str, usize> = instance
+        .regions
+        .iter()
+        .enumerate()
+        .map(|(i, r)| (r.id.as_str(), i))
+        .collect();
+    let mut violations = Vec::new();
+    if plan.routes.len() != m {
+        violations.push(Violation::RouteCount {
+            expected: m,
+            found: plan.routes.len(),
+        });
+    }
+    let mut routes: Vec<Vec<IndexedStop>> = vec![Vec::new(); m];
+    let mut seen_uav = vec![false; m];
+    let mut served_by: HashMap<usize, usize> = HashMap::new();
+    for (position, route) in plan.routes.iter().enumerate() {
+        let uav = route.uav;
+        if uav >= m || seen_uav[uav] {
+            violations.push(Violation::UavIndex { position, uav });
+            continue;
+        }
+        seen_uav[uav] = true;
+        for stop in &route.stops {
+            let Some(&site) = by_id.get(stop.region.as_str()) else {
+                violations.push(Violation::UnknownRegion {
+                    uav,
+                    region: stop.region.clone(),
+                });
+                continue;
+            };
+            let region = &instance.regions[site];
+            if let Some(&first_uav) = served_by.get(&site) {
+                violations.push(Violation::RepeatedRegion {
+                    region: stop.region.clone(),
+                    first_uav,
+                    uav,
+                });
+            } else {
+                served_by.insert(site, uav);
+            }
+            if stop.circles == 0 || stop.circles > region.circles {
+                violations.push(Violation::CirclesOutOfRange {
+                    uav,
+                    region: stop.region.clone(),
+                    circles: stop.circles,
+                    max: region.circles,
+                });
+            }
+            if !region.is_eligible() {
+                violations.push(Violation::IneligibleRegion {
+                    uav,
+                    region: stop.region.clone(),
+                    degradation: region.degradation,
+                });
+            }
+            routes[uav].push((site, stop.circles));
+        }
+    }
+    (routes, violations)
+}
+
+/// Evaluates a plan against an instance: every metric, every violated constraint.
+pub fn evaluate(instance: &Instance, plan: &Plan) -> Evaluation {
+    let problem = Problem::new(instance);
+    let (routes, mut violations) = index_plan(instance, plan);
+    let planning_ms = plan.metrics.as_ref().map_or(0.0, |m| m.planning_ms);
+    let metrics = metrics_of(&problem, &routes, planning_ms);
+    for (uav, (route, um)) in routes.iter().zip(&metrics.uavs).enumerate() {
+        if route.is_empty() {
+            continue;
+        }
+        if !problem.payload_fits(um.payload_kg) {
+            violations.push(Violation::Payload {
+                uav,
+                load_kg: um.payload_kg,
+                capacity_kg: problem.payload_kg,
+            });
+        }
+        if !problem.energy_fits(um.energy_j) {
+            violations.push(Violation::Energy {
+                uav,
+                energy_j: um.energy_j,
+                capacity_j: problem.energy_j,
+            });
+        }
+    }
+    Evaluation {
+        feasible: violations.is_empty(),
+        violations,
+        metrics,
+    }
+}
+
+/// The metrics of indexed routes (one per UAV).
+pub fn metrics_of(problem: &Problem, routes: &[Vec<IndexedStop>], planning_ms: f64) -> Metrics {
+    let physics = &problem.instance.physics;
+    let mut uavs = Vec::with_capacity(routes.len());
+    let (mut objective, mut circles, mut length, mut task, mut total) = (0.0, 0u64, 0.0, 0.0, 0.0);
+    let mut served = 0;
+    for route in routes {
+        let cost = problem.route_cost(route);
+        let route_circles: u64 = route.iter().map(|&(_, n)| n as u64).sum();
+        let route_objective = problem.route_objective(route);
+        objective += route_objective;
+        circles += route_circles;
+        length += cost.length_m;
+        task += cost.task_j;
+        total += cost.energy_j;
+        served += route.len();
+        uavs.push(UavMetrics {
+            energy_j: cost.energy_j,
+            energy_left_j: problem.energy_j - cost.energy_j,
+            payload_kg: cost.load_kg,
+            mission_s: cost.length_m / physics.speed_mps
+                + route_circles as f64 * physics.seconds_per_circle,
+            length_m: cost.length_m,
+            circles: route_circles,
+            objective: route_objective,
+            stops: route.len(),
+        });
+    }
+    let r = physics.circle_radius_m;
+    Metrics {
+        objective,
+        circles,
+        area_m2: circles as f64 * std::f64::consts::PI * r * r,
+        length_m: length,
+        energy_efficiency: if total > 0.0 { task / total } else { 0.0 },
+        task_energy_j: task,
+        total_energy_j: total,
+        regions_served: served,
+        circles_on_offer: problem
+            .instance
+            .regions
+            .iter()
+            .filter(|r| r.is_eligible())
+            .map(|r| r.circles as u64)
+            .sum(),
+        planning_ms,
+        uavs,
+    }
+}

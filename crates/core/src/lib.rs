@@ -1,0 +1,27 @@
+//! `sward-core`: the restoration planning model (RAMP) of `MODEL.md`, its evaluator,
+//! the paper's scenario generator, the GeoJSON export, and the planners.
+//!
+//! The core does no IO, spawns no threads, reads no clock and draws no entropy: files
+//! arrive as text, seeds and budgets as arguments. It builds for native and wasm32.
+
+pub mod calibration;
+pub mod energy;
+pub mod error;
+pub mod eval;
+pub mod geo;
+pub mod geojson_export;
+pub mod model;
+pub mod plan;
+pub mod planner;
+pub mod problem;
+pub mod rng;
+pub mod scenario;
+pub mod style;
+pub mod top;
+
+pub use error::InputError;
+pub use eval::{evaluate, Evaluation, Metrics, Violation};
+pub use model::{Fleet, GeoOrigin, Instance, Physics, Point, Region};
+pub use plan::{Plan, Route, Stop};
+pub use problem::Problem;
+pub use scenario::Scenario;

@@ -1,0 +1,423 @@
+//! The problem model of `MODEL.md`: instance, fleet, physics and region types, the
+//! `sward-instance/1` file format, and the checks that reject a malformed instance.
+
+use serde::{Deserialize, Serialize};
+
+use crate::calibration;
+use crate::error::InputError;
+
+/// The `format` tag of an instance file.
+pub const INSTANCE_FORMAT: &str = "sward-instance/1";
+
+/// Lowest degradation level that UAV seeding restores (below, grass recovers on its own).
+pub const ELIGIBLE_MIN: f64 = 0.3;
+/// Highest degradation level that UAV seeding restores (above, seeding is not effective).
+pub const ELIGIBLE_MAX: f64 = 0.8;
+
+/// A point of the depot's local metric frame (x east, y north, metres).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Point {
+    pub x: f64,
+    pub y: f64,
+}
+
+impl Point {
+    pub const ORIGIN: Point = Point { x: 0.0, y: 0.0 };
+
+    pub fn new(x: f64, y: f64) -> Self {
+        Point { x, y }
+    }
+
+    /// Euclidean distance in metres, in `f64` as MODEL.md fixes.
+    pub fn distance(self, other: Point) -> f64 {
+        (self.x - other.x).hypot(self.y - other.y)
+    }
+}
+
+/// Where the local frame's origin (the depot) lies on the WGS84 ellipsoid.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct GeoOrigin {
+    pub lon: f64,
+    pub lat: f64,
+}
+
+/// The fleet: `uavs` identical drones with battery `energy_j` and seed hopper `payload_kg`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Fleet {
+    pub uavs: usize,
+    pub energy_j: f64,
+    pub payload_kg: f64,
+}
+
+/// Physical constants of the energy model (MODEL.md, "Parameters and defaults").
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Physics {
+    pub tare_kg: f64,
+    pub gravity: f64,
+    pub air_density: f64,
+    pub rotor_area_m2: f64,
+    pub rotors: u32,
+    pub seeding_j_per_kg: f64,
+    pub gamma: f64,
+    pub photo_j_per_circle: f64,
+    pub seed_kg_per_circle: f64,
+    pub speed_mps: f64,
+    pub circle_radius_m: f64,
+    pub seconds_per_circle: f64,
+}
+
+impl Default for Physics {
+    fn default() -> Self {
+        Physics {
+            tare_kg: 1.5,
+            gravity: 9.8,
+            air_density: 1.024,
+            rotor_area_m2: 0.2,
+            rotors: 6,
+            seeding_j_per_kg: 5.0e4,
+            gamma: 1.5,
+            photo_j_per_circle: 2.0e4,
+            seed_kg_per_circle: calibration::SEED_KG_PER_CIRCLE,
+            speed_mps: 10.0,
+            circle_radius_m: 5.0,
+            seconds_per_circle: 10.0,
+        }
+    }
+}
+
+/// A degraded region: a position, a degradation level and `circles` seeding cells.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Region {
+    pub id: String,
+    pub x: f64,
+    pub y: f64,
+    pub degradation: f64,
+    pub circles: u32,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub priority: Option<f64>,
+    /// Vertices `[x, y]` in the local frame, not closed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub polygon: Option<Vec<[f64; 2]>>,
+}
+
+impl Region {
+    pub fn position(&self) -> Point {
+        Point::new(self.x, self.y)
+    }
+
+    /// Whether UAV seeding may serve this region (`0.3 <= l <= 0.8`).
+    pub fn is_eligible(&self) -> bool {
+        (ELIGIBLE_MIN..=ELIGIBLE_MAX).contains(&self.degradation)
+    }
+
+    /// The ecological weight `w_i`: the priority override, else `1 + (l_i - 0.3)`.
+    pub fn weight(&self) -> f64 {
+        self.priority.unwrap_or(1.0 + (self.degradation - ELIGIBLE_MIN))
+    }
+}
+
+/// A whole planning problem, as stored in a `sward-instance/1` file.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Instance {
+    pub format: String,
+    pub name: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub origin: Option<GeoOrigin>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub landing: Option<Point>,
+    pub fleet: Fleet,
+    pub physics: Physics,
+    pub regions: Vec<Region>,
+}
+
+/// An instance read from a file, with the physics fields that the file lacked and
+/// that were filled from the defaults (a reader must say so).
+#[derive(Debug, Clone)]
+pub struct LoadedInstance {
+    pub instance: Instance,
+    pub defaulted_physics: Vec<&'static str>,
+}
+
+/// Physics as a file may hold it: every field optional.
+#[derive(Debug, Default, Deserialize)]
+struct PhysicsFile {
+    tare_kg: Option<f64>,
+    gravity: Option<f64>,
+    air_density: Option<f64>,
+    rotor_area_m2: Option<f64>,
+    rotors: Option<u32>,
+    seeding_j_per_kg: Option<f64>,
+    gamma: Option<f64>,
+    photo_j_per_circle: Option<f64>,
+    seed_kg_per_circle: Option<f64>,
+    speed_mps: Option<f64>,
+    circle_radius_m: Option<f64>,
+    seconds_per_circle: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+struct InstanceFile {
+    format: Option<String>,
+    name: Option<String>,
+    #[serde(default)]
+    origin: Option<GeoOrigin>,
+    #[serde(default)]
+    landing: Option<Point>,
+    fleet: Fleet,
+    #[serde(default)]
+    physics: PhysicsFile,
+    regions: Vec<Region>,
+}
+
+impl PhysicsFile {
+    fn resolve(self) -> (Physics, Vec<&'static str>) {
+        let d = Physics::default();
+        let mut missing = Vec::new();
+        macro_rules! take {
+            ($field:ident) => {
+                match self.$field {
+                    Some(v) => v,
+                    None => {
+                        missing.push(stringify!($field));
+                        d.$field
+                    }
+                }
+            };
+        }
+        let physics = Physics {
+            tare_kg: take!(tare_kg),
+            gravity: take!(gravity),
+            air_density: take!(air_density),
+            rotor_area_m2: take!(rotor_area_m2),
+            rotors: take!(rotors),
+            seeding_j_per_kg: take!(seeding_j_per_kg),
+            gamma: take!(gamma),
+            photo_j_per_circle: take!(photo_j_per_circle),
+            seed_kg_per_circle: take!(seed_kg_per_circle),
+            speed_mps: take!(speed_mps),
+            circle_radius_m: take!(circle_radius_m),
+            seconds_per_circle: take!(seconds_per_circle),
+        };
+        (physics, missing)
+    }
+}
+
+impl Instance {
+    /// Parses and checks a `sward-instance/1` document.
+    pub fn from_json(text: &str) -> Result<LoadedInstance, InputError> {
+        let file: InstanceFile =
+            serde_json::from_str(text).map_err(|e| InputError::Json(e.to_string()))?;
+        match file.format.as_deref() {
+            Some(INSTANCE_FORMAT) => {}
+            Some(other) => {
+                return Err(InputError::Format {
+                    expected: INSTANCE_FORMAT,
+                    found: other.to_string(),
+                })
+            }
+            None => {
+                return Err(InputError::Format {
+                    expected: INSTANCE_FORMAT,
+                    found: "nothing".to_string(),
+                })
+            }
+        }
+        let (physics, defaulted_physics) = file.physics.resolve();
+        let instance = Instance {
+            format: INSTANCE_FORMAT.to_string(),
+            name: file.name.unwrap_or_else(|| "unnamed".to_string()),
+            origin: file.origin,
+            landing: file.landing,
+            fleet: file.fleet,
+            physics,
+            regions: file.regions,
+        };
+        instance.check()?;
+        Ok(LoadedInstance {
+            instance,
+            defaulted_physics,
+        })
+    }
+
+    /// The instance as pretty JSON, every physics field written.
+    pub fn to_json(&self) -> String {
+        // Serializing plain structs of finite numbers cannot fail.
+        serde_json::to_string_pretty(self).unwrap_or_default()
+    }
+
+    /// Where every route ends: the landing site, else the depot.
+    pub fn landing_point(&self) -> Point {
+        self.landing.unwrap_or(Point::ORIGIN)
+    }
+
+    /// Looks a region up by id.
+    pub fn region(&self, id: &str) -> Option<&Region> {
+        self.regions.iter().find(|r| r.id == id)
+    }
+
+    /// Checks every number and id of the instance; the error names the first problem
+    /// and counts the others.
+    pub fn check(&self) -> Result<(), InputError> {
+        let problems = self.problems();
+        match problems.split_first() {
+            None => Ok(()),
+            Some((first, rest)) => Err(InputError::Invalid {
+                first: first.clone(),
+                more: rest.len(),
+            }),
+        }
+    }
+
+    /// Every problem of the instance, in file order.
+    pub fn problems(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        let mut number = |name: &str, v: f64, rule: Rule| {
+            let ok = v.is_finite()
+                && match rule {
+                    Rule::Any => true,
+                    Rule::NonNegative => v >= 0.0,
+                    Rule::Positive => v > 0.0,
+                    Rule::Unit => (0.0..=1.0).contains(&v),
+                };
+            if !ok {
+                out.push(format!("{name} must be {}, got {v}", rule.describe()));
+            }
+        };
+        if let Some(o) = self.origin {
+            number("origin.lon", o.lon, Rule::Any);
+            number("origin.lat", o.lat, Rule::Any);
+        }
+        if let Some(l) = self.landing {
+            number("landing.x", l.x, Rule::Any);
+            number("landing.y", l.y, Rule::Any);
+        }
+        number("fleet.energy_j", self.fleet.energy_j, Rule::NonNegative);
+        number("fleet.payload_kg", self.fleet.payload_kg, Rule::NonNegative);
+        let p = &self.physics;
+        number("physics.tare_kg", p.tare_kg, Rule::Positive);
+        number("physics.gravity", p.gravity, Rule::Positive);
+        number("physics.air_density", p.air_density, Rule::Positive);
+        number("physics.rotor_area_m2", p.rotor_area_m2, Rule::Positive);
+        number("physics.seeding_j_per_kg", p.seeding_j_per_kg, Rule::NonNegative);
+        number("physics.gamma", p.gamma, Rule::Any);
+        number("physics.photo_j_per_circle", p.photo_j_per_circle, Rule::NonNegative);
+        number("physics.seed_kg_per_circle", p.seed_kg_per_circle, Rule::NonNegative);
+        number("physics.speed_mps", p.speed_mps, Rule::Positive);
+        number("physics.circle_radius_m", p.circle_radius_m, Rule::Positive);
+        number("physics.seconds_per_circle", p.seconds_per_circle, Rule::NonNegative);
+        let mut ids = std::collections::HashSet::new();
+        for (k, r) in self.regions.iter().enumerate() {
+            let at = format!("regions[{k}] ({})", r.id);
+            number(&format!("{at}.x"), r.x, Rule::Any);
+            number(&format!("{at}.y"), r.y, Rule::Any);
+            number(&format!("{at}.degradation"), r.degradation, Rule::Unit);
+            if let Some(w) = r.priority {
+                number(&format!("{at}.priority"), w, Rule::NonNegative);
+            }
+            if let Some(poly) = &r.polygon {
+                for (v, [x, y]) in poly.iter().enumerate() {
+                    number(&format!("{at}.polygon[{v}].x"), *x, Rule::Any);
+                    number(&format!("{at}.polygon[{v}].y"), *y, Rule::Any);
+                }
+            }
+        }
+        if p.rotors == 0 {
+            out.push("physics.rotors must be at least 1".to_string());
+        }
+        if self.fleet.uavs == 0 {
+            out.push("fleet.uavs must be at least 1".to_string());
+        }
+        for (k, r) in self.regions.iter().enumerate() {
+            if r.id.is_empty() {
+                out.push(format!("regions[{k}] has an empty id"));
+            } else if !ids.insert(r.id.as_str()) {
+                out.push(format!("regions[{k}]: id {:?} is used twice", r.id));
+            }
+            if r.circles == 0 {
+                out.push(format!("regions[{k}] ({}): circles must be at least 1", r.id));
+            }
+            if let Some(poly) = &r.polygon {
+                if poly.len() < 3 {
+                    out.push(format!(
+                        "regions[{k}] ({}): a polygon needs at least 3 vertices, got {}",
+                        r.id,
+                        poly.len()
+                    ));
+                }
+            }
+        }
+        out
+    }
+}
+
+#[derive(Clone, Copy)]
+enum Rule {
+    Any,
+    NonNegative,
+    Positive,
+    Unit,
+}
+
+impl Rule {
+    fn describe(self) -> &'static str {
+        match self {
+            Rule::Any => "a finite number",
+            Rule::NonNegative => "a non-negative finite number",
+            Rule::Positive => "a positive finite number",
+            Rule::Unit => "a number in [0, 1]",
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn eligibility_bounds_are_inclusive() {
+        let mut r = Region {
+            id: "a".into(),
+            x: 0.0,
+            y: 0.0,
+            degradation: 0.3,
+            circles: 1,
+            priority: None,
+            polygon: None,
+        };
+        assert!(r.is_eligible());
+        r.degradation = 0.8;
+        assert!(r.is_eligible());
+        r.degradation = 0.2999;
+        assert!(!r.is_eligible());
+        r.degradation = 0.8001;
+        assert!(!r.is_eligible());
+    }
+
+    #[test]
+    fn weight_uses_priority_override() {
+        let mut r = Region {
+            id: "a".into(),
+            x: 0.0,
+            y: 0.0,
+            degradation: 0.5,
+            circles: 1,
+            priority: None,
+            polygon: None,
+        };
+        assert!((r.weight() - 1.2).abs() < 1e-12);
+        r.priority = Some(3.0);
+        assert_eq!(r.weight(), 3.0);
+    }
+
+    #[test]
+    fn missing_physics_fields_are_defaulted_and_reported() {
+        let text = r#"{"format":"sward-instance/1","name":"t",
+            "fleet":{"uavs":1,"energy_j":1e6,"payload_kg":1},
+            "physics":{"gamma":2.0},
+            "regions":[]}"#;
+        let loaded = Instance::from_json(text).expect("valid");
+        assert_eq!(loaded.instance.physics.gamma, 2.0);
+        assert!(loaded.defaulted_physics.contains(&"tare_kg"));
+        assert!(!loaded.defaulted_physics.contains(&"gamma"));
+    }
+}

@@ -1,0 +1,54 @@
+//! The `sward-plan/1` file: one route of stops per UAV, and the metrics its planner computed.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::InputError;
+use crate::eval::Metrics;
+
+/// The `format` tag of a plan file.
+pub const PLAN_FORMAT: &str = "sward-plan/1";
+
+/// One stop of a route: a region and the circles seeded there.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Stop {
+    pub region: String,
+    pub circles: u32,
+}
+
+/// The ordered stops of one UAV, from the depot to the landing site.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Route {
+    pub uav: usize,
+    pub stops: Vec<Stop>,
+}
+
+/// A whole plan as stored in a `sward-plan/1` file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Plan {
+    pub format: String,
+    pub instance: String,
+    pub planner: String,
+    pub routes: Vec<Route>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub metrics: Option<Metrics>,
+}
+
+impl Plan {
+    /// Parses a `sward-plan/1` document (its stops are checked against an instance by
+    /// [`crate::eval::evaluate`], not here).
+    pub fn from_json(text: &str) -> Result<Plan, InputError> {
+        let plan: Plan = serde_json::from_str(text).map_err(|e| InputError::Json(e.to_string()))?;
+        if plan.format != PLAN_FORMAT {
+            return Err(InputError::Format {
+                expected: PLAN_FORMAT,
+                found: plan.format,
+            });
+        }
+        Ok(plan)
+    }
+
+    /// The plan as pretty JSON.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).unwrap_or_default()
+    }
+}

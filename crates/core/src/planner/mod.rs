@@ -1,0 +1,62 @@
+//! Planners: each turns a [`Problem`] into one indexed route per UAV. The registry maps
+//! the names of `sward solve --planner` to them.
+
+pub mod greedy;
+
+use crate::error::InputError;
+use crate::eval::{metrics_of, Metrics};
+use crate::plan::{Plan, Route, Stop, PLAN_FORMAT};
+use crate::problem::{IndexedStop, Problem};
+
+/// One indexed route per UAV.
+pub type Solution = Vec<Vec<IndexedStop>>;
+
+/// What every planner is given besides the problem: a seed (the core draws no entropy).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct PlanOptions {
+    pub seed: u64,
+}
+
+/// The planners `sward solve --planner` knows, with a line each.
+pub const PLANNERS: &[(&str, &str)] = &[(
+    "greedy",
+    "best-ratio insertion: objective gained per joule, fleet-wide, until nothing fits",
+)];
+
+/// Runs the named planner.
+pub fn solve(name: &str, problem: &Problem, options: PlanOptions) -> Result<Solution, InputError> {
+    match name {
+        "greedy" => Ok(greedy::plan(problem, options)),
+        other => Err(InputError::Other(format!(
+            "unknown planner {other:?}; known: {}",
+            PLANNERS.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")
+        ))),
+    }
+}
+
+/// Turns a solution into a `sward-plan/1` with its metrics.
+pub fn to_plan(problem: &Problem, planner: &str, solution: &Solution, planning_ms: f64) -> Plan {
+    let regions = &problem.instance.regions;
+    let routes = solution
+        .iter()
+        .enumerate()
+        .map(|(uav, stops)| Route {
+            uav,
+            stops: stops
+                .iter()
+                .map(|&(s, n)| Stop {
+                    region: regions[s].id.clone(),
+                    circles: n,
+                })
+                .collect(),
+        })
+        .collect();
+    let metrics: Metrics = metrics_of(problem, solution, planning_ms);
+    Plan {
+        format: PLAN_FORMAT.to_string(),
+        instance: problem.instance.name.clone(),
+        planner: planner.to_string(),
+        routes,
+        metrics: Some(metrics),
+    }
+}

@@ -1,0 +1,159 @@
+//! An instance prepared for planning: regions indexed, per-circle seed mass, task energy
+//! and weight precomputed, and the route energy that both planners and the evaluator use,
+//! so that what a planner reasons and what the evaluator checks cannot drift apart.
+
+use crate::energy::flight_j_per_m;
+use crate::model::{Instance, Point};
+
+/// A region as planners see it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Site {
+    pub pos: Point,
+    /// Seed mass per circle `q_i`, kg.
+    pub seed_kg: f64,
+    /// Task energy per circle `t_i = eta q_i + e_ap`, J.
+    pub task_j: f64,
+    /// Objective weight per circle `w_i`.
+    pub weight: f64,
+    /// Circles on offer `c_i`.
+    pub circles: u32,
+    pub eligible: bool,
+}
+
+/// A stop of an indexed route: (site index, circles).
+pub type IndexedStop = (usize, u32);
+
+/// Energy, take-off load and length of one route, as the evaluator computes them.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RouteCost {
+    pub energy_j: f64,
+    pub task_j: f64,
+    pub load_kg: f64,
+    pub length_m: f64,
+}
+
+/// An instance indexed for planning.
+#[derive(Debug, Clone)]
+pub struct Problem<'a> {
+    pub instance: &'a Instance,
+    pub sites: Vec<Site>,
+    pub depot: Point,
+    pub landing: Point,
+    pub uavs: usize,
+    pub energy_j: f64,
+    pub payload_kg: f64,
+    tare_kg: f64,
+    flight_factor: f64,
+}
+
+/// Relative slack on the energy comparison that MODEL.md allows for rounding.
+pub const ENERGY_RTOL: f64 = 1e-9;
+
+impl<'a> Problem<'a> {
+    pub fn new(instance: &'a Instance) -> Self {
+        let p = &instance.physics;
+        let sites = instance
+            .regions
+            .iter()
+            .map(|r| {
+                let seed_kg = p.seed_kg_per_circle_at(r.degradation);
+                Site {
+                    pos: r.position(),
+                    seed_kg,
+                    task_j: p.seeding_j_per_kg * seed_kg + p.photo_j_per_circle,
+                    weight: r.weight(),
+                    circles: r.circles,
+                    eligible: r.is_eligible(),
+                }
+            })
+            .collect();
+        Problem {
+            instance,
+            sites,
+            depot: Point::ORIGIN,
+            landing: instance.landing_point(),
+            uavs: instance.fleet.uavs,
+            energy_j: instance.fleet.energy_j,
+            payload_kg: instance.fleet.payload_kg,
+            tare_kg: p.tare_kg,
+            flight_factor: p.flight_factor(),
+        }
+    }
+
+    /// `f(L)` in J/m.
+    #[inline]
+    pub fn flight_j_per_m(&self, load_kg: f64) -> f64 {
+        flight_j_per_m(self.tare_kg, self.flight_factor, load_kg)
+    }
+
+    /// Whether a route's energy fits the battery (with MODEL.md's rounding slack).
+    #[inline]
+    pub fn energy_fits(&self, energy_j: f64) -> bool {
+        energy_j <= self.energy_j * (1.0 + ENERGY_RTOL)
+    }
+
+    /// Whether a route's take-off load fits the hopper (exact, no tolerance).
+    #[inline]
+    pub fn payload_fits(&self, load_kg: f64) -> bool {
+        load_kg <= self.payload_kg
+    }
+
+    /// The position of stop `k` of a route, or the depot/landing at either end.
+    #[inline]
+    pub fn pos(&self, site: usize) -> Point {
+        self.sites[site].pos
+    }
+
+    /// The exact cost of a route per MODEL.md: take off with the seeds the route
+    /// dispenses, drop `sigma q` at each stop, fly home empty. An empty route costs nothing.
+    pub fn route_cost(&self, stops: &[IndexedStop]) -> RouteCost {
+        if stops.is_empty() {
+            return RouteCost::default();
+        }
+        // Take-off load summed in stop order; the load on each leg is the take-off
+        // load less what was dropped so far, and the last leg flies empty.
+        let load_kg: f64 = stops
+            .iter()
+            .map(|&(s, n)| self.sites[s].seed_kg * n as f64)
+            .sum();
+        let mut energy = 0.0;
+        let mut task = 0.0;
+        let mut length = 0.0;
+        let mut at = self.depot;
+        let mut on_board = load_kg;
+        for &(s, n) in stops {
+            let site = &self.sites[s];
+            let d = at.distance(site.pos);
+            energy += d * self.flight_j_per_m(on_board);
+            length += d;
+            let t = site.task_j * n as f64;
+            energy += t;
+            task += t;
+            on_board -= site.seed_kg * n as f64;
+            at = site.pos;
+        }
+        let d = at.distance(self.landing);
+        energy += d * self.flight_j_per_m(0.0);
+        length += d;
+        RouteCost {
+            energy_j: energy,
+            task_j: task,
+            load_kg,
+            length_m: length,
+        }
+    }
+
+    /// Whether a route satisfies the energy and payload limits.
+    pub fn route_feasible(&self, stops: &[IndexedStop]) -> bool {
+        let c = self.route_cost(stops);
+        self.payload_fits(c.load_kg) && self.energy_fits(c.energy_j)
+    }
+
+    /// Objective of a route: `sum w_j sigma_j`.
+    pub fn route_objective(&self, stops: &[IndexedStop]) -> f64 {
+        stops
+            .iter()
+            .map(|&(s, n)| self.sites[s].weight * n as f64)
+            .sum()
+    }
+}
