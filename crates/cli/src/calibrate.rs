@@ -79,7 +79,10 @@ pub fn run(args: Args) -> Result<()> {
             .collect();
         handles
             .into_iter()
-            .map(|h| h.join().unwrap_or_else(|_| Err(anyhow::anyhow!("a worker panicked"))))
+            .map(|h| {
+                h.join()
+                    .unwrap_or_else(|_| Err(anyhow::anyhow!("a worker panicked")))
+            })
             .collect::<Result<Vec<Vec<Row>>>>()
             .map(|v| v.into_iter().flatten().collect())
     })?;
@@ -94,14 +97,25 @@ pub fn run(args: Args) -> Result<()> {
         for r in &rows {
             println!(
                 "| U{}-R{}-w{} | {:.3e} | {:.1} | {:.3} | {:.2} | {:.2} | {:.3} |",
-                r.uavs, r.regions, r.workload, r.energy_j, r.payload_kg, r.restored, r.energy_bound, r.payload_bound, r.efficiency
+                r.uavs,
+                r.regions,
+                r.workload,
+                r.energy_j,
+                r.payload_kg,
+                r.restored,
+                r.energy_bound,
+                r.payload_bound,
+                r.efficiency
             );
         }
     }
     let min = |f: fn(&Row) -> f64| rows.iter().map(f).fold(f64::INFINITY, f64::min);
     let max = |f: fn(&Row) -> f64| rows.iter().map(f).fold(f64::NEG_INFINITY, f64::max);
     let mean = |f: fn(&Row) -> f64| rows.iter().map(f).sum::<f64>() / rows.len() as f64;
-    let in_range = rows.iter().filter(|r| (1.0e7..=7.59e7).contains(&r.energy_j)).count();
+    let in_range = rows
+        .iter()
+        .filter(|r| (1.0e7..=7.59e7).contains(&r.energy_j))
+        .count();
     println!(
         "restored share of circles: min {:.3}, max {:.3} (target 0.30 to 0.90)",
         min(|r| r.restored),
@@ -150,7 +164,11 @@ fn measure(
         ..Row::default()
     };
     for seed in 1..=seeds {
-        let mut instance = Scenario { uavs: m, regions: n }.generate(Some(w), seed);
+        let mut instance = Scenario {
+            uavs: m,
+            regions: n,
+        }
+        .generate(Some(w), seed);
         instance.physics.seed_kg_per_circle = kappa;
         let offered: u64 = instance.regions.iter().map(|r| r.circles as u64).sum();
         let side = sward_core::scenario::field_side_m(n);
@@ -164,8 +182,18 @@ fn measure(
         row.payload_kg = q;
         row.restored += metrics.circles as f64 / offered as f64;
         let uavs = metrics.uavs.len() as f64;
-        row.energy_bound += metrics.uavs.iter().filter(|u| u.energy_left_j < 0.03 * e).count() as f64 / uavs;
-        row.payload_bound += metrics.uavs.iter().filter(|u| u.payload_kg > 0.97 * q).count() as f64 / uavs;
+        row.energy_bound += metrics
+            .uavs
+            .iter()
+            .filter(|u| u.energy_left_j < 0.03 * e)
+            .count() as f64
+            / uavs;
+        row.payload_bound += metrics
+            .uavs
+            .iter()
+            .filter(|u| u.payload_kg > 0.97 * q)
+            .count() as f64
+            / uavs;
         row.efficiency += metrics.energy_efficiency;
     }
     let k = seeds as f64;

@@ -83,7 +83,13 @@ pub fn describe(instance: &Instance, e: &Evaluation) -> String {
     for (u, um) in m.uavs.iter().enumerate() {
         s.push_str(&format!(
             "{u:>3} {:>6} {:>7} {:>10.4e} {:>11.4e} {:>12.3} {:>9.1} {:>10.1}\n",
-            um.stops, um.circles, um.energy_j, um.energy_left_j, um.payload_kg, um.length_m, um.mission_s
+            um.stops,
+            um.circles,
+            um.energy_j,
+            um.energy_left_j,
+            um.payload_kg,
+            um.length_m,
+            um.mission_s
         ));
     }
     for v in &e.violations {

@@ -15,7 +15,11 @@ use sward_core::{evaluate, GeoOrigin, Plan, Point, Problem, Scenario};
 use crate::io::{read_instance, read_text, write_text};
 
 #[derive(Parser, Debug)]
-#[command(name = "sward", version, about = "Plan aerial seeding of degraded grassland with a drone fleet")]
+#[command(
+    name = "sward",
+    version,
+    about = "Plan aerial seeding of degraded grassland with a drone fleet"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -93,8 +97,14 @@ fn parse_pair(s: &str) -> Result<(f64, f64), String> {
     let (a, b) = s
         .split_once(',')
         .ok_or_else(|| format!("expected two numbers A,B, got {s:?}"))?;
-    let a: f64 = a.trim().parse().map_err(|_| format!("{a:?} is not a number"))?;
-    let b: f64 = b.trim().parse().map_err(|_| format!("{b:?} is not a number"))?;
+    let a: f64 = a
+        .trim()
+        .parse()
+        .map_err(|_| format!("{a:?} is not a number"))?;
+    let b: f64 = b
+        .trim()
+        .parse()
+        .map_err(|_| format!("{b:?} is not a number"))?;
     if !(a.is_finite() && b.is_finite()) {
         return Err(format!("{s:?} has a number that is not finite"));
     }
@@ -104,7 +114,9 @@ fn parse_pair(s: &str) -> Result<(f64, f64), String> {
 fn parse_origin(s: &str) -> Result<GeoOrigin, String> {
     let (lon, lat) = parse_pair(s)?;
     if !(-180.0..=180.0).contains(&lon) || !(-89.0..=89.0).contains(&lat) {
-        return Err(format!("origin {s:?} is not LON,LAT with |lon| <= 180 and |lat| <= 89"));
+        return Err(format!(
+            "origin {s:?} is not LON,LAT with |lon| <= 180 and |lat| <= 89"
+        ));
     }
     Ok(GeoOrigin { lon, lat })
 }

@@ -37,7 +37,14 @@ pub fn mean_seed_factor(gamma: f64) -> f64 {
 impl FleetRule {
     /// Battery and hopper for `uavs` UAVs sharing `offered` circles of `regions` regions
     /// on a field of side `side_m`, under `physics`.
-    pub fn fleet(&self, uavs: usize, regions: usize, offered: u64, side_m: f64, physics: &Physics) -> Fleet {
+    pub fn fleet(
+        &self,
+        uavs: usize,
+        regions: usize,
+        offered: u64,
+        side_m: f64,
+        physics: &Physics,
+    ) -> Fleet {
         let m = uavs.max(1) as f64;
         let work = offered as f64 / m;
         let q_mean = physics.seed_kg_per_circle * mean_seed_factor(physics.gamma);

@@ -53,14 +53,44 @@ pub struct Metrics {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Violation {
-    RouteCount { expected: usize, found: usize },
-    UavIndex { position: usize, uav: usize },
-    UnknownRegion { uav: usize, region: String },
-    RepeatedRegion { region: String, first_uav: usize, uav: usize },
-    CirclesOutOfRange { uav: usize, region: String, circles: u32, max: u32 },
-    IneligibleRegion { uav: usize, region: String, degradation: f64 },
-    Payload { uav: usize, load_kg: f64, capacity_kg: f64 },
-    Energy { uav: usize, energy_j: f64, capacity_j: f64 },
+    RouteCount {
+        expected: usize,
+        found: usize,
+    },
+    UavIndex {
+        position: usize,
+        uav: usize,
+    },
+    UnknownRegion {
+        uav: usize,
+        region: String,
+    },
+    RepeatedRegion {
+        region: String,
+        first_uav: usize,
+        uav: usize,
+    },
+    CirclesOutOfRange {
+        uav: usize,
+        region: String,
+        circles: u32,
+        max: u32,
+    },
+    IneligibleRegion {
+        uav: usize,
+        region: String,
+        degradation: f64,
+    },
+    Payload {
+        uav: usize,
+        load_kg: f64,
+        capacity_kg: f64,
+    },
+    Energy {
+        uav: usize,
+        energy_j: f64,
+        capacity_j: f64,
+    },
 }
 
 impl fmt::Display for Violation {

@@ -27,7 +27,11 @@ fn to_ecef(lat_deg: f64, lon_deg: f64, h: f64) -> [f64; 3] {
     let (sl, cl) = lat_deg.to_radians().sin_cos();
     let (so, co) = lon_deg.to_radians().sin_cos();
     let n = WGS84_A / (1.0 - e2() * sl * sl).sqrt();
-    [(n + h) * cl * co, (n + h) * cl * so, (n * (1.0 - e2()) + h) * sl]
+    [
+        (n + h) * cl * co,
+        (n + h) * cl * so,
+        (n * (1.0 - e2()) + h) * sl,
+    ]
 }
 
 /// Earth-centred, Earth-fixed metres to geodetic (lat, lon in degrees, height).
@@ -80,7 +84,11 @@ impl LocalFrame {
     pub fn to_local(&self, lon_lat: [f64; 2]) -> Point {
         let guess = |lon: f64, lat: f64| {
             let q = to_ecef(lat, lon, 0.0);
-            let d = [q[0] - self.ecef0[0], q[1] - self.ecef0[1], q[2] - self.ecef0[2]];
+            let d = [
+                q[0] - self.ecef0[0],
+                q[1] - self.ecef0[1],
+                q[2] - self.ecef0[2],
+            ];
             let e = -self.sin_lon * d[0] + self.cos_lon * d[1];
             let n = -self.sin_lat * self.cos_lon * d[0] - self.sin_lat * self.sin_lon * d[1]
                 + self.cos_lat * d[2];
@@ -103,23 +111,40 @@ mod tests {
 
     #[test]
     fn origin_maps_to_itself() {
-        let f = LocalFrame::new(GeoOrigin { lon: 103.85, lat: 36.05 });
+        let f = LocalFrame::new(GeoOrigin {
+            lon: 103.85,
+            lat: 36.05,
+        });
         let [lon, lat] = f.to_lon_lat(Point::ORIGIN);
         assert!((lon - 103.85).abs() < 1e-12 && (lat - 36.05).abs() < 1e-12);
     }
 
     #[test]
     fn round_trip_is_exact_to_a_millimetre() {
-        let f = LocalFrame::new(GeoOrigin { lon: -70.5, lat: -45.2 });
-        for &(x, y) in &[(0.0, 0.0), (1000.0, -250.0), (-7000.0, 7000.0), (9999.0, 1.0)] {
+        let f = LocalFrame::new(GeoOrigin {
+            lon: -70.5,
+            lat: -45.2,
+        });
+        for &(x, y) in &[
+            (0.0, 0.0),
+            (1000.0, -250.0),
+            (-7000.0, 7000.0),
+            (9999.0, 1.0),
+        ] {
             let p = f.to_local(f.to_lon_lat(Point::new(x, y)));
-            assert!((p.x - x).abs() < 1e-3 && (p.y - y).abs() < 1e-3, "{x},{y} -> {p:?}");
+            assert!(
+                (p.x - x).abs() < 1e-3 && (p.y - y).abs() < 1e-3,
+                "{x},{y} -> {p:?}"
+            );
         }
     }
 
     #[test]
     fn east_is_east_and_north_is_north() {
-        let f = LocalFrame::new(GeoOrigin { lon: 10.0, lat: 50.0 });
+        let f = LocalFrame::new(GeoOrigin {
+            lon: 10.0,
+            lat: 50.0,
+        });
         let [lon_e, lat_e] = f.to_lon_lat(Point::new(100.0, 0.0));
         let [lon_n, lat_n] = f.to_lon_lat(Point::new(0.0, 100.0));
         assert!(lon_e > 10.0 && (lat_e - 50.0).abs() < 1e-5);

@@ -112,7 +112,8 @@ impl Region {
 
     /// The ecological weight `w_i`: the priority override, else `1 + (l_i - 0.3)`.
     pub fn weight(&self) -> f64 {
-        self.priority.unwrap_or(1.0 + (self.degradation - ELIGIBLE_MIN))
+        self.priority
+            .unwrap_or(1.0 + (self.degradation - ELIGIBLE_MIN))
     }
 }
 
@@ -298,13 +299,29 @@ impl Instance {
         number("physics.gravity", p.gravity, Rule::Positive);
         number("physics.air_density", p.air_density, Rule::Positive);
         number("physics.rotor_area_m2", p.rotor_area_m2, Rule::Positive);
-        number("physics.seeding_j_per_kg", p.seeding_j_per_kg, Rule::NonNegative);
+        number(
+            "physics.seeding_j_per_kg",
+            p.seeding_j_per_kg,
+            Rule::NonNegative,
+        );
         number("physics.gamma", p.gamma, Rule::Any);
-        number("physics.photo_j_per_circle", p.photo_j_per_circle, Rule::NonNegative);
-        number("physics.seed_kg_per_circle", p.seed_kg_per_circle, Rule::NonNegative);
+        number(
+            "physics.photo_j_per_circle",
+            p.photo_j_per_circle,
+            Rule::NonNegative,
+        );
+        number(
+            "physics.seed_kg_per_circle",
+            p.seed_kg_per_circle,
+            Rule::NonNegative,
+        );
         number("physics.speed_mps", p.speed_mps, Rule::Positive);
         number("physics.circle_radius_m", p.circle_radius_m, Rule::Positive);
-        number("physics.seconds_per_circle", p.seconds_per_circle, Rule::NonNegative);
+        number(
+            "physics.seconds_per_circle",
+            p.seconds_per_circle,
+            Rule::NonNegative,
+        );
         let mut ids = std::collections::HashSet::new();
         for (k, r) in self.regions.iter().enumerate() {
             let at = format!("regions[{k}] ({})", r.id);
@@ -334,7 +351,10 @@ impl Instance {
                 out.push(format!("regions[{k}]: id {:?} is used twice", r.id));
             }
             if r.circles == 0 {
-                out.push(format!("regions[{k}] ({}): circles must be at least 1", r.id));
+                out.push(format!(
+                    "regions[{k}] ({}): circles must be at least 1",
+                    r.id
+                ));
             }
             if let Some(poly) = &r.polygon {
                 if poly.len() < 3 {

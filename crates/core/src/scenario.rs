@@ -44,7 +44,9 @@ impl FromStr for Scenario {
             .and_then(|v| v.parse().ok())
             .ok_or_else(bad)?;
         if uavs == 0 || uavs > 64 {
-            return Err(InputError::Other(format!("scenario {s:?}: uavs must be 1 to 64")));
+            return Err(InputError::Other(format!(
+                "scenario {s:?}: uavs must be 1 to 64"
+            )));
         }
         if regions == 0 || regions > 10_000 {
             return Err(InputError::Other(format!(
@@ -178,7 +180,13 @@ mod tests {
     #[test]
     fn scenario_names_parse_and_print() {
         let s: Scenario = "U4-R60".parse().expect("valid");
-        assert_eq!(s, Scenario { uavs: 4, regions: 60 });
+        assert_eq!(
+            s,
+            Scenario {
+                uavs: 4,
+                regions: 60
+            }
+        );
         assert_eq!(s.to_string(), "U4-R60");
         assert!("U4R60".parse::<Scenario>().is_err());
         assert!("U0-R60".parse::<Scenario>().is_err());
@@ -187,7 +195,11 @@ mod tests {
 
     #[test]
     fn generator_follows_the_paper() {
-        let inst = Scenario { uavs: 6, regions: 100 }.generate(Some(25), 3);
+        let inst = Scenario {
+            uavs: 6,
+            regions: 100,
+        }
+        .generate(Some(25), 3);
         let side = field_side_m(100);
         assert_eq!(side, 700.0);
         assert_eq!(inst.regions.len(), 100);
@@ -202,22 +214,39 @@ mod tests {
 
     #[test]
     fn mixed_workload_draws_every_level() {
-        let inst = Scenario { uavs: 4, regions: 160 }.generate(None, 1);
+        let inst = Scenario {
+            uavs: 4,
+            regions: 160,
+        }
+        .generate(None, 1);
         for w in WORKLOADS {
-            assert!(inst.regions.iter().any(|r| r.circles == w), "level {w} never drawn");
+            assert!(
+                inst.regions.iter().any(|r| r.circles == w),
+                "level {w} never drawn"
+            );
         }
     }
 
     #[test]
     fn same_seed_same_instance_other_seed_other_instance() {
-        let s = Scenario { uavs: 4, regions: 60 };
+        let s = Scenario {
+            uavs: 4,
+            regions: 60,
+        };
         assert_eq!(s.generate(Some(20), 7), s.generate(Some(20), 7));
-        assert_ne!(s.generate(Some(20), 7).regions, s.generate(Some(20), 8).regions);
+        assert_ne!(
+            s.generate(Some(20), 7).regions,
+            s.generate(Some(20), 8).regions
+        );
     }
 
     #[test]
     fn ineligible_regions_are_ineligible() {
-        let mut inst = Scenario { uavs: 4, regions: 60 }.generate(Some(20), 7);
+        let mut inst = Scenario {
+            uavs: 4,
+            regions: 60,
+        }
+        .generate(Some(20), 7);
         add_ineligible(&mut inst, 6, 7);
         assert_eq!(inst.regions.len(), 66);
         assert!(inst.regions[60..].iter().all(|r| !r.is_eligible()));

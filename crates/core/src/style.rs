@@ -20,5 +20,10 @@ pub fn degradation_colour(degradation: f64, eligible: bool) -> String {
     }
     let t = ((degradation - 0.3) / 0.5).clamp(0.0, 1.0);
     let lerp = |a: f64, b: f64| (a + (b - a) * t).round() as u8;
-    format!("#{:02x}{:02x}{:02x}", lerp(199.0, 120.0), lerp(233.0, 66.0), lerp(140.0, 18.0))
+    format!(
+        "#{:02x}{:02x}{:02x}",
+        lerp(199.0, 120.0),
+        lerp(233.0, 66.0),
+        lerp(140.0, 18.0)
+    )
 }

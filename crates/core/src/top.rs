@@ -17,7 +17,10 @@ pub fn import_top(name: &str, text: &str) -> Result<Instance, InputError> {
             .next()
             .ok_or_else(|| InputError::Other(format!("TOP file ends before its {key:?} line")))?;
         let mut parts = line.split_whitespace();
-        match (parts.next(), parts.next().and_then(|v| v.parse::<f64>().ok())) {
+        match (
+            parts.next(),
+            parts.next().and_then(|v| v.parse::<f64>().ok()),
+        ) {
             (Some(k), Some(v)) if k == key && v.is_finite() => Ok(v),
             _ => Err(InputError::Other(format!(
                 "line {no}: expected `{key} <number>`, found {line:?}"
@@ -33,10 +36,14 @@ pub fn import_top(name: &str, text: &str) -> Result<Instance, InputError> {
         )));
     }
     if m < 1.0 || m.fract() != 0.0 {
-        return Err(InputError::Other(format!("m must be a whole number of at least 1, got {m}")));
+        return Err(InputError::Other(format!(
+            "m must be a whole number of at least 1, got {m}"
+        )));
     }
     if tmax < 0.0 {
-        return Err(InputError::Other(format!("tmax must be non-negative, got {tmax}")));
+        return Err(InputError::Other(format!(
+            "tmax must be non-negative, got {tmax}"
+        )));
     }
     let mut nodes = Vec::new();
     for (no, line) in lines {
@@ -44,14 +51,19 @@ pub fn import_top(name: &str, text: &str) -> Result<Instance, InputError> {
             .split_whitespace()
             .map(|v| v.parse::<f64>())
             .collect::<Result<_, _>>()
-            .map_err(|_| InputError::Other(format!("line {no}: expected `x y score`, found {line:?}")))?;
+            .map_err(|_| {
+                InputError::Other(format!("line {no}: expected `x y score`, found {line:?}"))
+            })?;
         if vals.len() != 3 || vals.iter().any(|v| !v.is_finite()) {
             return Err(InputError::Other(format!(
                 "line {no}: expected `x y score`, found {line:?}"
             )));
         }
         if vals[2] < 0.0 {
-            return Err(InputError::Other(format!("line {no}: negative score {}", vals[2])));
+            return Err(InputError::Other(format!(
+                "line {no}: negative score {}",
+                vals[2]
+            )));
         }
         nodes.push((vals[0], vals[1], vals[2]));
     }

@@ -30,8 +30,7 @@ pub fn plan(problem: &Problem, _options: PlanOptions) -> Solution {
                 if !problem.energy_fits(energy[u] + detour * f0 + site.task_j) {
                     continue;
                 }
-                let Some((sigma, new_energy)) =
-                    most_circles(problem, route, pos, j, &mut scratch)
+                let Some((sigma, new_energy)) = most_circles(problem, route, pos, j, &mut scratch)
                 else {
                     continue;
                 };
@@ -58,7 +57,9 @@ fn cheapest_detour(problem: &Problem, route: &[IndexedStop], j: usize) -> (usize
     let mut best = (0, f64::INFINITY);
     let mut prev = problem.depot;
     for pos in 0..=route.len() {
-        let next = route.get(pos).map_or(problem.landing, |&(s, _)| problem.pos(s));
+        let next = route
+            .get(pos)
+            .map_or(problem.landing, |&(s, _)| problem.pos(s));
         let detour = if route.is_empty() {
             // An empty route starts to fly only now: it pays the whole trip.
             prev.distance(p) + p.distance(next)

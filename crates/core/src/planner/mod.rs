@@ -29,7 +29,11 @@ pub fn solve(name: &str, problem: &Problem, options: PlanOptions) -> Result<Solu
         "greedy" => Ok(greedy::plan(problem, options)),
         other => Err(InputError::Other(format!(
             "unknown planner {other:?}; known: {}",
-            PLANNERS.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")
+            PLANNERS
+                .iter()
+                .map(|(n, _)| *n)
+                .collect::<Vec<_>>()
+                .join(", ")
         ))),
     }
 }

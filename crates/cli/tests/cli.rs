@@ -1,0 +1,316 @@
+//! The `sward` command end to end: pipelines through standard streams, the evaluator's
+//! verdicts, the GeoJSON export, the TOP import, and a one-line error for each bad input.
+
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::{Command, Output, Stdio};
+
+fn data(name: &str) -> String {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name)
+        .to_string_lossy()
+        .into_owned()
+}
+
+fn sward(args: &[&str], stdin: Option<&str>) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_sward"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("sward starts");
+    if let Some(text) = stdin {
+        child
+            .stdin
+            .take()
+            .expect("stdin")
+            .write_all(text.as_bytes())
+            .expect("write stdin");
+    } else {
+        drop(child.stdin.take());
+    }
+    child.wait_with_output().expect("sward ends")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Asserts a refusal: exit code 2 and exactly one line on standard error naming `needle`.
+fn assert_refused(o: &Output, needle: &str) {
+    let err = stderr(o);
+    assert_eq!(o.status.code(), Some(2), "stderr: {err}");
+    let lines: Vec<&str> = err.lines().collect();
+    assert_eq!(lines.len(), 1, "expected one line, got {err:?}");
+    assert!(lines[0].starts_with("sward: error: "), "{err}");
+    assert!(err.contains(needle), "{err:?} lacks {needle:?}");
+    assert!(
+        !err.contains("panicked") && !err.contains("RUST_BACKTRACE"),
+        "{err}"
+    );
+}
+
+fn temp(name: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("sward-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir.join(name).to_string_lossy().into_owned()
+}
+
+/// The issue's pipeline: generate | solve prints a plan that eval finds feasible, with the same objective.
+#[test]
+fn generate_solve_eval_pipeline_agrees() {
+    let inst = sward(
+        &[
+            "generate",
+            "--scenario",
+            "U4-R60",
+            "--workload",
+            "20",
+            "--seed",
+            "7",
+        ],
+        None,
+    );
+    assert!(inst.status.success(), "{}", stderr(&inst));
+    let plan = sward(&["solve", "-", "--planner", "greedy"], Some(&stdout(&inst)));
+    assert!(plan.status.success(), "{}", stderr(&plan));
+    let plan_json: serde_json::Value = serde_json::from_str(&stdout(&plan)).expect("plan JSON");
+    assert_eq!(plan_json["format"], "sward-plan/1");
+    assert_eq!(plan_json["routes"].as_array().map(Vec::len), Some(4));
+    let inst_path = temp("u4.json");
+    std::fs::write(&inst_path, stdout(&inst)).expect("write");
+    let eval = sward(&["eval", &inst_path, "-", "--json"], Some(&stdout(&plan)));
+    assert!(eval.status.success(), "{}", stderr(&eval));
+    let e: serde_json::Value = serde_json::from_str(&stdout(&eval)).expect("eval JSON");
+    assert_eq!(e["feasible"], true);
+    let a = e["metrics"]["objective"].as_f64().expect("objective");
+    let b = plan_json["metrics"]["objective"]
+        .as_f64()
+        .expect("objective");
+    assert!((a - b).abs() <= 1e-9 * a.abs(), "{a} vs {b}");
+    assert!(e["violations"].as_array().is_some_and(Vec::is_empty));
+}
+
+/// An infeasible plan exits 1 and lists all of its violations.
+#[test]
+fn eval_of_infeasible_plan_exits_one_with_every_violation() {
+    let o = sward(
+        &[
+            "eval",
+            &data("small.sward.json"),
+            &data("infeasible.plan.json"),
+            "--json",
+        ],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let e: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("eval JSON");
+    let kinds: Vec<&str> = e["violations"]
+        .as_array()
+        .expect("violations")
+        .iter()
+        .filter_map(|v| v["kind"].as_str())
+        .collect();
+    for k in ["ineligible_region", "repeated_region", "payload", "energy"] {
+        assert!(kinds.contains(&k), "{kinds:?} lacks {k}");
+    }
+    let text = sward(
+        &[
+            "eval",
+            &data("small.sward.json"),
+            &data("infeasible.plan.json"),
+        ],
+        None,
+    );
+    assert!(stdout(&text).contains("INFEASIBLE"));
+}
+
+/// Malformed, mislabelled and out-of-range instances are refused in one line each.
+#[test]
+fn bad_instances_are_refused_in_one_line() {
+    for (file, needle) in [
+        ("truncated.json", "malformed JSON"),
+        ("wrong-format.json", "sward-instance/1"),
+        (
+            "negative-energy.json",
+            "fleet.energy_j must be a non-negative",
+        ),
+        ("nan-energy.json", "malformed JSON"),
+        ("duplicate-ids.json", "used twice"),
+        ("zero-circles.json", "degradation"),
+        ("does-not-exist.json", "reading"),
+    ] {
+        let o = sward(&["solve", &data(file)], None);
+        assert_refused(&o, needle);
+    }
+}
+
+/// A plan naming a region the instance lacks is an error for export and a violation for eval.
+#[test]
+fn unknown_region_is_reported() {
+    let o = sward(
+        &[
+            "eval",
+            &data("small.sward.json"),
+            &data("unknown-region.plan.json"),
+        ],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stdout(&o).contains("unknown region \"nowhere\""),
+        "{}",
+        stdout(&o)
+    );
+    let o = sward(
+        &[
+            "export",
+            &data("small.sward.json"),
+            &data("unknown-region.plan.json"),
+        ],
+        None,
+    );
+    assert_refused(&o, "nowhere");
+}
+
+/// Bad arguments get one-line errors too: unknown planner, scenario, workload, stdin twice.
+#[test]
+fn bad_arguments_are_refused() {
+    assert_refused(
+        &sward(
+            &["solve", &data("small.sward.json"), "--planner", "magic"],
+            None,
+        ),
+        "unknown planner",
+    );
+    assert_refused(
+        &sward(&["generate", "--scenario", "U4R60"], None),
+        "U<uavs>-R<regions>",
+    );
+    assert_refused(
+        &sward(
+            &["generate", "--scenario", "U4-R60", "--workload", "12"],
+            None,
+        ),
+        "workload 12",
+    );
+    assert_refused(&sward(&["eval", "-", "-"], Some("")), "standard input");
+    assert_refused(&sward(&["solve", "-"], Some("")), "malformed JSON");
+}
+
+/// The export is valid RFC 7946 with a feature for every part of the plan, written to a file.
+#[test]
+fn export_writes_valid_geojson() {
+    let plan = temp("small.plan.json");
+    let o = sward(&["solve", &data("small.sward.json"), "-o", &plan], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = temp("small.geojson");
+    let o = sward(
+        &["export", &data("small.sward.json"), &plan, "-o", &out],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&out).expect("export written");
+    let s = sward_tests::check_geojson(&text).expect("valid GeoJSON");
+    assert_eq!(s.regions, 4);
+    assert_eq!(s.polygons, 1, "one region has a polygon");
+    assert!(s.routes >= 1 && s.routes == s.line_strings);
+    assert!(s.stops >= 2);
+    let v: serde_json::Value = serde_json::from_str(&text).expect("json");
+    let depot = v["features"]
+        .as_array()
+        .and_then(|f| f.iter().find(|f| f["properties"]["kind"] == "depot"))
+        .expect("depot feature");
+    assert_eq!(
+        depot["geometry"]["coordinates"],
+        serde_json::json!([103.85, 36.05])
+    );
+}
+
+/// Without an origin the command line refuses to export; --origin supplies one.
+#[test]
+fn export_without_origin_is_refused_then_accepted_with_flag() {
+    let inst = sward(
+        &[
+            "generate",
+            "--scenario",
+            "U4-R60",
+            "--workload",
+            "10",
+            "--seed",
+            "1",
+        ],
+        None,
+    );
+    let path = temp("noorigin.json");
+    std::fs::write(&path, stdout(&inst)).expect("write");
+    let plan = sward(&["solve", &path], None);
+    let o = sward(&["export", &path, "-"], Some(&stdout(&plan)));
+    assert_refused(&o, "no origin");
+    let o = sward(
+        &["export", &path, "-", "--origin", "-105.2,40.0"],
+        Some(&stdout(&plan)),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    sward_tests::check_geojson(&stdout(&o)).expect("valid GeoJSON");
+}
+
+/// A Chao TOP file converts to an instance the planner serves; a bad one names its line.
+#[test]
+fn import_top_converts_and_refuses_bad_lines() {
+    let o = sward(&["import-top", &data("tiny.top.txt")], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let inst: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("instance");
+    assert_eq!(inst["name"], "tiny.top");
+    assert_eq!(inst["regions"].as_array().map(Vec::len), Some(3));
+    assert_eq!(inst["landing"], serde_json::json!({"x": 4.0, "y": 0.0}));
+    let plan = sward(&["solve", "-"], Some(&stdout(&o)));
+    assert!(plan.status.success(), "{}", stderr(&plan));
+    assert_refused(
+        &sward(&["import-top", &data("bad.top.txt")], None),
+        "line 5",
+    );
+}
+
+/// The shipped Chao p4.3 files all import (skipped where ../shared is absent).
+#[test]
+fn shared_top_benchmarks_import() {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/bench/top");
+    let Ok(entries) = std::fs::read_dir(&dir) else {
+        eprintln!("skipping: {} is absent", dir.display());
+        return;
+    };
+    let mut n = 0;
+    for e in entries.flatten() {
+        let p = e.path();
+        if p.extension().is_some_and(|x| x == "txt") {
+            let o = sward(&["import-top", &p.to_string_lossy()], None);
+            assert!(o.status.success(), "{}: {}", p.display(), stderr(&o));
+            let inst: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("instance");
+            assert_eq!(inst["fleet"]["uavs"], 3);
+            assert_eq!(inst["regions"].as_array().map(Vec::len), Some(98));
+            n += 1;
+        }
+    }
+    assert!(n >= 1, "no TOP file in {}", dir.display());
+}
+
+/// An instance without physics is planned with MODEL.md's defaults, and the reader says so.
+#[test]
+fn missing_physics_is_filled_and_noted() {
+    let text = r#"{"format":"sward-instance/1","name":"bare","fleet":{"uavs":1,"energy_j":1e6,"payload_kg":5},
+        "regions":[{"id":"a","x":30,"y":0,"degradation":0.5,"circles":2}]}"#;
+    let o = sward(&["solve", "-"], Some(text));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("filled from MODEL.md's defaults"),
+        "{}",
+        stderr(&o)
+    );
+}

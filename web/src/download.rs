@@ -1,0 +1,70 @@
+//! Saving text as a file from the browser: a `Blob`, an object URL and a temporary
+//! `<a download>` that is clicked and removed, and whose URL is revoked a moment later.
+
+use wasm_bindgen::closure::Closure;
+use wasm_bindgen::{JsCast, JsValue};
+use web_sys::{Blob, BlobPropertyBag, HtmlAnchorElement, Url};
+
+/// The media type of a GeoJSON file (RFC 7946).
+pub const GEOJSON_MEDIA_TYPE: &str = "application/geo+json";
+
+/// Offers `text` to the user as a download named `file_name`.
+pub fn download_text(file_name: &str, text: &str, media_type: &str) -> Result<(), String> {
+    let failed = |what: &'static str| {
+        move |error: JsValue| match error.as_string() {
+            Some(detail) => format!("Download failed: {what}: {detail}"),
+            None => format!("Download failed: {what}: {error:?}"),
+        }
+    };
+    let window = web_sys::window().ok_or("Download failed: no window")?;
+    let document = window.document().ok_or("Download failed: no document")?;
+    let body = document.body().ok_or("Download failed: the page has no body")?;
+
+    let parts = js_sys::Array::of1(&JsValue::from_str(text));
+    let options = BlobPropertyBag::new();
+    options.set_type(media_type);
+    let blob = Blob::new_with_str_sequence_and_options(&parts, &options)
+        .map_err(failed("cannot make a blob"))?;
+    let url = Url::create_object_url_with_blob(&blob).map_err(failed("cannot make a URL"))?;
+
+    let clicked = document
+        .create_element("a")
+        .map_err(failed("cannot make a link"))
+        .and_then(|element| {
+            element
+                .dyn_into::<HtmlAnchorElement>()
+                .map_err(|_| "Download failed: the link is not an anchor".to_string())
+        })
+        .and_then(|anchor| {
+            anchor.set_href(&url);
+            anchor.set_download(file_name);
+            anchor.set_hidden(true);
+            body.append_child(&anchor)
+                .map_err(failed("cannot add the link"))?;
+            anchor.click();
+            anchor.remove();
+            Ok(())
+        });
+    release_later(&window, url);
+    clicked
+}
+
+/// How long the object URL outlives the click: some browsers read the blob only after
+/// the click handler returns.
+const URL_LIFETIME_MS: i32 = 1_000;
+
+/// Revokes `url` after [`URL_LIFETIME_MS`], or now if no timer can be set.
+fn release_later(window: &web_sys::Window, url: String) {
+    let revoke_url = url.clone();
+    let revoke = Closure::once_into_js(move || {
+        // Revoking only fails for a malformed URL, which this one is not.
+        let _ = Url::revoke_object_url(&revoke_url);
+    });
+    let scheduled = window.set_timeout_with_callback_and_timeout_and_arguments_0(
+        revoke.unchecked_ref(),
+        URL_LIFETIME_MS,
+    );
+    if scheduled.is_err() {
+        let _ = Url::revoke_object_url(&url);
+    }
+}
