@@ -55,13 +55,9 @@ impl FleetRule {
         let energy = circles * t_mean + route_m * physics.flight_j_per_m(load / 2.0);
         Fleet {
             uavs,
-            energy_j: round_to(energy, 1e4),
-            payload_kg: round_to(self.hopper_margin * load, 0.1),
+            // Whole multiples of 10 kJ and of 0.1 kg, so that files carry short numbers.
+            energy_j: (energy / 1e4).round() * 1e4,
+            payload_kg: (self.hopper_margin * load * 10.0).round() / 10.0,
         }
     }
-}
-
-/// Rounds to a multiple of `step` so that files carry short, readable numbers.
-fn round_to(v: f64, step: f64) -> f64 {
-    (v / step).round() * step
 }

@@ -30,3 +30,20 @@ fn u6_r100_mixed_s11_matches_golden() {
         include_str!("data/golden/U6-R100-wmix-s11.json").trim()
     );
 }
+
+/// Writing and reading an instance returns the same numbers, bit for bit (serde_json's
+/// default float parser is off by an ulp at times; the workspace enables `float_roundtrip`).
+#[test]
+fn instance_json_round_trip_is_exact() {
+    for (m, n, w, seed) in [(4, 60, Some(20), 7), (8, 160, None, 3)] {
+        let inst = Scenario {
+            uavs: m,
+            regions: n,
+        }
+        .generate(w, seed);
+        let back = sward_core::Instance::from_json(&inst.to_json())
+            .expect("valid")
+            .instance;
+        assert_eq!(back, inst);
+    }
+}

@@ -1,0 +1,123 @@
+//! Installs what the build and the tests need when it is missing, from the registries
+//! this machine reaches: rustup's wasm32 target, Trunk 0.21.14 (`--locked`: later
+//! versions need a newer rustc), wasm-bindgen-cli at exactly Cargo.lock's wasm-bindgen
+//! version (Trunk and the test runner refuse any other), and Debian's Chromium.
+
+use std::path::PathBuf;
+use std::process::{Command, Stdio};
+
+use anyhow::{bail, Context, Result};
+
+use crate::{root, run};
+
+pub const TRUNK_VERSION: &str = "0.21.14";
+pub const CHROMIUM: &str = "/usr/bin/chromium";
+pub const CHROMEDRIVER: &str = "/usr/bin/chromedriver";
+
+/// Path of a tool installed by `cargo install`.
+pub fn cargo_bin(name: &str) -> PathBuf {
+    let home = std::env::var_os("CARGO_HOME")
+        .map(PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cargo")))
+        .unwrap_or_else(|| PathBuf::from(".cargo"));
+    home.join("bin").join(name)
+}
+
+/// The first line a command prints for `--version`, if it runs.
+fn version_of(program: &std::path::Path) -> Option<String> {
+    let out = Command::new(program)
+        .arg("--version")
+        .stderr(Stdio::null())
+        .output()
+        .ok()?;
+    out.status.success().then(|| {
+        String::from_utf8_lossy(&out.stdout)
+            .lines()
+            .next()
+            .unwrap_or("")
+            .to_string()
+    })
+}
+
+/// The wasm-bindgen version Cargo.lock pins.
+pub fn locked_wasm_bindgen() -> Result<String> {
+    let lock = std::fs::read_to_string(root().join("Cargo.lock")).context("reading Cargo.lock")?;
+    let mut lines = lock.lines();
+    while let Some(line) = lines.next() {
+        if line.trim() == "name = \"wasm-bindgen\"" {
+            if let Some(v) = lines
+                .next()
+                .and_then(|l| l.trim().strip_prefix("version = "))
+            {
+                return Ok(v.trim_matches('"').to_string());
+            }
+        }
+    }
+    bail!("Cargo.lock has no wasm-bindgen package")
+}
+
+/// Installs every tool that is missing; `browser` adds Chromium and ChromeDriver.
+pub fn tools(browser: bool) -> Result<()> {
+    let targets = Command::new("rustup")
+        .args(["target", "list", "--installed"])
+        .output()
+        .context("running rustup (the Rust toolchain is the one thing to install by hand)")?;
+    if !String::from_utf8_lossy(&targets.stdout).contains("wasm32-unknown-unknown") {
+        run(Command::new("rustup").args(["target", "add", "wasm32-unknown-unknown"]))?;
+    }
+    let trunk = cargo_bin("trunk");
+    if !version_of(&trunk).is_some_and(|v| v.contains(TRUNK_VERSION)) {
+        run(Command::new("cargo").args([
+            "install",
+            "trunk",
+            "--version",
+            TRUNK_VERSION,
+            "--locked",
+        ]))?;
+    }
+    let wbg = locked_wasm_bindgen()?;
+    let have = version_of(&cargo_bin("wasm-bindgen"));
+    let runner_present = cargo_bin("wasm-bindgen-test-runner").exists();
+    if !have
+        .as_deref()
+        .is_some_and(|v| v.split_whitespace().nth(1) == Some(wbg.as_str()))
+        || !runner_present
+    {
+        // Without --locked: a locked dependency of this release is gone from the registry.
+        run(Command::new("cargo").args([
+            "install",
+            "wasm-bindgen-cli",
+            "--version",
+            &wbg,
+            "--force",
+        ]))?;
+    }
+    if browser
+        && !(std::path::Path::new(CHROMIUM).exists() && std::path::Path::new(CHROMEDRIVER).exists())
+    {
+        let sudo = !is_root();
+        let apt = |args: &[&str]| {
+            let mut cmd = if sudo {
+                Command::new("sudo")
+            } else {
+                Command::new("apt-get")
+            };
+            if sudo {
+                cmd.arg("apt-get");
+            }
+            cmd.args(args).env("DEBIAN_FRONTEND", "noninteractive");
+            run(&mut cmd)
+        };
+        apt(&["update", "-qq"])?;
+        apt(&["install", "-y", "-qq", "chromium", "chromium-driver"])?;
+    }
+    Ok(())
+}
+
+fn is_root() -> bool {
+    Command::new("id")
+        .arg("-u")
+        .output()
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim() == "0")
+        .unwrap_or(false)
+}
