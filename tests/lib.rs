@@ -128,7 +128,7 @@ mod tests {
     fn clockwise_ring_is_refused() {
         let cw = r#"{"type":"FeatureCollection","features":[{"type":"Feature","properties":{},
             "geometry":{"type":"Polygon","coordinates":[[[0,0],[0,1],[1,1],[1,0],[0,0]]]}}]}"#;
-        assert!(check_geojson(cw).unwrap_err().contains("counter-clockwise"));
+        assert!(check_geojson(cw).expect_err("refused").contains("counter-clockwise"));
     }
 
     #[test]
@@ -138,9 +138,9 @@ mod tests {
         assert!(check_geojson(open).is_err());
         let lat = r#"{"type":"FeatureCollection","features":[{"type":"Feature","properties":{},
             "geometry":{"type":"Point","coordinates":[0,91]}}]}"#;
-        assert!(check_geojson(lat).unwrap_err().contains("range"));
+        assert!(check_geojson(lat).expect_err("refused").contains("range"));
         let prec = r#"{"type":"FeatureCollection","features":[{"type":"Feature","properties":{},
             "geometry":{"type":"Point","coordinates":[0.123456789,1]}}]}"#;
-        assert!(check_geojson(prec).unwrap_err().contains("decimals"));
+        assert!(check_geojson(prec).expect_err("refused").contains("decimals"));
     }
 }

@@ -131,11 +131,11 @@ mod tests {
 
     #[test]
     fn bad_files_name_the_line() {
-        let e = import_top("x", "n 3\nm 1\ntmax 5\n0 0 0\n1 x 3\n2 2 0\n").unwrap_err();
+        let e = import_top("x", "n 3\nm 1\ntmax 5\n0 0 0\n1 x 3\n2 2 0\n").expect_err("refused");
         assert!(e.to_string().contains("line 5"), "{e}");
-        let e = import_top("x", "n 5\nm 1\ntmax 5\n0 0 0\n2 2 0\n").unwrap_err();
+        let e = import_top("x", "n 5\nm 1\ntmax 5\n0 0 0\n2 2 0\n").expect_err("refused");
         assert!(e.to_string().contains("n 5"), "{e}");
-        let e = import_top("x", "m 1\n").unwrap_err();
+        let e = import_top("x", "m 1\n").expect_err("refused");
         assert!(e.to_string().contains("`n <number>`"), "{e}");
     }
 }

@@ -78,11 +78,10 @@ pub fn tools(browser: bool) -> Result<()> {
     let wbg = locked_wasm_bindgen()?;
     let have = version_of(&cargo_bin("wasm-bindgen"));
     let runner_present = cargo_bin("wasm-bindgen-test-runner").exists();
-    if !have
+    let matches = have
         .as_deref()
-        .is_some_and(|v| v.split_whitespace().nth(1) == Some(wbg.as_str()))
-        || !runner_present
-    {
+        .is_some_and(|v| v.split_whitespace().nth(1) == Some(wbg.as_str()));
+    if !matches || !runner_present {
         // Without --locked: a locked dependency of this release is gone from the registry.
         run(Command::new("cargo").args([
             "install",
