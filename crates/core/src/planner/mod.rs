@@ -1,6 +1,7 @@
 //! Planners: each turns a [`Problem`] into one indexed route per UAV. The registry maps
 //! the names of `sward solve --planner` to them.
 
+pub mod allocation;
 pub mod greedy;
 
 use crate::error::InputError;

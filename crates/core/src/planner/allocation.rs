@@ -1,0 +1,201 @@
+//! Area allocation for a fixed visiting order: the circles per stop that maximize the
+//! objective under the payload and energy limits, with load-dependent flight energy.
+//!
+//! Exact method: a dynamic programme over the stops from the last to the first. A
+//! partial decision for the suffix of the order is summarized by (the first stop it
+//! visits, the seed it carries onto that stop `L`, the energy it spends `E`, the objective
+//! it gains `C`). Prepending stop `j` with `sigma >= 1` circles flies the leg `j -> k` with
+//! load `L`, so `E' = E + d(j, k) f(L) + sigma t_j`, `L' = L + sigma q_j`, `C' = C + sigma w_j`;
+//! `sigma = 0` skips the stop (the UAV flies past it). What the earlier stops will cost
+//! depends only on (first stop, `L`), and it grows with `L`, so among states with the same
+//! first stop a state with no more load, no more energy and no less objective dominates:
+//! keeping the Pareto set of (`L`, `E`, `C`) per first stop loses no optimum. States over
+//! the payload, or whose energy plus the cheapest way home to the depot exceeds the
+//! battery, are dropped. The flight leg from the depot closes each state at the end.
+//!
+//! The Pareto sets stay small in practice (loads and objectives grow together); a cap
+//! bounds the work on pathological inputs, and the result says whether it was reached.
+
+use std::collections::BTreeMap;
+
+use crate::problem::{IndexedStop, Problem};
+
+/// Pareto states kept per first stop before the programme stops being exact.
+pub const STATE_CAP: usize = 20_000;
+
+/// What the allocation found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Allocation {
+    /// The stops with at least one circle, in the given order.
+    pub stops: Vec<IndexedStop>,
+    pub objective: f64,
+    /// False when a Pareto set hit [`STATE_CAP`] and was thinned.
+    pub exact: bool,
+}
+
+#[derive(Debug, Clone, Copy)]
+struct State {
+    load: f64,
+    energy: f64,
+    objective: f64,
+    /// Index into the decision arena, to rebuild the circles.
+    decision: usize,
+}
+
+/// A decision: at order position `pos`, `sigma` circles, continuing with `next`.
+#[derive(Debug, Clone, Copy)]
+struct Decision {
+    pos: usize,
+    sigma: u32,
+    next: usize,
+}
+
+const NO_DECISION: usize = usize::MAX;
+
+/// Keeps the Pareto set of states: no other state has load, energy <= and objective >=.
+fn pareto(mut states: Vec<State>, cap: usize, exact: &mut bool) -> Vec<State> {
+    states.sort_by(|a, b| {
+        a.load
+            .total_cmp(&b.load)
+            .then(a.energy.total_cmp(&b.energy))
+            .then(b.objective.total_cmp(&a.objective))
+    });
+    // Staircase over the kept states: energy -> best objective at that energy or less,
+    // strictly increasing in both.
+    let mut stair: BTreeMap<u64, f64> = BTreeMap::new();
+    let key = |e: f64| e.to_bits(); // energies are non-negative: bit order is numeric order
+    let mut kept = Vec::new();
+    for s in states {
+        let best_below = stair.range(..=key(s.energy)).next_back().map(|(_, &o)| o);
+        if best_below.is_some_and(|o| o >= s.objective) {
+            continue;
+        }
+        let dominated: Vec<u64> = stair
+            .range(key(s.energy)..)
+            .take_while(|(_, &o)| o <= s.objective)
+            .map(|(&k, _)| k)
+            .collect();
+        for k in dominated {
+            stair.remove(&k);
+        }
+        stair.insert(key(s.energy), s.objective);
+        kept.push(s);
+    }
+    if kept.len() > cap {
+        *exact = false;
+        // Keep the states spread evenly over the load axis.
+        let step = kept.len() as f64 / cap as f64;
+        kept = (0..cap).map(|i| kept[(i as f64 * step) as usize]).collect();
+    }
+    kept
+}
+
+/// The best circles per stop for visiting `order` (site indices) in that order, each
+/// stop limited to `caps[i]` circles (or the region's circles).
+pub fn allocate(problem: &Problem, order: &[usize], caps: Option<&[u32]>) -> Allocation {
+    allocate_capped(problem, order, caps, STATE_CAP)
+}
+
+/// [`allocate`] with an explicit state cap.
+pub fn allocate_capped(
+    problem: &Problem,
+    order: &[usize],
+    caps: Option<&[u32]>,
+    cap: usize,
+) -> Allocation {
+    let n = order.len();
+    let f0 = problem.flight_j_per_m(0.0);
+    let mut exact = true;
+    let mut arena: Vec<Decision> = Vec::new();
+    // groups[k]: states whose first visited stop is order position k; groups[n]: nothing
+    // visited yet (the route goes straight to the landing site).
+    let mut groups: Vec<Vec<State>> = vec![Vec::new(); n + 1];
+    groups[n].push(State {
+        load: 0.0,
+        energy: 0.0,
+        objective: 0.0,
+        decision: NO_DECISION,
+    });
+    // Cheapest energy from each stop back to the depot through the order's start, empty:
+    // a valid lower bound on what the prefix still costs.
+    let depot = problem.depot;
+    for j in (0..n).rev() {
+        let site = &problem.sites[order[j]];
+        let max_sigma = caps.map_or(site.circles, |c| c[j].min(site.circles));
+        if !site.eligible || max_sigma == 0 {
+            continue;
+        }
+        let pj = site.pos;
+        let to_depot = depot.distance(pj) * f0;
+        let mut candidates = Vec::new();
+        for k in j + 1..=n {
+            let next_pos = if k == n { problem.landing } else { problem.pos(order[k]) };
+            let d = pj.distance(next_pos);
+            for s in &groups[k] {
+                let leg = d * problem.flight_j_per_m(s.load);
+                for sigma in 1..=max_sigma {
+                    let load = s.load + site.seed_kg * sigma as f64;
+                    if !problem.payload_fits(load) {
+                        break;
+                    }
+                    let energy = s.energy + leg + site.task_j * sigma as f64;
+                    // The depot leg carries at least this load: prune on its exact cost.
+                    let closing = depot.distance(pj) * problem.flight_j_per_m(load);
+                    if !problem.energy_fits(energy + closing.max(to_depot)) {
+                        break;
+                    }
+                    arena.push(Decision {
+                        pos: j,
+                        sigma,
+                        next: s.decision,
+                    });
+                    candidates.push(State {
+                        load,
+                        energy,
+                        objective: s.objective + site.weight * sigma as f64,
+                        decision: arena.len() - 1,
+                    });
+                }
+            }
+        }
+        groups[j] = pareto(candidates, cap, &mut exact);
+    }
+    // Close each state with the leg from the depot and keep the best feasible one.
+    let mut best: Option<(f64, f64, usize)> = None;
+    for (k, group) in groups.iter().enumerate() {
+        for s in group {
+            let (objective, energy) = if k == n {
+                (0.0, 0.0) // the empty route flies nowhere
+            } else {
+                let d = depot.distance(problem.pos(order[k]));
+                (s.objective, s.energy + d * problem.flight_j_per_m(s.load))
+            };
+            if problem.energy_fits(energy)
+                && best.is_none_or(|(o, e, _)| objective > o || (objective == o && energy < e))
+            {
+                best = Some((objective, energy, s.decision));
+            }
+        }
+    }
+    let mut stops = Vec::new();
+    let (objective, _, mut decision) = best.unwrap_or((0.0, 0.0, NO_DECISION));
+    while decision != NO_DECISION {
+        let d = arena[decision];
+        stops.push((order[d.pos], d.sigma));
+        decision = d.next;
+    }
+    // Guard the exactness of the reasoning with the evaluator's own route cost: the DP
+    // sums legs in another order than `route_cost`, which can differ in the last bits.
+    while !stops.is_empty() && !problem.route_feasible(&stops) {
+        if let Some(last) = stops.iter_mut().max_by_key(|s| s.1) {
+            last.1 -= 1;
+        }
+        stops.retain(|s| s.1 > 0);
+    }
+    debug_assert!(problem.route_objective(&stops) <= objective + 1e-9 * objective.abs().max(1.0));
+    Allocation {
+        objective: problem.route_objective(&stops),
+        stops,
+        exact,
+    }
+}

@@ -1,0 +1,105 @@
+//! The area allocation's dynamic programme against exhaustive search over every choice
+//! of circles (including skipping stops) on small routes.
+#![cfg(not(target_arch = "wasm32"))]
+
+use proptest::prelude::*;
+use sward_core::planner::allocation::allocate;
+use sward_core::{Fleet, Instance, Physics, Problem, Region};
+
+fn exhaustive(problem: &Problem, order: &[usize]) -> f64 {
+    let caps: Vec<u32> = order.iter().map(|&s| problem.sites[s].circles).collect();
+    let mut sigma = vec![0u32; order.len()];
+    let mut best = 0.0f64;
+    loop {
+        let stops: Vec<(usize, u32)> = order
+            .iter()
+            .zip(&sigma)
+            .filter(|(_, &n)| n > 0)
+            .map(|(&s, &n)| (s, n))
+            .collect();
+        if problem.route_feasible(&stops) {
+            best = best.max(problem.route_objective(&stops));
+        }
+        // Next vector, odometer style.
+        let mut i = 0;
+        loop {
+            if i == sigma.len() {
+                return best;
+            }
+            if sigma[i] < caps[i] {
+                sigma[i] += 1;
+                break;
+            }
+            sigma[i] = 0;
+            i += 1;
+        }
+    }
+}
+
+fn instance(regions: Vec<(f64, f64, f64, u32)>, energy_j: f64, payload_kg: f64) -> Instance {
+    Instance {
+        format: "sward-instance/1".into(),
+        name: "alloc".into(),
+        origin: None,
+        landing: None,
+        fleet: Fleet { uavs: 1, energy_j, payload_kg },
+        physics: Physics::default(),
+        regions: regions
+            .into_iter()
+            .enumerate()
+            .map(|(i, (x, y, degradation, circles))| Region {
+                id: format!("r{i}"),
+                x,
+                y,
+                degradation,
+                circles,
+                priority: None,
+                polygon: None,
+            })
+            .collect(),
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+    /// The programme finds the exhaustive optimum, and its stops are feasible.
+    #[test]
+    fn allocation_is_optimal_on_small_routes(
+        regions in prop::collection::vec((0.0..600.0f64, 0.0..600.0f64, 0.3..0.8f64, 1u32..6), 1..5),
+        energy_j in 1.0e5..1.5e6f64,
+        payload_kg in 0.2..8.0f64,
+    ) {
+        let inst = instance(regions, energy_j, payload_kg);
+        let problem = Problem::new(&inst);
+        let order: Vec<usize> = (0..inst.regions.len()).collect();
+        let a = allocate(&problem, &order, None);
+        prop_assert!(a.exact);
+        prop_assert!(problem.route_feasible(&a.stops));
+        let best = exhaustive(&problem, &order);
+        prop_assert!((a.objective - best).abs() <= 1e-9 * best.max(1.0), "dp {} exhaustive {}", a.objective, best);
+    }
+}
+
+/// With a generous battery and hopper every circle is allocated.
+#[test]
+fn everything_fits_when_nothing_binds() {
+    let inst = instance(vec![(10.0, 0.0, 0.5, 5), (20.0, 0.0, 0.6, 7)], 1e9, 1e3);
+    let problem = Problem::new(&inst);
+    let a = allocate(&problem, &[0, 1], None);
+    assert_eq!(a.stops, vec![(0, 5), (1, 7)]);
+}
+
+/// A payload limit is met exactly by the highest-weight circles per kilogram.
+#[test]
+fn payload_binds_on_the_better_region() {
+    // q(0.3) = 0.15 * 1.3^1.5 = 0.2223 kg, weight 1.0; q(0.8) = 0.3622 kg, weight 1.5.
+    let inst = instance(vec![(10.0, 0.0, 0.3, 10), (20.0, 0.0, 0.8, 10)], 1e9, 1.0);
+    let problem = Problem::new(&inst);
+    let a = allocate(&problem, &[0, 1], None);
+    let load: f64 = a.stops.iter().map(|&(s, n)| problem.sites[s].seed_kg * n as f64).sum();
+    assert!(load <= 1.0);
+    assert_eq!(a.objective, problem.route_objective(&a.stops));
+    // Best: 2 circles of the 0.8 region (0.724 kg, 3.0) plus 1 of the 0.3 (0.946 kg, 4.0).
+    assert!((a.objective - 4.0).abs() < 1e-9, "{:?}", a);
+}
