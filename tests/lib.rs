@@ -128,7 +128,9 @@ mod tests {
     fn clockwise_ring_is_refused() {
         let cw = r#"{"type":"FeatureCollection","features":[{"type":"Feature","properties":{},
             "geometry":{"type":"Polygon","coordinates":[[[0,0],[0,1],[1,1],[1,0],[0,0]]]}}]}"#;
-        assert!(check_geojson(cw).expect_err("refused").contains("counter-clockwise"));
+        assert!(check_geojson(cw)
+            .expect_err("refused")
+            .contains("counter-clockwise"));
     }
 
     #[test]
@@ -141,6 +143,8 @@ mod tests {
         assert!(check_geojson(lat).expect_err("refused").contains("range"));
         let prec = r#"{"type":"FeatureCollection","features":[{"type":"Feature","properties":{},
             "geometry":{"type":"Point","coordinates":[0.123456789,1]}}]}"#;
-        assert!(check_geojson(prec).expect_err("refused").contains("decimals"));
+        assert!(check_geojson(prec)
+            .expect_err("refused")
+            .contains("decimals"));
     }
 }

@@ -284,11 +284,22 @@ impl Painter<'_> {
         Ok(())
     }
 
-    fn label(&self, text: &str, left: f64, top: f64) -> Result<(), String> {
+    /// Writes `text` to the right of `(left, top)`, `gap` pixels away, or to its left
+    /// where it would run off the canvas.
+    fn label(&self, text: &str, left: f64, top: f64, gap: f64) -> Result<(), String> {
         let c = self.context;
         c.set_font(&format!("600 12px {FONT}"));
-        c.set_text_align("left");
         c.set_text_baseline("middle");
+        let width = c
+            .measure_text(text)
+            .map_err(js_error("cannot measure a label"))?
+            .width();
+        let left = if left + gap + width > MAP_SIZE_CSS_PX - 6.0 {
+            left - gap - width
+        } else {
+            left + gap
+        };
+        c.set_text_align("left");
         c.set_line_width(3.0);
         c.set_stroke_style_str(BACKGROUND);
         c.stroke_text(text, left, top)
@@ -307,7 +318,7 @@ impl Painter<'_> {
         c.set_stroke_style_str("#ffffff");
         c.set_line_width(1.5);
         c.stroke_rect(left - half, top - half, 2.0 * half, 2.0 * half);
-        self.label("depot", left + half + 4.0, top + half + 4.0)
+        self.label("depot", left, top + half + 4.0, half + 4.0)
     }
 
     fn landing(&self, landing: Point) -> Result<(), String> {
@@ -324,7 +335,7 @@ impl Painter<'_> {
         c.set_stroke_style_str("#ffffff");
         c.set_line_width(1.5);
         c.stroke();
-        self.label("landing", left + size + 4.0, top + size * 0.75 + 4.0)
+        self.label("landing", left, top + size * 0.75 + 4.0, size + 4.0)
     }
 
     fn north_arrow(&self) -> Result<(), String> {
@@ -411,8 +422,12 @@ impl Painter<'_> {
         c.set_text_align("left");
         c.set_font(&format!("12px {FONT}"));
         c.set_fill_style_str(INK);
-        c.fill_text("not restorable (< 0.3 or > 0.8)", swatch_left + swatch_width + 8.0, bar_top + 6.0)
-            .map_err(js_error("cannot draw the legend"))?;
+        c.fill_text(
+            "not restorable (< 0.3 or > 0.8)",
+            swatch_left + swatch_width + 8.0,
+            bar_top + 6.0,
+        )
+        .map_err(js_error("cannot draw the legend"))?;
 
         // The scale bar, at most 140 px long, flush right.
         let metres = scale_bar_metres(140.0 / self.view.pixels_per_metre);

@@ -18,7 +18,9 @@ pub fn download_text(file_name: &str, text: &str, media_type: &str) -> Result<()
     };
     let window = web_sys::window().ok_or("Download failed: no window")?;
     let document = window.document().ok_or("Download failed: no document")?;
-    let body = document.body().ok_or("Download failed: the page has no body")?;
+    let body = document
+        .body()
+        .ok_or("Download failed: the page has no body")?;
 
     let parts = js_sys::Array::of1(&JsValue::from_str(text));
     let options = BlobPropertyBag::new();

@@ -1,1 +1,13 @@
-fn main() {}
+//! Sward's web workbench: mounts the Leptos application on the page's `<body>`.
+
+mod app;
+mod canvas;
+mod download;
+mod format;
+mod planning;
+mod view;
+
+fn main() {
+    console_error_panic_hook::set_once();
+    leptos::mount::mount_to_body(app::App);
+}

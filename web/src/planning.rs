@@ -5,6 +5,8 @@
 use sward_core::planner::{self, PlanOptions, Solution};
 use sward_core::{Instance, Plan, Problem};
 
+use crate::format::grouped;
+
 /// The smallest fleet the page plans for.
 pub const MIN_FLEET_SIZE: usize = 1;
 /// The largest fleet the page plans for.
@@ -25,7 +27,11 @@ pub struct PlannedRun {
 impl PlannedRun {
     /// The status-line sentence for this run, e.g. "Planned with greedy in 3.2 ms".
     pub fn summary(&self) -> String {
-        format!("Planned with {} in {:.1} ms", self.planner, self.planning_ms)
+        format!(
+            "Planned with {} in {} ms",
+            self.planner,
+            grouped(self.planning_ms, 1)
+        )
     }
 
     /// The file name of this run's GeoJSON export: `<instance name>-<planner>.geojson`.
@@ -39,7 +45,10 @@ impl PlannedRun {
 
     /// How many UAVs fly (have at least one stop).
     pub fn flying_uavs(&self) -> usize {
-        self.solution.iter().filter(|route| !route.is_empty()).count()
+        self.solution
+            .iter()
+            .filter(|route| !route.is_empty())
+            .count()
     }
 }
 
@@ -72,7 +81,7 @@ pub fn plan_fleet(
     instance.check().map_err(|e| format!("Cannot plan: {e}"))?;
     let problem = Problem::new(&instance);
     let started_ms = now_ms();
-    let solution = planner::solve(planner_name, &problem, PlanOptions { seed: 0 })
+    let solution = planner::solve(planner_name, &problem, PlanOptions::default())
         .map_err(|e| format!("Planning failed: {e}"))?;
     let planning_ms = (now_ms() - started_ms).max(0.0);
     let plan = planner::to_plan(&problem, planner_name, &solution, planning_ms);
@@ -90,7 +99,7 @@ fn file_name_safe(text: &str) -> String {
     let safe: String = text
         .chars()
         .map(|c| {
-            if c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.') {
+            if c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.' | '+') {
                 c
             } else {
                 '_'
@@ -111,7 +120,9 @@ mod tests {
     const DEMO: &str = include_str!("../assets/demo.sward.json");
 
     fn demo() -> Instance {
-        Instance::from_json(DEMO).expect("the demo scenario loads").instance
+        Instance::from_json(DEMO)
+            .expect("the demo scenario loads")
+            .instance
     }
 
     #[test]
@@ -139,6 +150,11 @@ mod tests {
         assert_eq!(run.plan.routes.len(), 3);
         assert_eq!(run.planning_ms, 2.5);
         assert_eq!(run.summary(), "Planned with greedy in 2.5 ms");
+        let slow = PlannedRun {
+            planning_ms: 19_061.66,
+            ..run.clone()
+        };
+        assert_eq!(slow.summary(), "Planned with greedy in 19,061.7 ms");
         let metrics = run.plan.metrics.as_ref().expect("metrics");
         assert_eq!(metrics.planning_ms, 2.5);
         assert!(metrics.objective > 0.0);
@@ -157,5 +173,7 @@ mod tests {
         assert_eq!(run.export_file_name(), "U4-R60-wmix-s7-greedy.geojson");
         run.instance.name = "field 7/north".to_string();
         assert_eq!(run.export_file_name(), "field_7_north-greedy.geojson");
+        run.planner = "greedy+ls".to_string();
+        assert_eq!(run.export_file_name(), "field_7_north-greedy+ls.geojson");
     }
 }

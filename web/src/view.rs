@@ -108,23 +108,15 @@ impl View {
     }
 
     /// Canvas position `(left, top)` of a point of the local frame.
-    pub fn to_screen(&self, p: Point) -> (f64, f64) {
+    pub fn to_screen(self, p: Point) -> (f64, f64) {
         (
             self.origin_left + p.x * self.pixels_per_metre,
             self.origin_top - p.y * self.pixels_per_metre,
         )
     }
 
-    /// The point of the local frame under canvas position `(left, top)`.
-    pub fn to_world(&self, left: f64, top: f64) -> Point {
-        Point::new(
-            (left - self.origin_left) / self.pixels_per_metre,
-            (self.origin_top - top) / self.pixels_per_metre,
-        )
-    }
-
     /// A length in metres as pixels.
-    pub fn pixels(&self, metres: f64) -> f64 {
+    pub fn pixels(self, metres: f64) -> f64 {
         metres * self.pixels_per_metre
     }
 }
@@ -257,8 +249,14 @@ mod tests {
             Point::new(bounds.max_x, bounds.max_y),
         ] {
             let (left, top) = view.to_screen(p);
-            assert!((24.0 - 1e-9..=AREA.width - 24.0 + 1e-9).contains(&left), "{left}");
-            assert!((24.0 - 1e-9..=AREA.height - 24.0 + 1e-9).contains(&top), "{top}");
+            assert!(
+                (24.0 - 1e-9..=AREA.width - 24.0 + 1e-9).contains(&left),
+                "{left}"
+            );
+            assert!(
+                (24.0 - 1e-9..=AREA.height - 24.0 + 1e-9).contains(&top),
+                "{top}"
+            );
         }
         // North is up: a larger y is a smaller canvas top.
         let (_, low) = view.to_screen(Point::new(0.0, 0.0));
@@ -274,15 +272,6 @@ mod tests {
         let (left, top) = view.to_screen(Point::new(50.0, 50.0));
         assert!(close(left, 360.0));
         assert!(close(top, 340.0));
-    }
-
-    #[test]
-    fn to_world_inverts_to_screen() {
-        let view = View::fit(&square_bounds(-30.0, 470.0), AREA, 24.0);
-        let p = Point::new(123.25, -17.5);
-        let (left, top) = view.to_screen(p);
-        let back = view.to_world(left, top);
-        assert!(close(back.x, p.x) && close(back.y, p.y));
     }
 
     #[test]
@@ -333,7 +322,13 @@ mod tests {
         assert_eq!(lines[0].points.len(), 4);
         assert_eq!(lines[0].points[0], Point::ORIGIN);
         assert_eq!(lines[0].points[3], instance.landing_point());
-        assert_eq!(lines[0].stops(), &[instance.regions[0].position(), instance.regions[1].position()]);
+        assert_eq!(
+            lines[0].stops(),
+            &[
+                instance.regions[0].position(),
+                instance.regions[1].position()
+            ]
+        );
 
         let served = serving_uavs(instance.regions.len(), &solution);
         assert_eq!(&served[..4], &[Some(0), Some(0), Some(2), None]);

@@ -174,7 +174,14 @@ fn measure(
         let side = sward_core::scenario::field_side_m(n);
         instance.fleet = rule.fleet(m, n, offered, side, &instance.physics);
         let problem = Problem::new(&instance);
-        let solution = planner::solve(planner_name, &problem, PlanOptions { seed })?;
+        let solution = planner::solve(
+            planner_name,
+            &problem,
+            PlanOptions {
+                seed,
+                ..PlanOptions::default()
+            },
+        )?;
         let metrics = metrics_of(&problem, &solution, 0.0);
         let e = instance.fleet.energy_j;
         let q = instance.fleet.payload_kg;

@@ -187,7 +187,14 @@ fn run(command: Command) -> Result<ExitCode> {
             let instance = read_instance(&instance)?;
             let problem = Problem::new(&instance);
             let start = Instant::now();
-            let solution = planner::solve(&name, &problem, PlanOptions { seed })?;
+            let solution = planner::solve(
+                &name,
+                &problem,
+                PlanOptions {
+                    seed,
+                    ..PlanOptions::default()
+                },
+            )?;
             let ms = start.elapsed().as_secs_f64() * 1e3;
             let plan = planner::to_plan(&problem, &name, &solution, ms);
             let evaluation = evaluate(&instance, &plan);

@@ -28,9 +28,12 @@ impl Point {
         Point { x, y }
     }
 
-    /// Euclidean distance in metres, in `f64` as MODEL.md fixes.
+    /// Euclidean distance in metres, in `f64` as MODEL.md fixes: `sqrt(dx^2 + dy^2)`,
+    /// correctly rounded on every target (unlike `hypot`, which differs between libms).
+    #[inline]
     pub fn distance(self, other: Point) -> f64 {
-        (self.x - other.x).hypot(self.y - other.y)
+        let (dx, dy) = (self.x - other.x, self.y - other.y);
+        (dx * dx + dy * dy).sqrt()
     }
 }
 

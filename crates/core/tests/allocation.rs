@@ -3,12 +3,15 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use proptest::prelude::*;
-use sward_core::planner::allocation::allocate;
+use sward_core::planner::allocation::{allocate, Skips};
 use sward_core::{Fleet, Instance, Physics, Problem, Region};
 
-fn exhaustive(problem: &Problem, order: &[usize]) -> f64 {
+/// The best objective over every choice of circles; with `skips` a stop may get none,
+/// else every stop gets at least one (or the route is empty).
+fn exhaustive(problem: &Problem, order: &[usize], skips: bool) -> f64 {
     let caps: Vec<u32> = order.iter().map(|&s| problem.sites[s].circles).collect();
-    let mut sigma = vec![0u32; order.len()];
+    let lowest = if skips { 0 } else { 1 };
+    let mut sigma = vec![lowest; order.len()];
     let mut best = 0.0f64;
     loop {
         let stops: Vec<(usize, u32)> = order
@@ -30,7 +33,7 @@ fn exhaustive(problem: &Problem, order: &[usize]) -> f64 {
                 sigma[i] += 1;
                 break;
             }
-            sigma[i] = 0;
+            sigma[i] = lowest;
             i += 1;
         }
     }
@@ -42,7 +45,11 @@ fn instance(regions: Vec<(f64, f64, f64, u32)>, energy_j: f64, payload_kg: f64) 
         name: "alloc".into(),
         origin: None,
         landing: None,
-        fleet: Fleet { uavs: 1, energy_j, payload_kg },
+        fleet: Fleet {
+            uavs: 1,
+            energy_j,
+            payload_kg,
+        },
         physics: Physics::default(),
         regions: regions
             .into_iter()
@@ -73,11 +80,16 @@ proptest! {
         let inst = instance(regions, energy_j, payload_kg);
         let problem = Problem::new(&inst);
         let order: Vec<usize> = (0..inst.regions.len()).collect();
-        let a = allocate(&problem, &order, None);
-        prop_assert!(a.exact);
-        prop_assert!(problem.route_feasible(&a.stops));
-        let best = exhaustive(&problem, &order);
-        prop_assert!((a.objective - best).abs() <= 1e-9 * best.max(1.0), "dp {} exhaustive {}", a.objective, best);
+        for (skips, allowed) in [(Skips::Allowed, true), (Skips::Never, false)] {
+            let a = allocate(&problem, &order, None, skips);
+            prop_assert!(a.exact);
+            prop_assert!(problem.route_feasible(&a.stops));
+            if !allowed {
+                prop_assert!(a.stops.is_empty() || a.stops.len() == order.len());
+            }
+            let best = exhaustive(&problem, &order, allowed);
+            prop_assert!((a.objective - best).abs() <= 1e-9 * best.max(1.0), "{:?}: dp {} exhaustive {}", skips, a.objective, best);
+        }
     }
 }
 
@@ -86,7 +98,7 @@ proptest! {
 fn everything_fits_when_nothing_binds() {
     let inst = instance(vec![(10.0, 0.0, 0.5, 5), (20.0, 0.0, 0.6, 7)], 1e9, 1e3);
     let problem = Problem::new(&inst);
-    let a = allocate(&problem, &[0, 1], None);
+    let a = allocate(&problem, &[0, 1], None, Skips::Allowed);
     assert_eq!(a.stops, vec![(0, 5), (1, 7)]);
 }
 
@@ -96,8 +108,12 @@ fn payload_binds_on_the_better_region() {
     // q(0.3) = 0.15 * 1.3^1.5 = 0.2223 kg, weight 1.0; q(0.8) = 0.3622 kg, weight 1.5.
     let inst = instance(vec![(10.0, 0.0, 0.3, 10), (20.0, 0.0, 0.8, 10)], 1e9, 1.0);
     let problem = Problem::new(&inst);
-    let a = allocate(&problem, &[0, 1], None);
-    let load: f64 = a.stops.iter().map(|&(s, n)| problem.sites[s].seed_kg * n as f64).sum();
+    let a = allocate(&problem, &[0, 1], None, Skips::Allowed);
+    let load: f64 = a
+        .stops
+        .iter()
+        .map(|&(s, n)| problem.sites[s].seed_kg * n as f64)
+        .sum();
     assert!(load <= 1.0);
     assert_eq!(a.objective, problem.route_objective(&a.stops));
     // Best: 2 circles of the 0.8 region (0.724 kg, 3.0) plus 1 of the 0.3 (0.946 kg, 4.0).

@@ -69,7 +69,7 @@ proptest! {
     fn every_planner_returns_feasible_plans(inst in instance(), seed in 0u64..1000) {
         let problem = Problem::new(&inst);
         for (name, _) in PLANNERS {
-            let solution = planner::solve(name, &problem, PlanOptions { seed }).expect("known planner");
+            let solution = planner::solve(name, &problem, PlanOptions { seed, ..PlanOptions::default() }).expect("known planner");
             prop_assert_eq!(solution.len(), inst.fleet.uavs);
             let plan = planner::to_plan(&problem, name, &solution, 0.0);
             let e = evaluate(&inst, &plan);

@@ -90,10 +90,24 @@ fn pareto(mut states: Vec<State>, cap: usize, exact: &mut bool) -> Vec<State> {
     kept
 }
 
+/// Whether a stop of the order may get no circle (the UAV then flies past it).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Skips {
+    /// Every stop gets at least one circle (an order that cannot gives the empty route).
+    Never,
+    /// Stops may be skipped: the programme also chooses which stops to visit.
+    Allowed,
+}
+
 /// The best circles per stop for visiting `order` (site indices) in that order, each
 /// stop limited to `caps[i]` circles (or the region's circles).
-pub fn allocate(problem: &Problem, order: &[usize], caps: Option<&[u32]>) -> Allocation {
-    allocate_capped(problem, order, caps, STATE_CAP)
+pub fn allocate(
+    problem: &Problem,
+    order: &[usize],
+    caps: Option<&[u32]>,
+    skips: Skips,
+) -> Allocation {
+    allocate_capped(problem, order, caps, skips, STATE_CAP)
 }
 
 /// [`allocate`] with an explicit state cap.
@@ -101,6 +115,7 @@ pub fn allocate_capped(
     problem: &Problem,
     order: &[usize],
     caps: Option<&[u32]>,
+    skips: Skips,
     cap: usize,
 ) -> Allocation {
     let n = order.len();
@@ -128,8 +143,14 @@ pub fn allocate_capped(
         let pj = site.pos;
         let to_depot = depot.distance(pj) * f0;
         let mut candidates = Vec::new();
-        for k in j + 1..=n {
-            let next_pos = if k == n { problem.landing } else { problem.pos(order[k]) };
+        // Without skips the next visited stop is the next of the order.
+        let last_next = if skips == Skips::Allowed { n } else { j + 1 };
+        for k in j + 1..=last_next {
+            let next_pos = if k == n {
+                problem.landing
+            } else {
+                problem.pos(order[k])
+            };
             let d = pj.distance(next_pos);
             for s in &groups[k] {
                 let leg = d * problem.flight_j_per_m(s.load);
@@ -163,6 +184,9 @@ pub fn allocate_capped(
     // Close each state with the leg from the depot and keep the best feasible one.
     let mut best: Option<(f64, f64, usize)> = None;
     for (k, group) in groups.iter().enumerate() {
+        if skips == Skips::Never && k != 0 && k != n {
+            continue; // a suffix that does not start at the first stop skipped it
+        }
         for s in group {
             let (objective, energy) = if k == n {
                 (0.0, 0.0) // the empty route flies nowhere

@@ -3,6 +3,8 @@
 
 pub mod allocation;
 pub mod greedy;
+pub mod insertion;
+pub mod local_search;
 
 use crate::error::InputError;
 use crate::eval::{metrics_of, Metrics};
@@ -12,22 +14,36 @@ use crate::problem::{IndexedStop, Problem};
 /// One indexed route per UAV.
 pub type Solution = Vec<Vec<IndexedStop>>;
 
-/// What every planner is given besides the problem: a seed (the core draws no entropy).
+/// What every planner is given besides the problem: a seed (the core draws no entropy)
+/// and a search budget (it reads no clock either).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct PlanOptions {
     pub seed: u64,
+    pub budget: local_search::Budget,
 }
 
 /// The planners `sward solve --planner` knows, with a line each.
-pub const PLANNERS: &[(&str, &str)] = &[(
-    "greedy",
-    "best-ratio insertion: objective gained per joule, fleet-wide, until nothing fits",
-)];
+pub const PLANNERS: &[(&str, &str)] = &[
+    (
+        "greedy",
+        "best-ratio insertion: objective gained per joule, fleet-wide, until nothing fits",
+    ),
+    (
+        "greedy+ls",
+        "greedy, then iterated local search (2-opt, or-opt, relocate, swap, re-insertion)",
+    ),
+];
 
 /// Runs the named planner.
 pub fn solve(name: &str, problem: &Problem, options: PlanOptions) -> Result<Solution, InputError> {
     match name {
         "greedy" => Ok(greedy::plan(problem, options)),
+        "greedy+ls" => Ok(local_search::improve(
+            problem,
+            greedy::plan(problem, options),
+            options.budget,
+            options.seed,
+        )),
         other => Err(InputError::Other(format!(
             "unknown planner {other:?}; known: {}",
             PLANNERS

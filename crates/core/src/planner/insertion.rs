@@ -1,0 +1,129 @@
+//! Best-ratio insertion, the move that the greedy planner, the repair step of local
+//! search and the single-UAV heuristics share: put an unserved region into a route at its
+//! cheapest detour with the most circles that fit, choosing the insertion with the highest
+//! objective gained per joule added.
+
+use crate::problem::{IndexedStop, Problem};
+
+/// The insertion position of site `j` in `route` with the shortest added distance.
+pub fn cheapest_detour(problem: &Problem, route: &[IndexedStop], j: usize) -> (usize, f64) {
+    let p = problem.pos(j);
+    let mut best = (0, f64::INFINITY);
+    let mut prev = problem.depot;
+    for pos in 0..=route.len() {
+        let next = route
+            .get(pos)
+            .map_or(problem.landing, |&(s, _)| problem.pos(s));
+        let detour = if route.is_empty() {
+            // An empty route starts to fly only now: it pays the whole trip.
+            prev.distance(p) + p.distance(next)
+        } else {
+            prev.distance(p) + p.distance(next) - prev.distance(next)
+        };
+        if detour < best.1 {
+            best = (pos, detour);
+        }
+        prev = next;
+    }
+    best
+}
+
+/// The most circles of site `j` (at most `max`) that fit when inserted at `pos`, with
+/// the route's new energy; found by bisection since energy and load grow with circles.
+pub fn most_circles(
+    problem: &Problem,
+    route: &[IndexedStop],
+    pos: usize,
+    j: usize,
+    max: u32,
+    scratch: &mut Vec<IndexedStop>,
+) -> Option<(u32, f64)> {
+    scratch.clear();
+    scratch.extend_from_slice(route);
+    scratch.insert(pos, (j, 1));
+    most_circles_at(problem, scratch, pos, max)
+}
+
+/// The most circles (at most `max`, at least 1) for the stop at `pos` of `route` that keep
+/// it feasible, with the energy; `route[pos].1` is left at the answer.
+pub fn most_circles_at(
+    problem: &Problem,
+    route: &mut [IndexedStop],
+    pos: usize,
+    max: u32,
+) -> Option<(u32, f64)> {
+    let cost_with = |sigma: u32, route: &mut [IndexedStop]| {
+        route[pos].1 = sigma;
+        let c = problem.route_cost(route);
+        (problem.payload_fits(c.load_kg) && problem.energy_fits(c.energy_j)).then_some(c.energy_j)
+    };
+    if max == 0 {
+        return None;
+    }
+    let mut lo_energy = cost_with(1, route)?;
+    let (mut lo, mut hi) = (1u32, max);
+    if let Some(e) = cost_with(hi, route) {
+        return Some((hi, e));
+    }
+    // Invariant: lo fits, hi does not.
+    while hi - lo > 1 {
+        let mid = lo + (hi - lo) / 2;
+        match cost_with(mid, route) {
+            Some(e) => {
+                lo = mid;
+                lo_energy = e;
+            }
+            None => hi = mid,
+        }
+    }
+    route[pos].1 = lo;
+    Some((lo, lo_energy))
+}
+
+/// Inserts regions of `open` into `routes` by best ratio until none fits; `allowed(u, j)`
+/// says whether route `u` may take site `j`. Inserted sites leave `open`.
+pub fn insert_greedily(
+    problem: &Problem,
+    routes: &mut [Vec<IndexedStop>],
+    open: &mut Vec<usize>,
+    allowed: &dyn Fn(usize, usize) -> bool,
+) {
+    let mut energy: Vec<f64> = routes
+        .iter()
+        .map(|r| problem.route_cost(r).energy_j)
+        .collect();
+    let mut scratch: Vec<IndexedStop> = Vec::new();
+    let f0 = problem.flight_j_per_m(0.0);
+    loop {
+        // (score, route, position, open index, circles, new energy)
+        let mut best: Option<(f64, usize, usize, usize, u32, f64)> = None;
+        for (u, route) in routes.iter().enumerate() {
+            for (k, &j) in open.iter().enumerate() {
+                if !allowed(u, j) {
+                    continue;
+                }
+                let site = &problem.sites[j];
+                let (pos, detour) = cheapest_detour(problem, route, j);
+                // A lower bound on the added energy: the detour flown empty and one circle.
+                if !problem.energy_fits(energy[u] + detour * f0 + site.task_j) {
+                    continue;
+                }
+                let Some((sigma, new_energy)) =
+                    most_circles(problem, route, pos, j, site.circles, &mut scratch)
+                else {
+                    continue;
+                };
+                let score = site.weight * sigma as f64 / (new_energy - energy[u]).max(1e-9);
+                if best.is_none_or(|b| score > b.0) {
+                    best = Some((score, u, pos, k, sigma, new_energy));
+                }
+            }
+        }
+        let Some((_, u, pos, k, sigma, new_energy)) = best else {
+            break;
+        };
+        let j = open.remove(k);
+        routes[u].insert(pos, (j, sigma));
+        energy[u] = new_energy;
+    }
+}

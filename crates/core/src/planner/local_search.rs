@@ -1,0 +1,354 @@
+//! Local search that improves any plan, deterministic for a seed, within an iteration
+//! budget passed in (the core reads no clock).
+//!
+//! A descent applies, until none helps: intra-route 2-opt and or-opt (segments of 1 to 3
+//! stops) that cut a route's energy with the same circles; growing the circles of stops
+//! that were cut short; inserting unserved regions by best ratio; inter-route relocate and
+//! swap of stops. Around the descent an iterated local search drops a few random stops
+//! (and so their circles), repairs by insertion and descends again, keeping the result when
+//! it is no worse. A plan is better when its objective is higher, or equal with less energy.
+//! Finally the exact area allocation re-divides each route's circles for its final order.
+
+use super::allocation::{allocate_capped, Skips};
+use super::insertion::{insert_greedily, most_circles};
+use super::Solution;
+use crate::problem::{IndexedStop, Problem};
+use crate::rng::SeededRng;
+
+/// How much search to spend.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Budget {
+    /// Perturb-repair-descend rounds of the iterated local search.
+    pub iterations: u32,
+}
+
+impl Default for Budget {
+    fn default() -> Self {
+        Budget { iterations: 200 }
+    }
+}
+
+/// Pareto states per stop for the final re-allocation: exact on short routes, and a
+/// bounded-time approximation of the exact programme on long ones.
+const POLISH_STATE_CAP: usize = 1000;
+
+/// Relative margin below which a change of energy does not count as a gain.
+const EPS: f64 = 1e-12;
+
+/// (objective, energy) of a solution: higher objective first, then lower energy.
+fn score(problem: &Problem, routes: &[Vec<IndexedStop>]) -> (f64, f64) {
+    routes.iter().fold((0.0, 0.0), |(o, e), r| {
+        (
+            o + problem.route_objective(r),
+            e + problem.route_cost(r).energy_j,
+        )
+    })
+}
+
+fn better(a: (f64, f64), b: (f64, f64)) -> bool {
+    let tol = 1e-9 * b.0.abs().max(1.0);
+    a.0 > b.0 + tol || (a.0 >= b.0 - tol && a.1 < b.1 * (1.0 - EPS))
+}
+
+fn energy(problem: &Problem, route: &[IndexedStop]) -> f64 {
+    problem.route_cost(route).energy_j
+}
+
+/// 2-opt: reverses a segment when that lowers the route's energy.
+fn two_opt(problem: &Problem, route: &mut [IndexedStop]) -> bool {
+    let n = route.len();
+    let mut improved = false;
+    let mut current = energy(problem, route);
+    for i in 0..n {
+        for j in i + 1..n {
+            route[i..=j].reverse();
+            let e = energy(problem, route);
+            if e < current * (1.0 - EPS) {
+                current = e;
+                improved = true;
+            } else {
+                route[i..=j].reverse();
+            }
+        }
+    }
+    improved
+}
+
+/// Or-opt: moves a segment of 1 to 3 stops elsewhere in the route when that lowers energy.
+fn or_opt(problem: &Problem, route: &mut Vec<IndexedStop>) -> bool {
+    let mut improved = false;
+    let mut current = energy(problem, route);
+    for len in 1..=3usize {
+        let mut i = 0;
+        while i + len <= route.len() {
+            let segment: Vec<IndexedStop> = route[i..i + len].to_vec();
+            let mut rest: Vec<IndexedStop> = route[..i].to_vec();
+            rest.extend_from_slice(&route[i + len..]);
+            let mut best: Option<(f64, Vec<IndexedStop>)> = None;
+            for pos in 0..=rest.len() {
+                if pos == i {
+                    continue;
+                }
+                let mut cand = rest.clone();
+                cand.splice(pos..pos, segment.iter().copied());
+                let e = energy(problem, &cand);
+                if e < current * (1.0 - EPS) && best.as_ref().is_none_or(|b| e < b.0) {
+                    best = Some((e, cand));
+                }
+            }
+            if let Some((e, cand)) = best {
+                *route = cand;
+                current = e;
+                improved = true;
+            } else {
+                i += 1;
+            }
+        }
+    }
+    improved
+}
+
+/// Raises the circles of stops below their region's circles while the route stays
+/// feasible, best weight per kilogram of seed first.
+fn grow(problem: &Problem, route: &mut [IndexedStop]) -> bool {
+    let mut order: Vec<usize> = (0..route.len())
+        .filter(|&k| route[k].1 < problem.sites[route[k].0].circles)
+        .collect();
+    order.sort_by(|&a, &b| {
+        let ra = problem.sites[route[a].0].weight / (problem.sites[route[a].0].task_j + 1.0);
+        let rb = problem.sites[route[b].0].weight / (problem.sites[route[b].0].task_j + 1.0);
+        rb.total_cmp(&ra)
+    });
+    let mut improved = false;
+    for k in order {
+        let before = route[k].1;
+        let max = problem.sites[route[k].0].circles;
+        match super::insertion::most_circles_at(problem, route, k, max) {
+            Some((sigma, _)) if sigma >= before => {
+                improved |= sigma > before;
+            }
+            _ => route[k].1 = before,
+        }
+    }
+    improved
+}
+
+/// Descends one route: shorter orders, then more circles.
+fn descend_route(problem: &Problem, route: &mut Vec<IndexedStop>) {
+    let mut rounds = 0;
+    while rounds < 20 && (two_opt(problem, route) | or_opt(problem, route)) {
+        rounds += 1;
+    }
+    grow(problem, route);
+}
+
+/// Score of a pair of routes.
+fn pair_score(problem: &Problem, a: &[IndexedStop], b: &[IndexedStop]) -> (f64, f64) {
+    score(problem, &[a.to_vec(), b.to_vec()])
+}
+
+/// Moves one stop to another route, or swaps two stops between routes, when the two
+/// routes together get better (after growing the circles of the route that lost a stop).
+/// Swaps are tried with the `SWAP_NEIGHBOURS` stops nearest to the moved one.
+fn inter_route(problem: &Problem, routes: &mut [Vec<IndexedStop>]) -> bool {
+    const SWAP_NEIGHBOURS: usize = 6;
+    let m = routes.len();
+    let mut improved = false;
+    let mut scratch = Vec::new();
+    for a in 0..m {
+        let mut i = 0;
+        while i < routes[a].len() {
+            let (site, sigma) = routes[a][i];
+            let p = problem.pos(site);
+            let mut moved = false;
+            for b in 0..m {
+                if b == a {
+                    continue;
+                }
+                let base = pair_score(problem, &routes[a], &routes[b]);
+                // Relocate: out of a, into b at the cheapest detour with the most circles.
+                let (pos, _) = super::insertion::cheapest_detour(problem, &routes[b], site);
+                let cap = problem.sites[site].circles;
+                if let Some((n, _)) =
+                    most_circles(problem, &routes[b], pos, site, cap, &mut scratch)
+                {
+                    let mut ra = routes[a].clone();
+                    ra.remove(i);
+                    grow(problem, &mut ra);
+                    let mut rb = routes[b].clone();
+                    rb.insert(pos, (site, n));
+                    if better(pair_score(problem, &ra, &rb), base) {
+                        routes[a] = ra;
+                        routes[b] = rb;
+                        moved = true;
+                        improved = true;
+                        break;
+                    }
+                }
+                // Swap with the nearest stops of b, in place, circles re-fitted.
+                let mut near: Vec<usize> = (0..routes[b].len()).collect();
+                near.sort_by(|&x, &y| {
+                    p.distance(problem.pos(routes[b][x].0))
+                        .total_cmp(&p.distance(problem.pos(routes[b][y].0)))
+                });
+                for &k in near.iter().take(SWAP_NEIGHBOURS) {
+                    let (other, _) = routes[b][k];
+                    let mut ra = routes[a].clone();
+                    let mut rb = routes[b].clone();
+                    ra[i] = (other, 1);
+                    rb[k] = (site, 1);
+                    let fa = super::insertion::most_circles_at(
+                        problem,
+                        &mut ra,
+                        i,
+                        problem.sites[other].circles,
+                    );
+                    let fb = super::insertion::most_circles_at(
+                        problem,
+                        &mut rb,
+                        k,
+                        problem.sites[site].circles.max(sigma),
+                    );
+                    if fa.is_some() && fb.is_some() && better(pair_score(problem, &ra, &rb), base) {
+                        routes[a] = ra;
+                        routes[b] = rb;
+                        moved = true;
+                        improved = true;
+                        break;
+                    }
+                }
+                if moved {
+                    break;
+                }
+            }
+            if !moved {
+                i += 1;
+            }
+        }
+    }
+    improved
+}
+
+fn unserved(problem: &Problem, routes: &[Vec<IndexedStop>]) -> Vec<usize> {
+    let mut served = vec![false; problem.sites.len()];
+    for r in routes {
+        for &(s, _) in r {
+            served[s] = true;
+        }
+    }
+    (0..problem.sites.len())
+        .filter(|&j| problem.sites[j].eligible && !served[j])
+        .collect()
+}
+
+/// The full descent over the fleet: every route, insertion, inter-route moves.
+fn descend(problem: &Problem, routes: &mut [Vec<IndexedStop>]) {
+    for _ in 0..5 {
+        let before = score(problem, routes);
+        for r in routes.iter_mut() {
+            descend_route(problem, r);
+        }
+        let mut open = unserved(problem, routes);
+        insert_greedily(problem, routes, &mut open, &|_, _| true);
+        inter_route(problem, routes);
+        if !better(score(problem, routes), before) {
+            break;
+        }
+    }
+}
+
+/// The cheap descent of one ILS round: the touched routes, then insertion.
+fn repair(problem: &Problem, routes: &mut [Vec<IndexedStop>], touched: &[bool]) {
+    let mut open = unserved(problem, routes);
+    insert_greedily(problem, routes, &mut open, &|_, _| true);
+    for (r, &t) in routes.iter_mut().zip(touched) {
+        if t {
+            descend_route(problem, r);
+        }
+    }
+    insert_greedily(problem, routes, &mut open, &|_, _| true);
+}
+
+/// Removes a random stop and the `k - 1` stops nearest to it (ILS perturbation);
+/// returns which routes lost stops.
+fn perturb(
+    problem: &Problem,
+    routes: &mut [Vec<IndexedStop>],
+    k: usize,
+    rng: &mut SeededRng,
+) -> Vec<bool> {
+    let mut touched = vec![false; routes.len()];
+    let all: Vec<(usize, usize)> = routes
+        .iter()
+        .enumerate()
+        .flat_map(|(u, r)| (0..r.len()).map(move |i| (u, i)))
+        .collect();
+    if all.is_empty() {
+        return touched;
+    }
+    let (u0, i0) = all[rng.index(all.len())];
+    let centre = problem.pos(routes[u0][i0].0);
+    let mut by_distance = all;
+    by_distance.sort_by(|&(ua, ia), &(ub, ib)| {
+        centre
+            .distance(problem.pos(routes[ua][ia].0))
+            .total_cmp(&centre.distance(problem.pos(routes[ub][ib].0)))
+    });
+    let mut doomed: Vec<(usize, usize)> = by_distance.into_iter().take(k).collect();
+    // Remove from the back of each route so that earlier indices stay valid.
+    doomed.sort_by(|a, b| b.cmp(a));
+    for (u, i) in doomed {
+        routes[u].remove(i);
+        touched[u] = true;
+    }
+    touched
+}
+
+/// Re-divides each route's circles exactly for its order, when that gains objective.
+fn reallocate(problem: &Problem, routes: &mut [Vec<IndexedStop>]) {
+    for r in routes.iter_mut() {
+        let order: Vec<usize> = r.iter().map(|&(s, _)| s).collect();
+        let a = allocate_capped(problem, &order, None, Skips::Never, POLISH_STATE_CAP);
+        let current = problem.route_objective(r);
+        if a.objective > current + 1e-9 * current.max(1.0) && problem.route_feasible(&a.stops) {
+            *r = a.stops;
+        }
+    }
+}
+
+/// Improves `solution` within `budget`; the result is feasible and no worse.
+pub fn improve(problem: &Problem, solution: Solution, budget: Budget, seed: u64) -> Solution {
+    let mut rng = SeededRng::new(seed ^ 0x5eed_10ca_15ea_4c11);
+    let mut current = solution;
+    descend(problem, &mut current);
+    let mut best = current.clone();
+    let mut best_score = score(problem, &best);
+    let mut current_score = best_score;
+    for _ in 0..budget.iterations {
+        let stops: usize = current.iter().map(Vec::len).sum();
+        if stops == 0 {
+            break;
+        }
+        let mut cand = current.clone();
+        let k = 1 + rng.index((stops / 8).clamp(1, 8));
+        let touched = perturb(problem, &mut cand, k, &mut rng);
+        repair(problem, &mut cand, &touched);
+        let s = score(problem, &cand);
+        if !better(current_score, s) {
+            current = cand;
+            current_score = s;
+            if better(s, best_score) {
+                best = current.clone();
+                best_score = s;
+            }
+        }
+    }
+    descend(problem, &mut best);
+    reallocate(problem, &mut best);
+    let mut open = unserved(problem, &best);
+    insert_greedily(problem, &mut best, &mut open, &|_, _| true);
+    for r in best.iter_mut() {
+        grow(problem, r);
+    }
+    best
+}
