@@ -68,6 +68,12 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// A proven upper bound on the objective of any feasible plan.
+    Bound {
+        instance: String,
+        #[arg(long)]
+        json: bool,
+    },
     /// Export a plan as GeoJSON (RFC 7946, WGS84).
     Export {
         instance: String,
@@ -248,6 +254,18 @@ fn run(command: Command) -> Result<ExitCode> {
             }
             if !evaluation.feasible {
                 return Ok(ExitCode::from(1));
+            }
+        }
+        Command::Bound { instance, json } => {
+            let instance = read_instance(&instance)?;
+            let b = sward_core::bound::upper_bound(&Problem::new(&instance));
+            if json {
+                write_text(
+                    "-",
+                    &serde_json::json!({"bound": b.bound, "method": b.method}).to_string(),
+                )?;
+            } else {
+                write_text("-", &format!("{:.6} ({})", b.bound, b.method))?;
             }
         }
         Command::Export {

@@ -4,6 +4,7 @@
 //! The core does no IO, spawns no threads, reads no clock and draws no entropy: files
 //! arrive as text, seeds and budgets as arguments. It builds for native and wasm32.
 
+pub mod bound;
 pub mod calibration;
 pub mod energy;
 pub mod error;

@@ -134,7 +134,7 @@ fn grow(problem: &Problem, route: &mut [IndexedStop]) -> bool {
 }
 
 /// Descends one route: shorter orders, then more circles.
-fn descend_route(problem: &Problem, route: &mut Vec<IndexedStop>) {
+pub(crate) fn descend_route(problem: &Problem, route: &mut Vec<IndexedStop>) {
     let mut rounds = 0;
     while rounds < 20 && (two_opt(problem, route) | or_opt(problem, route)) {
         rounds += 1;

@@ -4,7 +4,10 @@
 pub mod allocation;
 pub mod greedy;
 pub mod insertion;
+pub mod kc;
+pub mod kmeans;
 pub mod local_search;
+pub mod route;
 
 use crate::error::InputError;
 use crate::eval::{metrics_of, Metrics};
@@ -32,6 +35,11 @@ pub const PLANNERS: &[(&str, &str)] = &[
         "greedy+ls",
         "greedy, then iterated local search (2-opt, or-opt, relocate, swap, re-insertion)",
     ),
+    (
+        "kc",
+        "knowledge-guided scheduler: K-means partition, K(u,v) reallocation, semaphore execution; greedy route planner",
+    ),
+    ("kc+ls", "kc, then iterated local search"),
 ];
 
 /// Runs the named planner.
@@ -41,6 +49,23 @@ pub fn solve(name: &str, problem: &Problem, options: PlanOptions) -> Result<Solu
         "greedy+ls" => Ok(local_search::improve(
             problem,
             greedy::plan(problem, options),
+            options.budget,
+            options.seed,
+        )),
+        "kc" => Ok(kc::plan(
+            problem,
+            &route::GreedyRoute,
+            &kc::KcParams::default(),
+            options.seed,
+        )),
+        "kc+ls" => Ok(local_search::improve(
+            problem,
+            kc::plan(
+                problem,
+                &route::GreedyRoute,
+                &kc::KcParams::default(),
+                options.seed,
+            ),
             options.budget,
             options.seed,
         )),

@@ -1,0 +1,178 @@
+//! A proven upper bound on the objective (`sward bound`): the Lagrangian dual of a linear
+//! relaxation with valid lower bounds on the energy every circle and every served region
+//! costs.
+//!
+//! **The argument.** Take any feasible plan; let `sigma_i` be the circles it seeds in
+//! region `i` (0 when unserved). For a route, flight energy is `sum_k d_k f(L_k)`. As `f` is
+//! convex, `f(L) >= f(0) + f'(0) L`, so the flight energy is at least
+//! `f(0) * length + f'(0) * sum_k d_k L_k`. The seed dropped at stop `i` is on board on
+//! every leg from the depot to `i`, which together are at least `d(depot, i)` long, so
+//! `sum_k d_k L_k >= sum_i q_i sigma_i d(depot, i)`. The route's length is at least
+//! `sum_i (e1_i + e2_i) / 2` over its stops, where `e1_i <= e2_i` are the two shortest
+//! distances from `i` to another servable region, the depot or the landing site (each
+//! stop has two incident legs; a leg between two stops is shared, half to each). Hence
+//! each circle of `i` costs at least `a_i = t_i + f'(0) q_i d(depot, i)` and serving `i`
+//! at all costs at least `F_i = f(0) (e1_i + e2_i) / 2`. One UAV serves `i`, so
+//! `sigma_i <= u_i = min(c_i, floor(Q / q_i), floor((E_max - F_i) / a_i))`; a region with
+//! `u_i < 1` is unservable. With `y_i = sigma_i / u_i <= 1` standing for "served", the
+//! fleet's plan satisfies `sum_i (a_i + F_i / u_i) sigma_i <= m E_max` and
+//! `sum_i q_i sigma_i <= m Q`, so its objective `sum_i w_i sigma_i` is at most the
+//! optimum of that linear programme over `0 <= sigma_i <= u_i`. By weak duality, for every
+//! `mu, lambda >= 0`, that optimum is at most
+//! `mu m E_max + lambda m Q + sum_i u_i max(0, w_i - mu b_i - lambda q_i)` with
+//! `b_i = a_i + F_i / u_i`. Every value this module reports is such a dual value, the
+//! least of those it evaluated (exact minimization over `mu` for each `lambda`, a
+//! ternary search over `lambda`), so it is a bound whatever the search's accuracy.
+
+use crate::problem::Problem;
+
+/// A proven upper bound and how it was obtained.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bound {
+    pub bound: f64,
+    pub method: &'static str,
+}
+
+/// Per-region coefficients of the relaxation.
+#[derive(Debug, Clone, Copy)]
+struct Item {
+    weight: f64,
+    /// Energy per circle including the share of the fixed flight cost, `b_i`.
+    energy: f64,
+    seed: f64,
+    cap: f64,
+}
+
+fn items(problem: &Problem) -> Vec<Item> {
+    let f0 = problem.flight_j_per_m(0.0);
+    // f'(0) = 1.5 sqrt(M) * factor; from f(L) = (M + L)^1.5 factor.
+    let tare = problem.instance.physics.tare_kg;
+    let df0 = 1.5 * tare.sqrt() * problem.instance.physics.flight_factor();
+    let depot = problem.depot;
+    let landing = problem.landing;
+    // Servable: eligible and reachable with one circle on an otherwise empty flight.
+    let servable: Vec<usize> = (0..problem.sites.len())
+        .filter(|&i| {
+            let s = &problem.sites[i];
+            s.eligible
+                && s.circles >= 1
+                && problem.payload_fits(s.seed_kg)
+                && problem.energy_fits(
+                    depot.distance(s.pos) * problem.flight_j_per_m(s.seed_kg)
+                        + s.task_j
+                        + s.pos.distance(landing) * f0,
+                )
+        })
+        .collect();
+    servable
+        .iter()
+        .filter_map(|&i| {
+            let s = &problem.sites[i];
+            let (mut e1, mut e2) = (f64::INFINITY, f64::INFINITY);
+            let mut push = |d: f64| {
+                if d < e1 {
+                    e2 = e1;
+                    e1 = d;
+                } else if d < e2 {
+                    e2 = d;
+                }
+            };
+            push(depot.distance(s.pos));
+            push(landing.distance(s.pos));
+            for &j in &servable {
+                if j != i {
+                    push(problem.sites[j].pos.distance(s.pos));
+                }
+            }
+            let fixed = f0 * (e1 + e2) / 2.0;
+            let per_circle = s.task_j + df0 * s.seed_kg * depot.distance(s.pos);
+            let mut cap = s.circles as f64;
+            if s.seed_kg > 0.0 {
+                cap = cap.min((problem.payload_kg / s.seed_kg).floor());
+            }
+            if per_circle > 0.0 {
+                cap = cap.min(
+                    ((problem.energy_j * (1.0 + crate::problem::ENERGY_RTOL) - fixed) / per_circle)
+                        .floor(),
+                );
+            }
+            (cap >= 1.0).then(|| Item {
+                weight: s.weight,
+                energy: per_circle + fixed / cap,
+                seed: s.seed_kg,
+                cap,
+            })
+        })
+        .collect()
+}
+
+/// The dual value for `lambda`, minimized exactly over `mu` (a fractional knapsack).
+fn dual_for_lambda(items: &[Item], energy_budget: f64, seed_budget: f64, lambda: f64) -> f64 {
+    // Reduced weights; items with none left never count.
+    let mut live: Vec<(f64, f64, f64)> = items
+        .iter()
+        .map(|it| (it.weight - lambda * it.seed, it.energy, it.cap))
+        .filter(|&(w, _, _)| w > 0.0)
+        .collect();
+    let base = lambda * seed_budget;
+    // Items with no energy cost count in full whatever mu is.
+    let free: f64 = live
+        .iter()
+        .filter(|&&(_, e, _)| e <= 0.0)
+        .map(|&(w, _, c)| w * c)
+        .sum();
+    live.retain(|&(_, e, _)| e > 0.0);
+    // g(mu) = mu B + sum c max(0, w - mu e): convex, breakpoints at mu = w / e. Its
+    // minimum is at the breakpoint where the capacity of the items still above it
+    // first falls to the budget B, as in the fractional knapsack.
+    live.sort_by(|a, b| (b.0 / b.1).total_cmp(&(a.0 / a.1)));
+    let mut used = 0.0;
+    let mut mu = 0.0;
+    for &(w, e, c) in &live {
+        used += e * c;
+        if used >= energy_budget {
+            mu = w / e;
+            break;
+        }
+    }
+    let value: f64 = live
+        .iter()
+        .map(|&(w, e, c)| c * (w - mu * e).max(0.0))
+        .sum();
+    base + free + mu * energy_budget + value
+}
+
+/// A proven upper bound on the objective of any feasible plan.
+pub fn upper_bound(problem: &Problem) -> Bound {
+    let items = items(problem);
+    let m = problem.uavs as f64;
+    let energy_budget = m * problem.energy_j * (1.0 + crate::problem::ENERGY_RTOL);
+    let seed_budget = m * problem.payload_kg;
+    let trivial: f64 = items.iter().map(|it| it.weight * it.cap).sum();
+    let g = |lambda: f64| dual_for_lambda(&items, energy_budget, seed_budget, lambda);
+    let mut best = g(0.0).min(trivial);
+    let lambda_max = items
+        .iter()
+        .filter(|it| it.seed > 0.0)
+        .map(|it| it.weight / it.seed)
+        .fold(0.0, f64::max);
+    if lambda_max > 0.0 {
+        let (mut lo, mut hi) = (0.0, lambda_max);
+        for _ in 0..100 {
+            let a = lo + (hi - lo) / 3.0;
+            let b = hi - (hi - lo) / 3.0;
+            let (ga, gb) = (g(a), g(b));
+            best = best.min(ga).min(gb);
+            if ga <= gb {
+                hi = b;
+            } else {
+                lo = a;
+            }
+        }
+        best = best.min(g(lo)).min(g(hi));
+    }
+    Bound {
+        bound: best.max(0.0),
+        method: "lagrangian-lp",
+    }
+}

@@ -1,0 +1,278 @@
+//! The knowledge-guided multi-UAV scheduler (KC) of the paper's Algorithm 2, around any
+//! single-UAV planner.
+//!
+//! 1. *Initial partition*: K-means over the eligible regions' positions, one cluster a UAV.
+//! 2. *Baseline*: each UAV plans its cluster with the single-UAV planner; gain `A_u1`.
+//! 3. *Global reallocation*: every region goes to the UAV of least matching cost
+//!    `K(u, v) = alpha d(p_u, v) + beta / l_v + epsilon / a_v`, where `p_u` is the centroid
+//!    of what UAV `u` serves (its cluster's centre while it serves nothing). A region its
+//!    UAV left unserved goes to the UAV of least cost among those with energy to spare.
+//! 4. *Candidate plans*: the UAVs whose subsets changed replan; gain `A_u2`.
+//! 5. *Global decision*: the tentative partition is kept when `sum A_u2 >= sum A_u1`.
+//!    Steps 3 to 5 repeat until a round is refused or `rounds` are spent.
+//!
+//! Then the *semaphore-driven execution*: each UAV flies its planned route; the UAV with
+//! the least `T_u + SP_u`, its mission clock plus the semaphore
+//! `SP_u = d(p_u, v_next) / v + rho a_next / r`, moves next. A UAV whose route is done
+//! claims, from the regions no route serves, the one of least `K(u, v)` that it can still
+//! serve with a safe return (appended before the landing leg, with the most circles that
+//! fit), until none fits. The schedule ends when every region is served or no UAV can go on.
+//!
+//! `beta / l` and `epsilon / a` do not depend on the UAV: in step 3 only distance and spare
+//! energy choose the UAV; in the execution they rank the regions a UAV claims (more
+//! degraded and larger first, at equal distance).
+
+use nalgebra::Vector2;
+
+use super::insertion::most_circles_at;
+use super::kmeans::kmeans;
+use super::route::RoutePlanner;
+use super::Solution;
+use crate::model::Point;
+use crate::problem::{IndexedStop, Problem};
+
+/// The scheduler's parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KcParams {
+    /// `alpha`: weight of distance in `K`, per metre.
+    pub alpha: f64,
+    /// `beta`: weight of `1 / l` (degradation) in `K`, in metres.
+    pub beta: f64,
+    /// `epsilon`: weight of `1 / a` (circles on offer) in `K`, in metres.
+    pub epsilon: f64,
+    /// `rho`: weight of the seeding time in the semaphore.
+    pub rho: f64,
+    /// `r`: restoration rate in circles per second; `None` is one circle per
+    /// `seconds_per_circle` of the instance's physics.
+    pub restoration_rate: Option<f64>,
+    /// Reallocation rounds (steps 3 to 5) at most.
+    pub rounds: usize,
+}
+
+impl Default for KcParams {
+    fn default() -> Self {
+        KcParams {
+            alpha: 1.0,
+            beta: 20.0,
+            epsilon: 200.0,
+            rho: 1.0,
+            restoration_rate: None,
+            rounds: 8,
+        }
+    }
+}
+
+fn matching_cost(params: &KcParams, problem: &Problem, at: Point, site: usize) -> f64 {
+    let s = &problem.sites[site];
+    let region = &problem.instance.regions[site];
+    params.alpha * at.distance(s.pos)
+        + params.beta / region.degradation.max(1e-6)
+        + params.epsilon / (s.circles as f64).max(1.0)
+}
+
+fn centroid(problem: &Problem, sites: impl Iterator<Item = usize>) -> Option<Point> {
+    let (mut x, mut y, mut n) = (0.0, 0.0, 0usize);
+    for s in sites {
+        let p = problem.pos(s);
+        x += p.x;
+        y += p.y;
+        n += 1;
+    }
+    (n > 0).then(|| Point::new(x / n as f64, y / n as f64))
+}
+
+/// Plans the fleet with KC around `route_planner`.
+pub fn plan(
+    problem: &Problem,
+    route_planner: &dyn RoutePlanner,
+    params: &KcParams,
+    seed: u64,
+) -> Solution {
+    let m = problem.uavs;
+    let eligible: Vec<usize> = (0..problem.sites.len())
+        .filter(|&j| problem.sites[j].eligible)
+        .collect();
+    // Step 1: K-means partition.
+    let points: Vec<Vector2<f64>> = eligible
+        .iter()
+        .map(|&j| {
+            let p = problem.pos(j);
+            Vector2::new(p.x, p.y)
+        })
+        .collect();
+    let clusters = kmeans(&points, m, seed);
+    let mut subsets: Vec<Vec<usize>> = vec![Vec::new(); m];
+    for (k, &j) in eligible.iter().enumerate() {
+        subsets[clusters[k]].push(j);
+    }
+    let centres: Vec<Point> = subsets
+        .iter()
+        .map(|s| centroid(problem, s.iter().copied()).unwrap_or(problem.depot))
+        .collect();
+    // Step 2: baseline plans.
+    let mut routes: Vec<Vec<IndexedStop>> = subsets
+        .iter()
+        .enumerate()
+        .map(|(u, s)| route_planner.plan_route(problem, s, seed.wrapping_add(u as u64)))
+        .collect();
+    let gain =
+        |rs: &[Vec<IndexedStop>]| -> f64 { rs.iter().map(|r| problem.route_objective(r)).sum() };
+    for round in 0..params.rounds {
+        // Step 3: tentative reallocation.
+        let anchors: Vec<Point> = (0..m)
+            .map(|u| centroid(problem, routes[u].iter().map(|&(s, _)| s)).unwrap_or(centres[u]))
+            .collect();
+        let spare: Vec<f64> = routes
+            .iter()
+            .map(|r| problem.energy_j - problem.route_cost(r).energy_j)
+            .collect();
+        let mut owner = vec![usize::MAX; problem.sites.len()];
+        let mut served = vec![false; problem.sites.len()];
+        for (u, s) in subsets.iter().enumerate() {
+            for &j in s {
+                owner[j] = u;
+            }
+        }
+        for r in &routes {
+            for &(s, _) in r {
+                served[s] = true;
+            }
+        }
+        let f0 = problem.flight_j_per_m(0.0);
+        let mut tentative: Vec<Vec<usize>> = vec![Vec::new(); m];
+        for &j in &eligible {
+            let best = if served[j] {
+                (0..m).min_by(|&a, &b| {
+                    matching_cost(params, problem, anchors[a], j)
+                        .total_cmp(&matching_cost(params, problem, anchors[b], j))
+                })
+            } else {
+                // Only UAVs with energy for a round trip to it and one circle may take it.
+                let site = &problem.sites[j];
+                (0..m)
+                    .filter(|&u| spare[u] >= 2.0 * anchors[u].distance(site.pos) * f0 + site.task_j)
+                    .min_by(|&a, &b| {
+                        matching_cost(params, problem, anchors[a], j)
+                            .total_cmp(&matching_cost(params, problem, anchors[b], j))
+                    })
+            };
+            tentative[best.unwrap_or(owner[j])].push(j);
+        }
+        // Step 4: candidate plans for the changed subsets.
+        let mut candidate = routes.clone();
+        let mut changed = false;
+        for u in 0..m {
+            let mut a = tentative[u].clone();
+            let mut b = subsets[u].clone();
+            a.sort_unstable();
+            b.sort_unstable();
+            if a != b {
+                changed = true;
+                candidate[u] = route_planner.plan_route(
+                    problem,
+                    &tentative[u],
+                    seed.wrapping_add((round * m + u) as u64),
+                );
+            }
+        }
+        // Step 5: keep it when the fleet gains (the paper accepts ties too).
+        if !changed || gain(&candidate) < gain(&routes) {
+            break;
+        }
+        subsets = tentative;
+        routes = candidate;
+    }
+    execute(problem, params, routes)
+}
+
+/// The semaphore-driven execution: planned routes flown in semaphore order, and UAVs that
+/// finish claim unserved regions by least matching cost while they can return safely.
+fn execute(problem: &Problem, params: &KcParams, planned: Vec<Vec<IndexedStop>>) -> Solution {
+    let m = planned.len();
+    let physics = &problem.instance.physics;
+    let rate = params
+        .restoration_rate
+        .unwrap_or(1.0 / physics.seconds_per_circle.max(1e-9));
+    let mut served = vec![false; problem.sites.len()];
+    for r in &planned {
+        for &(s, _) in r {
+            served[s] = true;
+        }
+    }
+    let mut pool: Vec<usize> = (0..problem.sites.len())
+        .filter(|&j| problem.sites[j].eligible && !served[j])
+        .collect();
+    let mut flown: Vec<Vec<IndexedStop>> = vec![Vec::new(); m];
+    let mut next = vec![0usize; m];
+    let mut clock = vec![0.0f64; m];
+    let mut at: Vec<Point> = vec![problem.depot; m];
+    let mut done = vec![false; m];
+    let semaphore = |from: Point, stop: IndexedStop| {
+        from.distance(problem.pos(stop.0)) / physics.speed_mps + params.rho * stop.1 as f64 / rate
+    };
+    loop {
+        // The next task of each active UAV: its next planned stop, else the best claim.
+        let mut choice: Option<(f64, usize, IndexedStop, bool)> = None;
+        for u in 0..m {
+            if done[u] {
+                continue;
+            }
+            let task = if next[u] < planned[u].len() {
+                Some((planned[u][next[u]], true))
+            } else {
+                claim(problem, params, &flown[u], at[u], &pool).map(|s| (s, false))
+            };
+            match task {
+                Some((stop, planned_stop)) => {
+                    let t = clock[u] + semaphore(at[u], stop);
+                    if choice.is_none_or(|c| t < c.0) {
+                        choice = Some((t, u, stop, planned_stop));
+                    }
+                }
+                None => done[u] = true,
+            }
+        }
+        let Some((t, u, stop, planned_stop)) = choice else {
+            break;
+        };
+        if planned_stop {
+            next[u] += 1;
+        } else {
+            pool.retain(|&j| j != stop.0);
+        }
+        flown[u].push(stop);
+        clock[u] = t;
+        at[u] = problem.pos(stop.0);
+        if pool.is_empty() && (0..m).all(|v| next[v] >= planned[v].len()) {
+            break;
+        }
+    }
+    flown
+}
+
+/// The unserved region of least matching cost that `route` can still take at its end,
+/// with the most circles that keep it feasible.
+fn claim(
+    problem: &Problem,
+    params: &KcParams,
+    route: &[IndexedStop],
+    at: Point,
+    pool: &[usize],
+) -> Option<IndexedStop> {
+    let mut ranked: Vec<usize> = pool.to_vec();
+    ranked.sort_by(|&a, &b| {
+        matching_cost(params, problem, at, a).total_cmp(&matching_cost(params, problem, at, b))
+    });
+    let mut scratch: Vec<IndexedStop> = route.to_vec();
+    for j in ranked {
+        scratch.push((j, 1));
+        let pos = scratch.len() - 1;
+        if let Some((sigma, _)) =
+            most_circles_at(problem, &mut scratch, pos, problem.sites[j].circles)
+        {
+            return Some((j, sigma));
+        }
+        scratch.pop();
+    }
+    None
+}

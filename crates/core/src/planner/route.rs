@@ -1,0 +1,43 @@
+//! The single-UAV planner interface: given one UAV's assigned regions (the fleet's battery,
+//! hopper, depot and landing site come with the problem), return a feasible route with
+//! circles per stop. The KC scheduler calls it; the learned policy implements it too.
+
+use super::insertion::insert_greedily;
+use super::local_search::descend_route;
+use crate::problem::{IndexedStop, Problem};
+
+/// Plans one UAV's route over a subset of sites.
+pub trait RoutePlanner {
+    /// The name that planners built on it carry, e.g. `kc` with the greedy route planner.
+    fn name(&self) -> &'static str;
+
+    /// A feasible route visiting some of `sites` (each at most once, only eligible ones),
+    /// with at least one circle per stop. `seed` is for planners that draw.
+    fn plan_route(&self, problem: &Problem, sites: &[usize], seed: u64) -> Vec<IndexedStop>;
+}
+
+/// Best-ratio insertion on one route, then 2-opt and or-opt with circle growth, then
+/// insertion again into what the shorter order freed.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct GreedyRoute;
+
+impl RoutePlanner for GreedyRoute {
+    fn name(&self) -> &'static str {
+        "greedy"
+    }
+
+    fn plan_route(&self, problem: &Problem, sites: &[usize], _seed: u64) -> Vec<IndexedStop> {
+        let mut routes = vec![Vec::new()];
+        let mut open: Vec<usize> = sites
+            .iter()
+            .copied()
+            .filter(|&j| problem.sites[j].eligible)
+            .collect();
+        insert_greedily(problem, &mut routes, &mut open, &|_, _| true);
+        let mut route = routes.pop().unwrap_or_default();
+        descend_route(problem, &mut route);
+        let mut routes = vec![route];
+        insert_greedily(problem, &mut routes, &mut open, &|_, _| true);
+        routes.pop().unwrap_or_default()
+    }
+}
