@@ -64,10 +64,12 @@ fn instance() -> impl Strategy<Value = Instance> {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
 
-    /// Every planner's plan is feasible and its metrics are the evaluator's.
+    /// Every planner's plan is feasible, its metrics are the evaluator's, and it never
+    /// beats the proven upper bound.
     #[test]
     fn every_planner_returns_feasible_plans(inst in instance(), seed in 0u64..1000) {
         let problem = Problem::new(&inst);
+        let bound = sward_core::bound::upper_bound(&problem).bound;
         for (name, _) in PLANNERS {
             let solution = planner::solve(name, &problem, PlanOptions { seed, ..PlanOptions::default() }).expect("known planner");
             prop_assert_eq!(solution.len(), inst.fleet.uavs);
@@ -75,6 +77,7 @@ proptest! {
             let e = evaluate(&inst, &plan);
             prop_assert!(e.feasible, "{} violated {:?}", name, e.violations);
             prop_assert_eq!(plan.metrics.as_ref().map(|m| m.objective), Some(e.metrics.objective));
+            prop_assert!(e.metrics.objective <= bound * (1.0 + 1e-9) + 1e-9, "{} beat the bound: {} > {}", name, e.metrics.objective, bound);
             if inst.regions.iter().all(|r| !r.is_eligible()) {
                 prop_assert_eq!(e.metrics.circles, 0);
             }
