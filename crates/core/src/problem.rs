@@ -107,21 +107,29 @@ impl<'a> Problem<'a> {
     /// The exact cost of a route per MODEL.md: take off with the seeds the route
     /// dispenses, drop `sigma q` at each stop, fly home empty. An empty route costs nothing.
     pub fn route_cost(&self, stops: &[IndexedStop]) -> RouteCost {
-        if stops.is_empty() {
-            return RouteCost::default();
-        }
+        self.cost_of(stops.iter().copied())
+    }
+
+    /// [`Self::route_cost`] of a route given as an iterator, so that a planner can cost a
+    /// rearranged route without building it. This is the one implementation of the cost.
+    pub fn cost_of<I>(&self, stops: I) -> RouteCost
+    where
+        I: Iterator<Item = IndexedStop> + Clone,
+    {
         // Take-off load summed in stop order; the load on each leg is the take-off
         // load less what was dropped so far, and the last leg flies empty.
         let load_kg: f64 = stops
-            .iter()
-            .map(|&(s, n)| self.sites[s].seed_kg * n as f64)
+            .clone()
+            .map(|(s, n)| self.sites[s].seed_kg * n as f64)
             .sum();
         let mut energy = 0.0;
         let mut task = 0.0;
         let mut length = 0.0;
         let mut at = self.depot;
         let mut on_board = load_kg;
-        for &(s, n) in stops {
+        let mut any = false;
+        for (s, n) in stops {
+            any = true;
             let site = &self.sites[s];
             let d = at.distance(site.pos);
             energy += d * self.flight_j_per_m(on_board);
@@ -131,6 +139,9 @@ impl<'a> Problem<'a> {
             task += t;
             on_board -= site.seed_kg * n as f64;
             at = site.pos;
+        }
+        if !any {
+            return RouteCost::default();
         }
         let d = at.distance(self.landing);
         energy += d * self.flight_j_per_m(0.0);

@@ -80,50 +80,109 @@ pub fn most_circles_at(
     Some((lo, lo_energy))
 }
 
+/// The best insertion of site `j` into a route of energy `energy`: (score, position,
+/// circles, new energy), or `None` when not even one circle fits.
+fn best_insertion(
+    problem: &Problem,
+    route: &[IndexedStop],
+    energy: f64,
+    j: usize,
+    scratch: &mut Vec<IndexedStop>,
+) -> Option<(f64, usize, u32, f64)> {
+    let site = &problem.sites[j];
+    let (pos, detour) = cheapest_detour(problem, route, j);
+    // A lower bound on the added energy: the detour flown empty and one circle.
+    if !problem.energy_fits(energy + detour * problem.flight_j_per_m(0.0) + site.task_j) {
+        return None;
+    }
+    let (sigma, new_energy) = most_circles(problem, route, pos, j, site.circles, scratch)?;
+    let score = site.weight * sigma as f64 / (new_energy - energy).max(1e-9);
+    Some((score, pos, sigma, new_energy))
+}
+
 /// Inserts regions of `open` into `routes` by best ratio until none fits; `allowed(u, j)`
-/// says whether route `u` may take site `j`. Inserted sites leave `open`.
+/// says whether route `u` may take site `j`. Inserted sites leave `open`. Candidate
+/// insertions are cached per route, and only the route that changed is re-scanned.
 pub fn insert_greedily(
     problem: &Problem,
     routes: &mut [Vec<IndexedStop>],
     open: &mut Vec<usize>,
     allowed: &dyn Fn(usize, usize) -> bool,
 ) {
+    insert_by_ratio(problem, routes, open, allowed, None);
+}
+
+/// [`insert_greedily`] with each candidate's score multiplied by a random factor in
+/// `[1 - noise, 1 + noise]`, drawn once per candidate: a randomized repair for local search.
+pub fn insert_noisily(
+    problem: &Problem,
+    routes: &mut [Vec<IndexedStop>],
+    open: &mut Vec<usize>,
+    rng: &mut crate::rng::SeededRng,
+    noise: f64,
+) {
+    insert_by_ratio(problem, routes, open, &|_, _| true, Some((rng, noise)));
+}
+
+fn insert_by_ratio(
+    problem: &Problem,
+    routes: &mut [Vec<IndexedStop>],
+    open: &mut Vec<usize>,
+    allowed: &dyn Fn(usize, usize) -> bool,
+    mut noise: Option<(&mut crate::rng::SeededRng, f64)>,
+) {
     let mut energy: Vec<f64> = routes
         .iter()
         .map(|r| problem.route_cost(r).energy_j)
         .collect();
     let mut scratch: Vec<IndexedStop> = Vec::new();
-    let f0 = problem.flight_j_per_m(0.0);
-    loop {
-        // (score, route, position, open index, circles, new energy)
-        let mut best: Option<(f64, usize, usize, usize, u32, f64)> = None;
-        for (u, route) in routes.iter().enumerate() {
-            for (k, &j) in open.iter().enumerate() {
+    let mut scan = |u: usize,
+                    route: &[IndexedStop],
+                    energy: f64,
+                    open: &[usize]|
+     -> Vec<Option<(f64, usize, u32, f64)>> {
+        open.iter()
+            .map(|&j| {
                 if !allowed(u, j) {
-                    continue;
+                    return None;
                 }
-                let site = &problem.sites[j];
-                let (pos, detour) = cheapest_detour(problem, route, j);
-                // A lower bound on the added energy: the detour flown empty and one circle.
-                if !problem.energy_fits(energy[u] + detour * f0 + site.task_j) {
-                    continue;
+                let mut cell = best_insertion(problem, route, energy, j, &mut scratch);
+                if let (Some(c), Some((rng, amount))) = (cell.as_mut(), noise.as_mut()) {
+                    c.0 *= 1.0 + *amount * (2.0 * rng.unit() - 1.0);
                 }
-                let Some((sigma, new_energy)) =
-                    most_circles(problem, route, pos, j, site.circles, &mut scratch)
-                else {
-                    continue;
-                };
-                let score = site.weight * sigma as f64 / (new_energy - energy[u]).max(1e-9);
-                if best.is_none_or(|b| score > b.0) {
-                    best = Some((score, u, pos, k, sigma, new_energy));
+                cell
+            })
+            .collect()
+    };
+    let mut table: Vec<Vec<Option<(f64, usize, u32, f64)>>> = routes
+        .iter()
+        .enumerate()
+        .map(|(u, r)| scan(u, r, energy[u], open))
+        .collect();
+    loop {
+        // Highest score; ties to the lower route, then the earlier open site.
+        let mut best: Option<(f64, usize, usize)> = None;
+        for (u, row) in table.iter().enumerate() {
+            for (k, cell) in row.iter().enumerate() {
+                if let Some(c) = cell {
+                    if best.is_none_or(|b| c.0 > b.0) {
+                        best = Some((c.0, u, k));
+                    }
                 }
             }
         }
-        let Some((_, u, pos, k, sigma, new_energy)) = best else {
+        let Some((_, u, k)) = best else {
+            break;
+        };
+        let Some((_, pos, sigma, new_energy)) = table[u][k] else {
             break;
         };
         let j = open.remove(k);
+        for row in &mut table {
+            row.remove(k);
+        }
         routes[u].insert(pos, (j, sigma));
         energy[u] = new_energy;
+        table[u] = scan(u, &routes[u], energy[u], open);
     }
 }

@@ -30,7 +30,17 @@ impl Default for Budget {
 
 /// Pareto states per stop for the final re-allocation: exact on short routes, and a
 /// bounded-time approximation of the exact programme on long ones.
-const POLISH_STATE_CAP: usize = 1000;
+const POLISH_STATE_CAP: usize = 64;
+
+/// Relative noise on insertion scores in the ILS repair.
+const REPAIR_NOISE: f64 = 0.3;
+/// Record-to-record acceptance: a candidate within this share of the best objective is
+/// accepted, the threshold shrinking linearly to 0 over the budget.
+const ACCEPT_THRESHOLD: f64 = 0.02;
+/// At most this many stops are removed by one perturbation.
+const MAX_REMOVED: usize = 10;
+/// Rounds without a new best after which the search restarts from the best.
+const RESTART_AFTER: u32 = 60;
 
 /// Relative margin below which a change of energy does not count as a gain.
 const EPS: f64 = 1e-12;
@@ -54,50 +64,109 @@ fn energy(problem: &Problem, route: &[IndexedStop]) -> f64 {
     problem.route_cost(route).energy_j
 }
 
-/// 2-opt: reverses a segment when that lowers the route's energy.
+/// 2-opt: reverses a segment when that lowers the route's energy. A reversal changes
+/// only the legs in and around the segment (the loads before and after it stay), so each
+/// candidate is costed in time proportional to the segment.
 fn two_opt(problem: &Problem, route: &mut [IndexedStop]) -> bool {
     let n = route.len();
+    if n < 2 {
+        return false;
+    }
     let mut improved = false;
-    let mut current = energy(problem, route);
+    let total = energy(problem, route);
+    // drop[k]: seed dropped at stop k; load[k]: seed on the leg into stop k.
+    let mut drop: Vec<f64> = Vec::with_capacity(n);
+    let mut load: Vec<f64> = vec![0.0; n + 1];
+    let mut pos: Vec<crate::model::Point> = Vec::with_capacity(n);
+    let refresh = |route: &[IndexedStop],
+                   drop: &mut Vec<f64>,
+                   load: &mut Vec<f64>,
+                   pos: &mut Vec<crate::model::Point>| {
+        drop.clear();
+        pos.clear();
+        for &(s, c) in route.iter() {
+            drop.push(problem.sites[s].seed_kg * c as f64);
+            pos.push(problem.pos(s));
+        }
+        load[n] = 0.0;
+        for k in (0..n).rev() {
+            load[k] = load[k + 1] + drop[k];
+        }
+    };
+    refresh(route, &mut drop, &mut load, &mut pos);
+    let before =
+        |k: usize, pos: &[crate::model::Point]| if k == 0 { problem.depot } else { pos[k - 1] };
+    let after = |k: usize, pos: &[crate::model::Point]| {
+        if k + 1 >= n {
+            problem.landing
+        } else {
+            pos[k + 1]
+        }
+    };
     for i in 0..n {
         for j in i + 1..n {
-            route[i..=j].reverse();
-            let e = energy(problem, route);
-            if e < current * (1.0 - EPS) {
-                current = e;
-                improved = true;
-            } else {
+            // Old legs: before(i) -> i -> ... -> j -> after(j).
+            let mut old = before(i, &pos).distance(pos[i]) * problem.flight_j_per_m(load[i]);
+            for k in i..j {
+                old += pos[k].distance(pos[k + 1]) * problem.flight_j_per_m(load[k + 1]);
+            }
+            old += pos[j].distance(after(j, &pos)) * problem.flight_j_per_m(load[j + 1]);
+            // New legs: before(i) -> j -> j-1 -> ... -> i -> after(j).
+            let mut carried = load[i];
+            let mut new = before(i, &pos).distance(pos[j]) * problem.flight_j_per_m(carried);
+            for k in (i + 1..=j).rev() {
+                carried -= drop[k];
+                new += pos[k].distance(pos[k - 1]) * problem.flight_j_per_m(carried);
+            }
+            new += pos[i].distance(after(j, &pos)) * problem.flight_j_per_m(load[j + 1]);
+            if new < old - total * EPS {
                 route[i..=j].reverse();
+                refresh(route, &mut drop, &mut load, &mut pos);
+                improved = true;
             }
         }
     }
     improved
 }
 
+/// Writes into `out` the route with its segment `[i, i + len)` moved to position `pos`
+/// of the rest.
+fn moved_into(route: &[IndexedStop], i: usize, len: usize, pos: usize, out: &mut Vec<IndexedStop>) {
+    out.clear();
+    let rest = route.len() - len;
+    for p in 0..=rest {
+        if p == pos {
+            out.extend_from_slice(&route[i..i + len]);
+        }
+        if p < rest {
+            out.push(route[if p < i { p } else { p + len }]);
+        }
+    }
+}
+
 /// Or-opt: moves a segment of 1 to 3 stops elsewhere in the route when that lowers energy.
 fn or_opt(problem: &Problem, route: &mut Vec<IndexedStop>) -> bool {
     let mut improved = false;
     let mut current = energy(problem, route);
+    let mut buffer = Vec::with_capacity(route.len());
     for len in 1..=3usize {
         let mut i = 0;
         while i + len <= route.len() {
-            let segment: Vec<IndexedStop> = route[i..i + len].to_vec();
-            let mut rest: Vec<IndexedStop> = route[..i].to_vec();
-            rest.extend_from_slice(&route[i + len..]);
-            let mut best: Option<(f64, Vec<IndexedStop>)> = None;
-            for pos in 0..=rest.len() {
+            let rest = route.len() - len;
+            let mut best: Option<(f64, usize)> = None;
+            for pos in 0..=rest {
                 if pos == i {
                     continue;
                 }
-                let mut cand = rest.clone();
-                cand.splice(pos..pos, segment.iter().copied());
-                let e = energy(problem, &cand);
-                if e < current * (1.0 - EPS) && best.as_ref().is_none_or(|b| e < b.0) {
-                    best = Some((e, cand));
+                moved_into(route, i, len, pos, &mut buffer);
+                let e = energy(problem, &buffer);
+                if e < current * (1.0 - EPS) && best.is_none_or(|b| e < b.0) {
+                    best = Some((e, pos));
                 }
             }
-            if let Some((e, cand)) = best {
-                *route = cand;
+            if let Some((e, pos)) = best {
+                moved_into(route, i, len, pos, &mut buffer);
+                std::mem::swap(route, &mut buffer);
                 current = e;
                 improved = true;
             } else {
@@ -257,10 +326,16 @@ fn descend(problem: &Problem, routes: &mut [Vec<IndexedStop>]) {
     }
 }
 
-/// The cheap descent of one ILS round: the touched routes, then insertion.
-fn repair(problem: &Problem, routes: &mut [Vec<IndexedStop>], touched: &[bool]) {
+/// The cheap descent of one ILS round: randomized insertion, the touched routes, then
+/// insertion into what they freed.
+fn repair(
+    problem: &Problem,
+    routes: &mut [Vec<IndexedStop>],
+    touched: &[bool],
+    rng: &mut SeededRng,
+) {
     let mut open = unserved(problem, routes);
-    insert_greedily(problem, routes, &mut open, &|_, _| true);
+    super::insertion::insert_noisily(problem, routes, &mut open, rng, REPAIR_NOISE);
     for (r, &t) in routes.iter_mut().zip(touched) {
         if t {
             descend_route(problem, r);
@@ -324,23 +399,33 @@ pub fn improve(problem: &Problem, solution: Solution, budget: Budget, seed: u64)
     let mut best = current.clone();
     let mut best_score = score(problem, &best);
     let mut current_score = best_score;
-    for _ in 0..budget.iterations {
+    let mut since_best = 0u32;
+    for it in 0..budget.iterations {
         let stops: usize = current.iter().map(Vec::len).sum();
         if stops == 0 {
             break;
         }
         let mut cand = current.clone();
-        let k = 1 + rng.index((stops / 8).clamp(1, 8));
+        let k = 1 + rng.index((stops * 3 / 10).clamp(1, MAX_REMOVED));
         let touched = perturb(problem, &mut cand, k, &mut rng);
-        repair(problem, &mut cand, &touched);
+        repair(problem, &mut cand, &touched, &mut rng);
         let s = score(problem, &cand);
-        if !better(current_score, s) {
+        let threshold = ACCEPT_THRESHOLD * (1.0 - it as f64 / budget.iterations.max(1) as f64);
+        if better(s, best_score) {
+            best = cand.clone();
+            best_score = s;
+            since_best = 0;
+        } else {
+            since_best += 1;
+        }
+        if s.0 >= best_score.0 * (1.0 - threshold) || !better(current_score, s) {
             current = cand;
             current_score = s;
-            if better(s, best_score) {
-                best = current.clone();
-                best_score = s;
-            }
+        }
+        if since_best >= RESTART_AFTER {
+            current = best.clone();
+            current_score = best_score;
+            since_best = 0;
         }
     }
     descend(problem, &mut best);

@@ -2,6 +2,7 @@
 //! the names of `sward solve --planner` to them.
 
 pub mod allocation;
+pub mod chapbilm;
 pub mod greedy;
 pub mod insertion;
 pub mod kc;
@@ -32,26 +33,20 @@ pub const PLANNERS: &[(&str, &str)] = &[
         "best-ratio insertion: objective gained per joule, fleet-wide, until nothing fits",
     ),
     (
-        "greedy+ls",
-        "greedy, then iterated local search (2-opt, or-opt, relocate, swap, re-insertion)",
-    ),
-    (
         "kc",
         "knowledge-guided scheduler: K-means partition, K(u,v) reallocation, semaphore execution; greedy route planner",
     ),
     ("kc+ls", "kc, then iterated local search"),
+    (
+        "chapbilm",
+        "CHAPBILM baseline per UAV on the KC partition: PBIL over region selection and order, maximum-residual-energy area allocation",
+    ),
 ];
 
 /// Runs the named planner.
 pub fn solve(name: &str, problem: &Problem, options: PlanOptions) -> Result<Solution, InputError> {
     match name {
         "greedy" => Ok(greedy::plan(problem, options)),
-        "greedy+ls" => Ok(local_search::improve(
-            problem,
-            greedy::plan(problem, options),
-            options.budget,
-            options.seed,
-        )),
         "kc" => Ok(kc::plan(
             problem,
             &route::GreedyRoute,
@@ -69,6 +64,7 @@ pub fn solve(name: &str, problem: &Problem, options: PlanOptions) -> Result<Solu
             options.budget,
             options.seed,
         )),
+        "chapbilm" => Ok(chapbilm::plan(problem, options.seed)),
         other => Err(InputError::Other(format!(
             "unknown planner {other:?}; known: {}",
             PLANNERS
