@@ -121,7 +121,15 @@ pub fn insert_noisily(
     rng: &mut crate::rng::SeededRng,
     noise: f64,
 ) {
-    insert_by_ratio(problem, routes, open, &|_, _| true, Some((rng, noise)));
+    // The gain's exponent is drawn too: at 2 the repair prefers big gains over cheap ones.
+    let exponent = [1.0, 1.0, 1.5, 2.0][rng.index(4)];
+    insert_by_ratio(
+        problem,
+        routes,
+        open,
+        &|_, _| true,
+        Some((rng, noise, exponent)),
+    );
 }
 
 fn insert_by_ratio(
@@ -129,7 +137,7 @@ fn insert_by_ratio(
     routes: &mut [Vec<IndexedStop>],
     open: &mut Vec<usize>,
     allowed: &dyn Fn(usize, usize) -> bool,
-    mut noise: Option<(&mut crate::rng::SeededRng, f64)>,
+    mut noise: Option<(&mut crate::rng::SeededRng, f64, f64)>,
 ) {
     let mut energy: Vec<f64> = routes
         .iter()
@@ -147,7 +155,9 @@ fn insert_by_ratio(
                     return None;
                 }
                 let mut cell = best_insertion(problem, route, energy, j, &mut scratch);
-                if let (Some(c), Some((rng, amount))) = (cell.as_mut(), noise.as_mut()) {
+                if let (Some(c), Some((rng, amount, exponent))) = (cell.as_mut(), noise.as_mut()) {
+                    let gain = problem.sites[j].weight * c.2 as f64;
+                    c.0 *= gain.max(1e-12).powf(*exponent - 1.0);
                     c.0 *= 1.0 + *amount * (2.0 * rng.unit() - 1.0);
                 }
                 cell

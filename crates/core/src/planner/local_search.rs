@@ -24,7 +24,7 @@ pub struct Budget {
 
 impl Default for Budget {
     fn default() -> Self {
-        Budget { iterations: 200 }
+        Budget { iterations: 150 }
     }
 }
 
@@ -219,21 +219,35 @@ fn pair_score(problem: &Problem, a: &[IndexedStop], b: &[IndexedStop]) -> (f64, 
 /// Moves one stop to another route, or swaps two stops between routes, when the two
 /// routes together get better (after growing the circles of the route that lost a stop).
 /// Swaps are tried with the `SWAP_NEIGHBOURS` stops nearest to the moved one.
-fn inter_route(problem: &Problem, routes: &mut [Vec<IndexedStop>]) -> bool {
+/// Only routes that serve one of a stop's nearest regions are tried as its new route.
+fn inter_route(problem: &Problem, routes: &mut [Vec<IndexedStop>], near: &Neighbours) -> bool {
     const SWAP_NEIGHBOURS: usize = 6;
     let m = routes.len();
     let mut improved = false;
     let mut scratch = Vec::new();
+    let mut route_of = vec![usize::MAX; problem.sites.len()];
     for a in 0..m {
         let mut i = 0;
         while i < routes[a].len() {
+            for (u, r) in routes.iter().enumerate() {
+                for &(s, _) in r {
+                    route_of[s] = u;
+                }
+            }
             let (site, sigma) = routes[a][i];
             let p = problem.pos(site);
             let mut moved = false;
-            for b in 0..m {
-                if b == a {
-                    continue;
-                }
+            let mut targets: Vec<usize> = near
+                .of(site)
+                .iter()
+                .map(|&j| route_of[j])
+                .filter(|&b| b != usize::MAX && b != a)
+                .collect();
+            // An idle UAV is always worth a try.
+            targets.extend((0..m).filter(|&b| routes[b].is_empty() && b != a).take(1));
+            targets.sort_unstable();
+            targets.dedup();
+            for b in targets {
                 let base = pair_score(problem, &routes[a], &routes[b]);
                 // Relocate: out of a, into b at the cheapest detour with the most circles.
                 let (pos, _) = super::insertion::cheapest_detour(problem, &routes[b], site);
@@ -310,8 +324,40 @@ fn unserved(problem: &Problem, routes: &[Vec<IndexedStop>]) -> Vec<usize> {
         .collect()
 }
 
+/// The nearest eligible regions of each region.
+pub(crate) struct Neighbours {
+    lists: Vec<Vec<usize>>,
+}
+
+impl Neighbours {
+    const SIZE: usize = 10;
+
+    pub(crate) fn new(problem: &Problem) -> Self {
+        let eligible: Vec<usize> = (0..problem.sites.len())
+            .filter(|&j| problem.sites[j].eligible)
+            .collect();
+        let lists = (0..problem.sites.len())
+            .map(|i| {
+                let p = problem.pos(i);
+                let mut others: Vec<usize> = eligible.iter().copied().filter(|&j| j != i).collect();
+                others.sort_by(|&a, &b| {
+                    p.distance(problem.pos(a))
+                        .total_cmp(&p.distance(problem.pos(b)))
+                });
+                others.truncate(Self::SIZE);
+                others
+            })
+            .collect();
+        Neighbours { lists }
+    }
+
+    fn of(&self, site: usize) -> &[usize] {
+        &self.lists[site]
+    }
+}
+
 /// The full descent over the fleet: every route, insertion, inter-route moves.
-fn descend(problem: &Problem, routes: &mut [Vec<IndexedStop>]) {
+fn descend(problem: &Problem, routes: &mut [Vec<IndexedStop>], near: &Neighbours) {
     for _ in 0..5 {
         let before = score(problem, routes);
         for r in routes.iter_mut() {
@@ -319,15 +365,15 @@ fn descend(problem: &Problem, routes: &mut [Vec<IndexedStop>]) {
         }
         let mut open = unserved(problem, routes);
         insert_greedily(problem, routes, &mut open, &|_, _| true);
-        inter_route(problem, routes);
+        inter_route(problem, routes, near);
         if !better(score(problem, routes), before) {
             break;
         }
     }
 }
 
-/// The cheap descent of one ILS round: randomized insertion, the touched routes, then
-/// insertion into what they freed.
+/// The cheap descent of one ILS round: randomized insertion, the changed routes, then
+/// insertion into what they freed (only when the descent shortened a route).
 fn repair(
     problem: &Problem,
     routes: &mut [Vec<IndexedStop>],
@@ -335,13 +381,20 @@ fn repair(
     rng: &mut SeededRng,
 ) {
     let mut open = unserved(problem, routes);
+    let before: Vec<usize> = routes.iter().map(Vec::len).collect();
     super::insertion::insert_noisily(problem, routes, &mut open, rng, REPAIR_NOISE);
-    for (r, &t) in routes.iter_mut().zip(touched) {
-        if t {
+    let mut freed = false;
+    for ((r, &t), &n) in routes.iter_mut().zip(touched).zip(&before) {
+        // Routes that lost stops, and routes that took new ones, are re-ordered.
+        if t || r.len() != n {
+            let before = energy(problem, r);
             descend_route(problem, r);
+            freed |= energy(problem, r) < before * (1.0 - EPS);
         }
     }
-    insert_greedily(problem, routes, &mut open, &|_, _| true);
+    if freed {
+        insert_greedily(problem, routes, &mut open, &|_, _| true);
+    }
 }
 
 /// Removes a random stop and the `k - 1` stops nearest to it (ILS perturbation);
@@ -394,8 +447,9 @@ fn reallocate(problem: &Problem, routes: &mut [Vec<IndexedStop>]) {
 /// Improves `solution` within `budget`; the result is feasible and no worse.
 pub fn improve(problem: &Problem, solution: Solution, budget: Budget, seed: u64) -> Solution {
     let mut rng = SeededRng::new(seed ^ 0x5eed_10ca_15ea_4c11);
+    let near = Neighbours::new(problem);
     let mut current = solution;
-    descend(problem, &mut current);
+    descend(problem, &mut current, &near);
     let mut best = current.clone();
     let mut best_score = score(problem, &best);
     let mut current_score = best_score;
@@ -428,7 +482,7 @@ pub fn improve(problem: &Problem, solution: Solution, budget: Budget, seed: u64)
             since_best = 0;
         }
     }
-    descend(problem, &mut best);
+    descend(problem, &mut best, &near);
     reallocate(problem, &mut best);
     let mut open = unserved(problem, &best);
     insert_greedily(problem, &mut best, &mut open, &|_, _| true);
