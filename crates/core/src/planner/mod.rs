@@ -33,13 +33,16 @@ pub const PLANNERS: &[(&str, &str)] = &[
         "best-ratio insertion: objective gained per joule, fleet-wide, until nothing fits",
     ),
     (
+        "chapbilm",
+        "CHAPBILM baseline per UAV on the KC partition: PBIL over region selection and order, maximum-residual-energy area allocation",
+    ),
+    (
         "kc",
         "knowledge-guided scheduler: K-means partition, K(u,v) reallocation, semaphore execution; greedy route planner",
     ),
-    ("kc+ls", "kc, then iterated local search"),
     (
-        "chapbilm",
-        "CHAPBILM baseline per UAV on the KC partition: PBIL over region selection and order, maximum-residual-energy area allocation",
+        "kc+ls",
+        "kc, then iterated local search (2-opt, or-opt, relocate, swap, re-insertion, exact re-allocation)",
     ),
 ];
 
