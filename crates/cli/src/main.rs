@@ -1,6 +1,7 @@
 //! `sward`: the command line of FORMATS.md. Every failure ends in one line on standard
 //! error and a non-zero exit, never a panic or a backtrace.
 
+mod bench;
 mod calibrate;
 mod io;
 
@@ -97,6 +98,8 @@ enum Command {
     Planners,
     /// Measure the calibration criteria of MODEL.md over the paper grid.
     Calibrate(calibrate::Args),
+    /// The paper's tables: planners side by side over the scenario grid (and TOP files).
+    Bench(bench::Args),
 }
 
 fn parse_pair(s: &str) -> Result<(f64, f64), String> {
@@ -304,6 +307,7 @@ fn run(command: Command) -> Result<ExitCode> {
             write_text("-", &text)?;
         }
         Command::Calibrate(args) => calibrate::run(args)?,
+        Command::Bench(args) => bench::run(args)?,
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -1,0 +1,172 @@
+//! `sward bench` end to end: a tiny run's JSON has the documented shape and its gaps have
+//! the signs they must have; bad flags are refused in one line.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+fn sward(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_sward"))
+        .args(args)
+        .output()
+        .expect("sward runs")
+}
+
+fn temp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("sward-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir.join(name)
+}
+
+fn num(v: &Value, key: &str) -> f64 {
+    v[key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key} is not a number in {v}"))
+}
+
+fn arr<'a>(v: &'a Value, key: &str) -> &'a Vec<Value> {
+    v[key]
+        .as_array()
+        .unwrap_or_else(|| panic!("{key} is not an array in {v}"))
+}
+
+#[test]
+fn tiny_bench_json_has_its_shape_and_sound_gaps() {
+    let json = temp("tiny.json");
+    let json_path = json.to_string_lossy().into_owned();
+    let out = sward(&[
+        "bench",
+        "--instances",
+        "1",
+        "--regions",
+        "60",
+        "--uavs",
+        "4",
+        "--planners",
+        "greedy,kc",
+        "--threads",
+        "2",
+        "--json",
+        &json_path,
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    // The Markdown still goes to standard output, with the command line at the top.
+    let md = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        md.contains("sward bench --instances 1 --regions 60"),
+        "{md}"
+    );
+    assert!(md.contains("| U4-R60-wmix |"), "{md}");
+    assert!(md.contains("**"), "the best objective is marked: {md}");
+
+    let text = std::fs::read_to_string(&json).expect("the JSON is written");
+    let v: Value = serde_json::from_str(&text).expect("valid JSON");
+    assert_eq!(v["format"], "sward-bench/1");
+    assert!(v["command"]
+        .as_str()
+        .is_some_and(|c| c.starts_with("sward bench")));
+    assert_eq!(v["machine"]["threads"], 2);
+    assert_eq!(
+        v["settings"]["planners"],
+        serde_json::json!(["greedy", "kc"])
+    );
+
+    let configs = arr(&v, "configurations");
+    assert_eq!(configs.len(), 1);
+    let c = &configs[0];
+    assert_eq!(c["name"], "U4-R60-wmix");
+    assert_eq!(c["uavs"], 4);
+    assert_eq!(c["regions"], 60);
+    assert!(c["workload"].is_null());
+    let planners = arr(c, "planners");
+    assert_eq!(planners.len(), 2);
+    let names: Vec<&str> = planners
+        .iter()
+        .map(|p| p["planner"].as_str().expect("planner name"))
+        .collect();
+    assert_eq!(names, ["greedy", "kc"]);
+    let best = planners
+        .iter()
+        .map(|p| num(p, "objective"))
+        .fold(f64::NEG_INFINITY, f64::max);
+    let bound = num(c, "bound_mean");
+    for p in planners {
+        let obj = num(p, "objective");
+        assert!(obj > 0.0, "{p}");
+        assert!(num(p, "circles") >= 1.0, "{p}");
+        assert!(num(p, "time_ms") >= 0.0, "{p}");
+        assert!(num(p, "gap_best_pct") >= 0.0, "{p}");
+        assert!(num(p, "gap_bound_pct") >= -1e-6, "{p}");
+        assert!(obj <= bound * (1.0 + 1e-9), "{p} over the bound {bound}");
+        let e = num(p, "energy_efficiency");
+        assert!((0.0..=1.0).contains(&e), "{p}");
+        assert!(num(p, "length_m") > 0.0, "{p}");
+        // The paper's gap: relative to the best mean objective of the configuration.
+        let expected = (best - obj) / best * 100.0;
+        assert!((num(p, "gap_best_pct") - expected).abs() < 1e-9, "{p}");
+        assert_eq!(
+            p["best"].as_bool(),
+            Some(obj >= best - 1e-9 * best.max(1.0)),
+            "{p}"
+        );
+    }
+    assert!(
+        planners.iter().any(|p| num(p, "gap_best_pct") == 0.0),
+        "the best planner has gap 0"
+    );
+
+    let instances = arr(c, "instances");
+    assert_eq!(instances.len(), 1);
+    let inst = &instances[0];
+    assert_eq!(inst["seed"], 1);
+    assert_eq!(inst["name"], "U4-R60-wmix-s1");
+    let runs = arr(inst, "runs");
+    assert_eq!(runs.len(), 2);
+    for r in runs {
+        assert!(num(r, "gap_bound_pct") >= -1e-6, "{r}");
+        assert!(
+            num(r, "objective") <= num(inst, "bound") * (1.0 + 1e-9),
+            "{r}"
+        );
+    }
+
+    let summary = arr(&v, "summary");
+    assert_eq!(summary.len(), 2);
+    let wins: u64 = summary
+        .iter()
+        .map(|s| s["best_in"].as_u64().expect("best_in"))
+        .sum();
+    assert!(wins >= 1, "some planner is best in the configuration");
+    for s in summary {
+        assert!(num(s, "gap_best_pct") >= 0.0, "{s}");
+        assert!(num(s, "gap_bound_pct") >= -1e-6, "{s}");
+    }
+    assert!(v["top"].is_null());
+    let _ = std::fs::remove_file(&json);
+}
+
+#[test]
+fn bench_refuses_bad_flags_in_one_line() {
+    let missing = temp("no-such-dir");
+    let missing = missing.to_string_lossy().into_owned();
+    for (args, needle) in [
+        (vec!["--planners", "greedy,nope"], "unknown planner"),
+        (vec!["--regions", "0"], "--regions"),
+        (vec!["--uavs", "4,x"], "--uavs"),
+        (vec!["--workloads", "12"], "--workloads"),
+        (vec!["--top", missing.as_str()], "--top"),
+    ] {
+        let mut all = vec!["bench"];
+        all.extend(args.iter().copied());
+        let out = sward(&all);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        let lines: Vec<&str> = err.lines().collect();
+        assert_eq!(lines.len(), 1, "{args:?}: expected one line, got {err:?}");
+        assert!(lines[0].starts_with("sward: error: "), "{err}");
+        assert!(err.contains(needle), "{err:?} lacks {needle:?}");
+        assert!(out.stdout.is_empty(), "{args:?} printed a report");
+    }
+}
