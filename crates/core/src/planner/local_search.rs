@@ -39,6 +39,8 @@ const REPAIR_NOISE: f64 = 0.3;
 const ACCEPT_THRESHOLD: f64 = 0.02;
 /// At most this many stops are removed by one perturbation.
 const MAX_REMOVED: usize = 10;
+/// Share of perturbations that empty a whole route instead of removing nearby stops.
+const ROUTE_REMOVAL: f64 = 0.1;
 /// Rounds without a new best after which the search restarts from the best.
 const RESTART_AFTER: u32 = 60;
 
@@ -415,6 +417,12 @@ fn perturb(
         return touched;
     }
     let (u0, i0) = all[rng.index(all.len())];
+    if rng.unit() < ROUTE_REMOVAL {
+        // Now and then the whole route is rebuilt: a bigger jump between basins.
+        routes[u0].clear();
+        touched[u0] = true;
+        return touched;
+    }
     let centre = problem.pos(routes[u0][i0].0);
     let mut by_distance = all;
     by_distance.sort_by(|&(ua, ia), &(ub, ib)| {
