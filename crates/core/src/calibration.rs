@@ -24,7 +24,7 @@ pub struct FleetRule {
 /// The calibrated rule.
 pub const FLEET_RULE: FleetRule = FleetRule {
     share: 0.55,
-    hopper_margin: 1.25,
+    hopper_margin: 1.3,
     route_factor: 1.0,
 };
 
