@@ -19,7 +19,10 @@ fn best_route(problem: &Problem, sites: &[usize], mask: u32, memo: &mut [Option<
             best = best.max(best_route(problem, sites, mask & !(1 << k), memo));
         }
     }
-    let mut items: Vec<usize> = (0..sites.len()).filter(|&k| mask & (1 << k) != 0).map(|k| sites[k]).collect();
+    let mut items: Vec<usize> = (0..sites.len())
+        .filter(|&k| mask & (1 << k) != 0)
+        .map(|k| sites[k])
+        .collect();
     // Heap's algorithm over the permutations of `items`.
     let n = items.len();
     let mut c = vec![0usize; n];
@@ -52,19 +55,32 @@ fn exact(problem: &Problem) -> f64 {
     match problem.uavs {
         1 => best_route(problem, &sites, full, &mut memo),
         2 => (0..=full)
-            .map(|s| best_route(problem, &sites, s, &mut memo) + best_route(problem, &sites, full & !s, &mut memo))
+            .map(|s| {
+                best_route(problem, &sites, s, &mut memo)
+                    + best_route(problem, &sites, full & !s, &mut memo)
+            })
             .fold(0.0, f64::max),
         m => panic!("the exact solver handles 1 or 2 UAVs, not {m}"),
     }
 }
 
-fn instance(uavs: usize, regions: &[(f64, f64, f64, u32)], energy_j: f64, payload_kg: f64, landing: Option<Point>) -> Instance {
+fn instance(
+    uavs: usize,
+    regions: &[(f64, f64, f64, u32)],
+    energy_j: f64,
+    payload_kg: f64,
+    landing: Option<Point>,
+) -> Instance {
     Instance {
         format: "sward-instance/1".into(),
         name: "bound".into(),
         origin: None,
         landing,
-        fleet: Fleet { uavs, energy_j, payload_kg },
+        fleet: Fleet {
+            uavs,
+            energy_j,
+            payload_kg,
+        },
         physics: Physics::default(),
         regions: regions
             .iter()
@@ -122,5 +138,8 @@ fn bound_holds_on_eight_regions_and_two_uavs() {
     let opt = exact(&problem);
     assert!(opt > 0.0);
     assert!(b >= opt * (1.0 - 1e-9), "bound {b} below the optimum {opt}");
-    eprintln!("8 regions, 2 UAVs: optimum {opt:.4}, bound {b:.4}, gap {:.1} %", 100.0 * (b - opt) / b);
+    eprintln!(
+        "8 regions, 2 UAVs: optimum {opt:.4}, bound {b:.4}, gap {:.1} %",
+        100.0 * (b - opt) / b
+    );
 }

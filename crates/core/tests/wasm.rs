@@ -61,3 +61,21 @@ fn instance_round_trips_through_json() {
         .instance;
     assert_eq!(back, inst);
 }
+
+#[wasm_bindgen_test]
+fn every_planner_plans_feasibly_in_the_browser() {
+    let inst = Scenario {
+        uavs: 4,
+        regions: 60,
+    }
+    .generate(Some(20), 7);
+    let problem = Problem::new(&inst);
+    for (name, _) in planner::PLANNERS {
+        let solution =
+            planner::solve(name, &problem, PlanOptions::default()).expect("known planner");
+        let plan = planner::to_plan(&problem, name, &solution, 0.0);
+        let e = evaluate(&inst, &plan);
+        assert!(e.feasible, "{name}: {:?}", e.violations);
+        assert!(e.metrics.objective > 0.0, "{name} planned nothing");
+    }
+}
