@@ -80,6 +80,9 @@ pub fn most_circles_at(
     Some((lo, lo_energy))
 }
 
+/// A cached insertion: (score, position, circles, new energy).
+type Candidate = (f64, usize, u32, f64);
+
 /// The best insertion of site `j` into a route of energy `energy`: (score, position,
 /// circles, new energy), or `None` when not even one circle fits.
 fn best_insertion(
@@ -88,7 +91,7 @@ fn best_insertion(
     energy: f64,
     j: usize,
     scratch: &mut Vec<IndexedStop>,
-) -> Option<(f64, usize, u32, f64)> {
+) -> Option<Candidate> {
     let site = &problem.sites[j];
     let (pos, detour) = cheapest_detour(problem, route, j);
     // A lower bound on the added energy: the detour flown empty and one circle.
@@ -148,7 +151,7 @@ fn insert_by_ratio(
                     route: &[IndexedStop],
                     energy: f64,
                     open: &[usize]|
-     -> Vec<Option<(f64, usize, u32, f64)>> {
+     -> Vec<Option<Candidate>> {
         open.iter()
             .map(|&j| {
                 if !allowed(u, j) {
@@ -164,7 +167,7 @@ fn insert_by_ratio(
             })
             .collect()
     };
-    let mut table: Vec<Vec<Option<(f64, usize, u32, f64)>>> = routes
+    let mut table: Vec<Vec<Option<Candidate>>> = routes
         .iter()
         .enumerate()
         .map(|(u, r)| scan(u, r, energy[u], open))
