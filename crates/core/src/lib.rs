@@ -7,6 +7,7 @@
 pub mod bound;
 pub mod calibration;
 pub mod energy;
+pub mod env;
 pub mod error;
 pub mod eval;
 pub mod geo;

@@ -147,26 +147,25 @@ fn insert_by_ratio(
         .map(|r| problem.route_cost(r).energy_j)
         .collect();
     let mut scratch: Vec<IndexedStop> = Vec::new();
-    let mut scan = |u: usize,
-                    route: &[IndexedStop],
-                    energy: f64,
-                    open: &[usize]|
-     -> Vec<Option<Candidate>> {
-        open.iter()
-            .map(|&j| {
-                if !allowed(u, j) {
-                    return None;
-                }
-                let mut cell = best_insertion(problem, route, energy, j, &mut scratch);
-                if let (Some(c), Some((rng, amount, exponent))) = (cell.as_mut(), noise.as_mut()) {
-                    let gain = problem.sites[j].weight * c.2 as f64;
-                    c.0 *= gain.max(1e-12).powf(*exponent - 1.0);
-                    c.0 *= 1.0 + *amount * (2.0 * rng.unit() - 1.0);
-                }
-                cell
-            })
-            .collect()
-    };
+    let mut scan =
+        |u: usize, route: &[IndexedStop], energy: f64, open: &[usize]| -> Vec<Option<Candidate>> {
+            open.iter()
+                .map(|&j| {
+                    if !allowed(u, j) {
+                        return None;
+                    }
+                    let mut cell = best_insertion(problem, route, energy, j, &mut scratch);
+                    if let (Some(c), Some((rng, amount, exponent))) =
+                        (cell.as_mut(), noise.as_mut())
+                    {
+                        let gain = problem.sites[j].weight * c.2 as f64;
+                        c.0 *= gain.max(1e-12).powf(*exponent - 1.0);
+                        c.0 *= 1.0 + *amount * (2.0 * rng.unit() - 1.0);
+                    }
+                    cell
+                })
+                .collect()
+        };
     let mut table: Vec<Vec<Option<Candidate>>> = routes
         .iter()
         .enumerate()
