@@ -54,6 +54,9 @@ pub struct Args {
     /// Local-search budget (iterations) of the +ls planners [default: the planners' own].
     #[arg(long)]
     iterations: Option<u32>,
+    /// Independent starts of the +ls planners, best kept [default: the planners' own, 1].
+    #[arg(long)]
+    restarts: Option<u32>,
     /// Worker threads [default: the available parallelism].
     #[arg(long)]
     threads: Option<usize>,
@@ -181,6 +184,7 @@ struct Setup {
     workloads: Option<Vec<u32>>,
     instances: u64,
     iterations: u32,
+    restarts: u32,
     grid: bool,
 }
 
@@ -259,7 +263,14 @@ pub fn run(args: Args) -> Result<()> {
     let iterations = args
         .iterations
         .unwrap_or(PlanOptions::default().budget.iterations);
-    let budget = Budget { iterations };
+    let restarts = args
+        .restarts
+        .unwrap_or(PlanOptions::default().budget.restarts)
+        .max(1);
+    let budget = Budget {
+        iterations,
+        restarts,
+    };
 
     let grid_runs = configs.len() as u64 * args.instances * planners.len() as u64;
     let top_runs = top_files
@@ -351,6 +362,7 @@ pub fn run(args: Args) -> Result<()> {
         workloads,
         instances: args.instances,
         iterations,
+        restarts,
         grid,
     };
     if let Some(path) = json_out {
@@ -885,8 +897,8 @@ fn markdown(
     }
     let _ = writeln!(
         md,
-        "{planners_line}; local-search budget {} iterations",
-        setup.iterations
+        "{planners_line}; local-search budget {} iterations, {} start(s) kept best of",
+        setup.iterations, setup.restarts
     );
     if setup.grid {
         let _ = writeln!(
@@ -1158,6 +1170,7 @@ fn to_json(
             "workloads": setup.workloads,
             "instances": setup.instances,
             "iterations": setup.iterations,
+            "restarts": setup.restarts,
             "grid": setup.grid,
         },
         "configurations": configurations,

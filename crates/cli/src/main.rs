@@ -59,6 +59,12 @@ enum Command {
         planner: String,
         #[arg(long, default_value_t = 0)]
         seed: u64,
+        /// Local-search rounds of the +ls planners [default: 150].
+        #[arg(long)]
+        iterations: Option<u32>,
+        /// Independent starts of the +ls planners, the best kept [default: 1].
+        #[arg(long)]
+        restarts: Option<u32>,
         #[arg(short, long, default_value = "-")]
         output: String,
     },
@@ -191,19 +197,24 @@ fn run(command: Command) -> Result<ExitCode> {
             instance,
             planner: name,
             seed,
+            iterations,
+            restarts,
             output,
         } => {
             let instance = read_instance(&instance)?;
             let problem = Problem::new(&instance);
+            let mut options = PlanOptions {
+                seed,
+                ..PlanOptions::default()
+            };
+            if let Some(n) = iterations {
+                options.budget.iterations = n;
+            }
+            if let Some(r) = restarts {
+                options.budget.restarts = r.max(1);
+            }
             let start = Instant::now();
-            let solution = planner::solve(
-                &name,
-                &problem,
-                PlanOptions {
-                    seed,
-                    ..PlanOptions::default()
-                },
-            )?;
+            let solution = planner::solve(&name, &problem, options)?;
             let ms = start.elapsed().as_secs_f64() * 1e3;
             let plan = planner::to_plan(&problem, &name, &solution, ms);
             let evaluation = evaluate(&instance, &plan);

@@ -314,3 +314,42 @@ fn missing_physics_is_filled_and_noted() {
         stderr(&o)
     );
 }
+
+/// The local-search budget flags reach the planner: more starts never do worse.
+#[test]
+fn solve_takes_a_search_budget() {
+    let one = sward(
+        &[
+            "solve",
+            &data("small.sward.json"),
+            "--planner",
+            "kc+ls",
+            "--iterations",
+            "5",
+        ],
+        None,
+    );
+    let four = sward(
+        &[
+            "solve",
+            &data("small.sward.json"),
+            "--planner",
+            "kc+ls",
+            "--iterations",
+            "5",
+            "--restarts",
+            "4",
+        ],
+        None,
+    );
+    assert!(
+        one.status.success() && four.status.success(),
+        "{}",
+        stderr(&four)
+    );
+    let objective = |o: &Output| -> f64 {
+        let v: serde_json::Value = serde_json::from_str(&stdout(o)).expect("plan");
+        v["metrics"]["objective"].as_f64().expect("objective")
+    };
+    assert!(objective(&four) >= objective(&one));
+}

@@ -67,6 +67,7 @@ proptest! {
             env.step(Action { node, level: env.config().amount_levels - 1 }).expect("allowed");
         }
         let mask = env.node_mask();
+        #[allow(clippy::needless_range_loop)]
         for node in 1..mask.len() {
             let site = env.candidates()[node - 1];
             if env.route().iter().any(|&(s, _)| s == site) { continue; }

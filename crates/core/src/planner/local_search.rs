@@ -20,11 +20,18 @@ use crate::rng::SeededRng;
 pub struct Budget {
     /// Perturb-repair-descend rounds of the iterated local search.
     pub iterations: u32,
+    /// Independent starts (each from its own seed) of planners built on the search; the
+    /// best plan is kept. The search's result varies a lot with its start on small,
+    /// tight instances such as the team-orienteering ones.
+    pub restarts: u32,
 }
 
 impl Default for Budget {
     fn default() -> Self {
-        Budget { iterations: 150 }
+        Budget {
+            iterations: 150,
+            restarts: 1,
+        }
     }
 }
 

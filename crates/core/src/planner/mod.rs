@@ -56,17 +56,14 @@ pub fn solve(name: &str, problem: &Problem, options: PlanOptions) -> Result<Solu
             &kc::KcParams::default(),
             options.seed,
         )),
-        "kc+ls" => Ok(local_search::improve(
-            problem,
-            kc::plan(
+        "kc+ls" => Ok(best_of_restarts(problem, options, |seed| {
+            local_search::improve(
                 problem,
-                &route::GreedyRoute,
-                &kc::KcParams::default(),
-                options.seed,
-            ),
-            options.budget,
-            options.seed,
-        )),
+                kc::plan(problem, &route::GreedyRoute, &kc::KcParams::default(), seed),
+                options.budget,
+                seed,
+            )
+        })),
         "chapbilm" => Ok(chapbilm::plan(problem, options.seed)),
         other => Err(InputError::Other(format!(
             "unknown planner {other:?}; known: {}",
@@ -77,6 +74,27 @@ pub fn solve(name: &str, problem: &Problem, options: PlanOptions) -> Result<Solu
                 .join(", ")
         ))),
     }
+}
+
+/// Runs `plan` once per restart of the budget (seeds `seed`, `seed + 1`, ...) and keeps the
+/// plan of highest objective (the first of equals).
+fn best_of_restarts(
+    problem: &Problem,
+    options: PlanOptions,
+    plan: impl Fn(u64) -> Solution,
+) -> Solution {
+    let objective = |s: &Solution| -> f64 { s.iter().map(|r| problem.route_objective(r)).sum() };
+    let mut best = plan(options.seed);
+    let mut best_objective = objective(&best);
+    for r in 1..options.budget.restarts.max(1) {
+        let candidate = plan(options.seed.wrapping_add(r as u64));
+        let o = objective(&candidate);
+        if o > best_objective {
+            best = candidate;
+            best_objective = o;
+        }
+    }
+    best
 }
 
 /// Turns a solution into a `sward-plan/1` with its metrics.
