@@ -2,9 +2,12 @@
 //! of circles (including skipping stops) on small routes.
 #![cfg(not(target_arch = "wasm32"))]
 
+mod common;
+
+use common::instance;
 use proptest::prelude::*;
 use sward_core::planner::allocation::{allocate, Skips};
-use sward_core::{Fleet, Instance, Physics, Problem, Region};
+use sward_core::Problem;
 
 /// The best objective over every choice of circles; with `skips` a stop may get none,
 /// else every stop gets at least one (or the route is empty).
@@ -39,34 +42,6 @@ fn exhaustive(problem: &Problem, order: &[usize], skips: bool) -> f64 {
     }
 }
 
-fn instance(regions: Vec<(f64, f64, f64, u32)>, energy_j: f64, payload_kg: f64) -> Instance {
-    Instance {
-        format: "sward-instance/1".into(),
-        name: "alloc".into(),
-        origin: None,
-        landing: None,
-        fleet: Fleet {
-            uavs: 1,
-            energy_j,
-            payload_kg,
-        },
-        physics: Physics::default(),
-        regions: regions
-            .into_iter()
-            .enumerate()
-            .map(|(i, (x, y, degradation, circles))| Region {
-                id: format!("r{i}"),
-                x,
-                y,
-                degradation,
-                circles,
-                priority: None,
-                polygon: None,
-            })
-            .collect(),
-    }
-}
-
 proptest! {
     #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
 
@@ -77,7 +52,7 @@ proptest! {
         energy_j in 1.0e5..1.5e6f64,
         payload_kg in 0.2..8.0f64,
     ) {
-        let inst = instance(regions, energy_j, payload_kg);
+        let inst = instance(1, &regions, energy_j, payload_kg, None);
         let problem = Problem::new(&inst);
         let order: Vec<usize> = (0..inst.regions.len()).collect();
         for (skips, allowed) in [(Skips::Allowed, true), (Skips::Never, false)] {
@@ -96,7 +71,13 @@ proptest! {
 /// With a generous battery and hopper every circle is allocated.
 #[test]
 fn everything_fits_when_nothing_binds() {
-    let inst = instance(vec![(10.0, 0.0, 0.5, 5), (20.0, 0.0, 0.6, 7)], 1e9, 1e3);
+    let inst = instance(
+        1,
+        &[(10.0, 0.0, 0.5, 5), (20.0, 0.0, 0.6, 7)],
+        1e9,
+        1e3,
+        None,
+    );
     let problem = Problem::new(&inst);
     let a = allocate(&problem, &[0, 1], None, Skips::Allowed);
     assert_eq!(a.stops, vec![(0, 5), (1, 7)]);
@@ -106,7 +87,13 @@ fn everything_fits_when_nothing_binds() {
 #[test]
 fn payload_binds_on_the_better_region() {
     // q(0.3) = 0.15 * 1.3^1.5 = 0.2223 kg, weight 1.0; q(0.8) = 0.3622 kg, weight 1.5.
-    let inst = instance(vec![(10.0, 0.0, 0.3, 10), (20.0, 0.0, 0.8, 10)], 1e9, 1.0);
+    let inst = instance(
+        1,
+        &[(10.0, 0.0, 0.3, 10), (20.0, 0.0, 0.8, 10)],
+        1e9,
+        1.0,
+        None,
+    );
     let problem = Problem::new(&inst);
     let a = allocate(&problem, &[0, 1], None, Skips::Allowed);
     let load: f64 = a

@@ -2,10 +2,13 @@
 //! two UAVs, every visiting order, the exact area allocation), and against every planner.
 #![cfg(not(target_arch = "wasm32"))]
 
+mod common;
+
+use common::instance;
 use proptest::prelude::*;
 use sward_core::bound::upper_bound;
 use sward_core::planner::allocation::{allocate, Skips};
-use sward_core::{Fleet, Instance, Physics, Point, Problem, Region};
+use sward_core::{Point, Problem};
 
 /// The best objective of one UAV over the regions of `mask`: every order of every subset
 /// (the orders of `mask` itself with a circle at every stop, and the subsets by recursion).
@@ -61,40 +64,6 @@ fn exact(problem: &Problem) -> f64 {
             })
             .fold(0.0, f64::max),
         m => panic!("the exact solver handles 1 or 2 UAVs, not {m}"),
-    }
-}
-
-fn instance(
-    uavs: usize,
-    regions: &[(f64, f64, f64, u32)],
-    energy_j: f64,
-    payload_kg: f64,
-    landing: Option<Point>,
-) -> Instance {
-    Instance {
-        format: "sward-instance/1".into(),
-        name: "bound".into(),
-        origin: None,
-        landing,
-        fleet: Fleet {
-            uavs,
-            energy_j,
-            payload_kg,
-        },
-        physics: Physics::default(),
-        regions: regions
-            .iter()
-            .enumerate()
-            .map(|(i, &(x, y, degradation, circles))| Region {
-                id: format!("r{i}"),
-                x,
-                y,
-                degradation,
-                circles,
-                priority: None,
-                polygon: None,
-            })
-            .collect(),
     }
 }
 
