@@ -23,6 +23,7 @@ fn tangent_plane_matches_geodesic_to_a_decimetre_over_10_km() {
             }
         }
     }
+    eprintln!("worst distance to the geodesic reference: {worst:.4} m");
     assert!(
         worst < 0.1,
         "worst distance to the geodesic reference {worst} m"
