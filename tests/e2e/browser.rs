@@ -334,6 +334,48 @@ fn plan_and_export_in_headless_chromium() -> Result<()> {
         std::thread::sleep(Duration::from_millis(50));
     }
     assert_eq!(text.len(), expected, "downloaded bytes");
+    let exported = text.clone();
+    // Every planner of `sward solve` is reachable from the page's planner choice.
+    let planners = browser.script(
+        "return Array.from(document.querySelectorAll('#planner option')).map(o => o.value)",
+    )?;
+    let planners: Vec<String> = serde_json::from_value(planners)?;
+    for (name, _) in sward_core::planner::PLANNERS {
+        assert!(
+            planners.iter().any(|p| p == name),
+            "{name} is not in the page's planner list {planners:?}"
+        );
+    }
+    let mut objectives = Vec::new();
+    for name in &planners {
+        browser.script(&format!(
+            "const s = document.getElementById('planner'); s.value = {name:?}; s.dispatchEvent(new Event('change', {{bubbles: true}}));"
+        ))?;
+        browser.click(&plan_button)?;
+        let deadline = Instant::now() + Duration::from_secs(60);
+        loop {
+            let status = browser.script("return document.getElementById('status').innerText")?;
+            if status
+                .as_str()
+                .is_some_and(|t| t.contains(&format!("Planned with {name} ")))
+            {
+                break;
+            }
+            if Instant::now() > deadline {
+                bail!("planning with {name} did not finish: status {status}");
+            }
+            std::thread::sleep(Duration::from_millis(100));
+        }
+        let objective = browser.find("#metric-objective")?;
+        let v: f64 = browser
+            .attribute(&objective, "data-value")?
+            .unwrap_or_default()
+            .parse()?;
+        assert!(v > 0.0, "{name}: objective {v}");
+        objectives.push((name.clone(), v));
+    }
+    eprintln!("e2e: objectives in the page: {objectives:?}");
+    let text = exported;
     let summary =
         sward_tests::check_geojson(&text).map_err(|e| anyhow!("exported GeoJSON: {e}"))?;
     assert_eq!(summary.routes, routes, "one LineString per drawn route");

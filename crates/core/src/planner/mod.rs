@@ -42,7 +42,7 @@ pub const PLANNERS: &[(&str, &str)] = &[
     ),
     (
         "kc+ls",
-        "kc, then iterated local search (2-opt, or-opt, relocate, swap, re-insertion, exact re-allocation)",
+        "kc (or greedy where better), then iterated local search: 2-opt, or-opt, relocate, swap, re-insertion, exact re-allocation",
     ),
 ];
 
@@ -57,12 +57,16 @@ pub fn solve(name: &str, problem: &Problem, options: PlanOptions) -> Result<Solu
             options.seed,
         )),
         "kc+ls" => Ok(best_of_restarts(problem, options, |seed| {
-            local_search::improve(
-                problem,
-                kc::plan(problem, &route::GreedyRoute, &kc::KcParams::default(), seed),
-                options.budget,
-                seed,
-            )
+            // The search starts from the KC schedule, or from the fleet-wide greedy plan
+            // where that is better (KC's partition can misfit, e.g. with a far landing site).
+            let scheduled = kc::plan(problem, &route::GreedyRoute, &kc::KcParams::default(), seed);
+            let greedy = greedy::plan(problem, options);
+            let start = if objective(problem, &greedy) > objective(problem, &scheduled) {
+                greedy
+            } else {
+                scheduled
+            };
+            local_search::improve(problem, start, options.budget, seed)
         })),
         "chapbilm" => Ok(chapbilm::plan(problem, options.seed)),
         other => Err(InputError::Other(format!(
@@ -74,6 +78,11 @@ pub fn solve(name: &str, problem: &Problem, options: PlanOptions) -> Result<Solu
                 .join(", ")
         ))),
     }
+}
+
+/// The objective of a solution.
+fn objective(problem: &Problem, solution: &Solution) -> f64 {
+    solution.iter().map(|r| problem.route_objective(r)).sum()
 }
 
 /// Runs `plan` once per restart of the budget (seeds `seed`, `seed + 1`, ...) and keeps the
