@@ -1,7 +1,8 @@
 //! Installs what the build and the tests need when it is missing, from the registries
 //! this machine reaches: rustup's wasm32 target, Trunk 0.21.14 (`--locked`: later
 //! versions need a newer rustc), wasm-bindgen-cli at exactly Cargo.lock's wasm-bindgen
-//! version (Trunk and the test runner refuse any other), and Debian's Chromium.
+//! version (Trunk and the test runner refuse any other), Debian's Chromium, and PyPI's
+//! `onnx` package (its checker tests the exported policy files).
 
 use std::path::PathBuf;
 use std::process::{Command, Stdio};
@@ -91,6 +92,9 @@ pub fn tools(browser: bool) -> Result<()> {
             "--force",
         ]))?;
     }
+    if browser {
+        python_onnx()?;
+    }
     if browser
         && !(std::path::Path::new(CHROMIUM).exists() && std::path::Path::new(CHROMEDRIVER).exists())
     {
@@ -109,6 +113,28 @@ pub fn tools(browser: bool) -> Result<()> {
         };
         apt(&["update", "-qq"])?;
         apt(&["install", "-y", "-qq", "chromium", "chromium-driver"])?;
+    }
+    Ok(())
+}
+
+/// The `onnx` package from PyPI, for the test that runs its checker on exported files;
+/// nothing to do where there is no Python (that test then skips, saying so).
+fn python_onnx() -> Result<()> {
+    let Some(python) = ["python3", "python"].into_iter().find(|p| {
+        Command::new(p)
+            .arg("--version")
+            .output()
+            .is_ok_and(|o| o.status.success())
+    }) else {
+        return Ok(());
+    };
+    let has_onnx = Command::new(python)
+        .args(["-c", "import onnx"])
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success());
+    if !has_onnx {
+        run(Command::new(python).args(["-m", "pip", "install", "--quiet", "onnx"]))?;
     }
     Ok(())
 }
