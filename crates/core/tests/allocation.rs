@@ -6,7 +6,7 @@ mod common;
 
 use common::instance;
 use proptest::prelude::*;
-use sward_core::planner::allocation::{allocate, Skips};
+use sward_core::planner::allocation::{allocate, allocate_beating, Skips, STATE_CAP};
 use sward_core::Problem;
 
 /// The best objective over every choice of circles; with `skips` a stop may get none,
@@ -64,6 +64,12 @@ proptest! {
             }
             let best = exhaustive(&problem, &order, allowed);
             prop_assert!((a.objective - best).abs() <= 1e-9 * best.max(1.0), "{:?}: dp {} exhaustive {}", skips, a.objective, best);
+            // With an incumbent below the optimum, bound pruning still finds the optimum.
+            for share in [0.0, 0.5, 0.9, 0.999] {
+                let b = allocate_beating(&problem, &order, None, skips, STATE_CAP, share * best);
+                prop_assert!(b.exact && problem.route_feasible(&b.stops));
+                prop_assert!((b.objective - best).abs() <= 1e-9 * best.max(1.0), "{:?} incumbent {}: {} vs {}", skips, share * best, b.objective, best);
+            }
         }
     }
 }

@@ -13,8 +13,12 @@
 //! the payload, or whose energy plus the cheapest way home to the depot exceeds the
 //! battery, are dropped. The flight leg from the depot closes each state at the end.
 //!
-//! The Pareto sets stay small in practice (loads and objectives grow together); a cap
-//! bounds the work on pathological inputs, and the result says whether it was reached.
+//! Given the objective of an allocation already known for the order (an incumbent),
+//! [`allocate_beating`] also drops every state that a fractional-knapsack bound on the
+//! remaining stops shows cannot beat it; that keeps the result exact and the sets smaller.
+//! A cap on the Pareto sets bounds the work on long routes, and the result says whether
+//! it was reached (the planners use a small cap in their final polish: exact on short
+//! routes, a bounded-time approximation on long ones).
 
 use std::collections::BTreeMap;
 
@@ -118,6 +122,128 @@ pub fn allocate_capped(
     skips: Skips,
     cap: usize,
 ) -> Allocation {
+    allocate_beating(problem, order, caps, skips, cap, f64::NEG_INFINITY)
+}
+
+/// Fractional-knapsack upper bounds on what the stops before a position can still add.
+///
+/// Each circle of an earlier stop `j` costs at least `a_j = t_j + f'(0) q_j d(depot, j)` of
+/// energy (its task, and its seed carried at least `d(depot, j)` at no less than `f'(0)`
+/// per kilogram, `f` being convex) and `q_j` of payload; the legs before the current stop
+/// carry at least the current load over at least `d(depot, stop)`, which the caller has
+/// charged. Relaxing the circles to fractions gives, for each budget, a bound.
+struct PrefixBounds {
+    /// Per position `k`: items of positions `< k` sorted by weight per joule, as
+    /// cumulative (energy, objective) of taking them whole.
+    by_energy: Vec<Vec<(f64, f64, f64)>>,
+    /// The same sorted by weight per kilogram: cumulative (seed, objective).
+    by_seed: Vec<Vec<(f64, f64, f64)>>,
+}
+
+impl PrefixBounds {
+    fn new(problem: &Problem, order: &[usize], caps: Option<&[u32]>) -> Self {
+        let tare = problem.instance.physics.tare_kg;
+        let df0 = 1.5 * tare.sqrt() * problem.instance.physics.flight_factor();
+        let items: Vec<(f64, f64, f64, f64)> = order
+            .iter()
+            .enumerate()
+            .map(|(j, &site)| {
+                let s = &problem.sites[site];
+                let cap = caps.map_or(s.circles, |c| c[j].min(s.circles)) as f64;
+                let per_circle = s.task_j + df0 * s.seed_kg * problem.depot.distance(s.pos);
+                (
+                    s.weight,
+                    per_circle,
+                    s.seed_kg,
+                    if s.eligible { cap } else { 0.0 },
+                )
+            })
+            .collect();
+        let cumulative = |k: usize, cost: &dyn Fn(&(f64, f64, f64, f64)) -> f64| {
+            let mut prefix: Vec<(f64, f64, f64, f64)> = items[..k].to_vec();
+            prefix.sort_by(|a, b| {
+                let ra = if cost(a) > 0.0 {
+                    a.0 / cost(a)
+                } else {
+                    f64::INFINITY
+                };
+                let rb = if cost(b) > 0.0 {
+                    b.0 / cost(b)
+                } else {
+                    f64::INFINITY
+                };
+                rb.total_cmp(&ra)
+            });
+            let (mut c, mut w) = (0.0, 0.0);
+            prefix
+                .iter()
+                .map(|it| {
+                    c += cost(it) * it.3;
+                    w += it.0 * it.3;
+                    (
+                        c,
+                        w,
+                        if it.3 > 0.0 && cost(it) > 0.0 {
+                            it.0 / cost(it)
+                        } else {
+                            f64::INFINITY
+                        },
+                    )
+                })
+                .collect::<Vec<_>>()
+        };
+        let n = order.len();
+        PrefixBounds {
+            by_energy: (0..=n).map(|k| cumulative(k, &|it| it.1)).collect(),
+            by_seed: (0..=n).map(|k| cumulative(k, &|it| it.2)).collect(),
+        }
+    }
+
+    /// The most objective a fractional knapsack of `budget` takes from `table`.
+    fn knapsack(table: &[(f64, f64, f64)], budget: f64) -> f64 {
+        if budget <= 0.0 {
+            // Items of zero cost still fit.
+            return table
+                .iter()
+                .take_while(|e| e.0 <= 0.0)
+                .last()
+                .map_or(0.0, |e| e.1);
+        }
+        match table.iter().position(|e| e.0 > budget) {
+            None => table.last().map_or(0.0, |e| e.1),
+            Some(i) => {
+                let (c0, w0) = if i == 0 {
+                    (0.0, 0.0)
+                } else {
+                    (table[i - 1].0, table[i - 1].1)
+                };
+                w0 + (budget - c0) * table[i].2
+            }
+        }
+    }
+
+    /// A bound on the objective the stops before position `k` can add.
+    fn bound(&self, k: usize, energy_budget: f64, seed_budget: f64) -> f64 {
+        Self::knapsack(&self.by_energy[k], energy_budget)
+            .min(Self::knapsack(&self.by_seed[k], seed_budget))
+    }
+}
+
+/// [`allocate_capped`] that only looks for allocations better than `incumbent`, the
+/// objective of one already known for this order: states that a valid bound shows cannot
+/// beat it are dropped, which keeps the programme small. When nothing beats the
+/// incumbent the result is the best found (possibly empty), and the incumbent is optimal.
+pub fn allocate_beating(
+    problem: &Problem,
+    order: &[usize],
+    caps: Option<&[u32]>,
+    skips: Skips,
+    cap: usize,
+    incumbent: f64,
+) -> Allocation {
+    let bounds = incumbent
+        .is_finite()
+        .then(|| PrefixBounds::new(problem, order, caps));
     let n = order.len();
     let f0 = problem.flight_j_per_m(0.0);
     let mut exact = true;
@@ -165,6 +291,16 @@ pub fn allocate_capped(
                     if !problem.energy_fits(energy + closing.max(to_depot)) {
                         break;
                     }
+                    let objective = s.objective + site.weight * sigma as f64;
+                    if let Some(b) = &bounds {
+                        let energy_left = problem.energy_j * (1.0 + crate::problem::ENERGY_RTOL)
+                            - energy
+                            - closing;
+                        let reach = objective + b.bound(j, energy_left, problem.payload_kg - load);
+                        if reach < incumbent - 1e-9 * incumbent.abs().max(1.0) {
+                            continue;
+                        }
+                    }
                     arena.push(Decision {
                         pos: j,
                         sigma,
@@ -173,7 +309,7 @@ pub fn allocate_capped(
                     candidates.push(State {
                         load,
                         energy,
-                        objective: s.objective + site.weight * sigma as f64,
+                        objective,
                         decision: arena.len() - 1,
                     });
                 }

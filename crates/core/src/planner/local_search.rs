@@ -9,7 +9,7 @@
 //! it is no worse. A plan is better when its objective is higher, or equal with less energy.
 //! Finally the exact area allocation re-divides each route's circles for its final order.
 
-use super::allocation::{allocate_capped, Skips};
+use super::allocation::{allocate_beating, Skips};
 use super::insertion::{insert_greedily, most_circles};
 use super::Solution;
 use crate::problem::{IndexedStop, Problem};
@@ -448,11 +448,19 @@ fn perturb(
 }
 
 /// Re-divides each route's circles exactly for its order, when that gains objective.
-fn reallocate(problem: &Problem, routes: &mut [Vec<IndexedStop>]) {
+pub(crate) fn reallocate(problem: &Problem, routes: &mut [Vec<IndexedStop>]) {
     for r in routes.iter_mut() {
         let order: Vec<usize> = r.iter().map(|&(s, _)| s).collect();
-        let a = allocate_capped(problem, &order, None, Skips::Never, POLISH_STATE_CAP);
         let current = problem.route_objective(r);
+        // The route's own circles are the incumbent: the bound prunes what cannot beat them.
+        let a = allocate_beating(
+            problem,
+            &order,
+            None,
+            Skips::Never,
+            POLISH_STATE_CAP,
+            current,
+        );
         if a.objective > current + 1e-9 * current.max(1.0) && problem.route_feasible(&a.stops) {
             *r = a.stops;
         }
