@@ -140,11 +140,14 @@ struct PrefixBounds {
     by_seed: Vec<Vec<(f64, f64, f64)>>,
 }
 
+/// A stop as the bound sees it: (weight, energy per circle, seed per circle, circles).
+type BoundItem = (f64, f64, f64, f64);
+
 impl PrefixBounds {
     fn new(problem: &Problem, order: &[usize], caps: Option<&[u32]>) -> Self {
         let tare = problem.instance.physics.tare_kg;
         let df0 = 1.5 * tare.sqrt() * problem.instance.physics.flight_factor();
-        let items: Vec<(f64, f64, f64, f64)> = order
+        let items: Vec<BoundItem> = order
             .iter()
             .enumerate()
             .map(|(j, &site)| {
@@ -159,8 +162,8 @@ impl PrefixBounds {
                 )
             })
             .collect();
-        let cumulative = |k: usize, cost: &dyn Fn(&(f64, f64, f64, f64)) -> f64| {
-            let mut prefix: Vec<(f64, f64, f64, f64)> = items[..k].to_vec();
+        let cumulative = |k: usize, cost: &dyn Fn(&BoundItem) -> f64| {
+            let mut prefix: Vec<BoundItem> = items[..k].to_vec();
             prefix.sort_by(|a, b| {
                 let ra = if cost(a) > 0.0 {
                     a.0 / cost(a)
