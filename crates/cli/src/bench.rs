@@ -388,11 +388,7 @@ fn choose_planners(list: Option<&str>) -> Result<(Vec<String>, Vec<String>)> {
                 if !known(name) {
                     bail!(
                         "--planners: unknown planner {name:?}; known: {}",
-                        PLANNERS
-                            .iter()
-                            .map(|(n, _)| *n)
-                            .collect::<Vec<_>>()
-                            .join(", ")
+                        sward_core::planner::planner_names()
                     );
                 }
             }

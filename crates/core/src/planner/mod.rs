@@ -46,6 +46,15 @@ pub const PLANNERS: &[(&str, &str)] = &[
     ),
 ];
 
+/// The registered planner names, comma-separated, for messages.
+pub fn planner_names() -> String {
+    PLANNERS
+        .iter()
+        .map(|(n, _)| *n)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// Runs the named planner.
 pub fn solve(name: &str, problem: &Problem, options: PlanOptions) -> Result<Solution, InputError> {
     match name {
@@ -71,11 +80,7 @@ pub fn solve(name: &str, problem: &Problem, options: PlanOptions) -> Result<Solu
         "chapbilm" => Ok(chapbilm::plan(problem, options.seed)),
         other => Err(InputError::Other(format!(
             "unknown planner {other:?}; known: {}",
-            PLANNERS
-                .iter()
-                .map(|(n, _)| *n)
-                .collect::<Vec<_>>()
-                .join(", ")
+            planner_names()
         ))),
     }
 }
