@@ -45,9 +45,6 @@ struct Item {
 
 fn items(problem: &Problem) -> Vec<Item> {
     let f0 = problem.flight_j_per_m(0.0);
-    // f'(0) = 1.5 sqrt(M) * factor; from f(L) = (M + L)^1.5 factor.
-    let tare = problem.instance.physics.tare_kg;
-    let df0 = 1.5 * tare.sqrt() * problem.instance.physics.flight_factor();
     let depot = problem.depot;
     let landing = problem.landing;
     // Servable: eligible and reachable with one circle on an otherwise empty flight.
@@ -85,7 +82,7 @@ fn items(problem: &Problem) -> Vec<Item> {
                 }
             }
             let fixed = f0 * (e1 + e2) / 2.0;
-            let per_circle = s.task_j + df0 * s.seed_kg * depot.distance(s.pos);
+            let per_circle = problem.min_energy_per_circle(i);
             let mut cap = s.circles as f64;
             if s.seed_kg > 0.0 {
                 cap = cap.min((problem.payload_kg / s.seed_kg).floor());

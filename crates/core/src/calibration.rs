@@ -48,7 +48,7 @@ impl FleetRule {
         let m = uavs.max(1) as f64;
         let work = offered as f64 / m;
         let q_mean = physics.seed_kg_per_circle * mean_seed_factor(physics.gamma);
-        let t_mean = physics.seeding_j_per_kg * q_mean + physics.photo_j_per_circle;
+        let t_mean = physics.task_j_for_seed(q_mean);
         let circles = self.share * work;
         let load = circles * q_mean;
         let route_m = self.route_factor * side_m * (1.0 + (regions as f64 / m).sqrt() / 2.0);

@@ -1,7 +1,7 @@
 //! The energy model of MODEL.md: seed mass and task energy per circle, and the
 //! load-dependent flight energy per metre of Dorling et al. (the paper's Eq. 4-5).
 
-use crate::model::{Physics, Region};
+use crate::model::Physics;
 
 impl Physics {
     /// `sqrt(g^3 / (2 rho varsigma h))`, the load-independent factor of `f(L)`.
@@ -23,12 +23,18 @@ impl Physics {
 
     /// Task energy per circle: seeding `eta q` plus photography `e_ap`, in J.
     pub fn task_j_per_circle_at(&self, degradation: f64) -> f64 {
-        self.seeding_j_per_kg * self.seed_kg_per_circle_at(degradation) + self.photo_j_per_circle
+        self.task_j_for_seed(self.seed_kg_per_circle_at(degradation))
     }
 
-    /// Task energy per circle of a region.
-    pub fn task_j_per_circle(&self, region: &Region) -> f64 {
-        self.task_j_per_circle_at(region.degradation)
+    /// Task energy of a circle that takes `seed_kg` of seed: `eta q + e_ap`, in J.
+    pub fn task_j_for_seed(&self, seed_kg: f64) -> f64 {
+        self.seeding_j_per_kg * seed_kg + self.photo_j_per_circle
+    }
+
+    /// `f'(0) = 1.5 sqrt(M) sqrt(g^3 / (2 rho varsigma h))`: by convexity of `f`, no kilogram
+    /// of seed costs less than this per metre it is carried.
+    pub fn flight_slope_empty(&self) -> f64 {
+        1.5 * self.tare_kg.sqrt() * self.flight_factor()
     }
 }
 

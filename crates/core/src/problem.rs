@@ -60,7 +60,7 @@ impl<'a> Problem<'a> {
                 Site {
                     pos: r.position(),
                     seed_kg,
-                    task_j: p.seeding_j_per_kg * seed_kg + p.photo_j_per_circle,
+                    task_j: p.task_j_for_seed(seed_kg),
                     weight: r.weight(),
                     circles: r.circles,
                     eligible: r.is_eligible(),
@@ -152,6 +152,15 @@ impl<'a> Problem<'a> {
             load_kg,
             length_m: length,
         }
+    }
+
+    /// A lower bound on the energy each circle of `site` costs in any route: its task
+    /// energy, and its seed carried at least `d(depot, site)` at no less than `f'(0)` per
+    /// kilogram and metre (the upper bound and the area allocation's pruning rest on it).
+    pub fn min_energy_per_circle(&self, site: usize) -> f64 {
+        let s = &self.sites[site];
+        s.task_j
+            + self.instance.physics.flight_slope_empty() * s.seed_kg * self.depot.distance(s.pos)
     }
 
     /// Whether a route satisfies the energy and payload limits.

@@ -145,15 +145,13 @@ type BoundItem = (f64, f64, f64, f64);
 
 impl PrefixBounds {
     fn new(problem: &Problem, order: &[usize], caps: Option<&[u32]>) -> Self {
-        let tare = problem.instance.physics.tare_kg;
-        let df0 = 1.5 * tare.sqrt() * problem.instance.physics.flight_factor();
         let items: Vec<BoundItem> = order
             .iter()
             .enumerate()
             .map(|(j, &site)| {
                 let s = &problem.sites[site];
                 let cap = caps.map_or(s.circles, |c| c[j].min(s.circles)) as f64;
-                let per_circle = s.task_j + df0 * s.seed_kg * problem.depot.distance(s.pos);
+                let per_circle = problem.min_energy_per_circle(site);
                 (
                     s.weight,
                     per_circle,
