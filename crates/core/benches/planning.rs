@@ -11,8 +11,9 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, SamplingMode};
-use sward_core::planner::allocation::{allocate_capped, Skips, STATE_CAP};
+use sward_core::planner::allocation::{allocate, Search};
 use sward_core::planner::{self, PlanOptions, Solution, PLANNERS};
+use sward_core::problem::IndexedStop;
 use sward_core::{evaluate, Instance, Problem, Scenario};
 
 /// The scenario instance `U{uavs}-R{regions}`, workload drawn per region, seed 1.
@@ -32,15 +33,6 @@ fn solve(name: &str, problem: &Problem) -> Solution {
         Ok(solution) => solution,
         Err(e) => panic!("planner {name}: {e}"),
     }
-}
-
-/// The route of `solution` whose number of stops is closest to `stops`.
-fn route_near(solution: &Solution, stops: usize) -> Vec<usize> {
-    solution
-        .iter()
-        .min_by_key(|r| r.len().abs_diff(stops))
-        .map(|r| r.iter().map(|&(site, _)| site).collect())
-        .unwrap_or_default()
 }
 
 fn evaluator(c: &mut Criterion) {
@@ -67,26 +59,34 @@ fn allocation(c: &mut Criterion) {
     let problem = Problem::new(&inst);
     // A route of a strong plan, so the order is a realistic one.
     let solution = solve("kc+ls", &problem);
-    let order = route_near(&solution, 15);
-    let mut group = c.benchmark_group("allocate_capped");
-    // Runs of 0.1 s to 2 s: one iteration per sample, not criterion's growing batches.
+    // The route closest to 15 stops.
+    let route: Vec<IndexedStop> = solution
+        .iter()
+        .min_by_key(|r| r.len().abs_diff(15))
+        .cloned()
+        .unwrap_or_default();
+    let order: Vec<usize> = route.iter().map(|&(site, _)| site).collect();
+    let mut group = c.benchmark_group("allocate");
     group
         .sampling_mode(SamplingMode::Flat)
         .sample_size(10)
         .warm_up_time(Duration::from_millis(500))
         .measurement_time(Duration::from_secs(2));
-    // The local search's final polish (cap 1000, every stop kept), the same with skips
-    // allowed, and the exact programme (the default cap). The exact programme with skips
-    // allowed takes about 10 s on this route and is left out.
-    let cases = [
-        ("polish-cap-1000-skips-never", 1000, Skips::Never),
-        ("polish-cap-1000-skips-allowed", 1000, Skips::Allowed),
-        ("state-cap-skips-never", STATE_CAP, Skips::Never),
+    // The planners' budget from the route's own circles (what a polished plan costs to
+    // re-check) and from nothing, and a search with no gap allowed, from nothing.
+    let exact = Search {
+        gap: 0.0,
+        nodes: 20_000,
+    };
+    let cases: [(&str, Search, &[IndexedStop]); 3] = [
+        ("polish-from-its-circles", Search::POLISH, &route),
+        ("polish-from-nothing", Search::POLISH, &[]),
+        ("gap-0-from-nothing", exact, &[]),
     ];
-    for (label, cap, skips) in cases {
+    for (label, search, incumbent) in cases {
         let id = BenchmarkId::new(format!("{}-stops-{label}", order.len()), "U8-R160");
         group.bench_with_input(id, &order, |b, order| {
-            b.iter(|| allocate_capped(&problem, black_box(order), None, skips, cap))
+            b.iter(|| allocate(&problem, black_box(order), incumbent, search))
         });
     }
     group.finish();

@@ -86,6 +86,12 @@ impl<'a> Problem<'a> {
         flight_j_per_m(self.tare_kg, self.flight_factor, load_kg)
     }
 
+    /// `f'(L)` in J per metre and kilogram: `1.5 sqrt(M + L)` times the flight factor.
+    #[inline]
+    pub fn flight_slope(&self, load_kg: f64) -> f64 {
+        1.5 * (self.tare_kg + load_kg).sqrt() * self.flight_factor
+    }
+
     /// Whether a route's energy fits the battery (with MODEL.md's rounding slack).
     #[inline]
     pub fn energy_fits(&self, energy_j: f64) -> bool {

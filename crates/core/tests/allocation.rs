@@ -1,19 +1,19 @@
-//! The area allocation's dynamic programme against exhaustive search over every choice
-//! of circles (including skipping stops) on small routes.
+//! The area allocation's branch and bound against exhaustive search over every choice of
+//! circles on small routes.
 #![cfg(not(target_arch = "wasm32"))]
 
 mod common;
 
 use common::instance;
 use proptest::prelude::*;
-use sward_core::planner::allocation::{allocate, allocate_beating, Skips, STATE_CAP};
+use sward_core::planner::allocation::{allocate, Search};
 use sward_core::Problem;
 
-/// The best objective over every choice of circles; with `skips` a stop may get none,
-/// else every stop gets at least one (or the route is empty).
-fn exhaustive(problem: &Problem, order: &[usize], skips: bool) -> f64 {
+/// The best objective over every choice of circles with at least one at every stop (or
+/// the empty route).
+fn exhaustive(problem: &Problem, order: &[usize]) -> f64 {
     let caps: Vec<u32> = order.iter().map(|&s| problem.sites[s].circles).collect();
-    let lowest = if skips { 0 } else { 1 };
+    let lowest = 1;
     let mut sigma = vec![lowest; order.len()];
     let mut best = 0.0f64;
     loop {
@@ -43,34 +43,51 @@ fn exhaustive(problem: &Problem, order: &[usize], skips: bool) -> f64 {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
 
-    /// The programme finds the exhaustive optimum, and its stops are feasible.
+    /// The branch and bound finds the exhaustive optimum with a circle at every stop,
+    /// proves it, and its stops are feasible; started from any feasible incumbent too.
     #[test]
     fn allocation_is_optimal_on_small_routes(
-        regions in prop::collection::vec((0.0..600.0f64, 0.0..600.0f64, 0.3..0.8f64, 1u32..6), 1..5),
+        regions in prop::collection::vec((0.0..600.0f64, 0.0..600.0f64, 0.3..0.8f64, 1u32..7), 1..6),
         energy_j in 1.0e5..1.5e6f64,
         payload_kg in 0.2..8.0f64,
     ) {
         let inst = instance(1, &regions, energy_j, payload_kg, None);
         let problem = Problem::new(&inst);
         let order: Vec<usize> = (0..inst.regions.len()).collect();
-        for (skips, allowed) in [(Skips::Allowed, true), (Skips::Never, false)] {
-            let a = allocate(&problem, &order, None, skips);
-            prop_assert!(a.exact);
-            prop_assert!(problem.route_feasible(&a.stops));
-            if !allowed {
-                prop_assert!(a.stops.is_empty() || a.stops.len() == order.len());
-            }
-            let best = exhaustive(&problem, &order, allowed);
-            prop_assert!((a.objective - best).abs() <= 1e-9 * best.max(1.0), "{:?}: dp {} exhaustive {}", skips, a.objective, best);
-            // With an incumbent below the optimum, bound pruning still finds the optimum.
-            for share in [0.0, 0.5, 0.9, 0.999] {
-                let b = allocate_beating(&problem, &order, None, skips, STATE_CAP, share * best);
-                prop_assert!(b.exact && problem.route_feasible(&b.stops));
-                prop_assert!((b.objective - best).abs() <= 1e-9 * best.max(1.0), "{:?} incumbent {}: {} vs {}", skips, share * best, b.objective, best);
-            }
+        let best = exhaustive(&problem, &order);
+        let a = allocate(&problem, &order, &[], Search::EXACT);
+        prop_assert!(a.is_optimal(), "{:?}", a);
+        prop_assert!(problem.route_feasible(&a.stops));
+        prop_assert!(a.stops.is_empty() || a.stops.len() == order.len());
+        prop_assert!((a.objective - best).abs() <= 1e-9 * best.max(1.0), "b&b {} exhaustive {}", a.objective, best);
+        prop_assert!(a.bound >= best - 1e-9 * best.max(1.0));
+        // From a feasible incumbent (one circle a stop, when that fits) the result is the same.
+        let ones: Vec<(usize, u32)> = order.iter().map(|&s| (s, 1)).collect();
+        if problem.route_feasible(&ones) {
+            let b = allocate(&problem, &order, &ones, Search::EXACT);
+            prop_assert!((b.objective - best).abs() <= 1e-9 * best.max(1.0), "from ones {} vs {}", b.objective, best);
         }
+    }
+
+    /// With a node limit the result is still feasible, never below the incumbent, and its
+    /// bound is no lower than the true optimum.
+    #[test]
+    fn a_budgeted_search_keeps_a_valid_bound(
+        regions in prop::collection::vec((0.0..600.0f64, 0.0..600.0f64, 0.3..0.8f64, 1u32..7), 1..6),
+        energy_j in 1.0e5..1.5e6f64,
+        payload_kg in 0.2..8.0f64,
+        nodes in 1usize..6,
+    ) {
+        let inst = instance(1, &regions, energy_j, payload_kg, None);
+        let problem = Problem::new(&inst);
+        let order: Vec<usize> = (0..inst.regions.len()).collect();
+        let best = exhaustive(&problem, &order);
+        let a = allocate(&problem, &order, &[], Search { gap: 0.0, nodes });
+        prop_assert!(problem.route_feasible(&a.stops));
+        prop_assert!(a.objective <= best + 1e-9 * best.max(1.0));
+        prop_assert!(a.bound >= best - 1e-9 * best.max(1.0), "bound {} below optimum {}", a.bound, best);
     }
 }
 
@@ -85,7 +102,7 @@ fn everything_fits_when_nothing_binds() {
         None,
     );
     let problem = Problem::new(&inst);
-    let a = allocate(&problem, &[0, 1], None, Skips::Allowed);
+    let a = allocate(&problem, &[0, 1], &[], Search::EXACT);
     assert_eq!(a.stops, vec![(0, 5), (1, 7)]);
 }
 
@@ -101,7 +118,7 @@ fn payload_binds_on_the_better_region() {
         None,
     );
     let problem = Problem::new(&inst);
-    let a = allocate(&problem, &[0, 1], None, Skips::Allowed);
+    let a = allocate(&problem, &[0, 1], &[], Search::EXACT);
     let load: f64 = a
         .stops
         .iter()

@@ -7,7 +7,7 @@ mod common;
 use common::instance;
 use proptest::prelude::*;
 use sward_core::bound::upper_bound;
-use sward_core::planner::allocation::{allocate, Skips};
+use sward_core::planner::allocation::{allocate, Search};
 use sward_core::{Point, Problem};
 
 /// The best objective of one UAV over the regions of `mask`: every order of every subset
@@ -29,7 +29,7 @@ fn best_route(problem: &Problem, sites: &[usize], mask: u32, memo: &mut [Option<
     // Heap's algorithm over the permutations of `items`.
     let n = items.len();
     let mut c = vec![0usize; n];
-    best = best.max(allocate(problem, &items, None, Skips::Never).objective);
+    best = best.max(allocate(problem, &items, &[], Search::EXACT).objective);
     let mut i = 0;
     while i < n {
         if c[i] < i {
@@ -38,7 +38,7 @@ fn best_route(problem: &Problem, sites: &[usize], mask: u32, memo: &mut [Option<
             } else {
                 items.swap(c[i], i);
             }
-            best = best.max(allocate(problem, &items, None, Skips::Never).objective);
+            best = best.max(allocate(problem, &items, &[], Search::EXACT).objective);
             c[i] += 1;
             i = 0;
         } else {

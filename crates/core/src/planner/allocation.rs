@@ -1,362 +1,446 @@
 //! Area allocation for a fixed visiting order: the circles per stop that maximize the
-//! objective under the payload and energy limits, with load-dependent flight energy.
+//! objective under the payload and energy limits, with load-dependent flight energy,
+//! every stop of the order keeping at least one circle. Exact method: branch and bound.
 //!
-//! Exact method: a dynamic programme over the stops from the last to the first. A
-//! partial decision for the suffix of the order is summarized by (the first stop it
-//! visits, the seed it carries onto that stop `L`, the energy it spends `E`, the objective
-//! it gains `C`). Prepending stop `j` with `sigma >= 1` circles flies the leg `j -> k` with
-//! load `L`, so `E' = E + d(j, k) f(L) + sigma t_j`, `L' = L + sigma q_j`, `C' = C + sigma w_j`;
-//! `sigma = 0` skips the stop (the UAV flies past it). What the earlier stops will cost
-//! depends only on (first stop, `L`), and it grows with `L`, so among states with the same
-//! first stop a state with no more load, no more energy and no less objective dominates:
-//! keeping the Pareto set of (`L`, `E`, `C`) per first stop loses no optimum. States over
-//! the payload, or whose energy plus the cheapest way home to the depot exceeds the
-//! battery, are dropped. The flight leg from the depot closes each state at the end.
+//! **Relaxation.** With the circles `x` relaxed to reals in a box `lo <= x <= hi`, the
+//! route energy `E(x) = sum_k D_k f(L_k) + sum_j t_j x_j`, `L_k = sum_{j >= k} q_j x_j` the
+//! load on the leg into stop `k`, is convex (`f` is convex and each `L_k` is linear), so
+//! for any point `x^` the tangent `E(x^) + g . (x - x^)`, `g = grad E(x^)`, is below it
+//! everywhere. Every allocation of the box that fits the battery therefore satisfies the
+//! linear cut `g . x <= E_max - E(x^) + g . x^`, and the payload row `q . x <= Q`. The
+//! linear programme over the box with these two rows bounds the node. Its value is
+//! `min_{mu >= 0} mu Q + K(mu)`, `K(mu)` the fractional knapsack of profits `w - mu q`
+//! under the energy row; every `mu` gives a valid bound, and a golden-section search finds
+//! a near-minimal one. The tangent is taken again at the programme's own solution a few
+//! times, keeping the least bound, since the tangent at the relaxation's optimum gives the
+//! relaxation's exact value.
 //!
-//! Given the objective of an allocation already known for the order (an incumbent),
-//! [`allocate_beating`] also drops every state that a fractional-knapsack bound on the
-//! remaining stops shows cannot beat it; that keeps the result exact and the sets smaller.
-//! A cap on the Pareto sets bounds the work on long routes, and the result says whether
-//! it was reached (the planners use a small cap in their final polish: exact on short
-//! routes, a bounded-time approximation on long ones).
+//! **Branching.** A fractional circle count `v` of the relaxed solution splits the box into
+//! `x_j <= floor(v)` and `x_j >= ceil(v)`; with none fractional, the widest variable is
+//! split at its middle. Every split shrinks the box, so the search ends. A node whose
+//! bound does not beat the incumbent by the requested gap is pruned; the incumbent starts
+//! from the caller's own allocation and improves by rounding each node's relaxed solution
+//! down and growing it. Every incumbent is checked with the evaluator's own route cost.
+//!
+//! **Budget.** With gap 0 and no node limit the result is optimal (tested against
+//! exhaustive search). Routes of 30 stops with 35 circles each hold near-ties that make a
+//! proof of optimality slow, so the planners pass a relative gap and a node limit
+//! ([`Search::POLISH`]); the result carries the best bound proven, so every allocation
+//! says how far from optimal it can be.
 
-use std::collections::BTreeMap;
+use crate::problem::{IndexedStop, Problem, ENERGY_RTOL};
 
-use crate::problem::{IndexedStop, Problem};
+/// How hard the search tries: it stops proving once every open box's bound is within a
+/// relative `gap` of the incumbent, or after `nodes` boxes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Search {
+    pub gap: f64,
+    pub nodes: usize,
+}
 
-/// Pareto states kept per first stop before the programme stops being exact.
-pub const STATE_CAP: usize = 20_000;
+impl Search {
+    /// Optimal (to rounding), however long it takes.
+    pub const EXACT: Search = Search {
+        gap: 1e-9,
+        nodes: usize::MAX,
+    };
+    /// The planners' final polish: within 0.01 % of optimal, or the best of 400 boxes.
+    pub const POLISH: Search = Search {
+        gap: 1e-4,
+        nodes: 400,
+    };
+}
 
 /// What the allocation found.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Allocation {
-    /// The stops with at least one circle, in the given order.
+    /// The stops in the given order (empty when no allocation with a circle per stop fits).
     pub stops: Vec<IndexedStop>,
     pub objective: f64,
-    /// False when a Pareto set hit [`STATE_CAP`] and was thinned.
-    pub exact: bool,
+    /// A proven upper bound on the objective of any allocation of this order.
+    pub bound: f64,
 }
 
-#[derive(Debug, Clone, Copy)]
-struct State {
-    load: f64,
-    energy: f64,
-    objective: f64,
-    /// Index into the decision arena, to rebuild the circles.
-    decision: usize,
-}
-
-/// A decision: at order position `pos`, `sigma` circles, continuing with `next`.
-#[derive(Debug, Clone, Copy)]
-struct Decision {
-    pos: usize,
-    sigma: u32,
-    next: usize,
-}
-
-const NO_DECISION: usize = usize::MAX;
-
-/// Keeps the Pareto set of states: no other state has load, energy <= and objective >=.
-fn pareto(mut states: Vec<State>, cap: usize, exact: &mut bool) -> Vec<State> {
-    states.sort_by(|a, b| {
-        a.load
-            .total_cmp(&b.load)
-            .then(a.energy.total_cmp(&b.energy))
-            .then(b.objective.total_cmp(&a.objective))
-    });
-    // Staircase over the kept states: energy -> best objective at that energy or less,
-    // strictly increasing in both.
-    let mut stair: BTreeMap<u64, f64> = BTreeMap::new();
-    let key = |e: f64| e.to_bits(); // energies are non-negative: bit order is numeric order
-    let mut kept = Vec::new();
-    for s in states {
-        let best_below = stair.range(..=key(s.energy)).next_back().map(|(_, &o)| o);
-        if best_below.is_some_and(|o| o >= s.objective) {
-            continue;
-        }
-        let dominated: Vec<u64> = stair
-            .range(key(s.energy)..)
-            .take_while(|(_, &o)| o <= s.objective)
-            .map(|(&k, _)| k)
-            .collect();
-        for k in dominated {
-            stair.remove(&k);
-        }
-        stair.insert(key(s.energy), s.objective);
-        kept.push(s);
+impl Allocation {
+    /// Whether the allocation is proven optimal (to rounding).
+    pub fn is_optimal(&self) -> bool {
+        self.bound <= self.objective + 1e-9 * self.objective.abs().max(1.0)
     }
-    if kept.len() > cap {
-        *exact = false;
-        // Keep the states spread evenly over the load axis.
-        let step = kept.len() as f64 / cap as f64;
-        kept = (0..cap).map(|i| kept[(i as f64 * step) as usize]).collect();
+}
+
+/// Tangents taken per node.
+const TANGENTS: usize = 3;
+/// Golden-section steps on the payload multiplier.
+const MULTIPLIER_STEPS: usize = 40;
+
+/// One route's data in order: per stop seed, task energy, weight, circles on offer; the
+/// legs `D_0` (depot to the first stop) to `D_n` (the last stop to the landing site).
+struct Route<'p, 'a> {
+    problem: &'p Problem<'a>,
+    order: &'p [usize],
+    seed: Vec<f64>,
+    task: Vec<f64>,
+    weight: Vec<f64>,
+    legs: Vec<f64>,
+    energy_budget: f64,
+}
+
+/// A node's relaxed solution.
+struct Relaxed {
+    bound: f64,
+    x: Vec<f64>,
+    /// The energy row's coefficients at the last tangent, to order items when rounding.
+    gradient: Vec<f64>,
+}
+
+impl<'p, 'a> Route<'p, 'a> {
+    fn new(problem: &'p Problem<'a>, order: &'p [usize]) -> Self {
+        let sites: Vec<_> = order.iter().map(|&s| problem.sites[s]).collect();
+        let mut legs = Vec::with_capacity(order.len() + 1);
+        let mut at = problem.depot;
+        for s in &sites {
+            legs.push(at.distance(s.pos));
+            at = s.pos;
+        }
+        legs.push(at.distance(problem.landing));
+        Route {
+            problem,
+            order,
+            seed: sites.iter().map(|s| s.seed_kg).collect(),
+            task: sites.iter().map(|s| s.task_j).collect(),
+            weight: sites.iter().map(|s| s.weight).collect(),
+            legs,
+            energy_budget: problem.energy_j * (1.0 + ENERGY_RTOL),
+        }
     }
-    kept
-}
 
-/// Whether a stop of the order may get no circle (the UAV then flies past it).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Skips {
-    /// Every stop gets at least one circle (an order that cannot gives the empty route).
-    Never,
-    /// Stops may be skipped: the programme also chooses which stops to visit.
-    Allowed,
-}
+    fn len(&self) -> usize {
+        self.order.len()
+    }
 
-/// The best circles per stop for visiting `order` (site indices) in that order, each
-/// stop limited to `caps[i]` circles (or the region's circles).
-pub fn allocate(
-    problem: &Problem,
-    order: &[usize],
-    caps: Option<&[u32]>,
-    skips: Skips,
-) -> Allocation {
-    allocate_capped(problem, order, caps, skips, STATE_CAP)
-}
+    /// `E(x)` and its gradient, for real circle counts.
+    fn energy_and_gradient(&self, x: &[f64]) -> (f64, Vec<f64>) {
+        let n = self.len();
+        let mut load = vec![0.0; n];
+        let mut on_board = 0.0;
+        for j in (0..n).rev() {
+            on_board += self.seed[j] * x[j];
+            load[j] = on_board;
+        }
+        let mut energy = self.legs[n] * self.problem.flight_j_per_m(0.0);
+        let mut carried = 0.0; // sum over legs k <= j of D_k f'(L_k)
+        let mut gradient = vec![0.0; n];
+        for j in 0..n {
+            energy += self.legs[j] * self.problem.flight_j_per_m(load[j]) + self.task[j] * x[j];
+            carried += self.legs[j] * self.problem.flight_slope(load[j]);
+            gradient[j] = self.task[j] + self.seed[j] * carried;
+        }
+        (energy, gradient)
+    }
 
-/// [`allocate`] with an explicit state cap.
-pub fn allocate_capped(
-    problem: &Problem,
-    order: &[usize],
-    caps: Option<&[u32]>,
-    skips: Skips,
-    cap: usize,
-) -> Allocation {
-    allocate_beating(problem, order, caps, skips, cap, f64::NEG_INFINITY)
-}
+    fn stops(&self, x: &[u32]) -> Vec<IndexedStop> {
+        self.order.iter().copied().zip(x.iter().copied()).collect()
+    }
 
-/// Fractional-knapsack upper bounds on what the stops before a position can still add.
-///
-/// Each circle of an earlier stop `j` costs at least `a_j = t_j + f'(0) q_j d(depot, j)` of
-/// energy (its task, and its seed carried at least `d(depot, j)` at no less than `f'(0)`
-/// per kilogram, `f` being convex) and `q_j` of payload; the legs before the current stop
-/// carry at least the current load over at least `d(depot, stop)`, which the caller has
-/// charged. Relaxing the circles to fractions gives, for each budget, a bound.
-struct PrefixBounds {
-    /// Per position `k`: items of positions `< k` sorted by weight per joule, as
-    /// cumulative (energy, objective) of taking them whole.
-    by_energy: Vec<Vec<(f64, f64, f64)>>,
-    /// The same sorted by weight per kilogram: cumulative (seed, objective).
-    by_seed: Vec<Vec<(f64, f64, f64)>>,
-}
+    /// Whether integral circles fit, by the evaluator's own cost.
+    fn fits(&self, x: &[u32]) -> bool {
+        let cost = self
+            .problem
+            .cost_of(self.order.iter().copied().zip(x.iter().copied()));
+        self.problem.payload_fits(cost.load_kg) && self.problem.energy_fits(cost.energy_j)
+    }
 
-/// A stop as the bound sees it: (weight, energy per circle, seed per circle, circles).
-type BoundItem = (f64, f64, f64, f64);
+    fn objective(&self, x: &[u32]) -> f64 {
+        x.iter().zip(&self.weight).map(|(&n, w)| w * n as f64).sum()
+    }
 
-impl PrefixBounds {
-    fn new(problem: &Problem, order: &[usize], caps: Option<&[u32]>) -> Self {
-        let items: Vec<BoundItem> = order
-            .iter()
-            .enumerate()
-            .map(|(j, &site)| {
-                let s = &problem.sites[site];
-                let cap = caps.map_or(s.circles, |c| c[j].min(s.circles)) as f64;
-                let per_circle = problem.min_energy_per_circle(site);
-                (
-                    s.weight,
-                    per_circle,
-                    s.seed_kg,
-                    if s.eligible { cap } else { 0.0 },
-                )
-            })
+    /// The relaxation of the box `lo..=hi` from the tangent point `start`, or `None` when
+    /// no allocation of the box can fit.
+    fn relax(&self, lo: &[u32], hi: &[u32], start: &[f64]) -> Option<Relaxed> {
+        let n = self.len();
+        let mut at: Vec<f64> = (0..n)
+            .map(|j| start[j].clamp(lo[j] as f64, hi[j] as f64))
             .collect();
-        let cumulative = |k: usize, cost: &dyn Fn(&BoundItem) -> f64| {
-            let mut prefix: Vec<BoundItem> = items[..k].to_vec();
-            prefix.sort_by(|a, b| {
-                let ra = if cost(a) > 0.0 {
-                    a.0 / cost(a)
-                } else {
-                    f64::INFINITY
-                };
-                let rb = if cost(b) > 0.0 {
-                    b.0 / cost(b)
-                } else {
-                    f64::INFINITY
-                };
+        let seed_budget =
+            self.problem.payload_kg - (0..n).map(|j| self.seed[j] * lo[j] as f64).sum::<f64>();
+        if seed_budget < -1e-12 * self.problem.payload_kg.max(1.0) {
+            return None;
+        }
+        let base: f64 = (0..n).map(|j| self.weight[j] * lo[j] as f64).sum();
+        let mut best: Option<Relaxed> = None;
+        for _ in 0..TANGENTS {
+            let (energy, g) = self.energy_and_gradient(&at);
+            let tangent_rhs = self.energy_budget - energy
+                + (0..n).map(|j| g[j] * (at[j] - lo[j] as f64)).sum::<f64>();
+            if tangent_rhs < -1e-9 * self.energy_budget {
+                return None;
+            }
+            let (value, y) =
+                self.linear_programme(lo, hi, &g, tangent_rhs.max(0.0), seed_budget.max(0.0));
+            let x: Vec<f64> = (0..n).map(|j| lo[j] as f64 + y[j]).collect();
+            let moved = x.iter().zip(&at).any(|(a, b)| (a - b).abs() > 1e-9);
+            let bound = base + value;
+            if best.as_ref().is_none_or(|b| bound < b.bound) {
+                best = Some(Relaxed {
+                    bound,
+                    x: x.clone(),
+                    gradient: g,
+                });
+            }
+            if !moved {
+                break;
+            }
+            at = x;
+        }
+        best
+    }
+
+    /// `max w . y` over `0 <= y <= hi - lo`, `g . y <= energy`, `q . y <= seed`, bounded from
+    /// above through the payload multiplier; returns the bound and the knapsack solution at
+    /// the best multiplier found.
+    fn linear_programme(
+        &self,
+        lo: &[u32],
+        hi: &[u32],
+        g: &[f64],
+        energy: f64,
+        seed: f64,
+    ) -> (f64, Vec<f64>) {
+        let n = self.len();
+        let free: Vec<usize> = (0..n).filter(|&j| hi[j] > lo[j]).collect();
+        let mut order = free.clone();
+        let mut knapsack = |mu: f64| -> (f64, Vec<f64>, f64) {
+            order.sort_by(|&a, &b| {
+                let ra = (self.weight[a] - mu * self.seed[a]) / g[a];
+                let rb = (self.weight[b] - mu * self.seed[b]) / g[b];
                 rb.total_cmp(&ra)
             });
-            let (mut c, mut w) = (0.0, 0.0);
-            prefix
-                .iter()
-                .map(|it| {
-                    c += cost(it) * it.3;
-                    w += it.0 * it.3;
-                    (
-                        c,
-                        w,
-                        if it.3 > 0.0 && cost(it) > 0.0 {
-                            it.0 / cost(it)
-                        } else {
-                            f64::INFINITY
-                        },
-                    )
-                })
-                .collect::<Vec<_>>()
+            let mut y = vec![0.0; n];
+            let mut left = energy;
+            let mut value = mu * seed;
+            let mut used_seed = 0.0;
+            for &j in &order {
+                let profit = self.weight[j] - mu * self.seed[j];
+                if profit <= 0.0 || left <= 0.0 {
+                    break;
+                }
+                let room = (hi[j] - lo[j]) as f64;
+                let take = room.min(left / g[j]);
+                y[j] = take;
+                left -= take * g[j];
+                value += profit * take;
+                used_seed += take * self.seed[j];
+            }
+            (value, y, used_seed)
         };
-        let n = order.len();
-        PrefixBounds {
-            by_energy: (0..=n).map(|k| cumulative(k, &|it| it.1)).collect(),
-            by_seed: (0..=n).map(|k| cumulative(k, &|it| it.2)).collect(),
+        let (v0, y0, s0) = knapsack(0.0);
+        if s0 <= seed {
+            return (v0, y0); // the payload row holds at mu = 0: this is the programme's optimum
         }
-    }
-
-    /// The most objective a fractional knapsack of `budget` takes from `table`.
-    fn knapsack(table: &[(f64, f64, f64)], budget: f64) -> f64 {
-        if budget <= 0.0 {
-            // Items of zero cost still fit.
-            return table
-                .iter()
-                .take_while(|e| e.0 <= 0.0)
-                .last()
-                .map_or(0.0, |e| e.1);
-        }
-        match table.iter().position(|e| e.0 > budget) {
-            None => table.last().map_or(0.0, |e| e.1),
-            Some(i) => {
-                let (c0, w0) = if i == 0 {
-                    (0.0, 0.0)
-                } else {
-                    (table[i - 1].0, table[i - 1].1)
-                };
-                w0 + (budget - c0) * table[i].2
+        let mu_max = free
+            .iter()
+            .map(|&j| self.weight[j] / self.seed[j])
+            .fold(0.0, f64::max);
+        let (mut best_v, mut best_y) = (v0, y0);
+        let (mut a, mut b) = (0.0, mu_max);
+        let ratio = 0.5 * (5f64.sqrt() - 1.0);
+        let mut c = b - ratio * (b - a);
+        let mut d = a + ratio * (b - a);
+        let (mut vc, yc, _) = knapsack(c);
+        let (mut vd, yd, _) = knapsack(d);
+        let (mut yc, mut yd) = (yc, yd);
+        for _ in 0..MULTIPLIER_STEPS {
+            if vc < vd {
+                b = d;
+                d = c;
+                vd = vc;
+                yd = std::mem::take(&mut yc);
+                c = b - ratio * (b - a);
+                let r = knapsack(c);
+                vc = r.0;
+                yc = r.1;
+            } else {
+                a = c;
+                c = d;
+                vc = vd;
+                yc = std::mem::take(&mut yd);
+                d = a + ratio * (b - a);
+                let r = knapsack(d);
+                vd = r.0;
+                yd = r.1;
             }
         }
-    }
-
-    /// A bound on the objective the stops before position `k` can add.
-    fn bound(&self, k: usize, energy_budget: f64, seed_budget: f64) -> f64 {
-        Self::knapsack(&self.by_energy[k], energy_budget)
-            .min(Self::knapsack(&self.by_seed[k], seed_budget))
-    }
-}
-
-/// [`allocate_capped`] that only looks for allocations better than `incumbent`, the
-/// objective of one already known for this order: states that a valid bound shows cannot
-/// beat it are dropped, which keeps the programme small. When nothing beats the
-/// incumbent the result is the best found (possibly empty), and the incumbent is optimal.
-pub fn allocate_beating(
-    problem: &Problem,
-    order: &[usize],
-    caps: Option<&[u32]>,
-    skips: Skips,
-    cap: usize,
-    incumbent: f64,
-) -> Allocation {
-    let bounds = incumbent
-        .is_finite()
-        .then(|| PrefixBounds::new(problem, order, caps));
-    let n = order.len();
-    let f0 = problem.flight_j_per_m(0.0);
-    let mut exact = true;
-    let mut arena: Vec<Decision> = Vec::new();
-    // groups[k]: states whose first visited stop is order position k; groups[n]: nothing
-    // visited yet (the route goes straight to the landing site).
-    let mut groups: Vec<Vec<State>> = vec![Vec::new(); n + 1];
-    groups[n].push(State {
-        load: 0.0,
-        energy: 0.0,
-        objective: 0.0,
-        decision: NO_DECISION,
-    });
-    // Cheapest energy from each stop back to the depot through the order's start, empty:
-    // a valid lower bound on what the prefix still costs.
-    let depot = problem.depot;
-    for j in (0..n).rev() {
-        let site = &problem.sites[order[j]];
-        let max_sigma = caps.map_or(site.circles, |c| c[j].min(site.circles));
-        if !site.eligible || max_sigma == 0 {
-            continue;
+        for (v, y) in [(vc, yc), (vd, yd)] {
+            if v < best_v {
+                best_v = v;
+                best_y = y;
+            }
         }
-        let pj = site.pos;
-        let to_depot = depot.distance(pj) * f0;
-        let mut candidates = Vec::new();
-        // Without skips the next visited stop is the next of the order.
-        let last_next = if skips == Skips::Allowed { n } else { j + 1 };
-        for k in j + 1..=last_next {
-            let next_pos = if k == n {
-                problem.landing
-            } else {
-                problem.pos(order[k])
-            };
-            let d = pj.distance(next_pos);
-            for s in &groups[k] {
-                let leg = d * problem.flight_j_per_m(s.load);
-                for sigma in 1..=max_sigma {
-                    let load = s.load + site.seed_kg * sigma as f64;
-                    if !problem.payload_fits(load) {
-                        break;
-                    }
-                    let energy = s.energy + leg + site.task_j * sigma as f64;
-                    // The depot leg carries at least this load: prune on its exact cost.
-                    let closing = depot.distance(pj) * problem.flight_j_per_m(load);
-                    if !problem.energy_fits(energy + closing.max(to_depot)) {
-                        break;
-                    }
-                    let objective = s.objective + site.weight * sigma as f64;
-                    if let Some(b) = &bounds {
-                        let energy_left = problem.energy_j * (1.0 + crate::problem::ENERGY_RTOL)
-                            - energy
-                            - closing;
-                        let reach = objective + b.bound(j, energy_left, problem.payload_kg - load);
-                        if reach < incumbent - 1e-9 * incumbent.abs().max(1.0) {
-                            continue;
-                        }
-                    }
-                    arena.push(Decision {
-                        pos: j,
-                        sigma,
-                        next: s.decision,
-                    });
-                    candidates.push(State {
-                        load,
-                        energy,
-                        objective,
-                        decision: arena.len() - 1,
-                    });
+        (best_v, best_y)
+    }
+
+    /// An integral allocation near the relaxed `x`: rounded down, then grown a circle at a
+    /// time in order of weight per joule of the tangent, while it fits. `None` when even
+    /// the rounded-down allocation does not fit.
+    fn round(&self, lo: &[u32], hi: &[u32], relaxed: &Relaxed) -> Option<Vec<u32>> {
+        let n = self.len();
+        let mut x: Vec<u32> = (0..n)
+            .map(|j| {
+                (relaxed.x[j] + 1e-9)
+                    .floor()
+                    .clamp(lo[j] as f64, hi[j] as f64) as u32
+            })
+            .collect();
+        if !self.fits(&x) {
+            return None;
+        }
+        let mut by_ratio: Vec<usize> = (0..n).collect();
+        by_ratio.sort_by(|&a, &b| {
+            (self.weight[b] / relaxed.gradient[b])
+                .total_cmp(&(self.weight[a] / relaxed.gradient[a]))
+        });
+        for j in by_ratio {
+            while x[j] < hi[j] {
+                x[j] += 1;
+                if !self.fits(&x) {
+                    x[j] -= 1;
+                    break;
                 }
             }
         }
-        groups[j] = pareto(candidates, cap, &mut exact);
+        Some(x)
     }
-    // Close each state with the leg from the depot and keep the best feasible one.
-    let mut best: Option<(f64, f64, usize)> = None;
-    for (k, group) in groups.iter().enumerate() {
-        if skips == Skips::Never && k != 0 && k != n {
-            continue; // a suffix that does not start at the first stop skipped it
-        }
-        for s in group {
-            let (objective, energy) = if k == n {
-                (0.0, 0.0) // the empty route flies nowhere
+}
+
+/// A box of the search, the bound its parent proved, and the tangent point it found.
+struct Node {
+    lo: Vec<u32>,
+    hi: Vec<u32>,
+    bound: f64,
+    start: Vec<f64>,
+}
+
+/// The best circles per stop for visiting `order` with every stop kept, given the caller's
+/// own allocation of that order (`incumbent`, possibly empty) to beat; when nothing beats
+/// it, it is returned.
+pub fn allocate(
+    problem: &Problem,
+    order: &[usize],
+    incumbent: &[IndexedStop],
+    search: Search,
+) -> Allocation {
+    let route = Route::new(problem, order);
+    let n = order.len();
+    let hi: Vec<u32> = order
+        .iter()
+        .map(|&s| {
+            let site = &problem.sites[s];
+            if site.eligible {
+                site.circles
             } else {
-                let d = depot.distance(problem.pos(order[k]));
-                (s.objective, s.energy + d * problem.flight_j_per_m(s.load))
-            };
-            if problem.energy_fits(energy)
-                && best.is_none_or(|(o, e, _)| objective > o || (objective == o && energy < e))
-            {
-                best = Some((objective, energy, s.decision));
+                0
+            }
+        })
+        .collect();
+    let lo = vec![1u32; n];
+    let mut best: Vec<u32> = Vec::new();
+    let mut best_objective = 0.0;
+    let same_order = incumbent.len() == n && incumbent.iter().zip(order).all(|(s, &o)| s.0 == o);
+    if same_order {
+        let x: Vec<u32> = incumbent.iter().map(|s| s.1).collect();
+        if x.iter()
+            .zip(&lo)
+            .zip(&hi)
+            .all(|((v, l), h)| v >= l && v <= h)
+            && route.fits(&x)
+        {
+            best_objective = route.objective(&x);
+            best = x;
+        }
+    }
+    // The greatest bound of a box closed without proving it holds nothing better.
+    let mut proven = best_objective;
+    let beats = |bound: f64, incumbent: f64, gap: f64| bound > incumbent + gap * incumbent.max(1.0);
+    let mut stack = Vec::new();
+    if n > 0 && hi.iter().all(|&h| h >= 1) {
+        stack.push(Node {
+            start: hi.iter().map(|&h| h as f64).collect(),
+            bound: f64::INFINITY,
+            lo,
+            hi,
+        });
+    }
+    let mut nodes = 0usize;
+    while let Some(node) = stack.pop() {
+        if nodes >= search.nodes {
+            stack.push(node);
+            break;
+        }
+        nodes += 1;
+        let Some(relaxed) = route.relax(&node.lo, &node.hi, &node.start) else {
+            continue;
+        };
+        let bound = relaxed.bound.min(node.bound);
+        if let Some(x) = route.round(&node.lo, &node.hi, &relaxed) {
+            let o = route.objective(&x);
+            if o > best_objective || best.is_empty() {
+                best_objective = o;
+                best = x;
             }
         }
-    }
-    let mut stops = Vec::new();
-    let (objective, _, mut decision) = best.unwrap_or((0.0, 0.0, NO_DECISION));
-    while decision != NO_DECISION {
-        let d = arena[decision];
-        stops.push((order[d.pos], d.sigma));
-        decision = d.next;
-    }
-    // Guard the exactness of the reasoning with the evaluator's own route cost: the DP
-    // sums legs in another order than `route_cost`, which can differ in the last bits.
-    while !stops.is_empty() && !problem.route_feasible(&stops) {
-        if let Some(last) = stops.iter_mut().max_by_key(|s| s.1) {
-            last.1 -= 1;
+        if !beats(bound, best_objective, search.gap) {
+            proven = proven.max(bound);
+            continue;
         }
-        stops.retain(|s| s.1 > 0);
+        // Split on the most fractional count, else the widest variable at its middle.
+        let fractional = (0..n)
+            .filter(|&j| node.hi[j] > node.lo[j])
+            .map(|j| (j, relaxed.x[j] - relaxed.x[j].floor()))
+            .filter(|&(_, f)| f > 1e-9 && f < 1.0 - 1e-9)
+            .max_by(|a, b| (0.5 - (a.1 - 0.5).abs()).total_cmp(&(0.5 - (b.1 - 0.5).abs())));
+        let (j, split) = match fractional {
+            Some((j, _)) => (j, relaxed.x[j].floor() as u32),
+            None => {
+                let j = (0..n).max_by_key(|&j| node.hi[j] - node.lo[j]).unwrap_or(0);
+                if node.hi[j] == node.lo[j] {
+                    // A single allocation: its rounding above settled it.
+                    continue;
+                }
+                (j, node.lo[j] + (node.hi[j] - node.lo[j] - 1) / 2)
+            }
+        };
+        let split = split.clamp(node.lo[j], node.hi[j] - 1);
+        let mut down = Node {
+            lo: node.lo.clone(),
+            hi: node.hi.clone(),
+            bound,
+            start: relaxed.x.clone(),
+        };
+        down.hi[j] = split;
+        let mut up = Node {
+            lo: node.lo,
+            hi: node.hi,
+            bound,
+            start: relaxed.x,
+        };
+        up.lo[j] = split + 1;
+        // Depth first, more circles first: it finds full allocations early.
+        stack.push(down);
+        stack.push(up);
     }
-    debug_assert!(problem.route_objective(&stops) <= objective + 1e-9 * objective.abs().max(1.0));
+    // Boxes left open by the node limit keep their parents' bounds.
+    for node in &stack {
+        proven = proven.max(node.bound);
+    }
+    let stops = if best.is_empty() {
+        Vec::new()
+    } else {
+        route.stops(&best)
+    };
+    let objective = problem.route_objective(&stops);
     Allocation {
-        objective: problem.route_objective(&stops),
+        bound: proven.max(objective),
+        objective,
         stops,
-        exact,
     }
 }

@@ -5,14 +5,23 @@
 //! keep the route within payload and energy (found by bisection, since energy grows with
 //! circles), and commit the one insertion with the highest objective gained per joule
 //! added, `w_j sigma / delta E`. Stop when no insertion fits. Ties go to the lower UAV,
-//! then the earlier region, so the plan is a function of the instance alone.
+//! then the earlier region, so the plan is a function of the instance alone. The orders
+//! found, each route's circles are re-divided by the area allocation ([`polish`]).
 
 use super::insertion::insert_greedily;
+use super::local_search::polish;
 use super::{PlanOptions, Solution};
 use crate::problem::Problem;
 
-/// Plans the whole fleet greedily.
+/// Plans the whole fleet greedily, then polishes.
 pub fn plan(problem: &Problem, _options: PlanOptions) -> Solution {
+    let mut routes = construct(problem);
+    polish(problem, &mut routes);
+    routes
+}
+
+/// The insertion alone, for planners that finish the plan their own way.
+pub(crate) fn construct(problem: &Problem) -> Solution {
     let mut routes: Solution = vec![Vec::new(); problem.uavs];
     let mut open: Vec<usize> = (0..problem.sites.len())
         .filter(|&j| problem.sites[j].eligible)

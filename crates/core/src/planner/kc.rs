@@ -26,6 +26,7 @@ use nalgebra::Vector2;
 
 use super::insertion::most_circles_at;
 use super::kmeans::kmeans;
+use super::local_search::polish;
 use super::route::RoutePlanner;
 use super::Solution;
 use crate::model::Point;
@@ -81,8 +82,21 @@ fn centroid(problem: &Problem, sites: impl Iterator<Item = usize>) -> Option<Poi
     (n > 0).then(|| Point::new(x / n as f64, y / n as f64))
 }
 
-/// Plans the fleet with KC around `route_planner`.
+/// Plans the fleet with KC around `route_planner`; the final orders get the area
+/// allocation ([`polish`]).
 pub fn plan(
+    problem: &Problem,
+    route_planner: &dyn RoutePlanner,
+    params: &KcParams,
+    seed: u64,
+) -> Solution {
+    let mut routes = schedule(problem, route_planner, params, seed);
+    polish(problem, &mut routes);
+    routes
+}
+
+/// The schedule of Algorithm 2 as it flies, for planners that finish it their own way.
+pub(crate) fn schedule(
     problem: &Problem,
     route_planner: &dyn RoutePlanner,
     params: &KcParams,

@@ -7,9 +7,10 @@
 //! swap of stops. Around the descent an iterated local search drops a few random stops
 //! (and so their circles), repairs by insertion and descends again, keeping the result when
 //! it is no worse. A plan is better when its objective is higher, or equal with less energy.
-//! Finally the exact area allocation re-divides each route's circles for its final order.
+//! Finally [`polish`]: the area allocation re-divides each route's circles for its final
+//! order, and what that freed is filled.
 
-use super::allocation::{allocate_beating, Skips};
+use super::allocation::{allocate, Search};
 use super::insertion::{insert_greedily, most_circles};
 use super::Solution;
 use crate::problem::{IndexedStop, Problem};
@@ -34,10 +35,6 @@ impl Default for Budget {
         }
     }
 }
-
-/// Pareto states per stop for the final re-allocation: exact on short routes, and a
-/// bounded-time approximation of the exact programme on long ones.
-const POLISH_STATE_CAP: usize = 64;
 
 /// Relative noise on insertion scores in the ILS repair.
 const REPAIR_NOISE: f64 = 0.3;
@@ -447,23 +444,28 @@ fn perturb(
     touched
 }
 
-/// Re-divides each route's circles exactly for its order, when that gains objective.
-pub(crate) fn reallocate(problem: &Problem, routes: &mut [Vec<IndexedStop>]) {
+/// Re-divides each route's circles for its order by the area allocation, when that gains.
+fn reallocate(problem: &Problem, routes: &mut [Vec<IndexedStop>]) {
     for r in routes.iter_mut() {
         let order: Vec<usize> = r.iter().map(|&(s, _)| s).collect();
         let current = problem.route_objective(r);
         // The route's own circles are the incumbent: the bound prunes what cannot beat them.
-        let a = allocate_beating(
-            problem,
-            &order,
-            None,
-            Skips::Never,
-            POLISH_STATE_CAP,
-            current,
-        );
-        if a.objective > current + 1e-9 * current.max(1.0) && problem.route_feasible(&a.stops) {
+        let a = allocate(problem, &order, r, Search::POLISH);
+        if a.objective > current && problem.route_feasible(&a.stops) {
             *r = a.stops;
         }
+    }
+}
+
+/// The finish every planner that fixes its orders gets: the area allocation on each
+/// route's final order, then unserved regions inserted into what that freed, then each
+/// stop's circles grown while they fit.
+pub(crate) fn polish(problem: &Problem, routes: &mut Solution) {
+    reallocate(problem, routes);
+    let mut open = unserved(problem, routes);
+    insert_greedily(problem, routes, &mut open, &|_, _| true);
+    for r in routes.iter_mut() {
+        grow(problem, r);
     }
 }
 
@@ -506,11 +508,6 @@ pub fn improve(problem: &Problem, solution: Solution, budget: Budget, seed: u64)
         }
     }
     descend(problem, &mut best, &near);
-    reallocate(problem, &mut best);
-    let mut open = unserved(problem, &best);
-    insert_greedily(problem, &mut best, &mut open, &|_, _| true);
-    for r in best.iter_mut() {
-        grow(problem, r);
-    }
+    polish(problem, &mut best);
     best
 }

@@ -30,7 +30,7 @@ pub struct PlanOptions {
 pub const PLANNERS: &[(&str, &str)] = &[
     (
         "greedy",
-        "best-ratio insertion: objective gained per joule, fleet-wide, until nothing fits",
+        "best-ratio insertion: objective gained per joule, fleet-wide, until nothing fits; circles re-divided per route by the area allocation",
     ),
     (
         "chapbilm",
@@ -38,11 +38,11 @@ pub const PLANNERS: &[(&str, &str)] = &[
     ),
     (
         "kc",
-        "knowledge-guided scheduler: K-means partition, K(u,v) reallocation, semaphore execution; greedy route planner",
+        "knowledge-guided scheduler: K-means partition, K(u,v) reallocation, semaphore execution; greedy route planner; circles re-divided by the area allocation",
     ),
     (
         "kc+ls",
-        "kc (or greedy where better), then iterated local search: 2-opt, or-opt, relocate, swap, re-insertion, exact re-allocation",
+        "kc (or greedy where better), then iterated local search: 2-opt, or-opt, relocate, swap, re-insertion; circles re-divided by the area allocation",
     ),
 ];
 
@@ -68,8 +68,9 @@ pub fn solve(name: &str, problem: &Problem, options: PlanOptions) -> Result<Solu
         "kc+ls" => Ok(best_of_restarts(problem, options, |seed| {
             // The search starts from the KC schedule, or from the fleet-wide greedy plan
             // where that is better (KC's partition can misfit, e.g. with a far landing site).
-            let scheduled = kc::plan(problem, &route::GreedyRoute, &kc::KcParams::default(), seed);
-            let greedy = greedy::plan(problem, options);
+            let scheduled =
+                kc::schedule(problem, &route::GreedyRoute, &kc::KcParams::default(), seed);
+            let greedy = greedy::construct(problem);
             let start = if objective(problem, &greedy) > objective(problem, &scheduled) {
                 greedy
             } else {
