@@ -22,18 +22,33 @@ use serde_json::{json, Value};
 use sward_core::planner::{self, local_search::Budget, PlanOptions, PLANNERS};
 use sward_core::scenario::{check_workload, PAPER_REGIONS, PAPER_UAVS, WORKLOADS};
 use sward_core::{evaluate, Instance, Problem, Scenario};
+use sward_policy::decode::{all_planner_names, is_learned, solve_any};
+use sward_policy::Policy;
 
 use crate::io::{read_text, write_text};
 
-/// The planners compared when `--planners` is not given (those not registered are skipped).
-pub const DEFAULT_PLANNERS: [&str; 4] = ["greedy", "chapbilm", "kc", "kc+ls"];
+/// The planners compared when `--planners` is not given (those not registered are
+/// skipped, and the learned ones when no policy loads).
+pub const DEFAULT_PLANNERS: [&str; 7] = [
+    "greedy",
+    "chapbilm",
+    "kc",
+    "kc+ls",
+    "bfprl",
+    "kc-bfprl-raw",
+    "kc-bfprl",
+];
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// Planners to compare, comma-separated [default: greedy,chapbilm,kc,kc+ls, skipping
-    /// any that is not registered].
+    /// Planners to compare, comma-separated [default: greedy,chapbilm,kc,kc+ls,bfprl,
+    /// kc-bfprl-raw,kc-bfprl, skipping any that is not registered].
     #[arg(long)]
     planners: Option<String>,
+    /// The learned planners' policy: a directory with encoder.onnx and decoder.onnx
+    /// [default: the shipped policy].
+    #[arg(long, value_name = "DIR")]
+    policy: Option<PathBuf>,
     /// Fleet sizes, comma-separated [default: 4,6,8].
     #[arg(long)]
     uavs: Option<String>,
@@ -189,7 +204,15 @@ struct Setup {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let (planners, skipped) = choose_planners(args.planners.as_deref())?;
+    let policy = crate::policy::load(args.policy.as_deref());
+    let (planners, skipped) = choose_planners(args.planners.as_deref(), policy.as_ref().ok())?;
+    if let Err(e) = &policy {
+        if planners.iter().any(|p| is_learned(p)) {
+            bail!("{e:#}");
+        }
+    }
+    let policy = policy.ok();
+    let policy = policy.as_ref();
     if args.full && args.workloads.is_some() {
         bail!("--full already runs every workload level; give either --full or --workloads");
     }
@@ -305,7 +328,7 @@ pub fn run(args: Args) -> Result<()> {
         };
         let instance = scenario.generate(cfg.workload, seed);
         progress.set_message(instance.name.clone());
-        run_instance(&instance, &planners, seed, budget, &progress).map(|r| (c, r))
+        run_instance(&instance, &planners, seed, budget, policy, &progress).map(|r| (c, r))
     });
     let results = match results {
         Ok(r) => r,
@@ -330,7 +353,7 @@ pub fn run(args: Args) -> Result<()> {
 
     let top = match top_files {
         Some(inputs) => {
-            let t = run_top(&inputs, &planners, budget, threads, &progress);
+            let t = run_top(&inputs, &planners, budget, threads, policy, &progress);
             if t.is_err() {
                 progress.finish_and_clear();
             }
@@ -378,17 +401,23 @@ pub fn run(args: Args) -> Result<()> {
     Ok(())
 }
 
-/// The planners to run and the default ones skipped because they are not registered.
-fn choose_planners(list: Option<&str>) -> Result<(Vec<String>, Vec<String>)> {
-    let known = |name: &str| PLANNERS.iter().any(|(n, _)| *n == name);
+/// The planners to run and the default ones skipped because they are not registered (or
+/// are learned and no policy loaded).
+fn choose_planners(
+    list: Option<&str>,
+    policy: Option<&Policy>,
+) -> Result<(Vec<String>, Vec<String>)> {
+    let known = |name: &str| {
+        PLANNERS.iter().any(|(n, _)| *n == name) || (is_learned(name) && policy.is_some())
+    };
     match list {
         Some(s) => {
             let names: Vec<String> = parse_list("--planners", s)?;
             for name in &names {
-                if !known(name) {
+                if !known(name) && !is_learned(name) {
                     bail!(
                         "--planners: unknown planner {name:?}; known: {}",
-                        sward_core::planner::planner_names()
+                        all_planner_names()
                     );
                 }
             }
@@ -535,6 +564,7 @@ fn run_instance(
     planners: &[String],
     seed: u64,
     budget: Budget,
+    policy: Option<&Policy>,
     progress: &ProgressBar,
 ) -> Result<InstanceResult> {
     let problem = Problem::new(instance);
@@ -543,8 +573,8 @@ fn run_instance(
     let mut runs = Vec::with_capacity(planners.len());
     for name in planners {
         let start = Instant::now();
-        let solution = planner::solve(name, &problem, options)
-            .with_context(|| format!("planner {name} on instance {}", instance.name))?;
+        let solution = solve_any(name, &problem, options, policy)
+            .map_err(|e| anyhow!("planner {name} on instance {}: {e}", instance.name))?;
         let time_ms = start.elapsed().as_secs_f64() * 1e3;
         let plan = planner::to_plan(&problem, name, &solution, time_ms);
         let evaluation = evaluate(instance, &plan);
@@ -733,6 +763,7 @@ fn run_top(
     planners: &[String],
     budget: Budget,
     threads: usize,
+    policy: Option<&Policy>,
     progress: &ProgressBar,
 ) -> Result<TopReport> {
     let instances = parallel(&inputs.files, threads, |path| {
@@ -744,7 +775,7 @@ fn run_top(
         let instance = sward_core::top::import_top(&name, &text)
             .with_context(|| format!("--top: TOP file {}", path.display()))?;
         progress.set_message(name.clone());
-        let result = run_instance(&instance, planners, 1, budget, progress)?;
+        let result = run_instance(&instance, planners, 1, budget, policy, progress)?;
         let entry = inputs.bks.get(&name).copied();
         if let Some((Some(v), _)) = entry {
             if v != instance.fleet.uavs {

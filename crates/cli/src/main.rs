@@ -4,6 +4,7 @@
 mod bench;
 mod calibrate;
 mod io;
+mod policy;
 
 use std::process::ExitCode;
 use std::time::Instant;
@@ -65,6 +66,10 @@ enum Command {
         /// Independent starts of the +ls planners, the best kept [default: 1].
         #[arg(long)]
         restarts: Option<u32>,
+        /// The learned planners' policy: a directory with encoder.onnx and decoder.onnx
+        /// [default: the shipped policy].
+        #[arg(long, value_name = "DIR")]
+        policy: Option<std::path::PathBuf>,
         #[arg(short, long, default_value = "-")]
         output: String,
     },
@@ -199,9 +204,15 @@ fn run(command: Command) -> Result<ExitCode> {
             seed,
             iterations,
             restarts,
+            policy,
             output,
         } => {
             let instance = read_instance(&instance)?;
+            let policy = if sward_policy::decode::is_learned(&name) {
+                Some(policy::load(policy.as_deref())?)
+            } else {
+                None
+            };
             let problem = Problem::new(&instance);
             let mut options = PlanOptions {
                 seed,
@@ -214,7 +225,9 @@ fn run(command: Command) -> Result<ExitCode> {
                 options.budget.restarts = r.max(1);
             }
             let start = Instant::now();
-            let solution = planner::solve(&name, &problem, options)?;
+            let solution =
+                sward_policy::decode::solve_any(&name, &problem, options, policy.as_ref())
+                    .map_err(|e| anyhow::anyhow!(e))?;
             let ms = start.elapsed().as_secs_f64() * 1e3;
             let plan = planner::to_plan(&problem, &name, &solution, ms);
             let evaluation = evaluate(&instance, &plan);
@@ -312,8 +325,11 @@ fn run(command: Command) -> Result<ExitCode> {
         }
         Command::Planners => {
             let mut text = String::new();
-            for (name, about) in planner::PLANNERS {
-                text.push_str(&format!("{name:<10} {about}\n"));
+            for (name, about) in planner::PLANNERS
+                .iter()
+                .chain(sward_policy::decode::LEARNED_PLANNERS)
+            {
+                text.push_str(&format!("{name:<13} {about}\n"));
             }
             write_text("-", &text)?;
         }

@@ -353,3 +353,56 @@ fn solve_takes_a_search_budget() {
     };
     assert!(objective(&four) >= objective(&one));
 }
+
+/// The learned planners run from the shipped policy, and `sward eval` finds their plans
+/// feasible.
+#[test]
+fn learned_planners_plan_feasibly_with_the_shipped_policy() {
+    let plans = sward(&["planners"], None);
+    for name in ["bfprl", "kc-bfprl", "kc-bfprl-raw"] {
+        assert!(stdout(&plans).contains(name), "planners lacks {name}");
+        let o = sward(
+            &["solve", &data("small.sward.json"), "--planner", name],
+            None,
+        );
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+        let path = temp(&format!("{name}.plan.json"));
+        std::fs::write(&path, stdout(&o)).expect("write plan");
+        let e = sward(&["eval", &data("small.sward.json"), &path], None);
+        assert!(e.status.success(), "{name}: {}", stdout(&e));
+    }
+}
+
+/// A missing or malformed policy file is one line naming the file, never a panic.
+#[test]
+fn bad_policy_files_are_refused_in_one_line() {
+    let dir = temp("no-policy-here");
+    let o = sward(
+        &[
+            "solve",
+            &data("small.sward.json"),
+            "--planner",
+            "kc-bfprl",
+            "--policy",
+            &dir,
+        ],
+        None,
+    );
+    assert_refused(&o, "encoder.onnx");
+    let bad = std::path::Path::new(&temp("bad-policy")).to_path_buf();
+    std::fs::create_dir_all(&bad).expect("dir");
+    std::fs::write(bad.join("encoder.onnx"), b"not onnx").expect("write");
+    std::fs::write(bad.join("decoder.onnx"), b"not onnx either").expect("write");
+    let o = sward(
+        &[
+            "solve",
+            &data("small.sward.json"),
+            "--planner",
+            "kc-bfprl",
+            "--policy",
+            &bad.to_string_lossy(),
+        ],
+        None,
+    );
+    assert_refused(&o, "not a usable ONNX model");
+}

@@ -1,13 +1,18 @@
-//! `sward-policy`: the runtime of the learned single-UAV policy. It loads the ONNX graphs
-//! that `sward-train` exports (or that any trainer writes to the I/O contract in
-//! [`contract`]) with tract and evaluates them; it is meant for native and wasm32 use
-//! (the wasm32 build is checked once the web page uses it).
+//! `sward-policy`: the runtime of the learned single-UAV policy. It loads the two ONNX
+//! graphs that `sward-train` exports (or that any trainer writes to the I/O contract in
+//! [`contract`]) with tract and evaluates them, natively and in wasm32.
 //!
-//! So far: the pointer head (the decoder's node-selection step). The encoder, the
-//! decoder step with its GRU and glimpse, the amount head and the decoding loop over
-//! `sward_core::env` follow with issue 4.
+//! - [`contract`]: names, shapes and the math of the encoder and the decoder step.
+//! - [`runtime`]: [`Policy`] loads both graphs, [`Policy::encode`] runs the encoder once
+//!   per episode into an [`Encoded`], [`Policy::step`] one decoder step per decision into
+//!   a [`StepOutput`]; anything wrong is a one-line [`PolicyError`].
+//!
+//! - [`decode`]: the decoding loop over `sward_core::env` (greedy and best-of-K sampling)
+//!   as a single-UAV `RoutePlanner`, and the learned planners `bfprl`, `kc-bfprl` and
+//!   `kc-bfprl-raw`, with [`decode::solve_any`] running any planner by name.
 
 pub mod contract;
+pub mod decode;
 pub mod runtime;
 
-pub use runtime::{PointerHead, PolicyError};
+pub use runtime::{Encoded, Policy, PolicyError, Session, StepOutput};

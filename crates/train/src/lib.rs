@@ -1,7 +1,12 @@
-//! `sward-train`: native tooling for Sward's learned single-UAV policy. So far the ONNX
-//! export, written with the protobuf types of `tract_onnx::pb`; the burn model, the data,
-//! the training loop (imitation warm start, then actor-critic) and the inference checks
-//! follow with issue 4, in the layout of burn's examples (model, data, training,
-//! inference, export).
+//! `sward-train`: native tooling for Sward's learned single-UAV policy, in the layout of
+//! burn's examples: the network ([`model`]), the data ([`data`]), episodes over the core's
+//! environment ([`rollout`]), training ([`training`], [`curve`]) and the ONNX export
+//! ([`export`], written with the protobuf types of `tract_onnx::pb`).
 
+pub mod curve;
+pub mod data;
+pub mod device;
 pub mod export;
+pub mod model;
+pub mod rollout;
+pub mod training;

@@ -34,6 +34,10 @@ impl<'p> BatchEnv<'p> {
         &self.envs
     }
 
+    pub fn envs_mut(&mut self) -> &mut [SingleUavEnv<'p>] {
+        &mut self.envs
+    }
+
     pub fn len(&self) -> usize {
         self.envs.len()
     }

@@ -21,6 +21,16 @@ pub const MAX_REGIONS: usize = 50;
 /// by distance to its centre; the scenario's battery and hopper each scaled by a factor
 /// uniform in `[0.7, 1.3]`, so the policy sees binding energy, binding payload and both.
 pub fn sub_instance(seed: u64) -> Instance {
+    cut(seed, None)
+}
+
+/// [`sub_instance`] with exactly `regions` regions (clamped to what the scenario holds),
+/// so that a training batch of one size needs no padding.
+pub fn sub_instance_of_size(seed: u64, regions: usize) -> Instance {
+    cut(seed, Some(regions))
+}
+
+fn cut(seed: u64, size: Option<usize>) -> Instance {
     let mut rng = SeededRng::new(seed ^ 0x7a11_5e5e_0000_0001);
     let uavs = PAPER_UAVS[rng.index(PAPER_UAVS.len())];
     let regions = PAPER_REGIONS[rng.index(PAPER_REGIONS.len())];
@@ -41,9 +51,8 @@ pub fn sub_instance(seed: u64) -> Instance {
         .iter()
         .fold(Vector2::zeros(), |acc, &i| acc + points[i])
         / members.len().max(1) as f64;
-    let target = members
-        .len()
-        .clamp(MIN_REGIONS, MAX_REGIONS)
+    let target = size
+        .unwrap_or_else(|| members.len().clamp(MIN_REGIONS, MAX_REGIONS))
         .min(points.len());
     let mut by_distance: Vec<usize> = (0..points.len()).collect();
     by_distance.sort_by(|&a, &b| {
@@ -87,5 +96,8 @@ mod tests {
             assert!(inst.check().is_ok());
         }
         assert_eq!(sub_instance(3), sub_instance(3));
+        for size in [MIN_REGIONS, 27, MAX_REGIONS] {
+            assert_eq!(sub_instance_of_size(5, size).regions.len(), size);
+        }
     }
 }

@@ -1,5 +1,8 @@
 //! Small builders for ONNX protobuf messages (`tract_onnx::pb`, prost): value infos with
-//! symbolic dimensions, initializers, nodes, attributes, and the model wrapper.
+//! symbolic dimensions, initializers, nodes, attributes, a graph builder, and the model
+//! wrapper.
+
+use std::collections::BTreeSet;
 
 use prost::Message;
 use sward_policy::contract::{IR_VERSION, OPSET};
@@ -69,6 +72,16 @@ pub fn int_attribute(name: &str, value: i64) -> pb::AttributeProto {
     }
 }
 
+/// An integer-list attribute (`perm`, `axes` of the ops that take them as attributes).
+pub fn ints_attribute(name: &str, values: &[i64]) -> pb::AttributeProto {
+    pb::AttributeProto {
+        name: name.to_string(),
+        r#type: pb::attribute_proto::AttributeType::Ints as i32,
+        ints: values.to_vec(),
+        ..Default::default()
+    }
+}
+
 /// A node of the default domain, named after its first output.
 pub fn node(
     op: &str,
@@ -83,6 +96,73 @@ pub fn node(
         op_type: op.to_string(),
         attribute: attributes,
         ..Default::default()
+    }
+}
+
+/// A graph under construction: its nodes, in topological order as added, and its
+/// initializers, each added once however often it is used; `names` holds every name
+/// produced so far (initializers and node outputs).
+#[derive(Debug, Default)]
+pub struct GraphBuilder {
+    nodes: Vec<pb::NodeProto>,
+    initializers: Vec<pb::TensorProto>,
+    names: BTreeSet<String>,
+}
+
+impl GraphBuilder {
+    /// Adds `tensor` unless an initializer of its name is there already; returns its name.
+    pub fn initializer(&mut self, tensor: pb::TensorProto) -> String {
+        let name = tensor.name.clone();
+        if self.names.insert(name.clone()) {
+            self.initializers.push(tensor);
+        }
+        name
+    }
+
+    /// A scalar f32 constant.
+    pub fn scalar(&mut self, name: &str, value: f32) -> String {
+        self.initializer(f32_tensor(name, &[], &[value]))
+    }
+
+    /// A 1-D i64 constant (axes, shapes).
+    pub fn ints(&mut self, name: &str, values: &[i64]) -> String {
+        self.initializer(i64_tensor(name, &[values.len()], values))
+    }
+
+    /// Appends a node with a single output `output`; returns `output`.
+    pub fn op(
+        &mut self,
+        op: &str,
+        inputs: &[&str],
+        output: &str,
+        attributes: Vec<pb::AttributeProto>,
+    ) -> String {
+        // ONNX graphs are in SSA form: a name is produced once.
+        let fresh = self.names.insert(output.to_string());
+        debug_assert!(fresh, "{output} is produced twice");
+        self.nodes.push(node(op, inputs, &[output], attributes));
+        output.to_string()
+    }
+
+    /// The finished graph with its declared inputs and outputs.
+    pub fn finish(
+        self,
+        name: &str,
+        input: Vec<pb::ValueInfoProto>,
+        output: Vec<pb::ValueInfoProto>,
+    ) -> pb::GraphProto {
+        debug_assert!(
+            input.iter().all(|i| !self.names.contains(&i.name)),
+            "a graph input shares its name with a node output or an initializer"
+        );
+        pb::GraphProto {
+            name: name.to_string(),
+            node: self.nodes,
+            initializer: self.initializers,
+            input,
+            output,
+            ..Default::default()
+        }
     }
 }
 

@@ -1,0 +1,278 @@
+//! Decoding the learned policy over `sward_core::env`: the autoregressive loop, greedy
+//! and best-of-K sampling (one greedy episode and `K` sampled ones, batched, the best
+//! route kept), as a [`RoutePlanner`]; and the planners built on it, `bfprl` (the policy
+//! plans the fleet one UAV after another) and `kc-bfprl` (the policy inside the KC
+//! scheduler, then local search).
+
+use sward_core::env::{Action, EnvConfig, SingleUavEnv, NODE_FEATURES, STATIC_FEATURES};
+use sward_core::planner::allocation::{allocate, Search};
+use sward_core::planner::kc::{self, KcParams};
+use sward_core::planner::local_search::{self, Budget};
+use sward_core::planner::route::RoutePlanner;
+use sward_core::planner::{self, PlanOptions, Solution};
+use sward_core::problem::{IndexedStop, Problem};
+use sward_core::rng::SeededRng;
+
+use crate::runtime::{Policy, PolicyError};
+
+/// Sampled episodes per route besides the greedy one, by default.
+pub const DEFAULT_SAMPLES: usize = 7;
+
+/// The learned single-UAV planner.
+#[derive(Debug, Clone, Copy)]
+pub struct PolicyRoute<'m> {
+    pub policy: &'m Policy,
+    /// Sampled episodes besides the greedy one (0: greedy decoding only).
+    pub samples: usize,
+}
+
+impl<'m> PolicyRoute<'m> {
+    pub fn new(policy: &'m Policy, samples: usize) -> Self {
+        PolicyRoute { policy, samples }
+    }
+
+    /// The best route of the greedy and sampled episodes over `sites`, circles re-divided
+    /// for its order by the area allocation.
+    pub fn try_plan(
+        &self,
+        problem: &Problem,
+        sites: &[usize],
+        seed: u64,
+    ) -> Result<Vec<IndexedStop>, PolicyError> {
+        let candidates: Vec<usize> = sites
+            .iter()
+            .copied()
+            .filter(|&s| problem.sites[s].eligible && problem.sites[s].circles > 0)
+            .collect();
+        if candidates.is_empty() {
+            return Ok(Vec::new());
+        }
+        let config = EnvConfig {
+            amount_levels: self.policy.levels(),
+            ..EnvConfig::default()
+        };
+        let b = 1 + self.samples;
+        let mut envs: Vec<SingleUavEnv> = (0..b)
+            .map(|_| SingleUavEnv::new(problem, &candidates, config))
+            .collect();
+        let n = candidates.len() + 1;
+        let first = envs[0].observe();
+        let statics: Vec<f32> = first
+            .nodes
+            .chunks(NODE_FEATURES)
+            .flat_map(|row| row[..STATIC_FEATURES].iter().copied())
+            .collect();
+        let statics: Vec<f32> = (0..b).flat_map(|_| statics.iter().copied()).collect();
+        let encoded = self.policy.encode(b, n, &statics)?;
+        let mut session = self.policy.session()?;
+        let mut hidden = encoded.graph_embedding.clone();
+        let mut at = vec![0usize; b];
+        let mut rng = SeededRng::new(seed ^ 0xbf_9e1);
+        let levels = self.policy.levels();
+        let dynamic_width = NODE_FEATURES - STATIC_FEATURES;
+        for _ in 0..n {
+            if envs.iter().all(SingleUavEnv::is_done) {
+                break;
+            }
+            let mut dynamic = Vec::with_capacity(b * n * dynamic_width);
+            let mut context = Vec::with_capacity(b * 7);
+            let mut mask = Vec::with_capacity(b * n);
+            for env in &envs {
+                let o = env.observe();
+                dynamic.extend(
+                    o.nodes
+                        .chunks(NODE_FEATURES)
+                        .flat_map(|row| row[STATIC_FEATURES..].iter().copied()),
+                );
+                context.extend_from_slice(&o.context);
+                let done = env.is_done();
+                mask.extend(
+                    o.mask
+                        .iter()
+                        .enumerate()
+                        .map(|(j, &m)| m || (done && j == 0)),
+                );
+            }
+            let last: Vec<f32> = (0..b * n)
+                .map(|i| f32::from(u8::from(at[i / n] == i % n)))
+                .collect();
+            let out = session.step(&encoded, &dynamic, &context, &last, &hidden, &mask)?;
+            for (row, env) in envs.iter_mut().enumerate() {
+                if env.is_done() {
+                    continue;
+                }
+                let nodes = &out.node_log_probs[row * n..(row + 1) * n];
+                let allowed = &mask[row * n..(row + 1) * n];
+                let node = if row == 0 {
+                    argmax(nodes, allowed)
+                } else {
+                    sample(nodes, allowed, &mut rng)
+                };
+                let from = (row * n + node) * levels;
+                let lv = &out.level_log_probs[from..from + levels];
+                let all = vec![true; levels];
+                let level = if row == 0 {
+                    argmax(lv, &all)
+                } else {
+                    sample(lv, &all, &mut rng)
+                };
+                if env.step(Action { node, level }).is_err() {
+                    // Only a masked node can be refused; the policy never picks one, but
+                    // should it, the episode ends there.
+                    let _ = env.step(Action { node: 0, level: 0 });
+                }
+                at[row] = node;
+            }
+            hidden = out.hidden;
+        }
+        let best = envs
+            .iter()
+            .map(|e| e.route().to_vec())
+            .max_by(|a, b| {
+                let (oa, ob) = (problem.route_objective(a), problem.route_objective(b));
+                oa.total_cmp(&ob).then_with(|| {
+                    problem
+                        .route_cost(b)
+                        .energy_j
+                        .total_cmp(&problem.route_cost(a).energy_j)
+                })
+            })
+            .unwrap_or_default();
+        let order: Vec<usize> = best.iter().map(|s| s.0).collect();
+        let polished = allocate(problem, &order, &best, Search::POLISH);
+        Ok(
+            if polished.objective > problem.route_objective(&best)
+                && problem.route_feasible(&polished.stops)
+            {
+                polished.stops
+            } else {
+                best
+            },
+        )
+    }
+}
+
+impl RoutePlanner for PolicyRoute<'_> {
+    fn name(&self) -> &'static str {
+        "bfprl"
+    }
+
+    /// [`PolicyRoute::try_plan`]; a policy that fails to run (it was checked when loaded,
+    /// so this means a bug) plans nothing rather than panic.
+    fn plan_route(&self, problem: &Problem, sites: &[usize], seed: u64) -> Vec<IndexedStop> {
+        self.try_plan(problem, sites, seed).unwrap_or_default()
+    }
+}
+
+/// The most probable allowed entry.
+fn argmax(log_probs: &[f32], allowed: &[bool]) -> usize {
+    log_probs
+        .iter()
+        .zip(allowed)
+        .enumerate()
+        .filter(|(_, (_, &a))| a)
+        .max_by(|a, b| a.1 .0.total_cmp(b.1 .0))
+        .map_or(0, |(i, _)| i)
+}
+
+/// A draw among the allowed entries, in proportion to their probabilities.
+fn sample(log_probs: &[f32], allowed: &[bool], rng: &mut SeededRng) -> usize {
+    let weights: Vec<f64> = log_probs
+        .iter()
+        .zip(allowed)
+        .map(|(&lp, &a)| if a { (lp as f64).exp() } else { 0.0 })
+        .collect();
+    let total: f64 = weights.iter().sum();
+    if total <= 0.0 || !total.is_finite() {
+        return argmax(log_probs, allowed);
+    }
+    let mut u = rng.unit() * total;
+    for (i, w) in weights.iter().enumerate() {
+        u -= w;
+        if u <= 0.0 && *w > 0.0 {
+            return i;
+        }
+    }
+    argmax(log_probs, allowed)
+}
+
+/// The learned planners: their names and a line each.
+pub const LEARNED_PLANNERS: &[(&str, &str)] = &[
+    (
+        "bfprl",
+        "the learned policy alone: each UAV in turn plans over the regions still open (best of greedy and sampled decodings)",
+    ),
+    (
+        "kc-bfprl",
+        "the learned policy as the route planner inside the KC scheduler, then local search",
+    ),
+    (
+        "kc-bfprl-raw",
+        "the learned policy inside the KC scheduler, without local search (to compare with kc)",
+    ),
+];
+
+/// Whether `name` is a learned planner (it needs a policy).
+pub fn is_learned(name: &str) -> bool {
+    LEARNED_PLANNERS.iter().any(|(n, _)| *n == name)
+}
+
+/// Runs a learned planner with `policy`; `None` when `name` is not one.
+pub fn solve(
+    name: &str,
+    problem: &Problem,
+    policy: &Policy,
+    seed: u64,
+    budget: Budget,
+) -> Option<Solution> {
+    let route = PolicyRoute::new(policy, DEFAULT_SAMPLES);
+    match name {
+        "bfprl" => {
+            let mut open: Vec<usize> = (0..problem.sites.len())
+                .filter(|&s| problem.sites[s].eligible)
+                .collect();
+            let mut routes = Vec::with_capacity(problem.uavs);
+            for u in 0..problem.uavs {
+                let r = route.plan_route(problem, &open, seed.wrapping_add(u as u64));
+                open.retain(|s| !r.iter().any(|stop| stop.0 == *s));
+                routes.push(r);
+            }
+            Some(routes)
+        }
+        "kc-bfprl-raw" => Some(kc::plan(problem, &route, &KcParams::default(), seed)),
+        "kc-bfprl" => {
+            let scheduled = kc::plan(problem, &route, &KcParams::default(), seed);
+            Some(local_search::improve(problem, scheduled, budget, seed))
+        }
+        _ => None,
+    }
+}
+
+/// Every planner name, the core's and the learned ones, comma-separated, for messages.
+pub fn all_planner_names() -> String {
+    planner::PLANNERS
+        .iter()
+        .chain(LEARNED_PLANNERS)
+        .map(|(n, _)| *n)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Runs any planner by name: the core's, or a learned one with `policy`. A learned
+/// planner without a policy, or an unknown name, is a one-line error.
+pub fn solve_any(
+    name: &str,
+    problem: &Problem,
+    options: PlanOptions,
+    policy: Option<&Policy>,
+) -> Result<Solution, String> {
+    if is_learned(name) {
+        let policy = policy.ok_or_else(|| {
+            format!("planner {name} needs the learned policy, and none is loaded")
+        })?;
+        return solve(name, problem, policy, options.seed, options.budget)
+            .ok_or_else(|| format!("unknown planner {name:?}"));
+    }
+    planner::solve(name, problem, options)
+        .map_err(|_| format!("unknown planner {name:?}; known: {}", all_planner_names()))
+}

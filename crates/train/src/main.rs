@@ -1,0 +1,163 @@
+//! `sward-train`: trains the default policy and writes it, with its log, curve and config,
+//! where the web page and `sward solve` find it.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::Parser;
+use indicatif::{ProgressBar, ProgressStyle};
+use sward_train::training::{self, Baseline, LogRow, Progress, TrainConfig};
+
+/// Train the single-UAV policy: imitation warm start, then actor-critic.
+#[derive(Debug, Parser)]
+#[command(name = "sward-train", version)]
+struct Args {
+    /// Output directory: encoder.onnx, decoder.onnx, config.json, train.csv, curve.svg,
+    /// checkpoint/.
+    #[arg(long, default_value = "web/assets/policy")]
+    out: PathBuf,
+    /// Continue the run in --out from its checkpoint.
+    #[arg(long)]
+    resume: bool,
+    /// Minutes of imitation (behaviour cloning of the heuristic teacher); 0 trains from scratch.
+    #[arg(long)]
+    imitation_minutes: Option<f64>,
+    /// Minutes of actor-critic training.
+    #[arg(long)]
+    reinforce_minutes: Option<f64>,
+    /// Adam's learning rate for imitation and the critic [default: 3e-4].
+    #[arg(long)]
+    learning_rate: Option<f64>,
+    /// The actor's learning rate in actor-critic training [default: 5e-5].
+    #[arg(long)]
+    reinforce_learning_rate: Option<f64>,
+    /// Episodes per step.
+    #[arg(long)]
+    batch: Option<usize>,
+    /// Embedding width d.
+    #[arg(long)]
+    width: Option<usize>,
+    /// Encoder layers.
+    #[arg(long)]
+    layers: Option<usize>,
+    /// Policy-gradient baseline.
+    #[arg(long, value_enum)]
+    baseline: Option<BaselineArg>,
+    /// Validation instances per region count (8 counts).
+    #[arg(long)]
+    validation_per_size: Option<usize>,
+    /// Steps between validations.
+    #[arg(long)]
+    validate_every: Option<u64>,
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Training device: cpu (burn's flex backend) or cuda (built with `--features cuda`).
+    #[arg(long, default_value = "cpu")]
+    device: String,
+}
+
+#[derive(Debug, Clone, Copy, clap::ValueEnum)]
+enum BaselineArg {
+    Critic,
+    GreedyRollout,
+}
+
+struct Bar(Option<ProgressBar>);
+
+impl Progress for Bar {
+    fn phase(&mut self, name: &str, seconds: f64) {
+        if let Some(b) = self.0.take() {
+            b.finish();
+        }
+        let bar = ProgressBar::new(seconds.max(1.0) as u64);
+        bar.set_style(
+            ProgressStyle::with_template("{prefix:>10} [{bar:30}] {pos}/{len} s {msg}")
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
+        bar.set_prefix(name.to_string());
+        self.0 = Some(bar);
+    }
+
+    fn update(&mut self, seconds: f64, row: &LogRow) {
+        if let Some(b) = &self.0 {
+            b.set_position(seconds as u64);
+            let v = row
+                .validation_return
+                .map_or(String::new(), |v| format!(" validation {v:.4}"));
+            b.set_message(format!(
+                "step {} loss {:.4} return {:.4}{v}",
+                row.step, row.loss, row.train_return
+            ));
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    let args = Args::parse();
+    let mut config = TrainConfig::default();
+    if let Some(v) = args.imitation_minutes {
+        config.imitation_minutes = v;
+    }
+    if let Some(v) = args.reinforce_minutes {
+        config.reinforce_minutes = v;
+    }
+    if let Some(v) = args.learning_rate {
+        config.learning_rate = v;
+    }
+    if let Some(v) = args.reinforce_learning_rate {
+        config.reinforce_learning_rate = v;
+    }
+    if let Some(v) = args.batch {
+        config.batch = v;
+    }
+    if let Some(v) = args.width {
+        config.width = v;
+    }
+    if let Some(v) = args.layers {
+        config.layers = v;
+    }
+    if let Some(v) = args.baseline {
+        config.baseline = match v {
+            BaselineArg::Critic => Baseline::Critic,
+            BaselineArg::GreedyRollout => Baseline::GreedyRollout,
+        };
+    }
+    if let Some(v) = args.validation_per_size {
+        config.validation_per_size = v;
+    }
+    if let Some(v) = args.validate_every {
+        config.validate_every = v;
+    }
+    if let Some(v) = args.seed {
+        config.seed = v;
+    }
+    let device = match sward_train::device::by_name(&args.device) {
+        Ok(d) => d,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let mut bar = Bar(None);
+    match training::train(&config, &args.out, args.resume, &device, &mut bar) {
+        Ok(log) => {
+            if let Some(b) = bar.0.take() {
+                b.finish();
+            }
+            let best = log
+                .iter()
+                .filter_map(|r| r.validation_return)
+                .fold(f64::NEG_INFINITY, f64::max);
+            println!(
+                "trained {} steps; best validation return {best:.4}; written to {}",
+                log.len(),
+                args.out.display()
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
