@@ -15,8 +15,12 @@ use sward_core::rng::SeededRng;
 
 use crate::runtime::{Policy, PolicyError};
 
-/// Sampled episodes per route besides the greedy one, by default.
+/// Sampled episodes per route besides the greedy one, when the policy plans the fleet on
+/// its own (`bfprl`).
 pub const DEFAULT_SAMPLES: usize = 7;
+/// Sampled episodes per route inside KC, which replans each UAV several times while it
+/// reallocates regions: fewer samples keep `kc-bfprl` within its time target.
+pub const KC_SAMPLES: usize = 3;
 
 /// The learned single-UAV planner.
 #[derive(Debug, Clone, Copy)]
@@ -226,6 +230,7 @@ pub fn solve(
     budget: Budget,
 ) -> Option<Solution> {
     let route = PolicyRoute::new(policy, DEFAULT_SAMPLES);
+    let in_kc = PolicyRoute::new(policy, KC_SAMPLES);
     match name {
         "bfprl" => {
             let mut open: Vec<usize> = (0..problem.sites.len())
@@ -239,9 +244,9 @@ pub fn solve(
             }
             Some(routes)
         }
-        "kc-bfprl-raw" => Some(kc::plan(problem, &route, &KcParams::default(), seed)),
+        "kc-bfprl-raw" => Some(kc::plan(problem, &in_kc, &KcParams::default(), seed)),
         "kc-bfprl" => {
-            let scheduled = kc::plan(problem, &route, &KcParams::default(), seed);
+            let scheduled = kc::plan(problem, &in_kc, &KcParams::default(), seed);
             Some(local_search::improve(problem, scheduled, budget, seed))
         }
         _ => None,

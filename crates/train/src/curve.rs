@@ -70,3 +70,66 @@ pub fn plot(runs: &[(&str, &[LogRow])], path: &Path) -> Result<(), String> {
         .map_err(|e| err(&e))?;
     root.present().map_err(|e| err(&e))
 }
+
+/// Reads a `train.csv` written by the trainer back into its rows.
+pub fn read_log(text: &str) -> Result<Vec<LogRow>, String> {
+    let opt = |v: &str| -> Result<Option<f64>, String> {
+        if v.is_empty() {
+            Ok(None)
+        } else {
+            v.parse()
+                .map(Some)
+                .map_err(|_| format!("{v:?} is not a number"))
+        }
+    };
+    text.lines()
+        .skip(1)
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty())
+        .map(|(i, line)| {
+            let f: Vec<&str> = line.split(',').collect();
+            let bad = |what: &str| format!("line {}: {what}", i + 2);
+            if f.len() != 8 {
+                return Err(bad("expected 8 fields"));
+            }
+            let num = |k: usize| f[k].parse::<f64>().map_err(|_| bad("not a number"));
+            Ok(LogRow {
+                phase: f[0].to_string(),
+                step: f[1]
+                    .parse()
+                    .map_err(|_| bad("step is not a whole number"))?,
+                seconds: num(2)?,
+                instances: f[3]
+                    .parse()
+                    .map_err(|_| bad("instances is not a whole number"))?,
+                loss: num(4)?,
+                train_return: num(5)?,
+                validation_return: opt(f[6]).map_err(|e| bad(&e))?,
+                validation_vs_greedy: opt(f[7]).map_err(|e| bad(&e))?,
+            })
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A log reads back with its optional validation columns, and a broken line is refused.
+    #[test]
+    fn logs_read_back() {
+        let text = "phase,step,seconds,instances,loss,train_return,validation_return,validation_vs_greedy\n\
+                    imitation,1,0.6,32,5.1,0.5,,\n\
+                    reinforce,2,1.2,64,-1.0,0.4,0.41,0.87\n";
+        let rows = read_log(text).expect("reads");
+        assert_eq!(rows.len(), 2);
+        assert_eq!(rows[0].validation_return, None);
+        assert_eq!(rows[1].validation_vs_greedy, Some(0.87));
+        assert!(read_log("header\nimitation,1,2\n").is_err());
+        let path = std::env::temp_dir().join(format!("sward-curve-{}.svg", std::process::id()));
+        plot(&[("run", &rows)], &path).expect("plots");
+        assert!(std::fs::read_to_string(&path)
+            .expect("svg")
+            .contains("<svg"));
+    }
+}

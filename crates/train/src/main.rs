@@ -51,6 +51,10 @@ struct Args {
     validate_every: Option<u64>,
     #[arg(long)]
     seed: Option<u64>,
+    /// Instead of training, plot the validation curves of LABEL=train.csv logs into
+    /// --out/compare.svg (repeat the flag for each run).
+    #[arg(long, value_name = "LABEL=CSV")]
+    compare: Vec<String>,
     /// Training device: cpu (burn's flex backend) or cuda (built with `--features cuda`).
     #[arg(long, default_value = "cpu")]
     device: String,
@@ -92,8 +96,38 @@ impl Progress for Bar {
     }
 }
 
+/// `--compare`: the curves of finished runs in one plot.
+fn compare(runs: &[String], out: &std::path::Path) -> Result<(), String> {
+    let mut logs = Vec::new();
+    for run in runs {
+        let (label, path) = run
+            .split_once('=')
+            .ok_or_else(|| format!("--compare takes LABEL=CSV, got {run:?}"))?;
+        let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+        logs.push((
+            label.to_string(),
+            sward_train::curve::read_log(&text).map_err(|e| format!("{path}: {e}"))?,
+        ));
+    }
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let runs: Vec<(&str, &[LogRow])> = logs
+        .iter()
+        .map(|(l, r)| (l.as_str(), r.as_slice()))
+        .collect();
+    sward_train::curve::plot(&runs, &out.join("compare.svg"))
+}
+
 fn main() -> ExitCode {
     let args = Args::parse();
+    if !args.compare.is_empty() {
+        return match compare(&args.compare, &args.out) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::FAILURE
+            }
+        };
+    }
     let mut config = TrainConfig::default();
     if let Some(v) = args.imitation_minutes {
         config.imitation_minutes = v;

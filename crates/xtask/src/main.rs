@@ -118,6 +118,27 @@ fn test() -> Result<()> {
             .env("CHROMEDRIVER", install::CHROMEDRIVER)
             .env("WASM_BINDGEN_TEST_TIMEOUT", "120"))
     })?;
+    // Release: tract's debug build runs the policy far too slowly in the browser, and the
+    // site build below reuses these release wasm32 artifacts.
+    step("sward-policy on wasm32 in headless Chromium", &mut || {
+        run(cargo()
+            .args([
+                "test",
+                "-p",
+                "sward-policy",
+                "--release",
+                "--target",
+                "wasm32-unknown-unknown",
+                "--test",
+                "wasm",
+            ])
+            .env(
+                "CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER",
+                install::cargo_bin("wasm-bindgen-test-runner"),
+            )
+            .env("CHROMEDRIVER", install::CHROMEDRIVER)
+            .env("WASM_BINDGEN_TEST_TIMEOUT", "600"))
+    })?;
     step("site build (trunk)", &mut build_site)?;
     step("end-to-end browser test", &mut || {
         run(cargo()

@@ -1,0 +1,109 @@
+//! The learned policy in a browser (wasm-bindgen-test, headless Chromium): the shipped
+//! ONNX graphs load with tract in wasm32, the learned planners plan feasibly with them
+//! (timed with `performance.now()` and printed, as the page would see it), and files that
+//! are not the policy are an error, not a panic.
+#![cfg(target_arch = "wasm32")]
+
+use sward_core::planner::{self, PlanOptions};
+use sward_core::{evaluate, Instance, Problem, Scenario};
+use sward_policy::decode::solve_any;
+use sward_policy::{Policy, PolicyError};
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+const ENCODER: &[u8] = include_bytes!("../../../web/assets/policy/encoder.onnx");
+const DECODER: &[u8] = include_bytes!("../../../web/assets/policy/decoder.onnx");
+
+/// Milliseconds since `started`, from the page's `performance.now()`.
+fn ms_since(started: Instant) -> f64 {
+    started.elapsed().as_secs_f64() * 1e3
+}
+
+fn shipped_policy() -> Policy {
+    let started = Instant::now();
+    let policy = Policy::from_onnx(ENCODER, DECODER).expect("the shipped policy loads");
+    console_log!(
+        "policy: loaded the shipped policy (d {}, K {}) in {:.0} ms",
+        policy.width(),
+        policy.levels(),
+        ms_since(started)
+    );
+    policy
+}
+
+/// Plans `inst` with the learned planner `name`, checks the plan with the evaluator and
+/// prints how long planning took.
+fn plan_feasibly(inst: &Instance, name: &str, policy: &Policy) {
+    let problem = Problem::new(inst);
+    let started = Instant::now();
+    let solution = solve_any(name, &problem, PlanOptions::default(), Some(policy))
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
+    let planning_ms = ms_since(started);
+    let plan = planner::to_plan(&problem, name, &solution, planning_ms);
+    let e = evaluate(inst, &plan);
+    console_log!(
+        "policy: {name} planned {} in {planning_ms:.0} ms, objective {:.2}, feasible {}",
+        inst.name,
+        e.metrics.objective,
+        e.feasible
+    );
+    assert!(e.feasible, "{name} on {}: {:?}", inst.name, e.violations);
+    assert!(e.metrics.objective > 0.0, "{name} planned nothing");
+}
+
+#[wasm_bindgen_test]
+fn the_learned_planners_plan_u4_r60_feasibly() {
+    let policy = shipped_policy();
+    let inst = Scenario {
+        uavs: 4,
+        regions: 60,
+    }
+    .generate(Some(20), 7);
+    for name in ["kc-bfprl", "bfprl"] {
+        plan_feasibly(&inst, name, &policy);
+    }
+}
+
+#[wasm_bindgen_test]
+fn kc_bfprl_plans_u8_r160_feasibly() {
+    let policy = shipped_policy();
+    let inst = Scenario {
+        uavs: 8,
+        regions: 160,
+    }
+    .generate(None, 1);
+    plan_feasibly(&inst, "kc-bfprl", &policy);
+}
+
+#[wasm_bindgen_test]
+fn files_that_are_not_the_policy_are_errors() {
+    let not_onnx = Policy::from_onnx(b"not an ONNX file", DECODER);
+    assert!(
+        matches!(not_onnx, Err(PolicyError::Load(_))),
+        "{not_onnx:?}"
+    );
+    let truncated = Policy::from_onnx(ENCODER, &DECODER[..DECODER.len() / 2]);
+    assert!(truncated.is_err(), "a truncated decoder loaded");
+    // Both graphs are valid ONNX, but in each other's places they break the contract.
+    let swapped = Policy::from_onnx(DECODER, ENCODER);
+    assert!(
+        matches!(swapped, Err(PolicyError::Contract(_))),
+        "{swapped:?}"
+    );
+    let inst = Scenario {
+        uavs: 2,
+        regions: 10,
+    }
+    .generate(Some(20), 7);
+    let without = solve_any(
+        "kc-bfprl",
+        &Problem::new(&inst),
+        PlanOptions::default(),
+        None,
+    );
+    assert!(
+        without.is_err(),
+        "a learned planner planned without a policy"
+    );
+}
