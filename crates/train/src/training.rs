@@ -193,7 +193,8 @@ fn producer(config: &TrainConfig, first: u64, imitation: bool) -> mpsc::Receiver
     rx
 }
 
-fn envs_for<'p>(problems: &'p [Problem<'p>], config: EnvConfig) -> BatchEnv<'p> {
+/// One environment per problem, each over all of its regions.
+pub fn envs_for<'p>(problems: &'p [Problem<'p>], config: EnvConfig) -> BatchEnv<'p> {
     BatchEnv::new(
         problems
             .iter()

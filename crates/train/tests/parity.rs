@@ -6,7 +6,6 @@
 
 use burn::module::Module;
 use burn::tensor::{Bool, Device, Tensor, TensorData};
-use sward_core::env::batch::BatchEnv;
 use sward_core::env::{demonstrate, EnvConfig, SingleUavEnv};
 use sward_policy::contract::{Shape, CONTEXT_FEATURES, DYNAMIC_FEATURES, STATIC_FEATURES};
 use sward_policy::Policy;
@@ -14,6 +13,7 @@ use sward_train::data;
 use sward_train::export::policy::{decoder_bytes, encoder_bytes};
 use sward_train::model::PolicyNet;
 use sward_train::rollout::{self, Decode};
+use sward_train::training;
 
 const SHAPE: Shape = Shape {
     width: 16,
@@ -179,15 +179,7 @@ fn imitation_lowers_its_loss() {
         .collect();
     let mut losses = Vec::new();
     for _ in 0..8 {
-        let mut envs = BatchEnv::new(
-            problems
-                .iter()
-                .map(|p| {
-                    let sites: Vec<usize> = (0..p.sites.len()).collect();
-                    SingleUavEnv::new(p, &sites, config)
-                })
-                .collect(),
-        );
+        let mut envs = training::envs_for(&problems, config);
         let ep = rollout::run(&net, &mut envs, Decode::Teacher(&demos), &autodiff);
         let decisions: usize = ep.decisions.iter().sum();
         assert!(decisions > 0);

@@ -80,6 +80,23 @@ fn serve() -> Result<()> {
     run(Command::new(install::cargo_bin("trunk")).args(["serve", "--release"]))
 }
 
+/// Runs `package`'s `wasm` test file in headless Chromium through wasm-bindgen-test.
+fn wasm_test(package: &str, release: bool, timeout_s: &str) -> Result<()> {
+    let mut args = vec!["test", "-p", package];
+    if release {
+        args.push("--release");
+    }
+    args.extend(["--target", "wasm32-unknown-unknown", "--test", "wasm"]);
+    run(cargo()
+        .args(args)
+        .env(
+            "CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER",
+            install::cargo_bin("wasm-bindgen-test-runner"),
+        )
+        .env("CHROMEDRIVER", install::CHROMEDRIVER)
+        .env("WASM_BINDGEN_TEST_TIMEOUT", timeout_s))
+}
+
 fn test() -> Result<()> {
     let start = Instant::now();
     install::tools(true)?;
@@ -101,43 +118,12 @@ fn test() -> Result<()> {
         ]))
     })?;
     step("sward-core on wasm32 in headless Chromium", &mut || {
-        run(cargo()
-            .args([
-                "test",
-                "-p",
-                "sward-core",
-                "--target",
-                "wasm32-unknown-unknown",
-                "--test",
-                "wasm",
-            ])
-            .env(
-                "CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER",
-                install::cargo_bin("wasm-bindgen-test-runner"),
-            )
-            .env("CHROMEDRIVER", install::CHROMEDRIVER)
-            .env("WASM_BINDGEN_TEST_TIMEOUT", "120"))
+        wasm_test("sward-core", false, "120")
     })?;
     // Release: tract's debug build runs the policy far too slowly in the browser, and the
     // site build below reuses these release wasm32 artifacts.
     step("sward-policy on wasm32 in headless Chromium", &mut || {
-        run(cargo()
-            .args([
-                "test",
-                "-p",
-                "sward-policy",
-                "--release",
-                "--target",
-                "wasm32-unknown-unknown",
-                "--test",
-                "wasm",
-            ])
-            .env(
-                "CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER",
-                install::cargo_bin("wasm-bindgen-test-runner"),
-            )
-            .env("CHROMEDRIVER", install::CHROMEDRIVER)
-            .env("WASM_BINDGEN_TEST_TIMEOUT", "600"))
+        wasm_test("sward-policy", true, "600")
     })?;
     step("site build (trunk)", &mut build_site)?;
     step("end-to-end browser test", &mut || {
