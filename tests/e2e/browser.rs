@@ -1,6 +1,9 @@
 //! End to end in a real browser: serves the Trunk-built site (`dist/`) on loopback, drives
-//! headless Chromium through ChromeDriver (WebDriver), presses Plan, checks that routes are
-//! drawn and metrics shown, exports the plan and validates the downloaded GeoJSON.
+//! headless Chromium through ChromeDriver (WebDriver), waits for the learned policy to
+//! load, presses Plan, checks that routes are drawn and metrics shown, exports the plan and
+//! validates the downloaded GeoJSON, then plans with every planner the page offers, the
+//! learned ones included. A second run serves the site without the policy's files and
+//! checks that the page says so and that a learned choice still plans, with `kc+ls`.
 //! Run by `cargo xtask test`, which builds the site first.
 
 use std::io::{BufRead, BufReader, Read, Write};
@@ -28,22 +31,36 @@ fn content_type(path: &Path) -> &'static str {
     }
 }
 
+/// The learned policy's files in the built site, which the page fetches at start.
+const POLICY_FILES: &[&str] = &["assets/policy/encoder.onnx", "assets/policy/decoder.onnx"];
+
+/// How the server answers for [`POLICY_FILES`].
+#[derive(Debug, Clone, Copy)]
+enum PolicyFiles {
+    /// Served after a pause, so the page is seen while its policy loads.
+    Delayed(Duration),
+    /// Answered 404, as if the site had been deployed without them.
+    Missing,
+    /// Served as bytes that are not ONNX.
+    Malformed,
+}
+
 /// A static file server for `dist/` on an ephemeral loopback port, in a background thread.
-fn serve(dist: PathBuf) -> Result<u16> {
+fn serve(dist: PathBuf, policy: PolicyFiles) -> Result<u16> {
     let listener = TcpListener::bind("127.0.0.1:0")?;
     let port = listener.local_addr()?.port();
     std::thread::spawn(move || {
         for stream in listener.incoming().flatten() {
             let dist = dist.clone();
             std::thread::spawn(move || {
-                let _ = answer(stream, &dist);
+                let _ = answer(stream, &dist, policy);
             });
         }
     });
     Ok(port)
 }
 
-fn answer(mut stream: TcpStream, dist: &Path) -> std::io::Result<()> {
+fn answer(mut stream: TcpStream, dist: &Path, policy: PolicyFiles) -> std::io::Result<()> {
     let mut reader = BufReader::new(stream.try_clone()?);
     let mut request = String::new();
     reader.read_line(&mut request)?;
@@ -61,7 +78,16 @@ fn answer(mut stream: TcpStream, dist: &Path) -> std::io::Result<()> {
     } else {
         dist.join(rel)
     };
-    match std::fs::read(&file) {
+    let body = match policy {
+        _ if !POLICY_FILES.contains(&rel) => std::fs::read(&file),
+        PolicyFiles::Delayed(pause) => {
+            std::thread::sleep(pause);
+            std::fs::read(&file)
+        }
+        PolicyFiles::Missing => Err(std::io::ErrorKind::NotFound.into()),
+        PolicyFiles::Malformed => Ok(b"<!doctype html><title>not a policy</title>".to_vec()),
+    };
+    match body {
         Ok(body) => {
             write!(
                 stream,
@@ -235,10 +261,102 @@ impl Browser {
         std::fs::write(path, png)?;
         Ok(())
     }
+
+    /// The status line's text.
+    fn status(&self) -> Result<String> {
+        let text = self.script("return document.getElementById('status').innerText")?;
+        Ok(text.as_str().unwrap_or_default().to_string())
+    }
+
+    /// Waits until the page's learned policy is in `state` (`loaded` or `failed`), and
+    /// fails early if it settles otherwise.
+    fn wait_for_policy(&self, state: &str, timeout: Duration) -> Result<()> {
+        let deadline = Instant::now() + timeout;
+        loop {
+            let status = self.find("#status")?;
+            match self.attribute(&status, "data-policy")?.as_deref() {
+                Some(got) if got == state => return Ok(()),
+                Some("loading") | None if Instant::now() < deadline => {
+                    std::thread::sleep(Duration::from_millis(100))
+                }
+                got => bail!(
+                    "the policy is {got:?}, expected {state:?}: status {:?}",
+                    self.status()?
+                ),
+            }
+        }
+    }
+
+    /// Chooses `planner` in the select as a user would (a `change` event).
+    fn choose_planner(&self, planner: &str) -> Result<()> {
+        self.script(&format!(
+            "const s = document.getElementById('planner'); s.value = {planner:?}; s.dispatchEvent(new Event('change', {{bubbles: true}}));"
+        ))
+        .map(|_| ())
+    }
+
+    /// Presses Plan and waits for the status line to start with `Planned with <ran> `;
+    /// returns the line.
+    fn plan(&self, ran: &str, timeout: Duration) -> Result<String> {
+        self.click(&self.find("#plan-button")?)?;
+        let done = format!("Planned with {ran} ");
+        let deadline = Instant::now() + timeout;
+        loop {
+            let status = self.status()?;
+            if status.starts_with(&done) {
+                return Ok(status);
+            }
+            if Instant::now() > deadline {
+                bail!("planning with {ran} did not finish: status {status:?}");
+            }
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    }
+
+    /// The objective the metrics table shows.
+    fn objective(&self) -> Result<f64> {
+        let objective = self.find("#metric-objective")?;
+        Ok(self
+            .attribute(&objective, "data-value")?
+            .ok_or_else(|| anyhow!("#metric-objective has no data-value"))?
+            .parse()?)
+    }
+
+    /// The number of routes the map says it drew.
+    fn routes_drawn(&self) -> Result<usize> {
+        let map = self.find("canvas#map")?;
+        Ok(self
+            .attribute(&map, "data-routes-drawn")?
+            .unwrap_or_default()
+            .parse()?)
+    }
 }
 
-fn output_dir() -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("output/e2e");
+/// The Trunk-built site: `$SWARD_DIST` or the workspace's `dist/`.
+fn built_site() -> Result<PathBuf> {
+    let dist = std::env::var("SWARD_DIST")
+        .map(PathBuf::from)
+        .unwrap_or_else(|_| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../dist"));
+    if !dist.join("index.html").exists() {
+        bail!(
+            "{} has no index.html: build the site first (cargo xtask test does)",
+            dist.display()
+        );
+    }
+    for file in POLICY_FILES {
+        if !dist.join(file).exists() {
+            bail!("{} has no {file}: rebuild the site", dist.display());
+        }
+    }
+    Ok(dist)
+}
+
+/// A fresh `output/e2e/<test>` with its `downloads` folder (one per test, so tests may
+/// run side by side).
+fn output_dir(test: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("output/e2e")
+        .join(test);
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(dir.join("downloads")).expect("output dir");
     dir
@@ -261,23 +379,19 @@ fn wait_for_download(dir: &Path, timeout: Duration) -> Result<PathBuf> {
     }
 }
 
-/// The walking skeleton end to end: the page loads its embedded scenario, Plan draws one
-/// route per flying UAV and shows the metrics, and Export downloads valid GeoJSON.
+/// Planning in the browser can be slow: the learned planners run tract in wasm32.
+const PLAN_TIMEOUT: Duration = Duration::from_secs(300);
+
+/// The walking skeleton end to end: the page loads its embedded scenario and the learned
+/// policy, Plan draws one route per flying UAV and shows the metrics, Export downloads
+/// valid GeoJSON, and every planner of `sward solve`, learned ones included, plans there.
 #[test]
 #[ignore = "needs the Trunk-built site and Chromium: run by `cargo xtask test`"]
 fn plan_and_export_in_headless_chromium() -> Result<()> {
-    let dist = std::env::var("SWARD_DIST")
-        .map(PathBuf::from)
-        .unwrap_or_else(|_| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../dist"));
-    if !dist.join("index.html").exists() {
-        bail!(
-            "{} has no index.html: build the site first (cargo xtask test does)",
-            dist.display()
-        );
-    }
-    let out = output_dir();
+    let dist = built_site()?;
+    let out = output_dir("site");
     let downloads = out.join("downloads");
-    let port = serve(dist)?;
+    let port = serve(dist, PolicyFiles::Delayed(Duration::from_secs(4)))?;
     let browser = Browser::start(&downloads)?;
     browser.goto(&format!("http://127.0.0.1:{port}/"))?;
 
@@ -287,6 +401,30 @@ fn plan_and_export_in_headless_chromium() -> Result<()> {
         browser.attribute(&map, "data-routes-drawn")?.as_deref(),
         Some("0")
     );
+    // The policy's files come late: until they are in, the learned planners cannot be
+    // chosen and say why, while the core's plan as usual (below).
+    let learned = browser.script(
+        "return Array.from(document.querySelectorAll('#planner option[data-learned=true]')).map(o => [o.value, o.disabled, o.innerText])",
+    )?;
+    let learned: Vec<(String, bool, String)> = serde_json::from_value(learned)?;
+    assert_eq!(
+        learned
+            .iter()
+            .map(|(name, ..)| name.as_str())
+            .collect::<Vec<_>>(),
+        LEARNED_PLANNERS
+    );
+    let status = browser.find("#status")?;
+    assert_eq!(
+        browser.attribute(&status, "data-policy")?.as_deref(),
+        Some("loading")
+    );
+    for (name, disabled, label) in &learned {
+        assert!(
+            *disabled && label.contains("loading"),
+            "{name} while the policy loads: disabled {disabled}, label {label:?}"
+        );
+    }
     browser.screenshot(&out.join("loaded.png"))?;
 
     browser.click(&plan_button)?;
@@ -296,10 +434,7 @@ fn plan_and_export_in_headless_chromium() -> Result<()> {
         .ok_or_else(|| anyhow!("#metric-objective has no data-value"))?
         .parse()?;
     assert!(value > 0.0, "objective {value}");
-    let routes: usize = browser
-        .attribute(&map, "data-routes-drawn")?
-        .unwrap_or_default()
-        .parse()?;
+    let routes = browser.routes_drawn()?;
     assert!(routes >= 1, "no route drawn");
     let metrics_text = browser.script("return document.getElementById('metrics').innerText")?;
     assert!(
@@ -335,12 +470,22 @@ fn plan_and_export_in_headless_chromium() -> Result<()> {
     }
     assert_eq!(text.len(), expected, "downloaded bytes");
     let exported = text.clone();
+    let loading = Instant::now();
+    browser.wait_for_policy("loaded", Duration::from_secs(120))?;
+    eprintln!(
+        "e2e: the learned policy was in {:.1} s after the export",
+        loading.elapsed().as_secs_f64()
+    );
     // Every planner of `sward solve` is reachable from the page's planner choice.
     let planners = browser.script(
         "return Array.from(document.querySelectorAll('#planner option')).map(o => o.value)",
     )?;
     let planners: Vec<String> = serde_json::from_value(planners)?;
-    for (name, _) in sward_core::planner::PLANNERS {
+    for name in sward_core::planner::PLANNERS
+        .iter()
+        .map(|(name, _)| *name)
+        .chain(LEARNED_PLANNERS)
+    {
         assert!(
             planners.iter().any(|p| p == name),
             "{name} is not in the page's planner list {planners:?}"
@@ -348,33 +493,16 @@ fn plan_and_export_in_headless_chromium() -> Result<()> {
     }
     let mut objectives = Vec::new();
     for name in &planners {
-        browser.script(&format!(
-            "const s = document.getElementById('planner'); s.value = {name:?}; s.dispatchEvent(new Event('change', {{bubbles: true}}));"
-        ))?;
-        browser.click(&plan_button)?;
-        let deadline = Instant::now() + Duration::from_secs(60);
-        loop {
-            let status = browser.script("return document.getElementById('status').innerText")?;
-            if status
-                .as_str()
-                .is_some_and(|t| t.contains(&format!("Planned with {name} ")))
-            {
-                break;
-            }
-            if Instant::now() > deadline {
-                bail!("planning with {name} did not finish: status {status}");
-            }
-            std::thread::sleep(Duration::from_millis(100));
-        }
-        let objective = browser.find("#metric-objective")?;
-        let v: f64 = browser
-            .attribute(&objective, "data-value")?
-            .unwrap_or_default()
-            .parse()?;
+        browser.choose_planner(name)?;
+        let status = browser.plan(name, PLAN_TIMEOUT)?;
+        let v = browser.objective()?;
         assert!(v > 0.0, "{name}: objective {v}");
+        assert!(browser.routes_drawn()? >= 1, "{name}: no route drawn");
+        eprintln!("e2e: {status}");
         objectives.push((name.clone(), v));
     }
     eprintln!("e2e: objectives in the page: {objectives:?}");
+    browser.screenshot(&out.join("learned.png"))?;
     let text = exported;
     let summary =
         sward_tests::check_geojson(&text).map_err(|e| anyhow!("exported GeoJSON: {e}"))?;
@@ -385,5 +513,65 @@ fn plan_and_export_in_headless_chromium() -> Result<()> {
         text.len(),
         out.display()
     );
+    Ok(())
+}
+
+/// The learned planners, as the page lists them.
+const LEARNED_PLANNERS: [&str; 3] = ["bfprl", "kc-bfprl", "kc-bfprl-raw"];
+
+/// Without usable policy files (missing, or not ONNX) the page says, in its status line,
+/// that the learned planners are unavailable, and a learned choice plans with `kc+ls`,
+/// saying so.
+#[test]
+#[ignore = "needs the Trunk-built site and Chromium: run by `cargo xtask test`"]
+fn learned_planners_fall_back_without_the_policy() -> Result<()> {
+    let dist = built_site()?;
+    let out = output_dir("no-policy");
+    let browser = Browser::start(&out.join("downloads"))?;
+    let cases = [
+        (PolicyFiles::Missing, "missing", "HTTP 404"),
+        (
+            PolicyFiles::Malformed,
+            "malformed",
+            "not a usable ONNX model",
+        ),
+    ];
+    for (files, case, reason) in cases {
+        let port = serve(dist.clone(), files)?;
+        browser.goto(&format!("http://127.0.0.1:{port}/"))?;
+        browser.wait_for("#plan-button", Duration::from_secs(60))?;
+        browser.wait_for_policy("failed", Duration::from_secs(120))?;
+        let status = browser.status()?;
+        eprintln!("e2e: policy {case}: {status}");
+        assert!(
+            status.starts_with("The learned policy could not be loaded (")
+                && status.contains(reason)
+                && status.ends_with(
+                    "; the learned planners are unavailable, planning with kc+ls instead"
+                ),
+            "status: {status:?}"
+        );
+        assert!(!status.contains('\n'), "not one line: {status:?}");
+        browser.screenshot(&out.join(format!("{case}.png")))?;
+
+        for name in ["kc-bfprl", "bfprl"] {
+            browser.choose_planner(name)?;
+            let status = browser.plan("kc+ls", PLAN_TIMEOUT)?;
+            eprintln!("e2e: {status}");
+            assert!(
+                status.contains(&format!("instead of {name}")),
+                "the fallback is not reported: {status:?}"
+            );
+            assert!(browser.routes_drawn()? >= 1, "{name}: no route drawn");
+            assert!(browser.objective()? > 0.0, "{name}: nothing planned");
+            let caption =
+                browser.script("return document.querySelector('#metrics caption').innerText")?;
+            assert!(
+                caption.as_str().is_some_and(|c| c.contains("with kc+ls")),
+                "caption {caption}"
+            );
+        }
+        browser.screenshot(&out.join(format!("{case}-fallback.png")))?;
+    }
     Ok(())
 }

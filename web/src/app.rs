@@ -1,23 +1,31 @@
 //! The page's components: the application shell with its state, the scenario summary,
 //! the controls (fleet size, planner, Plan, Export), the map canvas and the metrics table.
 //!
-//! State lives in a few signals written only by event handlers (the loaded scenario, the
-//! fleet-size text, the planner, the last planning run, the status line, the size of the
-//! last export); everything shown about a run is derived from it by memos, and the one
-//! effect draws the canvas.
+//! State lives in a few signals written only by event handlers and by the task that
+//! loads the learned policy (the loaded scenario, the fleet-size text, the planner, the
+//! policy, whether a plan is being computed, the last planning run, the status line, the
+//! size of the last export); everything shown about a run is derived from it by memos,
+//! and the one effect draws the canvas.
+
+use std::rc::Rc;
+use std::time::Duration;
 
 use leptos::ev;
 use leptos::html;
 use leptos::prelude::*;
+use leptos::task::spawn_local;
 use sward_core::geojson_export::export_string;
-use sward_core::planner::PLANNERS;
 use sward_core::style::uav_colour;
 use sward_core::{evaluate, Evaluation, Instance};
 
 use crate::canvas::{draw_map, MapScene, MAP_SIZE_CSS_PX};
 use crate::download::{download_text, GEOJSON_MEDIA_TYPE};
 use crate::format::{duration, grouped, percent};
-use crate::planning::{parse_fleet_size, plan_fleet, PlannedRun, MAX_FLEET_SIZE, MIN_FLEET_SIZE};
+use crate::planning::{
+    parse_fleet_size, plan_fleet, planner_entries, PlannedRun, FALLBACK_PLANNER, MAX_FLEET_SIZE,
+    MIN_FLEET_SIZE,
+};
+use crate::policy::{self, failure_message, PolicyPhase, PolicyState};
 
 /// The scenario the page opens with.
 const DEMO_SCENARIO: &str = include_str!("../assets/demo.sward.json");
@@ -79,15 +87,39 @@ pub fn App() -> impl IntoView {
     let scenario = RwSignal::new(loaded.ok());
     let fleet_text = RwSignal::new(initial_fleet_size.to_string());
     let planner = RwSignal::new(
-        PLANNERS
-            .first()
-            .map_or("greedy", |(name, _)| *name)
+        planner_entries()
+            .next()
+            .map_or("greedy", |entry| entry.name)
             .to_string(),
     );
+    // Local: the policy is shared by `Rc` and never leaves the page's thread.
+    let policy = RwSignal::new_local(PolicyState::Loading);
+    let planning = RwSignal::new(false);
     let last_run = RwSignal::new(None::<PlannedRun>);
     let status = RwSignal::new(initial_status);
     let exported_bytes = RwSignal::new(None::<usize>);
 
+    // The policy downloads while the page is already usable with the core's planners.
+    spawn_local(async move {
+        let started_ms = now_ms();
+        let outcome = policy::load().await;
+        let took_ms = now_ms() - started_ms;
+        match outcome {
+            Ok(loaded) => {
+                leptos::logging::log!("sward: learned policy loaded in {took_ms:.0} ms");
+                policy.set(PolicyState::Loaded(Rc::new(loaded)));
+            }
+            Err(reason) => {
+                leptos::logging::warn!("sward: learned policy not loaded: {reason}");
+                status.set(StatusLine::error(failure_message(&reason)));
+                policy.set(PolicyState::Failed(reason));
+            }
+        }
+    });
+
+    let policy_phase = Memo::new(move |_| policy.with(PolicyState::phase));
+    let policy_failure =
+        Memo::new(move |_| policy.with(|state| state.failure().map(str::to_string)));
     let fleet_size = Memo::new(move |_| fleet_text.with(|text| parse_fleet_size(text)));
     let plan_report: Memo<Option<PlanReport>> =
         Memo::new(move |_| last_run.with(|run| run.as_ref().map(PlanReport::of)));
@@ -123,16 +155,16 @@ pub fn App() -> impl IntoView {
         forget_plan();
     };
 
-    let on_plan = move |_: ev::MouseEvent| {
-        if let Some(input) = fleet_input.get_untracked() {
-            adopt_fleet_text(input.value());
-        }
+    // Plans with what was chosen when Plan was pressed.
+    let run_plan = move |requested: String, size: Result<usize, String>| {
         let outcome = scenario.with_untracked(|scenario| {
             let scenario = scenario.as_ref().ok_or("No scenario is loaded")?;
-            let size = fleet_size.get_untracked()?;
-            planner.with_untracked(|name| plan_fleet(scenario, size, name, &now_ms))
+            policy.with_untracked(|policy| {
+                plan_fleet(scenario, size?, &requested, policy.access(), &now_ms)
+            })
         });
         exported_bytes.set(None);
+        planning.set(false);
         match outcome {
             Ok(run) => {
                 status.set(StatusLine::info(run.summary()));
@@ -143,6 +175,24 @@ pub fn App() -> impl IntoView {
                 status.set(StatusLine::error(error));
             }
         }
+    };
+
+    let on_plan = move |_: ev::MouseEvent| {
+        if planning.get_untracked() {
+            return;
+        }
+        if let Some(input) = fleet_input.get_untracked() {
+            adopt_fleet_text(input.value());
+        }
+        let (requested, size) = (planner.get_untracked(), fleet_size.get_untracked());
+        planning.set(true);
+        status.set(StatusLine::info(format!("Planning with {requested}…")));
+        // Planning holds the page's thread (a learned planner for seconds): let the
+        // browser paint the line above first. The frame callback runs before that paint,
+        // the timeout after it.
+        request_animation_frame(move || {
+            set_timeout(move || run_plan(requested, size), Duration::ZERO);
+        });
     };
 
     let on_export = move |_: ev::MouseEvent| {
@@ -193,13 +243,27 @@ pub fn App() -> impl IntoView {
                     />
                     <label for="planner">"Planner"</label>
                     <select id="planner" on:change=on_planner_change>
-                        {PLANNERS
-                            .iter()
-                            .map(|(name, about)| {
+                        {planner_entries()
+                            .map(|entry| {
+                                let name = entry.name;
                                 let selected = planner.with_untracked(|chosen| chosen == name);
+                                // A learned planner cannot be chosen until its policy is in.
+                                let waiting = move || {
+                                    entry.learned && policy_phase.get() == PolicyPhase::Loading
+                                };
+                                let label = move || {
+                                    policy_phase.get().planner_label(name, entry.learned)
+                                };
                                 view! {
-                                    <option value=*name title=*about selected=selected>
-                                        {*name}
+                                    <option
+                                        id=format!("planner-{name}")
+                                        value=name
+                                        title=entry.about
+                                        selected=selected
+                                        disabled=waiting
+                                        data-learned=entry.learned.to_string()
+                                    >
+                                        {label}
                                     </option>
                                 }
                             })
@@ -207,14 +271,25 @@ pub fn App() -> impl IntoView {
                     </select>
                     <p class="planner-about">
                         {move || planner.with(|chosen| {
-                            PLANNERS
-                                .iter()
-                                .find(|(name, _)| name == chosen)
-                                .map_or("", |(_, about)| *about)
+                            let entry = planner_entries().find(|entry| entry.name == chosen)?;
+                            let failure = policy_failure.get().filter(|_| entry.learned);
+                            Some(match failure {
+                                Some(reason) => format!(
+                                    "{} — unavailable here ({reason}): {FALLBACK_PLANNER} plans instead",
+                                    entry.about
+                                ),
+                                None => entry.about.to_string(),
+                            })
                         })}
                     </p>
                     <div class="buttons">
-                        <button id="plan-button" class="primary" type="button" on:click=on_plan>
+                        <button
+                            id="plan-button"
+                            class="primary"
+                            type="button"
+                            disabled=move || planning.get()
+                            on:click=on_plan
+                        >
                             "Plan"
                         </button>
                         <button
@@ -233,6 +308,7 @@ pub fn App() -> impl IntoView {
                         class:error=move || status.with(|line| line.is_error)
                         role="status"
                         aria-live="polite"
+                        data-policy=move || policy_phase.get().data_value()
                         title=move || status.with(|line| line.text.clone())
                     >
                         {move || status.with(|line| line.text.clone())}

@@ -1,10 +1,12 @@
-//! Sward's web workbench: mounts the Leptos application on the page's `<body>`.
+//! Sward's web workbench: mounts the Leptos application on the page's `<body>`; the
+//! learned policy it offers is fetched beside it (see [`policy`]).
 
 mod app;
 mod canvas;
 mod download;
 mod format;
 mod planning;
+mod policy;
 mod view;
 
 fn main() {

@@ -1,9 +1,13 @@
-//! Running a planner in the page: the fleet-size input rules, one planning run on a copy
-//! of the scenario, and the file name its GeoJSON export is saved under. Pure logic, so it
-//! is unit-tested natively; the clock is passed in.
+//! Running a planner in the page: the planners on offer (the core's and the learned
+//! ones), the fleet-size input rules, which planner runs for a choice given the state of
+//! the learned policy, one planning run on a copy of the scenario, and the file name its
+//! GeoJSON export is saved under. Pure logic, so it is unit-tested natively; the clock and
+//! the policy are passed in.
 
 use sward_core::planner::{self, PlanOptions, Solution};
 use sward_core::{Instance, Plan, Problem};
+use sward_policy::decode::{is_learned, solve_any, LEARNED_PLANNERS};
+use sward_policy::Policy;
 
 use crate::format::grouped;
 
@@ -12,12 +16,70 @@ pub const MIN_FLEET_SIZE: usize = 1;
 /// The largest fleet the page plans for.
 pub const MAX_FLEET_SIZE: usize = 32;
 
+/// The planner that runs instead of a learned one when the policy could not be loaded:
+/// the strongest of the core's.
+pub const FALLBACK_PLANNER: &str = "kc+ls";
+
+/// One planner the page offers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PlannerEntry {
+    pub name: &'static str,
+    pub about: &'static str,
+    /// Whether it needs the learned policy.
+    pub learned: bool,
+}
+
+/// Every planner the page offers: the core's first, then the learned ones.
+pub fn planner_entries() -> impl Iterator<Item = PlannerEntry> {
+    let entry = |learned: bool| {
+        move |&(name, about): &(&'static str, &'static str)| PlannerEntry {
+            name,
+            about,
+            learned,
+        }
+    };
+    planner::PLANNERS
+        .iter()
+        .map(entry(false))
+        .chain(LEARNED_PLANNERS.iter().map(entry(true)))
+}
+
+/// Where the learned policy stands, as far as choosing a planner is concerned.
+#[derive(Debug, Clone, Copy)]
+pub enum PolicyAccess<'p> {
+    /// Still being fetched or built: the learned planners must wait.
+    Loading,
+    Loaded(&'p Policy),
+    /// It could not be loaded: the learned planners fall back to [`FALLBACK_PLANNER`].
+    Failed,
+}
+
+/// The planner that runs when `requested` is chosen: itself, or [`FALLBACK_PLANNER`] for
+/// a learned one whose policy failed to load. A learned one whose policy is still loading
+/// is refused, with a sentence for the status line.
+pub fn effective_planner<'a>(
+    requested: &'a str,
+    policy: PolicyAccess<'_>,
+) -> Result<&'a str, String> {
+    match policy {
+        _ if !is_learned(requested) => Ok(requested),
+        PolicyAccess::Loaded(_) => Ok(requested),
+        PolicyAccess::Failed => Ok(FALLBACK_PLANNER),
+        PolicyAccess::Loading => Err(format!(
+            "The learned policy is still loading: plan with {requested} once it has loaded, or choose another planner"
+        )),
+    }
+}
+
 /// One finished planning run, with everything needed to show and export it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlannedRun {
     /// The scenario as planned: a copy of the loaded one with the chosen fleet size.
     pub instance: Instance,
+    /// The planner that ran.
     pub planner: String,
+    /// The learned planner that was chosen, where [`FALLBACK_PLANNER`] ran instead.
+    pub fell_back_from: Option<String>,
     /// One route of (region index, circles) per UAV.
     pub solution: Solution,
     pub plan: Plan,
@@ -25,13 +87,20 @@ pub struct PlannedRun {
 }
 
 impl PlannedRun {
-    /// The status-line sentence for this run, e.g. "Planned with greedy in 3.2 ms".
+    /// The status-line sentence for this run, e.g. "Planned with greedy in 3.2 ms", saying
+    /// so where a fallback planner ran.
     pub fn summary(&self) -> String {
-        format!(
+        let done = format!(
             "Planned with {} in {} ms",
             self.planner,
             grouped(self.planning_ms, 1)
-        )
+        );
+        match &self.fell_back_from {
+            None => done,
+            Some(chosen) => {
+                format!("{done}, instead of {chosen}: the learned policy could not be loaded")
+            }
+        }
     }
 
     /// The file name of this run's GeoJSON export: `<instance name>-<planner>.geojson`.
@@ -68,26 +137,34 @@ pub fn parse_fleet_size(text: &str) -> Result<usize, String> {
     }
 }
 
-/// Plans `scenario` with `fleet_size` UAVs and the named planner, timing the planner with
-/// `now_ms` (a millisecond clock, e.g. `performance.now()`).
+/// Plans `scenario` with `fleet_size` UAVs and the `requested` planner (or the one that
+/// stands in for it, see [`effective_planner`]), timing the planner with `now_ms` (a
+/// millisecond clock, e.g. `performance.now()`).
 pub fn plan_fleet(
     scenario: &Instance,
     fleet_size: usize,
-    planner_name: &str,
+    requested: &str,
+    policy: PolicyAccess<'_>,
     now_ms: &dyn Fn() -> f64,
 ) -> Result<PlannedRun, String> {
+    let planner_name = effective_planner(requested, policy)?;
     let mut instance = scenario.clone();
     instance.fleet.uavs = fleet_size;
     instance.check().map_err(|e| format!("Cannot plan: {e}"))?;
     let problem = Problem::new(&instance);
+    let loaded = match policy {
+        PolicyAccess::Loaded(policy) => Some(policy),
+        PolicyAccess::Loading | PolicyAccess::Failed => None,
+    };
     let started_ms = now_ms();
-    let solution = planner::solve(planner_name, &problem, PlanOptions::default())
+    let solution = solve_any(planner_name, &problem, PlanOptions::default(), loaded)
         .map_err(|e| format!("Planning failed: {e}"))?;
     let planning_ms = (now_ms() - started_ms).max(0.0);
     let plan = planner::to_plan(&problem, planner_name, &solution, planning_ms);
     Ok(PlannedRun {
         instance,
         planner: planner_name.to_string(),
+        fell_back_from: (planner_name != requested).then(|| requested.to_string()),
         solution,
         plan,
         planning_ms,
@@ -144,7 +221,7 @@ mod tests {
             ticks.set(now + 2.5);
             now
         };
-        let run = plan_fleet(&demo(), 3, "greedy", &clock).expect("plans");
+        let run = plan_fleet(&demo(), 3, "greedy", PolicyAccess::Failed, &clock).expect("plans");
         assert_eq!(run.instance.fleet.uavs, 3);
         assert_eq!(run.solution.len(), 3);
         assert_eq!(run.plan.routes.len(), 3);
@@ -162,14 +239,74 @@ mod tests {
     }
 
     #[test]
+    fn the_page_offers_the_core_planners_then_the_learned_ones() {
+        let entries: Vec<PlannerEntry> = planner_entries().collect();
+        let names: Vec<&str> = entries.iter().map(|e| e.name).collect();
+        assert_eq!(
+            names,
+            [
+                "greedy",
+                "chapbilm",
+                "kc",
+                "kc+ls",
+                "bfprl",
+                "kc-bfprl",
+                "kc-bfprl-raw"
+            ]
+        );
+        assert!(entries.iter().all(|e| e.learned == is_learned(e.name)));
+        assert!(names.contains(&FALLBACK_PLANNER) && !is_learned(FALLBACK_PLANNER));
+    }
+
+    #[test]
+    fn a_learned_choice_waits_for_the_policy_or_falls_back_without_it() {
+        assert_eq!(effective_planner("kc", PolicyAccess::Loading), Ok("kc"));
+        assert_eq!(effective_planner("kc", PolicyAccess::Failed), Ok("kc"));
+        assert_eq!(
+            effective_planner("kc-bfprl", PolicyAccess::Failed),
+            Ok(FALLBACK_PLANNER)
+        );
+        let waiting = effective_planner("bfprl", PolicyAccess::Loading).expect_err("waits");
+        assert!(waiting.contains("still loading"), "{waiting}");
+
+        let run =
+            plan_fleet(&demo(), 2, "kc-bfprl", PolicyAccess::Failed, &|| 0.0).expect("falls back");
+        assert_eq!(run.planner, FALLBACK_PLANNER);
+        assert_eq!(run.fell_back_from.as_deref(), Some("kc-bfprl"));
+        assert_eq!(
+            run.summary(),
+            "Planned with kc+ls in 0.0 ms, instead of kc-bfprl: the learned policy could not be loaded"
+        );
+        assert_eq!(run.export_file_name(), "U4-R60-wmix-s7-kc+ls.geojson");
+        assert!(sward_core::evaluate(&run.instance, &run.plan).feasible);
+    }
+
+    #[test]
+    fn the_shipped_policy_plans_feasibly() {
+        let policy = Policy::from_onnx(
+            include_bytes!("../assets/policy/encoder.onnx"),
+            include_bytes!("../assets/policy/decoder.onnx"),
+        )
+        .expect("the shipped policy loads");
+        let run =
+            plan_fleet(&demo(), 2, "bfprl", PolicyAccess::Loaded(&policy), &|| 0.0).expect("plans");
+        assert_eq!((run.planner.as_str(), run.fell_back_from), ("bfprl", None));
+        let evaluation = sward_core::evaluate(&run.instance, &run.plan);
+        assert!(evaluation.feasible, "{:?}", evaluation.violations);
+        assert!(evaluation.metrics.objective > 0.0);
+    }
+
+    #[test]
     fn an_unknown_planner_is_an_error_not_a_panic() {
-        let err = plan_fleet(&demo(), 2, "nonesuch", &|| 0.0).expect_err("refused");
+        let err =
+            plan_fleet(&demo(), 2, "nonesuch", PolicyAccess::Failed, &|| 0.0).expect_err("refused");
         assert!(err.contains("unknown planner"), "{err}");
     }
 
     #[test]
     fn export_file_name_joins_instance_and_planner() {
-        let mut run = plan_fleet(&demo(), 1, "greedy", &|| 0.0).expect("plans");
+        let mut run =
+            plan_fleet(&demo(), 1, "greedy", PolicyAccess::Failed, &|| 0.0).expect("plans");
         assert_eq!(run.export_file_name(), "U4-R60-wmix-s7-greedy.geojson");
         run.instance.name = "field 7/north".to_string();
         assert_eq!(run.export_file_name(), "field_7_north-greedy.geojson");
