@@ -4,7 +4,7 @@
 //! plans the fleet one UAV after another) and `kc-bfprl` (the policy inside the KC
 //! scheduler, then local search).
 
-use sward_core::env::{Action, EnvConfig, SingleUavEnv, NODE_FEATURES, STATIC_FEATURES};
+use sward_core::env::{dynamic_columns, static_columns, Action, EnvConfig, SingleUavEnv};
 use sward_core::planner::allocation::{allocate, Search};
 use sward_core::planner::kc::{self, KcParams};
 use sward_core::planner::local_search::{self, Budget};
@@ -61,11 +61,7 @@ impl<'m> PolicyRoute<'m> {
             .collect();
         let n = candidates.len() + 1;
         let first = envs[0].observe();
-        let statics: Vec<f32> = first
-            .nodes
-            .chunks(NODE_FEATURES)
-            .flat_map(|row| row[..STATIC_FEATURES].iter().copied())
-            .collect();
+        let statics = static_columns(&first.nodes);
         let statics: Vec<f32> = (0..b).flat_map(|_| statics.iter().copied()).collect();
         let encoded = self.policy.encode(b, n, &statics)?;
         let mut session = self.policy.session()?;
@@ -73,21 +69,16 @@ impl<'m> PolicyRoute<'m> {
         let mut at = vec![0usize; b];
         let mut rng = SeededRng::new(seed ^ 0xbf_9e1);
         let levels = self.policy.levels();
-        let dynamic_width = NODE_FEATURES - STATIC_FEATURES;
         for _ in 0..n {
             if envs.iter().all(SingleUavEnv::is_done) {
                 break;
             }
-            let mut dynamic = Vec::with_capacity(b * n * dynamic_width);
+            let mut dynamic = Vec::with_capacity(b * n * sward_core::env::DYNAMIC_FEATURES);
             let mut context = Vec::with_capacity(b * 7);
             let mut mask = Vec::with_capacity(b * n);
             for env in &envs {
                 let o = env.observe();
-                dynamic.extend(
-                    o.nodes
-                        .chunks(NODE_FEATURES)
-                        .flat_map(|row| row[STATIC_FEATURES..].iter().copied()),
-                );
+                dynamic.extend(dynamic_columns(&o.nodes));
                 context.extend_from_slice(&o.context);
                 let done = env.is_done();
                 mask.extend(
@@ -169,7 +160,7 @@ impl RoutePlanner for PolicyRoute<'_> {
 }
 
 /// The most probable allowed entry.
-fn argmax(log_probs: &[f32], allowed: &[bool]) -> usize {
+pub fn argmax(log_probs: &[f32], allowed: &[bool]) -> usize {
     log_probs
         .iter()
         .zip(allowed)
@@ -180,7 +171,7 @@ fn argmax(log_probs: &[f32], allowed: &[bool]) -> usize {
 }
 
 /// A draw among the allowed entries, in proportion to their probabilities.
-fn sample(log_probs: &[f32], allowed: &[bool], rng: &mut SeededRng) -> usize {
+pub fn sample(log_probs: &[f32], allowed: &[bool], rng: &mut SeededRng) -> usize {
     let weights: Vec<f64> = log_probs
         .iter()
         .zip(allowed)

@@ -6,8 +6,11 @@
 
 use burn::tensor::{Bool, Device, Int, Tensor, TensorData};
 use sward_core::env::batch::BatchEnv;
-use sward_core::env::{Action, CONTEXT_FEATURES, NODE_FEATURES, STATIC_FEATURES};
+use sward_core::env::{
+    dynamic_columns, static_columns, Action, CONTEXT_FEATURES, DYNAMIC_FEATURES, STATIC_FEATURES,
+};
 use sward_core::rng::SeededRng;
+use sward_policy::decode::{argmax, sample};
 
 use crate::model::PolicyNet;
 
@@ -43,41 +46,14 @@ fn float3(data: Vec<f32>, dims: [usize; 3], device: &Device) -> Tensor<3> {
     Tensor::from_data(TensorData::new(data, dims), device)
 }
 
-/// Index of the largest value.
-fn argmax(values: &[f32]) -> usize {
-    values
-        .iter()
-        .enumerate()
-        .max_by(|a, b| a.1.total_cmp(b.1))
-        .map_or(0, |(i, _)| i)
-}
-
-/// A draw from log-probabilities.
-fn sample(log_probs: &[f32], rng: &mut SeededRng) -> usize {
-    let mut u = rng.unit();
-    for (i, lp) in log_probs.iter().enumerate() {
-        u -= (*lp as f64).exp();
-        if u <= 0.0 {
-            return i;
-        }
-    }
-    argmax(log_probs)
-}
-
 /// Runs every episode of `envs` (all of one size) to its end.
 pub fn run(net: &PolicyNet, envs: &mut BatchEnv, mut decode: Decode, device: &Device) -> Episodes {
     let b = envs.len();
     let obs = envs.observe();
     let n = obs.nodes;
     let levels = net.shape().levels;
-    let split = |features: &[f32], from: usize, width: usize| -> Vec<f32> {
-        features
-            .chunks(NODE_FEATURES)
-            .flat_map(|row| row[from..from + width].iter().copied())
-            .collect()
-    };
     let static_features = float3(
-        split(&obs.node_features, 0, STATIC_FEATURES),
+        static_columns(&obs.node_features),
         [b, n, STATIC_FEATURES],
         device,
     );
@@ -87,7 +63,6 @@ pub fn run(net: &PolicyNet, envs: &mut BatchEnv, mut decode: Decode, device: &De
     let mut at = vec![0usize; b];
     let mut log_prob: Tensor<1> = Tensor::zeros([b], device);
     let mut decisions = vec![0usize; b];
-    let dynamic_width = NODE_FEATURES - STATIC_FEATURES;
     for t in 0..=n {
         if envs.all_done() {
             break;
@@ -106,14 +81,14 @@ pub fn run(net: &PolicyNet, envs: &mut BatchEnv, mut decode: Decode, device: &De
         let out = net.step(
             embeddings.clone(),
             float3(
-                split(&obs.node_features, STATIC_FEATURES, dynamic_width),
-                [b, n, dynamic_width],
+                dynamic_columns(&obs.node_features),
+                [b, n, DYNAMIC_FEATURES],
                 device,
             ),
             float2(obs.context.clone(), [b, CONTEXT_FEATURES], device),
             float2(last, [b, n], device),
             hidden,
-            Tensor::<2, Bool>::from_data(TensorData::new(mask, [b, n]), device),
+            Tensor::<2, Bool>::from_data(TensorData::new(mask.clone(), [b, n]), device),
         );
         let actions: Vec<Action> = match &mut decode {
             Decode::Teacher(demos) => (0..b)
@@ -140,15 +115,17 @@ pub fn run(net: &PolicyNet, envs: &mut BatchEnv, mut decode: Decode, device: &De
                 (0..b)
                     .map(|row| {
                         let nodes = &node_lp[row * n..(row + 1) * n];
+                        let allowed = &mask[row * n..(row + 1) * n];
                         let node = match &mut decode {
-                            Decode::Sample(rng) => sample(nodes, rng),
-                            _ => argmax(nodes),
+                            Decode::Sample(rng) => sample(nodes, allowed, rng),
+                            _ => argmax(nodes, allowed),
                         };
                         let at = (row * n + node) * levels;
                         let lv = &level_lp[at..at + levels];
+                        let any = vec![true; levels];
                         let level = match &mut decode {
-                            Decode::Sample(rng) => sample(lv, rng),
-                            _ => argmax(lv),
+                            Decode::Sample(rng) => sample(lv, &any, rng),
+                            _ => argmax(lv, &any),
                         };
                         Action { node, level }
                     })

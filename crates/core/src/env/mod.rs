@@ -399,6 +399,22 @@ fn observation_scale(problem: &Problem, candidates: &[usize]) -> f64 {
     }
 }
 
+/// The static columns (the encoder's input) of row-major node rows of [`NODE_FEATURES`].
+pub fn static_columns(rows: &[f32]) -> Vec<f32> {
+    columns(rows, 0, STATIC_FEATURES)
+}
+
+/// The dynamic columns (the decoder step's input) of row-major node rows.
+pub fn dynamic_columns(rows: &[f32]) -> Vec<f32> {
+    columns(rows, STATIC_FEATURES, DYNAMIC_FEATURES)
+}
+
+fn columns(rows: &[f32], from: usize, width: usize) -> Vec<f32> {
+    rows.chunks(NODE_FEATURES)
+        .flat_map(|row| row[from..from + width].iter().copied())
+        .collect()
+}
+
 /// One observation of the environment.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Observation {
