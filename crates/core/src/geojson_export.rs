@@ -11,6 +11,7 @@ use crate::geo::LocalFrame;
 use crate::model::{GeoOrigin, Instance, Point};
 use crate::plan::Plan;
 use crate::problem::Problem;
+use crate::shape::counter_clockwise;
 use crate::style::{degradation_colour, uav_colour};
 
 /// Rounds a coordinate to 7 decimals (about 1 cm), as FORMATS.md asks.
@@ -23,17 +24,9 @@ fn position(frame: &LocalFrame, p: Point) -> Vec<f64> {
     vec![round7(lon), round7(lat)]
 }
 
-/// Twice the signed area of a ring (positive when counter-clockwise).
-pub fn signed_area2(ring: &[[f64; 2]]) -> f64 {
-    let n = ring.len();
-    (0..n)
-        .map(|i| {
-            let [x0, y0] = ring[i];
-            let [x1, y1] = ring[(i + 1) % n];
-            x0 * y1 - x1 * y0
-        })
-        .sum()
-}
+/// Twice the signed area of a ring, kept here for the callers that know it by this path;
+/// the one implementation lives in [`crate::shape`].
+pub use crate::shape::signed_area2;
 
 fn feature(geometry: Geometry, properties: JsonValue) -> Feature {
     let properties: Option<JsonObject> = match properties {
@@ -110,10 +103,7 @@ pub fn export(
         });
         let geometry = match &r.polygon {
             Some(poly) if poly.len() >= 3 => {
-                let mut ring: Vec<[f64; 2]> = poly.clone();
-                if signed_area2(&ring) < 0.0 {
-                    ring.reverse();
-                }
+                let ring = counter_clockwise(poly);
                 let mut positions: Vec<Vec<f64>> = ring
                     .iter()
                     .map(|&[x, y]| position(&frame, Point::new(x, y)))

@@ -12,12 +12,14 @@ pub mod error;
 pub mod eval;
 pub mod geo;
 pub mod geojson_export;
+pub mod geojson_import;
 pub mod model;
 pub mod plan;
 pub mod planner;
 pub mod problem;
 pub mod rng;
 pub mod scenario;
+pub mod shape;
 pub mod style;
 pub mod top;
 

@@ -1,0 +1,814 @@
+//! The GeoJSON import: regions drawn in a GIS or on a web map (RFC 7946, WGS84
+//! `[lon, lat]`) read into an instance, with a report of every feature skipped or adjusted.
+//!
+//! What a file may hold, feature by feature:
+//!
+//! - A `Polygon` is a region; a `MultiPolygon` is one region per part, ids suffixed `-1`,
+//!   `-2`, ... when it has several. Properties: `degradation` (required, a number in
+//!   `[0, 1]`), `circles` (a positive integer; without it, [`shape::circles_for_area`] of
+//!   the polygon's area), `priority` (a positive number), `id` or `name` (the region id;
+//!   else the feature's own `id`; else `r<feature number>`). Interior rings (holes) are
+//!   ignored and reported. The polygon is checked with [`shape::validate`]; a region gets
+//!   its polygon counter-clockwise in local metres, and its centroid as `x, y`.
+//! - A `Point` whose `role`, `kind` or `name` is `depot` or `landing` (also `landing site`)
+//!   is the depot or the landing site. A `Point` with a `degradation` is a region without a
+//!   polygon; it needs `circles`.
+//! - What Sward's own export writes is read back: regions (`kind: region`, with `weight`
+//!   standing for a priority when it differs from the ecological weight), the depot and
+//!   landing points, and the origin it records; its routes and stops are skipped.
+//! - Anything else (other geometries, features without geometry) is skipped.
+//!
+//! The frame: the base instance's origin when it has one; else the origin recorded by
+//! Sward's export (exact, where the depot point is rounded to 7 decimals); else the depot
+//! point; else the first region's centroid, which then becomes the depot. A depot point
+//! away from an origin that was given is reported and not used: the depot is the frame's
+//! origin by definition. Fleet, physics, name and (unless the file gives one) landing site
+//! come from the base instance; its regions are replaced.
+
+use std::collections::BTreeSet;
+use std::fmt;
+
+use geojson::{Feature, Geometry, GeometryValue, JsonObject, JsonValue, Position};
+use thiserror::Error;
+
+use crate::geo::LocalFrame;
+use crate::model::{GeoOrigin, Instance, Point, Region, ELIGIBLE_MIN};
+use crate::shape;
+
+/// The farthest a vertex may lie from the depot: the tangent plane is accurate to a
+/// decimetre over 10 km, and no seeding flight reaches 100 km, so a farther point is a
+/// mistake (a wrong origin, or a file in another coordinate system).
+pub const MAX_DISTANCE_M: f64 = 100_000.0;
+
+/// A depot point within this distance of the origin in use is the same depot.
+const SAME_PLACE_M: f64 = 1.0;
+
+/// The most vertices a polygon may have: the self-intersection check is quadratic, and a
+/// drawn field has tens of vertices, a surveyed one hundreds.
+pub const MAX_VERTICES: usize = 10_000;
+
+/// How many skipped features [`ImportReport::summary`] names before it only counts.
+const SUMMARY_NAMES: usize = 3;
+
+/// An imported instance and what the import did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Imported {
+    pub instance: Instance,
+    pub report: ImportReport,
+}
+
+/// Where the local frame's origin (the depot) came from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Georeference {
+    /// The base instance's origin.
+    Base,
+    /// The origin that Sward's export records in the file.
+    SwardExport,
+    /// The file's depot point.
+    DepotPoint,
+    /// Neither origin nor depot point: the first region's centroid became the depot.
+    FirstRegion,
+}
+
+impl fmt::Display for Georeference {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Georeference::Base => "the base instance's origin",
+            Georeference::SwardExport => "the origin recorded by Sward's export",
+            Georeference::DepotPoint => "the depot point",
+            Georeference::FirstRegion => {
+                "the first region's centroid (no origin and no depot point given)"
+            }
+        })
+    }
+}
+
+/// What happened to a feature that was not imported as it stood.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NoteKind {
+    /// It gave no region (nor depot or landing site).
+    Skipped,
+    /// It gave a region, changed as the reason says.
+    Adjusted,
+}
+
+/// One skipped or adjusted feature (or `MultiPolygon` part).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImportNote {
+    /// The feature's index in the file, from 0 (messages count from 1).
+    pub feature: usize,
+    /// Its id or name, when it has one.
+    pub name: Option<String>,
+    pub kind: NoteKind,
+    /// One line, e.g. "degradation 1.7 out of [0, 1]".
+    pub reason: String,
+}
+
+impl fmt::Display for ImportNote {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "feature {}", self.feature + 1)?;
+        if let Some(name) = &self.name {
+            write!(f, " ({name})")?;
+        }
+        write!(f, ": {}", self.reason)
+    }
+}
+
+/// What an import did: counts, the frame, and a note per skipped or adjusted feature.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImportReport {
+    /// Features in the file.
+    pub features: usize,
+    /// Regions imported.
+    pub regions: usize,
+    /// Features (or `MultiPolygon` parts) that gave nothing.
+    pub skipped: usize,
+    /// Regions imported with a change (a hole ignored, an id renamed, ...).
+    pub adjusted: usize,
+    /// Where the origin came from; `None` only when nothing in the file could place it.
+    pub georeference: Option<Georeference>,
+    /// Whether the file set the landing site.
+    pub landing_from_file: bool,
+    pub notes: Vec<ImportNote>,
+}
+
+impl ImportReport {
+    /// The notes of one kind.
+    pub fn notes_of(&self, kind: NoteKind) -> impl Iterator<Item = &ImportNote> {
+        self.notes.iter().filter(move |n| n.kind == kind)
+    }
+
+    /// The report in one line: "imported 5 regions, skipped 2: feature 3 (r4): missing
+    /// degradation; feature 6: unsupported geometry LineString; origin: the depot point".
+    pub fn summary(&self) -> String {
+        let mut line = format!("imported {}", plural(self.regions, "region"));
+        if self.adjusted > 0 {
+            line.push_str(&format!(", adjusted {}", self.adjusted));
+        }
+        line.push_str(&format!(", skipped {}", self.skipped));
+        if self.skipped > 0 {
+            line.push_str(": ");
+            line.push_str(&self.skip_list());
+        }
+        if let Some(g) = self.georeference {
+            line.push_str(&format!("; origin: {g}"));
+        }
+        line
+    }
+
+    /// The skipped features, the first few named.
+    fn skip_list(&self) -> String {
+        let named: Vec<String> = self
+            .notes_of(NoteKind::Skipped)
+            .take(SUMMARY_NAMES)
+            .map(ToString::to_string)
+            .collect();
+        let mut list = named.join("; ");
+        if self.skipped > named.len() {
+            list.push_str(&format!("; and {} more", self.skipped - named.len()));
+        }
+        list
+    }
+}
+
+fn plural(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
+    }
+}
+
+/// Why a file was refused as a whole; one line each.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ImportError {
+    #[error("not a JSON file: {0}")]
+    NotJson(String),
+    #[error("not GeoJSON: {0}")]
+    NotGeoJson(String),
+    #[error("the base instance's origin ({lon}, {lat}) is not a longitude and latitude")]
+    BadOrigin { lon: f64, lat: f64 },
+    #[error("no region to import: {}", no_region_reason(.0))]
+    NoRegions(Box<ImportReport>),
+}
+
+fn no_region_reason(report: &ImportReport) -> String {
+    if report.features == 0 {
+        "the file holds no features".to_string()
+    } else {
+        format!(
+            "skipped {} of {}: {}",
+            report.skipped,
+            plural(report.features, "feature"),
+            report.skip_list()
+        )
+    }
+}
+
+/// The error text of a dependency, on one line.
+fn one_line(text: &str) -> String {
+    text.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+fn valid_origin(o: GeoOrigin) -> bool {
+    o.lon.is_finite() && o.lat.is_finite() && o.lon.abs() <= 180.0 && o.lat.abs() < 90.0
+}
+
+/// A feature's role in the file, from its geometry and properties.
+enum Role {
+    Depot(Position),
+    Landing(Position),
+    /// Polygons (outer ring first), and whether they came as a `MultiPolygon`.
+    Polygons(Vec<Vec<Vec<Position>>>, bool),
+    PointRegion(Position),
+    Skip(String),
+}
+
+/// A feature, read.
+struct Entry {
+    index: usize,
+    label: Option<String>,
+    id: Option<String>,
+    properties: JsonObject,
+    role: Role,
+}
+
+/// A property as text: strings as they are, numbers written out.
+fn text_of(value: Option<&JsonValue>) -> Option<String> {
+    match value? {
+        JsonValue::String(s) if !s.trim().is_empty() => Some(s.trim().to_string()),
+        JsonValue::Number(n) => Some(n.to_string()),
+        _ => None,
+    }
+}
+
+fn feature_id(feature: &Feature) -> Option<String> {
+    match feature.id.as_ref()? {
+        geojson::feature::Id::String(s) if !s.trim().is_empty() => Some(s.trim().to_string()),
+        geojson::feature::Id::Number(n) => Some(n.to_string()),
+        geojson::feature::Id::String(_) => None,
+    }
+}
+
+/// What the `role`, `kind` or `name` property says a point is.
+fn point_role(properties: &JsonObject) -> Option<bool> {
+    ["role", "kind", "name"].iter().find_map(|key| {
+        let value = properties.get(*key)?.as_str()?.trim().to_ascii_lowercase();
+        match value.as_str() {
+            "depot" => Some(true),
+            "landing" | "landing site" => Some(false),
+            _ => None,
+        }
+    })
+}
+
+fn read_entry(index: usize, feature: Result<Feature, String>) -> Entry {
+    let feature = match feature {
+        Ok(f) => f,
+        Err(reason) => {
+            return Entry {
+                index,
+                label: None,
+                id: None,
+                properties: JsonObject::new(),
+                role: Role::Skip(reason),
+            }
+        }
+    };
+    let id_of_feature = feature_id(&feature);
+    let properties = feature.properties.unwrap_or_default();
+    let id = text_of(properties.get("id"))
+        .or(id_of_feature)
+        .or_else(|| text_of(properties.get("name")));
+    let label = text_of(properties.get("name")).or_else(|| id.clone());
+    let kind = properties.get("kind").and_then(JsonValue::as_str);
+    let role = match feature.geometry.map(|g| g.value) {
+        None => Role::Skip("the feature has no geometry".to_string()),
+        Some(GeometryValue::Point { coordinates }) => match point_role(&properties) {
+            Some(true) => Role::Depot(coordinates),
+            Some(false) => Role::Landing(coordinates),
+            None if properties.contains_key("degradation") => Role::PointRegion(coordinates),
+            None if kind == Some("stop") => Role::Skip("a plan's stop, not a region".to_string()),
+            None => Role::Skip(
+                "a Point that is not the depot, the landing site or a region (no degradation)"
+                    .to_string(),
+            ),
+        },
+        Some(GeometryValue::Polygon { coordinates }) => Role::Polygons(vec![coordinates], false),
+        Some(GeometryValue::MultiPolygon { coordinates }) => Role::Polygons(coordinates, true),
+        Some(GeometryValue::LineString { .. }) if kind == Some("route") => {
+            Role::Skip("a plan's route, not a region".to_string())
+        }
+        Some(other) => Role::Skip(format!("unsupported geometry {}", other.type_name())),
+    };
+    Entry {
+        index,
+        label,
+        id,
+        properties,
+        role,
+    }
+}
+
+/// A GeoJSON document, read.
+struct Document {
+    /// Each feature read on its own, so that one malformed feature is skipped rather than
+    /// failing the file.
+    features: Vec<Result<Feature, String>>,
+    /// The origin Sward's export recorded, if any.
+    recorded_origin: Option<GeoOrigin>,
+}
+
+/// The features of a GeoJSON document, whichever of its three forms it takes.
+fn read_document(value: JsonValue) -> Result<Document, ImportError> {
+    let JsonValue::Object(mut object) = value else {
+        return Err(ImportError::NotGeoJson(format!(
+            "expected a GeoJSON object, found {}",
+            json_kind(&value)
+        )));
+    };
+    let recorded = object
+        .get("sward")
+        .and_then(|s| s.get("origin"))
+        .and_then(|o| {
+            Some(GeoOrigin {
+                lon: o.get("lon")?.as_f64()?,
+                lat: o.get("lat")?.as_f64()?,
+            })
+        })
+        .filter(|&o| valid_origin(o));
+    let kind = match object.get("type") {
+        Some(JsonValue::String(s)) => s.clone(),
+        _ => {
+            return Err(ImportError::NotGeoJson(
+                "the JSON object has no \"type\" member".to_string(),
+            ))
+        }
+    };
+    let features = match kind.as_str() {
+        "FeatureCollection" => match object.remove("features") {
+            Some(JsonValue::Array(items)) => items
+                .into_iter()
+                .map(|item| {
+                    serde_json::from_value::<Feature>(item).map_err(|e| {
+                        format!("not a valid GeoJSON feature: {}", one_line(&e.to_string()))
+                    })
+                })
+                .collect(),
+            _ => {
+                return Err(ImportError::NotGeoJson(
+                    "a FeatureCollection needs a \"features\" array".to_string(),
+                ))
+            }
+        },
+        "Feature" => vec![Ok(serde_json::from_value::<Feature>(JsonValue::Object(
+            object,
+        ))
+        .map_err(|e| ImportError::NotGeoJson(one_line(&e.to_string())))?)],
+        "Point" | "MultiPoint" | "LineString" | "MultiLineString" | "Polygon" | "MultiPolygon"
+        | "GeometryCollection" => {
+            let geometry = serde_json::from_value::<Geometry>(JsonValue::Object(object))
+                .map_err(|e| ImportError::NotGeoJson(one_line(&e.to_string())))?;
+            vec![Ok(Feature {
+                geometry: Some(geometry),
+                ..Feature::default()
+            })]
+        }
+        other => {
+            return Err(ImportError::NotGeoJson(format!(
+                "unknown GeoJSON type {other:?}"
+            )))
+        }
+    };
+    Ok(Document {
+        features,
+        recorded_origin: recorded,
+    })
+}
+
+fn json_kind(value: &JsonValue) -> &'static str {
+    match value {
+        JsonValue::Null => "null",
+        JsonValue::Bool(_) => "a boolean",
+        JsonValue::Number(_) => "a number",
+        JsonValue::String(_) => "a string",
+        JsonValue::Array(_) => "an array",
+        JsonValue::Object(_) => "an object",
+    }
+}
+
+/// A position as `[lon, lat]` in degrees, or why it is not one.
+fn lon_lat(position: &Position) -> Result<[f64; 2], String> {
+    match position.as_slice() {
+        [lon, lat, ..]
+            if lon.is_finite() && lat.is_finite() && lon.abs() <= 180.0 && lat.abs() <= 90.0 =>
+        {
+            Ok([*lon, *lat])
+        }
+        [lon, lat, ..] => Err(format!(
+            "position [{lon}, {lat}] is not a longitude and latitude in degrees (GeoJSON is WGS84)"
+        )),
+        _ => Err("a position needs a longitude and a latitude".to_string()),
+    }
+}
+
+/// A position in the local frame, checked to lie within [`MAX_DISTANCE_M`] of the depot.
+fn local(frame: &LocalFrame, position: &Position) -> Result<Point, String> {
+    let p = frame.to_local(lon_lat(position)?);
+    let d = p.distance(Point::ORIGIN);
+    if d.is_finite() && d <= MAX_DISTANCE_M {
+        Ok(p)
+    } else {
+        Err(format!(
+            "it lies {:.0} km from the depot, beyond the {:.0} km a local frame covers",
+            d / 1000.0,
+            MAX_DISTANCE_M / 1000.0
+        ))
+    }
+}
+
+/// An outer ring in the local frame, the closing vertex dropped (compared in degrees, so
+/// that a closed ring loses it exactly).
+fn local_ring(frame: &LocalFrame, ring: &[Position]) -> Result<Vec<[f64; 2]>, String> {
+    let mut ring = ring;
+    if ring.len() > 1 && ring.first().map(Position::as_slice) == ring.last().map(Position::as_slice)
+    {
+        ring = &ring[..ring.len() - 1];
+    }
+    if ring.len() > MAX_VERTICES {
+        return Err(format!(
+            "the polygon has {} vertices, more than the {MAX_VERTICES} an import takes",
+            ring.len()
+        ));
+    }
+    ring.iter()
+        .map(|p| local(frame, p).map(|q| [q.x, q.y]))
+        .collect()
+}
+
+/// A region's centroid in degrees, from a provisional frame at its first vertex: the
+/// origin of last resort.
+fn centroid_origin(entry: &Entry) -> Option<GeoOrigin> {
+    let ring = match &entry.role {
+        Role::PointRegion(p) => return lon_lat(p).ok().map(|[lon, lat]| GeoOrigin { lon, lat }),
+        Role::Polygons(parts, _) => parts.first()?.first()?,
+        _ => return None,
+    };
+    let [lon, lat] = lon_lat(ring.first()?).ok()?;
+    let frame = LocalFrame::new(GeoOrigin { lon, lat });
+    let local = local_ring(&frame, ring).ok()?;
+    let [x, y] = shape::centroid(&local);
+    let [lon, lat] = frame.to_lon_lat(Point::new(x, y));
+    Some(GeoOrigin { lon, lat }).filter(|&o| valid_origin(o))
+}
+
+/// The region properties shared by all parts of a feature, or why there is no region.
+struct Attributes {
+    degradation: f64,
+    circles: Option<u32>,
+    priority: Option<f64>,
+}
+
+fn positive_integer(value: &JsonValue) -> Option<u32> {
+    let v = value.as_f64()?;
+    (v.fract() == 0.0 && v >= 1.0 && v <= f64::from(u32::MAX)).then_some(v as u32)
+}
+
+fn attributes(entry: &Entry, notes: &mut Vec<String>) -> Result<Attributes, String> {
+    let p = &entry.properties;
+    let degradation = match p.get("degradation") {
+        None | Some(JsonValue::Null) => return Err("missing degradation".to_string()),
+        Some(v) => match v.as_f64() {
+            None => return Err(format!("degradation {v} is not a number")),
+            Some(l) if !(0.0..=1.0).contains(&l) => {
+                return Err(format!("degradation {l} out of [0, 1]"))
+            }
+            Some(l) => l,
+        },
+    };
+    let circles = match p.get("circles") {
+        None | Some(JsonValue::Null) => None,
+        Some(v) => match positive_integer(v) {
+            Some(c) => Some(c),
+            None => {
+                notes.push(format!(
+                    "circles {v} is not a positive integer; counted from the area"
+                ));
+                None
+            }
+        },
+    };
+    let mut priority = match p.get("priority") {
+        None | Some(JsonValue::Null) => None,
+        Some(v) => match v.as_f64() {
+            Some(w) if w.is_finite() && w > 0.0 => Some(w),
+            _ => {
+                notes.push(format!("priority {v} is not a positive number; ignored"));
+                None
+            }
+        },
+    };
+    // Sward's export writes the weight, which is the priority when one was given.
+    if priority.is_none() && p.get("kind").and_then(JsonValue::as_str) == Some("region") {
+        let ecological = 1.0 + (degradation - ELIGIBLE_MIN);
+        if let Some(w) = p.get("weight").and_then(JsonValue::as_f64) {
+            if w.is_finite() && w > 0.0 && (w - ecological).abs() > 1e-9 * ecological.abs().max(1.0)
+            {
+                priority = Some(w);
+            }
+        }
+    }
+    Ok(Attributes {
+        degradation,
+        circles,
+        priority,
+    })
+}
+
+/// Gives each region an id of its own, renaming a repeat with a suffix.
+struct Ids(BTreeSet<String>);
+
+impl Ids {
+    fn claim(&mut self, wanted: String) -> (String, bool) {
+        if self.0.insert(wanted.clone()) {
+            return (wanted, false);
+        }
+        let mut k = 2;
+        loop {
+            let candidate = format!("{wanted}-{k}");
+            if self.0.insert(candidate.clone()) {
+                return (candidate, true);
+            }
+            k += 1;
+        }
+    }
+}
+
+/// Imports a GeoJSON document (a `FeatureCollection`, a single `Feature` or a bare
+/// geometry) into a copy of `base`, whose regions it replaces; see the module doc for what
+/// the file may hold. Never panics: a file that is not GeoJSON, or that yields no region,
+/// is an [`ImportError`] of one line.
+pub fn import(text: &str, base: &Instance) -> Result<Imported, ImportError> {
+    let value: JsonValue =
+        serde_json::from_str(text).map_err(|e| ImportError::NotJson(one_line(&e.to_string())))?;
+    let Document {
+        features,
+        recorded_origin,
+    } = read_document(value)?;
+    let entries: Vec<Entry> = features
+        .into_iter()
+        .enumerate()
+        .map(|(i, f)| read_entry(i, f))
+        .collect();
+
+    let first_depot = entries
+        .iter()
+        .position(|e| matches!(e.role, Role::Depot(_)));
+    let depot_origin = first_depot.and_then(|k| match &entries[k].role {
+        Role::Depot(p) => lon_lat(p).ok().map(|[lon, lat]| GeoOrigin { lon, lat }),
+        _ => None,
+    });
+    let chosen = if let Some(o) = base.origin {
+        if !valid_origin(o) {
+            return Err(ImportError::BadOrigin {
+                lon: o.lon,
+                lat: o.lat,
+            });
+        }
+        Some((o, Georeference::Base))
+    } else if let Some(o) = recorded_origin {
+        Some((o, Georeference::SwardExport))
+    } else if let Some(o) = depot_origin.filter(|&o| valid_origin(o)) {
+        Some((o, Georeference::DepotPoint))
+    } else {
+        entries
+            .iter()
+            .find_map(centroid_origin)
+            .map(|o| (o, Georeference::FirstRegion))
+    };
+
+    let mut report = ImportReport {
+        features: entries.len(),
+        regions: 0,
+        skipped: 0,
+        adjusted: 0,
+        georeference: chosen.map(|(_, g)| g),
+        landing_from_file: false,
+        notes: Vec::new(),
+    };
+    let Some((origin, georeference)) = chosen else {
+        for entry in &entries {
+            let reason = match &entry.role {
+                Role::Skip(reason) => reason.clone(),
+                _ => "no valid longitude and latitude to place the depot".to_string(),
+            };
+            report.skip(entry, None, reason);
+        }
+        return Err(ImportError::NoRegions(Box::new(report)));
+    };
+    let frame = LocalFrame::new(origin);
+    let radius = base.physics.circle_radius_m;
+    let mut ids = Ids(BTreeSet::new());
+    let mut regions: Vec<Region> = Vec::new();
+    let mut landing: Option<Point> = None;
+
+    for entry in &entries {
+        match &entry.role {
+            Role::Skip(reason) => report.skip(entry, None, reason.clone()),
+            Role::Depot(position) => {
+                if Some(entry.index) != first_depot {
+                    report.skip(
+                        entry,
+                        None,
+                        "a second depot point; the first is the depot".to_string(),
+                    );
+                    continue;
+                }
+                if georeference == Georeference::DepotPoint {
+                    continue;
+                }
+                match local(&frame, position) {
+                    Ok(p) if p.distance(Point::ORIGIN) <= SAME_PLACE_M => {}
+                    Ok(p) => report.skip(
+                        entry,
+                        None,
+                        format!(
+                            "the depot point lies {:.0} m from {georeference}, which stays the depot",
+                            p.distance(Point::ORIGIN)
+                        ),
+                    ),
+                    Err(reason) => report.skip(entry, None, format!("depot point: {reason}")),
+                }
+            }
+            Role::Landing(position) => {
+                if landing.is_some() {
+                    report.skip(
+                        entry,
+                        None,
+                        "a second landing point; the first is the landing site".to_string(),
+                    );
+                    continue;
+                }
+                match local(&frame, position) {
+                    Ok(p) => landing = Some(p),
+                    Err(reason) => report.skip(entry, None, format!("landing point: {reason}")),
+                }
+            }
+            Role::PointRegion(position) => {
+                let mut adjustments = Vec::new();
+                let attrs = match attributes(entry, &mut adjustments) {
+                    Ok(a) => a,
+                    Err(reason) => {
+                        report.skip(entry, None, reason);
+                        continue;
+                    }
+                };
+                let Some(circles) = attrs.circles else {
+                    report.skip(
+                        entry,
+                        None,
+                        "a Point region needs circles (a point has no area to count them from)"
+                            .to_string(),
+                    );
+                    continue;
+                };
+                let p = match local(&frame, position) {
+                    Ok(p) => p,
+                    Err(reason) => {
+                        report.skip(entry, None, reason);
+                        continue;
+                    }
+                };
+                let wanted = entry
+                    .id
+                    .clone()
+                    .unwrap_or_else(|| format!("r{}", entry.index + 1));
+                let (id, renamed) = ids.claim(wanted.clone());
+                if renamed {
+                    adjustments.push(format!("id {wanted} is used twice; renamed {id}"));
+                }
+                report.adjust(entry, Some(&id), &adjustments);
+                regions.push(Region {
+                    id,
+                    x: p.x,
+                    y: p.y,
+                    degradation: attrs.degradation,
+                    circles,
+                    priority: attrs.priority,
+                    polygon: None,
+                });
+            }
+            Role::Polygons(parts, multi) => {
+                let mut shared = Vec::new();
+                let attrs = match attributes(entry, &mut shared) {
+                    Ok(a) => a,
+                    Err(reason) => {
+                        report.skip(entry, None, reason);
+                        continue;
+                    }
+                };
+                let base_id = entry
+                    .id
+                    .clone()
+                    .unwrap_or_else(|| format!("r{}", entry.index + 1));
+                let suffixed = *multi && parts.len() > 1;
+                if parts.is_empty() {
+                    report.skip(entry, None, "a MultiPolygon without polygons".to_string());
+                }
+                for (k, rings) in parts.iter().enumerate() {
+                    let wanted = if suffixed {
+                        format!("{base_id}-{}", k + 1)
+                    } else {
+                        base_id.clone()
+                    };
+                    let part = suffixed.then_some(wanted.as_str());
+                    let Some(outer) = rings.first() else {
+                        report.skip(entry, part, "a polygon without coordinates".to_string());
+                        continue;
+                    };
+                    let ring = match local_ring(&frame, outer) {
+                        Ok(r) => r,
+                        Err(reason) => {
+                            report.skip(entry, part, reason);
+                            continue;
+                        }
+                    };
+                    if let Err(e) = shape::validate(&ring, radius) {
+                        report.skip(entry, part, e.to_string());
+                        continue;
+                    }
+                    let polygon = shape::counter_clockwise(&shape::dedup_ring(&ring));
+                    let [x, y] = shape::centroid(&polygon);
+                    let circles = attrs.circles.unwrap_or_else(|| {
+                        shape::circles_for_area(shape::area_m2(&polygon), radius)
+                    });
+                    let mut adjustments = shared.clone();
+                    if rings.len() > 1 {
+                        adjustments.push(format!(
+                            "{} ignored: the region is its outer ring",
+                            if rings.len() == 2 {
+                                "1 hole".to_string()
+                            } else {
+                                format!("{} holes", rings.len() - 1)
+                            }
+                        ));
+                    }
+                    let (id, renamed) = ids.claim(wanted.clone());
+                    if renamed {
+                        adjustments.push(format!("id {wanted} is used twice; renamed {id}"));
+                    }
+                    report.adjust(entry, Some(&id), &adjustments);
+                    regions.push(Region {
+                        id,
+                        x,
+                        y,
+                        degradation: attrs.degradation,
+                        circles,
+                        priority: attrs.priority,
+                        polygon: Some(polygon),
+                    });
+                }
+            }
+        }
+    }
+
+    report.regions = regions.len();
+    if regions.is_empty() {
+        return Err(ImportError::NoRegions(Box::new(report)));
+    }
+    let mut instance = base.clone();
+    instance.origin = Some(origin);
+    instance.regions = regions;
+    if let Some(l) = landing {
+        instance.landing = Some(l);
+        report.landing_from_file = true;
+    }
+    Ok(Imported { instance, report })
+}
+
+impl ImportReport {
+    /// Notes a skipped feature (or part, named by `part`).
+    fn skip(&mut self, entry: &Entry, part: Option<&str>, reason: String) {
+        self.skipped += 1;
+        self.notes.push(ImportNote {
+            feature: entry.index,
+            name: part.map(str::to_string).or_else(|| entry.label.clone()),
+            kind: NoteKind::Skipped,
+            reason,
+        });
+    }
+
+    /// Notes a region imported with changes, when there were any.
+    fn adjust(&mut self, entry: &Entry, id: Option<&str>, adjustments: &[String]) {
+        if adjustments.is_empty() {
+            return;
+        }
+        self.adjusted += 1;
+        self.notes.push(ImportNote {
+            feature: entry.index,
+            name: id.map(str::to_string).or_else(|| entry.label.clone()),
+            kind: NoteKind::Adjusted,
+            reason: adjustments.join("; "),
+        });
+    }
+}
