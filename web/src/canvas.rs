@@ -1,7 +1,9 @@
-//! Drawing the map on the `<canvas>`: regions filled by degradation (ineligible ones
-//! hatched with a dashed outline), depot and landing site, each flying UAV's route with
-//! numbered stops, a north arrow, a scale bar and the degradation legend. The geometry
-//! comes from [`crate::view`]; this module only paints.
+//! Drawing the map on the `<canvas>`: the metre grid, regions filled by degradation
+//! (ineligible ones hatched with a dashed outline), depot and landing site, each flying
+//! UAV's route with numbered stops, the selected region with its vertex and edge-midpoint
+//! handles, the editing tools' preview, a north arrow, a scale bar and the degradation
+//! legend. The geometry comes from [`crate::view`] and [`crate::tools`]; this module only
+//! paints, from plain data.
 
 use sward_core::planner::Solution;
 use sward_core::style::{degradation_colour, uav_colour};
@@ -10,9 +12,10 @@ use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 use crate::format::text_colour_on;
+use crate::tools::{edge_midpoints, Selection, ToolPreview};
 use crate::view::{
-    content_bounds, region_disc_radius_m, route_polylines, scale_bar_metres, serving_uavs,
-    ScreenRect, View,
+    content_bounds, grid_lines, region_disc_radius_m, route_polylines, scale_bar_metres,
+    serving_uavs, ScreenRect, View,
 };
 
 /// Width and height of the map, in CSS pixels.
@@ -29,7 +32,22 @@ const INELIGIBLE_FILL: &str = "#dcdcdc";
 const INELIGIBLE_HATCH: &str = "#8a8a8a";
 const INELIGIBLE_OUTLINE: &str = "#616161";
 const LANDING_FILL: &str = "#555555";
+const GRID_LINE: &str = "#e6e3d8";
+/// Selection and tool previews: a crimson no UAV colour comes near.
+const EDIT_ACCENT: &str = "#e8175d";
+const EDIT_FILL: &str = "rgba(232, 23, 93, 0.12)";
+/// Radius of a vertex handle (half the side of its square) and of a midpoint handle.
+const VERTEX_HANDLE_PX: f64 = 4.5;
+const MIDPOINT_HANDLE_PX: f64 = 3.5;
 const FONT: &str = "system-ui, -apple-system, 'Segoe UI', Roboto, sans-serif";
+
+/// The part of the canvas the map itself uses: all but the legend strip.
+pub const MAP_AREA: ScreenRect = ScreenRect {
+    left: 0.0,
+    top: 0.0,
+    width: MAP_SIZE_CSS_PX,
+    height: MAP_SIZE_CSS_PX - LEGEND_HEIGHT,
+};
 
 /// What the map shows: the scenario and, once planned, its solution.
 #[derive(Debug, Clone, Copy)]
@@ -38,11 +56,52 @@ pub struct MapScene<'a> {
     pub solution: Option<&'a Solution>,
 }
 
-/// Redraws the whole map at `device_pixel_ratio` and returns how many route polylines
-/// it drew (one per UAV with at least one stop).
+/// What the workbench draws over the scenario: where the map is looking, the grid, the
+/// selection and the editing tools' preview. Apart from [`MapScene`] so that the page's
+/// plain `draw_map` call keeps compiling until it wires the tools.
+#[derive(Debug, Clone, Copy)]
+pub struct MapOverlay<'a> {
+    /// The view the user navigated to; `None` fits the content ([`fitted_view`]).
+    pub view: Option<View>,
+    /// Whether to draw the metre grid.
+    pub grid: bool,
+    /// The selected region (an index into the instance's regions) and vertex.
+    pub selection: Option<Selection>,
+    pub preview: Option<&'a ToolPreview>,
+}
+
+impl MapOverlay<'_> {
+    /// The overlay of [`draw_map`]: fitted to the content, with the grid, nothing selected.
+    pub const FITTED: MapOverlay<'static> = MapOverlay {
+        view: None,
+        grid: true,
+        selection: None,
+        preview: None,
+    };
+}
+
+/// The view that shows the whole scenario in [`MAP_AREA`]: what the map opens with and
+/// what a "fit to content" button returns to.
+pub fn fitted_view(instance: &Instance) -> View {
+    View::fit(&content_bounds(instance), MAP_AREA, MAP_MARGIN)
+}
+
+/// Redraws the whole map, fitted to its content with the grid, at `device_pixel_ratio`
+/// and returns how many route polylines it drew (one per UAV with at least one stop).
 pub fn draw_map(
     canvas: &HtmlCanvasElement,
     scene: MapScene<'_>,
+    device_pixel_ratio: f64,
+) -> Result<usize, String> {
+    draw_map_with(canvas, scene, MapOverlay::FITTED, device_pixel_ratio)
+}
+
+/// Redraws the whole map through `overlay`'s view, with its grid, selection and preview,
+/// at `device_pixel_ratio`, and returns how many route polylines it drew.
+pub fn draw_map_with(
+    canvas: &HtmlCanvasElement,
+    scene: MapScene<'_>,
+    overlay: MapOverlay<'_>,
     device_pixel_ratio: f64,
 ) -> Result<usize, String> {
     let ratio = if device_pixel_ratio.is_finite() && device_pixel_ratio > 0.0 {
@@ -65,18 +124,12 @@ pub fn draw_map(
 
     let painter = Painter {
         context: &context,
-        view: View::fit(
-            &content_bounds(scene.instance),
-            ScreenRect {
-                left: 0.0,
-                top: 0.0,
-                width: MAP_SIZE_CSS_PX,
-                height: MAP_SIZE_CSS_PX - LEGEND_HEIGHT,
-            },
-            MAP_MARGIN,
-        ),
+        view: overlay.view.unwrap_or_else(|| fitted_view(scene.instance)),
     };
     painter.background();
+    if overlay.grid {
+        painter.grid();
+    }
     let serving = scene
         .solution
         .map(|solution| serving_uavs(scene.instance.regions.len(), solution))
@@ -98,6 +151,12 @@ pub fn draw_map(
     painter.depot()?;
     if let Some(landing) = scene.instance.landing {
         painter.landing(landing)?;
+    }
+    if let Some(selection) = overlay.selection {
+        painter.selection(selection, scene.instance, overlay.preview)?;
+    }
+    if let Some(preview) = overlay.preview {
+        painter.preview(preview)?;
     }
     painter.north_arrow()?;
     painter.legend()?;
@@ -310,8 +369,12 @@ impl Painter<'_> {
     }
 
     fn depot(&self) -> Result<(), String> {
+        self.depot_at(Point::ORIGIN)
+    }
+
+    fn depot_at(&self, at: Point) -> Result<(), String> {
         let c = self.context;
-        let (left, top) = self.view.to_screen(Point::ORIGIN);
+        let (left, top) = self.view.to_screen(at);
         let half = 6.0;
         c.set_fill_style_str("#000000");
         c.fill_rect(left - half, top - half, 2.0 * half, 2.0 * half);
@@ -336,6 +399,218 @@ impl Painter<'_> {
         c.set_line_width(1.5);
         c.stroke();
         self.label("landing", left, top + size * 0.75 + 4.0, size + 4.0)
+    }
+
+    /// Light lines at round multiples of metres across the map area, under everything.
+    fn grid(&self) {
+        let c = self.context;
+        let lines = grid_lines(self.view, MAP_AREA);
+        c.begin_path();
+        // Half-pixel offsets keep one-pixel lines crisp at a ratio of 1.
+        for &left in &lines.lefts {
+            let left = left.round() + 0.5;
+            c.move_to(left, MAP_AREA.top);
+            c.line_to(left, MAP_AREA.top + MAP_AREA.height);
+        }
+        for &top in &lines.tops {
+            let top = top.round() + 0.5;
+            c.move_to(MAP_AREA.left, top);
+            c.line_to(MAP_AREA.left + MAP_AREA.width, top);
+        }
+        c.set_stroke_style_str(GRID_LINE);
+        c.set_line_width(1.0);
+        c.stroke();
+    }
+
+    /// Starts a closed path along a ring of world vertices.
+    fn trace_ring(&self, ring: &[[f64; 2]]) {
+        let c = self.context;
+        c.begin_path();
+        if let Some((&[x, y], rest)) = ring.split_first() {
+            self.move_to(Point::new(x, y));
+            for &[x, y] in rest {
+                self.line_to(Point::new(x, y));
+            }
+            c.close_path();
+        }
+    }
+
+    /// A square handle on a vertex, filled with the accent when it is the selected one.
+    fn vertex_handle(&self, at: [f64; 2], selected: bool) {
+        let c = self.context;
+        let (left, top) = self.view.to_screen(Point::new(at[0], at[1]));
+        let half = VERTEX_HANDLE_PX;
+        c.set_fill_style_str(if selected { EDIT_ACCENT } else { "#ffffff" });
+        c.fill_rect(left - half, top - half, 2.0 * half, 2.0 * half);
+        c.set_stroke_style_str(EDIT_ACCENT);
+        c.set_line_width(1.5);
+        c.stroke_rect(left - half, top - half, 2.0 * half, 2.0 * half);
+    }
+
+    /// A small round handle on an edge's midpoint, where a vertex can be inserted.
+    fn midpoint_handle(&self, at: [f64; 2]) -> Result<(), String> {
+        let c = self.context;
+        let (left, top) = self.view.to_screen(Point::new(at[0], at[1]));
+        c.begin_path();
+        c.arc(left, top, MIDPOINT_HANDLE_PX, 0.0, std::f64::consts::TAU)
+            .map_err(js_error("cannot draw a midpoint handle"))?;
+        c.set_fill_style_str("rgba(255, 255, 255, 0.85)");
+        c.fill();
+        c.set_stroke_style_str(EDIT_ACCENT);
+        c.set_line_width(1.0);
+        c.stroke();
+        Ok(())
+    }
+
+    /// The selected region outlined in the accent over a white halo, with its handles;
+    /// while a drag reshapes it, the handles sit on the reshaped ring.
+    fn selection(
+        &self,
+        selection: Selection,
+        instance: &Instance,
+        preview: Option<&ToolPreview>,
+    ) -> Result<(), String> {
+        let Some(region) = instance.regions.get(selection.region) else {
+            return Ok(());
+        };
+        let c = self.context;
+        let (ring, selected_vertex) = match preview {
+            Some(ToolPreview::Reshaped {
+                region,
+                ring,
+                vertex,
+            }) if *region == selection.region => (Some(ring.as_slice()), *vertex),
+            _ => (
+                region
+                    .polygon
+                    .as_deref()
+                    .filter(|polygon| polygon.len() >= 3),
+                selection.vertex,
+            ),
+        };
+        match ring {
+            Some(ring) => self.trace_ring(ring),
+            // A region without a polygon has a disc and no handles.
+            None => self.trace_region(region, instance)?,
+        }
+        c.set_line_join("round");
+        c.set_stroke_style_str("#ffffff");
+        c.set_line_width(5.0);
+        c.stroke();
+        c.set_stroke_style_str(EDIT_ACCENT);
+        c.set_line_width(2.0);
+        c.stroke();
+        if let Some(ring) = ring {
+            for midpoint in edge_midpoints(ring) {
+                self.midpoint_handle(midpoint)?;
+            }
+            for (k, &vertex) in ring.iter().enumerate() {
+                self.vertex_handle(vertex, selected_vertex == Some(k));
+            }
+        }
+        Ok(())
+    }
+
+    /// What a gesture in progress would make: dashed in the accent, translucent inside.
+    fn preview(&self, preview: &ToolPreview) -> Result<(), String> {
+        let c = self.context;
+        match preview {
+            ToolPreview::Drawing { vertices, cursor } => {
+                let Some((&[x, y], rest)) = vertices.split_first() else {
+                    return Ok(());
+                };
+                let first = Point::new(x, y);
+                // The polygon as it would close at the pointer, faintly filled.
+                if let Some([cx, cy]) = *cursor {
+                    c.begin_path();
+                    self.move_to(first);
+                    for &[x, y] in rest {
+                        self.line_to(Point::new(x, y));
+                    }
+                    self.line_to(Point::new(cx, cy));
+                    c.close_path();
+                    c.set_fill_style_str(EDIT_FILL);
+                    c.fill();
+                }
+                // The edges placed so far, solid.
+                c.begin_path();
+                self.move_to(first);
+                for &[x, y] in rest {
+                    self.line_to(Point::new(x, y));
+                }
+                c.set_line_join("round");
+                c.set_stroke_style_str(EDIT_ACCENT);
+                c.set_line_width(2.0);
+                c.stroke();
+                // The next edge, to the pointer, dashed.
+                if let (Some([cx, cy]), Some(&[lx, ly])) = (*cursor, vertices.last()) {
+                    c.begin_path();
+                    self.move_to(Point::new(lx, ly));
+                    self.line_to(Point::new(cx, cy));
+                    c.set_line_dash(&dashes(&[6.0, 4.0]))
+                        .map_err(js_error("cannot dash a line"))?;
+                    c.set_line_width(1.5);
+                    c.stroke();
+                    c.set_line_dash(&dashes(&[]))
+                        .map_err(js_error("cannot dash a line"))?;
+                }
+                // The first vertex larger: a click on it closes the polygon.
+                let (left, top) = self.view.to_screen(first);
+                c.begin_path();
+                c.arc(
+                    left,
+                    top,
+                    VERTEX_HANDLE_PX + 1.5,
+                    0.0,
+                    std::f64::consts::TAU,
+                )
+                .map_err(js_error("cannot draw the first vertex"))?;
+                c.set_fill_style_str("#ffffff");
+                c.fill();
+                c.set_stroke_style_str(EDIT_ACCENT);
+                c.set_line_width(2.0);
+                c.stroke();
+                for &vertex in rest {
+                    self.vertex_handle(vertex, false);
+                }
+            }
+            ToolPreview::Shape { ring } => self.dashed_ring(ring)?,
+            ToolPreview::Reshaped { ring, vertex, .. } => {
+                self.dashed_ring(ring)?;
+                if let Some(&p) = vertex.and_then(|k| ring.get(k)) {
+                    self.vertex_handle(p, true);
+                }
+            }
+            ToolPreview::Depot { at } => {
+                c.set_global_alpha(0.6);
+                let drawn = self.depot_at(*at);
+                c.set_global_alpha(1.0);
+                drawn?;
+            }
+            ToolPreview::Landing { at } => {
+                c.set_global_alpha(0.6);
+                let drawn = self.landing(*at);
+                c.set_global_alpha(1.0);
+                drawn?;
+            }
+        }
+        Ok(())
+    }
+
+    /// A closed ring, translucent inside, with a dashed accent outline.
+    fn dashed_ring(&self, ring: &[[f64; 2]]) -> Result<(), String> {
+        let c = self.context;
+        self.trace_ring(ring);
+        c.set_fill_style_str(EDIT_FILL);
+        c.fill();
+        c.set_line_join("round");
+        c.set_stroke_style_str(EDIT_ACCENT);
+        c.set_line_width(2.0);
+        c.set_line_dash(&dashes(&[6.0, 4.0]))
+            .map_err(js_error("cannot dash a line"))?;
+        c.stroke();
+        c.set_line_dash(&dashes(&[]))
+            .map_err(js_error("cannot dash a line"))
     }
 
     fn north_arrow(&self) -> Result<(), String> {

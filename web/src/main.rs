@@ -2,11 +2,16 @@
 //! learned policy it offers is fetched beside it (see [`policy`]).
 
 mod app;
+mod autosave;
 mod canvas;
+mod document;
 mod download;
+mod files;
 mod format;
+mod history;
 mod planning;
 mod policy;
+mod tools;
 mod view;
 
 fn main() {
