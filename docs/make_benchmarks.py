@@ -88,16 +88,38 @@ def main():
             tmp,
             "u8",
             ["--uavs", "8", "--regions", "160", "--workloads", "10,15,20,25,30,35", "--instances", "3",
-             "--planners", "kc+ls", "--threads", "1"],
+             "--planners", "kc+ls,kc-bfprl", "--threads", "1"],
         )
     crit = criterion()
 
     planners = [s["planner"] for s in full[1]["summary"]]
     means = {p: summary(full[1], p)["objective"] for p in planners}
     ls = summary(full[1], "kc+ls")
-    u8_times = [
-        r["time_ms"] for c in u8[1]["configurations"] for i in c["instances"] for r in i["runs"]
-    ]
+    def u8_times_of(planner):
+        return [
+            r["time_ms"]
+            for c in u8[1]["configurations"]
+            for i in c["instances"]
+            for r in i["runs"]
+            if r["planner"] == planner
+        ]
+
+    u8_times = u8_times_of("kc+ls")
+    u8_learned = u8_times_of("kc-bfprl")
+
+    def config_means(planner):
+        return {
+            c["name"]: next(p["objective"] for p in c["planners"] if p["planner"] == planner)
+            for c in full[1]["configurations"]
+        }
+
+    kc_by, raw_by = config_means("kc"), config_means("kc-bfprl-raw")
+    learned_by, chap_by = config_means("kc-bfprl"), config_means("chapbilm")
+    beats_chapbilm = sum(1 for c in learned_by if learned_by[c] > chap_by[c])
+    heuristic_by = [config_means(p) for p in ("greedy", "chapbilm", "kc")]
+    ls_by = config_means("kc+ls")
+    ls_over_heuristics = sum(1 for c in ls_by if all(ls_by[c] >= h[c] for h in heuristic_by))
+    raw_over_kc = [100.0 * (raw_by[c] - kc_by[c]) / kc_by[c] for c in kc_by]
     planner_crit = dict(crit).get("planner/kc+ls/U8-R160", "").split()
     crit_ms = " ".join(planner_crit[2:4]) if len(planner_crit) >= 4 else "not measured"
     top_default, top_1000, top_16 = (top_gap(d[1], "kc+ls") for d in (top, top1000, top16))
@@ -117,11 +139,24 @@ are deterministic for their seeds, times are not.
 
 | target (issue 3) | measured | command |
 |---|---|---|
-| `kc+ls` has the best mean objective on every configuration | {ls["best_in"]} of {ls["configurations"]} configurations (full grid, 3 instances each) | `{full[3]}` |
+| `kc+ls` has the best mean objective on every configuration | best of the heuristics (greedy, chapbilm, kc) on {ls_over_heuristics} of {ls["configurations"]} configurations; best of all planners on {ls["best_in"]}, `kc-bfprl` (which ends with the same local search) on {summary(full[1], "kc-bfprl")["best_in"]} (full grid, 3 instances each) | `{full[3]}` |
 | mean gap of `kc+ls` to the proven bound, per configuration | {ls["gap_bound_pct"]:.2f} % over the grid (per configuration in the table below) | same |
 | U8-R160 `kc+ls` within 250 ms natively on one core | mean {statistics.mean(u8_times):.0f} ms, worst {max(u8_times):.0f} ms over {len(u8_times)} instances (6 workloads x 3 seeds); criterion {crit_ms} on the mixed-workload instance | `{u8[3]}`; `cargo bench -p sward-core --bench planning -- --quick` |
 | the whole default bench under 10 minutes | {default[2]:.1f} s | `time {default[3]}` |
 | Chao p4.3: `kc+ls` within 1 % of the best known scores | {top_16:.2f} % mean gap with 16 starts of 500 rounds; {top_default:.2f} % at the default budget (one start, 150 rounds), {top_1000:.2f} % with one start of 1000 rounds | `{top16[3]}`; `{top[3]}`; `{top1000[3]}` |
+
+| target (issue 4) | measured | command |
+|---|---|---|
+| the policy (best-of-K) as KC's route planner beats the greedy route planner by 3 % mean objective | `kc-bfprl-raw` {pct(means["kc-bfprl-raw"], means["kc"]):+.2f} % over `kc` on the grid mean (per configuration from {min(raw_over_kc):+.2f} % to {max(raw_over_kc):+.2f} %); not met | `{full[3]}` |
+| `kc-bfprl` beats `chapbilm` on every configuration | {beats_chapbilm} of {len(learned_by)} configurations; grid mean {pct(means["kc-bfprl"], means["chapbilm"]):+.1f} % | same |
+| U8-R160 `kc-bfprl` within 300 ms natively | mean {statistics.mean(u8_learned):.0f} ms, worst {max(u8_learned):.0f} ms over {len(u8_learned)} instances on one core | `{u8[3]}` |
+
+The learned policy imitates the `kc+ls` teacher's single-UAV routes, and on single-UAV
+sub-instances that teacher is itself only about 1 % better than the greedy route planner
+(`cargo run --release -p sward-policy --example route_quality`, figures in
+`docs/TRAINING.md`): the route planner inside KC has little room left, which is why the
+3 % target is out of reach. `kc-bfprl`'s gain over `kc` comes from the local search it
+ends with, which `kc+ls` has too.
 
 Mean objective over the full grid ({ls["configurations"]} configurations x 3 instances):
 {", ".join(f"{p} {means[p]:.2f}" for p in planners if p != "kc+ls")}, **kc+ls

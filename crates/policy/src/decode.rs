@@ -1,6 +1,7 @@
 //! Decoding the learned policy over `sward_core::env`: the autoregressive loop, greedy
-//! and best-of-K sampling (one greedy episode and `K` sampled ones, batched, the best
-//! route kept), as a [`RoutePlanner`]; and the planners built on it, `bfprl` (the policy
+//! and best-of-K sampling (one greedy episode and `K` sampled ones, batched over one
+//! encoder run, each finished like the greedy route planner's route, the best kept), as a
+//! [`RoutePlanner`]; and the planners built on it, `bfprl` (the policy
 //! plans the fleet one UAV after another) and `kc-bfprl` (the policy inside the KC
 //! scheduler, then local search).
 
@@ -8,7 +9,7 @@ use sward_core::env::{dynamic_columns, static_columns, Action, EnvConfig, Single
 use sward_core::planner::allocation::{allocate, Search};
 use sward_core::planner::kc::{self, KcParams};
 use sward_core::planner::local_search::{self, Budget};
-use sward_core::planner::route::RoutePlanner;
+use sward_core::planner::route::{improve_route, RoutePlanner};
 use sward_core::planner::{self, PlanOptions, Solution};
 use sward_core::problem::{IndexedStop, Problem};
 use sward_core::rng::SeededRng;
@@ -20,7 +21,7 @@ use crate::runtime::{Policy, PolicyError};
 pub const DEFAULT_SAMPLES: usize = 7;
 /// Sampled episodes per route inside KC, which replans each UAV several times while it
 /// reallocates regions: fewer samples keep `kc-bfprl` within its time target.
-pub const KC_SAMPLES: usize = 3;
+pub const KC_SAMPLES: usize = 2;
 
 /// The learned single-UAV planner.
 #[derive(Debug, Clone, Copy)]
@@ -35,8 +36,9 @@ impl<'m> PolicyRoute<'m> {
         PolicyRoute { policy, samples }
     }
 
-    /// The best route of the greedy and sampled episodes over `sites`, circles re-divided
-    /// for its order by the area allocation.
+    /// The best route of the greedy and sampled episodes over `sites`, each finished by
+    /// [`improve_route`], circles re-divided for the best one's order by the area
+    /// allocation.
     pub fn try_plan(
         &self,
         problem: &Problem,
@@ -61,9 +63,10 @@ impl<'m> PolicyRoute<'m> {
             .collect();
         let n = candidates.len() + 1;
         let first = envs[0].observe();
-        let statics = static_columns(&first.nodes);
-        let statics: Vec<f32> = (0..b).flat_map(|_| statics.iter().copied()).collect();
-        let encoded = self.policy.encode(b, n, &statics)?;
+        let encoded = self
+            .policy
+            .encode(1, n, &static_columns(&first.nodes))?
+            .tiled(b)?;
         let mut session = self.policy.session()?;
         let mut hidden = encoded.graph_embedding.clone();
         let mut at = vec![0usize; b];
@@ -120,9 +123,12 @@ impl<'m> PolicyRoute<'m> {
             }
             hidden = out.hidden;
         }
+        // Each episode gets the greedy route planner's own finish (2-opt, or-opt, circle
+        // growth, insertion of what the shorter order frees), so that the comparison with
+        // it is of constructions alone; then the best one's circles are re-divided.
         let best = envs
             .iter()
-            .map(|e| e.route().to_vec())
+            .map(|e| improve_route(problem, e.route().to_vec(), &candidates))
             .max_by(|a, b| {
                 let (oa, ob) = (problem.route_objective(a), problem.route_objective(b));
                 oa.total_cmp(&ob).then_with(|| {

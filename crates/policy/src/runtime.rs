@@ -184,6 +184,27 @@ impl Encoded {
         self.nodes
     }
 
+    /// This encoding repeated `copies` times along the batch: the encoder treats episodes
+    /// independently, so `B` episodes of one instance need only one encoder run.
+    pub fn tiled(&self, copies: usize) -> Result<Encoded, PolicyError> {
+        let embeddings = self.embeddings();
+        let per = embeddings.len();
+        let mut data = Vec::with_capacity(per * copies);
+        for _ in 0..copies {
+            data.extend_from_slice(embeddings);
+        }
+        let mut shape: Vec<usize> = self.embeddings.shape().to_vec();
+        if let Some(b) = shape.first_mut() {
+            *b *= copies;
+        }
+        Ok(Encoded {
+            batch: self.batch * copies,
+            nodes: self.nodes,
+            embeddings: input(encoder::EMBEDDINGS, &shape, &data)?,
+            graph_embedding: self.graph_embedding.repeat(copies),
+        })
+    }
+
     /// The node embeddings `[batch x nodes x d]`, row-major.
     pub fn embeddings(&self) -> &[f32] {
         // `Policy::encode` made sure this is a plain f32 tensor of the right length.

@@ -1,5 +1,6 @@
-//! The training curve as SVG (plotters): the greedy validation return (share of the
-//! weight on offer) against training minutes, one line per run, the phase change marked.
+//! The training curves as SVG (plotters), against training minutes, one line per run, the
+//! phase change marked: the greedy validation return (share of the weight on offer), and
+//! the paper's U4-R60 curve of restored circles with the heuristics as reference lines.
 
 use std::path::Path;
 
@@ -9,16 +10,61 @@ use crate::training::LogRow;
 
 /// Plots the validation curves of `runs` (label, log) into `path`.
 pub fn plot(runs: &[(&str, &[LogRow])], path: &Path) -> Result<(), String> {
+    plot_metric(
+        runs,
+        &Chart {
+            title: "Greedy validation return (256 instances)",
+            y_desc: "share of the weight on offer",
+            metric: |r| r.validation_return,
+            references: &[],
+        },
+        path,
+    )
+}
+
+/// Plots the paper's U4-R60 curve of `runs` into `path`: mean circles restored with the
+/// policy inside KC, the heuristics' figures on the same instances as flat lines.
+pub fn plot_field(
+    runs: &[(&str, &[LogRow])],
+    references: &[(&str, f64)],
+    path: &Path,
+) -> Result<(), String> {
+    plot_metric(
+        runs,
+        &Chart {
+            title: "U4-R60: circles restored, policy inside KC (4 instances)",
+            y_desc: "restored circles (mean per instance)",
+            metric: |r| r.u4r60_circles,
+            references,
+        },
+        path,
+    )
+}
+
+/// What one plot shows.
+struct Chart<'a> {
+    title: &'a str,
+    y_desc: &'a str,
+    metric: fn(&LogRow) -> Option<f64>,
+    references: &'a [(&'a str, f64)],
+}
+
+fn plot_metric(runs: &[(&str, &[LogRow])], chart: &Chart, path: &Path) -> Result<(), String> {
     let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
     let points = |rows: &[LogRow]| -> Vec<(f64, f64)> {
         rows.iter()
-            .filter_map(|r| r.validation_return.map(|v| (r.seconds / 60.0, v)))
+            .filter_map(|r| (chart.metric)(r).map(|v| (r.seconds / 60.0, v)))
             .collect()
     };
     let all: Vec<(f64, f64)> = runs.iter().flat_map(|(_, r)| points(r)).collect();
     let x_max = all.iter().map(|p| p.0).fold(1.0, f64::max);
-    let y_min = all.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
-    let y_max = all.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+    let ys = all
+        .iter()
+        .map(|p| p.1)
+        .chain(chart.references.iter().map(|r| r.1));
+    let (y_min, y_max) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| {
+        (lo.min(y), hi.max(y))
+    });
     let (y_min, y_max) = if y_min.is_finite() && y_max > y_min {
         let pad = 0.05 * (y_max - y_min);
         (y_min - pad, y_max + pad)
@@ -27,43 +73,49 @@ pub fn plot(runs: &[(&str, &[LogRow])], path: &Path) -> Result<(), String> {
     };
     let root = SVGBackend::new(path, (800, 480)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            "Greedy validation return (256 instances)",
-            ("sans-serif", 20),
-        )
+    let mut plot = ChartBuilder::on(&root)
+        .caption(chart.title, ("sans-serif", 20))
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(60)
         .build_cartesian_2d(0.0..x_max, y_min..y_max)
         .map_err(|e| err(&e))?;
-    chart
-        .configure_mesh()
+    plot.configure_mesh()
         .x_desc("training minutes")
-        .y_desc("share of the weight on offer")
+        .y_desc(chart.y_desc)
         .draw()
         .map_err(|e| err(&e))?;
     let colours = [BLUE, RED, GREEN, MAGENTA];
     for (i, (label, rows)) in runs.iter().enumerate() {
         let colour = colours[i % colours.len()];
-        chart
-            .draw_series(LineSeries::new(points(rows), colour.stroke_width(2)))
+        plot.draw_series(LineSeries::new(points(rows), colour.stroke_width(2)))
             .map_err(|e| err(&e))?
             .label(*label)
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
         // The switch from imitation to actor-critic, where there is one.
         if let Some(r) = rows.iter().find(|r| r.phase == "reinforce") {
             let x = r.seconds / 60.0;
-            chart
-                .draw_series(LineSeries::new(
-                    vec![(x, y_min), (x, y_max)],
-                    colour.mix(0.3).stroke_width(1),
-                ))
-                .map_err(|e| err(&e))?;
+            plot.draw_series(LineSeries::new(
+                vec![(x, y_min), (x, y_max)],
+                colour.mix(0.3).stroke_width(1),
+            ))
+            .map_err(|e| err(&e))?;
         }
     }
-    chart
-        .configure_series_labels()
+    let greys = [RGBColor(90, 90, 90), RGBColor(160, 120, 40)];
+    for (i, &(name, value)) in chart.references.iter().enumerate() {
+        let colour = greys[i % greys.len()];
+        plot.draw_series(DashedLineSeries::new(
+            vec![(0.0, value), (x_max, value)],
+            6,
+            4,
+            colour.stroke_width(1),
+        ))
+        .map_err(|e| err(&e))?
+        .label(format!("{name} (heuristic): {value:.1}"))
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
+    }
+    plot.configure_series_labels()
         .background_style(WHITE.mix(0.8))
         .border_style(BLACK)
         .draw()
@@ -89,8 +141,9 @@ pub fn read_log(text: &str) -> Result<Vec<LogRow>, String> {
         .map(|(i, line)| {
             let f: Vec<&str> = line.split(',').collect();
             let bad = |what: &str| format!("line {}: {what}", i + 2);
-            if f.len() != 8 {
-                return Err(bad("expected 8 fields"));
+            // Logs written before the U4-R60 column have 8 fields.
+            if f.len() != 8 && f.len() != 9 {
+                return Err(bad("expected 9 fields"));
             }
             let num = |k: usize| f[k].parse::<f64>().map_err(|_| bad("not a number"));
             Ok(LogRow {
@@ -106,6 +159,7 @@ pub fn read_log(text: &str) -> Result<Vec<LogRow>, String> {
                 train_return: num(5)?,
                 validation_return: opt(f[6]).map_err(|e| bad(&e))?,
                 validation_vs_greedy: opt(f[7]).map_err(|e| bad(&e))?,
+                u4r60_circles: f.get(8).map_or(Ok(None), |v| opt(v)).map_err(|e| bad(&e))?,
             })
         })
         .collect()
@@ -120,14 +174,18 @@ mod tests {
     fn logs_read_back() {
         let text = "phase,step,seconds,instances,loss,train_return,validation_return,validation_vs_greedy\n\
                     imitation,1,0.6,32,5.1,0.5,,\n\
-                    reinforce,2,1.2,64,-1.0,0.4,0.41,0.87\n";
+                    reinforce,2,1.2,64,-1.0,0.4,0.41,0.87\n\
+                    reinforce,3,1.8,96,-1.0,0.4,0.42,0.88,612.5\n";
         let rows = read_log(text).expect("reads");
-        assert_eq!(rows.len(), 2);
+        assert_eq!(rows.len(), 3);
+        assert_eq!(rows[1].u4r60_circles, None);
+        assert_eq!(rows[2].u4r60_circles, Some(612.5));
         assert_eq!(rows[0].validation_return, None);
         assert_eq!(rows[1].validation_vs_greedy, Some(0.87));
         assert!(read_log("header\nimitation,1,2\n").is_err());
         let path = std::env::temp_dir().join(format!("sward-curve-{}.svg", std::process::id()));
         plot(&[("run", &rows)], &path).expect("plots");
+        plot_field(&[("run", &rows)], &[("kc", 600.0)], &path).expect("plots the field curve");
         assert!(std::fs::read_to_string(&path)
             .expect("svg")
             .contains("<svg"));

@@ -13,7 +13,7 @@ use sward_train::training::{self, Baseline, LogRow, Progress, TrainConfig};
 #[command(name = "sward-train", version)]
 struct Args {
     /// Output directory: encoder.onnx, decoder.onnx, config.json, train.csv, curve.svg,
-    /// checkpoint/.
+    /// u4r60.svg, checkpoint/.
     #[arg(long, default_value = "web/assets/policy")]
     out: PathBuf,
     /// Continue the run in --out from its checkpoint.
@@ -52,7 +52,8 @@ struct Args {
     #[arg(long)]
     seed: Option<u64>,
     /// Instead of training, plot the validation curves of LABEL=train.csv logs into
-    /// --out/compare.svg (repeat the flag for each run).
+    /// --out/compare.svg, and their U4-R60 curves into --out/compare-u4r60.svg (repeat the
+    /// flag for each run).
     #[arg(long, value_name = "LABEL=CSV")]
     compare: Vec<String>,
     /// Training device: cpu (burn's flex backend) or cuda (built with `--features cuda`).
@@ -114,7 +115,16 @@ fn compare(runs: &[String], out: &std::path::Path) -> Result<(), String> {
         .iter()
         .map(|(l, r)| (l.as_str(), r.as_slice()))
         .collect();
-    sward_train::curve::plot(&runs, &out.join("compare.svg"))
+    sward_train::curve::plot(&runs, &out.join("compare.svg"))?;
+    // The paper's U4-R60 curve too, for logs that carry it.
+    if runs
+        .iter()
+        .any(|(_, rows)| rows.iter().any(|r| r.u4r60_circles.is_some()))
+    {
+        let field = sward_train::field::FieldCheck::new(sward_train::field::FIELD_INSTANCES);
+        sward_train::curve::plot_field(&runs, &field.references, &out.join("compare-u4r60.svg"))?;
+    }
+    Ok(())
 }
 
 fn main() -> ExitCode {

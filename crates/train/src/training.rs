@@ -2,8 +2,9 @@
 //! teacher's routes on the joint action), then actor-critic training (the paper's
 //! Algorithm 1: Adam, learning rate 3e-4, gradient clipping 0.5, a critic or Kool et
 //! al.'s greedy-rollout baseline), a fixed validation set decoded greedily after every
-//! few steps, the best model kept and exported, a CSV log, a plotted curve, the config
-//! beside the weights and resumable checkpoints.
+//! few steps (and the paper's U4-R60 curve of restored circles, [`crate::field`]), the best
+//! model kept and exported, a CSV log, plotted curves, the config beside the weights and
+//! resumable checkpoints.
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -24,6 +25,7 @@ use sward_policy::contract::Shape;
 
 use crate::data::{self, Batch};
 use crate::export::policy::{decoder_bytes, encoder_bytes};
+use crate::field::{FieldCheck, FIELD_INSTANCES};
 use crate::model::{Critic, PolicyNet};
 use crate::rollout::{self, Decode};
 
@@ -131,6 +133,9 @@ pub struct LogRow {
     pub validation_return: Option<f64>,
     /// The policy's validation objective over the greedy route planner's.
     pub validation_vs_greedy: Option<f64>,
+    /// Mean circles restored on the paper's U4-R60 curve instances with the policy inside
+    /// KC ([`crate::field`]), when validated at this step.
+    pub u4r60_circles: Option<f64>,
 }
 
 /// Where a run stands, saved with each checkpoint.
@@ -301,12 +306,12 @@ pub fn export(net: &PolicyNet, dir: &Path) -> Result<(), String> {
 
 fn write_log(rows: &[LogRow], path: &Path) -> Result<(), String> {
     let mut out = String::from(
-        "phase,step,seconds,instances,loss,train_return,validation_return,validation_vs_greedy\n",
+        "phase,step,seconds,instances,loss,train_return,validation_return,validation_vs_greedy,u4r60_circles\n",
     );
     for r in rows {
         let opt = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v:.6}"));
         out.push_str(&format!(
-            "{},{},{:.1},{},{:.6},{:.6},{},{}\n",
+            "{},{},{:.1},{},{:.6},{:.6},{},{},{}\n",
             r.phase,
             r.step,
             r.seconds,
@@ -314,7 +319,8 @@ fn write_log(rows: &[LogRow], path: &Path) -> Result<(), String> {
             r.loss,
             r.train_return,
             opt(r.validation_return),
-            opt(r.validation_vs_greedy)
+            opt(r.validation_vs_greedy),
+            opt(r.u4r60_circles)
         ));
     }
     fs::write(path, out).map_err(|e| io(e, path))
@@ -371,6 +377,7 @@ pub fn train(
     }
     let env_config = config.env();
     let validation = Validation::new(config.validation_per_size);
+    let field = FieldCheck::new(FIELD_INSTANCES);
     let mut baseline_net: Option<PolicyNet> = None;
     for phase in ["imitation", "reinforce"] {
         let budget = 60.0
@@ -474,12 +481,14 @@ pub fn train(
                 train_return,
                 validation_return: None,
                 validation_vs_greedy: None,
+                u4r60_circles: None,
             };
             let last = spent(&state) >= budget;
             if state.step % config.validate_every == 0 || last {
                 let (share, vs_greedy) = validation.score(&net, env_config, device);
                 row.validation_return = Some(share);
                 row.validation_vs_greedy = Some(vs_greedy);
+                row.u4r60_circles = Some(field.restored(&net.to_weights())?);
                 if share > state.best_validation {
                     state.best_validation = share;
                     export(&net, out)?;
@@ -496,7 +505,9 @@ pub fn train(
             write_log(&state.log, &dir.file("train.csv"))?;
         }
     }
-    crate::curve::plot(&[("this run", &state.log)], &dir.file("curve.svg"))?;
+    let runs = [("this run", state.log.as_slice())];
+    crate::curve::plot(&runs, &dir.file("curve.svg"))?;
+    crate::curve::plot_field(&runs, &field.references, &dir.file("u4r60.svg"))?;
     Ok(state.log)
 }
 

@@ -150,6 +150,26 @@ fn default_policy_parity_with_reference() {
     check_parity(Shape::default(), 11);
 }
 
+/// One encoding tiled three times equals the encoder's run over three copies of the
+/// instance: what lets best-of-K decoding run the encoder once.
+#[test]
+fn tiled_encoding_equals_encoding_the_copies() {
+    let w = Weights::random(SMALL, 5);
+    let p = policy(&w);
+    let nodes = 9;
+    let one = Inputs(5).values(nodes * STATIC_FEATURES);
+    let three: Vec<f32> = one.repeat(3);
+    let tiled = p
+        .encode(1, nodes, &one)
+        .expect("encodes")
+        .tiled(3)
+        .expect("tiles");
+    let copies = p.encode(3, nodes, &three).expect("encodes");
+    assert_eq!((tiled.batch(), tiled.nodes()), (3, nodes));
+    assert_close("embeddings", tiled.embeddings(), copies.embeddings());
+    assert_close("graph", &tiled.graph_embedding, &copies.graph_embedding);
+}
+
 fn assert_one_line(e: &PolicyError) {
     assert!(!e.to_string().contains('\n'), "not one line: {e}");
 }

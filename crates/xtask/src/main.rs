@@ -80,13 +80,15 @@ fn serve() -> Result<()> {
     run(Command::new(install::cargo_bin("trunk")).args(["serve", "--release"]))
 }
 
-/// Runs `package`'s `wasm` test file in headless Chromium through wasm-bindgen-test.
-fn wasm_test(package: &str, release: bool, timeout_s: &str) -> Result<()> {
+/// Runs `package`'s wasm-bindgen tests in headless Chromium: those of `targets` (e.g.
+/// `--test wasm`, or `--bins` for a binary's own test modules).
+fn wasm_test(package: &str, targets: &[&str], release: bool, timeout_s: &str) -> Result<()> {
     let mut args = vec!["test", "-p", package];
     if release {
         args.push("--release");
     }
-    args.extend(["--target", "wasm32-unknown-unknown", "--test", "wasm"]);
+    args.extend(["--target", "wasm32-unknown-unknown"]);
+    args.extend(targets);
     run(cargo()
         .args(args)
         .env(
@@ -117,13 +119,22 @@ fn test() -> Result<()> {
             "--all-targets",
         ]))
     })?;
+    // The page's pure modules (document, history, tools, view, ...) are unit-tested
+    // natively; the workspace run above leaves the web crate out.
+    step("sward-web unit tests", &mut || {
+        run(cargo().args(["test", "-p", "sward-web"]))
+    })?;
     step("sward-core on wasm32 in headless Chromium", &mut || {
-        wasm_test("sward-core", false, "120")
+        wasm_test("sward-core", &["--test", "wasm"], false, "120")
     })?;
     // Release: tract's debug build runs the policy far too slowly in the browser, and the
-    // site build below reuses these release wasm32 artifacts.
+    // steps below reuse these release wasm32 artifacts.
     step("sward-policy on wasm32 in headless Chromium", &mut || {
-        wasm_test("sward-policy", true, "600")
+        wasm_test("sward-policy", &["--test", "wasm"], true, "600")
+    })?;
+    // The page's state in a real browser: localStorage, undo, splitting, imports.
+    step("sward-web on wasm32 in headless Chromium", &mut || {
+        wasm_test("sward-web", &["--bins"], true, "120")
     })?;
     step("site build (trunk)", &mut build_site)?;
     step("end-to-end browser test", &mut || {

@@ -28,16 +28,33 @@ impl RoutePlanner for GreedyRoute {
 
     fn plan_route(&self, problem: &Problem, sites: &[usize], _seed: u64) -> Vec<IndexedStop> {
         let mut routes = vec![Vec::new()];
-        let mut open: Vec<usize> = sites
-            .iter()
-            .copied()
-            .filter(|&j| problem.sites[j].eligible)
-            .collect();
+        let mut open = eligible(problem, sites);
         insert_greedily(problem, &mut routes, &mut open, &|_, _| true);
-        let mut route = routes.pop().unwrap_or_default();
-        descend_route(problem, &mut route);
-        let mut routes = vec![route];
-        insert_greedily(problem, &mut routes, &mut open, &|_, _| true);
-        routes.pop().unwrap_or_default()
+        improve_route(problem, routes.pop().unwrap_or_default(), sites)
     }
+}
+
+fn eligible(problem: &Problem, sites: &[usize]) -> Vec<usize> {
+    sites
+        .iter()
+        .copied()
+        .filter(|&j| problem.sites[j].eligible)
+        .collect()
+}
+
+/// The single-route finish of [`GreedyRoute`], for any constructed route over `sites`:
+/// 2-opt and or-opt with circle growth, then best-ratio insertion of the sites of `sites`
+/// the route leaves out into what the shorter order freed. The result is feasible when
+/// `route` is, and no worse.
+pub fn improve_route(
+    problem: &Problem,
+    mut route: Vec<IndexedStop>,
+    sites: &[usize],
+) -> Vec<IndexedStop> {
+    descend_route(problem, &mut route);
+    let mut open = eligible(problem, sites);
+    open.retain(|j| !route.iter().any(|s| s.0 == *j));
+    let mut routes = vec![route];
+    insert_greedily(problem, &mut routes, &mut open, &|_, _| true);
+    routes.pop().unwrap_or_default()
 }
