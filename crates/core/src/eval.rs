@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 use crate::model::Instance;
 use crate::plan::Plan;
 use crate::problem::{IndexedStop, Problem};
+use crate::timeline::mission_seconds;
 
 /// Per-UAV metrics.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -255,8 +256,7 @@ pub fn metrics_of(problem: &Problem, routes: &[Vec<IndexedStop>], planning_ms: f
             energy_j: cost.energy_j,
             energy_left_j: problem.energy_j - cost.energy_j,
             payload_kg: cost.load_kg,
-            mission_s: cost.length_m / physics.speed_mps
-                + route_circles as f64 * physics.seconds_per_circle,
+            mission_s: mission_seconds(physics, cost.length_m, route_circles),
             length_m: cost.length_m,
             circles: route_circles,
             objective: route_objective,

@@ -21,6 +21,7 @@ pub mod rng;
 pub mod scenario;
 pub mod shape;
 pub mod style;
+pub mod timeline;
 pub mod top;
 
 pub use error::InputError;

@@ -32,6 +32,28 @@ pub struct RouteCost {
     pub length_m: f64,
 }
 
+/// One leg of a route as [`Problem::walk_route`] visits it: the flight from `from` to
+/// `to` and, unless it is the leg home, the stop's task there; the running totals are the
+/// route cost's own, so the last step's equal [`RouteCost`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RouteStep {
+    pub from: Point,
+    pub to: Point,
+    /// The stop reached (site, circles), or `None` on the leg home.
+    pub stop: Option<IndexedStop>,
+    /// Seed on board while flying this leg, kg (zero on the leg home).
+    pub load_on_leg_kg: f64,
+    /// Seed on board after the stop's drop, kg.
+    pub load_after_kg: f64,
+    /// Length flown from the depot to `to`, m.
+    pub length_m: f64,
+    /// Energy used from take-off to arriving at `to`, J.
+    pub energy_after_flight_j: f64,
+    /// Energy used from take-off to the end of the stop's task, J (the same as
+    /// `energy_after_flight_j` on the leg home).
+    pub energy_after_task_j: f64,
+}
+
 /// An instance indexed for planning.
 #[derive(Debug, Clone)]
 pub struct Problem<'a> {
@@ -117,10 +139,25 @@ impl<'a> Problem<'a> {
     }
 
     /// [`Self::route_cost`] of a route given as an iterator, so that a planner can cost a
-    /// rearranged route without building it. This is the one implementation of the cost.
+    /// rearranged route without building it. This, through [`Self::walk_route`], is the one
+    /// implementation of the cost.
+    #[inline]
     pub fn cost_of<I>(&self, stops: I) -> RouteCost
     where
         I: Iterator<Item = IndexedStop> + Clone,
+    {
+        self.walk_route(stops, |_| ())
+    }
+
+    /// The cost of a route, as [`Self::cost_of`], calling `visit` with each leg in flight
+    /// order and the running totals after it (the mission clock of `timeline` is built from
+    /// these, so the per-leg breakdown and the route's cost are one computation). An empty
+    /// route visits nothing and costs nothing.
+    #[inline]
+    pub fn walk_route<I, F>(&self, stops: I, mut visit: F) -> RouteCost
+    where
+        I: Iterator<Item = IndexedStop> + Clone,
+        F: FnMut(&RouteStep),
     {
         // Take-off load summed in stop order; the load on each leg is the take-off
         // load less what was dropped so far, and the last leg flies empty.
@@ -140,10 +177,22 @@ impl<'a> Problem<'a> {
             let d = at.distance(site.pos);
             energy += d * self.flight_j_per_m(on_board);
             length += d;
+            let energy_after_flight_j = energy;
             let t = site.task_j * n as f64;
             energy += t;
             task += t;
+            let load_on_leg_kg = on_board;
             on_board -= site.seed_kg * n as f64;
+            visit(&RouteStep {
+                from: at,
+                to: site.pos,
+                stop: Some((s, n)),
+                load_on_leg_kg,
+                load_after_kg: on_board,
+                length_m: length,
+                energy_after_flight_j,
+                energy_after_task_j: energy,
+            });
             at = site.pos;
         }
         if !any {
@@ -152,6 +201,16 @@ impl<'a> Problem<'a> {
         let d = at.distance(self.landing);
         energy += d * self.flight_j_per_m(0.0);
         length += d;
+        visit(&RouteStep {
+            from: at,
+            to: self.landing,
+            stop: None,
+            load_on_leg_kg: 0.0,
+            load_after_kg: 0.0,
+            length_m: length,
+            energy_after_flight_j: energy,
+            energy_after_task_j: energy,
+        });
         RouteCost {
             energy_j: energy,
             task_j: task,

@@ -1,0 +1,359 @@
+//! What a plan does over time and what it leaves out: the mission clock of each UAV (legs
+//! and hovers with their times, positions, energy and payload, from
+//! [`Problem::walk_route`], so the clock and the evaluator's metrics are one computation)
+//! and why each region that no route serves was left unserved.
+//!
+//! Time follows MODEL.md: a leg takes `d / v`, a stop hovers `σ t_c`, so a UAV's clock
+//! ends at the evaluator's `mission_s` (flight plus hover). Energy is spent along a leg in
+//! proportion to its length (the load is constant on a leg) and during a hover in
+//! proportion to the circles seeded, which is exactly how the route's energy adds up;
+//! the model charges no energy for hovering itself beyond each circle's task energy.
+
+use crate::model::{Physics, Point};
+use crate::problem::{IndexedStop, Problem, RouteStep};
+
+/// A UAV's mission time for a route of `length_m` metres and `circles` circles seeded:
+/// flight `d / v` plus `σ t_c` hover (MODEL.md's metric; the evaluator uses this too).
+pub fn mission_seconds(physics: &Physics, length_m: f64, circles: u64) -> f64 {
+    length_m / physics.speed_mps + circles as f64 * physics.seconds_per_circle
+}
+
+/// What a UAV does during a [`Segment`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SegmentKind {
+    /// Flying a leg (to a stop, or home to the landing site on the last leg).
+    Fly,
+    /// Hovering over site `site` (an index of `Problem::sites`) seeding `circles` circles.
+    Seed { site: usize, circles: u32 },
+}
+
+/// One leg or hover of a UAV's mission, with its state at both ends.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Segment {
+    pub kind: SegmentKind,
+    pub start_s: f64,
+    pub end_s: f64,
+    pub from: Point,
+    /// Where the segment ends (`from` itself for a hover).
+    pub to: Point,
+    /// Battery energy left at the start, J (negative once an infeasible plan overdraws).
+    pub energy_start_j: f64,
+    pub energy_end_j: f64,
+    /// Seed on board at the start, kg.
+    pub payload_start_kg: f64,
+    pub payload_end_kg: f64,
+}
+
+/// What a UAV is doing at a moment of the mission.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    /// The UAV has an empty route and never takes off.
+    Idle,
+    /// At the depot, loaded, before take-off (time zero and earlier).
+    Ready,
+    Flying,
+    Seeding {
+        site: usize,
+    },
+    /// At the landing site, the mission over.
+    Landed,
+}
+
+/// A UAV's state at a moment, interpolated within its segment.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct UavState {
+    pub position: Point,
+    pub energy_j: f64,
+    pub payload_kg: f64,
+    /// `energy_j` over the battery capacity `E_max` (below zero for an overdrawn plan;
+    /// zero when the battery has no capacity).
+    pub battery_fraction: f64,
+    /// `payload_kg` over the hopper capacity `Q` (zero when the hopper has no capacity).
+    pub payload_fraction: f64,
+    pub phase: Phase,
+}
+
+/// One UAV's mission clock: its segments in time order, from take-off at the depot to
+/// landing, with no gap between one segment's end and the next one's start.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UavTimeline {
+    pub uav: usize,
+    /// Two segments per stop (the leg to it, the hover over it) and the leg home; empty
+    /// for a UAV that does not fly.
+    pub segments: Vec<Segment>,
+    /// When the UAV lands, s: the evaluator's `mission_s` (zero for an empty route).
+    pub end_s: f64,
+    /// Where the UAV waits when it does not fly (the depot).
+    pub depot: Point,
+    pub energy_capacity_j: f64,
+    pub payload_capacity_kg: f64,
+}
+
+impl UavTimeline {
+    /// The UAV's state at mission time `t_s`, clamped to the mission: before take-off it
+    /// is ready at the depot, after `end_s` it has landed.
+    pub fn state_at(&self, t_s: f64) -> UavState {
+        let (Some(first), Some(last)) = (self.segments.first(), self.segments.last()) else {
+            return self.state(self.depot, self.energy_capacity_j, 0.0, Phase::Idle);
+        };
+        // A NaN time reads as the start, so a bad slider value cannot hide the UAVs.
+        if t_s.is_nan() || t_s <= 0.0 {
+            return self.state(
+                first.from,
+                first.energy_start_j,
+                first.payload_start_kg,
+                Phase::Ready,
+            );
+        }
+        if t_s >= self.end_s {
+            return self.state(
+                last.to,
+                last.energy_end_j,
+                last.payload_end_kg,
+                Phase::Landed,
+            );
+        }
+        // The first segment not over by `t_s`; at a boundary the earlier segment's end,
+        // which is where the later one starts.
+        let index = self
+            .segments
+            .partition_point(|segment| segment.end_s < t_s)
+            .min(self.segments.len() - 1);
+        let segment = &self.segments[index];
+        let duration = segment.end_s - segment.start_s;
+        let fraction = if duration > 0.0 {
+            ((t_s - segment.start_s) / duration).clamp(0.0, 1.0)
+        } else {
+            1.0
+        };
+        let position = Point::new(
+            between(segment.from.x, segment.to.x, fraction),
+            between(segment.from.y, segment.to.y, fraction),
+        );
+        let phase = match segment.kind {
+            SegmentKind::Fly => Phase::Flying,
+            SegmentKind::Seed { site, .. } => Phase::Seeding { site },
+        };
+        self.state(
+            position,
+            between(segment.energy_start_j, segment.energy_end_j, fraction),
+            between(segment.payload_start_kg, segment.payload_end_kg, fraction),
+            phase,
+        )
+    }
+
+    /// The segment under way at `t_s` (clamped as [`Self::state_at`]), if the UAV flies.
+    pub fn segment_at(&self, t_s: f64) -> Option<&Segment> {
+        let index = self
+            .segments
+            .partition_point(|segment| segment.end_s < t_s)
+            .min(self.segments.len().checked_sub(1)?);
+        self.segments.get(index)
+    }
+
+    fn state(&self, position: Point, energy_j: f64, payload_kg: f64, phase: Phase) -> UavState {
+        UavState {
+            position,
+            energy_j,
+            payload_kg,
+            battery_fraction: ratio(energy_j, self.energy_capacity_j),
+            payload_fraction: ratio(payload_kg, self.payload_capacity_kg),
+            phase,
+        }
+    }
+}
+
+/// `part / whole`, or zero for a whole of zero (a fleet with no battery or no hopper).
+fn ratio(part: f64, whole: f64) -> f64 {
+    if whole > 0.0 {
+        part / whole
+    } else {
+        0.0
+    }
+}
+
+/// `start + (end - start) fraction`, exactly `end` at a fraction of one and kept between
+/// the two, so a quantity that falls segment by segment falls across boundaries too.
+fn between(start: f64, end: f64, fraction: f64) -> f64 {
+    if fraction >= 1.0 {
+        return end;
+    }
+    let value = start + (end - start) * fraction;
+    value.clamp(start.min(end), start.max(end))
+}
+
+/// The mission clock of every route of `routes` (one per UAV, in UAV order: a
+/// [`crate::planner::Solution`] or the evaluator's indexed plan).
+pub fn timeline(problem: &Problem, routes: &[Vec<IndexedStop>]) -> Vec<UavTimeline> {
+    routes
+        .iter()
+        .enumerate()
+        .map(|(uav, route)| uav_timeline(problem, uav, route))
+        .collect()
+}
+
+/// The mission clock of one route.
+pub fn uav_timeline(problem: &Problem, uav: usize, route: &[IndexedStop]) -> UavTimeline {
+    let physics = &problem.instance.physics;
+    let capacity = problem.energy_j;
+    let mut segments = Vec::with_capacity(2 * route.len() + 1);
+    // Running totals before the step being visited.
+    let (mut length_before, mut circles_before, mut used_before) = (0.0, 0u64, 0.0);
+    let mut end_s = 0.0;
+    problem.walk_route(route.iter().copied(), |step: &RouteStep| {
+        let leg_start_s = mission_seconds(physics, length_before, circles_before);
+        let leg_end_s = mission_seconds(physics, step.length_m, circles_before);
+        segments.push(Segment {
+            kind: SegmentKind::Fly,
+            start_s: leg_start_s,
+            end_s: leg_end_s,
+            from: step.from,
+            to: step.to,
+            energy_start_j: capacity - used_before,
+            energy_end_j: capacity - step.energy_after_flight_j,
+            payload_start_kg: step.load_on_leg_kg,
+            payload_end_kg: step.load_on_leg_kg,
+        });
+        end_s = leg_end_s;
+        match step.stop {
+            Some((site, circles)) => {
+                let circles_after = circles_before + u64::from(circles);
+                let hover_end_s = mission_seconds(physics, step.length_m, circles_after);
+                segments.push(Segment {
+                    kind: SegmentKind::Seed { site, circles },
+                    start_s: leg_end_s,
+                    end_s: hover_end_s,
+                    from: step.to,
+                    to: step.to,
+                    energy_start_j: capacity - step.energy_after_flight_j,
+                    energy_end_j: capacity - step.energy_after_task_j,
+                    payload_start_kg: step.load_on_leg_kg,
+                    payload_end_kg: step.load_after_kg,
+                });
+                circles_before = circles_after;
+                end_s = hover_end_s;
+            }
+            None => {
+                // The UAV took off with exactly what its route drops, so the hopper is empty
+                // after the last stop; the running subtraction can leave a rounding residue
+                // (even a negative one) that the leg home, flown empty, does not have.
+                let last_hover = segments.len().checked_sub(2);
+                if let Some(hover) = last_hover.and_then(|k| segments.get_mut(k)) {
+                    hover.payload_end_kg = 0.0;
+                }
+            }
+        }
+        length_before = step.length_m;
+        used_before = step.energy_after_task_j;
+    });
+    UavTimeline {
+        uav,
+        segments,
+        end_s,
+        depot: problem.depot,
+        energy_capacity_j: capacity,
+        payload_capacity_kg: problem.payload_kg,
+    }
+}
+
+/// Why a region of the instance is in no route of a plan.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum UnservedReason {
+    /// Its degradation lies outside `[0.3, 0.8]`: UAV seeding does not restore it.
+    Ineligible,
+    /// No UAV reaches it: a flight from the depot, one circle, and on to the landing site
+    /// needs more than a full battery.
+    OutOfRange,
+    /// Reachable, but adding one circle of it anywhere in any route (an idle UAV's empty
+    /// route included) needs more energy than the battery holds.
+    NoEnergy,
+    /// Some route has the energy for one circle of it, but none of those has room in the
+    /// hopper for its seed (also when one circle's seed outweighs the hopper).
+    NoPayload,
+    /// One circle of it would fit a route: the plan left it out (a hand-made or budgeted
+    /// plan, or one made before the last edit).
+    Unplanned,
+}
+
+impl UnservedReason {
+    /// A short explanation for an operator.
+    pub fn explanation(self) -> &'static str {
+        match self {
+            UnservedReason::Ineligible => {
+                "degradation outside 0.3–0.8: UAV seeding does not restore it"
+            }
+            UnservedReason::OutOfRange => {
+                "out of range: one circle there and back needs more than a full battery"
+            }
+            UnservedReason::NoEnergy => "no energy: no route has the energy left for one circle",
+            UnservedReason::NoPayload => {
+                "no payload: a route has the energy, but no hopper has room for its seed"
+            }
+            UnservedReason::Unplanned => "not planned: one circle would still fit a route",
+        }
+    }
+}
+
+/// Every site of `problem` that no route of `routes` serves, in site order, with why.
+///
+/// The reasons are tried in this order: [`UnservedReason::Ineligible`], then
+/// [`UnservedReason::OutOfRange`] (a route of that one stop with one circle, costed with
+/// [`Problem::route_cost`], exceeds the battery), then, inserting one circle of the site at
+/// every position of every route: none fits the battery, [`UnservedReason::NoEnergy`];
+/// some fit the battery but none the hopper, [`UnservedReason::NoPayload`]; else
+/// [`UnservedReason::Unplanned`].
+pub fn unserved_reasons(
+    problem: &Problem,
+    routes: &[Vec<IndexedStop>],
+) -> Vec<(usize, UnservedReason)> {
+    let mut served = vec![false; problem.sites.len()];
+    for &(site, _) in routes.iter().flatten() {
+        if let Some(flag) = served.get_mut(site) {
+            *flag = true;
+        }
+    }
+    problem
+        .sites
+        .iter()
+        .enumerate()
+        .filter(|&(site, _)| !served[site])
+        .map(|(site, info)| {
+            let reason = if !info.eligible {
+                UnservedReason::Ineligible
+            } else if !problem.energy_fits(problem.route_cost(&[(site, 1)]).energy_j) {
+                UnservedReason::OutOfRange
+            } else {
+                insertion_reason(problem, routes, site)
+            };
+            (site, reason)
+        })
+        .collect()
+}
+
+/// Whether one circle of `site` fits some route at some position, by energy and payload.
+fn insertion_reason(problem: &Problem, routes: &[Vec<IndexedStop>], site: usize) -> UnservedReason {
+    let extra: IndexedStop = (site, 1);
+    let mut energy_fits_somewhere = false;
+    for route in routes {
+        for at in 0..=route.len() {
+            let (before, after) = route.split_at(at);
+            let with_site = before
+                .iter()
+                .copied()
+                .chain(std::iter::once(extra))
+                .chain(after.iter().copied());
+            let cost = problem.cost_of(with_site);
+            if problem.energy_fits(cost.energy_j) {
+                if problem.payload_fits(cost.load_kg) {
+                    return UnservedReason::Unplanned;
+                }
+                energy_fits_somewhere = true;
+            }
+        }
+    }
+    if energy_fits_somewhere {
+        UnservedReason::NoPayload
+    } else {
+        UnservedReason::NoEnergy
+    }
+}
