@@ -1,61 +1,64 @@
-//! The page's components: the application shell with its state, the scenario summary,
-//! the controls (fleet size, planner, Plan, Export), the map canvas and the metrics table.
+//! The page's shell: the state it opens with (the autosaved work, else the bundled demo),
+//! the scenario section (chooser, name, facts), the plan section (planner, Plan), the
+//! region, fleet and file panels ([`crate::panels`]), the map ([`crate::map`]) with the
+//! status line, and the metrics table.
 //!
-//! State lives in a few signals written only by event handlers and by the task that
-//! loads the learned policy (the loaded scenario, the fleet-size text, the planner, the
-//! policy, whether a plan is being computed, the last planning run, the status line, the
-//! size of the last export); everything shown about a run is derived from it by memos,
-//! and the one effect draws the canvas.
+//! State lives in the [`Workbench`]'s signals, written only by event handlers and by the
+//! task that loads the learned policy; everything shown is derived from it by memos, and
+//! effects only synchronize with the outside world (the canvas, the fields' text,
+//! localStorage).
 
 use std::rc::Rc;
 use std::time::Duration;
 
 use leptos::ev;
-use leptos::html;
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 use sward_core::geojson_export::export_string;
+use sward_core::scenario::{PAPER_REGIONS, PAPER_UAVS};
 use sward_core::style::uav_colour;
-use sward_core::{evaluate, Evaluation, Instance};
+use sward_core::{evaluate, Evaluation, Fleet, Instance, Scenario};
 
-use crate::canvas::{draw_map, MapScene, MAP_SIZE_CSS_PX};
+use crate::autosave::{self, SaveGate, Startup, AUTOSAVE_KEY};
+use crate::document::Document;
 use crate::download::{download_text, GEOJSON_MEDIA_TYPE};
 use crate::format::{duration, grouped, percent};
+use crate::history::Edit;
+use crate::map::MapPanel;
+use crate::panels::{input_text, BoundInput, FilesPanel, FleetPanel, RegionChooser, RegionPanel};
 use crate::planning::{
-    parse_fleet_size, plan_fleet, planner_entries, PlannedRun, FALLBACK_PLANNER, MAX_FLEET_SIZE,
-    MIN_FLEET_SIZE,
+    parse_fleet_size, plan_fleet, planner_entries, PlannedRun, FALLBACK_PLANNER,
 };
 use crate::policy::{self, failure_message, PolicyPhase, PolicyState};
+use crate::workbench::{StatusLine, Workbench};
 
 /// The scenario the page opens with.
 const DEMO_SCENARIO: &str = include_str!("../assets/demo.sward.json");
 
-/// The one-line message under the buttons.
-#[derive(Debug, Clone, PartialEq)]
-struct StatusLine {
-    text: String,
-    is_error: bool,
+/// The scenario chooser's value for the bundled demo.
+const DEMO_CHOICE: &str = "demo";
+/// The seed of the paper scenarios the page generates.
+const GENERATED_SEED: u64 = 1;
+
+/// The paper's configurations, `U4-R60` to `U8-R160`, in the chooser's order.
+fn paper_scenarios() -> impl Iterator<Item = String> {
+    PAPER_UAVS.iter().flat_map(|&uavs| {
+        PAPER_REGIONS
+            .iter()
+            .map(move |&regions| Scenario { uavs, regions }.to_string())
+    })
 }
 
-impl StatusLine {
-    fn info(text: impl Into<String>) -> Self {
-        StatusLine {
-            text: one_line(text.into()),
-            is_error: false,
-        }
+/// The scenario the chooser names: the demo, or a paper configuration generated with
+/// [`GENERATED_SEED`] (circles drawn per region from the paper's workload levels).
+fn scenario_named(choice: &str) -> Result<Instance, String> {
+    if choice == DEMO_CHOICE {
+        return Instance::from_json(DEMO_SCENARIO)
+            .map(|loaded| loaded.instance)
+            .map_err(|error| format!("The demo scenario does not load: {error}"));
     }
-
-    fn error(text: impl Into<String>) -> Self {
-        StatusLine {
-            text: one_line(text.into()),
-            is_error: true,
-        }
-    }
-}
-
-/// Collapses line breaks so every message fits the status line.
-fn one_line(text: String) -> String {
-    text.split_whitespace().collect::<Vec<_>>().join(" ")
+    let scenario: Scenario = choice.parse().map_err(|error| format!("{error}"))?;
+    Ok(scenario.generate(None, GENERATED_SEED))
 }
 
 /// Milliseconds from the page's high-resolution clock (0 where there is none).
@@ -65,39 +68,63 @@ fn now_ms() -> f64 {
         .map_or(0.0, |performance| performance.now())
 }
 
-/// The browser's device pixel ratio (1 where there is no window).
-fn device_pixel_ratio() -> f64 {
-    web_sys::window().map_or(1.0, |window| window.device_pixel_ratio())
+/// Whether the page offers a planner of that name.
+fn is_offered(planner: &str) -> bool {
+    planner_entries().any(|entry| entry.name == planner)
+}
+
+/// What the page opens: the restored work with its planner, else the demo; and the
+/// status line that says which.
+fn opening(startup: &Startup, default_planner: &str) -> (Document, String, StatusLine) {
+    let demo = scenario_named(DEMO_CHOICE);
+    let demo_name = demo.as_ref().map_or_else(
+        |_| "an empty field".to_string(),
+        |instance| instance.name.clone(),
+    );
+    let message = startup.message(&demo_name);
+    let fresh = |status: StatusLine| match &demo {
+        Ok(instance) => (
+            Document::from_instance(instance),
+            default_planner.to_string(),
+            status,
+        ),
+        Err(error) => (
+            Document::default(),
+            default_planner.to_string(),
+            StatusLine::error(error.clone()),
+        ),
+    };
+    match startup {
+        Startup::Restored(saved) => (
+            saved.document.clone(),
+            saved
+                .planner
+                .clone()
+                .filter(|planner| is_offered(planner))
+                .unwrap_or_else(|| default_planner.to_string()),
+            StatusLine::info(message),
+        ),
+        Startup::Fresh => fresh(StatusLine::info(message)),
+        Startup::Unreadable(_) => fresh(StatusLine::error(message)),
+    }
 }
 
 /// The whole page.
 #[component]
 pub fn App() -> impl IntoView {
-    let loaded = Instance::from_json(DEMO_SCENARIO)
-        .map(|loaded| loaded.instance)
-        .map_err(|error| format!("The demo scenario does not load: {error}"));
-    let initial_status = match &loaded {
-        Ok(instance) => StatusLine::info(format!("Loaded {}. Press Plan.", instance.name)),
-        Err(error) => StatusLine::error(error.clone()),
-    };
-    let initial_fleet_size = loaded.as_ref().map_or(MIN_FLEET_SIZE, |instance| {
-        instance.fleet.uavs.clamp(MIN_FLEET_SIZE, MAX_FLEET_SIZE)
-    });
+    let startup = Startup::from_stored(autosave::load(AUTOSAVE_KEY));
+    let default_planner = planner_entries()
+        .next()
+        .map_or("greedy", |entry| entry.name)
+        .to_string();
+    let (document, planner, status) = opening(&startup, &default_planner);
+    // The chooser names the demo only when the page opened it.
+    let restored = matches!(startup, Startup::Restored(_));
+    let wb = Workbench::new(document, planner, SaveGate::after(&startup), status);
 
-    let scenario = RwSignal::new(loaded.ok());
-    let fleet_text = RwSignal::new(initial_fleet_size.to_string());
-    let planner = RwSignal::new(
-        planner_entries()
-            .next()
-            .map_or("greedy", |entry| entry.name)
-            .to_string(),
-    );
     // Local: the policy is shared by `Rc` and never leaves the page's thread.
     let policy = RwSignal::new_local(PolicyState::Loading);
     let planning = RwSignal::new(false);
-    let last_run = RwSignal::new(None::<PlannedRun>);
-    let status = RwSignal::new(initial_status);
-    let exported_bytes = RwSignal::new(None::<usize>);
 
     // The policy downloads while the page is already usable with the core's planners.
     spawn_local(async move {
@@ -111,68 +138,81 @@ pub fn App() -> impl IntoView {
             }
             Err(reason) => {
                 leptos::logging::warn!("sward: learned policy not loaded: {reason}");
-                status.set(StatusLine::error(failure_message(&reason)));
+                wb.say(StatusLine::error(failure_message(&reason)));
                 policy.set(PolicyState::Failed(reason));
             }
         }
     });
 
+    // A field still being typed in is saved when the page is left.
+    let leaving = window_event_listener_untyped("pagehide", move |_| wb.save_if_unsaved());
+    on_cleanup(move || leaving.remove());
+
     let policy_phase = Memo::new(move |_| policy.with(PolicyState::phase));
     let policy_failure =
         Memo::new(move |_| policy.with(|state| state.failure().map(str::to_string)));
-    let fleet_size = Memo::new(move |_| fleet_text.with(|text| parse_fleet_size(text)));
     let plan_report: Memo<Option<PlanReport>> =
-        Memo::new(move |_| last_run.with(|run| run.as_ref().map(PlanReport::of)));
-    let has_plan = Memo::new(move |_| last_run.with(Option::is_some));
+        Memo::new(move |_| wb.last_run.with(|run| run.as_ref().map(PlanReport::of)));
+    let has_plan = Memo::new(move |_| wb.last_run.with(Option::is_some));
+    let selected_region = Memo::new(move |_| wb.selection.get().map(|s| s.region));
 
     let forget_plan = move || {
-        last_run.set(None);
-        exported_bytes.set(None);
+        wb.last_run.set(None);
+        wb.exported_bytes.set(None);
     };
-
-    // Adopts the fleet-size text when it differs from the last one seen: the old plan is
-    // then stale and goes. `input`, `change` and the Plan button all call it, so a value
-    // set without an `input` event (autofill, WebDriver's clear) is not missed.
-    let fleet_input = NodeRef::<html::Input>::new();
-    let adopt_fleet_text = move |text: String| {
-        if fleet_text.with_untracked(|current| *current == text) {
-            return;
-        }
-        fleet_text.set(text);
-        forget_plan();
-        status.set(match fleet_size.get_untracked() {
-            Ok(1) => StatusLine::info("Fleet of 1 UAV. Press Plan."),
-            Ok(size) => StatusLine::info(format!("Fleet of {size} UAVs. Press Plan.")),
-            Err(error) => StatusLine::error(error),
-        });
-    };
-    let on_fleet_edit = move |event: ev::Event| adopt_fleet_text(event_target_value(&event));
 
     let on_planner_change = move |event: ev::Event| {
         let chosen = event_target_value(&event);
-        status.set(StatusLine::info(format!("Planner {chosen}. Press Plan.")));
-        planner.set(chosen);
+        wb.say(StatusLine::info(format!("Planner {chosen}. Press Plan.")));
+        wb.planner.set(chosen);
         forget_plan();
+        wb.save();
     };
 
-    // Plans with what was chosen when Plan was pressed.
-    let run_plan = move |requested: String, size: Result<usize, String>| {
-        let outcome = scenario.with_untracked(|scenario| {
-            let scenario = scenario.as_ref().ok_or("No scenario is loaded")?;
+    // Another scenario (the bundled demo, or one of the paper's generated grid) replaces
+    // the document as one undoable edit.
+    let on_scenario_change = move |event: ev::Event| {
+        let chosen = event_target_value(&event);
+        let outcome = scenario_named(&chosen).and_then(|instance| {
+            let document = Document::from_instance(&instance);
+            let (name, regions, uavs) = (
+                document.name.clone(),
+                document.regions.len(),
+                document.fleet.uavs,
+            );
+            wb.replace_document(document)
+                .map(|_| (name, regions, uavs))
+                .map_err(|error| format!("Cannot load {chosen}: {error}"))
+        });
+        match outcome {
+            Ok((name, regions, uavs)) => {
+                forget_plan();
+                wb.say(StatusLine::info(format!(
+                    "Loaded {name}: {regions} regions, {uavs} UAVs. Press Plan."
+                )));
+            }
+            Err(error) => wb.say(StatusLine::error(error)),
+        }
+    };
+
+    // Plans the document's instance with the planner chosen when Plan was pressed.
+    let run_plan = move |requested: String| {
+        let outcome = wb.built.with_untracked(|built| {
+            let size = wb.doc.with_untracked(|doc| doc.fleet.uavs);
             policy.with_untracked(|policy| {
-                plan_fleet(scenario, size?, &requested, policy.access(), &now_ms)
+                plan_fleet(&built.instance, size, &requested, policy.access(), &now_ms)
             })
         });
-        exported_bytes.set(None);
+        wb.exported_bytes.set(None);
         planning.set(false);
         match outcome {
             Ok(run) => {
-                status.set(StatusLine::info(run.summary()));
-                last_run.set(Some(run));
+                wb.say(StatusLine::info(run.summary()));
+                wb.last_run.set(Some(run));
             }
             Err(error) => {
-                last_run.set(None);
-                status.set(StatusLine::error(error));
+                wb.last_run.set(None);
+                wb.say(StatusLine::error(error));
             }
         }
     };
@@ -181,26 +221,43 @@ pub fn App() -> impl IntoView {
         if planning.get_untracked() {
             return;
         }
-        if let Some(input) = fleet_input.get_untracked() {
-            adopt_fleet_text(input.value());
+        // A fleet size set without an `input` event (autofill, WebDriver's clear) counts.
+        wb.end_gesture();
+        match parse_fleet_size(&input_text("uav-count")) {
+            Ok(size) if size != wb.doc.with_untracked(|doc| doc.fleet.uavs) => {
+                let fleet = wb.doc.with_untracked(|doc| Fleet {
+                    uavs: size,
+                    ..doc.fleet
+                });
+                wb.edit(Edit::SetFleet(fleet));
+            }
+            Ok(_) => {}
+            Err(error) => {
+                wb.say(StatusLine::error(error));
+                return;
+            }
         }
-        let (requested, size) = (planner.get_untracked(), fleet_size.get_untracked());
+        let requested = wb.planner.get_untracked();
         planning.set(true);
-        status.set(StatusLine::info(format!("Planning with {requested}…")));
+        wb.say(StatusLine::info(format!("Planning with {requested}…")));
         // Planning holds the page's thread (a learned planner for seconds): let the
         // browser paint the line above first. The frame callback runs before that paint,
         // the timeout after it.
         request_animation_frame(move || {
-            set_timeout(move || run_plan(requested, size), Duration::ZERO);
+            set_timeout(move || run_plan(requested), Duration::ZERO);
         });
     };
 
     let on_export = move |_: ev::MouseEvent| {
-        let outcome = last_run.with_untracked(|run| {
+        let origin = wb.doc.with_untracked(|doc| doc.origin);
+        let outcome = wb.last_run.with_untracked(|run| {
             let run = run
                 .as_ref()
                 .ok_or("Plan first: there is nothing to export yet")?;
-            let text = export_string(&run.instance, &run.plan, None)
+            let origin = origin.or(run.instance.origin).ok_or(
+                "GeoJSON needs to know where the depot is on the Earth: enter its longitude and latitude under Fleet, then export again",
+            )?;
+            let text = export_string(&run.instance, &run.plan, Some(origin))
                 .map_err(|error| format!("Export failed: {error}"))?;
             let file_name = run.export_file_name();
             download_text(&file_name, &text, GEOJSON_MEDIA_TYPE)?;
@@ -208,69 +265,102 @@ pub fn App() -> impl IntoView {
         });
         match outcome {
             Ok((summary, file_name, bytes)) => {
-                exported_bytes.set(Some(bytes));
-                status.set(StatusLine::info(format!(
+                wb.exported_bytes.set(Some(bytes));
+                wb.say(StatusLine::info(format!(
                     "{summary} · saved {file_name} ({} bytes)",
                     grouped(bytes as f64, 0)
                 )));
             }
-            Err(error) => status.set(StatusLine::error(error)),
+            Err(error) => wb.say(StatusLine::error(error)),
         }
     };
+
+    let rename_scenario = Callback::new(move |text: String| {
+        if text.trim().is_empty() {
+            return Err("The scenario needs a name".to_string());
+        }
+        Ok(Some(Edit::RenameScenario(text)))
+    });
 
     view! {
         <header class="app-header">
             <h1>"Sward — aerial seeding planner"</h1>
-            <p class="tagline">"Plan UAV seeding routes over degraded grassland, in your browser."</p>
+            <p class="tagline">
+                "Draw degraded regions, set the fleet, plan UAV seeding routes: in your browser, offline."
+            </p>
         </header>
         <main class="workspace">
             <aside class="panel">
-                <ScenarioSummary scenario=scenario />
-                <section class="controls" aria-label="Planning">
-                    <h2>"Plan"</h2>
-                    <label for="uav-count">"Fleet size (UAVs)"</label>
-                    <input
-                        id="uav-count"
-                        type="number"
-                        min=MIN_FLEET_SIZE
-                        max=MAX_FLEET_SIZE
-                        step="1"
-                        inputmode="numeric"
-                        value=initial_fleet_size
-                        node_ref=fleet_input
-                        on:input=on_fleet_edit
-                        on:change=on_fleet_edit
-                    />
-                    <label for="planner">"Planner"</label>
-                    <select id="planner" on:change=on_planner_change>
-                        {planner_entries()
-                            .map(|entry| {
-                                let name = entry.name;
-                                let selected = planner.with_untracked(|chosen| chosen == name);
-                                // A learned planner cannot be chosen until its policy is in.
-                                let waiting = move || {
-                                    entry.learned && policy_phase.get() == PolicyPhase::Loading
-                                };
-                                let label = move || {
-                                    policy_phase.get().planner_label(name, entry.learned)
-                                };
-                                view! {
-                                    <option
-                                        id=format!("planner-{name}")
-                                        value=name
-                                        title=entry.about
-                                        selected=selected
-                                        disabled=waiting
-                                        data-learned=entry.learned.to_string()
-                                    >
-                                        {label}
-                                    </option>
-                                }
-                            })
-                            .collect_view()}
-                    </select>
+                <section class="controls" aria-label="Scenario and planning">
+                    <h2>"Scenario"</h2>
+                    <div class="form">
+                        <label for="scenario">"Load"</label>
+                        <select id="scenario" on:change=on_scenario_change>
+                            {restored
+                                .then(|| {
+                                    view! {
+                                        <option value="" disabled=true selected=true>
+                                            "Your saved work (choose one to replace it)"
+                                        </option>
+                                    }
+                                })}
+                            <option value=DEMO_CHOICE selected=!restored>
+                                "Demo field (bundled)"
+                            </option>
+                            {paper_scenarios()
+                                .map(|name| {
+                                    view! {
+                                        <option value=name.clone()>
+                                            {format!("{name}, paper generator, seed {GENERATED_SEED}")}
+                                        </option>
+                                    }
+                                })
+                                .collect_view()}
+                        </select>
+                        <label for="scenario-name">"Name"</label>
+                        <BoundInput
+                            wb=wb
+                            id="scenario-name"
+                            kind="text"
+                            label="scenario name"
+                            value=Signal::derive(move || wb.doc.with(|doc| doc.name.clone()))
+                            to_edit=rename_scenario
+                        />
+                    </div>
+                    <ScenarioFacts wb=wb />
+                    <h2 class="subhead">"Plan"</h2>
+                    <div class="form">
+                        <label for="planner">"Planner"</label>
+                        <select id="planner" on:change=on_planner_change>
+                            {planner_entries()
+                                .map(|entry| {
+                                    let name = entry.name;
+                                    let selected = wb.planner.with_untracked(|chosen| chosen == name);
+                                    // A learned planner cannot be chosen until its policy is in.
+                                    let waiting = move || {
+                                        entry.learned && policy_phase.get() == PolicyPhase::Loading
+                                    };
+                                    let label = move || {
+                                        policy_phase.get().planner_label(name, entry.learned)
+                                    };
+                                    view! {
+                                        <option
+                                            id=format!("planner-{name}")
+                                            value=name
+                                            title=entry.about
+                                            selected=selected
+                                            disabled=waiting
+                                            data-learned=entry.learned.to_string()
+                                        >
+                                            {label}
+                                        </option>
+                                    }
+                                })
+                                .collect_view()}
+                        </select>
+                    </div>
                     <p class="planner-about">
-                        {move || planner.with(|chosen| {
+                        {move || wb.planner.with(|chosen| {
                             let entry = planner_entries().find(|entry| entry.name == chosen)?;
                             let failure = policy_failure.get().filter(|_| entry.learned);
                             Some(match failure {
@@ -292,31 +382,54 @@ pub fn App() -> impl IntoView {
                         >
                             "Plan"
                         </button>
-                        <button
-                            id="export-button"
-                            type="button"
-                            disabled=move || !has_plan.get()
-                            data-exported-bytes=move || exported_bytes.get().map(|bytes| bytes.to_string())
-                            on:click=on_export
-                        >
-                            "Export GeoJSON"
-                        </button>
                     </div>
-                    <p
-                        id="status"
-                        class="status"
-                        class:error=move || status.with(|line| line.is_error)
-                        role="status"
-                        aria-live="polite"
-                        data-policy=move || policy_phase.get().data_value()
-                        title=move || status.with(|line| line.text.clone())
-                    >
-                        {move || status.with(|line| line.text.clone())}
-                    </p>
                 </section>
+                {move || match selected_region.get() {
+                    Some(index) => view! { <RegionPanel wb=wb index=index /> }.into_any(),
+                    None => {
+                        view! {
+                            <section class="region-hint" aria-label="Region">
+                                <h2>"Region"</h2>
+                                <p class="hint">
+                                    "Select a region on the map to edit it, or draw one with the Polygon, Rectangle or Circle tool."
+                                </p>
+                                <div class="form chooser">
+                                    <label for="region-choice">"Show"</label>
+                                    <RegionChooser wb=wb />
+                                </div>
+                            </section>
+                        }
+                            .into_any()
+                    }
+                }}
+                <FleetPanel wb=wb />
+                <FilesPanel wb=wb>
+                    <button
+                        id="export-button"
+                        type="button"
+                        title="The plan as GeoJSON (FORMATS.md)"
+                        disabled=move || !has_plan.get()
+                        data-exported-bytes=move || wb.exported_bytes.get().map(|bytes| bytes.to_string())
+                        on:click=on_export
+                    >
+                        "Export plan GeoJSON"
+                    </button>
+                </FilesPanel>
             </aside>
             <section class="map-panel" aria-label="Map">
-                <MapCanvas scenario=scenario last_run=last_run status=status />
+                <MapPanel wb=wb>
+            <p
+                id="status"
+                class="status"
+                class:error=move || wb.status.with(|line| line.is_error)
+                role="status"
+                aria-live="polite"
+                data-policy=move || policy_phase.get().data_value()
+                title=move || wb.status.with(|line| line.text.clone())
+            >
+                {move || wb.status.with(|line| line.text.clone())}
+            </p>
+                </MapPanel>
             </section>
         </main>
         <section class="results" aria-label="Plan metrics">
@@ -333,106 +446,45 @@ pub fn App() -> impl IntoView {
     }
 }
 
-/// Name, size and fleet of the loaded scenario.
+/// Size and fleet of the document, as the planners will see it.
 #[component]
-fn ScenarioSummary(scenario: RwSignal<Option<Instance>>) -> impl IntoView {
+fn ScenarioFacts(wb: Workbench) -> impl IntoView {
     let facts = move || {
-        scenario.with(|scenario| {
-            scenario.as_ref().map(|instance| {
-                let eligible = instance.regions.iter().filter(|r| r.is_eligible()).count();
-                let circles: u64 = instance
-                    .regions
-                    .iter()
-                    .filter(|r| r.is_eligible())
-                    .map(|r| u64::from(r.circles))
-                    .sum();
-                view! {
-                    <dl class="facts">
-                        <dt>"Name"</dt>
-                        <dd>{instance.name.clone()}</dd>
-                        <dt>"Regions"</dt>
-                        <dd>
-                            {format!("{} ({eligible} restorable)", instance.regions.len())}
-                        </dd>
-                        <dt>"Circles on offer"</dt>
-                        <dd>{grouped(circles as f64, 0)}</dd>
-                        <dt>"Battery per UAV"</dt>
-                        <dd>{format!("{} J", grouped(instance.fleet.energy_j, 0))}</dd>
-                        <dt>"Hopper per UAV"</dt>
-                        <dd>{format!("{} kg", grouped(instance.fleet.payload_kg, 1))}</dd>
-                    </dl>
-                }
-            })
+        let (regions, restorable) = wb.doc.with(|doc| {
+            (
+                doc.regions.len(),
+                doc.regions.iter().filter(|r| r.is_eligible()).count(),
+            )
+        });
+        wb.built.with(|built| {
+            let instance = &built.instance;
+            let cells = instance.regions.len();
+            let circles: u64 = instance
+                .regions
+                .iter()
+                .filter(|r| r.is_eligible())
+                .map(|r| u64::from(r.circles))
+                .sum();
+            let regions_text = if cells == regions {
+                format!("{regions} ({restorable} restorable)")
+            } else {
+                format!("{regions} ({restorable} restorable), {cells} cells")
+            };
+            view! {
+                <dl class="facts">
+                    <dt>"Regions"</dt>
+                    <dd>{regions_text}</dd>
+                    <dt>"Circles on offer"</dt>
+                    <dd>{grouped(circles as f64, 0)}</dd>
+                    <dt>"Battery per UAV"</dt>
+                    <dd>{format!("{} J", grouped(instance.fleet.energy_j, 0))}</dd>
+                    <dt>"Hopper per UAV"</dt>
+                    <dd>{format!("{} kg", grouped(instance.fleet.payload_kg, 1))}</dd>
+                </dl>
+            }
         })
     };
-    view! {
-        <section class="scenario" aria-label="Scenario">
-            <h2>"Scenario"</h2>
-            {facts}
-        </section>
-    }
-}
-
-/// The map. Its one effect redraws the canvas whenever the scenario, the plan or the
-/// pixel ratio changes, and records the number of routes drawn in `data-routes-drawn`.
-#[component]
-fn MapCanvas(
-    scenario: RwSignal<Option<Instance>>,
-    last_run: RwSignal<Option<PlannedRun>>,
-    status: RwSignal<StatusLine>,
-) -> impl IntoView {
-    let canvas_ref = NodeRef::<html::Canvas>::new();
-    let pixel_ratio = RwSignal::new(device_pixel_ratio());
-    // Zooming and moving between screens change the pixel ratio and fire `resize`.
-    let resize_listener =
-        window_event_listener(ev::resize, move |_| pixel_ratio.set(device_pixel_ratio()));
-    on_cleanup(move || resize_listener.remove());
-
-    Effect::new(move |_| {
-        let Some(canvas) = canvas_ref.get() else {
-            return;
-        };
-        let ratio = pixel_ratio.get();
-        let drawn = scenario.with(|scenario| {
-            last_run.with(|run| {
-                // The planned copy has the same regions and the fleet that flew.
-                let instance = run
-                    .as_ref()
-                    .map(|run| &run.instance)
-                    .or(scenario.as_ref())?;
-                let scene = MapScene {
-                    instance,
-                    solution: run.as_ref().map(|run| &run.solution),
-                };
-                Some(draw_map(&canvas, scene, ratio))
-            })
-        });
-        let routes_drawn = match drawn {
-            Some(Ok(routes)) => routes,
-            Some(Err(error)) => {
-                // Report the failure; the canvas stays as it is.
-                status.set(StatusLine::error(format!("Cannot draw the map: {error}")));
-                0
-            }
-            None => 0,
-        };
-        // Setting an attribute on a live element does not fail.
-        let _ = canvas.set_attribute("data-routes-drawn", &routes_drawn.to_string());
-    });
-
-    let css_width = format!("width: {MAP_SIZE_CSS_PX}px;");
-    view! {
-        <canvas
-            id="map"
-            node_ref=canvas_ref
-            width=MAP_SIZE_CSS_PX
-            height=MAP_SIZE_CSS_PX
-            style=css_width
-            data-routes-drawn="0"
-            role="img"
-            aria-label="Map of the regions, the depot, the landing site and the planned routes"
-        ></canvas>
-    }
+    view! { <div class="scenario">{facts}</div> }
 }
 
 /// What the metrics table shows about a planning run.

@@ -1,9 +1,9 @@
 //! Drawing the map on the `<canvas>`: the metre grid, regions filled by degradation
-//! (ineligible ones hatched with a dashed outline), depot and landing site, each flying
-//! UAV's route with numbered stops, the selected region with its vertex and edge-midpoint
-//! handles, the editing tools' preview, a north arrow, a scale bar and the degradation
-//! legend. The geometry comes from [`crate::view`] and [`crate::tools`]; this module only
-//! paints, from plain data.
+//! (ineligible ones hatched with a dashed outline), the outline of each region split into
+//! cells, depot and landing site, each flying UAV's route with numbered stops, the selected
+//! region with its vertex and edge-midpoint handles, the editing tools' preview, a north
+//! arrow, a scale bar and the degradation legend. The geometry comes from [`crate::view`]
+//! and [`crate::tools`]; this module only paints, from plain data.
 
 use sward_core::planner::Solution;
 use sward_core::style::{degradation_colour, uav_colour};
@@ -12,7 +12,7 @@ use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 use crate::format::text_colour_on;
-use crate::tools::{edge_midpoints, Selection, ToolPreview};
+use crate::tools::{edge_midpoints, ToolPreview};
 use crate::view::{
     content_bounds, grid_lines, region_disc_radius_m, route_polylines, scale_bar_metres,
     serving_uavs, ScreenRect, View,
@@ -33,6 +33,8 @@ const INELIGIBLE_HATCH: &str = "#8a8a8a";
 const INELIGIBLE_OUTLINE: &str = "#616161";
 const LANDING_FILL: &str = "#555555";
 const GRID_LINE: &str = "#e6e3d8";
+/// The outline of a region drawn as several cells, over the cells' own thin outlines.
+const SPLIT_OUTLINE: &str = "#2b302c";
 /// Selection and tool previews: a crimson no UAV colour comes near.
 const EDIT_ACCENT: &str = "#e8175d";
 const EDIT_FILL: &str = "rgba(232, 23, 93, 0.12)";
@@ -57,43 +59,41 @@ pub struct MapScene<'a> {
 }
 
 /// What the workbench draws over the scenario: where the map is looking, the grid, the
-/// selection and the editing tools' preview. Apart from [`MapScene`] so that the page's
-/// plain `draw_map` call keeps compiling until it wires the tools.
+/// outlines of regions split into cells, the selection and the editing tools' preview.
+/// Apart from [`MapScene`]: the scene is what is planned, the overlay how it is edited.
 #[derive(Debug, Clone, Copy)]
 pub struct MapOverlay<'a> {
     /// The view the user navigated to; `None` fits the content ([`fitted_view`]).
     pub view: Option<View>,
     /// Whether to draw the metre grid.
     pub grid: bool,
-    /// The selected region (an index into the instance's regions) and vertex.
-    pub selection: Option<Selection>,
+    /// The polygons of the edited regions that the scene shows as several cells, drawn
+    /// over their cells so the region stays recognisable.
+    pub split_outlines: &'a [&'a [[f64; 2]]],
+    pub selection: Option<MapSelection<'a>>,
     pub preview: Option<&'a ToolPreview>,
 }
 
-impl MapOverlay<'_> {
-    /// The overlay of [`draw_map`]: fitted to the content, with the grid, nothing selected.
-    pub const FITTED: MapOverlay<'static> = MapOverlay {
-        view: None,
-        grid: true,
-        selection: None,
-        preview: None,
-    };
+/// The selected region as the map highlights it. The workbench selects a region of the
+/// document, which the scene may show as several cells, so the selection carries its own
+/// outline rather than an index into the scene.
+#[derive(Debug, Clone, Copy)]
+pub struct MapSelection<'a> {
+    /// The region's number in the editing tools (its document index), which a
+    /// [`ToolPreview::Reshaped`] names when it reshapes this region.
+    pub region: usize,
+    /// The selected vertex, drawn filled.
+    pub vertex: Option<usize>,
+    /// The region's polygon, with handles; `None` for a region known by its position.
+    pub ring: Option<&'a [[f64; 2]]>,
+    /// The scene's regions that stand for it (its cells), outlined when there is no ring.
+    pub cells: &'a [usize],
 }
 
 /// The view that shows the whole scenario in [`MAP_AREA`]: what the map opens with and
 /// what a "fit to content" button returns to.
 pub fn fitted_view(instance: &Instance) -> View {
     View::fit(&content_bounds(instance), MAP_AREA, MAP_MARGIN)
-}
-
-/// Redraws the whole map, fitted to its content with the grid, at `device_pixel_ratio`
-/// and returns how many route polylines it drew (one per UAV with at least one stop).
-pub fn draw_map(
-    canvas: &HtmlCanvasElement,
-    scene: MapScene<'_>,
-    device_pixel_ratio: f64,
-) -> Result<usize, String> {
-    draw_map_with(canvas, scene, MapOverlay::FITTED, device_pixel_ratio)
 }
 
 /// Redraws the whole map through `overlay`'s view, with its grid, selection and preview,
@@ -137,6 +137,9 @@ pub fn draw_map_with(
     for (index, region) in scene.instance.regions.iter().enumerate() {
         let served_by = serving.get(index).copied().flatten();
         painter.region(region, scene.instance, served_by)?;
+    }
+    for outline in overlay.split_outlines {
+        painter.split_outline(outline);
     }
     let polylines = scene
         .solution
@@ -462,17 +465,27 @@ impl Painter<'_> {
         Ok(())
     }
 
+    /// The outline of a region split into cells, over the cells.
+    fn split_outline(&self, ring: &[[f64; 2]]) {
+        if ring.len() < 3 {
+            return;
+        }
+        let c = self.context;
+        self.trace_ring(ring);
+        c.set_line_join("round");
+        c.set_stroke_style_str(SPLIT_OUTLINE);
+        c.set_line_width(1.6);
+        c.stroke();
+    }
+
     /// The selected region outlined in the accent over a white halo, with its handles;
     /// while a drag reshapes it, the handles sit on the reshaped ring.
     fn selection(
         &self,
-        selection: Selection,
+        selection: MapSelection<'_>,
         instance: &Instance,
         preview: Option<&ToolPreview>,
     ) -> Result<(), String> {
-        let Some(region) = instance.regions.get(selection.region) else {
-            return Ok(());
-        };
         let c = self.context;
         let (ring, selected_vertex) = match preview {
             Some(ToolPreview::Reshaped {
@@ -481,25 +494,36 @@ impl Painter<'_> {
                 vertex,
             }) if *region == selection.region => (Some(ring.as_slice()), *vertex),
             _ => (
-                region
-                    .polygon
-                    .as_deref()
-                    .filter(|polygon| polygon.len() >= 3),
+                selection.ring.filter(|polygon| polygon.len() >= 3),
                 selection.vertex,
             ),
         };
+        let mut outlines = Vec::new();
         match ring {
-            Some(ring) => self.trace_ring(ring),
-            // A region without a polygon has a disc and no handles.
-            None => self.trace_region(region, instance)?,
+            Some(_) => outlines.push(None),
+            // A region without a polygon has a disc (or its cells) and no handles.
+            None => outlines.extend(
+                selection
+                    .cells
+                    .iter()
+                    .filter_map(|&cell| instance.regions.get(cell))
+                    .map(Some),
+            ),
         }
-        c.set_line_join("round");
-        c.set_stroke_style_str("#ffffff");
-        c.set_line_width(5.0);
-        c.stroke();
-        c.set_stroke_style_str(EDIT_ACCENT);
-        c.set_line_width(2.0);
-        c.stroke();
+        for outline in outlines {
+            match (outline, ring) {
+                (Some(region), _) => self.trace_region(region, instance)?,
+                (None, Some(ring)) => self.trace_ring(ring),
+                (None, None) => continue,
+            }
+            c.set_line_join("round");
+            c.set_stroke_style_str("#ffffff");
+            c.set_line_width(5.0);
+            c.stroke();
+            c.set_stroke_style_str(EDIT_ACCENT);
+            c.set_line_width(2.0);
+            c.stroke();
+        }
         if let Some(ring) = ring {
             for midpoint in edge_midpoints(ring) {
                 self.midpoint_handle(midpoint)?;

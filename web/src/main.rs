@@ -6,13 +6,22 @@ mod autosave;
 mod canvas;
 mod document;
 mod download;
+mod fields;
 mod files;
 mod format;
 mod history;
+mod map;
+// The mission animation and its plots; the page wires them in next (issue 5, Results).
+#[allow(dead_code)]
+mod mission;
+mod panels;
 mod planning;
+#[allow(dead_code)]
+mod plots;
 mod policy;
 mod tools;
 mod view;
+mod workbench;
 
 fn main() {
     console_error_panic_hook::set_once();

@@ -1,0 +1,290 @@
+//! What the workbench's input fields show and accept, free of the DOM: numbers as short
+//! text and back, the optional overrides (empty means "computed"), and the table of
+//! MODEL.md's physics fields that the physics panel is built from. Unit-tested natively.
+
+use sward_core::Physics;
+
+/// `value` with at most `max_decimals` decimals, trailing zeros dropped (`2777.78`,
+/// `0.5`, `10000000`); a non-finite value as empty text.
+pub fn number_text(value: f64, max_decimals: usize) -> String {
+    if !value.is_finite() {
+        return String::new();
+    }
+    let text = format!("{value:.max_decimals$}");
+    let text = if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        text
+    };
+    if text == "-0" {
+        "0".to_string()
+    } else {
+        text
+    }
+}
+
+/// `value` exactly, in the shortest text that reads back to it (`1.024`, `50000`).
+pub fn exact_text(value: f64) -> String {
+    if value.is_finite() {
+        format!("{value}")
+    } else {
+        String::new()
+    }
+}
+
+/// A finite number typed for `what`.
+pub fn parse_number(text: &str, what: &str) -> Result<f64, String> {
+    let trimmed = text.trim();
+    if trimmed.is_empty() {
+        return Err(format!("Enter a number for {what}"));
+    }
+    match trimmed.parse::<f64>() {
+        Ok(value) if value.is_finite() => Ok(value),
+        _ => Err(format!("{what} must be a number, got {trimmed:?}")),
+    }
+}
+
+/// A whole number of at least 1 typed for `what`.
+pub fn parse_count(text: &str, what: &str) -> Result<u32, String> {
+    let value = parse_number(text, what)?;
+    if value.fract() != 0.0 || !(1.0..=f64::from(u32::MAX)).contains(&value) {
+        return Err(format!(
+            "{what} must be a whole number of at least 1, got {}",
+            text.trim()
+        ));
+    }
+    Ok(value as u32)
+}
+
+/// An override: empty text is `None` (the computed value), else a count as [`parse_count`].
+pub fn parse_optional_count(text: &str, what: &str) -> Result<Option<u32>, String> {
+    if text.trim().is_empty() {
+        Ok(None)
+    } else {
+        parse_count(text, what).map(Some)
+    }
+}
+
+/// An override: empty text is `None` (the computed value), else a number as [`parse_number`].
+pub fn parse_optional_number(text: &str, what: &str) -> Result<Option<f64>, String> {
+    if text.trim().is_empty() {
+        Ok(None)
+    } else {
+        parse_number(text, what).map(Some)
+    }
+}
+
+/// `text` with its first letter in upper case, for sentences built from labels.
+pub fn capitalized(text: &str) -> String {
+    let mut chars = text.chars();
+    match chars.next() {
+        Some(first) => first.to_uppercase().chain(chars).collect(),
+        None => String::new(),
+    }
+}
+
+/// One physics parameter of MODEL.md, as the physics panel shows it: its name in the
+/// files (the input is `#physics-<name>`), its symbol, a label and unit, and how to read
+/// and write it on a [`Physics`].
+#[derive(Debug, Clone, Copy)]
+pub struct PhysicsField {
+    pub name: &'static str,
+    pub symbol: &'static str,
+    pub label: &'static str,
+    pub unit: &'static str,
+    /// Whether only whole numbers make sense (the rotor count).
+    pub whole: bool,
+    pub get: fn(&Physics) -> f64,
+    pub set: fn(&mut Physics, f64),
+}
+
+impl PhysicsField {
+    /// `physics` with this field set to the number typed in `text`.
+    pub fn parse_into(&self, physics: Physics, text: &str) -> Result<Physics, String> {
+        let value = if self.whole {
+            f64::from(parse_count(text, self.label)?)
+        } else {
+            parse_number(text, self.label)?
+        };
+        let mut changed = physics;
+        (self.set)(&mut changed, value);
+        Ok(changed)
+    }
+
+    /// The field's default, as text.
+    pub fn default_text(&self) -> String {
+        exact_text((self.get)(&Physics::default()))
+    }
+}
+
+/// Every field of MODEL.md's `physics`, in the table's order.
+pub const PHYSICS_FIELDS: [PhysicsField; 12] = [
+    PhysicsField {
+        name: "tare_kg",
+        symbol: "M",
+        label: "Tare mass (frame + battery)",
+        unit: "kg",
+        whole: false,
+        get: |p| p.tare_kg,
+        set: |p, v| p.tare_kg = v,
+    },
+    PhysicsField {
+        name: "gravity",
+        symbol: "g",
+        label: "Gravity",
+        unit: "m/s²",
+        whole: false,
+        get: |p| p.gravity,
+        set: |p, v| p.gravity = v,
+    },
+    PhysicsField {
+        name: "air_density",
+        symbol: "ρ",
+        label: "Air density",
+        unit: "kg/m³",
+        whole: false,
+        get: |p| p.air_density,
+        set: |p, v| p.air_density = v,
+    },
+    PhysicsField {
+        name: "rotor_area_m2",
+        symbol: "ς",
+        label: "Rotor disc area",
+        unit: "m²",
+        whole: false,
+        get: |p| p.rotor_area_m2,
+        set: |p, v| p.rotor_area_m2 = v,
+    },
+    PhysicsField {
+        name: "rotors",
+        symbol: "h",
+        label: "Rotors",
+        unit: "",
+        whole: true,
+        get: |p| f64::from(p.rotors),
+        set: |p, v| p.rotors = v as u32,
+    },
+    PhysicsField {
+        name: "seeding_j_per_kg",
+        symbol: "η",
+        label: "Seeding energy",
+        unit: "J/kg",
+        whole: false,
+        get: |p| p.seeding_j_per_kg,
+        set: |p, v| p.seeding_j_per_kg = v,
+    },
+    PhysicsField {
+        name: "gamma",
+        symbol: "γ",
+        label: "Seed mass exponent",
+        unit: "",
+        whole: false,
+        get: |p| p.gamma,
+        set: |p, v| p.gamma = v,
+    },
+    PhysicsField {
+        name: "photo_j_per_circle",
+        symbol: "e_ap",
+        label: "Photo energy per circle",
+        unit: "J",
+        whole: false,
+        get: |p| p.photo_j_per_circle,
+        set: |p, v| p.photo_j_per_circle = v,
+    },
+    PhysicsField {
+        name: "seed_kg_per_circle",
+        symbol: "κ",
+        label: "Seed per circle",
+        unit: "kg",
+        whole: false,
+        get: |p| p.seed_kg_per_circle,
+        set: |p, v| p.seed_kg_per_circle = v,
+    },
+    PhysicsField {
+        name: "speed_mps",
+        symbol: "v",
+        label: "Cruise speed (time only)",
+        unit: "m/s",
+        whole: false,
+        get: |p| p.speed_mps,
+        set: |p, v| p.speed_mps = v,
+    },
+    PhysicsField {
+        name: "circle_radius_m",
+        symbol: "r",
+        label: "Seeding circle radius",
+        unit: "m",
+        whole: false,
+        get: |p| p.circle_radius_m,
+        set: |p, v| p.circle_radius_m = v,
+    },
+    PhysicsField {
+        name: "seconds_per_circle",
+        symbol: "t_c",
+        label: "Hover per circle (time only)",
+        unit: "s",
+        whole: false,
+        get: |p| p.seconds_per_circle,
+        set: |p, v| p.seconds_per_circle = v,
+    },
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_show_short_and_parse_back() {
+        assert_eq!(number_text(2_777.777_777, 2), "2777.78");
+        assert_eq!(number_text(0.5, 2), "0.5");
+        assert_eq!(number_text(1.0e7, 3), "10000000");
+        assert_eq!(number_text(-0.0001, 2), "0");
+        assert_eq!(number_text(f64::NAN, 2), "");
+        assert_eq!(exact_text(1.024), "1.024");
+        assert_eq!(exact_text(5.0e4), "50000");
+        assert_eq!(parse_number(" 0.75 ", "degradation"), Ok(0.75));
+        assert!(parse_number("", "degradation").is_err());
+        assert!(parse_number("inf", "x").is_err());
+        assert!(parse_number("abc", "x").is_err());
+        assert_eq!(parse_count("12", "circles"), Ok(12));
+        assert!(parse_count("0", "circles").is_err());
+        assert!(parse_count("2.5", "circles").is_err());
+        assert_eq!(parse_optional_count(" ", "circles"), Ok(None));
+        assert_eq!(parse_optional_count("7", "circles"), Ok(Some(7)));
+        assert_eq!(parse_optional_number("", "priority"), Ok(None));
+        assert_eq!(parse_optional_number("1.5", "priority"), Ok(Some(1.5)));
+        assert_eq!(capitalized("move vertex"), "Move vertex");
+        assert_eq!(capitalized(""), "");
+    }
+
+    /// The table names exactly the physics fields of the files, in MODEL.md's order, and
+    /// each reads back what it writes.
+    #[test]
+    fn the_physics_table_covers_every_field_of_the_model() {
+        let json = serde_json::to_value(Physics::default()).expect("physics serializes");
+        let mut names: Vec<&str> = json
+            .as_object()
+            .expect("an object")
+            .keys()
+            .map(String::as_str)
+            .collect();
+        let mut ours: Vec<&str> = PHYSICS_FIELDS.iter().map(|f| f.name).collect();
+        names.sort_unstable();
+        ours.sort_unstable();
+        assert_eq!(ours, names);
+        for field in PHYSICS_FIELDS {
+            let changed = field
+                .parse_into(Physics::default(), "3")
+                .expect("3 is accepted");
+            assert_eq!((field.get)(&changed), 3.0, "{}", field.name);
+            let json = serde_json::to_value(changed).expect("serializes");
+            assert_eq!(json[field.name].as_f64(), Some(3.0), "{}", field.name);
+        }
+        let rotors = PHYSICS_FIELDS
+            .iter()
+            .find(|f| f.name == "rotors")
+            .expect("rotors");
+        assert!(rotors.parse_into(Physics::default(), "4.5").is_err());
+        assert_eq!(rotors.default_text(), "6");
+    }
+}

@@ -1,0 +1,682 @@
+//! The map panel: the toolbar beside the map (tools, zoom, undo and redo, help), the
+//! canvas and its input with the status line over its top edge, and the keyboard-shortcut
+//! dialog.
+//!
+//! The canvas's pointer events, converted to metres through the current view, go to the
+//! editing tools ([`crate::tools`]); what a tool reports becomes one document edit through
+//! [`Workbench::edit`], a pan or a zoom of the view, or a redraw of its preview. Keys are
+//! read on the window (not while typing in a field). The one effect redraws the canvas
+//! from the document's instance, the plan, the view, the selection and the preview.
+
+use leptos::ev;
+use leptos::html;
+use leptos::prelude::*;
+use sward_core::Point;
+use wasm_bindgen::JsCast;
+use web_sys::{KeyboardEvent, MouseEvent, PointerEvent, WheelEvent};
+
+use crate::canvas::{draw_map_with, MapOverlay, MapScene, MapSelection, MAP_AREA, MAP_SIZE_CSS_PX};
+use crate::document::Outline;
+use crate::history::Edit;
+use crate::tools::{Key, MapShapes, PickScale, Tool, ToolEvent, ToolOutcome, PICK_TOLERANCE_PX};
+use crate::view::{wheel_zoom_factor, ZOOM_STEP};
+use crate::workbench::{StatusLine, Workbench};
+
+/// How far one arrow key pans the map, in CSS pixels.
+const ARROW_PAN_PX: f64 = 60.0;
+
+/// The browser's device pixel ratio (1 where there is no window).
+fn device_pixel_ratio() -> f64 {
+    web_sys::window().map_or(1.0, |window| window.device_pixel_ratio())
+}
+
+/// The tools of the toolbar: the tool, its button's id, its label, its key, what it does
+/// and its icon (an SVG path on a 24-unit grid).
+const TOOLS: [(Tool, &str, &str, &str, &str, &str); 4] = [
+    (
+        Tool::Select,
+        "tool-select",
+        "Select",
+        "V",
+        "select, move and reshape regions; drag the depot or the landing site; drag empty ground to pan",
+        "M6 3.5l12 7.2-5.3 1.4 3.1 5.6-2.3 1.3-3.1-5.6L6.4 17z",
+    ),
+    (
+        Tool::Polygon,
+        "tool-polygon",
+        "Polygon",
+        "P",
+        "click to add vertices; double-click, Enter or a click on the first vertex finishes",
+        "M12 3.5l8 6-3 10H7l-3-10z",
+    ),
+    (
+        Tool::Rectangle,
+        "tool-rectangle",
+        "Rectangle",
+        "R",
+        "drag from one corner to the other",
+        "M4 6.5h16v11H4z",
+    ),
+    (
+        Tool::Circle,
+        "tool-circle",
+        "Circle",
+        "C",
+        "drag from the centre out",
+        "M12 4a8 8 0 1 0 0 16a8 8 0 1 0 0-16z",
+    ),
+];
+
+/// A toolbar icon: one stroked path.
+fn icon(path: &'static str) -> impl IntoView {
+    view! {
+        <svg class="icon" viewBox="0 0 24 24" aria-hidden="true" focusable="false">
+            <path d=path></path>
+        </svg>
+    }
+}
+
+/// What the shortcut dialog lists: keys and what they do.
+const SHORTCUTS: [(&str, &str); 16] = [
+    ("V", "Select tool"),
+    ("P", "Polygon tool"),
+    ("R", "Rectangle tool"),
+    ("C", "Circle tool"),
+    ("Enter", "Finish the polygon"),
+    ("Double-click", "Finish the polygon"),
+    ("Backspace", "Remove the polygon's last vertex"),
+    (
+        "Delete or Backspace",
+        "Delete the selected vertex, else the selected region",
+    ),
+    ("Esc", "Cancel the drawing, then clear the selection"),
+    ("Shift + drag", "Pan, whatever is under the pointer"),
+    (
+        "Wheel, + and −",
+        "Zoom in and out around the pointer or the centre",
+    ),
+    ("F", "Fit everything in the map"),
+    ("Arrow keys", "Pan (with the map focused)"),
+    ("Ctrl+Z", "Undo"),
+    ("Ctrl+Shift+Z or Ctrl+Y", "Redo"),
+    ("?", "Show or hide this help"),
+];
+
+/// The canvas position of a pointer event, in the CSS pixels the view works in (the
+/// canvas may be drawn smaller than its layout size on a narrow screen).
+fn canvas_position(event: &MouseEvent, canvas: Option<&web_sys::HtmlCanvasElement>) -> (f64, f64) {
+    let scale = canvas
+        .map(|canvas| f64::from(canvas.client_width()))
+        .filter(|width| *width > 0.0)
+        .map_or(1.0, |width| MAP_SIZE_CSS_PX / width);
+    (
+        f64::from(event.offset_x()) * scale,
+        f64::from(event.offset_y()) * scale,
+    )
+}
+
+/// Whether keys typed into the event's target belong to it (a field, a list, editable
+/// text) rather than to the map.
+fn typing_into(target: Option<&web_sys::Element>) -> bool {
+    target.is_some_and(|element| {
+        matches!(
+            element.tag_name().to_ascii_lowercase().as_str(),
+            "input" | "select" | "textarea"
+        ) || element
+            .dyn_ref::<web_sys::HtmlElement>()
+            .is_some_and(|html| html.is_content_editable())
+    })
+}
+
+/// Turns what a tool reported into an edit, a view change or nothing.
+fn apply_outcome(wb: Workbench, outcome: ToolOutcome) {
+    match outcome {
+        ToolOutcome::None | ToolOutcome::Preview | ToolOutcome::Select(_) => {}
+        ToolOutcome::Finished(ring) => {
+            let region = wb
+                .doc
+                .with_untracked(|doc| doc.new_region(Outline::Polygon(ring)));
+            let id = region.id.clone();
+            if wb.edit(Edit::AddRegion(region)) {
+                let index = wb
+                    .doc
+                    .with_untracked(|doc| doc.region(&id).map(|(index, _)| index));
+                wb.tools.update_value(|tools| tools.select(index));
+                let circles = index
+                    .and_then(|index| {
+                        wb.info
+                            .with_untracked(|info| info.get(index).map(|i| i.circles))
+                    })
+                    .unwrap_or_default();
+                wb.say(StatusLine::info(format!(
+                    "Added region {id}: {circles} circle{}. Set its degradation in the region panel; Ctrl+Z undoes.",
+                    if circles == 1 { "" } else { "s" }
+                )));
+            } else if wb.tools.with_value(|tools| tools.tool()) == Tool::Polygon {
+                // Give the refused ring back so the user can mend it.
+                wb.tools.update_value(|tools| tools.reopen_last_polygon());
+                let said = wb.status.with_untracked(|line| line.text.clone());
+                wb.say(StatusLine::error(format!(
+                    "{said} The polygon is open again: Backspace removes its last vertex, Esc discards it."
+                )));
+            }
+        }
+        ToolOutcome::MoveVertex { region, vertex, to } => {
+            if let Some(id) = wb.region_id(region) {
+                wb.edit(Edit::MoveVertex { id, vertex, to });
+            }
+        }
+        ToolOutcome::InsertVertex { region, after, at } => {
+            if let Some(id) = wb.region_id(region) {
+                wb.edit(Edit::InsertVertex {
+                    id,
+                    vertex: after + 1,
+                    at,
+                });
+            }
+        }
+        ToolOutcome::DeleteVertex { region, vertex } => {
+            if let Some(id) = wb.region_id(region) {
+                wb.edit(Edit::DeleteVertex { id, vertex });
+            }
+        }
+        ToolOutcome::MoveRegion { region, by } => {
+            if let Some(id) = wb.region_id(region) {
+                wb.edit(Edit::MoveRegion {
+                    id,
+                    dx: by[0],
+                    dy: by[1],
+                });
+            }
+        }
+        ToolOutcome::DeleteRegion { region } => {
+            if let Some(id) = wb.region_id(region) {
+                if wb.edit(Edit::RemoveRegion { id: id.clone() }) {
+                    wb.say(StatusLine::info(format!(
+                        "Deleted region {id}. Ctrl+Z brings it back."
+                    )));
+                }
+            }
+        }
+        ToolOutcome::MoveDepot { to } => wb.move_depot(to),
+        ToolOutcome::MoveLanding { to } => {
+            wb.edit(Edit::MoveLanding { to: Some(to) });
+        }
+        ToolOutcome::Pan { by_screen } => wb
+            .view
+            .update(|view| *view = view.panned(by_screen[0], by_screen[1])),
+    }
+    wb.sync_tools();
+}
+
+/// Feeds one event to the tools and carries out what they report; returns whether it
+/// did anything (so a key can be kept from the browser).
+fn dispatch(wb: Workbench, event: ToolEvent) -> bool {
+    let scale = PickScale::from_view(wb.view.get_untracked(), PICK_TOLERANCE_PX);
+    let landing = wb.doc.with_untracked(|doc| doc.landing);
+    let outcome = wb.shapes.with_untracked(|rings| {
+        let map = MapShapes {
+            regions: rings,
+            depot: Point::ORIGIN,
+            landing,
+        };
+        wb.tools
+            .try_update_value(|tools| tools.handle(event, &map, scale))
+            .unwrap_or(ToolOutcome::None)
+    });
+    let acted = outcome != ToolOutcome::None;
+    apply_outcome(wb, outcome);
+    acted
+}
+
+/// The cursor the tools ask for over `at`.
+fn cursor_at(wb: Workbench, at: Point) -> &'static str {
+    let scale = PickScale::from_view(wb.view.get_untracked(), PICK_TOLERANCE_PX);
+    let landing = wb.doc.with_untracked(|doc| doc.landing);
+    wb.shapes.with_untracked(|rings| {
+        let map = MapShapes {
+            regions: rings,
+            depot: Point::ORIGIN,
+            landing,
+        };
+        wb.tools.with_value(|tools| tools.cursor(at, &map, scale))
+    })
+}
+
+/// Zooms by `factor` around the map's centre (the buttons and keys).
+fn zoom_centre(wb: Workbench, factor: f64) {
+    let (left, top) = (
+        MAP_AREA.left + MAP_AREA.width / 2.0,
+        MAP_AREA.top + MAP_AREA.height / 2.0,
+    );
+    wb.view
+        .update(|view| *view = view.zoomed_around(factor, left, top));
+}
+
+/// The toolbar, the canvas with the status line (`children`) over its top edge, and the
+/// shortcut dialog.
+#[component]
+pub fn MapPanel(wb: Workbench, children: Children) -> impl IntoView {
+    let canvas_ref = NodeRef::<html::Canvas>::new();
+    let dialog_ref = NodeRef::<html::Dialog>::new();
+    let pixel_ratio = RwSignal::new(device_pixel_ratio());
+    // Zooming the page and moving between screens change the pixel ratio and fire `resize`.
+    let resize_listener =
+        window_event_listener(ev::resize, move |_| pixel_ratio.set(device_pixel_ratio()));
+    on_cleanup(move || resize_listener.remove());
+
+    Effect::new(move |_| {
+        let Some(canvas) = canvas_ref.get() else {
+            return;
+        };
+        let ratio = pixel_ratio.get();
+        let view = wb.view.get();
+        let selection = wb.selection.get();
+        let drawn = wb.preview.with(|preview| {
+            wb.built.with(|built| {
+                wb.last_run.with(|run| {
+                    wb.doc.with(|doc| {
+                        // A plan is kept only while it matches the document's instance.
+                        let (instance, solution) = match run {
+                            Some(run) => (&run.instance, Some(&run.solution)),
+                            None => (&built.instance, None),
+                        };
+                        let mut cells_of = vec![0usize; doc.regions.len()];
+                        for &region in &built.source {
+                            if let Some(count) = cells_of.get_mut(region) {
+                                *count += 1;
+                            }
+                        }
+                        let split_outlines: Vec<&[[f64; 2]]> = doc
+                            .regions
+                            .iter()
+                            .zip(&cells_of)
+                            .filter(|(_, cells)| **cells > 1)
+                            .filter_map(|(region, _)| region.outline.polygon())
+                            .collect();
+                        let selected_cells: Vec<usize> = selection
+                            .map(|selection| {
+                                built
+                                    .source
+                                    .iter()
+                                    .enumerate()
+                                    .filter(|(_, region)| **region == selection.region)
+                                    .map(|(cell, _)| cell)
+                                    .collect()
+                            })
+                            .unwrap_or_default();
+                        let selected = selection.and_then(|selection| {
+                            doc.regions
+                                .get(selection.region)
+                                .map(|region| MapSelection {
+                                    region: selection.region,
+                                    vertex: selection.vertex,
+                                    ring: region.outline.polygon(),
+                                    cells: &selected_cells,
+                                })
+                        });
+                        draw_map_with(
+                            &canvas,
+                            MapScene { instance, solution },
+                            MapOverlay {
+                                view: Some(view),
+                                grid: true,
+                                split_outlines: &split_outlines,
+                                selection: selected,
+                                preview: preview.as_ref(),
+                            },
+                            ratio,
+                        )
+                    })
+                })
+            })
+        });
+        let routes_drawn = match drawn {
+            Ok(routes) => routes,
+            Err(error) => {
+                // Report the failure; the canvas stays as it is.
+                wb.say(StatusLine::error(format!("Cannot draw the map: {error}")));
+                0
+            }
+        };
+        // Setting an attribute on a live element does not fail.
+        let _ = canvas.set_attribute("data-routes-drawn", &routes_drawn.to_string());
+    });
+
+    let world_at = move |event: &MouseEvent| {
+        let (left, top) = canvas_position(event, canvas_ref.get_untracked().as_ref());
+        wb.view.get_untracked().to_world(left, top)
+    };
+
+    let on_pointer_down = move |event: PointerEvent| {
+        if event.button() != 0 {
+            return;
+        }
+        // A field being edited is done once the map is used.
+        wb.end_gesture();
+        // The press focuses the canvas by itself (it has a tab index), without scrolling;
+        // an explicit `focus()` could scroll the page between press and release.
+        if let Some(canvas) = canvas_ref.get_untracked() {
+            let _ = canvas.set_pointer_capture(event.pointer_id());
+        }
+        let at = world_at(&event);
+        dispatch(
+            wb,
+            ToolEvent::PointerDown {
+                at,
+                shift: event.shift_key(),
+            },
+        );
+    };
+    let on_pointer_move = move |event: PointerEvent| {
+        let at = world_at(&event);
+        dispatch(wb, ToolEvent::PointerMove { at });
+        if let Some(canvas) = canvas_ref.get_untracked() {
+            let style = web_sys::HtmlElement::style(&canvas);
+            let _ = style.set_property("cursor", cursor_at(wb, at));
+        }
+    };
+    let on_pointer_up = move |event: PointerEvent| {
+        if event.button() != 0 {
+            return;
+        }
+        let at = world_at(&event);
+        dispatch(wb, ToolEvent::PointerUp { at });
+    };
+    let on_pointer_cancel = move |_: PointerEvent| {
+        dispatch(wb, ToolEvent::Key(Key::Escape));
+    };
+    let on_double_click = move |event: MouseEvent| {
+        event.prevent_default();
+        let at = world_at(&event);
+        dispatch(wb, ToolEvent::DoubleClick { at });
+    };
+    let on_wheel = move |event: WheelEvent| {
+        event.prevent_default();
+        let delta = event.delta_y()
+            * match event.delta_mode() {
+                WheelEvent::DOM_DELTA_LINE => 16.0,
+                WheelEvent::DOM_DELTA_PAGE => MAP_AREA.height,
+                _ => 1.0,
+            };
+        let (left, top) = canvas_position(&event, canvas_ref.get_untracked().as_ref());
+        let factor = wheel_zoom_factor(delta);
+        wb.view
+            .update(|view| *view = view.zoomed_around(factor, left, top));
+    };
+    // Arrow keys pan while the map has the focus.
+    let on_canvas_key = move |event: KeyboardEvent| {
+        if event.ctrl_key() || event.meta_key() || event.alt_key() {
+            return;
+        }
+        let by = match event.key().as_str() {
+            "ArrowLeft" => (ARROW_PAN_PX, 0.0),
+            "ArrowRight" => (-ARROW_PAN_PX, 0.0),
+            "ArrowUp" => (0.0, ARROW_PAN_PX),
+            "ArrowDown" => (0.0, -ARROW_PAN_PX),
+            _ => return,
+        };
+        event.prevent_default();
+        wb.view.update(|view| *view = view.panned(by.0, by.1));
+    };
+
+    let help_open = RwSignal::new(false);
+    let toggle_help = move || {
+        let Some(dialog) = dialog_ref.get_untracked() else {
+            return;
+        };
+        if dialog.open() {
+            dialog.close();
+        } else if dialog.show_modal().is_err() {
+            dialog.set_open(true);
+        }
+        help_open.set(dialog.open());
+    };
+
+    let keys = window_event_listener(ev::keydown, move |event: KeyboardEvent| {
+        if event.default_prevented() || event.is_composing() {
+            return;
+        }
+        let target = event
+            .target()
+            .and_then(|target| target.dyn_into::<web_sys::Element>().ok());
+        if typing_into(target.as_ref()) {
+            return;
+        }
+        let key = event.key();
+        let command = event.ctrl_key() || event.meta_key();
+        if command && !event.alt_key() {
+            match key.to_ascii_lowercase().as_str() {
+                "z" if event.shift_key() => wb.redo(),
+                "z" => wb.undo(),
+                "y" => wb.redo(),
+                _ => return,
+            }
+            event.prevent_default();
+            return;
+        }
+        if command || event.alt_key() {
+            return;
+        }
+        if key == "?" {
+            event.prevent_default();
+            toggle_help();
+            return;
+        }
+        if dialog_ref
+            .get_untracked()
+            .is_some_and(|dialog| dialog.open())
+        {
+            return;
+        }
+        // Enter on a button presses the button, not the polygon.
+        let on_control = target.as_ref().is_some_and(|element| {
+            matches!(
+                element.tag_name().to_ascii_lowercase().as_str(),
+                "button" | "a" | "summary"
+            )
+        });
+        let tool_key = match key.as_str() {
+            "Enter" if !on_control => Some(Key::Enter),
+            "Escape" => Some(Key::Escape),
+            "Backspace" => Some(Key::Backspace),
+            "Delete" => Some(Key::Delete),
+            _ => None,
+        };
+        if let Some(tool_key) = tool_key {
+            if dispatch(wb, ToolEvent::Key(tool_key)) {
+                event.prevent_default();
+            }
+            return;
+        }
+        match key.as_str() {
+            "v" | "V" => wb.choose_tool(Tool::Select),
+            "p" | "P" => wb.choose_tool(Tool::Polygon),
+            "r" | "R" => wb.choose_tool(Tool::Rectangle),
+            "c" | "C" => wb.choose_tool(Tool::Circle),
+            "+" | "=" => zoom_centre(wb, ZOOM_STEP),
+            "-" | "_" => zoom_centre(wb, 1.0 / ZOOM_STEP),
+            "f" | "F" => wb.fit_view(),
+            _ => return,
+        }
+        event.prevent_default();
+    });
+    on_cleanup(move || keys.remove());
+
+    let can_undo = Memo::new(move |_| wb.history.with(|history| history.can_undo()));
+    let can_redo = Memo::new(move |_| wb.history.with(|history| history.can_redo()));
+    let undo_title = move || {
+        wb.history.with(|history| match history.undo_label() {
+            Some(label) => format!("Undo {label} (Ctrl+Z)"),
+            None => "Nothing to undo".to_string(),
+        })
+    };
+    let redo_title = move || {
+        wb.history.with(|history| match history.redo_label() {
+            Some(label) => format!("Redo {label} (Ctrl+Shift+Z)"),
+            None => "Nothing to redo".to_string(),
+        })
+    };
+
+    let tool_buttons = TOOLS
+        .iter()
+        .map(|&(tool, id, label, key, about, path)| {
+            let pressed = move || (wb.tool.get() == tool).to_string();
+            view! {
+                <button
+                    id=id
+                    type="button"
+                    class="tool"
+                    aria-pressed=pressed
+                    aria-keyshortcuts=key
+                    title=format!("{label} ({key}): {about}")
+                    on:click=move |_| wb.choose_tool(tool)
+                >
+                    {icon(path)}
+                    <span class="label">{label}</span>
+                </button>
+            }
+        })
+        .collect_view();
+
+    let css_width = format!("width: {MAP_SIZE_CSS_PX}px;");
+    view! {
+        <div class="toolbar" role="toolbar" aria-label="Map tools" aria-orientation="vertical">
+            <div class="tool-group" role="group" aria-label="Tools">
+                {tool_buttons}
+            </div>
+            <div class="tool-group" role="group" aria-label="Zoom">
+                <button
+                    id="zoom-in"
+                    type="button"
+                    title="Zoom in (+)"
+                    on:click=move |_| zoom_centre(wb, ZOOM_STEP)
+                >
+                    {icon("M12 5v14M5 12h14")}
+                    <span class="label">"Zoom in"</span>
+                </button>
+                <button
+                    id="zoom-out"
+                    type="button"
+                    title="Zoom out (−)"
+                    on:click=move |_| zoom_centre(wb, 1.0 / ZOOM_STEP)
+                >
+                    {icon("M5 12h14")}
+                    <span class="label">"Zoom out"</span>
+                </button>
+                <button
+                    id="zoom-fit"
+                    type="button"
+                    title="Fit everything in the map (F)"
+                    on:click=move |_| wb.fit_view()
+                >
+                    {icon("M4 9V4h5M15 4h5v5M20 15v5h-5M9 20H4v-5")}
+                    <span class="label">"Fit"</span>
+                </button>
+            </div>
+            <div class="tool-group" role="group" aria-label="History">
+                <button
+                    id="undo-button"
+                    type="button"
+                    title=undo_title
+                    aria-keyshortcuts="Control+Z"
+                    disabled=move || !can_undo.get()
+                    on:click=move |_| wb.undo()
+                >
+                    {icon("M9 14L4 9l5-5M4 9h10.5a5.5 5.5 0 0 1 0 11H11")}
+                    <span class="label">"Undo"</span>
+                </button>
+                <button
+                    id="redo-button"
+                    type="button"
+                    title=redo_title
+                    aria-keyshortcuts="Control+Shift+Z"
+                    disabled=move || !can_redo.get()
+                    on:click=move |_| wb.redo()
+                >
+                    {icon("M15 14l5-5-5-5M20 9H9.5a5.5 5.5 0 0 0 0 11H13")}
+                    <span class="label">"Redo"</span>
+                </button>
+            </div>
+            <button
+                id="help-button"
+                type="button"
+                class="help"
+                title="Keyboard shortcuts (?)"
+                aria-haspopup="dialog"
+                aria-expanded=move || help_open.get().to_string()
+                aria-keyshortcuts="?"
+                on:click=move |_| toggle_help()
+            >
+                <span aria-hidden="true">"?"</span>
+                <span class="label">"Keyboard shortcuts"</span>
+            </button>
+        </div>
+        <div class="map-frame">
+        {children()}
+        <canvas
+            id="map"
+            node_ref=canvas_ref
+            width=MAP_SIZE_CSS_PX
+            height=MAP_SIZE_CSS_PX
+            style=css_width
+            tabindex="0"
+            data-routes-drawn="0"
+            data-regions=move || wb.doc.with(|doc| doc.regions.len()).to_string()
+            data-selected=move || {
+                wb.selection.get().map(|selection| selection.region.to_string()).unwrap_or_default()
+            }
+            data-tool=move || format!("{:?}", wb.tool.get()).to_lowercase()
+            // Where the map looks, for tests that aim at world points: pixels per metre and
+            // the canvas position of the depot (the local origin).
+            data-view=move || {
+                let view = wb.view.get();
+                format!("{} {} {}", view.pixels_per_metre, view.origin_left, view.origin_top)
+            }
+            role="application"
+            aria-roledescription="map"
+            aria-label="Map of the regions, the depot, the landing site and the planned routes; draw with the toolbar's tools, press ? for the keyboard shortcuts"
+            on:pointerdown=on_pointer_down
+            on:pointermove=on_pointer_move
+            on:pointerup=on_pointer_up
+            on:pointercancel=on_pointer_cancel
+            on:dblclick=on_double_click
+            on:wheel=on_wheel
+            on:keydown=on_canvas_key
+        ></canvas>
+        </div>
+        <dialog
+            id="shortcuts"
+            node_ref=dialog_ref
+            aria-labelledby="shortcuts-title"
+            on:close=move |_| help_open.set(false)
+        >
+            <h2 id="shortcuts-title">"Keyboard shortcuts"</h2>
+            <table class="shortcut-table">
+                <tbody>
+                    {SHORTCUTS
+                        .iter()
+                        .map(|&(keys, what)| {
+                            view! {
+                                <tr>
+                                    <th scope="row">
+                                        <kbd>{keys}</kbd>
+                                    </th>
+                                    <td>{what}</td>
+                                </tr>
+                            }
+                        })
+                        .collect_view()}
+                </tbody>
+            </table>
+            <p class="hint">
+                "Every change can be undone; your work is saved in this browser as you go."
+            </p>
+            <form method="dialog">
+                <button id="shortcuts-close" type="submit" class="primary">
+                    "Close"
+                </button>
+            </form>
+        </dialog>
+    }
+}

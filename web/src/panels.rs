@@ -1,0 +1,904 @@
+//! The side panels that edit the document: the selected region, the fleet with its
+//! physics, georeference and cell rule, and the files (import, instance export).
+//!
+//! Every field is a [`BoundInput`]: it shows the document's value (except while the user
+//! is typing in it), turns what is typed into one [`Edit`] on each `input` event inside a
+//! gesture (so a slider drag or a typed number is one undo step), and closes the gesture
+//! on `change`, when the work is saved.
+
+use leptos::html;
+use leptos::prelude::*;
+use leptos::task::spawn_local;
+use sward_core::shape::CellRule;
+use sward_core::{Fleet, GeoOrigin};
+use wasm_bindgen::JsCast;
+use wasm_bindgen_futures::JsFuture;
+
+use crate::document::{joules_to_wh, wh_to_joules, RegionInfo};
+use crate::download::download_text;
+use crate::fields::{
+    capitalized, exact_text, number_text, parse_count, parse_number, parse_optional_count,
+    parse_optional_number, PhysicsField, PHYSICS_FIELDS,
+};
+use crate::files::{export_instance, import_any, FileImport};
+use crate::format::grouped;
+use crate::history::Edit;
+use crate::planning::{MAX_FLEET_SIZE, MIN_FLEET_SIZE};
+use crate::workbench::{StatusLine, Workbench};
+
+/// What typed text asks of the document: an edit, nothing yet (`Ok(None)`), or why it
+/// cannot be applied.
+pub type FieldEdit = Result<Option<Edit>, String>;
+
+/// Whether `element` has the keyboard focus.
+fn has_focus(element: &web_sys::Element) -> bool {
+    web_sys::window()
+        .and_then(|window| window.document())
+        .and_then(|document| document.active_element())
+        .is_some_and(|active| active == *element)
+}
+
+/// The current text of the input with `id`, or empty text.
+pub fn input_text(id: &str) -> String {
+    web_sys::window()
+        .and_then(|window| window.document())
+        .and_then(|document| document.get_element_by_id(id))
+        .and_then(|element| element.dyn_into::<web_sys::HtmlInputElement>().ok())
+        .map(|input| input.value())
+        .unwrap_or_default()
+}
+
+/// An input bound to the document; see the module doc.
+#[component]
+pub fn BoundInput(
+    wb: Workbench,
+    #[prop(into)] id: String,
+    /// The input's `type`.
+    #[prop(default = "number")]
+    kind: &'static str,
+    /// The document's value, as the field shows it.
+    #[prop(into)]
+    value: Signal<String>,
+    /// The edit that typed text asks for.
+    to_edit: Callback<String, FieldEdit>,
+    #[prop(optional)] min: Option<&'static str>,
+    #[prop(optional)] max: Option<&'static str>,
+    #[prop(optional)] step: Option<&'static str>,
+    #[prop(optional, into)] placeholder: Signal<String>,
+    #[prop(optional)] label: Option<&'static str>,
+    #[prop(optional)] class: Option<&'static str>,
+) -> impl IntoView {
+    let node = NodeRef::<html::Input>::new();
+    // Keeps the field on the document's value, but never under the user's fingers.
+    Effect::new(move |_| {
+        let text = value.get();
+        if let Some(input) = node.get() {
+            if !has_focus(&input) && input.value() != text {
+                input.set_value(&text);
+            }
+        }
+    });
+    let read = move |event: &leptos::ev::Event| -> Option<web_sys::HtmlInputElement> {
+        event
+            .target()
+            .and_then(|target| target.dyn_into::<web_sys::HtmlInputElement>().ok())
+    };
+    let on_input = move |event: leptos::ev::Event| {
+        let Some(input) = read(&event) else {
+            return;
+        };
+        // A number half typed ("0.", "-") is no value yet.
+        if input.validity().bad_input() {
+            return;
+        }
+        wb.begin_gesture();
+        if let Ok(Some(edit)) = to_edit.run(input.value()) {
+            wb.edit(edit);
+        }
+    };
+    let on_change = move |event: leptos::ev::Event| {
+        let Some(input) = read(&event) else {
+            return;
+        };
+        let text = input.value();
+        let outcome = if input.validity().bad_input() {
+            Err(format!(
+                "{} must be a number",
+                label.map_or_else(|| "The value".to_string(), capitalized)
+            ))
+        } else {
+            to_edit.run(text.clone())
+        };
+        let accepted = match outcome {
+            Ok(Some(edit)) => {
+                wb.edit(edit);
+                true
+            }
+            // Nothing to apply yet (half a georeference): keep what was typed.
+            Ok(None) => false,
+            Err(error) => {
+                wb.say(StatusLine::error(error));
+                false
+            }
+        };
+        wb.end_gesture();
+        // Show what the document holds now (a trimmed name, a rounded number, the value
+        // kept when the edit was refused); an empty field or one that is not a number
+        // stays as typed, so that typing can go on from it.
+        if accepted && !text.trim().is_empty() {
+            let shown = value.get_untracked();
+            if input.value() != shown {
+                input.set_value(&shown);
+            }
+        }
+    };
+    view! {
+        <input
+            id=id
+            type=kind
+            class=class
+            node_ref=node
+            value=value.get_untracked()
+            min=min
+            max=max
+            step=step
+            placeholder=move || placeholder.get()
+            aria-label=label
+            autocomplete="off"
+            on:input=on_input
+            on:change=on_change
+        />
+    }
+}
+
+/// The sentence `#region-info` shows about a region.
+pub fn region_summary(info: &RegionInfo, rule: CellRule, circle_radius_m: f64) -> String {
+    let mut parts = Vec::new();
+    match &info.ineligible_reason {
+        Some(reason) => parts.push(format!("Not planned: {reason}.")),
+        None => parts.push(format!("Restorable, weight {:.2}.", info.weight)),
+    }
+    match (info.area_m2, info.circles_from_area) {
+        (Some(area), Some(from_area)) => {
+            let offered = if info.circles_overridden {
+                format!(
+                    "{} m² would offer {from_area} circle{} of {} m radius; {} given.",
+                    grouped(area, 0),
+                    plural(from_area),
+                    number_text(circle_radius_m, 2),
+                    info.circles
+                )
+            } else {
+                format!(
+                    "{} m² offers {from_area} circle{} of {} m radius.",
+                    grouped(area, 0),
+                    plural(from_area),
+                    number_text(circle_radius_m, 2)
+                )
+            };
+            parts.push(offered);
+        }
+        _ => parts.push(format!(
+            "Known by its position: {} circle{} given.",
+            info.circles,
+            plural(info.circles)
+        )),
+    }
+    let max = rule.max_circles_per_cell.max(1);
+    if info.cells > 1 {
+        parts.push(format!(
+            "Split into {} cells of at most {max} circle{}.",
+            info.cells,
+            plural(max)
+        ));
+    } else if info.area_m2.is_some() && info.split_note.is_none() {
+        parts.push("One stop serves it whole.".to_string());
+    }
+    if let Some(note) = &info.split_note {
+        parts.push(format!("{}.", capitalized(note)));
+    }
+    parts.join(" ")
+}
+
+/// `text` ending with a full stop (a report line, which has none).
+fn sentence_of(text: &str) -> String {
+    let text = text.trim();
+    if text.ends_with(['.', '!', '?']) {
+        text.to_string()
+    } else {
+        format!("{text}.")
+    }
+}
+
+fn plural(count: u32) -> &'static str {
+    if count == 1 {
+        ""
+    } else {
+        "s"
+    }
+}
+
+/// Which UAVs a plan sends to the document region `region`, in one sentence.
+pub fn served_summary(solution: &[Vec<(usize, u32)>], source: &[usize], region: usize) -> String {
+    let mut uavs: Vec<usize> = Vec::new();
+    let mut circles: u64 = 0;
+    for (uav, route) in solution.iter().enumerate() {
+        for &(cell, planned) in route {
+            if source.get(cell) == Some(&region) {
+                circles += u64::from(planned);
+                if !uavs.contains(&uav) {
+                    uavs.push(uav);
+                }
+            }
+        }
+    }
+    if uavs.is_empty() {
+        return "The plan does not serve it.".to_string();
+    }
+    let names: Vec<String> = uavs.iter().map(|uav| format!("UAV {uav}")).collect();
+    format!(
+        "The plan seeds {circles} circle{} here with {}.",
+        if circles == 1 { "" } else { "s" },
+        names.join(", ")
+    )
+}
+
+/// A list of every region (`#region-choice`), for the regions the map cannot pick
+/// (those known by their position) and for keyboard users.
+#[component]
+pub fn RegionChooser(wb: Workbench) -> impl IntoView {
+    // Only names and ids: a slider drag does not rebuild the list.
+    let options = Memo::new(move |_| {
+        wb.doc.with(|doc| {
+            doc.regions
+                .iter()
+                .map(|region| {
+                    if region.name == region.id {
+                        region.id.clone()
+                    } else {
+                        format!("{} ({})", region.name, region.id)
+                    }
+                })
+                .collect::<Vec<_>>()
+        })
+    });
+    let selected = Memo::new(move |_| wb.selection.get().map(|selection| selection.region));
+    let on_change = move |event: leptos::ev::Event| {
+        let chosen = event_target_value(&event).parse::<usize>().ok();
+        wb.select_region(chosen);
+    };
+    view! {
+        <select id="region-choice" on:change=on_change>
+            <option value="" prop:selected=move || selected.get().is_none()>
+                {move || format!("Choose one of {} regions…", options.with(Vec::len))}
+            </option>
+            {move || {
+                options
+                    .get()
+                    .into_iter()
+                    .enumerate()
+                    .map(|(index, label)| {
+                        view! {
+                            <option
+                                value=index.to_string()
+                                prop:selected=move || selected.get() == Some(index)
+                            >
+                                {label}
+                            </option>
+                        }
+                    })
+                    .collect_view()
+            }}
+        </select>
+    }
+}
+
+/// The selected region's panel (`#region-panel`).
+#[component]
+pub fn RegionPanel(wb: Workbench, index: usize) -> impl IntoView {
+    let info = Memo::new(move |_| wb.info.with(|info| info.get(index).cloned()));
+    let field = move |read: fn(&crate::document::DocumentRegion) -> String| {
+        Signal::derive(move || {
+            wb.doc
+                .with(|doc| doc.regions.get(index).map(read).unwrap_or_default())
+        })
+    };
+    let id = move || wb.region_id(index).unwrap_or_default();
+    // Each field's edit names the region by the id it has when the edit is made.
+    let region_edit = move |make: fn(String, &str) -> FieldEdit| {
+        Callback::new(move |text: String| match wb.region_id(index) {
+            Some(id) => make(id, &text),
+            None => Ok(None),
+        })
+    };
+    let name_edit = region_edit(|id, text| {
+        Ok(Some(Edit::SetName {
+            id,
+            name: text.to_string(),
+        }))
+    });
+    let degradation_edit = region_edit(|id, text| {
+        let degradation = parse_number(text, "degradation")?;
+        Ok(Some(Edit::SetDegradation { id, degradation }))
+    });
+    let circles_edit = region_edit(|id, text| {
+        let circles = parse_optional_count(text, "circles")?;
+        Ok(Some(Edit::SetCircles { id, circles }))
+    });
+    let priority_edit = region_edit(|id, text| {
+        let priority = parse_optional_number(text, "priority")?;
+        Ok(Some(Edit::SetPriority { id, priority }))
+    });
+    let summary = move || {
+        let rule = wb.doc.with(|doc| doc.cell_rule);
+        let radius = wb.doc.with(|doc| doc.physics.circle_radius_m);
+        let mut text = info
+            .get()
+            .map(|info| region_summary(&info, rule, radius))
+            .unwrap_or_default();
+        wb.last_run.with(|run| {
+            if let Some(run) = run {
+                let served = wb
+                    .built
+                    .with(|built| served_summary(&run.solution, &built.source, index));
+                text.push(' ');
+                text.push_str(&served);
+            }
+        });
+        text
+    };
+    let circles_placeholder = move || match info.get() {
+        Some(RegionInfo {
+            circles_from_area: Some(count),
+            ..
+        }) => format!("{count} from the area"),
+        _ => "required".to_string(),
+    };
+    let priority_placeholder = move || {
+        wb.doc.with(|doc| {
+            doc.regions
+                .get(index)
+                .map(|region| format!("{:.2} from degradation", 1.0 + (region.degradation - 0.3)))
+                .unwrap_or_default()
+        })
+    };
+    let on_delete = move |_| {
+        if let Some(id) = wb.region_id(index) {
+            if wb.edit(Edit::RemoveRegion { id: id.clone() }) {
+                wb.select_region(None);
+                wb.say(StatusLine::info(format!(
+                    "Deleted region {id}. Ctrl+Z brings it back."
+                )));
+            }
+        }
+    };
+    let eligible = move || info.get().is_some_and(|info| info.eligible);
+    view! {
+        <section id="region-panel" class="region-panel" aria-label="Selected region">
+            <h2>
+                "Region "
+                <span class="region-id">{id}</span>
+                <span class="badge" class:off=move || !eligible()>
+                    {move || if eligible() { "restorable" } else { "not planned" }}
+                </span>
+            </h2>
+            <div class="form">
+                <label for="region-choice">"Show"</label>
+                <RegionChooser wb=wb />
+                <label for="region-name">"Name"</label>
+                <BoundInput
+                    wb=wb
+                    id="region-name"
+                    kind="text"
+                    value=field(|region| region.name.clone())
+                    placeholder=Signal::derive(id)
+                    to_edit=name_edit
+                />
+                <label for="region-degradation">"Degradation"</label>
+                <div class="slider-row">
+                    <BoundInput
+                        wb=wb
+                        id="region-degradation"
+                        kind="range"
+                        min="0"
+                        max="1"
+                        step="0.01"
+                        label="degradation"
+                        value=field(|region| exact_text(region.degradation))
+                        to_edit=degradation_edit
+                    />
+                    <BoundInput
+                        wb=wb
+                        id="region-degradation-value"
+                        min="0"
+                        max="1"
+                        step="0.01"
+                        label="degradation"
+                        class="narrow"
+                        value=field(|region| number_text(region.degradation, 2))
+                        to_edit=degradation_edit
+                    />
+                </div>
+                <p class="hint span">"Planned from 0.3 to 0.8; outside, shown and hatched."</p>
+                <label for="region-circles">"Circles"</label>
+                <BoundInput
+                    wb=wb
+                    id="region-circles"
+                    min="1"
+                    step="1"
+                    label="circles"
+                    value=field(|region| region.circles.map(|c| c.to_string()).unwrap_or_default())
+                    placeholder=Signal::derive(circles_placeholder)
+                    to_edit=circles_edit
+                />
+                <label for="region-priority">"Priority"</label>
+                <BoundInput
+                    wb=wb
+                    id="region-priority"
+                    min="0"
+                    step="any"
+                    label="priority"
+                    value=field(|region| region.priority.map(exact_text).unwrap_or_default())
+                    placeholder=Signal::derive(priority_placeholder)
+                    to_edit=priority_edit
+                />
+            </div>
+            <p id="region-info" class="region-info" aria-live="polite">{summary}</p>
+            <div class="buttons">
+                <button id="region-delete" type="button" class="danger" on:click=on_delete>
+                    "Delete region"
+                </button>
+            </div>
+        </section>
+    }
+}
+
+/// The georeference typed into the two fields: both empty clears it, both numbers set it.
+pub fn origin_from_texts(lon: &str, lat: &str) -> Result<Option<GeoOrigin>, String> {
+    match (lon.trim().is_empty(), lat.trim().is_empty()) {
+        (true, true) => Ok(None),
+        (false, false) => Ok(Some(GeoOrigin {
+            lon: parse_number(lon, "the longitude")?,
+            lat: parse_number(lat, "the latitude")?,
+        })),
+        _ => Err("Give both the depot's longitude and latitude, or clear both".to_string()),
+    }
+}
+
+/// The fleet, its physics, the georeference and the cell rule.
+#[component]
+pub fn FleetPanel(wb: Workbench) -> impl IntoView {
+    let fleet = move || wb.doc.with(|doc| doc.fleet);
+    let fleet_edit = move |make: fn(Fleet, &str) -> Result<Fleet, String>| {
+        Callback::new(move |text: String| {
+            let current = wb.doc.with_untracked(|doc| doc.fleet);
+            Ok(Some(Edit::SetFleet(make(current, &text)?)))
+        })
+    };
+    let uavs_edit = fleet_edit(|fleet, text| {
+        let uavs = parse_count(text, "the fleet size")? as usize;
+        if !(MIN_FLEET_SIZE..=MAX_FLEET_SIZE).contains(&uavs) {
+            return Err(format!(
+                "Fleet size must be a whole number from {MIN_FLEET_SIZE} to {MAX_FLEET_SIZE}, got {uavs}"
+            ));
+        }
+        Ok(Fleet { uavs, ..fleet })
+    });
+    let joules_edit = fleet_edit(|fleet, text| {
+        Ok(Fleet {
+            energy_j: parse_number(text, "the battery energy")?,
+            ..fleet
+        })
+    });
+    let wh_edit = fleet_edit(|fleet, text| {
+        // Whole joules: a watt-hour figure has no meaning below them.
+        Ok(Fleet {
+            energy_j: wh_to_joules(parse_number(text, "the battery energy")?).round(),
+            ..fleet
+        })
+    });
+    let payload_edit = fleet_edit(|fleet, text| {
+        Ok(Fleet {
+            payload_kg: parse_number(text, "the payload")?,
+            ..fleet
+        })
+    });
+    let origin_edit = move |other: &'static str, this_is_lon: bool| {
+        Callback::new(move |text: String| {
+            let other_text = input_text(other);
+            let (lon, lat) = if this_is_lon {
+                (text, other_text)
+            } else {
+                (other_text, text)
+            };
+            // One of the two typed is half a georeference: wait for the other.
+            if lon.trim().is_empty() != lat.trim().is_empty() {
+                wb.say(StatusLine::info(format!(
+                    "Now the depot's {} too (or clear both).",
+                    if lon.trim().is_empty() {
+                        "longitude"
+                    } else {
+                        "latitude"
+                    }
+                )));
+                return Ok(None);
+            }
+            let origin = origin_from_texts(&lon, &lat)?;
+            // Said first: a refused edit says why instead.
+            wb.say(StatusLine::info(match origin {
+                Some(GeoOrigin { lon, lat }) => {
+                    format!(
+                        "The depot is at {lon}° E, {lat}° N: GeoJSON export places the work there."
+                    )
+                }
+                None => "The work is no longer placed on the Earth.".to_string(),
+            }));
+            Ok(Some(Edit::SetOrigin { origin }))
+        })
+    };
+    let origin_text = move |pick: fn(GeoOrigin) -> f64| {
+        Signal::derive(move || {
+            wb.doc.with(|doc| {
+                doc.origin
+                    .map(|o| number_text(pick(o), 7))
+                    .unwrap_or_default()
+            })
+        })
+    };
+    let cell_edit = Callback::new(move |text: String| {
+        let max_circles_per_cell = parse_count(&text, "the circles per cell")?;
+        Ok(Some(Edit::SetCellRule(CellRule {
+            max_circles_per_cell,
+        })))
+    });
+    let rule_text = move || {
+        wb.doc
+            .with(|doc| format!("{}.", capitalized(&doc.cell_rule.describe())))
+    };
+    let physics_rows = PHYSICS_FIELDS
+        .iter()
+        .map(|&field| physics_row(wb, field))
+        .collect_view();
+    let on_reset = move |_| {
+        if wb.edit(Edit::ResetPhysics) {
+            wb.say(StatusLine::info(
+                "Physics back to MODEL.md's defaults. Ctrl+Z undoes.",
+            ));
+        }
+    };
+
+    view! {
+        <section class="fleet" aria-label="Fleet and physics">
+            <h2>"Fleet"</h2>
+            <div class="form">
+                <label for="uav-count">"UAVs"</label>
+                <BoundInput
+                    wb=wb
+                    id="uav-count"
+                    min=MIN_FLEET_SIZE_TEXT
+                    max=MAX_FLEET_SIZE_TEXT
+                    step="1"
+                    label="fleet size"
+                    value=Signal::derive(move || fleet().uavs.to_string())
+                    to_edit=uavs_edit
+                />
+                <label for="energy-j">"Battery"</label>
+                <span class="unit-field">
+                    <BoundInput
+                        wb=wb
+                        id="energy-j"
+                        min="0"
+                        step="any"
+                        label="battery energy in joules"
+                        value=Signal::derive(move || number_text(fleet().energy_j, 3))
+                        to_edit=joules_edit
+                    />
+                    <span class="unit">"J"</span>
+                </span>
+                <span></span>
+                <span class="unit-field">
+                    <BoundInput
+                        wb=wb
+                        id="energy-wh"
+                        min="0"
+                        step="any"
+                        label="battery energy in watt-hours"
+                        value=Signal::derive(move || number_text(joules_to_wh(fleet().energy_j), 2))
+                        to_edit=wh_edit
+                    />
+                    <span class="unit">"Wh"</span>
+                </span>
+                <label for="payload-kg">"Hopper"</label>
+                <span class="unit-field">
+                    <BoundInput
+                        wb=wb
+                        id="payload-kg"
+                        min="0"
+                        step="any"
+                        label="payload"
+                        value=Signal::derive(move || number_text(fleet().payload_kg, 3))
+                        to_edit=payload_edit
+                    />
+                    <span class="unit">"kg"</span>
+                </span>
+                <h3 class="span">"Georeference"</h3>
+                <label for="origin-lon">"Depot lon"</label>
+                <span class="unit-field">
+                    <BoundInput
+                        wb=wb
+                        id="origin-lon"
+                        min="-180"
+                        max="180"
+                        step="any"
+                        label="depot longitude"
+                        placeholder="not set"
+                        value=origin_text(|o| o.lon)
+                        to_edit=origin_edit("origin-lat", true)
+                    />
+                    <span class="unit">"°E"</span>
+                </span>
+                <label for="origin-lat">"Depot lat"</label>
+                <span class="unit-field">
+                    <BoundInput
+                        wb=wb
+                        id="origin-lat"
+                        min="-90"
+                        max="90"
+                        step="any"
+                        label="depot latitude"
+                        placeholder="not set"
+                        value=origin_text(|o| o.lat)
+                        to_edit=origin_edit("origin-lon", false)
+                    />
+                    <span class="unit">"°N"</span>
+                </span>
+                <p class="hint span">
+                    "The depot's place on the Earth, for GeoJSON. Drag the depot on the map to move it there."
+                </p>
+                <h3 class="span">"Cells"</h3>
+                <label for="cell-max-circles">"Cell size"</label>
+                <span class="unit-field">
+                    <BoundInput
+                        wb=wb
+                        id="cell-max-circles"
+                        min="1"
+                        step="1"
+                        label="circles per cell"
+                        value=Signal::derive(move || {
+                            wb.doc.with(|doc| doc.cell_rule.max_circles_per_cell.to_string())
+                        })
+                        to_edit=cell_edit
+                    />
+                    <span class="unit">"circles"</span>
+                </span>
+                <p id="cell-rule" class="hint span">{rule_text}</p>
+            </div>
+            <details id="physics" class="physics">
+                <summary>"Physics (MODEL.md)"</summary>
+                <div class="form">{physics_rows}</div>
+                <div class="buttons">
+                    <button id="physics-reset" type="button" on:click=on_reset>
+                        "Reset to defaults"
+                    </button>
+                </div>
+            </details>
+        </section>
+    }
+}
+
+const MIN_FLEET_SIZE_TEXT: &str = "1";
+const MAX_FLEET_SIZE_TEXT: &str = "32";
+
+/// One physics field: its label with symbol and unit, and its input.
+fn physics_row(wb: Workbench, field: PhysicsField) -> impl IntoView {
+    let id = format!("physics-{}", field.name);
+    let to_edit = Callback::new(move |text: String| {
+        let current = wb.doc.with_untracked(|doc| doc.physics);
+        Ok(Some(Edit::SetPhysics(field.parse_into(current, &text)?)))
+    });
+    let value = Signal::derive(move || wb.doc.with(|doc| exact_text((field.get)(&doc.physics))));
+    let unit = if field.unit.is_empty() {
+        String::new()
+    } else {
+        format!(" ({})", field.unit)
+    };
+    view! {
+        <label for=id.clone() title=format!("{} in the files; default {}", field.name, field.default_text())>
+            <span class="symbol">{field.symbol}</span>
+            " "
+            {field.label}
+            {unit}
+        </label>
+        <BoundInput
+            wb=wb
+            id=id
+            step=if field.whole { "1" } else { "any" }
+            min="0"
+            label=field.label
+            value=value
+            placeholder=field.default_text()
+            to_edit=to_edit
+        />
+    }
+}
+
+/// Import a GeoJSON or instance file, export the instance; the plan's GeoJSON export
+/// button comes in as `children`.
+#[component]
+pub fn FilesPanel(wb: Workbench, children: Children) -> impl IntoView {
+    let report = RwSignal::new(Vec::<String>::new());
+    let instance_bytes = RwSignal::new(None::<usize>);
+    let on_import = move |event: leptos::ev::Event| {
+        let Some(input) = event
+            .target()
+            .and_then(|target| target.dyn_into::<web_sys::HtmlInputElement>().ok())
+        else {
+            return;
+        };
+        let Some(file) = input.files().and_then(|files| files.get(0)) else {
+            return;
+        };
+        let name = file.name();
+        wb.say(StatusLine::info(format!("Reading {name}…")));
+        spawn_local(async move {
+            let text = JsFuture::from(file.text()).await;
+            // The same file can be chosen again after a fix.
+            input.set_value("");
+            let text = match text.map(|value| value.as_string()) {
+                Ok(Some(text)) => text,
+                _ => {
+                    wb.say(StatusLine::error(format!(
+                        "Could not read {name}: nothing was imported."
+                    )));
+                    return;
+                }
+            };
+            let current = wb.doc.get_untracked();
+            match import_any(&text, &current) {
+                Ok(FileImport { document, lines }) => {
+                    let regions = document.regions.len();
+                    match wb.replace_document(document) {
+                        Ok(_) => {
+                            let mut lines = lines.into_iter();
+                            let first = lines
+                                .next()
+                                .unwrap_or_else(|| format!("Imported {name}: {regions} regions."));
+                            wb.say(StatusLine::info(format!(
+                                "{} Ctrl+Z brings back what was there.",
+                                sentence_of(&first)
+                            )));
+                            report.set(lines.collect());
+                        }
+                        Err(error) => {
+                            wb.say(StatusLine::error(format!(
+                                "Not imported ({name}): {error}; your work is unchanged."
+                            )));
+                            report.set(Vec::new());
+                        }
+                    }
+                }
+                Err(error) => {
+                    wb.say(StatusLine::error(format!(
+                        "Not imported ({name}): {error}; your work is unchanged."
+                    )));
+                    report.set(Vec::new());
+                }
+            }
+        });
+    };
+    let on_export_instance = move |_| {
+        let file = wb.doc.with_untracked(export_instance);
+        match download_text(&file.file_name, &file.text, file.media_type) {
+            Ok(()) => {
+                instance_bytes.set(Some(file.text.len()));
+                wb.say(StatusLine::info(format!(
+                    "Saved {} ({} bytes).",
+                    file.file_name,
+                    grouped(file.text.len() as f64, 0)
+                )));
+            }
+            Err(error) => wb.say(StatusLine::error(error)),
+        }
+    };
+    view! {
+        <section class="files" aria-label="Files">
+            <h2>"Files"</h2>
+            <label for="import-file" class="file-label">
+                "Import GeoJSON or a Sward instance"
+            </label>
+            <input
+                id="import-file"
+                type="file"
+                accept=".geojson,.json,application/geo+json,application/json"
+                on:change=on_import
+            />
+            <ul id="import-report" class="report" aria-live="polite">
+                {move || {
+                    report
+                        .get()
+                        .into_iter()
+                        .map(|line| view! { <li>{line}</li> })
+                        .collect_view()
+                }}
+            </ul>
+            <div class="buttons">
+                <button
+                    id="export-instance"
+                    type="button"
+                    title="The instance the planners see, as sward-instance/1 JSON"
+                    data-exported-bytes=move || instance_bytes.get().map(|bytes| bytes.to_string())
+                    on:click=on_export_instance
+                >
+                    "Export instance"
+                </button>
+                {children()}
+            </div>
+        </section>
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::document::tests::small_document;
+
+    #[test]
+    fn the_region_sentence_says_eligibility_area_and_cells() {
+        let mut document = small_document();
+        let rule = document.cell_rule;
+        let info = &document.region_info()[0];
+        let text = region_summary(info, rule, 5.0);
+        assert!(text.starts_with("Restorable, weight 1.20."), "{text}");
+        assert!(
+            text.contains("400 m² offers 5 circles of 5 m radius."),
+            "{text}"
+        );
+        assert!(text.ends_with("One stop serves it whole."), "{text}");
+
+        document.regions[0].circles = Some(100);
+        document.regions[0].degradation = 0.9;
+        let info = &document.region_info()[0];
+        let text = region_summary(info, rule, 5.0);
+        assert!(
+            text.starts_with("Not planned: degradation 0.90 is above 0.8"),
+            "{text}"
+        );
+        assert!(text.contains("; 100 given."), "{text}");
+        assert!(
+            text.ends_with("Split into 3 cells of at most 35 circles."),
+            "{text}"
+        );
+    }
+
+    #[test]
+    fn the_plan_sentence_maps_cells_back_to_their_region() {
+        let solution = vec![vec![(0, 3), (2, 4)], vec![], vec![(1, 5)]];
+        let source = [0, 0, 1];
+        assert_eq!(
+            served_summary(&solution, &source, 0),
+            "The plan seeds 8 circles here with UAV 0, UAV 2."
+        );
+        assert_eq!(
+            served_summary(&solution, &source, 1),
+            "The plan seeds 4 circles here with UAV 0."
+        );
+        assert_eq!(
+            served_summary(&solution, &source, 2),
+            "The plan does not serve it."
+        );
+    }
+
+    #[test]
+    fn the_georeference_needs_both_numbers_or_neither() {
+        assert_eq!(origin_from_texts("", " "), Ok(None));
+        assert_eq!(
+            origin_from_texts("103.85", "36.05"),
+            Ok(Some(GeoOrigin {
+                lon: 103.85,
+                lat: 36.05
+            }))
+        );
+        assert!(origin_from_texts("103.85", "").is_err());
+        assert!(origin_from_texts("east", "36").is_err());
+    }
+}
