@@ -270,8 +270,14 @@ impl Browser {
         let origin = json!({ ELEMENT_KEY: canvas });
         let mut actions = Vec::new();
         for (k, &(x, y)) in points.iter().enumerate() {
-            actions.push(json!({"type": "pointerMove", "duration": 50, "origin": origin, "x": x, "y": y}));
-            let clicks = if double && k + 1 == points.len() { 2 } else { 1 };
+            actions.push(
+                json!({"type": "pointerMove", "duration": 50, "origin": origin, "x": x, "y": y}),
+            );
+            let clicks = if double && k + 1 == points.len() {
+                2
+            } else {
+                1
+            };
             for _ in 0..clicks {
                 actions.push(json!({"type": "pointerDown", "button": 0}));
                 actions.push(json!({"type": "pointerUp", "button": 0}));
@@ -751,7 +757,11 @@ fn draw_plan_export_and_reload_restores_the_work() -> Result<()> {
     browser.click(&browser.find("#undo-button")?)?;
     assert_eq!(degradation()?, initial, "undo restores the degradation");
     browser.click(&browser.find("#redo-button")?)?;
-    assert_eq!(degradation()?.parse::<f64>()?, 0.65, "redo applies it again");
+    assert_eq!(
+        degradation()?.parse::<f64>()?,
+        0.65,
+        "redo applies it again"
+    );
     browser.screenshot(&out.join("3-degradation.png"))?;
 
     browser.choose_planner("kc+ls")?;
@@ -797,7 +807,10 @@ fn draw_plan_export_and_reload_restores_the_work() -> Result<()> {
         "the drawn region is restored after a reload"
     );
     let status = browser.status()?;
-    assert!(status.starts_with("Restored your work"), "status: {status:?}");
+    assert!(
+        status.starts_with("Restored your work"),
+        "status: {status:?}"
+    );
     browser.screenshot(&out.join("5-reloaded.png"))?;
     eprintln!("e2e: campaign screenshots in {}", out.display());
     Ok(())
