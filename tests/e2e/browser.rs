@@ -694,7 +694,7 @@ fn u8_r160_plans_in_the_page() -> Result<()> {
 
 /// A short field campaign as a user does it: draw a region with the polygon tool (clicks,
 /// then a double click), set its degradation with the slider, undo and redo that, plan,
-/// export the plan as GeoJSON and find the drawn region in it with its degradation, then
+/// play, pause and scrub the mission clock, export the plan as GeoJSON and find the drawn region in it with its degradation, then
 /// reload the page and find the work restored from the autosave. Screenshots of each
 /// step go to `output/e2e/campaign/`.
 #[test]
@@ -769,6 +769,49 @@ fn draw_plan_export_and_reload_restores_the_work() -> Result<()> {
     eprintln!("e2e: campaign: {status}");
     assert!(browser.routes_drawn()? >= 1, "no route drawn");
     browser.screenshot(&out.join("4-planned.png"))?;
+
+    // The mission clock: Play moves it forward, and the map follows it.
+    let mission_time = || -> Result<f64> {
+        Ok(browser
+            .attribute(&map, "data-mission-time")?
+            .unwrap_or_default()
+            .parse()
+            .unwrap_or(0.0))
+    };
+    let start = mission_time()?;
+    browser.click(&browser.find("#play-button")?)?;
+    let deadline = Instant::now() + Duration::from_secs(20);
+    while mission_time()? <= start + 10.0 {
+        if Instant::now() > deadline {
+            bail!("the mission clock did not advance from {start} s");
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    browser.click(&browser.find("#play-button")?)?;
+    let paused_at = mission_time()?;
+    std::thread::sleep(Duration::from_millis(500));
+    assert_eq!(mission_time()?, paused_at, "Pause holds the clock");
+    browser.set_value("#timeline", "600")?;
+    let deadline = Instant::now() + Duration::from_secs(5);
+    while mission_time()? != 600.0 {
+        if Instant::now() > deadline {
+            bail!("scrubbing to 600 s left the clock at {} s", mission_time()?);
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    for plot in ["#energy-plot", "#payload-plot"] {
+        browser.find(plot)?;
+    }
+    let bound = browser.find("#metric-gap-bound")?;
+    let gap: f64 = browser
+        .attribute(&bound, "data-value")?
+        .ok_or_else(|| anyhow!("#metric-gap-bound has no data-value"))?
+        .parse()?;
+    assert!((0.0..1.0).contains(&gap), "gap to the bound {gap}");
+    browser.screenshot(&out.join("4b-animated.png"))?;
+    browser.script("document.getElementById('energy-plot').scrollIntoView()")?;
+    browser.screenshot(&out.join("4c-plots.png"))?;
+    browser.script("window.scrollTo(0, 0)")?;
 
     browser.click(&browser.find("#export-button")?)?;
     let file = wait_for_download(&downloads, Duration::from_secs(20))?;

@@ -14,10 +14,11 @@ use std::time::Duration;
 use leptos::ev;
 use leptos::prelude::*;
 use leptos::task::spawn_local;
+use sward_core::bound::upper_bound;
 use sward_core::geojson_export::export_string;
 use sward_core::scenario::{PAPER_REGIONS, PAPER_UAVS};
 use sward_core::style::uav_colour;
-use sward_core::{evaluate, Evaluation, Fleet, Instance, Scenario};
+use sward_core::{evaluate, Evaluation, Fleet, Instance, Problem, Scenario};
 
 use crate::autosave::{self, SaveGate, Startup, AUTOSAVE_KEY};
 use crate::document::Document;
@@ -30,6 +31,7 @@ use crate::planning::{
     parse_fleet_size, plan_fleet, planner_entries, PlannedRun, FALLBACK_PLANNER,
 };
 use crate::policy::{self, failure_message, PolicyPhase, PolicyState};
+use crate::results::{follow_new_plan, MissionResults, PlaybackBar};
 use crate::workbench::{StatusLine, Workbench};
 
 /// The scenario the page opens with.
@@ -209,6 +211,7 @@ pub fn App() -> impl IntoView {
             Ok(run) => {
                 wb.say(StatusLine::info(run.summary()));
                 wb.last_run.set(Some(run));
+                follow_new_plan(wb);
             }
             Err(error) => {
                 wb.last_run.set(None);
@@ -430,11 +433,18 @@ pub fn App() -> impl IntoView {
                 {move || wb.status.with(|line| line.text.clone())}
             </p>
                 </MapPanel>
+                <PlaybackBar wb=wb />
             </section>
         </main>
         <section class="results" aria-label="Plan metrics">
             {move || match plan_report.get() {
-                Some(report) => view! { <MetricsTable report=report /> }.into_any(),
+                Some(report) => {
+                    view! {
+                        <MetricsTable report=report />
+                        <MissionResults wb=wb />
+                    }
+                        .into_any()
+                }
                 None => {
                     view! {
                         <p class="placeholder">"Metrics appear here once a plan exists."</p>
@@ -493,6 +503,8 @@ struct PlanReport {
     caption: String,
     evaluation: Evaluation,
     restorable_regions: usize,
+    /// The proven upper bound on the objective of the planned instance.
+    bound: f64,
 }
 
 impl PlanReport {
@@ -512,6 +524,7 @@ impl PlanReport {
                 .iter()
                 .filter(|r| r.is_eligible())
                 .count(),
+            bound: upper_bound(&Problem::new(&run.instance)).bound,
         }
     }
 }
@@ -523,7 +536,14 @@ fn MetricsTable(report: PlanReport) -> impl IntoView {
         caption,
         evaluation,
         restorable_regions,
+        bound,
     } = report;
+    // As `sward bench` reports it: the share of the bound the plan falls short of.
+    let gap = if bound > 0.0 {
+        (bound - evaluation.metrics.objective) / bound
+    } else {
+        0.0
+    };
     let metrics = evaluation.metrics;
     let share = |part: f64, whole: f64| {
         if whole > 0.0 {
@@ -621,6 +641,18 @@ fn MetricsTable(report: PlanReport) -> impl IntoView {
                         data-value=metrics.objective.to_string()
                     >
                         {format!("{:.2}", metrics.objective)}
+                    </td>
+                </tr>
+                <tr>
+                    <th scope="row" colspan="3">"Upper bound"</th>
+                    <td colspan="5" id="metric-bound" data-value=bound.to_string()>
+                        {format!("{bound:.2}")}
+                    </td>
+                </tr>
+                <tr>
+                    <th scope="row" colspan="3">"Gap to bound"</th>
+                    <td colspan="5" id="metric-gap-bound" data-value=gap.to_string()>
+                        {percent(gap)}
                     </td>
                 </tr>
                 {totals

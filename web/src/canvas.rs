@@ -12,6 +12,7 @@ use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 use crate::format::text_colour_on;
+use crate::mission::{battery_colour, Marker};
 use crate::tools::{edge_midpoints, ToolPreview};
 use crate::view::{
     content_bounds, grid_lines, region_disc_radius_m, route_polylines, scale_bar_metres,
@@ -72,6 +73,9 @@ pub struct MapOverlay<'a> {
     pub split_outlines: &'a [&'a [[f64; 2]]],
     pub selection: Option<MapSelection<'a>>,
     pub preview: Option<&'a ToolPreview>,
+    /// The UAVs at the mission animation's time, drawn over everything but the legend
+    /// (empty without a plan).
+    pub markers: &'a [Marker],
 }
 
 /// The selected region as the map highlights it. The workbench selects a region of the
@@ -161,6 +165,9 @@ pub fn draw_map_with(
     if let Some(preview) = overlay.preview {
         painter.preview(preview)?;
     }
+    for marker in overlay.markers {
+        painter.uav_marker(marker)?;
+    }
     painter.north_arrow()?;
     painter.legend()?;
     Ok(polylines.len())
@@ -189,6 +196,52 @@ struct Painter<'a> {
 }
 
 impl Painter<'_> {
+    /// A UAV at the animation's time: a disc in its colour, a red ring when its plan has
+    /// overdrawn the battery, and two gauges beside it (battery coloured by charge, then
+    /// the hopper).
+    fn uav_marker(&self, marker: &Marker) -> Result<(), String> {
+        const RADIUS: f64 = 7.0;
+        const GAUGE_W: f64 = 18.0;
+        const GAUGE_H: f64 = 4.0;
+        let c = self.context;
+        let (left, top) = self.view.to_screen(marker.position);
+        c.begin_path();
+        c.arc(left, top, RADIUS, 0.0, std::f64::consts::TAU)
+            .map_err(js_error("cannot draw a UAV marker"))?;
+        c.set_fill_style_str(marker.colour);
+        c.fill();
+        c.set_stroke_style_str("#ffffff");
+        c.set_line_width(1.5);
+        c.stroke();
+        if marker.overdrawn {
+            c.begin_path();
+            c.arc(left, top, RADIUS + 3.0, 0.0, std::f64::consts::TAU)
+                .map_err(js_error("cannot draw a UAV marker"))?;
+            c.set_stroke_style_str("#d50000");
+            c.set_line_width(2.0);
+            c.stroke();
+        }
+        let gauge_left = left + RADIUS + 3.0;
+        let gauges = [
+            (
+                top - GAUGE_H - 0.5,
+                marker.battery,
+                battery_colour(marker.battery),
+            ),
+            (top + 0.5, marker.payload, "#6d4c41"),
+        ];
+        for (gauge_top, fill, colour) in gauges {
+            c.set_fill_style_str("rgba(255, 255, 255, 0.85)");
+            c.fill_rect(gauge_left, gauge_top, GAUGE_W, GAUGE_H);
+            c.set_fill_style_str(colour);
+            c.fill_rect(gauge_left, gauge_top, GAUGE_W * fill, GAUGE_H);
+            c.set_stroke_style_str(INK);
+            c.set_line_width(0.5);
+            c.stroke_rect(gauge_left, gauge_top, GAUGE_W, GAUGE_H);
+        }
+        Ok(())
+    }
+
     fn background(&self) {
         let c = self.context;
         c.set_fill_style_str(BACKGROUND);

@@ -15,6 +15,7 @@ use sward_core::shape;
 use sward_core::{Instance, Point};
 
 use crate::document::{Document, Outline};
+use crate::format::file_name_safe;
 
 /// The media type of an instance file.
 pub const INSTANCE_MEDIA_TYPE: &str = "application/json";
@@ -218,25 +219,6 @@ pub fn export_instance(document: &Document) -> ExportedFile {
         file_name: format!("{}.sward.json", file_name_safe(&document.name)),
         text: document.to_instance().to_json(),
         media_type: INSTANCE_MEDIA_TYPE,
-    }
-}
-
-/// Replaces every character that is awkward in a file name by `_`.
-fn file_name_safe(text: &str) -> String {
-    let safe: String = text
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.' | '+') {
-                c
-            } else {
-                '_'
-            }
-        })
-        .collect();
-    if safe.is_empty() {
-        "sward".to_string()
-    } else {
-        safe
     }
 }
 

@@ -66,6 +66,25 @@ pub fn text_colour_on(colour: &str) -> &'static str {
     }
 }
 
+/// Replaces every character that is awkward in a file name by `_`.
+pub fn file_name_safe(text: &str) -> String {
+    let safe: String = text
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.' | '+') {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if safe.is_empty() {
+        "sward".to_string()
+    } else {
+        safe
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -11,14 +11,12 @@ mod files;
 mod format;
 mod history;
 mod map;
-// The mission animation and its plots; the page wires them in next (issue 5, Results).
-#[allow(dead_code)]
 mod mission;
 mod panels;
 mod planning;
-#[allow(dead_code)]
 mod plots;
 mod policy;
+mod results;
 mod tools;
 mod view;
 mod workbench;

@@ -18,6 +18,7 @@ use web_sys::{KeyboardEvent, MouseEvent, PointerEvent, WheelEvent};
 use crate::canvas::{draw_map_with, MapOverlay, MapScene, MapSelection, MAP_AREA, MAP_SIZE_CSS_PX};
 use crate::document::Outline;
 use crate::history::Edit;
+use crate::mission::markers_at;
 use crate::tools::{Key, MapShapes, PickScale, Tool, ToolEvent, ToolOutcome, PICK_TOLERANCE_PX};
 use crate::view::{wheel_zoom_factor, ZOOM_STEP};
 use crate::workbench::{StatusLine, Workbench};
@@ -281,6 +282,14 @@ pub fn MapPanel(wb: Workbench, children: Children) -> impl IntoView {
                             Some(run) => (&run.instance, Some(&run.solution)),
                             None => (&built.instance, None),
                         };
+                        // The markers, and so the playback time, only while a plan exists.
+                        let markers = match run {
+                            Some(_) => {
+                                let t_s = wb.playback.with(|playback| playback.t_s);
+                                wb.timelines.with(|timelines| markers_at(timelines, t_s))
+                            }
+                            None => Vec::new(),
+                        };
                         let mut cells_of = vec![0usize; doc.regions.len()];
                         for &region in &built.source {
                             if let Some(count) = cells_of.get_mut(region) {
@@ -324,6 +333,7 @@ pub fn MapPanel(wb: Workbench, children: Children) -> impl IntoView {
                                 split_outlines: &split_outlines,
                                 selection: selected,
                                 preview: preview.as_ref(),
+                                markers: &markers,
                             },
                             ratio,
                         )
@@ -622,6 +632,7 @@ pub fn MapPanel(wb: Workbench, children: Children) -> impl IntoView {
             style=css_width
             tabindex="0"
             data-routes-drawn="0"
+            data-mission-time=move || format!("{:.1}", wb.playback.with(|playback| playback.t_s))
             data-regions=move || wb.doc.with(|doc| doc.regions.len()).to_string()
             data-selected=move || {
                 wb.selection.get().map(|selection| selection.region.to_string()).unwrap_or_default()

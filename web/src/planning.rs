@@ -9,7 +9,7 @@ use sward_core::{Instance, Plan, Problem};
 use sward_policy::decode::{is_learned, solve_any, LEARNED_PLANNERS};
 use sward_policy::Policy;
 
-use crate::format::grouped;
+use crate::format::{file_name_safe, grouped};
 
 /// The smallest fleet the page plans for.
 pub const MIN_FLEET_SIZE: usize = 1;
@@ -169,25 +169,6 @@ pub fn plan_fleet(
         plan,
         planning_ms,
     })
-}
-
-/// Replaces every character that is awkward in a file name by `_`.
-fn file_name_safe(text: &str) -> String {
-    let safe: String = text
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.' | '+') {
-                c
-            } else {
-                '_'
-            }
-        })
-        .collect();
-    if safe.is_empty() {
-        "sward".to_string()
-    } else {
-        safe
-    }
 }
 
 #[cfg(test)]

@@ -11,13 +11,15 @@
 //! [`Workbench::shapes`]).
 
 use leptos::prelude::*;
-use sward_core::{Instance, Point};
+use sward_core::timeline::{timeline, UavTimeline};
+use sward_core::{Instance, Point, Problem};
 
 use crate::autosave::{save_string, store, SaveGate, AUTOSAVE_KEY};
 use crate::canvas::fitted_view;
 use crate::document::{BuiltInstance, Document, Outline, RegionInfo};
 use crate::fields::capitalized;
 use crate::history::{Edit, History};
+use crate::mission::Playback;
 use crate::planning::PlannedRun;
 use crate::tools::{Selection, Tool, ToolPreview, ToolState};
 use crate::view::View;
@@ -115,6 +117,11 @@ pub struct Workbench {
     pub planner: RwSignal<String>,
     pub last_run: RwSignal<Option<PlannedRun>>,
     pub exported_bytes: RwSignal<Option<usize>>,
+    /// The mission animation's clock over the last plan (written by the results bar's
+    /// handlers and its animation frames).
+    pub playback: RwSignal<Playback>,
+    /// The last plan's per-UAV mission timelines (empty without a plan).
+    pub timelines: Memo<Vec<UavTimeline>>,
     /// The instance the planners see (big regions as cells), from the document.
     pub built: Memo<BuiltInstance>,
     /// What the region panel shows about each document region.
@@ -137,6 +144,7 @@ impl Workbench {
         let doc = RwSignal::new(document);
         let built = Memo::new(move |_| doc.with(Document::build));
         let view = RwSignal::new(built.with_untracked(|b| fitted_view(&b.instance)));
+        let last_run = RwSignal::new(None);
         Workbench {
             doc,
             history: RwSignal::new(History::default()),
@@ -144,8 +152,16 @@ impl Workbench {
             unsaved: StoredValue::new(false),
             status: RwSignal::new(status),
             planner: RwSignal::new(planner),
-            last_run: RwSignal::new(None),
+            last_run,
             exported_bytes: RwSignal::new(None),
+            playback: RwSignal::new(Playback::default()),
+            timelines: Memo::new(move |_| {
+                last_run.with(|run: &Option<PlannedRun>| {
+                    run.as_ref().map_or_else(Vec::new, |run| {
+                        timeline(&Problem::new(&run.instance), &run.solution)
+                    })
+                })
+            }),
             built,
             info: Memo::new(move |_| doc.with(Document::region_info)),
             shapes: Memo::new(move |_| doc.with(tool_rings)),

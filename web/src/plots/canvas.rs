@@ -64,7 +64,7 @@ pub fn draw_chart(canvas: &HtmlCanvasElement, chart: &Chart) -> Result<(), Strin
             colour.stroke_width(2),
         ))
         .map_err(|e| failed(&e))?
-        .label(format!("UAV {}", line.uav + 1))
+        .label(format!("UAV {}", line.uav))
         .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], colour.stroke_width(2)));
     }
     // The playback time, across the whole value axis.
