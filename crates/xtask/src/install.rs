@@ -134,7 +134,15 @@ fn python_onnx() -> Result<()> {
         .status()
         .is_ok_and(|s| s.success());
     if !has_onnx {
-        run(Command::new(python).args(["-m", "pip", "install", "--quiet", "onnx"]))?;
+        let pip = |extra: &[&str]| {
+            run(Command::new(python)
+                .args(["-m", "pip", "install", "--quiet"])
+                .args(extra)
+                .arg("onnx"))
+        };
+        // A distribution's own Python refuses plain installs (PEP 668): then into the
+        // user's site-packages, which the checker test's `python3` also reads.
+        pip(&[]).or_else(|_| pip(&["--user", "--break-system-packages"]))?;
     }
     Ok(())
 }
