@@ -14,8 +14,8 @@
 //! Edits go through [`crate::history`], which validates them and makes them undoable; the
 //! fields are public so that the page can read them.
 //!
-//! Some items are used only once the page is wired to the document (issue 5); until then
-//! they are exercised by the tests alone, hence the module-level `dead_code` allowance.
+//! A few items serve the tests alone (the page does not need them yet), hence the
+//! module-level `dead_code` allowance.
 #![allow(dead_code)]
 
 use std::collections::BTreeSet;
@@ -560,31 +560,10 @@ impl Document {
     }
 }
 
-/// A rectangle with opposite corners `a` and `b`, counter-clockwise (the rectangle tool).
-pub fn rectangle_outline(a: [f64; 2], b: [f64; 2]) -> Vec<[f64; 2]> {
-    let (x0, x1) = (a[0].min(b[0]), a[0].max(b[0]));
-    let (y0, y1) = (a[1].min(b[1]), a[1].max(b[1]));
-    vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1]]
-}
-
-/// The vertices drawn for a circle of `radius` around `centre` (the circle tool):
-/// `segments` of them (at least 8), counter-clockwise from east.
-pub fn circle_outline(centre: [f64; 2], radius: f64, segments: usize) -> Vec<[f64; 2]> {
-    let n = segments.max(8);
-    (0..n)
-        .map(|k| {
-            let angle = std::f64::consts::TAU * k as f64 / n as f64;
-            [
-                centre[0] + radius * angle.cos(),
-                centre[1] + radius * angle.sin(),
-            ]
-        })
-        .collect()
-}
-
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
+    use crate::tools::{circle_ring, rectangle_ring};
 
     pub(crate) const DEMO: &str = include_str!("../assets/demo.sward.json");
 
@@ -597,9 +576,9 @@ pub(crate) mod tests {
             }),
             ..Document::default()
         };
-        let region = document.new_region(Outline::Polygon(rectangle_outline(
-            [100.0, 100.0],
-            [120.0, 120.0],
+        let region = document.new_region(Outline::Polygon(rectangle_ring(
+            Point::new(100.0, 100.0),
+            Point::new(120.0, 120.0),
         )));
         document.regions.push(region);
         document
@@ -610,8 +589,10 @@ pub(crate) mod tests {
     #[test]
     fn a_big_polygon_becomes_cells_whose_circles_sum_to_the_regions() {
         let mut document = small_document();
-        document.regions[0].outline =
-            Outline::Polygon(rectangle_outline([0.0, 0.0], [200.0, 200.0]));
+        document.regions[0].outline = Outline::Polygon(rectangle_ring(
+            Point::new(0.0, 0.0),
+            Point::new(200.0, 200.0),
+        ));
         let info = &document.region_info()[0];
         assert_eq!(info.circles, 509);
         assert_eq!(info.cells, 15);
@@ -641,7 +622,7 @@ pub(crate) mod tests {
     /// rule when the count is the area's.
     #[test]
     fn splitting_agrees_with_the_cores_rule() {
-        let polygon = rectangle_outline([0.0, 0.0], [300.0, 120.0]);
+        let polygon = rectangle_ring(Point::new(0.0, 0.0), Point::new(300.0, 120.0));
         let rule = CellRule::default();
         let cells = rule.cells_for_area(shape::area_m2(&polygon), 5.0);
         assert_eq!(split_equal_area(&polygon, cells), rule.split(&polygon, 5.0));
@@ -771,10 +752,10 @@ pub(crate) mod tests {
         let mut document = small_document();
         document.regions[0].id = "r7".to_string();
         assert_eq!(document.fresh_region_id(), "r8");
-        assert!(shape::validate(&circle_outline([0.0, 0.0], 30.0, 32), 5.0).is_ok());
-        assert!(shape::is_counter_clockwise(&rectangle_outline(
-            [5.0, 5.0],
-            [0.0, 0.0]
+        assert!(shape::validate(&circle_ring(Point::new(0.0, 0.0), 30.0), 5.0).is_ok());
+        assert!(shape::is_counter_clockwise(&rectangle_ring(
+            Point::new(5.0, 5.0),
+            Point::new(0.0, 0.0)
         )));
     }
 

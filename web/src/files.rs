@@ -227,6 +227,8 @@ mod tests {
     use super::*;
     use crate::document::tests::{small_document, DEMO};
     use crate::history::{Edit, History};
+    use crate::tools::rectangle_ring;
+    use sward_core::Point;
 
     /// Three regions around a depot point, one of them refused, and a landing point.
     const SMALL_GEOJSON: &str = r#"{ "type": "FeatureCollection", "features": [
@@ -386,9 +388,9 @@ mod tests {
     #[test]
     fn imported_big_regions_are_split_and_reported() {
         let mut document = small_document();
-        document.regions[0].outline = Outline::Polygon(crate::document::rectangle_outline(
-            [0.0, 0.0],
-            [200.0, 200.0],
+        document.regions[0].outline = Outline::Polygon(rectangle_ring(
+            Point::new(0.0, 0.0),
+            Point::new(200.0, 200.0),
         ));
         let file = export_instance(&Document {
             cell_rule: sward_core::shape::CellRule {

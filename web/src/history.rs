@@ -592,7 +592,7 @@ impl History {
 mod tests {
     use super::*;
     use crate::document::tests::small_document;
-    use crate::document::{circle_outline, rectangle_outline};
+    use crate::tools::{circle_ring, rectangle_ring};
 
     fn id() -> String {
         "r1".to_string()
@@ -600,7 +600,8 @@ mod tests {
 
     /// Every kind of edit, each valid on [`small_document`] when applied in order.
     fn every_edit(document: &Document) -> Vec<Edit> {
-        let added = document.new_region(Outline::Polygon(circle_outline([300.0, 0.0], 30.0, 16)));
+        let added =
+            document.new_region(Outline::Polygon(circle_ring(Point::new(300.0, 0.0), 30.0)));
         let physics = Physics {
             gamma: 2.0,
             ..Physics::default()
@@ -631,7 +632,7 @@ mod tests {
             },
             Edit::SetPolygon {
                 id: id(),
-                polygon: rectangle_outline([0.0, 0.0], [30.0, 30.0]),
+                polygon: rectangle_ring(Point::new(0.0, 0.0), Point::new(30.0, 30.0)),
             },
             Edit::SetDegradation {
                 id: id(),
@@ -800,7 +801,7 @@ mod tests {
             },
             Edit::SetPolygon {
                 id: id(),
-                polygon: rectangle_outline([0.0, 0.0], [2.0, 2.0]),
+                polygon: rectangle_ring(Point::new(0.0, 0.0), Point::new(2.0, 2.0)),
             },
             Edit::RemoveRegion {
                 id: "nonesuch".to_string(),
