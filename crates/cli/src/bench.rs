@@ -204,7 +204,16 @@ struct Setup {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let policy = crate::policy::load(args.policy.as_deref());
+    // The policy takes a while to optimize: only when a learned planner may run.
+    let wants_policy = args
+        .planners
+        .as_deref()
+        .is_none_or(|list| list.split(',').any(|name| is_learned(name.trim())));
+    let policy = if wants_policy {
+        crate::policy::load(args.policy.as_deref())
+    } else {
+        Err(anyhow!("no learned planner was asked for"))
+    };
     let (planners, skipped) = choose_planners(args.planners.as_deref(), policy.as_ref().ok())?;
     if let Err(e) = &policy {
         if planners.iter().any(|p| is_learned(p)) {
