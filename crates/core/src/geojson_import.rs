@@ -233,6 +233,15 @@ struct Entry {
     role: Role,
 }
 
+impl Entry {
+    /// The region id the file asks for, or `r<feature number>`.
+    fn wanted_id(&self) -> String {
+        self.id
+            .clone()
+            .unwrap_or_else(|| format!("r{}", self.index + 1))
+    }
+}
+
 /// A property as text: strings as they are, numbers written out.
 fn text_of(value: Option<&JsonValue>) -> Option<String> {
     match value? {
@@ -679,10 +688,7 @@ pub fn import(text: &str, base: &Instance) -> Result<Imported, ImportError> {
                         continue;
                     }
                 };
-                let wanted = entry
-                    .id
-                    .clone()
-                    .unwrap_or_else(|| format!("r{}", entry.index + 1));
+                let wanted = entry.wanted_id();
                 let (id, renamed) = ids.claim(wanted.clone());
                 if renamed {
                     adjustments.push(format!("id {wanted} is used twice; renamed {id}"));
@@ -707,10 +713,7 @@ pub fn import(text: &str, base: &Instance) -> Result<Imported, ImportError> {
                         continue;
                     }
                 };
-                let base_id = entry
-                    .id
-                    .clone()
-                    .unwrap_or_else(|| format!("r{}", entry.index + 1));
+                let base_id = entry.wanted_id();
                 let suffixed = *multi && parts.len() > 1;
                 if parts.is_empty() {
                     report.skip(entry, None, "a MultiPolygon without polygons".to_string());
