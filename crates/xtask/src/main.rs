@@ -128,7 +128,8 @@ fn test() -> Result<()> {
         wasm_test("sward-core", &["--test", "wasm"], false, "120")
     })?;
     // Release: tract's debug build runs the policy far too slowly in the browser, and the
-    // steps below reuse these release wasm32 artifacts.
+    // web crate's wasm tests below reuse its release wasm32 artifacts (the site build
+    // uses the size-optimized wasm-release profile and compiles its own).
     step("sward-policy on wasm32 in headless Chromium", &mut || {
         wasm_test("sward-policy", &["--test", "wasm"], true, "600")
     })?;
