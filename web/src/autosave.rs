@@ -26,8 +26,8 @@
 //! not autosave until the user's first edit: opening the page must never destroy work that
 //! a newer version, or a fix, could still read. [`SaveGate`] holds that rule.
 //!
-//! Some items are used only once the page is wired to autosave (issue 5); until then they
-//! are exercised by the tests alone, hence the module-level `dead_code` allowance.
+//! [`remove`] serves the browser tests alone (the page never deletes a saved copy), hence
+//! the module-level `dead_code` allowance.
 #![allow(dead_code)]
 
 use serde_json::{json, Map, Value};

@@ -3,10 +3,6 @@
 //! that tells the two apart. Every import builds a new document and leaves the current one
 //! alone: a bad file is `Err(one line)` and the page keeps its work; a good one is applied
 //! as one `ReplaceAll` edit, so undo brings the old work back.
-//!
-//! Some items are used only once the page is wired to these files (issue 5); until then
-//! they are exercised by the tests alone, hence the module-level `dead_code` allowance.
-#![allow(dead_code)]
 
 use serde_json::Value;
 use sward_core::geo::LocalFrame;

@@ -7,8 +7,8 @@
 //! depot re-origins through the tangent plane, which does not invert bit for bit, and an
 //! import or a physics reset replaces what no small inverse could restore.
 //!
-//! Some items are used only once the page is wired to the history (issue 5); until then
-//! they are exercised by the tests alone, hence the module-level `dead_code` allowance.
+//! `Edit::SetPolygon`, `History::undo_depth` and `History::clear` serve the tests alone
+//! (the page's tools edit vertex by vertex), hence the module-level `dead_code` allowance.
 #![allow(dead_code)]
 
 use std::collections::VecDeque;

@@ -20,7 +20,7 @@
 //! - Rectangle and Circle: a drag from one corner to the other, or from the centre out.
 //! - In every tool a drag with Shift held pans, whatever lies under the pointer.
 
-// The page wires the tools next; until then only the tests and the canvas use them.
+// `ToolState::is_busy` serves the tests alone.
 #![allow(dead_code)]
 
 use sward_core::shape::counter_clockwise;

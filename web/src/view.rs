@@ -186,14 +186,12 @@ pub const MIN_PIXELS_PER_METRE: f64 = 1e-3;
 pub const MAX_PIXELS_PER_METRE: f64 = 100.0;
 
 /// The magnification of one zoom button press (two presses double the scale).
-#[allow(dead_code)] // the page's zoom buttons use it once wired
 pub const ZOOM_STEP: f64 = std::f64::consts::SQRT_2;
 
 /// The magnification for a wheel event that scrolled `delta_pixels` (the DOM's `deltaY`
 /// in pixel mode, positive away from the user): scrolling away zooms out, and 300 pixels
 /// of scrolling halve or double the scale, so a notched wheel (about 100 a notch) and a
 /// touchpad (many small deltas) zoom at the same rate per distance scrolled.
-#[allow(dead_code)] // the page's wheel listener uses it once wired
 pub fn wheel_zoom_factor(delta_pixels: f64) -> f64 {
     if !delta_pixels.is_finite() {
         return 1.0;
