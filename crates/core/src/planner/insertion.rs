@@ -198,3 +198,45 @@ fn insert_by_ratio(
         table[u] = scan(u, &routes[u], energy[u], open);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::Scenario;
+
+    /// At every stop of real routes, the bisection finds the most circles that the
+    /// evaluator accepts there, and leaves the route at them with their energy.
+    #[test]
+    fn the_most_circles_at_a_stop_are_those_the_evaluator_accepts() {
+        for (workload, seed) in [(10, 1), (35, 2)] {
+            let instance = Scenario {
+                uavs: 2,
+                regions: 60,
+            }
+            .generate(Some(workload), seed);
+            let problem = Problem::new(&instance);
+            let mut routes = vec![Vec::new(), Vec::new()];
+            let mut open: Vec<usize> = (0..problem.sites.len()).collect();
+            insert_greedily(&problem, &mut routes, &mut open, &|_, _| true);
+            for route in &routes {
+                assert!(route.len() >= 5, "a route has {} stops", route.len());
+                for pos in 0..route.len() {
+                    let max = problem.sites[route[pos].0].circles;
+                    let fits = |sigma: u32| {
+                        let mut r = route.clone();
+                        r[pos].1 = sigma;
+                        problem.route_feasible(&r)
+                    };
+                    let want = (1..=max).rev().find(|&s| fits(s));
+                    let mut r = route.clone();
+                    let got = most_circles_at(&problem, &mut r, pos, max);
+                    assert_eq!(got.map(|g| g.0), want, "stop {pos} of {route:?}");
+                    if let Some((sigma, energy)) = got {
+                        assert_eq!(r[pos].1, sigma);
+                        assert_eq!(energy, problem.route_cost(&r).energy_j);
+                    }
+                }
+            }
+        }
+    }
+}

@@ -152,29 +152,32 @@ fn moved_into(route: &[IndexedStop], i: usize, len: usize, pos: usize, out: &mut
 }
 
 /// Or-opt: moves a segment of 1 to 3 stops elsewhere in the route when that lowers energy.
+/// A move changes only the legs between the segment's old and new places (the loads on
+/// the legs before both and after both stay), so each candidate is costed over those legs
+/// alone, between the route's prefix and suffix of leg energies ([`LegEnergies`]).
 fn or_opt(problem: &Problem, route: &mut Vec<IndexedStop>) -> bool {
     let mut improved = false;
-    let mut current = energy(problem, route);
+    let mut legs = LegEnergies::of(problem, route);
     let mut buffer = Vec::with_capacity(route.len());
     for len in 1..=3usize {
         let mut i = 0;
         while i + len <= route.len() {
             let rest = route.len() - len;
+            let current = legs.total();
             let mut best: Option<(f64, usize)> = None;
             for pos in 0..=rest {
                 if pos == i {
                     continue;
                 }
-                moved_into(route, i, len, pos, &mut buffer);
-                let e = energy(problem, &buffer);
+                let e = legs.moved(problem, route, i, len, pos);
                 if e < current * (1.0 - EPS) && best.is_none_or(|b| e < b.0) {
                     best = Some((e, pos));
                 }
             }
-            if let Some((e, pos)) = best {
+            if let Some((_, pos)) = best {
                 moved_into(route, i, len, pos, &mut buffer);
                 std::mem::swap(route, &mut buffer);
-                current = e;
+                legs = LegEnergies::of(problem, route);
                 improved = true;
             } else {
                 i += 1;
@@ -182,6 +185,119 @@ fn or_opt(problem: &Problem, route: &mut Vec<IndexedStop>) -> bool {
         }
     }
     improved
+}
+
+/// A route's flight energy leg by leg, summed from either end, to cost a rearranged
+/// route by its changed legs alone. Leg `k` flies into stop `k`; leg `n` flies home.
+struct LegEnergies {
+    /// `prefix[k]`: flight energy of the legs before leg `k`.
+    prefix: Vec<f64>,
+    /// `suffix[k]`: flight energy of leg `k` and those after it (`suffix[n + 1]` is 0).
+    suffix: Vec<f64>,
+    /// Seed on board on leg `k` (0 on leg `n`).
+    load: Vec<f64>,
+    /// Task energy of the stops, which no reordering changes.
+    task: f64,
+}
+
+impl LegEnergies {
+    fn of(problem: &Problem, route: &[IndexedStop]) -> Self {
+        let n = route.len();
+        let mut load = vec![0.0; n + 1];
+        for k in (0..n).rev() {
+            let (s, c) = route[k];
+            load[k] = load[k + 1] + problem.sites[s].seed_kg * c as f64;
+        }
+        let at = |k: usize| {
+            if k == 0 {
+                problem.depot
+            } else {
+                problem.pos(route[k - 1].0)
+            }
+        };
+        let to = |k: usize| {
+            if k == n {
+                problem.landing
+            } else {
+                problem.pos(route[k].0)
+            }
+        };
+        let leg: Vec<f64> = (0..=n)
+            .map(|k| at(k).distance(to(k)) * problem.flight_j_per_m(load[k]))
+            .collect();
+        let mut prefix = vec![0.0; n + 2];
+        for k in 0..=n {
+            prefix[k + 1] = prefix[k] + leg[k];
+        }
+        let mut suffix = vec![0.0; n + 2];
+        for k in (0..=n).rev() {
+            suffix[k] = suffix[k + 1] + leg[k];
+        }
+        let task = route
+            .iter()
+            .map(|&(s, c)| problem.sites[s].task_j * c as f64)
+            .sum();
+        LegEnergies {
+            prefix,
+            suffix,
+            load,
+            task,
+        }
+    }
+
+    /// The route's energy.
+    fn total(&self) -> f64 {
+        self.suffix[0] + self.task
+    }
+
+    /// The energy of `route` (the one these were taken of) with its segment `[i, i + len)`
+    /// moved to position `pos` of the rest, as [`moved_into`] builds it.
+    fn moved(
+        &self,
+        problem: &Problem,
+        route: &[IndexedStop],
+        i: usize,
+        len: usize,
+        pos: usize,
+    ) -> f64 {
+        let n = route.len();
+        // Stops before `a` and from `b` on keep their places.
+        let (a, b) = (i.min(pos), i.max(pos) + len);
+        let stop = |t: usize| -> IndexedStop {
+            if pos < i {
+                if t < pos + len {
+                    route[i + t - pos]
+                } else {
+                    route[t - len]
+                }
+            } else if t < pos {
+                route[t + len]
+            } else {
+                route[i + t - pos]
+            }
+        };
+        let mut carried = self.load[b];
+        let mut to = if b == n {
+            problem.landing
+        } else {
+            problem.pos(route[b].0)
+        };
+        let mut flight = 0.0;
+        for t in (a..b).rev() {
+            let (s, c) = stop(t);
+            let here = problem.pos(s);
+            flight += here.distance(to) * problem.flight_j_per_m(carried);
+            carried += problem.sites[s].seed_kg * c as f64;
+            to = here;
+        }
+        let from = if a == 0 {
+            problem.depot
+        } else {
+            problem.pos(route[a - 1].0)
+        };
+        flight += from.distance(to) * problem.flight_j_per_m(carried);
+        self.prefix[a] + flight + self.suffix[b + 1] + self.task
+    }
 }
 
 /// Raises the circles of stops below their region's circles while the route stays
@@ -542,4 +658,46 @@ pub fn improve_with_progress(
     progress.report(FINAL_DESCENT_SHARE);
     polish(problem, &mut best, progress.span(FINAL_DESCENT_SHARE, 1.0));
     best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::planner::insertion::insert_greedily;
+    use crate::scenario::Scenario;
+
+    /// Or-opt's costing of a moved segment by its changed legs agrees with the evaluator's
+    /// cost of the rebuilt route, for every segment, length and place of a real route.
+    #[test]
+    fn a_moved_segment_costs_what_the_rebuilt_route_costs() {
+        let instance = Scenario {
+            uavs: 1,
+            regions: 60,
+        }
+        .generate(Some(15), 5);
+        let problem = Problem::new(&instance);
+        // Built by insertion alone, so that the test does not run or-opt itself.
+        let mut open: Vec<usize> = (0..problem.sites.len()).collect();
+        let mut routes = vec![Vec::new()];
+        insert_greedily(&problem, &mut routes, &mut open, &|_, _| true);
+        let route = routes.pop().unwrap_or_default();
+        assert!(route.len() >= 8, "the route has {} stops", route.len());
+        let legs = LegEnergies::of(&problem, &route);
+        let exact = energy(&problem, &route);
+        assert!((legs.total() - exact).abs() <= 1e-12 * exact);
+        let mut rebuilt = Vec::new();
+        for len in 1..=3 {
+            for i in 0..=route.len() - len {
+                for pos in 0..=route.len() - len {
+                    moved_into(&route, i, len, pos, &mut rebuilt);
+                    let want = energy(&problem, &rebuilt);
+                    let got = legs.moved(&problem, &route, i, len, pos);
+                    assert!(
+                        (got - want).abs() <= 1e-12 * want,
+                        "segment {i}+{len} to {pos}: {got} against {want}"
+                    );
+                }
+            }
+        }
+    }
 }
