@@ -2,7 +2,7 @@
 """Regenerates docs/BENCHMARKS.md: runs every command named in it and writes its output.
 
 Usage, from the repository root: python3 docs/make_benchmarks.py
-It builds the release `sward`, runs the benches (about 10 minutes on 2 cores) and
+It builds the release `sward`, runs the benches (a few minutes on 2 cores) and
 rewrites the page; every figure on it comes from a command named next to it.
 """
 
@@ -91,6 +91,11 @@ def main():
              "--planners", "kc+ls,kc-bfprl", "--threads", "1"],
         )
     crit = criterion()
+    ceiling_cmd = "cargo run --release -p sward-core --example route_ceiling"
+    ceiling, _ = run(ceiling_cmd.replace("cargo run", "cargo run -q").split(), ROOT)
+    ceiling_table = "\n".join(l for l in ceiling.splitlines() if l.startswith("|"))
+    ceiling_all = next(l for l in ceiling.splitlines() if l.startswith("| all "))
+    ceiling_ratio = float(ceiling_all.strip("|").split("|")[-1])
 
     planners = [s["planner"] for s in full[1]["summary"]]
     means = {p: summary(full[1], p)["objective"] for p in planners}
@@ -151,11 +156,21 @@ are deterministic for their seeds, times are not.
 | `kc-bfprl` beats `chapbilm` on every configuration | {beats_chapbilm} of {len(learned_by)} configurations; grid mean {pct(means["kc-bfprl"], means["chapbilm"]):+.1f} % | same |
 | U8-R160 `kc-bfprl` within 300 ms natively | mean {statistics.mean(u8_learned):.0f} ms, worst {max(u8_learned):.0f} ms over {len(u8_learned)} instances on one core | `{u8[3]}` |
 
-The learned policy imitates the `kc+ls` teacher's single-UAV routes, and on single-UAV
-sub-instances that teacher is itself only about 1 % better than the greedy route planner
+**Why the 3 % target is out of reach: the route planner inside KC has almost no room.**
+A far stronger route planner than the policy gains KC {pct(ceiling_ratio, 1.0):+.2f} %:
+`{ceiling_cmd}` runs KC around the greedy route planner and around a local search that
+solves each UAV's regions as a one-UAV instance (`kc+ls`, 200 rounds, best of 2 starts,
+hundreds of times the greedy route planner's time), on 54 configurations (every fleet and
+scale, workloads 10, 20 and 35):
+
+{ceiling_table}
+
+With 1000 rounds and 4 starts (`… --example route_ceiling 1000 4`, 9 minutes) the gain
+was +0.27 %. On single-UAV sub-instances alone the story is the same
 (`cargo run --release -p sward-policy --example route_quality`, figures in
-`docs/TRAINING.md`): the route planner inside KC has little room left, which is why the
-3 % target is out of reach. `kc-bfprl`'s gain over `kc` comes from the local search it
+`docs/TRAINING.md`): the imitation teacher is 0.9 % better than the greedy route planner,
+a search of 1000 rounds and 8 starts 1.5 %. KC's reallocation and execution then absorb
+most of even that difference. `kc-bfprl`'s gain over `kc` comes from the local search it
 ends with, which `kc+ls` has too.
 
 Mean objective over the full grid ({ls["configurations"]} configurations x 3 instances):

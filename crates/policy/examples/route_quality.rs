@@ -1,13 +1,15 @@
 //! How good the learned route planner is on its own ground: single-UAV sub-instances of
 //! the training distribution (12 each of 10, 20, 30, 40 and 50 regions, seeds apart from
 //! training and validation), planned by the greedy route planner, the imitation teacher
-//! (`kc+ls` with its 40 rounds) and the shipped policy decoded best-of-K for several K.
-//! Prints each one's total objective over the greedy route planner's, and its time.
+//! (`kc+ls` with its 40 rounds, or a longer search when asked) and the shipped policy
+//! decoded best-of-K for several K. Prints each one's total objective over the greedy
+//! route planner's, and its time; and the proven upper bound's total over the same.
 //!
-//! `cargo run --release -p sward-policy --example route_quality [POLICY_DIR]`
+//! `cargo run --release -p sward-policy --example route_quality [POLICY_DIR [ROUNDS STARTS]]`
 
 use std::time::Instant;
 
+use sward_core::bound::upper_bound;
 use sward_core::env::generator::sub_instance_of_size;
 use sward_core::planner::local_search::Budget;
 use sward_core::planner::route::{GreedyRoute, RoutePlanner};
@@ -33,6 +35,14 @@ fn main() -> Result<(), String> {
     let dir = std::env::args()
         .nth(1)
         .unwrap_or_else(|| "web/assets/policy".to_string());
+    let count = |k: usize, default: u32| -> Result<u32, String> {
+        std::env::args().nth(k).map_or(Ok(default), |v| {
+            v.parse()
+                .map_err(|_| format!("argument {k} must be a whole number, got {v:?}"))
+        })
+    };
+    // The imitation teacher's own budget unless asked for a longer search.
+    let teacher = (count(2, 40)?, count(3, 1)?);
     let read = |name: &str| {
         std::fs::read(format!("{dir}/{name}")).map_err(|e| format!("{dir}/{name}: {e}"))
     };
@@ -44,13 +54,16 @@ fn main() -> Result<(), String> {
             Box::new(|p: &Problem, sites: &[usize]| GreedyRoute.plan_route(p, sites, 0)),
         ),
         (
-            "teacher (kc+ls, 40 rounds)".into(),
+            format!(
+                "teacher (kc+ls, {} rounds, best of {})",
+                teacher.0, teacher.1
+            ),
             Box::new(|p: &Problem, _: &[usize]| {
                 let options = PlanOptions {
                     seed: 1,
                     budget: Budget {
-                        iterations: 40,
-                        restarts: 1,
+                        iterations: teacher.0,
+                        restarts: teacher.1,
                     },
                 };
                 planner::solve("kc+ls", p, options)
@@ -70,11 +83,13 @@ fn main() -> Result<(), String> {
         ));
     }
     let mut totals = vec![(0.0f64, 0.0f64); planners.len()];
+    let mut bound_total = 0.0;
     for (g, &regions) in SIZES.iter().enumerate() {
         for i in 0..PER_SIZE {
             let instance = sub_instance_of_size(SEEDS + (g * 1000 + i) as u64, regions);
             let problem = Problem::new(&instance);
             let sites: Vec<usize> = (0..problem.sites.len()).collect();
+            bound_total += upper_bound(&problem).bound;
             for ((name, plan), total) in planners.iter().zip(totals.iter_mut()) {
                 let started = Instant::now();
                 let route = plan(&problem, &sites);
@@ -97,5 +112,9 @@ fn main() -> Result<(), String> {
             ms / routes
         );
     }
+    println!(
+        "| proven upper bound | {:.4} | |",
+        bound_total / totals[0].0
+    );
     Ok(())
 }
