@@ -154,7 +154,7 @@ fn moved_into(route: &[IndexedStop], i: usize, len: usize, pos: usize, out: &mut
 /// Or-opt: moves a segment of 1 to 3 stops elsewhere in the route when that lowers energy.
 /// A move changes only the legs between the segment's old and new places (the loads on
 /// the legs before both and after both stay), so each candidate is costed over those legs
-/// alone, between the route's prefix and suffix of leg energies ([`LegEnergies`]).
+/// alone, with the energy of the legs before and after them ([`LegEnergies`]).
 fn or_opt(problem: &Problem, route: &mut Vec<IndexedStop>) -> bool {
     let mut improved = false;
     let mut legs = LegEnergies::of(problem, route);
@@ -187,13 +187,11 @@ fn or_opt(problem: &Problem, route: &mut Vec<IndexedStop>) -> bool {
     improved
 }
 
-/// A route's flight energy leg by leg, summed from either end, to cost a rearranged
-/// route by its changed legs alone. Leg `k` flies into stop `k`; leg `n` flies home.
+/// A route's flight energy summed leg by leg, to cost a rearranged route by its changed
+/// legs alone. Leg `k` flies into stop `k`; leg `n` flies home.
 struct LegEnergies {
-    /// `prefix[k]`: flight energy of the legs before leg `k`.
+    /// `prefix[k]`: flight energy of the legs before leg `k` (`prefix[n + 1]`: all of it).
     prefix: Vec<f64>,
-    /// `suffix[k]`: flight energy of leg `k` and those after it (`suffix[n + 1]` is 0).
-    suffix: Vec<f64>,
     /// Seed on board on leg `k` (0 on leg `n`).
     load: Vec<f64>,
     /// Task energy of the stops, which no reordering changes.
@@ -208,46 +206,30 @@ impl LegEnergies {
             let (s, c) = route[k];
             load[k] = load[k + 1] + problem.sites[s].seed_kg * c as f64;
         }
-        let at = |k: usize| {
-            if k == 0 {
-                problem.depot
-            } else {
-                problem.pos(route[k - 1].0)
-            }
-        };
-        let to = |k: usize| {
-            if k == n {
-                problem.landing
-            } else {
-                problem.pos(route[k].0)
-            }
-        };
-        let leg: Vec<f64> = (0..=n)
-            .map(|k| at(k).distance(to(k)) * problem.flight_j_per_m(load[k]))
-            .collect();
         let mut prefix = vec![0.0; n + 2];
+        let mut at = problem.depot;
         for k in 0..=n {
-            prefix[k + 1] = prefix[k] + leg[k];
-        }
-        let mut suffix = vec![0.0; n + 2];
-        for k in (0..=n).rev() {
-            suffix[k] = suffix[k + 1] + leg[k];
+            let to = route
+                .get(k)
+                .map_or(problem.landing, |&(s, _)| problem.pos(s));
+            prefix[k + 1] = prefix[k] + at.distance(to) * problem.flight_j_per_m(load[k]);
+            at = to;
         }
         let task = route
             .iter()
             .map(|&(s, c)| problem.sites[s].task_j * c as f64)
             .sum();
-        LegEnergies {
-            prefix,
-            suffix,
-            load,
-            task,
-        }
+        LegEnergies { prefix, load, task }
+    }
+
+    /// Flight energy of legs `from` to `n`.
+    fn legs_from(&self, from: usize) -> f64 {
+        self.prefix[self.prefix.len() - 1] - self.prefix[from]
     }
 
     /// The route's energy.
     fn total(&self) -> f64 {
-        self.suffix[0] + self.task
+        self.legs_from(0) + self.task
     }
 
     /// The energy of `route` (the one these were taken of) with its segment `[i, i + len)`
@@ -296,7 +278,7 @@ impl LegEnergies {
             problem.pos(route[a - 1].0)
         };
         flight += from.distance(to) * problem.flight_j_per_m(carried);
-        self.prefix[a] + flight + self.suffix[b + 1] + self.task
+        self.prefix[a] + flight + self.legs_from(b + 1) + self.task
     }
 }
 
