@@ -94,8 +94,9 @@ def main():
     ceiling_cmd = "cargo run --release -p sward-core --example route_ceiling"
     ceiling, _ = run(ceiling_cmd.replace("cargo run", "cargo run -q").split(), ROOT)
     ceiling_table = "\n".join(l for l in ceiling.splitlines() if l.startswith("|"))
-    ceiling_all = next(l for l in ceiling.splitlines() if l.startswith("| all "))
-    ceiling_ratio = float(ceiling_all.strip("|").split("|")[-1])
+    ceiling_all = [c.strip() for c in next(l for l in ceiling.splitlines() if l.startswith("| all ")).strip("|").split("|")]
+    ceiling_configurations, ceiling_ratio = ceiling_all[1], float(ceiling_all[4])
+    ceiling_ms = (ceiling_all[5], ceiling_all[6])
 
     planners = [s["planner"] for s in full[1]["summary"]]
     means = {p: summary(full[1], p)["objective"] for p in planners}
@@ -159,9 +160,10 @@ are deterministic for their seeds, times are not.
 **Why the 3 % target is out of reach: the route planner inside KC has almost no room.**
 A far stronger route planner than the policy gains KC {pct(ceiling_ratio, 1.0):+.2f} %:
 `{ceiling_cmd}` runs KC around the greedy route planner and around a local search that
-solves each UAV's regions as a one-UAV instance (`kc+ls`, 200 rounds, best of 2 starts,
-hundreds of times the greedy route planner's time), on 54 configurations (every fleet and
-scale, workloads 10, 20 and 35):
+solves each UAV's regions as a one-UAV instance (`kc+ls`, 200 rounds, best of 2 starts),
+on {ceiling_configurations} configurations (every fleet and scale, workloads 10, 20 and 35). KC
+takes {ceiling_ms[1]} ms a plan around the search against {ceiling_ms[0]} ms around the greedy
+route planner:
 
 {ceiling_table}
 

@@ -1,10 +1,13 @@
 //! How much any single-UAV planner can give inside KC: the KC scheduler around the greedy
 //! route planner (`kc`) against KC around a long local search on each UAV's sub-problem
-//! (`kc+ls` on a one-UAV instance of the UAV's regions, `--iterations` rounds, best of
-//! `--restarts` starts), a route planner far slower than any the project ships. Prints the
-//! mean objective of both per fleet size and overall, and the ratio.
+//! (`kc+ls` on a one-UAV instance of the UAV's regions, `ITERATIONS` rounds, best of
+//! `RESTARTS` starts; 200 and 2 unless given), a route planner far slower than any the
+//! project ships. Prints the mean objective and planning time of both per fleet size and
+//! overall, and the ratio of the objectives.
 //!
 //! `cargo run --release -p sward-core --example route_ceiling [ITERATIONS RESTARTS]`
+
+use std::time::Instant;
 
 use sward_core::planner::kc::{self, KcParams};
 use sward_core::planner::local_search::Budget;
@@ -53,14 +56,9 @@ impl RoutePlanner for SearchRoute {
             .ok()
             .and_then(|s| s.into_iter().next())
             .unwrap_or_default();
-        let route: Vec<IndexedStop> = route.into_iter().map(|(k, n)| (sites[k], n)).collect();
         // The sub-problem is the fleet's own physics over fewer regions, so its route fits
-        // here too; the check keeps the measurement honest should that ever change.
-        if problem.route_feasible(&route) {
-            route
-        } else {
-            GreedyRoute.plan_route(problem, &sites, seed)
-        }
+        // here too (`main` checks every plan).
+        route.into_iter().map(|(k, n)| (sites[k], n)).collect()
     }
 }
 
@@ -81,43 +79,48 @@ fn main() -> Result<(), String> {
         "KC around the greedy route planner and around kc+ls per UAV ({} rounds, best of {}), workloads {WORKLOADS:?}, seed {SEED}",
         budget.iterations, budget.restarts
     );
-    println!("| fleet | configurations | kc | kc around the search | ratio |");
-    println!("|---|---:|---:|---:|---:|");
-    let (mut all_greedy, mut all_search, mut all_n) = (0.0, 0.0, 0usize);
+    println!("| fleet | configurations | kc | kc around the search | ratio | kc ms | search ms |");
+    println!("|---|---:|---:|---:|---:|---:|---:|");
+    // (objective, milliseconds) summed, for kc and for KC around the search.
+    type Totals = [(f64, f64); 2];
+    let row = |name: String, n: usize, [greedy, search]: Totals| {
+        let n = n as f64;
+        println!(
+            "| {name} | {n} | {:.2} | {:.2} | {:.4} | {:.1} | {:.1} |",
+            greedy.0 / n,
+            search.0 / n,
+            search.0 / greedy.0,
+            greedy.1 / n,
+            search.1 / n
+        );
+    };
+    let (mut all, mut all_n): (Totals, usize) = ([(0.0, 0.0); 2], 0);
     for uavs in PAPER_UAVS {
-        let (mut greedy_total, mut search_total, mut n) = (0.0, 0.0, 0usize);
+        let (mut fleet, mut n): (Totals, usize) = ([(0.0, 0.0); 2], 0);
         for regions in PAPER_REGIONS {
             for workload in WORKLOADS {
                 let instance = Scenario { uavs, regions }.generate(Some(workload), SEED);
                 let problem = Problem::new(&instance);
-                for (planner, total) in [
-                    (&GreedyRoute as &dyn RoutePlanner, &mut greedy_total),
-                    (&search, &mut search_total),
-                ] {
+                let planners: [&dyn RoutePlanner; 2] = [&GreedyRoute, &search];
+                for (planner, total) in planners.into_iter().zip(fleet.iter_mut()) {
+                    let started = Instant::now();
                     let plan = kc::plan(&problem, planner, &params, SEED);
+                    total.1 += started.elapsed().as_secs_f64() * 1e3;
                     if !plan.iter().all(|r| problem.route_feasible(r)) {
                         return Err(format!("{} planned an infeasible plan", planner.name()));
                     }
-                    *total += plan.iter().map(|r| problem.route_objective(r)).sum::<f64>();
+                    total.0 += plan.iter().map(|r| problem.route_objective(r)).sum::<f64>();
                 }
                 n += 1;
             }
         }
-        println!(
-            "| U{uavs} | {n} | {:.2} | {:.2} | {:.4} |",
-            greedy_total / n as f64,
-            search_total / n as f64,
-            search_total / greedy_total
-        );
-        all_greedy += greedy_total;
-        all_search += search_total;
+        row(format!("U{uavs}"), n, fleet);
+        for (a, f) in all.iter_mut().zip(fleet) {
+            a.0 += f.0;
+            a.1 += f.1;
+        }
         all_n += n;
     }
-    println!(
-        "| all | {all_n} | {:.2} | {:.2} | {:.4} |",
-        all_greedy / all_n as f64,
-        all_search / all_n as f64,
-        all_search / all_greedy
-    );
+    row("all".to_string(), all_n, all);
     Ok(())
 }
