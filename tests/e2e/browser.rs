@@ -549,7 +549,7 @@ fn plan_and_export_in_headless_chromium() -> Result<()> {
             .iter()
             .map(|(name, ..)| name.as_str())
             .collect::<Vec<_>>(),
-        LEARNED_PLANNERS
+        learned_planners()
     );
     let status = browser.find("#status")?;
     assert_eq!(
@@ -624,11 +624,7 @@ fn plan_and_export_in_headless_chromium() -> Result<()> {
         "return Array.from(document.querySelectorAll('#planner option')).map(o => o.value)",
     )?;
     let planners: Vec<String> = serde_json::from_value(planners)?;
-    for name in sward_core::planner::PLANNERS
-        .iter()
-        .map(|(name, _)| *name)
-        .chain(LEARNED_PLANNERS)
-    {
+    for name in sward_policy::planners::catalog().iter().map(|i| i.name) {
         assert!(
             planners.iter().any(|p| p == name),
             "{name} is not in the page's planner list {planners:?}"
@@ -659,8 +655,13 @@ fn plan_and_export_in_headless_chromium() -> Result<()> {
     Ok(())
 }
 
-/// The learned planners, as the page lists them.
-const LEARNED_PLANNERS: [&str; 3] = ["bfprl", "kc-bfprl", "kc-bfprl-raw"];
+/// The learned planners, as the page lists them: the registry's catalog.
+fn learned_planners() -> Vec<&'static str> {
+    sward_policy::planners::LEARNED
+        .iter()
+        .map(|i| i.name)
+        .collect()
+}
 
 /// Without usable policy files (missing, or not ONNX) the page says, in its status line,
 /// that the learned planners are unavailable, and a learned choice plans with `kc+ls`,

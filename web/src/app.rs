@@ -319,19 +319,19 @@ pub fn App() -> impl IntoView {
                                     let selected = wb.planner.with_untracked(|chosen| chosen == name);
                                     // A learned planner cannot be chosen until its policy is in.
                                     let waiting = move || {
-                                        entry.learned && policy_phase.get() == PolicyPhase::Loading
+                                        entry.needs_model && policy_phase.get() == PolicyPhase::Loading
                                     };
                                     let label = move || {
-                                        policy_phase.get().planner_label(name, entry.learned)
+                                        policy_phase.get().planner_label(name, entry.needs_model)
                                     };
                                     view! {
                                         <option
                                             id=format!("planner-{name}")
                                             value=name
-                                            title=entry.about
+                                            title=entry.description
                                             selected=selected
                                             disabled=waiting
-                                            data-learned=entry.learned.to_string()
+                                            data-learned=entry.needs_model.to_string()
                                         >
                                             {label}
                                         </option>
@@ -343,13 +343,13 @@ pub fn App() -> impl IntoView {
                     <p class="planner-about">
                         {move || wb.planner.with(|chosen| {
                             let entry = planner_entries().find(|entry| entry.name == chosen)?;
-                            let failure = policy_failure.get().filter(|_| entry.learned);
+                            let failure = policy_failure.get().filter(|_| entry.needs_model);
                             Some(match failure {
                                 Some(reason) => format!(
                                     "{} — unavailable here ({reason}): {FALLBACK_PLANNER} plans instead",
-                                    entry.about
+                                    entry.description
                                 ),
-                                None => entry.about.to_string(),
+                                None => entry.description.to_string(),
                             })
                         })}
                     </p>

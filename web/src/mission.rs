@@ -258,7 +258,7 @@ pub fn phase_label(phase: Phase, instance: &Instance) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use sward_core::planner::{self, PlanOptions};
+    use sward_core::planner::{self, PlanContext};
     use sward_core::timeline::timeline;
     use sward_core::{Problem, Scenario};
 
@@ -269,8 +269,9 @@ mod tests {
         }
         .generate(Some(20), 7);
         let problem = Problem::new(&instance);
-        let routes =
-            planner::solve("greedy", &problem, PlanOptions::default()).expect("known planner");
+        let routes = planner::Registry::core()
+            .solve("greedy", &problem, &PlanContext::default())
+            .expect("known planner");
         let timelines = timeline(&problem, &routes);
         (instance, timelines)
     }

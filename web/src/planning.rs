@@ -6,9 +6,9 @@
 //! the policy's state are passed in.
 
 use serde::{Deserialize, Serialize};
-use sward_core::planner::{self, PlanOptions, Solution};
+use sward_core::planner::{self, kc_ls, PlanContext, PlannerInfo, Registry, Solution};
 use sward_core::{Instance, Plan, Problem};
-use sward_policy::planners::{is_learned, LEARNED_PLANNERS};
+use sward_policy::planners::{catalog, is_learned, KC_BFPRL};
 
 use crate::format::{file_name_safe, grouped};
 use crate::policy::PolicyPhase;
@@ -20,34 +20,16 @@ pub const MAX_FLEET_SIZE: usize = 32;
 
 /// The planner a fresh page has chosen: the learned one inside the KC scheduler (a plan
 /// asked for before its policy has loaded waits for it).
-pub const DEFAULT_PLANNER: &str = "kc-bfprl";
+pub const DEFAULT_PLANNER: &str = KC_BFPRL.name;
 
 /// The planner that runs instead of a learned one when the policy could not be loaded:
 /// the strongest of the core's.
-pub const FALLBACK_PLANNER: &str = "kc+ls";
+pub const FALLBACK_PLANNER: &str = kc_ls::INFO.name;
 
-/// One planner the page offers.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct PlannerEntry {
-    pub name: &'static str,
-    pub about: &'static str,
-    /// Whether it needs the learned policy.
-    pub learned: bool,
-}
-
-/// Every planner the page offers: the core's first, then the learned ones.
-pub fn planner_entries() -> impl Iterator<Item = PlannerEntry> {
-    let entry = |learned: bool| {
-        move |&(name, about): &(&'static str, &'static str)| PlannerEntry {
-            name,
-            about,
-            learned,
-        }
-    };
-    planner::PLANNERS
-        .iter()
-        .map(entry(false))
-        .chain(LEARNED_PLANNERS.iter().map(entry(true)))
+/// Every planner the page offers, from the registry's catalog: the core's first, then the
+/// learned ones (which the worker runs).
+pub fn planner_entries() -> impl Iterator<Item = &'static PlannerInfo> {
+    catalog().into_iter()
 }
 
 /// The planner that runs when `requested` is chosen: itself, or [`FALLBACK_PLANNER`] for
@@ -164,7 +146,9 @@ pub fn parse_fleet_size(text: &str) -> Result<usize, String> {
 /// The planners of the core, as [`solve_instance`] takes them: what the page's thread
 /// can run without the planning worker.
 pub fn core_planners(name: &str, problem: &Problem) -> Result<Solution, String> {
-    planner::solve(name, problem, PlanOptions::default()).map_err(|error| error.to_string())
+    Registry::core()
+        .solve(name, problem, &PlanContext::default())
+        .map_err(|error| error.to_string())
 }
 
 /// `scenario` as it is planned: a copy with `fleet_size` UAVs, checked.
@@ -268,7 +252,7 @@ mod tests {
 
     #[test]
     fn the_page_offers_the_core_planners_then_the_learned_ones() {
-        let entries: Vec<PlannerEntry> = planner_entries().collect();
+        let entries: Vec<&PlannerInfo> = planner_entries().collect();
         let names: Vec<&str> = entries.iter().map(|e| e.name).collect();
         assert_eq!(
             names,
@@ -278,11 +262,11 @@ mod tests {
                 "kc",
                 "kc+ls",
                 "bfprl",
-                "kc-bfprl",
-                "kc-bfprl-raw"
+                "kc-bfprl-raw",
+                "kc-bfprl"
             ]
         );
-        assert!(entries.iter().all(|e| e.learned == is_learned(e.name)));
+        assert!(entries.iter().all(|e| e.needs_model == is_learned(e.name)));
         assert!(names.contains(&FALLBACK_PLANNER) && !is_learned(FALLBACK_PLANNER));
         assert!(names.contains(&DEFAULT_PLANNER) && is_learned(DEFAULT_PLANNER));
     }

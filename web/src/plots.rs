@@ -205,7 +205,7 @@ pub fn rgb(colour: &str) -> (u8, u8, u8) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use sward_core::planner::{self, PlanOptions};
+    use sward_core::planner::{self, PlanContext};
     use sward_core::timeline::timeline;
     use sward_core::{Instance, Problem, Scenario};
 
@@ -219,8 +219,9 @@ mod tests {
 
     fn timelines_of(instance: &Instance) -> Vec<UavTimeline> {
         let problem = Problem::new(instance);
-        let routes =
-            planner::solve("greedy", &problem, PlanOptions::default()).expect("known planner");
+        let routes = planner::Registry::core()
+            .solve("greedy", &problem, &PlanContext::default())
+            .expect("known planner");
         timeline(&problem, &routes)
     }
 

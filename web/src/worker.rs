@@ -11,10 +11,10 @@ use std::future::Future;
 use std::rc::Rc;
 
 use js_sys::{ArrayBuffer, Uint8Array};
-use sward_core::planner::progress::Progress;
-use sward_core::planner::PlanOptions;
+use sward_core::planner::{PlanContext, PlanError, Progress, Solution};
 use sward_core::{Instance, Problem};
-use sward_policy::decode::{is_learned, solve_any_with_progress};
+use sward_policy::decode::registry;
+use sward_policy::planners::is_learned;
 use sward_policy::Policy;
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::{JsCast, JsValue};
@@ -167,15 +167,24 @@ fn answer(request: &Request, policy: &WorkerPolicy) -> Result<Solved, String> {
         }
     };
     let solve = |name: &str, problem: &Problem| {
-        solve_any_with_progress(
-            name,
-            problem,
-            PlanOptions::default(),
-            policy.loaded(),
-            Progress::new(&report),
-        )
+        solve_with(name, problem, policy.loaded(), Progress::new(&report))
+            .map_err(|e| e.to_string())
     };
     solve_instance(&instance, &request.planner, policy.phase(), &solve, &now_ms)
+}
+
+/// Runs the planner `name` of the registry, with the policy where it has loaded.
+fn solve_with(
+    name: &str,
+    problem: &Problem,
+    policy: Option<&Policy>,
+    progress: Progress<'_>,
+) -> Result<Solution, PlanError> {
+    let mut ctx = PlanContext::default().with_progress(progress);
+    if let Some(policy) = policy {
+        ctx = ctx.with_models(policy);
+    }
+    registry().solve(name, problem, &ctx)
 }
 
 /// Posts a message to the page.
@@ -251,13 +260,8 @@ mod tests {
         let reports = RefCell::new(Vec::new());
         let report = |done: f64| reports.borrow_mut().push(done);
         let solve = |name: &str, problem: &Problem| {
-            solve_any_with_progress(
-                name,
-                problem,
-                PlanOptions::default(),
-                Some(&policy),
-                Progress::new(&report),
-            )
+            solve_with(name, problem, Some(&policy), Progress::new(&report))
+                .map_err(|e| e.to_string())
         };
         let solved = solve_instance(&instance, "bfprl", PolicyPhase::Loaded, &solve, &|| 0.0)
             .expect("plans");

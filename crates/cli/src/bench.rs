@@ -19,30 +19,19 @@ use std::time::Instant;
 use anyhow::{anyhow, bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::{json, Value};
-use sward_core::planner::{self, local_search::Budget, PlanOptions, PLANNERS};
+use sward_core::planner::{self, Budget, PlanContext};
 use sward_core::scenario::{check_workload, PAPER_REGIONS, PAPER_UAVS, WORKLOADS};
 use sward_core::{evaluate, Instance, Problem, Scenario};
-use sward_policy::decode::{all_planner_names, is_learned, solve_any};
+use sward_policy::decode::registry;
+use sward_policy::planners::is_learned;
 use sward_policy::Policy;
 
 use crate::io::{read_text, write_text};
 
-/// The planners compared when `--planners` is not given (those not registered are
-/// skipped, and the learned ones when no policy loads).
-pub const DEFAULT_PLANNERS: [&str; 7] = [
-    "greedy",
-    "chapbilm",
-    "kc",
-    "kc+ls",
-    "bfprl",
-    "kc-bfprl-raw",
-    "kc-bfprl",
-];
-
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// Planners to compare, comma-separated [default: greedy,chapbilm,kc,kc+ls,bfprl,
-    /// kc-bfprl-raw,kc-bfprl, skipping any that is not registered].
+    /// Planners to compare, comma-separated [default: every registered planner, as
+    /// `sward planners` lists them, skipping the learned ones when no policy loads].
     #[arg(long)]
     planners: Option<String>,
     /// The learned planners' policy: a directory with encoder.onnx and decoder.onnx
@@ -292,13 +281,8 @@ pub fn run(args: Args) -> Result<()> {
             }
         }
     }
-    let iterations = args
-        .iterations
-        .unwrap_or(PlanOptions::default().budget.iterations);
-    let restarts = args
-        .restarts
-        .unwrap_or(PlanOptions::default().budget.restarts)
-        .max(1);
+    let iterations = args.iterations.unwrap_or(Budget::default().iterations);
+    let restarts = args.restarts.unwrap_or(Budget::default().restarts).max(1);
     let budget = Budget {
         iterations,
         restarts,
@@ -416,25 +400,22 @@ fn choose_planners(
     list: Option<&str>,
     policy: Option<&Policy>,
 ) -> Result<(Vec<String>, Vec<String>)> {
-    let known = |name: &str| {
-        PLANNERS.iter().any(|(n, _)| *n == name) || (is_learned(name) && policy.is_some())
+    let registry = registry();
+    let runnable = |name: &str| {
+        registry
+            .get(name)
+            .is_ok_and(|p| !p.info().needs_model || policy.is_some())
     };
     match list {
         Some(s) => {
             let names: Vec<String> = parse_list("--planners", s)?;
             for name in &names {
-                if !known(name) && !is_learned(name) {
-                    bail!(
-                        "--planners: unknown planner {name:?}; known: {}",
-                        all_planner_names()
-                    );
-                }
+                registry.get(name).context("--planners")?;
             }
             Ok((names, Vec::new()))
         }
         None => {
-            let (run, skip): (Vec<&str>, Vec<&str>) =
-                DEFAULT_PLANNERS.iter().partition(|n| known(n));
+            let (run, skip): (Vec<&str>, Vec<&str>) = registry.names().partition(|n| runnable(n));
             if run.is_empty() {
                 bail!("none of the default planners is registered; name some with --planners");
             }
@@ -578,11 +559,19 @@ fn run_instance(
 ) -> Result<InstanceResult> {
     let problem = Problem::new(instance);
     let bound = sward_core::bound::upper_bound(&problem);
-    let options = PlanOptions { seed, budget };
+    let mut options = PlanContext {
+        budget,
+        ..PlanContext::seeded(seed)
+    };
+    if let Some(policy) = policy {
+        options = options.with_models(policy);
+    }
+    let registry = registry();
     let mut runs = Vec::with_capacity(planners.len());
     for name in planners {
         let start = Instant::now();
-        let solution = solve_any(name, &problem, options, policy)
+        let solution = registry
+            .solve(name, &problem, &options)
             .map_err(|e| anyhow!("planner {name} on instance {}: {e}", instance.name))?;
         let time_ms = start.elapsed().as_secs_f64() * 1e3;
         let plan = planner::to_plan(&problem, name, &solution, time_ms);

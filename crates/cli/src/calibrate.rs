@@ -4,7 +4,7 @@
 
 use anyhow::Result;
 use sward_core::calibration::{FleetRule, FLEET_RULE, SEED_KG_PER_CIRCLE};
-use sward_core::planner::{self, PlanOptions};
+use sward_core::planner::{PlanContext, Registry};
 use sward_core::scenario::{PAPER_REGIONS, PAPER_UAVS, WORKLOADS};
 use sward_core::{eval::metrics_of, Problem, Scenario};
 
@@ -174,14 +174,8 @@ fn measure(
         let side = sward_core::scenario::field_side_m(n);
         instance.fleet = rule.fleet(m, n, offered, side, &instance.physics);
         let problem = Problem::new(&instance);
-        let solution = planner::solve(
-            planner_name,
-            &problem,
-            PlanOptions {
-                seed,
-                ..PlanOptions::default()
-            },
-        )?;
+        let solution =
+            Registry::core().solve(planner_name, &problem, &PlanContext::seeded(seed))?;
         let metrics = metrics_of(&problem, &solution, 0.0);
         let e = instance.fleet.energy_j;
         let q = instance.fleet.payload_kg;

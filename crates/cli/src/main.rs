@@ -11,7 +11,7 @@ use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand};
-use sward_core::planner::{self, PlanOptions};
+use sward_core::planner::{self, Budget, Deadline, PlanContext};
 use sward_core::{evaluate, GeoOrigin, Plan, Point, Problem, Scenario};
 
 use crate::io::{read_instance, read_text, write_text};
@@ -66,6 +66,10 @@ enum Command {
         /// Independent starts of the +ls planners, the best kept [default: 1].
         #[arg(long)]
         restarts: Option<u32>,
+        /// Stop searching after SECONDS of planning (the searching planners: kc+ls,
+        /// kc-bfprl); without --iterations the search runs until then.
+        #[arg(long, value_name = "SECONDS", value_parser = parse_time_limit, allow_hyphen_values = true)]
+        time_limit: Option<f64>,
         /// The learned planners' policy: a directory with encoder.onnx and decoder.onnx
         /// [default: the shipped policy].
         #[arg(long, value_name = "DIR")]
@@ -141,6 +145,22 @@ fn parse_origin(s: &str) -> Result<GeoOrigin, String> {
     Ok(GeoOrigin { lon, lat })
 }
 
+/// The longest time limit taken: a day.
+const MAX_TIME_LIMIT_S: f64 = 86_400.0;
+
+fn parse_time_limit(s: &str) -> Result<f64, String> {
+    let t: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("{s:?} is not a number of seconds"))?;
+    if !(t > 0.0 && t <= MAX_TIME_LIMIT_S) {
+        return Err(format!(
+            "{s:?} is not a time limit between 0 and {MAX_TIME_LIMIT_S} seconds"
+        ));
+    }
+    Ok(t)
+}
+
 fn parse_point(s: &str) -> Result<Point, String> {
     parse_pair(s).map(|(x, y)| Point::new(x, y))
 }
@@ -156,7 +176,10 @@ fn main() -> ExitCode {
             .unwrap_or_else(|| "unknown".to_string());
         eprintln!("sward: internal error: {msg}");
     }));
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return argument_error(&e),
+    };
     match run(cli.command) {
         Ok(code) => code,
         Err(e) => {
@@ -166,6 +189,50 @@ fn main() -> ExitCode {
             eprintln!("sward: error: {}", one_line(&format!("{e:#}")));
             ExitCode::from(2)
         }
+    }
+}
+
+/// Help and version go to standard output as clap writes them; an argument error is one
+/// line on standard error (clap's own message, without its usage block), exit 2.
+fn argument_error(e: &clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    if matches!(
+        e.kind(),
+        ErrorKind::DisplayHelp
+            | ErrorKind::DisplayVersion
+            | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+    ) {
+        let _ = e.print();
+        return if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+            ExitCode::from(2)
+        } else {
+            ExitCode::SUCCESS
+        };
+    }
+    // clap's message is its first paragraph (the usage and the hint follow blank lines).
+    let text = e.render().to_string();
+    let message = one_line(
+        &text
+            .lines()
+            .skip_while(|l| l.trim().is_empty())
+            .take_while(|l| !l.trim().is_empty())
+            .collect::<Vec<_>>()
+            .join(" "),
+    );
+    let message = message.trim_start_matches("error: ");
+    eprintln!("sward: error: {} (see sward --help)", quote_short(message));
+    ExitCode::from(2)
+}
+
+/// At most `MAX_QUOTE` characters of `s`, cut with an ellipsis: a one-line error never
+/// echoes a whole line of a hostile file.
+fn quote_short(s: &str) -> String {
+    const MAX_QUOTE: usize = 200;
+    if s.chars().count() <= MAX_QUOTE {
+        s.to_string()
+    } else {
+        let cut: String = s.chars().take(MAX_QUOTE).collect();
+        format!("{cut}…")
     }
 }
 
@@ -204,30 +271,47 @@ fn run(command: Command) -> Result<ExitCode> {
             seed,
             iterations,
             restarts,
+            time_limit,
             policy,
             output,
         } => {
+            let registry = sward_policy::decode::registry();
+            let planner = registry.get(&name)?;
             let instance = read_instance(&instance)?;
-            let policy = if sward_policy::decode::is_learned(&name) {
+            let policy = if planner.info().needs_model {
                 Some(policy::load(policy.as_deref())?)
             } else {
                 None
             };
+            if time_limit.is_some() && !planner.info().searches {
+                eprintln!("sward: note: {name} does not search, so --time-limit changes nothing");
+            }
             let problem = Problem::new(&instance);
-            let mut options = PlanOptions {
-                seed,
-                ..PlanOptions::default()
+            let default = Budget::default();
+            let budget = Budget {
+                iterations: iterations.unwrap_or(if time_limit.is_some() {
+                    Budget::UNTIL_DEADLINE
+                } else {
+                    default.iterations
+                }),
+                restarts: restarts.unwrap_or(default.restarts).max(1),
             };
-            if let Some(n) = iterations {
-                options.budget.iterations = n;
-            }
-            if let Some(r) = restarts {
-                options.budget.restarts = r.max(1);
-            }
             let start = Instant::now();
-            let solution =
-                sward_policy::decode::solve_any(&name, &problem, options, policy.as_ref())
-                    .map_err(|e| anyhow::anyhow!(e))?;
+            // The core reads no clock: the deadline is the share of the limit spent,
+            // measured here.
+            let spent = |limit: f64| move || start.elapsed().as_secs_f64() / limit;
+            let clock = time_limit.map(spent);
+            let mut ctx = PlanContext {
+                budget,
+                ..PlanContext::seeded(seed)
+            };
+            if let Some(clock) = &clock {
+                ctx.deadline = Deadline::new(clock);
+            }
+            if let Some(policy) = &policy {
+                ctx = ctx.with_models(policy);
+            }
+            let solution = planner.solve(&problem, &ctx)?;
             let ms = start.elapsed().as_secs_f64() * 1e3;
             let plan = planner::to_plan(&problem, &name, &solution, ms);
             let evaluation = evaluate(&instance, &plan);
@@ -325,11 +409,8 @@ fn run(command: Command) -> Result<ExitCode> {
         }
         Command::Planners => {
             let mut text = String::new();
-            for (name, about) in planner::PLANNERS
-                .iter()
-                .chain(sward_policy::decode::LEARNED_PLANNERS)
-            {
-                text.push_str(&format!("{name:<13} {about}\n"));
+            for info in sward_policy::decode::registry().infos() {
+                text.push_str(&format!("{:<13} {}\n", info.name, info.description));
             }
             write_text("-", &text)?;
         }

@@ -278,14 +278,17 @@ fn import_top_converts_and_refuses_bad_lines() {
     );
 }
 
-/// The shipped Chao p4.3 files all import (skipped where ../shared is absent).
+/// The shipped Chao p4.3 files all import. `../shared` lies beside every checkout and CI
+/// clone: without it this fails, saying so.
 #[test]
 fn shared_top_benchmarks_import() {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/bench/top");
-    let Ok(entries) = std::fs::read_dir(&dir) else {
-        eprintln!("skipping: {} is absent", dir.display());
-        return;
-    };
+    let entries = std::fs::read_dir(&dir).unwrap_or_else(|e| {
+        panic!(
+            "{}: {e}: the benchmark files of ../shared must lie beside the checkout",
+            dir.display()
+        )
+    });
     let mut n = 0;
     for e in entries.flatten() {
         let p = e.path();
@@ -315,43 +318,74 @@ fn missing_physics_is_filled_and_noted() {
     );
 }
 
-/// The local-search budget flags reach the planner: more starts never do worse.
+/// The objective of the plan `sward solve` printed.
+fn objective(o: &Output) -> f64 {
+    assert!(o.status.success(), "{}", stderr(o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(o)).expect("plan");
+    v["metrics"]["objective"].as_f64().expect("objective")
+}
+
+/// `kc+ls` on the generated U3-R40 instance `budget.sward.json` with extra flags.
+fn kc_ls(flags: &[&str]) -> f64 {
+    let mut args = vec!["solve", "--planner", "kc+ls"];
+    let path = data("budget.sward.json");
+    args.push(&path);
+    args.extend(flags);
+    objective(&sward(&args, None))
+}
+
+/// The search budget flags reach the planner: rounds improve the plan (zero rounds is the
+/// start's descent alone), and four restarts from seed 5 are the best of seeds 5 to 8
+/// with one restart each, which here is not seed 5's own plan (so an ignored
+/// `--restarts` fails).
 #[test]
 fn solve_takes_a_search_budget() {
-    let one = sward(
-        &[
-            "solve",
-            &data("small.sward.json"),
-            "--planner",
-            "kc+ls",
-            "--iterations",
-            "5",
-        ],
-        None,
-    );
-    let four = sward(
-        &[
-            "solve",
-            &data("small.sward.json"),
-            "--planner",
-            "kc+ls",
-            "--iterations",
-            "5",
-            "--restarts",
-            "4",
-        ],
-        None,
-    );
+    let none = kc_ls(&["--iterations", "0"]);
+    let some = kc_ls(&["--iterations", "60"]);
+    assert!(some > none, "60 rounds gave {some}, 0 rounds {none}");
+    let single: Vec<f64> = ["5", "6", "7", "8"]
+        .iter()
+        .map(|seed| kc_ls(&["--iterations", "10", "--seed", seed]))
+        .collect();
+    let best = single.iter().copied().fold(f64::MIN, f64::max);
     assert!(
-        one.status.success() && four.status.success(),
-        "{}",
-        stderr(&four)
+        best > single[0],
+        "seed 5 is already the best of {single:?}: pick another"
     );
-    let objective = |o: &Output| -> f64 {
-        let v: serde_json::Value = serde_json::from_str(&stdout(o)).expect("plan");
-        v["metrics"]["objective"].as_f64().expect("objective")
-    };
-    assert!(objective(&four) >= objective(&one));
+    let four = kc_ls(&["--iterations", "10", "--seed", "5", "--restarts", "4"]);
+    assert_eq!(four, best, "restarts {four}, single seeds {single:?}");
+}
+
+/// Argument errors are one line that names what is wrong, like every other error.
+#[test]
+fn argument_errors_are_one_line() {
+    assert_refused(&sward(&["solve"], None), "<INSTANCE>");
+    assert_refused(&sward(&["solve", "x.json", "--bogus"], None), "--bogus");
+    assert_refused(&sward(&["frobnicate"], None), "frobnicate");
+    assert_refused(
+        &sward(&["solve", "x.json", "--seed", "abc"], None),
+        "--seed",
+    );
+}
+
+/// A time limit ends an unbounded search: `--time-limit` without `--iterations` plans
+/// feasibly and stops, and an iteration budget under a generous limit is the same plan
+/// as without a limit. Bad limits are one-line errors.
+#[test]
+fn solve_takes_a_time_limit() {
+    let limited = kc_ls(&["--time-limit", "0.3"]);
+    assert!(limited > 0.0);
+    assert_eq!(
+        kc_ls(&["--iterations", "20", "--time-limit", "600"]),
+        kc_ls(&["--iterations", "20"])
+    );
+    for bad in ["0", "-1", "abc", "1e9", "NaN"] {
+        let o = sward(
+            &["solve", &data("small.sward.json"), "--time-limit", bad],
+            None,
+        );
+        assert_refused(&o, "--time-limit");
+    }
 }
 
 /// The learned planners run from the shipped policy, and `sward eval` finds their plans

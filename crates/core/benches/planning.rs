@@ -12,7 +12,7 @@ use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, SamplingMode};
 use sward_core::planner::allocation::{allocate, Search};
-use sward_core::planner::{self, PlanOptions, Solution, PLANNERS};
+use sward_core::planner::{self, PlanContext, Solution};
 use sward_core::problem::IndexedStop;
 use sward_core::{evaluate, Instance, Problem, Scenario};
 
@@ -21,15 +21,12 @@ fn instance(uavs: usize, regions: usize) -> Instance {
     Scenario { uavs, regions }.generate(None, 1)
 }
 
-fn options() -> PlanOptions {
-    PlanOptions {
-        seed: 1,
-        ..PlanOptions::default()
-    }
+fn options() -> PlanContext<'static> {
+    PlanContext::seeded(1)
 }
 
 fn solve(name: &str, problem: &Problem) -> Solution {
-    match planner::solve(name, problem, options()) {
+    match planner::Registry::core().solve(name, problem, &options()) {
         Ok(solution) => solution,
         Err(e) => panic!("planner {name}: {e}"),
     }
@@ -117,7 +114,7 @@ fn planners(c: &mut Criterion) {
         let inst = instance(uavs, regions);
         let problem = Problem::new(&inst);
         let scenario = format!("U{uavs}-R{regions}");
-        for &(name, _) in PLANNERS {
+        for name in planner::Registry::core().names() {
             group.bench_with_input(BenchmarkId::new(name, &scenario), &problem, |b, p| {
                 b.iter(|| solve(name, black_box(p)))
             });

@@ -10,9 +10,8 @@
 use std::time::Instant;
 
 use sward_core::planner::kc::{self, KcParams};
-use sward_core::planner::local_search::Budget;
 use sward_core::planner::route::{GreedyRoute, RoutePlanner};
-use sward_core::planner::{self, PlanOptions};
+use sward_core::planner::{Budget, PlanContext, PlanError, Progress, Registry};
 use sward_core::problem::IndexedStop;
 use sward_core::scenario::{Scenario, PAPER_REGIONS, PAPER_UAVS};
 use sward_core::Problem;
@@ -32,14 +31,20 @@ impl RoutePlanner for SearchRoute {
         "search"
     }
 
-    fn plan_route(&self, problem: &Problem, sites: &[usize], seed: u64) -> Vec<IndexedStop> {
+    fn plan_route(
+        &self,
+        problem: &Problem,
+        sites: &[usize],
+        seed: u64,
+        _progress: Progress<'_>,
+    ) -> Result<Vec<IndexedStop>, PlanError> {
         let sites: Vec<usize> = sites
             .iter()
             .copied()
             .filter(|&s| problem.sites[s].eligible)
             .collect();
         if sites.is_empty() {
-            return Vec::new();
+            return Ok(Vec::new());
         }
         let mut one = problem.instance.clone();
         one.regions = sites
@@ -48,17 +53,18 @@ impl RoutePlanner for SearchRoute {
             .collect();
         one.fleet.uavs = 1;
         let sub = Problem::new(&one);
-        let options = PlanOptions {
-            seed,
+        let options = PlanContext {
             budget: self.budget,
+            ..PlanContext::seeded(seed)
         };
-        let route = planner::solve("kc+ls", &sub, options)
-            .ok()
-            .and_then(|s| s.into_iter().next())
+        let route = Registry::core()
+            .solve("kc+ls", &sub, &options)?
+            .into_iter()
+            .next()
             .unwrap_or_default();
         // The sub-problem is the fleet's own physics over fewer regions, so its route fits
         // here too (`main` checks every plan).
-        route.into_iter().map(|(k, n)| (sites[k], n)).collect()
+        Ok(route.into_iter().map(|(k, n)| (sites[k], n)).collect())
     }
 }
 
@@ -104,7 +110,8 @@ fn main() -> Result<(), String> {
                 let planners: [&dyn RoutePlanner; 2] = [&GreedyRoute, &search];
                 for (planner, total) in planners.into_iter().zip(fleet.iter_mut()) {
                     let started = Instant::now();
-                    let plan = kc::plan(&problem, planner, &params, SEED);
+                    let plan = kc::plan(&problem, planner, &params, SEED, Progress::NONE)
+                        .map_err(|e| e.to_string())?;
                     total.1 += started.elapsed().as_secs_f64() * 1e3;
                     if !plan.iter().all(|r| problem.route_feasible(r)) {
                         return Err(format!("{} planned an infeasible plan", planner.name()));

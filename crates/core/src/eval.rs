@@ -1,7 +1,7 @@
 //! The evaluator and validator: every metric of MODEL.md for a plan, and every violated
 //! constraint (not only the first), computed with [`Problem::route_cost`].
 
-use std::collections::HashMap;
+use std::collections::BTreeMap;
 use std::fmt;
 
 use serde::{Deserialize, Serialize};
@@ -142,7 +142,7 @@ pub struct Evaluation {
 /// Resolves a plan's stops to site indices, recording what cannot be resolved.
 pub fn index_plan(instance: &Instance, plan: &Plan) -> (Vec<Vec<IndexedStop>>, Vec<Violation>) {
     let m = instance.fleet.uavs;
-    let by_id: HashMap<&str, usize> = instance
+    let by_id: BTreeMap<&str, usize> = instance
         .regions
         .iter()
         .enumerate()
@@ -157,7 +157,7 @@ pub fn index_plan(instance: &Instance, plan: &Plan) -> (Vec<Vec<IndexedStop>>, V
     }
     let mut routes: Vec<Vec<IndexedStop>> = vec![Vec::new(); m];
     let mut seen_uav = vec![false; m];
-    let mut served_by: HashMap<usize, usize> = HashMap::new();
+    let mut served_by: BTreeMap<usize, usize> = BTreeMap::new();
     for (position, route) in plan.routes.iter().enumerate() {
         let uav = route.uav;
         if uav >= m || seen_uav[uav] {

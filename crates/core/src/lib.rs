@@ -3,6 +3,10 @@
 //!
 //! The core does no IO, spawns no threads, reads no clock and draws no entropy: files
 //! arrive as text, seeds and budgets as arguments. It builds for native and wasm32.
+//! `clippy.toml` beside this crate's manifest turns that into lints (disallowed clocks,
+//! threads, files, processes and hash maps), and so do the print lints below.
+
+#![warn(clippy::print_stdout, clippy::print_stderr)]
 
 pub mod bound;
 pub mod calibration;
@@ -13,6 +17,7 @@ pub mod eval;
 pub mod geo;
 pub mod geojson_export;
 pub mod geojson_import;
+pub mod kmeans;
 pub mod model;
 pub mod plan;
 pub mod planner;

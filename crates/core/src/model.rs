@@ -325,7 +325,7 @@ impl Instance {
             p.seconds_per_circle,
             Rule::NonNegative,
         );
-        let mut ids = std::collections::HashSet::new();
+        let mut ids = std::collections::BTreeSet::new();
         for (k, r) in self.regions.iter().enumerate() {
             let at = format!("regions[{k}] ({})", r.id);
             number(&format!("{at}.x"), r.x, Rule::Any);

@@ -124,11 +124,14 @@ fn batch_pads_and_steps() {
 #[test]
 fn demonstrations_replay_heuristic_routes() {
     use sward_core::planner::route::{GreedyRoute, RoutePlanner};
+    use sward_core::planner::Progress;
     for seed in 0..30 {
         let inst = sub_instance(seed);
         let problem = Problem::new(&inst);
         let candidates: Vec<usize> = (0..inst.regions.len()).collect();
-        let route = GreedyRoute.plan_route(&problem, &candidates, seed);
+        let route = GreedyRoute
+            .plan_route(&problem, &candidates, seed, Progress::NONE)
+            .expect("the greedy route planner never fails");
         let mut env = SingleUavEnv::new(&problem, &candidates, EnvConfig::default());
         let pairs = sward_core::env::demonstrate(&mut env, &route);
         assert!(env.is_done() && env.route_is_feasible());

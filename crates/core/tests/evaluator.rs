@@ -2,7 +2,7 @@
 //! MODEL.md written here from the raw JSON, as an outside checker would.
 
 use serde_json::Value;
-use sward_core::planner::{self, PlanOptions};
+use sward_core::planner::{self, PlanContext};
 use sward_core::{evaluate, Instance, Plan, Problem, Scenario, Violation};
 
 fn tiny() -> Instance {
@@ -179,7 +179,9 @@ fn greedy_plan_metrics_match_independent_recomputation() {
         let scenario: Scenario = scenario.parse().expect("scenario");
         let instance = scenario.generate(workload, seed);
         let problem = Problem::new(&instance);
-        let solution = planner::solve("greedy", &problem, PlanOptions::default()).expect("greedy");
+        let solution = planner::Registry::core()
+            .solve("greedy", &problem, &PlanContext::default())
+            .expect("greedy");
         let plan = planner::to_plan(&problem, "greedy", &solution, 0.0);
         let metrics = plan.metrics.clone().expect("metrics");
         let inst_json: Value = serde_json::from_str(&instance.to_json()).expect("json");

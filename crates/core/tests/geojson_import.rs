@@ -559,8 +559,9 @@ fn full_precision_coordinates_come_back_within_a_millimetre() {
 fn export_with_a_plan_imports_into_a_base_without_origin() {
     let original = exportable();
     let problem = sward_core::Problem::new(&original);
-    let solution =
-        sward_core::planner::solve("greedy", &problem, Default::default()).expect("a planner");
+    let solution = sward_core::planner::Registry::core()
+        .solve("greedy", &problem, &Default::default())
+        .expect("a planner");
     let plan = sward_core::planner::to_plan(&problem, "greedy", &solution, 0.0);
     let text = export_string(&original, &plan, None).expect("exports");
     let Imported { instance, report } = import(&text, &base()).expect("imports");

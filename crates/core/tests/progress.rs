@@ -3,8 +3,7 @@
 
 use std::cell::RefCell;
 
-use sward_core::planner::local_search::Budget;
-use sward_core::planner::{self, PlanOptions, Progress, PLANNERS};
+use sward_core::planner::{Budget, PlanContext, Progress, Registry};
 use sward_core::{Instance, Problem, Scenario};
 
 /// A small generated instance, and the same with a battery too small to fly anywhere.
@@ -20,22 +19,22 @@ fn instances() -> Vec<Instance> {
 }
 
 /// The default options, several short restarts, and a search with no iterations.
-fn options() -> [PlanOptions; 3] {
+fn options() -> [PlanContext<'static>; 3] {
     [
-        PlanOptions::default(),
-        PlanOptions {
-            seed: 9,
+        PlanContext::default(),
+        PlanContext {
             budget: Budget {
                 iterations: 20,
                 restarts: 3,
             },
+            ..PlanContext::seeded(9)
         },
-        PlanOptions {
-            seed: 2,
+        PlanContext {
             budget: Budget {
                 iterations: 0,
                 restarts: 1,
             },
+            ..PlanContext::seeded(2)
         },
     ]
 }
@@ -44,14 +43,15 @@ fn options() -> [PlanOptions; 3] {
 fn every_planner_reports_monotone_progress_to_1_without_changing_its_plan() {
     for inst in instances() {
         let problem = Problem::new(&inst);
-        for (name, _) in PLANNERS {
+        for planner in Registry::core().iter() {
+            let name = planner.info().name;
             for options in options() {
                 let seen = RefCell::new(Vec::new());
                 let sink = |p: f64| seen.borrow_mut().push(p);
-                let with =
-                    planner::solve_with_progress(name, &problem, options, Progress::new(&sink))
-                        .expect("known planner");
-                let without = planner::solve(name, &problem, options).expect("known planner");
+                let with = planner
+                    .solve(&problem, &options.with_progress(Progress::new(&sink)))
+                    .expect("a core planner never fails");
+                let without = planner.solve(&problem, &options).expect("never fails");
                 let seen = seen.into_inner();
                 let what = format!("{name}, {options:?}, energy {}", inst.fleet.energy_j);
                 assert_eq!(with, without, "{what}: progress changed the plan");
@@ -66,7 +66,7 @@ fn every_planner_reports_monotone_progress_to_1_without_changing_its_plan() {
                 assert_eq!(seen.last(), Some(&1.0), "{what}: {seen:?}");
                 // The search reports once per iteration of every restart (it stops early
                 // when nothing is served).
-                if *name == "kc+ls" && with.iter().any(|r| !r.is_empty()) {
+                if planner.info().searches && with.iter().any(|r| !r.is_empty()) {
                     let iterations = (options.budget.iterations * options.budget.restarts) as usize;
                     assert!(seen.len() > iterations, "{what}: {} reports", seen.len());
                 }
@@ -81,11 +81,10 @@ fn an_unknown_planner_reports_nothing() {
     let problem = Problem::new(inst);
     let seen = RefCell::new(Vec::new());
     let sink = |p: f64| seen.borrow_mut().push(p);
-    let r = planner::solve_with_progress(
+    let r = Registry::core().solve(
         "nope",
         &problem,
-        PlanOptions::default(),
-        Progress::new(&sink),
+        &PlanContext::default().with_progress(Progress::new(&sink)),
     );
     assert!(r.is_err());
     assert!(seen.into_inner().is_empty());

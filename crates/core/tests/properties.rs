@@ -4,7 +4,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use proptest::prelude::*;
-use sward_core::planner::{self, PlanOptions, PLANNERS};
+use sward_core::planner::{self, PlanContext, Registry};
 use sward_core::{evaluate, Fleet, Instance, Physics, Point, Problem, Region};
 
 fn region() -> impl Strategy<Value = (f64, f64, f64, u32, Option<f64>)> {
@@ -70,8 +70,9 @@ proptest! {
     fn every_planner_returns_feasible_plans(inst in instance(), seed in 0u64..1000) {
         let problem = Problem::new(&inst);
         let bound = sward_core::bound::upper_bound(&problem).bound;
-        for (name, _) in PLANNERS {
-            let solution = planner::solve(name, &problem, PlanOptions { seed, ..PlanOptions::default() }).expect("known planner");
+        for planner in Registry::core().iter() {
+            let name = planner.info().name;
+            let solution = planner.solve(&problem, &PlanContext::seeded(seed)).expect("a core planner never fails");
             prop_assert_eq!(solution.len(), inst.fleet.uavs);
             let plan = planner::to_plan(&problem, name, &solution, 0.0);
             let e = evaluate(&inst, &plan);
@@ -110,6 +111,8 @@ fn tiny_battery_plans_nothing() {
         }],
     };
     let problem = Problem::new(&inst);
-    let solution = planner::solve("greedy", &problem, PlanOptions::default()).expect("greedy");
+    let solution = planner::Registry::core()
+        .solve("greedy", &problem, &PlanContext::default())
+        .expect("greedy");
     assert!(solution.iter().all(Vec::is_empty));
 }

@@ -4,7 +4,7 @@
 mod common;
 
 use sward_core::eval::metrics_of;
-use sward_core::planner::{self, PlanOptions, Solution};
+use sward_core::planner::{self, PlanContext, Solution};
 use sward_core::problem::IndexedStop;
 use sward_core::timeline::{
     timeline, uav_timeline, unserved_reasons, Phase, SegmentKind, UavTimeline, UnservedReason,
@@ -13,7 +13,9 @@ use sward_core::{Instance, Point, Problem, Scenario};
 
 fn planned(instance: &Instance) -> Solution {
     let problem = Problem::new(instance);
-    planner::solve("greedy", &problem, PlanOptions::default()).expect("known planner")
+    planner::Registry::core()
+        .solve("greedy", &problem, &PlanContext::default())
+        .expect("known planner")
 }
 
 /// A generated instance, once with the depot as home and once with a landing site.

@@ -39,8 +39,9 @@ fn greedy_plans_u8_r160_feasibly_in_the_browser() {
     }
     .generate(None, 3);
     let problem = sward_core::Problem::new(&inst);
-    let solution =
-        sward_core::planner::solve("greedy", &problem, Default::default()).expect("greedy");
+    let solution = sward_core::planner::Registry::core()
+        .solve("greedy", &problem, &Default::default())
+        .expect("greedy");
     let plan = sward_core::planner::to_plan(&problem, "greedy", &solution, 0.0);
     let e = sward_core::evaluate(&inst, &plan);
     assert!(e.feasible, "{:?}", e.violations);

@@ -11,9 +11,8 @@ use std::time::Instant;
 
 use sward_core::bound::upper_bound;
 use sward_core::env::generator::sub_instance_of_size;
-use sward_core::planner::local_search::Budget;
 use sward_core::planner::route::{GreedyRoute, RoutePlanner};
-use sward_core::planner::{self, PlanOptions};
+use sward_core::planner::{Budget, PlanContext, PlanError, Progress, Registry};
 use sward_core::problem::IndexedStop;
 use sward_core::Problem;
 use sward_policy::decode::PolicyRoute;
@@ -28,7 +27,7 @@ const SAMPLES: [usize; 4] = [0, 3, 7, 15];
 /// A named single-UAV planner over a problem and its candidate sites.
 type Planner<'a> = (
     String,
-    Box<dyn Fn(&Problem, &[usize]) -> Vec<IndexedStop> + 'a>,
+    Box<dyn Fn(&Problem, &[usize]) -> Result<Vec<IndexedStop>, PlanError> + 'a>,
 );
 
 fn main() -> Result<(), String> {
@@ -51,7 +50,9 @@ fn main() -> Result<(), String> {
     let mut planners: Vec<Planner> = vec![
         (
             "greedy route planner".into(),
-            Box::new(|p: &Problem, sites: &[usize]| GreedyRoute.plan_route(p, sites, 0)),
+            Box::new(|p: &Problem, sites: &[usize]| {
+                GreedyRoute.plan_route(p, sites, 0, Progress::NONE)
+            }),
         ),
         (
             format!(
@@ -59,17 +60,18 @@ fn main() -> Result<(), String> {
                 teacher.0, teacher.1
             ),
             Box::new(|p: &Problem, _: &[usize]| {
-                let options = PlanOptions {
-                    seed: 1,
+                let options = PlanContext {
                     budget: Budget {
                         iterations: teacher.0,
                         restarts: teacher.1,
                     },
+                    ..PlanContext::seeded(1)
                 };
-                planner::solve("kc+ls", p, options)
-                    .ok()
-                    .and_then(|s| s.into_iter().next())
-                    .unwrap_or_default()
+                Ok(Registry::core()
+                    .solve("kc+ls", p, &options)?
+                    .into_iter()
+                    .next()
+                    .unwrap_or_default())
             }),
         ),
     ];
@@ -78,7 +80,7 @@ fn main() -> Result<(), String> {
         planners.push((
             format!("policy, best of greedy + {k} sampled"),
             Box::new(move |p: &Problem, sites: &[usize]| {
-                PolicyRoute::new(policy, k).plan_route(p, sites, 1)
+                PolicyRoute::new(policy, k).plan_route(p, sites, 1, Progress::NONE)
             }),
         ));
     }
@@ -92,7 +94,7 @@ fn main() -> Result<(), String> {
             bound_total += upper_bound(&problem).bound;
             for ((name, plan), total) in planners.iter().zip(totals.iter_mut()) {
                 let started = Instant::now();
-                let route = plan(&problem, &sites);
+                let route = plan(&problem, &sites).map_err(|e| format!("{name}: {e}"))?;
                 total.1 += started.elapsed().as_secs_f64() * 1e3;
                 if !problem.route_feasible(&route) {
                     return Err(format!("{name} planned an infeasible route"));

@@ -1,21 +1,22 @@
 //! Decoding the learned policy over `sward_core::env`: the autoregressive loop, greedy
 //! and best-of-K sampling (one greedy episode and `K` sampled ones, batched over one
 //! encoder run, each finished like the greedy route planner's route, the best kept), as a
-//! [`RoutePlanner`]; and the planners built on it, `bfprl` (the policy
-//! plans the fleet one UAV after another) and `kc-bfprl` (the policy inside the KC
-//! scheduler, then local search).
+//! [`RoutePlanner`]; the planners built on it, `bfprl` (the policy plans the fleet one UAV
+//! after another), `kc-bfprl` (the policy inside the KC scheduler, then local search) and
+//! `kc-bfprl-raw`; and [`registry`], the core's planners with these.
 
 use sward_core::env::{dynamic_columns, static_columns, Action, EnvConfig, SingleUavEnv};
 use sward_core::planner::allocation::{allocate, Search};
 use sward_core::planner::kc::{self, KcParams};
-use sward_core::planner::local_search::{self, Budget};
-use sward_core::planner::progress::Progress;
+use sward_core::planner::local_search;
 use sward_core::planner::route::{improve_route, RoutePlanner};
-use sward_core::planner::{self, PlanOptions, Solution};
+use sward_core::planner::{
+    PlanContext, PlanError, Planner, PlannerInfo, Progress, Registry, Solution,
+};
 use sward_core::problem::{IndexedStop, Problem};
 use sward_core::rng::SeededRng;
 
-pub use crate::planners::{all_planner_names, is_learned, LEARNED_PLANNERS};
+use crate::planners::{BFPRL, KC_BFPRL, KC_BFPRL_RAW};
 use crate::runtime::{Policy, PolicyError};
 
 /// Sampled episodes per route besides the greedy one, when the policy plans the fleet on
@@ -45,20 +46,9 @@ impl<'m> PolicyRoute<'m> {
 
     /// The best route of the greedy and sampled episodes over `sites`, each finished by
     /// [`improve_route`], circles re-divided for the best one's order by the area
-    /// allocation.
+    /// allocation; reporting to `progress` after each decoding step (the decoding stands
+    /// for most of the span, the finish of the episodes for the rest) and 1 when done.
     pub fn try_plan(
-        &self,
-        problem: &Problem,
-        sites: &[usize],
-        seed: u64,
-    ) -> Result<Vec<IndexedStop>, PolicyError> {
-        self.try_plan_with_progress(problem, sites, seed, Progress::NONE)
-    }
-
-    /// [`PolicyRoute::try_plan`], reporting to `progress` after each decoding step (the
-    /// decoding stands for most of the span, the finish of the episodes for the rest) and
-    /// 1 when done.
-    pub fn try_plan_with_progress(
         &self,
         problem: &Problem,
         sites: &[usize],
@@ -178,7 +168,7 @@ impl<'m> PolicyRoute<'m> {
     }
 }
 
-/// The share of [`PolicyRoute::try_plan_with_progress`]'s span that the decoding steps
+/// The share of [`PolicyRoute::try_plan`]'s span that the decoding steps
 /// stand for; finishing the episodes has the rest.
 const DECODING_SHARE: f64 = 0.9;
 
@@ -188,25 +178,16 @@ impl RoutePlanner for PolicyRoute<'_> {
     }
 
     /// [`PolicyRoute::try_plan`]; a policy that fails to run (it was checked when loaded,
-    /// so this means a bug) plans nothing rather than panic.
-    fn plan_route(&self, problem: &Problem, sites: &[usize], seed: u64) -> Vec<IndexedStop> {
-        self.try_plan(problem, sites, seed).unwrap_or_default()
-    }
-
-    /// [`PolicyRoute::try_plan_with_progress`], as [`RoutePlanner::plan_route`] is
-    /// [`PolicyRoute::try_plan`]; the last report is 1.
-    fn plan_route_with_progress(
+    /// so this means a bug) is the plan's error, never an empty route planned around.
+    fn plan_route(
         &self,
         problem: &Problem,
         sites: &[usize],
         seed: u64,
         progress: Progress<'_>,
-    ) -> Vec<IndexedStop> {
-        let route = self
-            .try_plan_with_progress(problem, sites, seed, progress)
-            .unwrap_or_default();
-        progress.report(1.0);
-        route
+    ) -> Result<Vec<IndexedStop>, PlanError> {
+        self.try_plan(problem, sites, seed, progress)
+            .map_err(|e| PlanError::model(self.name(), e))
     }
 }
 
@@ -242,116 +223,125 @@ pub fn sample(log_probs: &[f32], allowed: &[bool], rng: &mut SeededRng) -> usize
     argmax(log_probs, allowed)
 }
 
-/// Runs a learned planner with `policy`; `None` when `name` is not one.
-pub fn solve(
-    name: &str,
-    problem: &Problem,
-    policy: &Policy,
-    seed: u64,
-    budget: Budget,
-) -> Option<Solution> {
-    solve_with_progress(name, problem, policy, seed, budget, Progress::NONE)
-}
-
 /// The share of `kc-bfprl`'s progress that its KC schedule stands for; the local search
 /// has the rest.
 const KC_SHARE: f64 = 0.5;
 
-/// [`solve`], reporting to `progress` how far along it is (`bfprl`: an equal part per UAV;
-/// `kc-bfprl`: the KC schedule, then the local search); the last report of a run is 1.
-/// The solution is [`solve`]'s.
-pub fn solve_with_progress(
-    name: &str,
-    problem: &Problem,
-    policy: &Policy,
-    seed: u64,
-    budget: Budget,
-    progress: Progress<'_>,
-) -> Option<Solution> {
-    let route = PolicyRoute::new(policy, DEFAULT_SAMPLES);
-    let in_kc = PolicyRoute::new(policy, KC_SAMPLES);
-    match name {
-        "bfprl" => {
-            let mut open: Vec<usize> = (0..problem.sites.len())
-                .filter(|&s| problem.sites[s].eligible)
-                .collect();
-            let m = problem.uavs;
-            let mut routes = Vec::with_capacity(m);
-            for u in 0..m {
-                let r = route.plan_route_with_progress(
-                    problem,
-                    &open,
-                    seed.wrapping_add(u as u64),
-                    progress.span(u as f64 / m as f64, (u + 1) as f64 / m as f64),
-                );
-                open.retain(|s| !r.iter().any(|stop| stop.0 == *s));
-                routes.push(r);
-            }
-            progress.report(1.0);
-            Some(routes)
+/// `bfprl`: each UAV in turn plans over the regions still open, an equal part of the
+/// progress each.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Bfprl;
+
+impl Planner for Bfprl {
+    fn info(&self) -> &'static PlannerInfo {
+        &BFPRL
+    }
+
+    fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
+        let route = PolicyRoute::new(ctx.model::<Policy>(BFPRL.name)?, DEFAULT_SAMPLES);
+        let mut open: Vec<usize> = (0..problem.sites.len())
+            .filter(|&s| problem.sites[s].eligible)
+            .collect();
+        let m = problem.uavs;
+        let mut routes = Vec::with_capacity(m);
+        for u in 0..m {
+            let r = route.plan_route(
+                problem,
+                &open,
+                ctx.seed.wrapping_add(u as u64),
+                ctx.progress
+                    .span(u as f64 / m as f64, (u + 1) as f64 / m as f64),
+            )?;
+            open.retain(|s| !r.iter().any(|stop| stop.0 == *s));
+            routes.push(r);
         }
-        "kc-bfprl-raw" => Some(kc::plan_with_progress(
+        ctx.progress.report(1.0);
+        Ok(routes)
+    }
+}
+
+/// `kc-bfprl-raw`: the policy inside KC, without the local search.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct KcBfprlRaw;
+
+impl Planner for KcBfprlRaw {
+    fn info(&self) -> &'static PlannerInfo {
+        &KC_BFPRL_RAW
+    }
+
+    fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
+        let in_kc = PolicyRoute::new(ctx.model::<Policy>(KC_BFPRL_RAW.name)?, KC_SAMPLES);
+        kc::plan(
             problem,
             &in_kc,
             &KcParams::default(),
-            seed,
-            progress,
-        )),
-        "kc-bfprl" => {
-            let scheduled = kc::plan_with_progress(
-                problem,
-                &in_kc,
-                &KcParams::default(),
-                seed,
-                progress.span(0.0, KC_SHARE),
-            );
-            Some(local_search::improve_with_progress(
-                problem,
-                scheduled,
-                budget,
-                seed,
-                progress.span(KC_SHARE, 1.0),
-            ))
-        }
-        _ => None,
-    }
-}
-
-/// Runs any planner by name: the core's, or a learned one with `policy`. A learned
-/// planner without a policy, or an unknown name, is a one-line error.
-pub fn solve_any(
-    name: &str,
-    problem: &Problem,
-    options: PlanOptions,
-    policy: Option<&Policy>,
-) -> Result<Solution, String> {
-    solve_any_with_progress(name, problem, options, policy, Progress::NONE)
-}
-
-/// [`solve_any`], reporting to `progress` how far along the planner is, a share of the
-/// whole run in [0, 1] (the last report of a run is 1; an error reports nothing). The
-/// solution is [`solve_any`]'s.
-pub fn solve_any_with_progress(
-    name: &str,
-    problem: &Problem,
-    options: PlanOptions,
-    policy: Option<&Policy>,
-    progress: Progress<'_>,
-) -> Result<Solution, String> {
-    if is_learned(name) {
-        let policy = policy.ok_or_else(|| {
-            format!("planner {name} needs the learned policy, and none is loaded")
-        })?;
-        return solve_with_progress(
-            name,
-            problem,
-            policy,
-            options.seed,
-            options.budget,
-            progress,
+            ctx.seed,
+            ctx.progress,
         )
-        .ok_or_else(|| format!("unknown planner {name:?}"));
     }
-    planner::solve_with_progress(name, problem, options, progress)
-        .map_err(|_| format!("unknown planner {name:?}; known: {}", all_planner_names()))
+}
+
+/// `kc-bfprl`: the policy inside KC (half the progress), then the local search.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct KcBfprl;
+
+impl Planner for KcBfprl {
+    fn info(&self) -> &'static PlannerInfo {
+        &KC_BFPRL
+    }
+
+    fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
+        let in_kc = PolicyRoute::new(ctx.model::<Policy>(KC_BFPRL.name)?, KC_SAMPLES);
+        let scheduled = kc::plan(
+            problem,
+            &in_kc,
+            &KcParams::default(),
+            ctx.seed,
+            ctx.progress.span(0.0, KC_SHARE),
+        )?;
+        Ok(local_search::improve(
+            problem,
+            scheduled,
+            &ctx.with_progress(ctx.progress.span(KC_SHARE, 1.0)),
+        ))
+    }
+}
+
+/// Every planner this build runs: the core's, then the learned ones (which need the
+/// policy in [`PlanContext::models`] as a [`Policy`]), as `planners::catalog` lists them.
+pub fn registry() -> Registry {
+    Registry::core()
+        .with(&Bfprl)
+        .with(&KcBfprlRaw)
+        .with(&KcBfprl)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_registry_runs_what_the_catalog_lists() {
+        let run: Vec<_> = registry().infos().collect();
+        assert_eq!(run, crate::planners::catalog());
+    }
+
+    #[test]
+    fn a_learned_planner_without_its_policy_is_a_typed_error() {
+        let instance = sward_core::Scenario {
+            uavs: 1,
+            regions: 5,
+        }
+        .generate(Some(10), 1);
+        let problem = Problem::new(&instance);
+        for name in ["bfprl", "kc-bfprl", "kc-bfprl-raw"] {
+            let err = registry()
+                .solve(name, &problem, &PlanContext::default())
+                .expect_err("no policy");
+            assert!(
+                matches!(err, PlanError::NeedsModel { planner } if planner == name),
+                "{err}"
+            );
+        }
+    }
 }

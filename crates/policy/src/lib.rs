@@ -9,8 +9,10 @@
 //!
 //! - [`decode`]: the decoding loop over `sward_core::env` (greedy and best-of-K sampling)
 //!   as a single-UAV `RoutePlanner`, and the learned planners `bfprl`, `kc-bfprl` and
-//!   `kc-bfprl-raw`, with [`decode::solve_any`] running any planner by name.
-//! - [`planners`]: the learned planners' names and descriptions.
+//!   `kc-bfprl-raw`, each a `Planner`, with [`decode::registry`] adding them to the
+//!   core's.
+//! - [`planners`]: what the learned planners are (`PlannerInfo`), and the catalog of
+//!   every planner, known without the runtime.
 //!
 //! The runtime and the decoding come with the `runtime` feature (on by default); without
 //! it the crate is the contract and the planners' names only, with no tract, for a page

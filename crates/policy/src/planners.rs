@@ -1,35 +1,60 @@
-//! The learned planners by name: what a page or a command line can list and check
-//! without the runtime (so without tract), e.g. the web page, whose worker runs them.
+//! The learned planners as the registry describes them ([`PlannerInfo`]): what a page or a
+//! command line can list and check without the runtime (so without tract), e.g. the web
+//! page, whose worker runs them. Their implementations are in `decode` (with the
+//! `runtime` feature), registered by `decode::registry`.
 
-use sward_core::planner;
+use sward_core::planner::{PlannerInfo, Registry};
 
-/// The learned planners: their names and a line each.
-pub const LEARNED_PLANNERS: &[(&str, &str)] = &[
-    (
-        "bfprl",
-        "the learned policy alone: each UAV in turn plans over the regions still open (best of greedy and sampled decodings)",
-    ),
-    (
-        "kc-bfprl",
+/// `bfprl`: the policy plans the fleet one UAV after another.
+pub const BFPRL: PlannerInfo = PlannerInfo {
+    name: "bfprl",
+    description: "the learned policy alone: each UAV in turn plans over the regions still open (best of greedy and sampled decodings)",
+    needs_model: true,
+    searches: false,
+};
+
+/// `kc-bfprl`: the policy as KC's route planner, then local search.
+pub const KC_BFPRL: PlannerInfo = PlannerInfo {
+    name: "kc-bfprl",
+    description:
         "the learned policy as the route planner inside the KC scheduler, then local search",
-    ),
-    (
-        "kc-bfprl-raw",
-        "the learned policy inside the KC scheduler, without local search (to compare with kc)",
-    ),
-];
+    needs_model: true,
+    searches: true,
+};
 
-/// Whether `name` is a learned planner (it needs a policy).
-pub fn is_learned(name: &str) -> bool {
-    LEARNED_PLANNERS.iter().any(|(n, _)| *n == name)
+/// `kc-bfprl-raw`: the policy inside KC, without the local search.
+pub const KC_BFPRL_RAW: PlannerInfo = PlannerInfo {
+    name: "kc-bfprl-raw",
+    description:
+        "the learned policy inside the KC scheduler, without local search (to compare with kc)",
+    needs_model: true,
+    searches: false,
+};
+
+/// The learned planners, in the order they are listed after the core's.
+pub const LEARNED: [&PlannerInfo; 3] = [&BFPRL, &KC_BFPRL_RAW, &KC_BFPRL];
+
+/// Every planner a program can offer, the core's then the learned ones, whether or not
+/// this build can run the learned ones.
+pub fn catalog() -> Vec<&'static PlannerInfo> {
+    Registry::core().infos().chain(LEARNED).collect()
 }
 
-/// Every planner name, the core's and the learned ones, comma-separated, for messages.
-pub fn all_planner_names() -> String {
-    planner::PLANNERS
+/// The planner called `name` in [`catalog`].
+pub fn find(name: &str) -> Option<&'static PlannerInfo> {
+    catalog().into_iter().find(|i| i.name == name)
+}
+
+/// Whether `name` is a planner that needs the learned policy.
+pub fn is_learned(name: &str) -> bool {
+    find(name).is_some_and(|i| i.needs_model)
+}
+
+/// Every planner name, comma-separated, for messages.
+pub fn names_line() -> String {
+    catalog()
         .iter()
-        .chain(LEARNED_PLANNERS)
-        .map(|(n, _)| *n)
+        .map(|i| i.name)
         .collect::<Vec<_>>()
         .join(", ")
 }

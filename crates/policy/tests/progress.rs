@@ -5,10 +5,10 @@
 
 use std::cell::RefCell;
 
-use sward_core::planner::local_search::Budget;
-use sward_core::planner::{PlanOptions, Progress};
+use sward_core::planner::{Budget, PlanContext, Progress};
 use sward_core::{Problem, Scenario};
-use sward_policy::decode::{solve_any, solve_any_with_progress, LEARNED_PLANNERS};
+use sward_policy::decode::registry;
+use sward_policy::planners::LEARNED;
 use sward_policy::Policy;
 
 const ENCODER: &[u8] = include_bytes!("../../../web/assets/policy/encoder.onnx");
@@ -23,22 +23,25 @@ fn the_learned_planners_report_monotone_progress_to_1_without_changing_their_pla
     }
     .generate(Some(15), 5);
     let problem = Problem::new(&inst);
-    let options = PlanOptions {
-        seed: 3,
+    let options = PlanContext {
         budget: Budget {
             iterations: 30,
             restarts: 1,
         },
-    };
-    let names = LEARNED_PLANNERS.iter().map(|(n, _)| *n).chain(["kc+ls"]);
+        ..PlanContext::seeded(3)
+    }
+    .with_models(&policy);
+    let names = LEARNED.iter().map(|i| i.name).chain(["kc+ls"]);
+    let registry = registry();
     for name in names {
         let seen = RefCell::new(Vec::new());
         let sink = |p: f64| seen.borrow_mut().push(p);
-        let with =
-            solve_any_with_progress(name, &problem, options, Some(&policy), Progress::new(&sink))
-                .unwrap_or_else(|e| panic!("{name}: {e}"));
-        let without =
-            solve_any(name, &problem, options, Some(&policy)).unwrap_or_else(|e| panic!("{e}"));
+        let with = registry
+            .solve(name, &problem, &options.with_progress(Progress::new(&sink)))
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let without = registry
+            .solve(name, &problem, &options)
+            .unwrap_or_else(|e| panic!("{e}"));
         let seen = seen.into_inner();
         assert_eq!(with, without, "{name}: progress changed the plan");
         assert!(with.iter().any(|r| !r.is_empty()), "{name} planned nothing");
@@ -65,12 +68,10 @@ fn a_learned_planner_without_a_policy_reports_nothing() {
     .generate(Some(20), 7);
     let seen = RefCell::new(Vec::new());
     let sink = |p: f64| seen.borrow_mut().push(p);
-    let r = solve_any_with_progress(
+    let r = registry().solve(
         "bfprl",
         &Problem::new(&inst),
-        PlanOptions::default(),
-        None,
-        Progress::new(&sink),
+        &PlanContext::default().with_progress(Progress::new(&sink)),
     );
     assert!(r.is_err());
     assert!(seen.into_inner().is_empty());

@@ -3,8 +3,8 @@
 //! and the heuristic teacher whose routes the imitation warm start copies.
 
 use sward_core::env::generator::{sub_instance_of_size, MAX_REGIONS, MIN_REGIONS};
-use sward_core::planner::local_search::Budget;
-use sward_core::planner::{self, PlanOptions};
+use sward_core::planner::kc_ls::KcLs;
+use sward_core::planner::{Budget, PlanContext, Planner};
 use sward_core::problem::IndexedStop;
 use sward_core::rng::SeededRng;
 use sward_core::{Instance, Problem};
@@ -65,15 +65,16 @@ pub const TEACHER_ITERATIONS: u32 = 40;
 
 /// The teacher's route for a one-UAV instance: `kc+ls` with a short search.
 pub fn teacher_route(problem: &Problem, seed: u64) -> Vec<IndexedStop> {
-    let options = PlanOptions {
-        seed,
+    let options = PlanContext {
         budget: Budget {
             iterations: TEACHER_ITERATIONS,
             restarts: 1,
         },
+        ..PlanContext::seeded(seed)
     };
-    planner::solve("kc+ls", problem, options)
-        .ok()
-        .and_then(|s| s.into_iter().next())
+    KcLs.solve(problem, &options)
+        .expect("kc+ls runs no model, so it cannot fail")
+        .into_iter()
+        .next()
         .unwrap_or_default()
 }

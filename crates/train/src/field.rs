@@ -5,7 +5,7 @@
 
 use sward_core::eval::metrics_of;
 use sward_core::planner::kc::{self, KcParams};
-use sward_core::planner::{self, PlanOptions};
+use sward_core::planner::{PlanContext, PlanError, Progress, Registry};
 use sward_core::scenario::Scenario;
 use sward_core::{Instance, Problem};
 use sward_policy::decode::PolicyRoute;
@@ -41,15 +41,12 @@ impl FieldCheck {
             .iter()
             .map(|&name| {
                 let circles = mean_circles(&instances, |problem, seed| {
-                    let options = PlanOptions {
-                        seed,
-                        ..PlanOptions::default()
-                    };
-                    planner::solve(name, problem, options).unwrap_or_default()
-                });
-                (name, circles)
+                    Registry::core().solve(name, problem, &PlanContext::seeded(seed))
+                })?;
+                Ok((name, circles))
             })
-            .collect();
+            .collect::<Result<_, PlanError>>()
+            .expect("the reference planners are the core's, which run no model and cannot fail");
         FieldCheck {
             instances,
             references,
@@ -63,23 +60,21 @@ impl FieldCheck {
         let policy = Policy::from_onnx(&encoder_bytes(weights)?, &decoder_bytes(weights)?)
             .map_err(|e| e.to_string())?;
         let route = PolicyRoute::new(&policy, 0);
-        Ok(mean_circles(&self.instances, |problem, seed| {
-            kc::plan(problem, &route, &KcParams::default(), seed)
-        }))
+        mean_circles(&self.instances, |problem, seed| {
+            kc::plan(problem, &route, &KcParams::default(), seed, Progress::NONE)
+        })
+        .map_err(|e| e.to_string())
     }
 }
 
 fn mean_circles(
     instances: &[Instance],
-    plan: impl Fn(&Problem, u64) -> Vec<Vec<sward_core::problem::IndexedStop>>,
-) -> f64 {
-    let total: u64 = instances
-        .iter()
-        .zip(1u64..)
-        .map(|(instance, seed)| {
-            let problem = Problem::new(instance);
-            metrics_of(&problem, &plan(&problem, seed), 0.0).circles
-        })
-        .sum();
-    total as f64 / instances.len().max(1) as f64
+    plan: impl Fn(&Problem, u64) -> Result<sward_core::planner::Solution, PlanError>,
+) -> Result<f64, PlanError> {
+    let mut total = 0u64;
+    for (instance, seed) in instances.iter().zip(1u64..) {
+        let problem = Problem::new(instance);
+        total += metrics_of(&problem, &plan(&problem, seed)?, 0.0).circles;
+    }
+    Ok(total as f64 / instances.len().max(1) as f64)
 }

@@ -19,6 +19,7 @@ use serde::{Deserialize, Serialize};
 use sward_core::env::batch::BatchEnv;
 use sward_core::env::{demonstrate, Action, EnvConfig, SingleUavEnv};
 use sward_core::planner::route::{GreedyRoute, RoutePlanner};
+use sward_core::planner::Progress as PlanProgress;
 use sward_core::rng::SeededRng;
 use sward_core::Problem;
 use sward_policy::contract::Shape;
@@ -235,7 +236,11 @@ impl Validation {
             .map(|inst| {
                 let p = Problem::new(inst);
                 let sites: Vec<usize> = (0..p.sites.len()).collect();
-                p.route_objective(&GreedyRoute.plan_route(&p, &sites, 0))
+                p.route_objective(
+                    &GreedyRoute
+                        .plan_route(&p, &sites, 0, PlanProgress::NONE)
+                        .expect("the greedy route planner cannot fail"),
+                )
             })
             .sum();
         Validation {

@@ -301,7 +301,8 @@ fn weight_check_refuses_bad_sets() {
     assert!(heads.check().is_err(), "3 heads do not divide 16");
 }
 
-/// The `onnx` package's full checker accepts both exported files.
+/// The `onnx` package's full checker accepts both exported files. Python and its `onnx`
+/// package are test tools that `cargo xtask test` installs: without them this fails.
 #[test]
 fn exported_files_pass_the_onnx_checker() {
     let python = ["python3", "python"].into_iter().find(|p| {
@@ -311,8 +312,7 @@ fn exported_files_pass_the_onnx_checker() {
             .is_ok_and(|o| o.status.success())
     });
     let Some(python) = python else {
-        eprintln!("skipping: no Python here to run onnx.checker");
-        return;
+        panic!("no Python here to run onnx.checker: install python3 and `pip install onnx` (cargo xtask install does)");
     };
     let w = Weights::random(SMALL, 5);
     let files = [

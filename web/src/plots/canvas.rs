@@ -99,7 +99,7 @@ mod tests {
     #[cfg(target_arch = "wasm32")]
     mod in_browser {
         use super::super::{draw_energy, draw_payload};
-        use sward_core::planner::{self, PlanOptions};
+        use sward_core::planner::{self, PlanContext};
         use sward_core::timeline::{timeline, UavTimeline};
         use sward_core::{Problem, Scenario};
         use wasm_bindgen::JsCast;
@@ -129,7 +129,8 @@ mod tests {
             let problem = Problem::new(&instance);
             let routes = match routes {
                 Some(count) => vec![Vec::new(); count],
-                None => planner::solve("greedy", &problem, PlanOptions::default())
+                None => planner::Registry::core()
+                    .solve("greedy", &problem, &PlanContext::default())
                     .expect("known planner"),
             };
             timeline(&problem, &routes)

@@ -4,8 +4,8 @@
 
 use nalgebra::Vector2;
 
+use crate::kmeans::kmeans;
 use crate::model::Instance;
-use crate::planner::kmeans::kmeans;
 use crate::rng::SeededRng;
 use crate::scenario::{Scenario, PAPER_REGIONS, PAPER_UAVS, WORKLOADS};
 

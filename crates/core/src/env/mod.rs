@@ -263,7 +263,7 @@ impl<'p> SingleUavEnv<'p> {
 
     /// The solution check: the route passes payload and energy, visits each region once.
     pub fn route_is_feasible(&self) -> bool {
-        let mut seen = std::collections::HashSet::new();
+        let mut seen = std::collections::BTreeSet::new();
         self.route.iter().all(|&(s, n)| {
             seen.insert(s)
                 && n >= 1

@@ -49,10 +49,11 @@
 //!
 //! Deterministic for the seed ([`SeededRng`]), no clock, no threads.
 
+use super::context::{PlanContext, PlanError, Solution};
 use super::kc::{self, KcParams};
 use super::progress::Progress;
+use super::registry::{Planner, PlannerInfo};
 use super::route::RoutePlanner;
-use super::Solution;
 use crate::problem::{IndexedStop, Problem};
 use crate::rng::SeededRng;
 
@@ -101,21 +102,33 @@ pub struct Chapbilm {
     pub params: ChapbilmParams,
 }
 
-/// CHAPBILM applied per UAV on the KC partition.
-pub fn plan(problem: &Problem, seed: u64) -> Solution {
-    plan_with_progress(problem, seed, Progress::NONE)
-}
+/// The `chapbilm` planner: CHAPBILM per UAV on the KC partition, reporting KC's phases
+/// and, within each UAV's route plan, one report per PBIL generation; the last report is 1.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct ChapbilmPlanner;
 
-/// [`plan`], reporting to `progress` (KC's phases, within each UAV's route plan one report
-/// per PBIL generation); the last report is 1.
-pub fn plan_with_progress(problem: &Problem, seed: u64, progress: Progress<'_>) -> Solution {
-    kc::plan_with_progress(
-        problem,
-        &Chapbilm::default(),
-        &KcParams::default(),
-        seed,
-        progress,
-    )
+/// What the planner is, for the registry.
+pub const INFO: PlannerInfo = PlannerInfo {
+    name: "chapbilm",
+    description: "CHAPBILM baseline per UAV on the KC partition: PBIL over region selection and order, maximum-residual-energy area allocation",
+    needs_model: false,
+    searches: false,
+};
+
+impl Planner for ChapbilmPlanner {
+    fn info(&self) -> &'static PlannerInfo {
+        &INFO
+    }
+
+    fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
+        kc::plan(
+            problem,
+            &Chapbilm::default(),
+            &KcParams::default(),
+            ctx.seed,
+            ctx.progress,
+        )
+    }
 }
 
 impl RoutePlanner for Chapbilm {
@@ -123,18 +136,14 @@ impl RoutePlanner for Chapbilm {
         "chapbilm"
     }
 
-    fn plan_route(&self, problem: &Problem, sites: &[usize], seed: u64) -> Vec<IndexedStop> {
-        self.plan_route_with_progress(problem, sites, seed, Progress::NONE)
-    }
-
     /// One report per PBIL generation, and 1 when done.
-    fn plan_route_with_progress(
+    fn plan_route(
         &self,
         problem: &Problem,
         sites: &[usize],
         seed: u64,
         progress: Progress<'_>,
-    ) -> Vec<IndexedStop> {
+    ) -> Result<Vec<IndexedStop>, PlanError> {
         let mut candidates: Vec<usize> = sites
             .iter()
             .copied()
@@ -147,16 +156,18 @@ impl RoutePlanner for Chapbilm {
         candidates.dedup();
         if candidates.is_empty() {
             progress.report(1.0);
-            return Vec::new();
+            return Ok(Vec::new());
         }
         let local = Local::new(problem, candidates, self.params.distance_exponent);
         let route = local.pbil(&self.params, seed, progress);
         progress.report(1.0);
-        if problem.route_feasible(&route) {
+        // The decoding keeps every route within energy and payload; should rounding ever
+        // break that, the UAV stays home rather than fly an infeasible route.
+        Ok(if problem.route_feasible(&route) {
             route
         } else {
             Vec::new()
-        }
+        })
     }
 }
 
@@ -512,6 +523,18 @@ mod tests {
     use crate::planner::to_plan;
     use crate::scenario::Scenario;
 
+    fn route(problem: &Problem, sites: &[usize], seed: u64) -> Vec<IndexedStop> {
+        Chapbilm::default()
+            .plan_route(problem, sites, seed, Progress::NONE)
+            .expect("CHAPBILM never fails")
+    }
+
+    fn plan(problem: &Problem, seed: u64) -> Solution {
+        ChapbilmPlanner
+            .solve(problem, &PlanContext::seeded(seed))
+            .expect("CHAPBILM never fails")
+    }
+
     fn instance() -> crate::model::Instance {
         Scenario {
             uavs: 2,
@@ -525,7 +548,7 @@ mod tests {
         let inst = instance();
         let problem = Problem::new(&inst);
         let sites: Vec<usize> = (0..problem.sites.len()).collect();
-        let route = Chapbilm::default().plan_route(&problem, &sites, 3);
+        let route = route(&problem, &sites, 3);
         assert!(problem.route_feasible(&route));
         assert!(!route.is_empty());
         let mut seen: Vec<usize> = route.iter().map(|&(s, _)| s).collect();
@@ -542,8 +565,8 @@ mod tests {
         let inst = instance();
         let problem = Problem::new(&inst);
         let sites: Vec<usize> = (0..problem.sites.len()).step_by(2).collect();
-        let a = Chapbilm::default().plan_route(&problem, &sites, 11);
-        let b = Chapbilm::default().plan_route(&problem, &sites, 11);
+        let a = route(&problem, &sites, 11);
+        let b = route(&problem, &sites, 11);
         assert_eq!(a, b);
         let fleet_a = plan(&problem, 4);
         let fleet_b = plan(&problem, 4);
@@ -567,8 +590,6 @@ mod tests {
         inst.fleet.energy_j = 10.0;
         let problem = Problem::new(&inst);
         let sites: Vec<usize> = (0..problem.sites.len()).collect();
-        assert!(Chapbilm::default()
-            .plan_route(&problem, &sites, 0)
-            .is_empty());
+        assert!(route(&problem, &sites, 0).is_empty());
     }
 }

@@ -8,31 +8,43 @@
 //! then the earlier region, so the plan is a function of the instance alone. The orders
 //! found, each route's circles are re-divided by the area allocation ([`polish`]).
 
+use super::context::{PlanContext, PlanError, Solution};
 use super::insertion::insert_greedily;
 use super::local_search::polish;
-use super::progress::Progress;
-use super::{PlanOptions, Solution};
+use super::registry::{Planner, PlannerInfo};
 use crate::problem::Problem;
 
-/// Plans the whole fleet greedily, then polishes.
-pub fn plan(problem: &Problem, options: PlanOptions) -> Solution {
-    plan_with_progress(problem, options, Progress::NONE)
+/// The `greedy` planner: the fleet-wide insertion, then [`polish`].
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Greedy;
+
+/// What the planner is, for the registry.
+pub const INFO: PlannerInfo = PlannerInfo {
+    name: "greedy",
+    description: "best-ratio insertion: objective gained per joule, fleet-wide, until nothing fits; circles re-divided per route by the area allocation",
+    needs_model: false,
+    searches: false,
+};
+
+impl Planner for Greedy {
+    fn info(&self) -> &'static PlannerInfo {
+        &INFO
+    }
+
+    /// Reports when the insertion is done and as the polish goes; the last report is 1.
+    fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
+        let mut routes = construct(problem);
+        ctx.progress.report(CONSTRUCT_SHARE);
+        polish(
+            problem,
+            &mut routes,
+            ctx.progress.span(CONSTRUCT_SHARE, 1.0),
+        );
+        Ok(routes)
+    }
 }
 
-/// [`plan`], reporting to `progress` when the insertion is done and as the polish goes;
-/// the last report is 1.
-pub fn plan_with_progress(
-    problem: &Problem,
-    _options: PlanOptions,
-    progress: Progress<'_>,
-) -> Solution {
-    let mut routes = construct(problem);
-    progress.report(CONSTRUCT_SHARE);
-    polish(problem, &mut routes, progress.span(CONSTRUCT_SHARE, 1.0));
-    routes
-}
-
-/// The share of [`plan_with_progress`]'s span that the insertion stands for.
+/// The share of [`Greedy::solve`]'s span that the insertion stands for.
 const CONSTRUCT_SHARE: f64 = 0.5;
 
 /// The insertion alone, for planners that finish the plan their own way.

@@ -24,12 +24,13 @@
 
 use nalgebra::Vector2;
 
+use super::context::{PlanContext, PlanError, Solution};
 use super::insertion::most_circles_at;
-use super::kmeans::kmeans;
 use super::local_search::polish;
 use super::progress::{part, Progress};
-use super::route::RoutePlanner;
-use super::Solution;
+use super::registry::{Planner, PlannerInfo};
+use super::route::{GreedyRoute, RoutePlanner};
+use crate::kmeans::kmeans;
 use crate::model::Point;
 use crate::problem::{IndexedStop, Problem};
 
@@ -83,27 +84,47 @@ fn centroid(problem: &Problem, sites: impl Iterator<Item = usize>) -> Option<Poi
     (n > 0).then(|| Point::new(x / n as f64, y / n as f64))
 }
 
-/// Plans the fleet with KC around `route_planner`; the final orders get the area
-/// allocation ([`polish`]).
+/// The `kc` planner: KC around the greedy route planner, then [`polish`].
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Kc;
+
+/// What the planner is, for the registry.
+pub const INFO: PlannerInfo = PlannerInfo {
+    name: "kc",
+    description: "knowledge-guided scheduler: K-means partition, K(u,v) reallocation, semaphore execution; greedy route planner; circles re-divided by the area allocation",
+    needs_model: false,
+    searches: false,
+};
+
+impl Planner for Kc {
+    fn info(&self) -> &'static PlannerInfo {
+        &INFO
+    }
+
+    fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
+        plan_in_shares(
+            problem,
+            &GreedyRoute,
+            &KcParams::default(),
+            ctx.seed,
+            GREEDY_ROUTE_SCHEDULE_SHARE,
+            ctx.progress,
+        )
+    }
+}
+
+/// Plans the fleet with KC around `route_planner`, then gives the final orders the area
+/// allocation ([`polish`]), reporting to `progress`: the schedule (Algorithm 2 as it
+/// flies) stands for most of the run, the area allocation for the rest, as suits a route
+/// planner that costs more than the area allocation (CHAPBILM, the learned policy); the
+/// last report is 1. A route planner's error ends the plan.
 pub fn plan(
     problem: &Problem,
     route_planner: &dyn RoutePlanner,
     params: &KcParams,
     seed: u64,
-) -> Solution {
-    plan_with_progress(problem, route_planner, params, seed, Progress::NONE)
-}
-
-/// [`plan`], reporting to `progress`: the schedule (Algorithm 2 as it flies) stands for
-/// most of the run, the area allocation for the rest, as suits a route planner that costs
-/// more than the area allocation (CHAPBILM, the learned policy); the last report is 1.
-pub fn plan_with_progress(
-    problem: &Problem,
-    route_planner: &dyn RoutePlanner,
-    params: &KcParams,
-    seed: u64,
     progress: Progress<'_>,
-) -> Solution {
+) -> Result<Solution, PlanError> {
     plan_in_shares(
         problem,
         route_planner,
@@ -114,35 +135,35 @@ pub fn plan_with_progress(
     )
 }
 
-/// [`plan_with_progress`] with the schedule standing for `schedule_share` of `progress`.
-pub(crate) fn plan_in_shares(
+/// [`plan`] with the schedule standing for `schedule_share` of `progress`.
+fn plan_in_shares(
     problem: &Problem,
     route_planner: &dyn RoutePlanner,
     params: &KcParams,
     seed: u64,
     schedule_share: f64,
     progress: Progress<'_>,
-) -> Solution {
-    let mut routes = schedule_with_progress(
+) -> Result<Solution, PlanError> {
+    let mut routes = schedule(
         problem,
         route_planner,
         params,
         seed,
         progress.span(0.0, schedule_share),
-    );
+    )?;
     polish(problem, &mut routes, progress.span(schedule_share, 1.0));
-    routes
+    Ok(routes)
 }
 
-/// The share of [`plan_with_progress`]'s span that the schedule stands for.
+/// The share of [`plan`]'s span that the schedule stands for.
 const SCHEDULE_SHARE: f64 = 0.9;
 /// The same with the greedy route planner, which costs less than the area allocation.
-pub(crate) const GREEDY_ROUTE_SCHEDULE_SHARE: f64 = 0.4;
-/// The share of [`schedule_with_progress`]'s span that the baseline and the reallocation
+const GREEDY_ROUTE_SCHEDULE_SHARE: f64 = 0.4;
+/// The share of [`schedule`]'s span that the baseline and the reallocation
 /// rounds stand for; the semaphore-driven execution has the rest.
 const PLANNING_SHARE: f64 = 0.95;
 
-/// Where the planning phase `k` of [`schedule_with_progress`] starts, as a share of the
+/// Where the planning phase `k` of [`schedule`] starts, as a share of the
 /// planning: the baseline (`k = 0`) has the first half, each reallocation round half of
 /// what is left and the last round all of it. Most runs stop the rounds early, so the
 /// early rounds weigh more.
@@ -157,15 +178,15 @@ fn phase_start(k: usize, phases: usize) -> f64 {
 /// The schedule of Algorithm 2 as it flies, for planners that finish it their own way,
 /// reporting to `progress`: the baseline and the reallocation rounds share most of the span
 /// ([`phase_start`]), each UAV's route plan an equal part of its phase
-/// ([`RoutePlanner::plan_route_with_progress`]); a round that ends the reallocation early
-/// skips the parts of the rounds not run. The last report is 1.
-pub(crate) fn schedule_with_progress(
+/// ([`RoutePlanner::plan_route`]); a round that ends the reallocation early skips the
+/// parts of the rounds not run. The last report is 1.
+pub fn schedule(
     problem: &Problem,
     route_planner: &dyn RoutePlanner,
     params: &KcParams,
     seed: u64,
     progress: Progress<'_>,
-) -> Solution {
+) -> Result<Solution, PlanError> {
     let m = problem.uavs;
     let eligible: Vec<usize> = (0..problem.sites.len())
         .filter(|&j| problem.sites[j].eligible)
@@ -197,14 +218,14 @@ pub(crate) fn schedule_with_progress(
         .iter()
         .enumerate()
         .map(|(u, s)| {
-            route_planner.plan_route_with_progress(
+            route_planner.plan_route(
                 problem,
                 s,
                 seed.wrapping_add(u as u64),
                 part(baseline, u, m),
             )
         })
-        .collect();
+        .collect::<Result<_, _>>()?;
     baseline.report(1.0);
     let gain =
         |rs: &[Vec<IndexedStop>]| -> f64 { rs.iter().map(|r| problem.route_objective(r)).sum() };
@@ -260,12 +281,12 @@ pub(crate) fn schedule_with_progress(
             b.sort_unstable();
             if a != b {
                 changed = true;
-                candidate[u] = route_planner.plan_route_with_progress(
+                candidate[u] = route_planner.plan_route(
                     problem,
                     &tentative[u],
                     seed.wrapping_add((round * m + u) as u64),
                     part(this_round, u, m),
-                );
+                )?;
             }
         }
         this_round.report(1.0);
@@ -279,7 +300,7 @@ pub(crate) fn schedule_with_progress(
     planning.report(1.0);
     let flown = execute(problem, params, routes);
     progress.report(1.0);
-    flown
+    Ok(flown)
 }
 
 /// The semaphore-driven execution: planned routes flown in semaphore order, and UAVs that

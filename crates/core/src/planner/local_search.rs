@@ -1,5 +1,5 @@
 //! Local search that improves any plan, deterministic for a seed, within an iteration
-//! budget passed in (the core reads no clock).
+//! budget passed in, or until the caller's deadline (the core reads no clock).
 //!
 //! A descent applies, until none helps: intra-route 2-opt and or-opt (segments of 1 to 3
 //! stops) that cut a route's energy with the same circles; growing the circles of stops
@@ -11,31 +11,11 @@
 //! order, and what that freed is filled.
 
 use super::allocation::{allocate, Search};
+use super::context::{PlanContext, Solution};
 use super::insertion::{insert_greedily, most_circles};
 use super::progress::{part, Progress};
-use super::Solution;
 use crate::problem::{IndexedStop, Problem};
 use crate::rng::SeededRng;
-
-/// How much search to spend.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Budget {
-    /// Perturb-repair-descend rounds of the iterated local search.
-    pub iterations: u32,
-    /// Independent starts (each from its own seed) of planners built on the search; the
-    /// best plan is kept. The search's result varies a lot with its start on small,
-    /// tight instances such as the team-orienteering ones.
-    pub restarts: u32,
-}
-
-impl Default for Budget {
-    fn default() -> Self {
-        Budget {
-            iterations: 150,
-            restarts: 1,
-        }
-    }
-}
 
 /// Relative noise on insertion scores in the ILS repair.
 const REPAIR_NOISE: f64 = 0.3;
@@ -576,28 +556,22 @@ pub(crate) fn polish(problem: &Problem, routes: &mut Solution, progress: Progres
 /// The share of [`polish`]'s span that the area allocation stands for.
 const REALLOCATE_SHARE: f64 = 0.9;
 
-/// Improves `solution` within `budget`; the result is feasible and no worse.
-pub fn improve(problem: &Problem, solution: Solution, budget: Budget, seed: u64) -> Solution {
-    improve_with_progress(problem, solution, budget, seed, Progress::NONE)
-}
-
-/// Where in [`improve_with_progress`]'s span the first descent ends, the iterations end
+/// Where in [`improve`]'s span the first descent ends, the iterations end
 /// and the final descent ends; [`polish`] has the rest.
 const DESCENT_SHARE: f64 = 0.05;
 const ITERATIONS_SHARE: f64 = 0.95;
 const FINAL_DESCENT_SHARE: f64 = 0.97;
 
-/// [`improve`], reporting to `progress`: after the first descent, after each iteration of
-/// the iterated local search (an equal part each) and, last, 1 when done.
-pub fn improve_with_progress(
-    problem: &Problem,
-    solution: Solution,
-    budget: Budget,
-    seed: u64,
-    progress: Progress<'_>,
-) -> Solution {
+/// Improves `solution` with `ctx`'s seed, for its budget's iterations or until its
+/// deadline, whichever comes first; the result is feasible and no worse. It reports to
+/// `ctx.progress` after the first descent, after each round of the iterated local search
+/// (the larger of the rounds' and the deadline's share) and, last, 1 when done. The
+/// acceptance threshold shrinks with the same share, so a search cut by its deadline
+/// still ends greedy.
+pub fn improve(problem: &Problem, solution: Solution, ctx: &PlanContext<'_>) -> Solution {
+    let (budget, deadline, progress) = (ctx.budget, ctx.deadline, ctx.progress);
     let iterations = progress.span(DESCENT_SHARE, ITERATIONS_SHARE);
-    let mut rng = SeededRng::new(seed ^ 0x5eed_10ca_15ea_4c11);
+    let mut rng = SeededRng::new(ctx.seed ^ 0x5eed_10ca_15ea_4c11);
     let near = Neighbours::new(problem);
     let mut current = solution;
     descend(problem, &mut current, &near);
@@ -606,9 +580,13 @@ pub fn improve_with_progress(
     let mut best_score = score(problem, &best);
     let mut current_score = best_score;
     let mut since_best = 0u32;
+    // Without a deadline the rounds alone decide, so the plan is the same on every target.
+    let share_done = |it: u32| -> f64 {
+        (f64::from(it) / f64::from(budget.iterations.max(1))).max(deadline.spent())
+    };
     for it in 0..budget.iterations {
         let stops: usize = current.iter().map(Vec::len).sum();
-        if stops == 0 {
+        if stops == 0 || deadline.is_over() {
             break;
         }
         let mut cand = current.clone();
@@ -616,7 +594,7 @@ pub fn improve_with_progress(
         let touched = perturb(problem, &mut cand, k, &mut rng);
         repair(problem, &mut cand, &touched, &mut rng);
         let s = score(problem, &cand);
-        let threshold = ACCEPT_THRESHOLD * (1.0 - it as f64 / budget.iterations.max(1) as f64);
+        let threshold = ACCEPT_THRESHOLD * (1.0 - share_done(it).min(1.0));
         if better(s, best_score) {
             best = cand.clone();
             best_score = s;
@@ -633,7 +611,7 @@ pub fn improve_with_progress(
             current_score = best_score;
             since_best = 0;
         }
-        iterations.report(f64::from(it + 1) / f64::from(budget.iterations));
+        iterations.report(share_done(it + 1));
     }
     iterations.report(1.0);
     descend(problem, &mut best, &near);

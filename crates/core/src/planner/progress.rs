@@ -29,6 +29,12 @@ impl fmt::Debug for Progress<'_> {
     }
 }
 
+impl Default for Progress<'_> {
+    fn default() -> Self {
+        Progress::NONE
+    }
+}
+
 impl<'a> Progress<'a> {
     /// Reports nothing.
     pub const NONE: Progress<'static> = Progress {

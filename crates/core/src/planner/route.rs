@@ -2,6 +2,7 @@
 //! hopper, depot and landing site come with the problem), return a feasible route with
 //! circles per stop. The KC scheduler calls it; the learned policy implements it too.
 
+use super::context::PlanError;
 use super::insertion::insert_greedily;
 use super::local_search::descend_route;
 use super::progress::Progress;
@@ -13,23 +14,17 @@ pub trait RoutePlanner {
     fn name(&self) -> &'static str;
 
     /// A feasible route visiting some of `sites` (each at most once, only eligible ones),
-    /// with at least one circle per stop. `seed` is for planners that draw.
-    fn plan_route(&self, problem: &Problem, sites: &[usize], seed: u64) -> Vec<IndexedStop>;
-
-    /// [`plan_route`](RoutePlanner::plan_route), reporting to `progress` how far along it
-    /// is; the route must be the one `plan_route` gives. By default it reports 1 when done;
-    /// planners with steps of their own report between them.
-    fn plan_route_with_progress(
+    /// with at least one circle per stop. `seed` is for planners that draw. It reports to
+    /// `progress` how far along it is (the last report is 1); progress changes nothing in
+    /// the route. An error (a learned model that fails) ends the plan around it: no
+    /// scheduler plans around a route that silently came back empty.
+    fn plan_route(
         &self,
         problem: &Problem,
         sites: &[usize],
         seed: u64,
         progress: Progress<'_>,
-    ) -> Vec<IndexedStop> {
-        let route = self.plan_route(problem, sites, seed);
-        progress.report(1.0);
-        route
-    }
+    ) -> Result<Vec<IndexedStop>, PlanError>;
 }
 
 /// Best-ratio insertion on one route, then 2-opt and or-opt with circle growth, then
@@ -42,11 +37,19 @@ impl RoutePlanner for GreedyRoute {
         "greedy"
     }
 
-    fn plan_route(&self, problem: &Problem, sites: &[usize], _seed: u64) -> Vec<IndexedStop> {
+    fn plan_route(
+        &self,
+        problem: &Problem,
+        sites: &[usize],
+        _seed: u64,
+        progress: Progress<'_>,
+    ) -> Result<Vec<IndexedStop>, PlanError> {
         let mut routes = vec![Vec::new()];
         let mut open = eligible(problem, sites);
         insert_greedily(problem, &mut routes, &mut open, &|_, _| true);
-        improve_route(problem, routes.pop().unwrap_or_default(), sites)
+        let route = improve_route(problem, routes.pop().unwrap_or_default(), sites);
+        progress.report(1.0);
+        Ok(route)
     }
 }
 

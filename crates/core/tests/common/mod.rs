@@ -2,7 +2,7 @@
 //! in the browser), instance building for small hand-made cases.
 #![allow(dead_code)]
 
-use sward_core::planner::{self, PlanOptions};
+use sward_core::planner::{self, PlanContext};
 use sward_core::{evaluate, Fleet, Instance, Physics, Point, Problem, Region, Scenario};
 
 /// The pinned generator outputs: (uavs, regions, workload, seed, file text).
@@ -53,9 +53,11 @@ pub fn check_round_trip() {
 /// Every registered planner plans `inst` feasibly, with the evaluator's metrics.
 pub fn check_planners_feasible(inst: &Instance) {
     let problem = Problem::new(inst);
-    for (name, _) in planner::PLANNERS {
-        let solution =
-            planner::solve(name, &problem, PlanOptions::default()).expect("known planner");
+    for planner in planner::Registry::core().iter() {
+        let name = planner.info().name;
+        let solution = planner
+            .solve(&problem, &PlanContext::default())
+            .expect("a core planner never fails");
         let plan = planner::to_plan(&problem, name, &solution, 0.0);
         let e = evaluate(inst, &plan);
         assert!(e.feasible, "{name}: {:?}", e.violations);
