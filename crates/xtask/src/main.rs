@@ -80,14 +80,17 @@ fn serve() -> Result<()> {
     run(Command::new(install::cargo_bin("trunk")).args(["serve", "--release"]))
 }
 
+/// The cargo profile of every wasm32 build: the site's (index.html names it for Trunk's
+/// release builds) and the browser tests', so that the tests compile tract, Leptos and the
+/// rest once and the site build reuses them.
+pub const WASM_PROFILE: &str = "wasm-release";
+
 /// Runs `package`'s wasm-bindgen tests in headless Chromium: those of `targets` (e.g.
-/// `--test wasm`, or `--lib` for a library's own test modules).
-fn wasm_test(package: &str, targets: &[&str], release: bool, timeout_s: &str) -> Result<()> {
-    let mut args = vec!["test", "-p", package];
-    if release {
-        args.push("--release");
-    }
+/// `--test wasm`, or `--lib` for a library's own test modules), with extra cargo `flags`.
+fn wasm_test(package: &str, targets: &[&str], flags: &[&str], timeout_s: &str) -> Result<()> {
+    let mut args = vec!["test", "-p", package, "--profile", WASM_PROFILE];
     args.extend(["--target", "wasm32-unknown-unknown"]);
+    args.extend(flags);
     args.extend(targets);
     run(cargo()
         .args(args)
@@ -97,6 +100,52 @@ fn wasm_test(package: &str, targets: &[&str], release: bool, timeout_s: &str) ->
         )
         .env("CHROMEDRIVER", install::CHROMEDRIVER)
         .env("WASM_BINDGEN_TEST_TIMEOUT", timeout_s))
+}
+
+/// The architecture invariants that lints and the dependency graph can check:
+/// the core's disallowed clocks, threads, IO and hash maps (`crates/core/clippy.toml`),
+/// and a page built without the worker feature that links no tract.
+fn invariants() -> Result<()> {
+    run(cargo().args([
+        "clippy",
+        "-p",
+        "sward-core",
+        "--lib",
+        "--",
+        "-D",
+        "warnings",
+    ]))?;
+    let out = cargo()
+        .current_dir(root())
+        .args([
+            "tree",
+            "-p",
+            "sward-web",
+            "--no-default-features",
+            "--target",
+            "wasm32-unknown-unknown",
+            "-e",
+            "normal",
+            "--prefix",
+            "none",
+        ])
+        .output()
+        .context("running cargo tree")?;
+    if !out.status.success() {
+        bail!(
+            "cargo tree failed: {}",
+            String::from_utf8_lossy(&out.stderr).trim()
+        );
+    }
+    let tree = String::from_utf8_lossy(&out.stdout);
+    if let Some(line) = tree.lines().find(|l| l.starts_with("tract")) {
+        bail!("the page (sward-web without `worker`) links tract: {line}");
+    }
+    if !tree.lines().any(|l| l.starts_with("leptos ")) {
+        bail!("cargo tree of the page lists no leptos: the check looks at the wrong graph");
+    }
+    eprintln!("xtask: invariants hold: the core's lints pass and the page links no tract");
+    Ok(())
 }
 
 fn test() -> Result<()> {
@@ -110,32 +159,29 @@ fn test() -> Result<()> {
         steps.push((name, t.elapsed().as_secs_f64()));
         Ok(())
     };
+    step(
+        "invariants (clippy on the core, the page's dependencies)",
+        &mut invariants,
+    )?;
+    // One cargo run for every crate, the page's pure modules (document, history, tools,
+    // view, ...) included: both cores stay busy while the slow crates compile.
     step("native unit and integration tests", &mut || {
-        run(cargo().args([
-            "test",
-            "--workspace",
-            "--exclude",
-            "sward-web",
-            "--all-targets",
-        ]))
+        run(cargo().args(["test", "--workspace", "--all-targets"]))
     })?;
-    // The page's pure modules (document, history, tools, view, ...) are unit-tested
-    // natively; the workspace run above leaves the web crate out.
-    step("sward-web unit tests", &mut || {
-        run(cargo().args(["test", "-p", "sward-web"]))
-    })?;
+    // Every wasm32 build uses the site's profile: tract's debug build runs the policy far
+    // too slowly in the browser, and the site build below reuses these artifacts.
     step("sward-core on wasm32 in headless Chromium", &mut || {
-        wasm_test("sward-core", &["--test", "wasm"], false, "120")
+        wasm_test("sward-core", &["--test", "wasm"], &[], "120")
     })?;
-    // Release: tract's debug build runs the policy far too slowly in the browser, and the
-    // web crate's wasm tests below reuse its release wasm32 artifacts (the site build
-    // uses the size-optimized wasm-release profile and compiles its own).
-    step("sward-policy on wasm32 in headless Chromium", &mut || {
-        wasm_test("sward-policy", &["--test", "wasm"], true, "600")
-    })?;
-    // The page's state in a real browser: localStorage, undo, splitting, imports.
+    // The learned policy as the planning worker builds it (web/tests/policy.rs).
+    step(
+        "the learned policy on wasm32 in headless Chromium",
+        &mut || wasm_test("sward-web", &["--test", "policy"], &[], "600"),
+    )?;
+    // The page's state in a real browser: localStorage, undo, splitting, imports; built as
+    // the page is (without the worker, so without tract).
     step("sward-web on wasm32 in headless Chromium", &mut || {
-        wasm_test("sward-web", &["--lib"], true, "120")
+        wasm_test("sward-web", &["--lib"], &["--no-default-features"], "120")
     })?;
     step("site build (trunk)", &mut build_site)?;
     step("end-to-end browser test", &mut || {

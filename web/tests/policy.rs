@@ -4,16 +4,16 @@
 //! are not the policy are an error, not a panic.
 #![cfg(target_arch = "wasm32")]
 
-use sward_core::planner::{self, PlanOptions};
+use sward_core::planner::{self, PlanContext};
 use sward_core::{evaluate, Instance, Problem, Scenario};
-use sward_policy::decode::solve_any;
+use sward_policy::decode::registry;
 use sward_policy::{Policy, PolicyError};
 use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
 
-const ENCODER: &[u8] = include_bytes!("../../../web/assets/policy/encoder.onnx");
-const DECODER: &[u8] = include_bytes!("../../../web/assets/policy/decoder.onnx");
+const ENCODER: &[u8] = include_bytes!("../assets/policy/encoder.onnx");
+const DECODER: &[u8] = include_bytes!("../assets/policy/decoder.onnx");
 
 /// Milliseconds since `started`, from the page's `performance.now()`.
 fn ms_since(started: Instant) -> f64 {
@@ -37,7 +37,8 @@ fn shipped_policy() -> Policy {
 fn plan_feasibly(inst: &Instance, name: &str, policy: &Policy) {
     let problem = Problem::new(inst);
     let started = Instant::now();
-    let solution = solve_any(name, &problem, PlanOptions::default(), Some(policy))
+    let solution = registry()
+        .solve(name, &problem, &PlanContext::default().with_models(policy))
         .unwrap_or_else(|e| panic!("{name}: {e}"));
     let planning_ms = ms_since(started);
     let plan = planner::to_plan(&problem, name, &solution, planning_ms);
@@ -96,12 +97,7 @@ fn files_that_are_not_the_policy_are_errors() {
         regions: 10,
     }
     .generate(Some(20), 7);
-    let without = solve_any(
-        "kc-bfprl",
-        &Problem::new(&inst),
-        PlanOptions::default(),
-        None,
-    );
+    let without = registry().solve("kc-bfprl", &Problem::new(&inst), &PlanContext::default());
     assert!(
         without.is_err(),
         "a learned planner planned without a policy"
