@@ -103,3 +103,19 @@ fn files_that_are_not_the_policy_are_errors() {
         "a learned planner planned without a policy"
     );
 }
+
+#[path = "../../tests/pinned.rs"]
+mod pinned;
+
+/// The learned planners plan in the browser, in the worker's build, exactly as natively:
+/// the pinned plans, to the last bit of every metric.
+#[wasm_bindgen_test]
+fn the_learned_planners_plan_as_natively() {
+    let policy = shipped_policy();
+    let planners: Vec<&str> = sward_policy::planners::LEARNED
+        .iter()
+        .map(|i| i.name)
+        .collect();
+    let (differences, _) = pinned::compare(&registry(), &planners, Some(&policy));
+    assert!(differences.is_empty(), "{}", differences.join("\n"));
+}

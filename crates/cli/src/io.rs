@@ -46,8 +46,38 @@ pub fn write_text(path: &str, text: &str) -> Result<()> {
         if !body.ends_with('\n') {
             body.push('\n');
         }
-        std::fs::write(path, body).with_context(|| format!("writing {path}"))
+        write_atomically(std::path::Path::new(path), body.as_bytes())
+            .with_context(|| format!("writing {path}"))
     }
+}
+
+/// Writes `bytes` to a temporary file beside `path`, then renames it over `path`: a write
+/// that fails (a full disk, a file-size limit) leaves the old file as it was and no cut
+/// one, and a reader never sees half a file.
+fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> std::io::Result<()> {
+    // A device or a pipe (`-o /dev/stdout`) is written as it is, never replaced.
+    if std::fs::metadata(path).is_ok_and(|m| !m.is_file()) {
+        return std::fs::write(path, bytes);
+    }
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => std::path::PathBuf::from("."),
+    };
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "out".to_string());
+    let temporary = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+    let written = (|| {
+        let mut file = std::fs::File::create(&temporary)?;
+        file.write_all(bytes)?;
+        file.sync_all()?;
+        std::fs::rename(&temporary, path)
+    })();
+    if written.is_err() {
+        let _ = std::fs::remove_file(&temporary);
+    }
+    written
 }
 
 /// Whether an error is a closed pipe on standard output (`sward ... | head`).

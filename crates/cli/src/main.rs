@@ -259,6 +259,10 @@ fn run(command: Command) -> Result<ExitCode> {
             let mut instance = scenario.generate(workload, seed);
             instance.origin = origin;
             instance.landing = landing;
+            let room = sward_core::model::limits::MAX_REGIONS - instance.regions.len();
+            if ineligible > room {
+                bail!("--ineligible must be at most {room} (an instance holds at most {} regions), got {ineligible}", sward_core::model::limits::MAX_REGIONS);
+            }
             sward_core::scenario::add_ineligible(&mut instance, ineligible, seed);
             if polygons {
                 sward_core::scenario::add_square_polygons(&mut instance);
@@ -320,6 +324,9 @@ fn run(command: Command) -> Result<ExitCode> {
                     "planner {name} produced an infeasible plan ({}); please report this",
                     evaluation.violations[0]
                 );
+            }
+            if let Some(field) = plan.metrics.as_ref().and_then(|m| m.non_finite()) {
+                bail!("the plan's {field} is not a finite number, so it is not written; please report this");
             }
             write_text(&output, &plan.to_json())?;
             let m = &evaluation.metrics;

@@ -440,3 +440,110 @@ fn bad_policy_files_are_refused_in_one_line() {
     );
     assert_refused(&o, "not a usable ONNX model");
 }
+
+/// Hostile instances are refused in one line that names the limit or the fault, before
+/// any planner allocates for them; a byte order mark is no fault.
+#[test]
+fn hostile_instances_are_refused_in_one_line() {
+    for (file, needle) in [
+        // A billion UAVs once aborted on allocation, u64::MAX panicked.
+        ("too-many-uavs.json", "fleet.uavs must be at most 1000"),
+        ("max-u64-uavs.json", "fleet.uavs must be at most 1000"),
+        // Finite but huge numbers once gave an objective of infinity, written as null.
+        (
+            "huge-priority.json",
+            "priority must be a non-negative finite number, at most 1e15, got 1e308",
+        ),
+        (
+            "huge-gamma.json",
+            "physics.gamma must be a number from -16 to 16",
+        ),
+        (
+            "bow-tie.json",
+            "crosses itself between vertices 1–2 and 3–4",
+        ),
+        ("far-polygon.json", "lies far from the polygon"),
+        ("three-value-vertex.json", "[x, y] vertex"),
+    ] {
+        let o = sward(&["solve", &data(file)], None);
+        assert_refused(&o, needle);
+    }
+    let o = sward(&["solve", &data("bom.json")], None);
+    assert!(o.status.success(), "a BOM: {}", stderr(&o));
+}
+
+/// Hostile TOP files and counts: a fleet of 1e30, a 40,000-character line (quoted in
+/// 80 characters at most), ten million extra regions.
+#[test]
+fn hostile_top_files_and_counts_are_refused_in_one_line() {
+    assert_refused(
+        &sward(&["import-top", &data("huge-m.top.txt")], None),
+        "m must be a whole number from 1 to 1000, got 1e30",
+    );
+    let o = sward(&["import-top", &data("long-line.top.txt")], None);
+    assert_refused(&o, "line 4");
+    assert!(
+        stderr(&o).len() < 300,
+        "{} bytes: {}",
+        stderr(&o).len(),
+        stderr(&o)
+    );
+    assert_refused(
+        &sward(
+            &[
+                "generate",
+                "--scenario",
+                "U4-R60",
+                "--ineligible",
+                "10000000",
+            ],
+            None,
+        ),
+        "--ineligible must be at most",
+    );
+}
+
+/// `-o` writes through a temporary file and a rename: a write cut short (here by a
+/// file-size limit of 512 bytes) is a one-line error that leaves the old file whole and
+/// no temporary file behind.
+#[test]
+fn a_failed_output_write_keeps_the_old_file() {
+    let dir = temp("atomic");
+    std::fs::create_dir_all(&dir).expect("dir");
+    let target = std::path::Path::new(&dir).join("plan.json");
+    std::fs::write(&target, "the old plan\n").expect("write");
+    let script = format!(
+        "trap '' XFSZ; ulimit -f 1; exec '{}' solve '{}' -o '{}'",
+        env!("CARGO_BIN_EXE_sward"),
+        data("small.sward.json"),
+        target.display()
+    );
+    let o = Command::new("sh")
+        .args(["-c", &script])
+        .output()
+        .expect("sh runs");
+    assert_refused(&o, "writing");
+    assert_eq!(
+        std::fs::read_to_string(&target).expect("read"),
+        "the old plan\n"
+    );
+    let left: Vec<_> = std::fs::read_dir(&dir)
+        .expect("list")
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(left, ["plan.json"], "{left:?}");
+    let ok = sward(
+        &[
+            "solve",
+            &data("small.sward.json"),
+            "-o",
+            &target.to_string_lossy(),
+        ],
+        None,
+    );
+    assert!(ok.status.success(), "{}", stderr(&ok));
+    assert!(std::fs::read_to_string(&target)
+        .expect("read")
+        .contains("sward-plan/1"));
+}

@@ -24,7 +24,83 @@
 //! least of those it evaluated (exact minimization over `mu` for each `lambda`, a
 //! ternary search over `lambda`), so it is a bound whatever the search's accuracy.
 
+use crate::model::Point;
 use crate::problem::Problem;
+
+/// The relative margin every reported bound is raised by, so that the rounding of its
+/// sums (a few units in the last place) can never put it below a plan's objective.
+const ROUND_UP: f64 = 1e-12;
+
+/// The two shortest distances from each of `points` to another of them, by a uniform grid
+/// of about one point a cell searched in growing rings: near-linear in the number of
+/// points for any spread, where the pairwise scan was quadratic. Exact (the same two
+/// distances the pairwise scan finds).
+fn two_nearest(points: &[Point]) -> Vec<(f64, f64)> {
+    let n = points.len();
+    if n < 2 {
+        return vec![(f64::INFINITY, f64::INFINITY); n];
+    }
+    let (mut lo, mut hi) = (points[0], points[0]);
+    for p in points {
+        lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));
+        hi = Point::new(hi.x.max(p.x), hi.y.max(p.y));
+    }
+    let side = ((hi.x - lo.x).max(hi.y - lo.y)).max(f64::MIN_POSITIVE);
+    let per_axis = ((n as f64).sqrt().ceil() as usize).clamp(1, 4096);
+    let cell = side / per_axis as f64;
+    let index = |v: f64, from: f64| (((v - from) / cell) as usize).min(per_axis - 1);
+    let mut cells: Vec<Vec<usize>> = vec![Vec::new(); per_axis * per_axis];
+    for (k, p) in points.iter().enumerate() {
+        cells[index(p.y, lo.y) * per_axis + index(p.x, lo.x)].push(k);
+    }
+    points
+        .iter()
+        .enumerate()
+        .map(|(k, p)| {
+            let (cx, cy) = (index(p.x, lo.x), index(p.y, lo.y));
+            let (mut e1, mut e2) = (f64::INFINITY, f64::INFINITY);
+            for ring in 0..per_axis {
+                // Every point outside this ring's square is at least `ring * cell` away
+                // (less the point's offset within its own cell, hence `ring - 1`).
+                if ring >= 1 && e2 <= (ring - 1) as f64 * cell {
+                    break;
+                }
+                // The cells at Chebyshev distance `ring` from the point's cell.
+                let (r, side) = (ring as i64, per_axis as i64);
+                let (cx, cy) = (cx as i64, cy as i64);
+                let mut visit = |x: i64, y: i64| {
+                    if !(0..side).contains(&x) || !(0..side).contains(&y) {
+                        return;
+                    }
+                    for &j in &cells[(y * side + x) as usize] {
+                        if j != k {
+                            let d = points[j].distance(*p);
+                            if d < e1 {
+                                e2 = e1;
+                                e1 = d;
+                            } else if d < e2 {
+                                e2 = d;
+                            }
+                        }
+                    }
+                };
+                if r == 0 {
+                    visit(cx, cy);
+                    continue;
+                }
+                for x in cx - r..=cx + r {
+                    visit(x, cy - r);
+                    visit(x, cy + r);
+                }
+                for y in cy - r + 1..cy + r {
+                    visit(cx - r, y);
+                    visit(cx + r, y);
+                }
+            }
+            (e1, e2)
+        })
+        .collect()
+}
 
 /// A proven upper bound and how it was obtained.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -61,11 +137,14 @@ fn items(problem: &Problem) -> Vec<Item> {
                 )
         })
         .collect();
+    let positions: Vec<Point> = servable.iter().map(|&i| problem.sites[i].pos).collect();
+    let nearest = two_nearest(&positions);
     servable
         .iter()
-        .filter_map(|&i| {
+        .zip(nearest)
+        .filter_map(|(&i, (n1, n2))| {
             let s = &problem.sites[i];
-            let (mut e1, mut e2) = (f64::INFINITY, f64::INFINITY);
+            let (mut e1, mut e2) = (n1, n2);
             let mut push = |d: f64| {
                 if d < e1 {
                     e2 = e1;
@@ -76,11 +155,6 @@ fn items(problem: &Problem) -> Vec<Item> {
             };
             push(depot.distance(s.pos));
             push(landing.distance(s.pos));
-            for &j in &servable {
-                if j != i {
-                    push(problem.sites[j].pos.distance(s.pos));
-                }
-            }
             let fixed = f0 * (e1 + e2) / 2.0;
             let per_circle = problem.min_energy_per_circle(i);
             let mut cap = s.circles as f64;
@@ -169,7 +243,52 @@ pub fn upper_bound(problem: &Problem) -> Bound {
         best = best.min(g(lo)).min(g(hi));
     }
     Bound {
-        bound: best.max(0.0),
+        bound: (best * (1.0 + ROUND_UP)).max(0.0),
         method: "lagrangian-lp",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::SeededRng;
+
+    /// The grid's two nearest distances are the pairwise scan's, for clustered, spread,
+    /// collinear and coincident points.
+    #[test]
+    fn the_grid_finds_the_two_nearest_exactly() {
+        let mut rng = SeededRng::new(7);
+        let mut sets: Vec<Vec<Point>> = Vec::new();
+        for n in [0usize, 1, 2, 3, 10, 200, 1000] {
+            sets.push(
+                (0..n)
+                    .map(|_| Point::new(rng.unit() * 1000.0, rng.unit() * 50.0))
+                    .collect(),
+            );
+        }
+        sets.push((0..300).map(|k| Point::new(k as f64, 0.0)).collect());
+        sets.push(vec![Point::new(5.0, 5.0); 4]);
+        let mut clustered: Vec<Point> = (0..500)
+            .map(|_| Point::new(rng.unit(), rng.unit()))
+            .collect();
+        clustered.push(Point::new(1e6, 1e6));
+        sets.push(clustered);
+        for points in sets {
+            let grid = two_nearest(&points);
+            for (k, p) in points.iter().enumerate() {
+                let mut d: Vec<f64> = points
+                    .iter()
+                    .enumerate()
+                    .filter(|&(j, _)| j != k)
+                    .map(|(_, q)| q.distance(*p))
+                    .collect();
+                d.sort_by(f64::total_cmp);
+                let want = (
+                    d.first().copied().unwrap_or(f64::INFINITY),
+                    d.get(1).copied().unwrap_or(f64::INFINITY),
+                );
+                assert_eq!(grid[k], want, "point {k} of {}", points.len());
+            }
+        }
     }
 }

@@ -31,7 +31,7 @@ pub const FLEET_RULE: FleetRule = FleetRule {
 /// Mean of `(1 + l)^gamma` for `l` uniform in `[0.3, 0.8]`.
 pub fn mean_seed_factor(gamma: f64) -> f64 {
     let g1 = gamma + 1.0;
-    (1.8f64.powf(g1) - 1.3f64.powf(g1)) / (g1 * 0.5)
+    (libm::pow(1.8, g1) - libm::pow(1.3, g1)) / (g1 * 0.5)
 }
 
 impl FleetRule {

@@ -18,7 +18,8 @@ impl Physics {
 
     /// Seed mass per circle of a region: `q = kappa (1 + l)^gamma` kg.
     pub fn seed_kg_per_circle_at(&self, degradation: f64) -> f64 {
-        self.seed_kg_per_circle * (1.0 + degradation).powf(self.gamma)
+        // libm's pow: bit-identical on every target, unlike the platform's powf.
+        self.seed_kg_per_circle * libm::pow(1.0 + degradation, self.gamma)
     }
 
     /// Task energy per circle: seeding `eta q` plus photography `e_ap`, in J.

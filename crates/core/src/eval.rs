@@ -50,6 +50,26 @@ pub struct Metrics {
     pub uavs: Vec<UavMetrics>,
 }
 
+impl Metrics {
+    /// The first metric that is not a finite number, by name: FORMATS.md's numbers are
+    /// never NaN or infinite, so a writer refuses such metrics rather than write `null`.
+    pub fn non_finite(&self) -> Option<&'static str> {
+        let fields = [
+            ("objective", self.objective),
+            ("area_m2", self.area_m2),
+            ("length_m", self.length_m),
+            ("energy_efficiency", self.energy_efficiency),
+            ("task_energy_j", self.task_energy_j),
+            ("total_energy_j", self.total_energy_j),
+            ("planning_ms", self.planning_ms),
+        ];
+        fields
+            .into_iter()
+            .find(|(_, v)| !v.is_finite())
+            .map(|(name, _)| name)
+    }
+}
+
 /// One violated constraint of a plan.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]

@@ -24,8 +24,8 @@ fn e2() -> f64 {
 
 /// Geodetic (degrees, height in metres) to Earth-centred, Earth-fixed metres.
 fn to_ecef(lat_deg: f64, lon_deg: f64, h: f64) -> [f64; 3] {
-    let (sl, cl) = lat_deg.to_radians().sin_cos();
-    let (so, co) = lon_deg.to_radians().sin_cos();
+    let (sl, cl) = libm::sincos(lat_deg.to_radians());
+    let (so, co) = libm::sincos(lon_deg.to_radians());
     let n = WGS84_A / (1.0 - e2() * sl * sl).sqrt();
     [
         (n + h) * cl * co,
@@ -36,23 +36,23 @@ fn to_ecef(lat_deg: f64, lon_deg: f64, h: f64) -> [f64; 3] {
 
 /// Earth-centred, Earth-fixed metres to geodetic (lat, lon in degrees, height).
 fn from_ecef([x, y, z]: [f64; 3]) -> (f64, f64, f64) {
-    let lon = y.atan2(x);
-    let p = x.hypot(y);
-    let mut lat = z.atan2(p * (1.0 - e2()));
+    let lon = libm::atan2(y, x);
+    let p = libm::hypot(x, y);
+    let mut lat = libm::atan2(z, p * (1.0 - e2()));
     let mut h = 0.0;
     for _ in 0..8 {
-        let s = lat.sin();
+        let s = libm::sin(lat);
         let n = WGS84_A / (1.0 - e2() * s * s).sqrt();
-        h = p / lat.cos() - n;
-        lat = z.atan2(p * (1.0 - e2() * n / (n + h)));
+        h = p / libm::cos(lat) - n;
+        lat = libm::atan2(z, p * (1.0 - e2() * n / (n + h)));
     }
     (lat.to_degrees(), lon.to_degrees(), h)
 }
 
 impl LocalFrame {
     pub fn new(origin: GeoOrigin) -> Self {
-        let (sin_lat, cos_lat) = origin.lat.to_radians().sin_cos();
-        let (sin_lon, cos_lon) = origin.lon.to_radians().sin_cos();
+        let (sin_lat, cos_lat) = libm::sincos(origin.lat.to_radians());
+        let (sin_lon, cos_lon) = libm::sincos(origin.lon.to_radians());
         LocalFrame {
             origin,
             ecef0: to_ecef(origin.lat, origin.lon, 0.0),

@@ -209,8 +209,7 @@ impl PhysicsFile {
 impl Instance {
     /// Parses and checks a `sward-instance/1` document.
     pub fn from_json(text: &str) -> Result<LoadedInstance, InputError> {
-        let file: InstanceFile =
-            serde_json::from_str(text).map_err(|e| InputError::Json(e.to_string()))?;
+        let file: InstanceFile = crate::error::parse_json(text)?;
         match file.format.as_deref() {
             Some(INSTANCE_FORMAT) => {}
             Some(other) => {
@@ -272,55 +271,96 @@ impl Instance {
         }
     }
 
-    /// Every problem of the instance, in file order.
+    /// Every problem of the instance, in file order. Besides the model's own rules, every
+    /// number has a magnitude far beyond any field ([`limits`]), so that nothing derived
+    /// from it (energies, objectives, lengths) can overflow to infinity, and the counts
+    /// are bounded so that a planner's memory and time stay within reach.
     pub fn problems(&self) -> Vec<String> {
         let mut out = Vec::new();
-        let mut number = |name: &str, v: f64, rule: Rule| {
-            let ok = v.is_finite()
-                && match rule {
-                    Rule::Any => true,
-                    Rule::NonNegative => v >= 0.0,
-                    Rule::Positive => v > 0.0,
-                    Rule::Unit => (0.0..=1.0).contains(&v),
-                };
-            if !ok {
-                out.push(format!("{name} must be {}, got {v}", rule.describe()));
-            }
-        };
+        if self.fleet.uavs > limits::MAX_UAVS {
+            out.push(format!(
+                "fleet.uavs must be at most {}, got {}",
+                limits::MAX_UAVS,
+                self.fleet.uavs
+            ));
+        }
+        if self.regions.len() > limits::MAX_REGIONS {
+            out.push(format!(
+                "an instance has at most {} regions, this one {}",
+                limits::MAX_REGIONS,
+                self.regions.len()
+            ));
+        }
         if let Some(o) = self.origin {
-            number("origin.lon", o.lon, Rule::Any);
-            number("origin.lat", o.lat, Rule::Any);
+            check_number(&mut out, "origin.lon", o.lon, Rule::Any);
+            check_number(&mut out, "origin.lat", o.lat, Rule::Any);
         }
         if let Some(l) = self.landing {
-            number("landing.x", l.x, Rule::Any);
-            number("landing.y", l.y, Rule::Any);
+            check_number(&mut out, "landing.x", l.x, Rule::Coordinate);
+            check_number(&mut out, "landing.y", l.y, Rule::Coordinate);
         }
-        number("fleet.energy_j", self.fleet.energy_j, Rule::NonNegative);
-        number("fleet.payload_kg", self.fleet.payload_kg, Rule::NonNegative);
+        check_number(
+            &mut out,
+            "fleet.energy_j",
+            self.fleet.energy_j,
+            Rule::Quantity,
+        );
+        check_number(
+            &mut out,
+            "fleet.payload_kg",
+            self.fleet.payload_kg,
+            Rule::Quantity,
+        );
         let p = &self.physics;
-        number("physics.tare_kg", p.tare_kg, Rule::Positive);
-        number("physics.gravity", p.gravity, Rule::Positive);
-        number("physics.air_density", p.air_density, Rule::Positive);
-        number("physics.rotor_area_m2", p.rotor_area_m2, Rule::Positive);
-        number(
+        check_number(&mut out, "physics.tare_kg", p.tare_kg, Rule::Positive);
+        check_number(&mut out, "physics.gravity", p.gravity, Rule::Positive);
+        check_number(
+            &mut out,
+            "physics.air_density",
+            p.air_density,
+            Rule::Positive,
+        );
+        check_number(
+            &mut out,
+            "physics.rotor_area_m2",
+            p.rotor_area_m2,
+            Rule::Positive,
+        );
+        check_number(
+            &mut out,
             "physics.seeding_j_per_kg",
             p.seeding_j_per_kg,
             Rule::NonNegative,
         );
-        number("physics.gamma", p.gamma, Rule::Any);
-        number(
+        check_number(&mut out, "physics.gamma", p.gamma, Rule::Exponent);
+        if p.rotors > limits::MAX_ROTORS {
+            out.push(format!(
+                "physics.rotors must be at most {}, got {}",
+                limits::MAX_ROTORS,
+                p.rotors
+            ));
+        }
+        check_number(
+            &mut out,
             "physics.photo_j_per_circle",
             p.photo_j_per_circle,
             Rule::NonNegative,
         );
-        number(
+        check_number(
+            &mut out,
             "physics.seed_kg_per_circle",
             p.seed_kg_per_circle,
             Rule::NonNegative,
         );
-        number("physics.speed_mps", p.speed_mps, Rule::Positive);
-        number("physics.circle_radius_m", p.circle_radius_m, Rule::Positive);
-        number(
+        check_number(&mut out, "physics.speed_mps", p.speed_mps, Rule::Positive);
+        check_number(
+            &mut out,
+            "physics.circle_radius_m",
+            p.circle_radius_m,
+            Rule::Positive,
+        );
+        check_number(
+            &mut out,
             "physics.seconds_per_circle",
             p.seconds_per_circle,
             Rule::NonNegative,
@@ -328,16 +368,45 @@ impl Instance {
         let mut ids = std::collections::BTreeSet::new();
         for (k, r) in self.regions.iter().enumerate() {
             let at = format!("regions[{k}] ({})", r.id);
-            number(&format!("{at}.x"), r.x, Rule::Any);
-            number(&format!("{at}.y"), r.y, Rule::Any);
-            number(&format!("{at}.degradation"), r.degradation, Rule::Unit);
+            check_number(&mut out, &format!("{at}.x"), r.x, Rule::Coordinate);
+            check_number(&mut out, &format!("{at}.y"), r.y, Rule::Coordinate);
+            check_number(
+                &mut out,
+                &format!("{at}.degradation"),
+                r.degradation,
+                Rule::Unit,
+            );
             if let Some(w) = r.priority {
-                number(&format!("{at}.priority"), w, Rule::NonNegative);
+                check_number(&mut out, &format!("{at}.priority"), w, Rule::Quantity);
+            }
+            if r.circles > limits::MAX_CIRCLES_PER_REGION {
+                out.push(format!(
+                    "{at}: circles must be at most {}, got {}",
+                    limits::MAX_CIRCLES_PER_REGION,
+                    r.circles
+                ));
             }
             if let Some(poly) = &r.polygon {
-                for (v, [x, y]) in poly.iter().enumerate() {
-                    number(&format!("{at}.polygon[{v}].x"), *x, Rule::Any);
-                    number(&format!("{at}.polygon[{v}].y"), *y, Rule::Any);
+                if poly.len() > limits::MAX_POLYGON_VERTICES {
+                    out.push(format!(
+                        "{at}: a polygon has at most {} vertices, this one {}",
+                        limits::MAX_POLYGON_VERTICES,
+                        poly.len()
+                    ));
+                }
+                for (v, [x, y]) in poly.iter().enumerate().take(limits::MAX_POLYGON_VERTICES) {
+                    check_number(
+                        &mut out,
+                        &format!("{at}.polygon[{v}].x"),
+                        *x,
+                        Rule::Coordinate,
+                    );
+                    check_number(
+                        &mut out,
+                        &format!("{at}.polygon[{v}].y"),
+                        *y,
+                        Rule::Coordinate,
+                    );
                 }
             }
         }
@@ -366,27 +435,137 @@ impl Instance {
                         r.id,
                         poly.len()
                     ));
+                } else if poly.len() <= limits::MAX_POLYGON_VERTICES {
+                    if let Some(problem) = polygon_problem(r, poly, self.physics.circle_radius_m) {
+                        out.push(format!("regions[{k}] ({}): {problem}", r.id));
+                    }
                 }
             }
         }
+        let vertices: usize = self
+            .regions
+            .iter()
+            .filter_map(|r| r.polygon.as_ref())
+            .map(Vec::len)
+            .sum();
+        if vertices > limits::MAX_TOTAL_VERTICES {
+            out.push(format!(
+                "the polygons have at most {} vertices together, these {vertices}",
+                limits::MAX_TOTAL_VERTICES
+            ));
+        }
         out
+    }
+}
+
+/// The largest numbers and counts an instance may hold: far beyond any field, low enough
+/// that every derived number stays finite and a plan stays computable.
+pub mod limits {
+    /// UAVs in a fleet.
+    pub const MAX_UAVS: usize = 1_000;
+    /// Regions in an instance.
+    pub const MAX_REGIONS: usize = 100_000;
+    /// Circles of one region.
+    pub const MAX_CIRCLES_PER_REGION: u32 = 1_000_000;
+    /// Vertices of one region's polygon (the simplicity check is quadratic in them).
+    pub const MAX_POLYGON_VERTICES: usize = 2_000;
+    /// Vertices of all polygons together.
+    pub const MAX_TOTAL_VERTICES: usize = 200_000;
+    /// Rotors of a UAV.
+    pub const MAX_ROTORS: u32 = 64;
+    /// Metres from the depot of any position: 10,000 km.
+    pub const MAX_COORDINATE_M: f64 = 1e7;
+    /// Any other magnitude (energies in J, masses in kg, rates, priorities): 1e15.
+    pub const MAX_QUANTITY: f64 = 1e15;
+    /// The smallest value of a physics field that must be positive (densities, areas,
+    /// speeds divide).
+    pub const MIN_POSITIVE: f64 = 1e-9;
+    /// The largest magnitude of the seed-mass exponent `gamma` (`2^gamma` must stay finite).
+    pub const MAX_EXPONENT: f64 = 16.0;
+}
+
+/// What is wrong with region `r`'s polygon, if anything: it must be a simple ring of
+/// positive area (the page's check of a drawn polygon, without its minimum area: an
+/// instance gives circles apart), around the region's position (within the polygon's
+/// bounding box grown by its own size and ten circle radii on every side).
+fn polygon_problem(r: &Region, poly: &[[f64; 2]], circle_radius_m: f64) -> Option<String> {
+    if poly.iter().any(|p| !(p[0].is_finite() && p[1].is_finite())) {
+        return None; // the number check has said so
+    }
+    match crate::shape::validate(poly, f64::MIN_POSITIVE) {
+        Err(crate::shape::ShapeError::TooSmall { .. }) => {
+            return Some("the polygon has no area".to_string())
+        }
+        Err(e) => return Some(e.to_string()),
+        Ok(()) => {}
+    }
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for p in poly {
+        for d in 0..2 {
+            lo[d] = lo[d].min(p[d]);
+            hi[d] = hi[d].max(p[d]);
+        }
+    }
+    let margin = (hi[0] - lo[0]).max(hi[1] - lo[1]) + 10.0 * circle_radius_m;
+    let inside = (lo[0] - margin..=hi[0] + margin).contains(&r.x)
+        && (lo[1] - margin..=hi[1] + margin).contains(&r.y);
+    (!inside).then(|| {
+        format!(
+            "the position ({}, {}) lies far from the polygon (x {} to {}, y {} to {})",
+            r.x, r.y, lo[0], hi[0], lo[1], hi[1]
+        )
+    })
+}
+
+/// Adds to `out` the problem of number `v` called `name` under `rule`, if it has one.
+fn check_number(out: &mut Vec<String>, name: &str, v: f64, rule: Rule) {
+    let ok = v.is_finite()
+        && v.abs() <= rule.max()
+        && match rule {
+            Rule::Any | Rule::Coordinate | Rule::Exponent => true,
+            Rule::NonNegative | Rule::Quantity => v >= 0.0,
+            Rule::Positive => v >= limits::MIN_POSITIVE,
+            Rule::Unit => (0.0..=1.0).contains(&v),
+        };
+    if !ok {
+        out.push(format!(
+            "{name} must be {}, got {}",
+            rule.describe(),
+            crate::error::short_number(v)
+        ));
     }
 }
 
 #[derive(Clone, Copy)]
 enum Rule {
     Any,
+    /// A position in metres: finite, within [`limits::MAX_COORDINATE_M`].
+    Coordinate,
     NonNegative,
+    /// A non-negative amount that sums and multiplies into objectives and energies.
+    Quantity,
+    /// An exponent, within [`limits::MAX_EXPONENT`].
+    Exponent,
     Positive,
     Unit,
 }
 
 impl Rule {
+    fn max(self) -> f64 {
+        match self {
+            Rule::Coordinate => limits::MAX_COORDINATE_M,
+            Rule::Exponent => limits::MAX_EXPONENT,
+            _ => limits::MAX_QUANTITY,
+        }
+    }
+
     fn describe(self) -> &'static str {
         match self {
-            Rule::Any => "a finite number",
-            Rule::NonNegative => "a non-negative finite number",
-            Rule::Positive => "a positive finite number",
+            Rule::Any => "a finite number of magnitude at most 1e15",
+            Rule::Coordinate => "a finite number of metres, at most 1e7 (10,000 km) from the depot",
+            Rule::NonNegative | Rule::Quantity => "a non-negative finite number, at most 1e15",
+            Rule::Positive => "a number from 1e-9 to 1e15",
+            Rule::Exponent => "a number from -16 to 16",
             Rule::Unit => "a number in [0, 1]",
         }
     }

@@ -37,7 +37,7 @@ impl Plan {
     /// Parses a `sward-plan/1` document (its stops are checked against an instance by
     /// [`crate::eval::evaluate`], not here).
     pub fn from_json(text: &str) -> Result<Plan, InputError> {
-        let plan: Plan = serde_json::from_str(text).map_err(|e| InputError::Json(e.to_string()))?;
+        let plan: Plan = crate::error::parse_json(text)?;
         if plan.format != PLAN_FORMAT {
             return Err(InputError::Format {
                 expected: PLAN_FORMAT,

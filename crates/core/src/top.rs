@@ -2,8 +2,8 @@
 //! lines) as RAMP instances, per `shared/bench/top/README.md`: one circle per node,
 //! priority = score, no seed or task energy, battery = `tmax f(0)`.
 
-use crate::error::InputError;
-use crate::model::{Fleet, Instance, Physics, Point, Region, INSTANCE_FORMAT};
+use crate::error::{quote, InputError};
+use crate::model::{limits, Fleet, Instance, Physics, Point, Region, INSTANCE_FORMAT};
 
 /// Converts the text of a TOP file into an instance named `name`.
 pub fn import_top(name: &str, text: &str) -> Result<Instance, InputError> {
@@ -23,7 +23,8 @@ pub fn import_top(name: &str, text: &str) -> Result<Instance, InputError> {
         ) {
             (Some(k), Some(v)) if k == key && v.is_finite() => Ok(v),
             _ => Err(InputError::Other(format!(
-                "line {no}: expected `{key} <number>`, found {line:?}"
+                "line {no}: expected `{key} <number>`, found {}",
+                quote(line)
             ))),
         }
     };
@@ -35,9 +36,18 @@ pub fn import_top(name: &str, text: &str) -> Result<Instance, InputError> {
             "n must be a whole number of at least 2 (start and end), got {n}"
         )));
     }
-    if m < 1.0 || m.fract() != 0.0 {
+    if m < 1.0 || m.fract() != 0.0 || m > limits::MAX_UAVS as f64 {
         return Err(InputError::Other(format!(
-            "m must be a whole number of at least 1, got {m}"
+            "m must be a whole number from 1 to {}, got {}",
+            limits::MAX_UAVS,
+            crate::error::short_number(m)
+        )));
+    }
+    if n > limits::MAX_REGIONS as f64 + 2.0 {
+        return Err(InputError::Other(format!(
+            "n must be at most {} (start and end besides the regions), got {}",
+            limits::MAX_REGIONS + 2,
+            crate::error::short_number(n)
         )));
     }
     if tmax < 0.0 {
@@ -52,11 +62,15 @@ pub fn import_top(name: &str, text: &str) -> Result<Instance, InputError> {
             .map(|v| v.parse::<f64>())
             .collect::<Result<_, _>>()
             .map_err(|_| {
-                InputError::Other(format!("line {no}: expected `x y score`, found {line:?}"))
+                InputError::Other(format!(
+                    "line {no}: expected `x y score`, found {}",
+                    quote(line)
+                ))
             })?;
         if vals.len() != 3 || vals.iter().any(|v| !v.is_finite()) {
             return Err(InputError::Other(format!(
-                "line {no}: expected `x y score`, found {line:?}"
+                "line {no}: expected `x y score`, found {}",
+                quote(line)
             )));
         }
         if vals[2] < 0.0 {

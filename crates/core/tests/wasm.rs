@@ -47,3 +47,16 @@ fn greedy_plans_u8_r160_feasibly_in_the_browser() {
     assert!(e.feasible, "{:?}", e.violations);
     assert!(e.metrics.objective > 0.0);
 }
+
+#[path = "../../../tests/pinned.rs"]
+mod pinned;
+
+/// The core's planners plan in the browser exactly as natively: the pinned plans, written
+/// by the native test, to the last bit of every metric.
+#[wasm_bindgen_test]
+fn every_core_planner_plans_as_natively() {
+    let registry = sward_core::planner::Registry::core();
+    let planners: Vec<&str> = registry.names().collect();
+    let (differences, _) = pinned::compare(&registry, &planners, None);
+    assert!(differences.is_empty(), "{}", differences.join("\n"));
+}

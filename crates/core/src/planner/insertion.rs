@@ -159,7 +159,7 @@ fn insert_by_ratio(
                         (cell.as_mut(), noise.as_mut())
                     {
                         let gain = problem.sites[j].weight * c.2 as f64;
-                        c.0 *= gain.max(1e-12).powf(*exponent - 1.0);
+                        c.0 *= libm::pow(gain.max(1e-12), *exponent - 1.0);
                         c.0 *= 1.0 + *amount * (2.0 * rng.unit() - 1.0);
                     }
                     cell

@@ -1,0 +1,34 @@
+//! The learned planners against their pinned plans with the shipped policy
+//! (`tests/pinned.rs` says why and how to re-pin after a deliberate change).
+#![cfg(not(target_arch = "wasm32"))]
+
+#[path = "../../../tests/pinned.rs"]
+mod pinned;
+
+use sward_policy::decode::registry;
+use sward_policy::planners::LEARNED;
+use sward_policy::Policy;
+
+#[test]
+fn every_learned_planner_plans_each_pinned_instance_as_pinned() {
+    let policy = Policy::from_onnx(
+        include_bytes!("../../../web/assets/policy/encoder.onnx"),
+        include_bytes!("../../../web/assets/policy/decoder.onnx"),
+    )
+    .expect("the shipped policy loads");
+    let planners: Vec<&str> = LEARNED.iter().map(|i| i.name).collect();
+    let (differences, made) = pinned::compare(&registry(), &planners, Some(&policy));
+    if std::env::var_os("SWARD_BLESS").is_some() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../tests/data/pinned/expected.jsonl"
+        );
+        std::fs::write(path, pinned::blessed(&planners, &made)).expect("write the pinned plans");
+        return;
+    }
+    assert!(
+        differences.is_empty(),
+        "plans moved (SWARD_BLESS=1 re-pins them, if that is meant):\n{}",
+        differences.join("\n")
+    );
+}
