@@ -543,11 +543,7 @@ fn MetricsTable(report: PlanReport) -> impl IntoView {
         bound,
     } = report;
     // As `sward bench` reports it: the share of the bound the plan falls short of.
-    let gap = if bound > 0.0 {
-        (bound - evaluation.metrics.objective) / bound
-    } else {
-        0.0
-    };
+    let gap = sward_core::bound::gap(bound, evaluation.metrics.objective);
     let metrics = evaluation.metrics;
     let share = |part: f64, whole: f64| {
         if whole > 0.0 {

@@ -11,11 +11,14 @@ use crate::planning::Solved;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum ToWorker {
     /// Plan `instance` (a `sward-instance/1` document, fleet size included) with the
-    /// `planner` chosen; the answer carries the same `id`.
+    /// `planner` chosen; the answer carries the same `id`. With `time_limit_s` a
+    /// searching planner searches until then (the worker's clock), with no round limit.
     Plan {
         id: u64,
         instance: String,
         planner: String,
+        #[serde(default)]
+        time_limit_s: Option<f64>,
     },
 }
 
@@ -57,6 +60,7 @@ mod tests {
             id: 7,
             instance: "{\"format\":\"sward-instance/1\"}".to_string(),
             planner: "kc+ls".to_string(),
+            time_limit_s: Some(1.5),
         };
         assert_eq!(decode::<ToWorker>(&encode(&plan)), Ok(plan));
         let replies = [

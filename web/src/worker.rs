@@ -11,7 +11,7 @@ use std::future::Future;
 use std::rc::Rc;
 
 use js_sys::{ArrayBuffer, Uint8Array};
-use sward_core::planner::{PlanContext, PlanError, Progress, Solution};
+use sward_core::planner::{Budget, Deadline, PlanContext, PlanError, Progress, Solution};
 use sward_core::{Instance, Problem};
 use sward_policy::decode::registry;
 use sward_policy::planners::is_learned;
@@ -67,6 +67,7 @@ struct Request {
     id: u64,
     instance: String,
     planner: String,
+    time_limit_s: Option<f64>,
 }
 
 /// The worker's state: its policy and the requests that wait for it.
@@ -91,12 +92,14 @@ pub fn run() {
                     id,
                     instance,
                     planner,
+                    time_limit_s,
                 }) => take(
                     &worker,
                     Request {
                         id,
                         instance,
                         planner,
+                        time_limit_s,
                     },
                 ),
                 Err(error) => web_sys::console::warn_1(&format!("sward worker: {error}").into()),
@@ -166,21 +169,41 @@ fn answer(request: &Request, policy: &WorkerPolicy) -> Result<Solved, String> {
             post(&FromWorker::Progress { id, done });
         }
     };
+    // The time limit runs on this worker's clock from the moment planning starts.
+    let started_ms = now_ms();
+    let spent = |limit_s: f64| move || (now_ms() - started_ms) / (limit_s * 1e3);
+    let clock = request
+        .time_limit_s
+        .filter(|s| s.is_finite() && *s > 0.0)
+        .map(spent);
+    let deadline = clock.as_ref().map_or(Deadline::NONE, |c| Deadline::new(c));
     let solve = |name: &str, problem: &Problem| {
-        solve_with(name, problem, policy.loaded(), Progress::new(&report))
-            .map_err(|e| e.to_string())
+        solve_with(
+            name,
+            problem,
+            policy.loaded(),
+            Progress::new(&report),
+            deadline,
+        )
+        .map_err(|e| e.to_string())
     };
     solve_instance(&instance, &request.planner, policy.phase(), &solve, &now_ms)
 }
 
-/// Runs the planner `name` of the registry, with the policy where it has loaded.
+/// Runs the planner `name` of the registry, with the policy where it has loaded, until
+/// `deadline` where it has one (then with no round limit).
 fn solve_with(
     name: &str,
     problem: &Problem,
     policy: Option<&Policy>,
     progress: Progress<'_>,
+    deadline: Deadline<'_>,
 ) -> Result<Solution, PlanError> {
     let mut ctx = PlanContext::default().with_progress(progress);
+    if deadline.is_set() {
+        ctx.deadline = deadline;
+        ctx.budget.iterations = Budget::UNTIL_DEADLINE;
+    }
     if let Some(policy) = policy {
         ctx = ctx.with_models(policy);
     }
@@ -260,8 +283,14 @@ mod tests {
         let reports = RefCell::new(Vec::new());
         let report = |done: f64| reports.borrow_mut().push(done);
         let solve = |name: &str, problem: &Problem| {
-            solve_with(name, problem, Some(&policy), Progress::new(&report))
-                .map_err(|e| e.to_string())
+            solve_with(
+                name,
+                problem,
+                Some(&policy),
+                Progress::new(&report),
+                Deadline::NONE,
+            )
+            .map_err(|e| e.to_string())
         };
         let solved = solve_instance(&instance, "bfprl", PolicyPhase::Loaded, &solve, &|| 0.0)
             .expect("plans");
@@ -277,5 +306,41 @@ mod tests {
         let evaluation = sward_core::evaluate(&run.instance, &run.plan);
         assert!(evaluation.feasible, "{:?}", evaluation.violations);
         assert!(evaluation.metrics.objective > 0.0);
+    }
+
+    /// A time limit reaches the search: with a clock already past the limit, `kc+ls`
+    /// stops before its first round (its plan is the start's), and without one it runs
+    /// its rounds; both plans are feasible.
+    #[test]
+    fn a_time_limit_ends_the_search_on_the_callers_clock() {
+        let scenario = Instance::from_json(DEMO).expect("demo loads").instance;
+        let instance = fleet_instance(&scenario, 2).expect("checks");
+        let problem = Problem::new(&instance);
+        let over = || 2.0;
+        let cut = solve_with(
+            "kc+ls",
+            &problem,
+            None,
+            Progress::NONE,
+            Deadline::new(&over),
+        )
+        .expect("plans");
+        let zero_rounds = PlanContext {
+            budget: Budget {
+                iterations: 0,
+                restarts: 1,
+            },
+            ..PlanContext::default()
+        };
+        let start = registry()
+            .solve("kc+ls", &problem, &zero_rounds)
+            .expect("plans");
+        assert_eq!(cut, start, "a spent deadline runs no round");
+        let full =
+            solve_with("kc+ls", &problem, None, Progress::NONE, Deadline::NONE).expect("plans");
+        for solution in [cut, full] {
+            let plan = sward_core::planner::to_plan(&problem, "kc+ls", &solution, 0.0);
+            assert!(sward_core::evaluate(&instance, &plan).feasible);
+        }
     }
 }

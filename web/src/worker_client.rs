@@ -401,6 +401,7 @@ impl PlanWorker {
             id,
             instance: job.instance.to_json(),
             planner: job.requested.clone(),
+            time_limit_s: None,
         });
         let sent = self.live.with_value(|live| {
             live.as_ref()

@@ -102,6 +102,17 @@ fn two_nearest(points: &[Point]) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// The share of `reference` (a bound, or the best plan's objective) that `objective`
+/// falls short of: `(reference - objective) / reference`, 0 for a reference of 0 or
+/// less. The page and `sward bench` report the gap to the bound with it.
+pub fn gap(reference: f64, objective: f64) -> f64 {
+    if reference > 0.0 {
+        (reference - objective) / reference
+    } else {
+        0.0
+    }
+}
+
 /// A proven upper bound and how it was obtained.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Bound {

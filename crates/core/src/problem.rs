@@ -242,3 +242,149 @@ impl<'a> Problem<'a> {
             .sum()
     }
 }
+
+/// A route's energy leg by leg, to cost a rearranged route by the legs it changes alone
+/// (the loads on the other legs stay): 2-opt's reversals and or-opt's segment moves use
+/// it, and a test checks both against [`Problem::route_cost`]. Leg `k` flies into stop
+/// `k`; leg `n` flies home.
+#[derive(Debug, Clone)]
+pub struct RouteLegs {
+    /// `prefix[k]`: flight energy of the legs before leg `k` (`prefix[n + 1]`: all of it).
+    prefix: Vec<f64>,
+    /// Seed on board on leg `k` (0 on leg `n`).
+    load: Vec<f64>,
+    /// Seed dropped at stop `k`.
+    drop: Vec<f64>,
+    /// Where stop `k` is.
+    pos: Vec<Point>,
+    /// Task energy of the stops, which no reordering changes.
+    task: f64,
+}
+
+impl RouteLegs {
+    /// The legs of `route`.
+    pub fn of(problem: &Problem, route: &[IndexedStop]) -> Self {
+        let n = route.len();
+        let drop: Vec<f64> = route
+            .iter()
+            .map(|&(s, c)| problem.sites[s].seed_kg * c as f64)
+            .collect();
+        let pos: Vec<Point> = route.iter().map(|&(s, _)| problem.pos(s)).collect();
+        let mut load = vec![0.0; n + 1];
+        for k in (0..n).rev() {
+            load[k] = load[k + 1] + drop[k];
+        }
+        let mut prefix = vec![0.0; n + 2];
+        let mut at = problem.depot;
+        for k in 0..=n {
+            let to = pos.get(k).copied().unwrap_or(problem.landing);
+            prefix[k + 1] = prefix[k] + at.distance(to) * problem.flight_j_per_m(load[k]);
+            at = to;
+        }
+        let task = route
+            .iter()
+            .map(|&(s, c)| problem.sites[s].task_j * c as f64)
+            .sum();
+        RouteLegs {
+            prefix,
+            load,
+            drop,
+            pos,
+            task,
+        }
+    }
+
+    /// Flight energy of legs `from` to `n`.
+    fn legs_from(&self, from: usize) -> f64 {
+        self.prefix[self.prefix.len() - 1] - self.prefix[from]
+    }
+
+    /// The route's energy.
+    pub fn total(&self) -> f64 {
+        self.legs_from(0) + self.task
+    }
+
+    /// Where the leg into stop `k` starts: the depot or stop `k - 1`.
+    fn before(&self, problem: &Problem, k: usize) -> Point {
+        if k == 0 {
+            problem.depot
+        } else {
+            self.pos[k - 1]
+        }
+    }
+
+    /// Where the leg out of stop `k` ends: stop `k + 1` or the landing site.
+    fn after(&self, problem: &Problem, k: usize) -> Point {
+        self.pos.get(k + 1).copied().unwrap_or(problem.landing)
+    }
+
+    /// The flight energy of the legs that reversing stops `i..=j` changes, before and
+    /// after the reversal: `before(i) -> i -> ... -> j -> after(j)` against
+    /// `before(i) -> j -> ... -> i -> after(j)` (the reversed legs carry the loads of the
+    /// new order).
+    pub fn reversal(&self, problem: &Problem, i: usize, j: usize) -> (f64, f64) {
+        let (pos, load) = (&self.pos, &self.load);
+        let mut old = self.before(problem, i).distance(pos[i]) * problem.flight_j_per_m(load[i]);
+        for k in i..j {
+            old += pos[k].distance(pos[k + 1]) * problem.flight_j_per_m(load[k + 1]);
+        }
+        old += pos[j].distance(self.after(problem, j)) * problem.flight_j_per_m(load[j + 1]);
+        let mut carried = load[i];
+        let mut new = self.before(problem, i).distance(pos[j]) * problem.flight_j_per_m(carried);
+        for k in (i + 1..=j).rev() {
+            carried -= self.drop[k];
+            new += pos[k].distance(pos[k - 1]) * problem.flight_j_per_m(carried);
+        }
+        new += pos[i].distance(self.after(problem, j)) * problem.flight_j_per_m(load[j + 1]);
+        (old, new)
+    }
+
+    /// The energy of `route` (the one these were taken of) with its segment `[i, i + len)`
+    /// moved to position `pos` of the rest (the order or-opt builds).
+    pub fn moved(
+        &self,
+        problem: &Problem,
+        route: &[IndexedStop],
+        i: usize,
+        len: usize,
+        pos: usize,
+    ) -> f64 {
+        let n = route.len();
+        // Stops before `a` and from `b` on keep their places.
+        let (a, b) = (i.min(pos), i.max(pos) + len);
+        let stop = |t: usize| -> IndexedStop {
+            if pos < i {
+                if t < pos + len {
+                    route[i + t - pos]
+                } else {
+                    route[t - len]
+                }
+            } else if t < pos {
+                route[t + len]
+            } else {
+                route[i + t - pos]
+            }
+        };
+        let mut carried = self.load[b];
+        let mut to = if b == n {
+            problem.landing
+        } else {
+            problem.pos(route[b].0)
+        };
+        let mut flight = 0.0;
+        for t in (a..b).rev() {
+            let (s, c) = stop(t);
+            let here = problem.pos(s);
+            flight += here.distance(to) * problem.flight_j_per_m(carried);
+            carried += problem.sites[s].seed_kg * c as f64;
+            to = here;
+        }
+        let from = if a == 0 {
+            problem.depot
+        } else {
+            problem.pos(route[a - 1].0)
+        };
+        flight += from.distance(to) * problem.flight_j_per_m(carried);
+        self.prefix[a] + flight + self.legs_from(b + 1) + self.task
+    }
+}

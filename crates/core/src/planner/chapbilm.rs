@@ -437,17 +437,43 @@ impl<'p, 'a> Local<'p, 'a> {
         let sites = &p.sites;
         let site = |k: usize| &sites[self.sites[k]];
         let mut route: Vec<LocalStop> = order.iter().map(|&k| (k, site(k).circles)).collect();
-        // Payload: most seed freed per objective lost.
+        // Payload: most seed freed per objective lost, one circle at a time. The stop chosen
+        // stays the choice while it keeps a circle (its ratio does not depend on its
+        // circles), so the circles it keeps are found by bisection: the result of removing
+        // them one by one, in time logarithmic rather than linear in the circles.
+        let load_of = |route: &[LocalStop]| -> f64 {
+            route.iter().map(|&(k, c)| site(k).seed_kg * c as f64).sum()
+        };
         loop {
-            let load: f64 = route.iter().map(|&(k, c)| site(k).seed_kg * c as f64).sum();
-            if route.is_empty() || p.payload_fits(load) {
+            if route.is_empty() || p.payload_fits(load_of(&route)) {
                 break;
             }
             let i = argmax(route.len(), |i| {
                 let st = site(route[i].0);
                 st.seed_kg / st.weight
             });
-            Self::remove_one(&mut route, i);
+            let circles = route[i].1;
+            let fits_keeping = |route: &mut Vec<LocalStop>, keep: u32| -> bool {
+                route[i].1 = keep;
+                let fits = p.payload_fits(load_of(route));
+                route[i].1 = circles;
+                fits
+            };
+            // The most circles below `circles` (at least 1) with which the hopper holds.
+            let (mut lo, mut hi) = (0u32, circles);
+            while hi - lo > 1 {
+                let mid = lo + (hi - lo) / 2;
+                if fits_keeping(&mut route, mid) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            if lo >= 1 {
+                route[i].1 = lo;
+            } else {
+                route.remove(i);
+            }
         }
         // Energy: most residual energy per objective lost.
         loop {
@@ -591,5 +617,27 @@ mod tests {
         let problem = Problem::new(&inst);
         let sites: Vec<usize> = (0..problem.sites.len()).collect();
         assert!(route(&problem, &sites, 0).is_empty());
+    }
+
+    /// A region of 100,000 circles, far more than the hopper holds, is cut to what fits
+    /// by bisection (one circle at a time took 30 s here): the route is feasible and
+    /// keeps as many of its circles as the hopper holds.
+    #[test]
+    fn a_huge_region_is_cut_to_the_hopper_at_once() {
+        let mut inst = instance();
+        inst.regions.truncate(1);
+        inst.regions[0].circles = 100_000;
+        inst.fleet.energy_j = 1e12;
+        let problem = Problem::new(&inst);
+        let r = route(&problem, &[0], 1);
+        assert!(problem.route_feasible(&r));
+        let site = &problem.sites[0];
+        let most = (problem.payload_kg / site.seed_kg).floor() as u32;
+        assert_eq!(r.len(), 1);
+        assert!(
+            r[0].1 + 1 >= most && r[0].1 <= most,
+            "{} of at most {most}",
+            r[0].1
+        );
     }
 }

@@ -10,7 +10,7 @@
 
 use super::context::{PlanContext, PlanError, Solution};
 use super::insertion::insert_greedily;
-use super::local_search::polish;
+use super::polish::polish;
 use super::registry::{Planner, PlannerInfo};
 use crate::problem::Problem;
 

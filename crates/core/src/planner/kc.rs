@@ -26,7 +26,7 @@ use nalgebra::Vector2;
 
 use super::context::{PlanContext, PlanError, Solution};
 use super::insertion::most_circles_at;
-use super::local_search::polish;
+use super::polish::polish;
 use super::progress::{part, Progress};
 use super::registry::{Planner, PlannerInfo};
 use super::route::{GreedyRoute, RoutePlanner};

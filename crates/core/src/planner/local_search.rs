@@ -8,12 +8,12 @@
 //! (and so their circles), repairs by insertion and descends again, keeping the result when
 //! it is no worse. A plan is better when its objective is higher, or equal with less energy.
 //! Finally [`polish`]: the area allocation re-divides each route's circles for its final
-//! order, and what that freed is filled.
+//! order, and what that freed is filled. The single-route moves are in `route_moves`.
 
-use super::allocation::{allocate, Search};
 use super::context::{PlanContext, Solution};
 use super::insertion::{insert_greedily, most_circles};
-use super::progress::{part, Progress};
+use super::polish::{polish, unserved};
+use super::route_moves::{descend_route, energy, grow, EPS};
 use crate::problem::{IndexedStop, Problem};
 use crate::rng::SeededRng;
 
@@ -29,9 +29,6 @@ const ROUTE_REMOVAL: f64 = 0.1;
 /// Rounds without a new best after which the search restarts from the best.
 const RESTART_AFTER: u32 = 60;
 
-/// Relative margin below which a change of energy does not count as a gain.
-const EPS: f64 = 1e-12;
-
 /// (objective, energy) of a solution: higher objective first, then lower energy.
 fn score(problem: &Problem, routes: &[Vec<IndexedStop>]) -> (f64, f64) {
     routes.iter().fold((0.0, 0.0), |(o, e), r| {
@@ -45,255 +42,6 @@ fn score(problem: &Problem, routes: &[Vec<IndexedStop>]) -> (f64, f64) {
 fn better(a: (f64, f64), b: (f64, f64)) -> bool {
     let tol = 1e-9 * b.0.abs().max(1.0);
     a.0 > b.0 + tol || (a.0 >= b.0 - tol && a.1 < b.1 * (1.0 - EPS))
-}
-
-fn energy(problem: &Problem, route: &[IndexedStop]) -> f64 {
-    problem.route_cost(route).energy_j
-}
-
-/// 2-opt: reverses a segment when that lowers the route's energy. A reversal changes
-/// only the legs in and around the segment (the loads before and after it stay), so each
-/// candidate is costed in time proportional to the segment.
-fn two_opt(problem: &Problem, route: &mut [IndexedStop]) -> bool {
-    let n = route.len();
-    if n < 2 {
-        return false;
-    }
-    let mut improved = false;
-    let total = energy(problem, route);
-    // drop[k]: seed dropped at stop k; load[k]: seed on the leg into stop k.
-    let mut drop: Vec<f64> = Vec::with_capacity(n);
-    let mut load: Vec<f64> = vec![0.0; n + 1];
-    let mut pos: Vec<crate::model::Point> = Vec::with_capacity(n);
-    let refresh = |route: &[IndexedStop],
-                   drop: &mut Vec<f64>,
-                   load: &mut Vec<f64>,
-                   pos: &mut Vec<crate::model::Point>| {
-        drop.clear();
-        pos.clear();
-        for &(s, c) in route.iter() {
-            drop.push(problem.sites[s].seed_kg * c as f64);
-            pos.push(problem.pos(s));
-        }
-        load[n] = 0.0;
-        for k in (0..n).rev() {
-            load[k] = load[k + 1] + drop[k];
-        }
-    };
-    refresh(route, &mut drop, &mut load, &mut pos);
-    let before =
-        |k: usize, pos: &[crate::model::Point]| if k == 0 { problem.depot } else { pos[k - 1] };
-    let after = |k: usize, pos: &[crate::model::Point]| {
-        if k + 1 >= n {
-            problem.landing
-        } else {
-            pos[k + 1]
-        }
-    };
-    for i in 0..n {
-        for j in i + 1..n {
-            // Old legs: before(i) -> i -> ... -> j -> after(j).
-            let mut old = before(i, &pos).distance(pos[i]) * problem.flight_j_per_m(load[i]);
-            for k in i..j {
-                old += pos[k].distance(pos[k + 1]) * problem.flight_j_per_m(load[k + 1]);
-            }
-            old += pos[j].distance(after(j, &pos)) * problem.flight_j_per_m(load[j + 1]);
-            // New legs: before(i) -> j -> j-1 -> ... -> i -> after(j).
-            let mut carried = load[i];
-            let mut new = before(i, &pos).distance(pos[j]) * problem.flight_j_per_m(carried);
-            for k in (i + 1..=j).rev() {
-                carried -= drop[k];
-                new += pos[k].distance(pos[k - 1]) * problem.flight_j_per_m(carried);
-            }
-            new += pos[i].distance(after(j, &pos)) * problem.flight_j_per_m(load[j + 1]);
-            if new < old - total * EPS {
-                route[i..=j].reverse();
-                refresh(route, &mut drop, &mut load, &mut pos);
-                improved = true;
-            }
-        }
-    }
-    improved
-}
-
-/// Writes into `out` the route with its segment `[i, i + len)` moved to position `pos`
-/// of the rest.
-fn moved_into(route: &[IndexedStop], i: usize, len: usize, pos: usize, out: &mut Vec<IndexedStop>) {
-    out.clear();
-    let rest = route.len() - len;
-    for p in 0..=rest {
-        if p == pos {
-            out.extend_from_slice(&route[i..i + len]);
-        }
-        if p < rest {
-            out.push(route[if p < i { p } else { p + len }]);
-        }
-    }
-}
-
-/// Or-opt: moves a segment of 1 to 3 stops elsewhere in the route when that lowers energy.
-/// A move changes only the legs between the segment's old and new places (the loads on
-/// the legs before both and after both stay), so each candidate is costed over those legs
-/// alone, with the energy of the legs before and after them ([`LegEnergies`]).
-fn or_opt(problem: &Problem, route: &mut Vec<IndexedStop>) -> bool {
-    let mut improved = false;
-    let mut legs = LegEnergies::of(problem, route);
-    let mut buffer = Vec::with_capacity(route.len());
-    for len in 1..=3usize {
-        let mut i = 0;
-        while i + len <= route.len() {
-            let rest = route.len() - len;
-            let current = legs.total();
-            let mut best: Option<(f64, usize)> = None;
-            for pos in 0..=rest {
-                if pos == i {
-                    continue;
-                }
-                let e = legs.moved(problem, route, i, len, pos);
-                if e < current * (1.0 - EPS) && best.is_none_or(|b| e < b.0) {
-                    best = Some((e, pos));
-                }
-            }
-            if let Some((_, pos)) = best {
-                moved_into(route, i, len, pos, &mut buffer);
-                std::mem::swap(route, &mut buffer);
-                legs = LegEnergies::of(problem, route);
-                improved = true;
-            } else {
-                i += 1;
-            }
-        }
-    }
-    improved
-}
-
-/// A route's flight energy summed leg by leg, to cost a rearranged route by its changed
-/// legs alone. Leg `k` flies into stop `k`; leg `n` flies home.
-struct LegEnergies {
-    /// `prefix[k]`: flight energy of the legs before leg `k` (`prefix[n + 1]`: all of it).
-    prefix: Vec<f64>,
-    /// Seed on board on leg `k` (0 on leg `n`).
-    load: Vec<f64>,
-    /// Task energy of the stops, which no reordering changes.
-    task: f64,
-}
-
-impl LegEnergies {
-    fn of(problem: &Problem, route: &[IndexedStop]) -> Self {
-        let n = route.len();
-        let mut load = vec![0.0; n + 1];
-        for k in (0..n).rev() {
-            let (s, c) = route[k];
-            load[k] = load[k + 1] + problem.sites[s].seed_kg * c as f64;
-        }
-        let mut prefix = vec![0.0; n + 2];
-        let mut at = problem.depot;
-        for k in 0..=n {
-            let to = route
-                .get(k)
-                .map_or(problem.landing, |&(s, _)| problem.pos(s));
-            prefix[k + 1] = prefix[k] + at.distance(to) * problem.flight_j_per_m(load[k]);
-            at = to;
-        }
-        let task = route
-            .iter()
-            .map(|&(s, c)| problem.sites[s].task_j * c as f64)
-            .sum();
-        LegEnergies { prefix, load, task }
-    }
-
-    /// Flight energy of legs `from` to `n`.
-    fn legs_from(&self, from: usize) -> f64 {
-        self.prefix[self.prefix.len() - 1] - self.prefix[from]
-    }
-
-    /// The route's energy.
-    fn total(&self) -> f64 {
-        self.legs_from(0) + self.task
-    }
-
-    /// The energy of `route` (the one these were taken of) with its segment `[i, i + len)`
-    /// moved to position `pos` of the rest, as [`moved_into`] builds it.
-    fn moved(
-        &self,
-        problem: &Problem,
-        route: &[IndexedStop],
-        i: usize,
-        len: usize,
-        pos: usize,
-    ) -> f64 {
-        let n = route.len();
-        // Stops before `a` and from `b` on keep their places.
-        let (a, b) = (i.min(pos), i.max(pos) + len);
-        let stop = |t: usize| -> IndexedStop {
-            if pos < i {
-                if t < pos + len {
-                    route[i + t - pos]
-                } else {
-                    route[t - len]
-                }
-            } else if t < pos {
-                route[t + len]
-            } else {
-                route[i + t - pos]
-            }
-        };
-        let mut carried = self.load[b];
-        let mut to = if b == n {
-            problem.landing
-        } else {
-            problem.pos(route[b].0)
-        };
-        let mut flight = 0.0;
-        for t in (a..b).rev() {
-            let (s, c) = stop(t);
-            let here = problem.pos(s);
-            flight += here.distance(to) * problem.flight_j_per_m(carried);
-            carried += problem.sites[s].seed_kg * c as f64;
-            to = here;
-        }
-        let from = if a == 0 {
-            problem.depot
-        } else {
-            problem.pos(route[a - 1].0)
-        };
-        flight += from.distance(to) * problem.flight_j_per_m(carried);
-        self.prefix[a] + flight + self.legs_from(b + 1) + self.task
-    }
-}
-
-/// Raises the circles of stops below their region's circles while the route stays
-/// feasible, best weight per kilogram of seed first.
-fn grow(problem: &Problem, route: &mut [IndexedStop]) -> bool {
-    let mut order: Vec<usize> = (0..route.len())
-        .filter(|&k| route[k].1 < problem.sites[route[k].0].circles)
-        .collect();
-    order.sort_by(|&a, &b| {
-        let ra = problem.sites[route[a].0].weight / (problem.sites[route[a].0].task_j + 1.0);
-        let rb = problem.sites[route[b].0].weight / (problem.sites[route[b].0].task_j + 1.0);
-        rb.total_cmp(&ra)
-    });
-    let mut improved = false;
-    for k in order {
-        let before = route[k].1;
-        let max = problem.sites[route[k].0].circles;
-        match super::insertion::most_circles_at(problem, route, k, max) {
-            Some((sigma, _)) if sigma >= before => {
-                improved |= sigma > before;
-            }
-            _ => route[k].1 = before,
-        }
-    }
-    improved
-}
-
-/// Descends one route: shorter orders, then more circles.
-pub(crate) fn descend_route(problem: &Problem, route: &mut Vec<IndexedStop>) {
-    let mut rounds = 0;
-    while rounds < 20 && (two_opt(problem, route) | or_opt(problem, route)) {
-        rounds += 1;
-    }
-    grow(problem, route);
 }
 
 /// Score of a pair of routes.
@@ -395,18 +143,6 @@ fn inter_route(problem: &Problem, routes: &mut [Vec<IndexedStop>], near: &Neighb
         }
     }
     improved
-}
-
-fn unserved(problem: &Problem, routes: &[Vec<IndexedStop>]) -> Vec<usize> {
-    let mut served = vec![false; problem.sites.len()];
-    for r in routes {
-        for &(s, _) in r {
-            served[s] = true;
-        }
-    }
-    (0..problem.sites.len())
-        .filter(|&j| problem.sites[j].eligible && !served[j])
-        .collect()
 }
 
 /// The nearest eligible regions of each region.
@@ -523,39 +259,6 @@ fn perturb(
     touched
 }
 
-/// Re-divides each route's circles for its order by the area allocation, when that gains;
-/// each route done is an equal part of `progress`.
-fn reallocate(problem: &Problem, routes: &mut [Vec<IndexedStop>], progress: Progress<'_>) {
-    let n = routes.len();
-    for (u, r) in routes.iter_mut().enumerate() {
-        let order: Vec<usize> = r.iter().map(|&(s, _)| s).collect();
-        let current = problem.route_objective(r);
-        // The route's own circles are the incumbent: the bound prunes what cannot beat them.
-        let a = allocate(problem, &order, r, Search::POLISH);
-        if a.objective > current && problem.route_feasible(&a.stops) {
-            *r = a.stops;
-        }
-        part(progress, u, n).report(1.0);
-    }
-}
-
-/// The finish every planner that fixes its orders gets: the area allocation on each
-/// route's final order, then unserved regions inserted into what that freed, then each
-/// stop's circles grown while they fit. The area allocation stands for most of `progress`;
-/// the last report is 1.
-pub(crate) fn polish(problem: &Problem, routes: &mut Solution, progress: Progress<'_>) {
-    reallocate(problem, routes, progress.span(0.0, REALLOCATE_SHARE));
-    let mut open = unserved(problem, routes);
-    insert_greedily(problem, routes, &mut open, &|_, _| true);
-    for r in routes.iter_mut() {
-        grow(problem, r);
-    }
-    progress.report(1.0);
-}
-
-/// The share of [`polish`]'s span that the area allocation stands for.
-const REALLOCATE_SHARE: f64 = 0.9;
-
 /// Where in [`improve`]'s span the first descent ends, the iterations end
 /// and the final descent ends; [`polish`] has the rest.
 const DESCENT_SHARE: f64 = 0.05;
@@ -618,46 +321,4 @@ pub fn improve(problem: &Problem, solution: Solution, ctx: &PlanContext<'_>) -> 
     progress.report(FINAL_DESCENT_SHARE);
     polish(problem, &mut best, progress.span(FINAL_DESCENT_SHARE, 1.0));
     best
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::planner::insertion::insert_greedily;
-    use crate::scenario::Scenario;
-
-    /// Or-opt's costing of a moved segment by its changed legs agrees with the evaluator's
-    /// cost of the rebuilt route, for every segment, length and place of a real route.
-    #[test]
-    fn a_moved_segment_costs_what_the_rebuilt_route_costs() {
-        let instance = Scenario {
-            uavs: 1,
-            regions: 60,
-        }
-        .generate(Some(15), 5);
-        let problem = Problem::new(&instance);
-        // Built by insertion alone, so that the test does not run or-opt itself.
-        let mut open: Vec<usize> = (0..problem.sites.len()).collect();
-        let mut routes = vec![Vec::new()];
-        insert_greedily(&problem, &mut routes, &mut open, &|_, _| true);
-        let route = routes.pop().unwrap_or_default();
-        assert!(route.len() >= 8, "the route has {} stops", route.len());
-        let legs = LegEnergies::of(&problem, &route);
-        let exact = energy(&problem, &route);
-        assert!((legs.total() - exact).abs() <= 1e-12 * exact);
-        let mut rebuilt = Vec::new();
-        for len in 1..=3 {
-            for i in 0..=route.len() - len {
-                for pos in 0..=route.len() - len {
-                    moved_into(&route, i, len, pos, &mut rebuilt);
-                    let want = energy(&problem, &rebuilt);
-                    let got = legs.moved(&problem, &route, i, len, pos);
-                    assert!(
-                        (got - want).abs() <= 1e-12 * want,
-                        "segment {i}+{len} to {pos}: {got} against {want}"
-                    );
-                }
-            }
-        }
-    }
 }

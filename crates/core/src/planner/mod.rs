@@ -2,8 +2,9 @@
 //! them by name; [`context`] holds what they are given and give back.
 //!
 //! Layers, bottom up: `context` (solution, budget, deadline, errors), `progress`; the
-//! route-level pieces (`insertion`, `allocation`, `local_search`, `route`); the planners
-//! (`greedy`, `kc`, `chapbilm`, `kc_ls`), each a [`Planner`]; `registry` on top.
+//! route-level pieces (`insertion`, `allocation`, `route_moves`, `polish`, `route`); the
+//! fleet-wide iterated search (`local_search`); the planners (`greedy`, `kc`,
+//! `chapbilm`, `kc_ls`), each a [`Planner`]; `registry` on top.
 
 pub mod allocation;
 pub mod chapbilm;
@@ -13,9 +14,11 @@ pub mod insertion;
 pub mod kc;
 pub mod kc_ls;
 pub mod local_search;
+pub mod polish;
 pub mod progress;
 pub mod registry;
 pub mod route;
+pub mod route_moves;
 
 use crate::eval::{metrics_of, Metrics};
 use crate::plan::{Plan, Route, Stop, PLAN_FORMAT};

@@ -4,8 +4,8 @@
 
 use super::context::PlanError;
 use super::insertion::insert_greedily;
-use super::local_search::descend_route;
 use super::progress::Progress;
+use super::route_moves::descend_route;
 use crate::problem::{IndexedStop, Problem};
 
 /// Plans one UAV's route over a subset of sites.

@@ -1,0 +1,457 @@
+//! `sward bench`: the paper's tables, planners side by side. For every configuration
+//! `U{m}-R{N}` (and workload level) of the grid and every seed, it generates the instance,
+//! computes the proven upper bound once, runs each planner (timed with the wall clock),
+//! checks the plan with the evaluator and records its metrics; it then prints per
+//! configuration the mean objective, areas, time, the gap to the best planner (the paper's
+//! definition, on the configuration means) and to the bound, energy efficiency and
+//! trajectory length, a summary per planner, and optionally the gap to the best known
+//! scores on Chao's team-orienteering instances. Instances run on worker threads (the core
+//! spawns none).
+
+use std::path::{Path, PathBuf};
+use std::str::FromStr;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Mutex;
+use std::time::Instant;
+
+use anyhow::{anyhow, bail, Context, Result};
+use indicatif::{ProgressBar, ProgressStyle};
+use sward_core::planner::Budget;
+use sward_core::scenario::{check_workload, PAPER_REGIONS, PAPER_UAVS, WORKLOADS};
+use sward_core::Scenario;
+use sward_policy::decode::registry;
+use sward_policy::planners::is_learned;
+use sward_policy::Policy;
+
+use crate::io::write_text;
+
+mod grid;
+mod report;
+mod top;
+
+use grid::{aggregate, run_instance, summarize, Config, ConfigResult, InstanceResult};
+use report::{command_line, cpu_model, markdown, to_json};
+use top::{run_top, top_inputs};
+
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// Planners to compare, comma-separated [default: every registered planner, as
+    /// `sward planners` lists them, skipping the learned ones when no policy loads].
+    #[arg(long)]
+    planners: Option<String>,
+    /// The learned planners' policy: a directory with encoder.onnx and decoder.onnx
+    /// [default: the shipped policy].
+    #[arg(long, value_name = "DIR")]
+    policy: Option<PathBuf>,
+    /// Fleet sizes, comma-separated [default: 4,6,8].
+    #[arg(long)]
+    uavs: Option<String>,
+    /// Region counts, comma-separated [default: 60,80,100,120,140,160].
+    #[arg(long)]
+    regions: Option<String>,
+    /// Workload levels (circles per region), comma-separated [default: none, circles drawn
+    /// per region from the six levels].
+    #[arg(long)]
+    workloads: Option<String>,
+    /// Every workload level: with the default fleets and scales, the paper's 108
+    /// configurations.
+    #[arg(long)]
+    full: bool,
+    /// Instances per configuration (seeds 1..=K; the planners get the same seed).
+    #[arg(long, default_value_t = 2)]
+    instances: u64,
+    /// Local-search budget (iterations) of the +ls planners [default: the planners' own].
+    #[arg(long)]
+    iterations: Option<u32>,
+    /// Independent starts of the +ls planners, best kept [default: the planners' own, 1].
+    #[arg(long)]
+    restarts: Option<u32>,
+    /// Worker threads [default: the available parallelism].
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Write the Markdown report here (`-`: standard output, the default).
+    #[arg(long)]
+    markdown: Option<String>,
+    /// Write the raw aggregates and per-instance numbers as JSON here (`-`: standard output).
+    #[arg(long)]
+    json: Option<String>,
+    /// Also run the planners on every `*.txt` team-orienteering file of DIR and report the
+    /// gap to `DIR/bks.csv`. With --top the scenario grid runs only when one of --uavs,
+    /// --regions, --workloads or --full is given.
+    #[arg(long, value_name = "DIR")]
+    top: Option<String>,
+}
+
+/// What the report says about the run itself.
+#[derive(Debug, Clone)]
+pub(super) struct Setup {
+    pub(super) command: String,
+    pub(super) threads: usize,
+    pub(super) available: usize,
+    pub(super) cpu: Option<String>,
+    pub(super) planners: Vec<String>,
+    pub(super) skipped: Vec<String>,
+    pub(super) uavs: Vec<usize>,
+    pub(super) regions: Vec<usize>,
+    pub(super) workloads: Option<Vec<u32>>,
+    pub(super) instances: u64,
+    pub(super) iterations: u32,
+    pub(super) restarts: u32,
+    pub(super) grid: bool,
+}
+
+pub fn run(args: Args) -> Result<()> {
+    // The policy takes a while to optimize: only when a learned planner may run.
+    let wants_policy = args
+        .planners
+        .as_deref()
+        .is_none_or(|list| list.split(',').any(|name| is_learned(name.trim())));
+    let policy = if wants_policy {
+        crate::policy::load(args.policy.as_deref())
+    } else {
+        Err(anyhow!("no learned planner was asked for"))
+    };
+    let (planners, skipped) = choose_planners(args.planners.as_deref(), policy.as_ref().ok())?;
+    if let Err(e) = &policy {
+        if planners.iter().any(|p| is_learned(p)) {
+            bail!("{e:#}");
+        }
+    }
+    let policy = policy.ok();
+    let policy = policy.as_ref();
+    if args.full && args.workloads.is_some() {
+        bail!("--full already runs every workload level; give either --full or --workloads");
+    }
+    if !(1..=10_000).contains(&args.instances) {
+        bail!("--instances must be 1 to 10000, got {}", args.instances);
+    }
+    let available = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let threads = args.threads.unwrap_or(available);
+    if threads == 0 {
+        bail!("--threads must be at least 1");
+    }
+    let uavs: Vec<usize> = match &args.uavs {
+        Some(s) => parse_list("--uavs", s)?,
+        None => PAPER_UAVS.to_vec(),
+    };
+    let regions: Vec<usize> = match &args.regions {
+        Some(s) => parse_list("--regions", s)?,
+        None => PAPER_REGIONS.to_vec(),
+    };
+    for &m in &uavs {
+        check_scenario("--uavs", m, PAPER_REGIONS[0])?;
+    }
+    for &n in &regions {
+        check_scenario("--regions", PAPER_UAVS[0], n)?;
+    }
+    let workloads: Option<Vec<u32>> = match (&args.workloads, args.full) {
+        (Some(s), _) => {
+            let list: Vec<u32> = parse_list("--workloads", s)?;
+            for &w in &list {
+                check_workload(w).map_err(|e| anyhow!("--workloads: {e}"))?;
+            }
+            Some(list)
+        }
+        (None, true) => Some(WORKLOADS.to_vec()),
+        (None, false) => None,
+    };
+    let grid = args.top.is_none()
+        || args.full
+        || args.uavs.is_some()
+        || args.regions.is_some()
+        || args.workloads.is_some();
+    let (markdown_out, json_out) = outputs(args.markdown.as_deref(), args.json.as_deref())?;
+    let top_files = match &args.top {
+        Some(dir) => Some(top_inputs(dir)?),
+        None => None,
+    };
+    // Every input is checked: say what is skipped, then run.
+    for name in &skipped {
+        eprintln!("sward: note: bench: default planner {name} is not registered; skipped");
+    }
+
+    let mut configs = Vec::new();
+    if grid {
+        for &m in &uavs {
+            for &n in &regions {
+                match &workloads {
+                    Some(ws) => configs.extend(ws.iter().map(|&w| Config {
+                        uavs: m,
+                        regions: n,
+                        workload: Some(w),
+                    })),
+                    None => configs.push(Config {
+                        uavs: m,
+                        regions: n,
+                        workload: None,
+                    }),
+                }
+            }
+        }
+    }
+    let iterations = args.iterations.unwrap_or(Budget::default().iterations);
+    let restarts = args.restarts.unwrap_or(Budget::default().restarts).max(1);
+    let budget = Budget {
+        iterations,
+        restarts,
+    };
+
+    let grid_runs = configs.len() as u64 * args.instances * planners.len() as u64;
+    let top_runs = top_files
+        .as_ref()
+        .map_or(0, |t| t.files.len() as u64 * planners.len() as u64);
+    let progress = ProgressBar::new(grid_runs + top_runs);
+    if let Ok(style) =
+        ProgressStyle::with_template("bench {elapsed_precise} [{bar:25}] {pos}/{len} runs {msg}")
+    {
+        progress.set_style(style.progress_chars("=> "));
+    }
+    let started = Instant::now();
+
+    // Jobs: one per instance, the largest first so that the threads finish together.
+    let mut jobs: Vec<(usize, u64)> = (0..configs.len())
+        .flat_map(|c| (1..=args.instances).map(move |s| (c, s)))
+        .collect();
+    jobs.sort_by_key(|&(c, s)| {
+        let cfg = configs[c];
+        (
+            std::cmp::Reverse(cfg.regions),
+            std::cmp::Reverse(cfg.uavs),
+            c,
+            s,
+        )
+    });
+    let results = parallel(&jobs, threads, |&(c, seed)| {
+        let cfg = configs[c];
+        let scenario = Scenario {
+            uavs: cfg.uavs,
+            regions: cfg.regions,
+        };
+        let instance = scenario.generate(cfg.workload, seed);
+        progress.set_message(instance.name.clone());
+        run_instance(&instance, &planners, seed, budget, policy, &progress).map(|r| (c, r))
+    });
+    let results = match results {
+        Ok(r) => r,
+        Err(e) => {
+            progress.finish_and_clear();
+            return Err(e);
+        }
+    };
+    let mut per_config: Vec<Vec<InstanceResult>> = vec![Vec::new(); configs.len()];
+    for (c, r) in results {
+        per_config[c].push(r);
+    }
+    let config_results: Vec<ConfigResult> = configs
+        .iter()
+        .zip(per_config)
+        .map(|(&config, mut instances)| {
+            instances.sort_by_key(|r| r.seed);
+            aggregate(config, instances, planners.len())
+        })
+        .collect();
+    let summary = summarize(&config_results, planners.len());
+
+    let top = match top_files {
+        Some(inputs) => {
+            let t = run_top(&inputs, &planners, budget, threads, policy, &progress);
+            if t.is_err() {
+                progress.finish_and_clear();
+            }
+            Some(t?)
+        }
+        None => None,
+    };
+    progress.finish_and_clear();
+    let plural = |n: u64| if n == 1 { "" } else { "s" };
+    let runs = grid_runs + top_runs;
+    let instances = (jobs.len() + top.as_ref().map_or(0, |t| t.instances.len())) as u64;
+    eprintln!(
+        "sward: bench: {runs} planner run{} on {instances} instance{} in {:.1} s with {threads} thread{}",
+        plural(runs),
+        plural(instances),
+        started.elapsed().as_secs_f64(),
+        plural(threads as u64)
+    );
+
+    let setup = Setup {
+        command: command_line(),
+        threads,
+        available,
+        cpu: cpu_model(),
+        planners,
+        skipped,
+        uavs,
+        regions,
+        workloads,
+        instances: args.instances,
+        iterations,
+        restarts,
+        grid,
+    };
+    if let Some(path) = json_out {
+        let value = to_json(&setup, &config_results, &summary, top.as_ref());
+        write_text(&path, &serde_json::to_string_pretty(&value)?)?;
+    }
+    if let Some(path) = markdown_out {
+        write_text(
+            &path,
+            &markdown(&setup, &config_results, &summary, top.as_ref()),
+        )?;
+    }
+    Ok(())
+}
+
+/// The planners to run and the default ones skipped because they are not registered (or
+/// are learned and no policy loaded).
+fn choose_planners(
+    list: Option<&str>,
+    policy: Option<&Policy>,
+) -> Result<(Vec<String>, Vec<String>)> {
+    let registry = registry();
+    let runnable = |name: &str| {
+        registry
+            .get(name)
+            .is_ok_and(|p| !p.info().needs_model || policy.is_some())
+    };
+    match list {
+        Some(s) => {
+            let names: Vec<String> = parse_list("--planners", s)?;
+            for name in &names {
+                registry.get(name).context("--planners")?;
+            }
+            Ok((names, Vec::new()))
+        }
+        None => {
+            let (run, skip): (Vec<&str>, Vec<&str>) = registry.names().partition(|n| runnable(n));
+            if run.is_empty() {
+                bail!("none of the default planners is registered; name some with --planners");
+            }
+            Ok((
+                run.into_iter().map(String::from).collect(),
+                skip.into_iter().map(String::from).collect(),
+            ))
+        }
+    }
+}
+
+/// A comma-separated list, each item parsed, duplicates dropped (first kept).
+fn parse_list<T: FromStr + PartialEq>(flag: &str, s: &str) -> Result<Vec<T>> {
+    let mut out: Vec<T> = Vec::new();
+    for item in s.split(',') {
+        let item = item.trim();
+        if item.is_empty() {
+            bail!("{flag}: empty item in {s:?}; expected a comma-separated list");
+        }
+        let v: T = item
+            .parse()
+            .map_err(|_| anyhow!("{flag}: {item:?} is not a valid value"))?;
+        if !out.contains(&v) {
+            out.push(v);
+        }
+    }
+    if out.is_empty() {
+        bail!("{flag}: empty list");
+    }
+    Ok(out)
+}
+
+/// Checks that the generator accepts `U{m}-R{n}`.
+fn check_scenario(flag: &str, uavs: usize, regions: usize) -> Result<()> {
+    format!("U{uavs}-R{regions}")
+        .parse::<Scenario>()
+        .map(|_| ())
+        .map_err(|e| anyhow!("{flag}: {e}"))
+}
+
+/// Where the Markdown and the JSON go (`None`: not written).
+fn outputs(markdown: Option<&str>, json: Option<&str>) -> Result<(Option<String>, Option<String>)> {
+    match (markdown, json) {
+        (Some("-"), Some("-")) => {
+            bail!("--markdown and --json cannot both write to standard output")
+        }
+        // JSON on standard output: no Markdown there unless it goes to a file.
+        (None, Some("-")) => Ok((None, Some("-".to_string()))),
+        (m, j) => {
+            let m = m.unwrap_or("-");
+            check_output("--markdown", m)?;
+            if let Some(j) = j {
+                check_output("--json", j)?;
+            }
+            Ok((Some(m.to_string()), j.map(str::to_string)))
+        }
+    }
+}
+
+/// Refuses an output file whose folder does not exist before the work, not after.
+fn check_output(flag: &str, path: &str) -> Result<()> {
+    if path == "-" {
+        return Ok(());
+    }
+    let parent = Path::new(path)
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    if !parent.is_dir() {
+        bail!(
+            "{flag}: cannot write {path}: {} is not a directory",
+            parent.display()
+        );
+    }
+    Ok(())
+}
+
+/// Runs `f` on every job with `threads` workers taking the next job in order; the results
+/// come back in the order of the jobs. The first error (in job order) stops the workers
+/// and is returned.
+pub(super) fn parallel<J, R, F>(jobs: &[J], threads: usize, f: F) -> Result<Vec<R>>
+where
+    J: Sync,
+    R: Send,
+    F: Fn(&J) -> Result<R> + Sync,
+{
+    let next = AtomicUsize::new(0);
+    let failed = AtomicBool::new(false);
+    let slots: Mutex<Vec<Option<Result<R>>>> = Mutex::new((0..jobs.len()).map(|_| None).collect());
+    let workers = threads.min(jobs.len()).max(1);
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..workers)
+            .map(|_| {
+                scope.spawn(|| loop {
+                    if failed.load(Ordering::Relaxed) {
+                        break;
+                    }
+                    let i = next.fetch_add(1, Ordering::Relaxed);
+                    let Some(job) = jobs.get(i) else { break };
+                    let r = f(job);
+                    if r.is_err() {
+                        failed.store(true, Ordering::Relaxed);
+                    }
+                    if let Ok(mut slots) = slots.lock() {
+                        slots[i] = Some(r);
+                    }
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().map_err(|_| anyhow!("a bench worker panicked")))
+            .collect::<Result<Vec<()>>>()
+    })?;
+    let slots = slots
+        .into_inner()
+        .map_err(|_| anyhow!("a bench worker panicked"))?;
+    let mut out = Vec::with_capacity(jobs.len());
+    let mut missing = false;
+    for slot in slots {
+        match slot {
+            Some(Ok(r)) => out.push(r),
+            Some(Err(e)) => return Err(e),
+            None => missing = true,
+        }
+    }
+    if missing {
+        bail!("a bench worker stopped before finishing its jobs");
+    }
+    Ok(out)
+}
