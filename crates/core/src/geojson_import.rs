@@ -190,6 +190,8 @@ pub enum ImportError {
     BadOrigin { lon: f64, lat: f64 },
     #[error("no region to import: {}", no_region_reason(.0))]
     NoRegions(Box<ImportReport>),
+    #[error("the imported field is not a valid instance: {0}")]
+    Invalid(String),
 }
 
 fn no_region_reason(report: &ImportReport) -> String {
@@ -480,7 +482,8 @@ struct Attributes {
 
 fn positive_integer(value: &JsonValue) -> Option<u32> {
     let v = value.as_f64()?;
-    (v.fract() == 0.0 && v >= 1.0 && v <= f64::from(u32::MAX)).then_some(v as u32)
+    (v.fract() == 0.0 && v >= 1.0 && v <= f64::from(crate::model::limits::MAX_CIRCLES_PER_REGION))
+        .then_some(v as u32)
 }
 
 fn attributes(entry: &Entry, notes: &mut Vec<String>) -> Result<Attributes, String> {
@@ -501,7 +504,7 @@ fn attributes(entry: &Entry, notes: &mut Vec<String>) -> Result<Attributes, Stri
             Some(c) => Some(c),
             None => {
                 notes.push(format!(
-                    "circles {v} is not a positive integer; counted from the area"
+                    "circles {v} is not a positive integer (at most 1000000); counted from the area"
                 ));
                 None
             }
@@ -510,9 +513,13 @@ fn attributes(entry: &Entry, notes: &mut Vec<String>) -> Result<Attributes, Stri
     let mut priority = match p.get("priority") {
         None | Some(JsonValue::Null) => None,
         Some(v) => match v.as_f64() {
-            Some(w) if w.is_finite() && w > 0.0 => Some(w),
+            Some(w) if w.is_finite() && w > 0.0 && w <= crate::model::limits::MAX_QUANTITY => {
+                Some(w)
+            }
             _ => {
-                notes.push(format!("priority {v} is not a positive number; ignored"));
+                notes.push(format!(
+                    "priority {v} is not a positive number (at most 1e15); ignored"
+                ));
                 None
             }
         },
@@ -521,7 +528,10 @@ fn attributes(entry: &Entry, notes: &mut Vec<String>) -> Result<Attributes, Stri
     if priority.is_none() && p.get("kind").and_then(JsonValue::as_str) == Some("region") {
         let ecological = 1.0 + (degradation - ELIGIBLE_MIN);
         if let Some(w) = p.get("weight").and_then(JsonValue::as_f64) {
-            if w.is_finite() && w > 0.0 && (w - ecological).abs() > 1e-9 * ecological.abs().max(1.0)
+            if w.is_finite()
+                && w > 0.0
+                && w <= crate::model::limits::MAX_QUANTITY
+                && (w - ecological).abs() > 1e-9 * ecological.abs().max(1.0)
             {
                 priority = Some(w);
             }
@@ -786,6 +796,10 @@ pub fn import(text: &str, base: &Instance) -> Result<Imported, ImportError> {
         instance.landing = Some(l);
         report.landing_from_file = true;
     }
+    // What the features left to check as a whole (counts, limits, the landing site).
+    instance
+        .check()
+        .map_err(|e| ImportError::Invalid(e.to_string()))?;
     Ok(Imported { instance, report })
 }
 

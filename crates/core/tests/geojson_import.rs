@@ -609,3 +609,21 @@ proptest! {
         let _ = import(&text, &base());
     }
 }
+
+/// Found by the fuzzer: a priority of 1e308 once made an instance that failed its own
+/// checks; it is ignored with a note, and what is imported always passes them.
+#[test]
+fn a_priority_beyond_the_limit_is_ignored_with_a_note() {
+    let text = GOOD.replace(r#""priority": 2.5"#, r#""priority": 1e308"#);
+    let Imported { instance, report } = imported(&text);
+    assert_eq!(region(&instance, "west").priority, None);
+    assert!(instance.check().is_ok());
+    assert!(
+        report
+            .notes
+            .iter()
+            .any(|n| n.reason.contains("is not a positive number (at most 1e15)")),
+        "{:?}",
+        report.notes
+    );
+}
