@@ -26,9 +26,8 @@
 //! not autosave until the user's first edit: opening the page must never destroy work that
 //! a newer version, or a fix, could still read. [`SaveGate`] holds that rule.
 //!
-//! [`remove`] serves the browser tests alone (the page never deletes a saved copy), hence
-//! the module-level `dead_code` allowance.
-#![allow(dead_code)]
+//! `remove` serves the browser tests alone (the page never deletes a saved copy), so it
+//! exists only in test builds.
 
 use serde_json::{json, Map, Value};
 use sward_core::shape::CellRule;
@@ -438,7 +437,8 @@ pub fn load(key: &str) -> Result<Option<String>, String> {
         .map_err(|e| format!("could not read this browser's storage: {}", describe(&e)))
 }
 
-/// Removes what is stored under `key`.
+/// Removes what is stored under `key` (the browser tests clean up with it).
+#[cfg(all(test, target_arch = "wasm32"))]
 pub fn remove(key: &str) -> Result<(), String> {
     local_storage()?
         .remove_item(key)

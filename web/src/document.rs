@@ -14,9 +14,7 @@
 //! Edits go through [`crate::history`], which validates them and makes them undoable; the
 //! fields are public so that the page can read them.
 //!
-//! A few items serve the tests alone (the page does not need them yet), hence the
-//! module-level `dead_code` allowance.
-#![allow(dead_code)]
+//! The page uses every item here.
 
 use std::collections::BTreeSet;
 

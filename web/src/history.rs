@@ -7,9 +7,8 @@
 //! depot re-origins through the tangent plane, which does not invert bit for bit, and an
 //! import or a physics reset replaces what no small inverse could restore.
 //!
-//! `Edit::SetPolygon`, `History::undo_depth` and `History::clear` serve the tests alone
-//! (the page's tools edit vertex by vertex), hence the module-level `dead_code` allowance.
-#![allow(dead_code)]
+//! `Edit::SetPolygon` and `History::undo_depth` serve the tests alone
+//! (the page's tools edit vertex by vertex), so they exist only in test builds.
 
 use std::collections::VecDeque;
 use std::fmt;
@@ -51,7 +50,9 @@ pub enum Edit {
         id: String,
         vertex: usize,
     },
-    /// Replaces the polygon (a rectangle or circle tool's re-edit).
+    /// Replaces the polygon (a rectangle or circle tool's re-edit; only the tests
+    /// reshape a region whole so far).
+    #[cfg(test)]
     SetPolygon {
         id: String,
         polygon: Vec<[f64; 2]>,
@@ -107,6 +108,7 @@ impl Edit {
             Edit::MoveVertex { .. } => "move vertex",
             Edit::InsertVertex { .. } => "insert vertex",
             Edit::DeleteVertex { .. } => "delete vertex",
+            #[cfg(test)]
             Edit::SetPolygon { .. } => "reshape region",
             Edit::SetDegradation { .. } => "set degradation",
             Edit::SetName { .. } => "rename region",
@@ -316,6 +318,7 @@ fn apply_to(document: &mut Document, edit: Edit) -> Result<(), EditError> {
                 Ok(())
             })?;
         }
+        #[cfg(test)]
         Edit::SetPolygon { id, polygon } => {
             edit_region(document, &id, |r| {
                 r.outline = Outline::Polygon(polygon);
@@ -576,15 +579,9 @@ impl History {
     }
 
     /// The number of undo steps held.
+    #[cfg(test)]
     pub fn undo_depth(&self) -> usize {
         self.undo.len()
-    }
-
-    /// Forgets every step (a new document was opened without an edit, e.g. on restore).
-    pub fn clear(&mut self) {
-        self.undo.clear();
-        self.redo.clear();
-        self.gesture = None;
     }
 }
 

@@ -21,7 +21,7 @@ use sward_core::GeoOrigin;
 use crate::view::{ScreenRect, View};
 
 /// The side of a tile, in its own pixels.
-#[allow(dead_code)] // the tests measure drawn tiles against it; the zoom's formula holds it
+#[cfg(test)]
 pub const TILE_SIZE_PX: f64 = 256.0;
 /// Metres per tile pixel at the equator at zoom 0 (the Earth's circumference over 256).
 pub const EQUATOR_METRES_PER_PIXEL: f64 = 156_543.033_92;
@@ -49,7 +49,6 @@ pub struct TileId {
 }
 
 // The corners and `tile_index` state the standard formulas the tests check the cover by.
-#[allow(dead_code)]
 impl TileId {
     /// The column within `0..2^z`.
     pub fn wrapped_x(self) -> i64 {
@@ -57,11 +56,13 @@ impl TileId {
     }
 
     /// The `[lon, lat]` of the tile's north-west corner.
+    #[cfg(test)]
     pub fn north_west(self) -> [f64; 2] {
         tile_corner(self.z, self.x as f64, self.y as f64)
     }
 
     /// The `[lon, lat]` of the tile's south-east corner.
+    #[cfg(test)]
     pub fn south_east(self) -> [f64; 2] {
         tile_corner(self.z, self.x as f64 + 1.0, self.y as f64 + 1.0)
     }
@@ -85,7 +86,7 @@ pub fn tile_coordinates(lon: f64, lat: f64, z: u8) -> (f64, f64) {
 
 /// The tile that contains a longitude and latitude at zoom `z` (the longitude taken
 /// modulo 360, the latitude clamped to the map).
-#[allow(dead_code)]
+#[cfg(test)]
 pub fn tile_index(lon: f64, lat: f64, z: u8) -> TileId {
     let (x, y) = tile_coordinates(lon, lat, z);
     let last = (1_i64 << z) - 1;

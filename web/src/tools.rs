@@ -20,8 +20,7 @@
 //! - Rectangle and Circle: a drag from one corner to the other, or from the centre out.
 //! - In every tool a drag with Shift held pans, whatever lies under the pointer.
 
-// `ToolState::is_busy` serves the tests alone.
-#![allow(dead_code)]
+// `ToolState::is_busy` serves the tests alone, so it exists only in test builds.
 
 use sward_core::shape::counter_clockwise;
 use sward_core::Point;
@@ -321,6 +320,7 @@ impl ToolState {
 
     /// Whether a gesture is under way (a polygon being drawn or a button held), during
     /// which the page should keep Escape, Enter and Backspace for the tools.
+    #[cfg(test)]
     pub fn is_busy(&self) -> bool {
         self.press.is_some() || !self.drawing.is_empty()
     }

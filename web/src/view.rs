@@ -131,14 +131,12 @@ impl View {
     }
 
     /// A length in pixels as metres (a pick tolerance, say).
-    #[allow(dead_code)] // the page converts its pick tolerance with it once it wires the tools
     pub fn metres(self, pixels: f64) -> f64 {
         pixels / self.pixels_per_metre
     }
 
     /// The view moved by `(by_left, by_top)` pixels: what was drawn at a canvas position is
     /// drawn that far right and down, as when the map is dragged by the pointer.
-    #[allow(dead_code)] // the page pans with it once it wires the tools
     pub fn panned(self, by_left: f64, by_top: f64) -> View {
         if !(by_left.is_finite() && by_top.is_finite()) {
             return self;
@@ -154,7 +152,6 @@ impl View {
     /// `(left, top)`, which keeps showing the same point of the ground. The scale stays
     /// within [`MIN_PIXELS_PER_METRE`]..=[`MAX_PIXELS_PER_METRE`], so a zoom at a limit
     /// changes nothing; a factor that is not a positive number changes nothing either.
-    #[allow(dead_code)] // the page zooms with it once it wires the wheel and the buttons
     pub fn zoomed_around(self, factor: f64, left: f64, top: f64) -> View {
         if !(factor.is_finite() && factor > 0.0 && left.is_finite() && top.is_finite()) {
             return self;
