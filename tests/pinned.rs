@@ -122,6 +122,7 @@ fn metric(plan: &Plan) -> String {
 
 /// The file's text with the lines of `planners` replaced by `made` (the other planners'
 /// lines kept), sorted by instance then planner.
+#[allow(dead_code)] // the browser tests compare; only the native ones re-pin
 pub fn blessed(planners: &[&str], made: &[Plan]) -> String {
     let mut lines: Vec<(String, String, String)> = EXPECTED
         .lines()

@@ -10,11 +10,10 @@
 
 use leptos::ev;
 use leptos::prelude::*;
-use sward_core::bound::upper_bound;
 use sward_core::geojson_export::export_string;
 use sward_core::scenario::{PAPER_REGIONS, PAPER_UAVS};
 use sward_core::style::uav_colour;
-use sward_core::{evaluate, Evaluation, Fleet, Instance, Problem, Scenario};
+use sward_core::{Evaluation, Fleet, Instance, Scenario};
 
 use crate::autosave::{self, SaveGate, Startup, AUTOSAVE_KEY};
 use crate::document::Document;
@@ -130,8 +129,7 @@ pub fn App() -> impl IntoView {
     let selected_region = Memo::new(move |_| wb.selection.get().map(|s| s.region));
 
     let forget_plan = move || {
-        wb.last_run.set(None);
-        wb.exported_bytes.set(None);
+        wb.forget_run();
         // Another planner, another scenario: edits wait for Plan before re-planning.
         planning.last_ms.set_value(None);
     };
@@ -509,6 +507,8 @@ struct PlanReport {
     restorable_regions: usize,
     /// The proven upper bound on the objective of the planned instance.
     bound: f64,
+    /// The share of the bound the plan falls short of, as `sward bench` reports it.
+    gap: f64,
 }
 
 impl PlanReport {
@@ -521,14 +521,15 @@ impl PlanReport {
                 run.instance.fleet.uavs,
                 run.flying_uavs()
             ),
-            evaluation: evaluate(&run.instance, &run.plan),
+            evaluation: run.evaluation.clone(),
             restorable_regions: run
                 .instance
                 .regions
                 .iter()
                 .filter(|r| r.is_eligible())
                 .count(),
-            bound: upper_bound(&Problem::new(&run.instance)).bound,
+            bound: run.bound,
+            gap: run.gap_to_bound(),
         }
     }
 }
@@ -541,9 +542,8 @@ fn MetricsTable(report: PlanReport) -> impl IntoView {
         evaluation,
         restorable_regions,
         bound,
+        gap,
     } = report;
-    // As `sward bench` reports it: the share of the bound the plan falls short of.
-    let gap = sward_core::bound::gap(bound, evaluation.metrics.objective);
     let metrics = evaluation.metrics;
     let share = |part: f64, whole: f64| {
         if whole > 0.0 {

@@ -6,8 +6,11 @@
 //! the policy's state are passed in.
 
 use serde::{Deserialize, Serialize};
+use sward_core::bound::upper_bound;
+use sward_core::eval::evaluate_on;
 use sward_core::planner::{self, kc_ls, PlanContext, PlannerInfo, Registry, Solution};
-use sward_core::{Instance, Plan, Problem};
+use sward_core::timeline::{timeline, unserved_reasons, UavTimeline, UnservedReason};
+use sward_core::{Evaluation, Instance, Plan, Problem};
 use sward_policy::planners::{catalog, is_learned, KC_BFPRL};
 
 use crate::format::{file_name_safe, grouped};
@@ -58,7 +61,9 @@ pub struct Solved {
     pub planning_ms: f64,
 }
 
-/// One finished planning run, with everything needed to show and export it.
+/// One finished planning run, with everything the page shows and exports of it, all
+/// computed once, from one indexed problem, when the run arrives: the evaluator's verdict,
+/// the proven bound, the mission timelines and why each unserved region is unserved.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlannedRun {
     /// The scenario as planned: a copy of the loaded one with the chosen fleet size.
@@ -71,18 +76,31 @@ pub struct PlannedRun {
     pub solution: Solution,
     pub plan: Plan,
     pub planning_ms: f64,
+    /// The evaluator's verdict on `plan` (the page shows only what the core computes).
+    pub evaluation: Evaluation,
+    /// The proven upper bound on the objective of `instance`.
+    pub bound: f64,
+    /// Each UAV's mission clock, for the animation and the plots.
+    pub timelines: Vec<UavTimeline>,
+    /// The regions no route serves, with why.
+    pub unserved: Vec<(usize, UnservedReason)>,
 }
 
 impl PlannedRun {
     /// The run of `solved` on `instance` (the copy that was planned), with its
-    /// `sward-plan/1` and metrics.
+    /// `sward-plan/1`, its evaluation, bound, timelines and unserved regions.
     pub fn new(instance: Instance, solved: Solved) -> Self {
+        let problem = Problem::new(&instance);
         let plan = planner::to_plan(
-            &Problem::new(&instance),
+            &problem,
             &solved.planner,
             &solved.solution,
             solved.planning_ms,
         );
+        let evaluation = evaluate_on(&problem, &plan);
+        let bound = upper_bound(&problem).bound;
+        let timelines = timeline(&problem, &solved.solution);
+        let unserved = unserved_reasons(&problem, &solved.solution);
         PlannedRun {
             instance,
             planner: solved.planner,
@@ -90,7 +108,16 @@ impl PlannedRun {
             solution: solved.solution,
             plan,
             planning_ms: solved.planning_ms,
+            evaluation,
+            bound,
+            timelines,
+            unserved,
         }
+    }
+
+    /// The gap between the plan and the bound: the share of the bound it falls short of.
+    pub fn gap_to_bound(&self) -> f64 {
+        sward_core::bound::gap(self.bound, self.evaluation.metrics.objective)
     }
 
     /// The status-line sentence for this run, e.g. "Planned with greedy in 3.2 ms", saying

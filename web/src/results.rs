@@ -10,8 +10,6 @@
 use leptos::ev;
 use leptos::html;
 use leptos::prelude::*;
-use sward_core::timeline::unserved_reasons;
-use sward_core::Problem;
 use wasm_bindgen::JsCast;
 
 use crate::browser::now_ms;
@@ -157,10 +155,9 @@ pub fn MissionResults(wb: Workbench) -> impl IntoView {
     let unserved = Memo::new(move |_| {
         wb.last_run.with(|run| {
             run.as_ref().map_or_else(Vec::new, |run| {
-                let problem = Problem::new(&run.instance);
-                unserved_reasons(&problem, &run.solution)
-                    .into_iter()
-                    .map(|(site, reason)| {
+                run.unserved
+                    .iter()
+                    .map(|&(site, reason)| {
                         let id = run
                             .instance
                             .regions

@@ -11,8 +11,8 @@
 //! [`Workbench::shapes`]).
 
 use leptos::prelude::*;
-use sward_core::timeline::{timeline, UavTimeline};
-use sward_core::{Instance, Point, Problem};
+use sward_core::timeline::UavTimeline;
+use sward_core::{Instance, Point};
 
 use crate::autosave::{save_string, store, SaveGate, AUTOSAVE_KEY};
 use crate::canvas::fitted_view;
@@ -107,7 +107,10 @@ pub fn tool_rings(document: &Document) -> Vec<Vec<[f64; 2]>> {
 /// Every signal of the page's state, `Copy` so handlers can capture it whole.
 #[derive(Clone, Copy)]
 pub struct Workbench {
-    pub doc: RwSignal<Document>,
+    /// What the user edits, read-only: every change goes through [`Workbench::edit`] (and
+    /// so `history::apply`), undo and redo, or a whole-document load here.
+    pub doc: ReadSignal<Document>,
+    set_doc: WriteSignal<Document>,
     pub history: RwSignal<History>,
     gate: StoredValue<SaveGate>,
     /// Whether the document changed since it was last saved.
@@ -115,12 +118,16 @@ pub struct Workbench {
     pub status: RwSignal<StatusLine>,
     /// The planner chosen in the planner list.
     pub planner: RwSignal<String>,
-    pub last_run: RwSignal<Option<PlannedRun>>,
+    /// The plan shown, read-only: [`Workbench::show_run`] and [`Workbench::forget_run`]
+    /// are its one writer.
+    pub last_run: ReadSignal<Option<PlannedRun>>,
+    set_last_run: WriteSignal<Option<PlannedRun>>,
     pub exported_bytes: RwSignal<Option<usize>>,
     /// The mission animation's clock over the last plan (written by the results bar's
     /// handlers and its animation frames).
     pub playback: RwSignal<Playback>,
-    /// The last plan's per-UAV mission timelines (empty without a plan).
+    /// The last plan's per-UAV mission timelines (empty without a plan), as the run
+    /// computed them.
     pub timelines: Memo<Vec<UavTimeline>>,
     /// The instance the planners see (big regions as cells), from the document.
     pub built: Memo<BuiltInstance>,
@@ -141,25 +148,26 @@ impl Workbench {
     /// The state of a page that opens `document` with `planner` chosen, saving as `gate`
     /// allows, and saying `status`.
     pub fn new(document: Document, planner: String, gate: SaveGate, status: StatusLine) -> Self {
-        let doc = RwSignal::new(document);
+        let (doc, set_doc) = RwSignal::new(document).split();
         let built = Memo::new(move |_| doc.with(Document::build));
         let view = RwSignal::new(built.with_untracked(|b| fitted_view(&b.instance)));
-        let last_run = RwSignal::new(None);
+        let (last_run, set_last_run) = RwSignal::new(None).split();
         Workbench {
             doc,
+            set_doc,
             history: RwSignal::new(History::default()),
             gate: StoredValue::new(gate),
             unsaved: StoredValue::new(false),
             status: RwSignal::new(status),
             planner: RwSignal::new(planner),
             last_run,
+            set_last_run,
             exported_bytes: RwSignal::new(None),
             playback: RwSignal::new(Playback::default()),
             timelines: Memo::new(move |_| {
                 last_run.with(|run: &Option<PlannedRun>| {
-                    run.as_ref().map_or_else(Vec::new, |run| {
-                        timeline(&Problem::new(&run.instance), &run.solution)
-                    })
+                    run.as_ref()
+                        .map_or_else(Vec::new, |run| run.timelines.clone())
                 })
             }),
             built,
@@ -171,6 +179,18 @@ impl Workbench {
             selection: RwSignal::new(None),
             preview: RwSignal::new(None),
         }
+    }
+
+    /// Shows `run` as the plan (its export not yet made).
+    pub fn show_run(&self, run: PlannedRun) {
+        self.exported_bytes.set(None);
+        self.set_last_run.set(Some(run));
+    }
+
+    /// Drops the plan shown, and its export.
+    pub fn forget_run(&self) {
+        self.set_last_run.set(None);
+        self.exported_bytes.set(None);
     }
 
     pub fn say(&self, line: StatusLine) {
@@ -203,7 +223,7 @@ impl Workbench {
             Err(error) => Err(sentence(&error.to_string())),
             Ok(()) if next == before => Ok(false),
             Ok(()) => {
-                self.doc.set(next);
+                self.set_doc.set(next);
                 self.after_change(label);
                 Ok(true)
             }
@@ -261,7 +281,7 @@ impl Workbench {
                 history.redo(&mut next);
             }
         });
-        self.doc.set(next);
+        self.set_doc.set(next);
         match label {
             // The frame moved back: keep the map where it was on the ground.
             "move depot" => {
@@ -293,8 +313,7 @@ impl Workbench {
             })
         });
         if stale {
-            self.last_run.set(None);
-            self.exported_bytes.set(None);
+            self.forget_run();
             self.say(StatusLine::info(format!(
                 "{}: the plan no longer matches, press Plan again.",
                 capitalized(label)

@@ -352,9 +352,8 @@ impl PlanWorker {
 
     fn show(self, run: PlannedRun) {
         self.last_ms.set_value(Some(run.planning_ms));
-        self.wb.exported_bytes.set(None);
         self.wb.say(StatusLine::info(run.summary()));
-        self.wb.last_run.set(Some(run));
+        self.wb.show_run(run);
         follow_new_plan(self.wb);
     }
 

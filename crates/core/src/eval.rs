@@ -226,10 +226,16 @@ pub fn index_plan(instance: &Instance, plan: &Plan) -> (Vec<Vec<IndexedStop>>, V
 
 /// Evaluates a plan against an instance: every metric, every violated constraint.
 pub fn evaluate(instance: &Instance, plan: &Plan) -> Evaluation {
-    let problem = Problem::new(instance);
+    evaluate_on(&Problem::new(instance), plan)
+}
+
+/// [`evaluate`] on an instance already indexed, for a caller that needs the problem
+/// for more than the evaluation (the page's planning result).
+pub fn evaluate_on(problem: &Problem, plan: &Plan) -> Evaluation {
+    let instance = problem.instance;
     let (routes, mut violations) = index_plan(instance, plan);
     let planning_ms = plan.metrics.as_ref().map_or(0.0, |m| m.planning_ms);
-    let metrics = metrics_of(&problem, &routes, planning_ms);
+    let metrics = metrics_of(problem, &routes, planning_ms);
     for (uav, (route, um)) in routes.iter().zip(&metrics.uavs).enumerate() {
         if route.is_empty() {
             continue;
