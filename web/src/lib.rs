@@ -7,34 +7,17 @@
 //! policy's runtime come with the `worker` feature (on by default), which Trunk leaves
 //! off for the page; the page knows of the policy what the worker reports.
 
-mod app;
-mod autosave;
+// The shared edge: the clock and JavaScript errors, for the page and the worker.
 mod browser;
-mod canvas;
-mod document;
-mod download;
-mod fields;
-mod files;
-mod format;
-mod history;
-mod map;
-mod mission;
-mod panels;
-mod planning;
-mod plots;
-mod policy;
-mod protocol;
-mod results;
-mod tiles;
-mod tools;
-mod view;
-mod workbench;
-#[cfg(feature = "worker")]
+// The pure state, natively unit-tested (the DOM only at its edges).
+mod state;
+// The Leptos components.
+mod ui;
+// The planning worker and the protocol between it and the page.
 pub mod worker;
-mod worker_client;
 
 /// Starts the page: mounts the workbench on the document's `<body>`.
 pub fn run_page() {
     console_error_panic_hook::set_once();
-    leptos::mount::mount_to_body(app::App);
+    leptos::mount::mount_to_body(ui::app::App);
 }

@@ -1,9 +1,9 @@
 //! The map panel: the toolbar beside the map (tools, zoom, undo and redo, help), the
 //! canvas and its input with the status line over its top edge, the background control
-//! (optional map tiles, [`crate::tiles`]) and the keyboard-shortcut dialog.
+//! (optional map tiles, [`crate::state::tiles`]) and the keyboard-shortcut dialog.
 //!
 //! The canvas's pointer events, converted to metres through the current view, go to the
-//! editing tools ([`crate::tools`]); what a tool reports becomes one document edit through
+//! editing tools ([`crate::state::tools`]); what a tool reports becomes one document edit through
 //! [`Workbench::edit`], a pan or a zoom of the view, or a redraw of its preview. Keys are
 //! read on the window (not while typing in a field). The one effect redraws the canvas
 //! from the document's instance, the plan, the view, the selection and the preview, over
@@ -23,22 +23,24 @@ use sward_core::Point;
 use wasm_bindgen::JsCast;
 use web_sys::{KeyboardEvent, MouseEvent, PointerEvent, WheelEvent};
 
-use crate::autosave::{load, store};
-use crate::canvas::{
-    draw_map_with, MapBackground, MapDrawn, MapOverlay, MapScene, MapSelection, MAP_AREA,
-    MAP_SIZE_CSS_PX,
-};
-use crate::document::Outline;
-use crate::history::Edit;
-use crate::mission::markers_at;
-use crate::tiles::images::TileImages;
-use crate::tiles::{
+use crate::state::autosave::{load, store};
+use crate::state::document::Outline;
+use crate::state::history::Edit;
+use crate::state::mission::markers_at;
+use crate::state::tiles::{
     cover, tile_layer, tile_note, TileLayer, TileSettings, EXAMPLE_URL, MAX_TILES, MAX_ZOOM,
     TILES_KEY,
 };
-use crate::tools::{Key, MapShapes, PickScale, Tool, ToolEvent, ToolOutcome, PICK_TOLERANCE_PX};
-use crate::view::{wheel_zoom_factor, ZOOM_STEP};
-use crate::workbench::{StatusLine, Workbench};
+use crate::state::tools::{
+    Key, MapShapes, PickScale, Tool, ToolEvent, ToolOutcome, PICK_TOLERANCE_PX,
+};
+use crate::state::view::{wheel_zoom_factor, ZOOM_STEP};
+use crate::ui::canvas::{
+    draw_map_with, MapBackground, MapDrawn, MapOverlay, MapScene, MapSelection, MAP_AREA,
+    MAP_SIZE_CSS_PX,
+};
+use crate::ui::tile_images::TileImages;
+use crate::ui::workbench::{StatusLine, Workbench};
 
 /// How far one arrow key pans the map, in CSS pixels.
 const ARROW_PAN_PX: f64 = 60.0;
@@ -282,10 +284,10 @@ fn store_tile_settings(settings: RwSignal<TileSettings>) {
 /// background, drops every image (so turning it back on retries those that failed).
 fn background_tiles(
     layer: &TileLayer,
-    view: crate::view::View,
+    view: crate::state::view::View,
     images: StoredValue<TileImages, LocalStorage>,
     events: RwSignal<u64>,
-) -> Vec<(web_sys::HtmlImageElement, crate::view::ScreenRect)> {
+) -> Vec<(web_sys::HtmlImageElement, crate::state::view::ScreenRect)> {
     let TileLayer::Ready { template, origin } = layer else {
         images.try_update_value(TileImages::clear);
         return Vec::new();

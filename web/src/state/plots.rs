@@ -3,8 +3,6 @@
 //! so those points draw the curves exactly), with their axes and the playback time. The
 //! drawing itself, with plotters on a canvas, is in [`canvas`].
 
-pub mod canvas;
-
 use sward_core::style::uav_colour;
 use sward_core::timeline::{Segment, UavTimeline};
 
@@ -57,7 +55,7 @@ fn series_of(
     start: impl Fn(&Segment) -> f64,
     end: impl Fn(&Segment) -> f64,
 ) -> Vec<Series> {
-    let mission_end_s = crate::mission::mission_end_s(timelines);
+    let mission_end_s = crate::state::mission::mission_end_s(timelines);
     timelines
         .iter()
         .filter_map(|timeline| {
@@ -229,7 +227,7 @@ mod tests {
     fn each_flying_uav_has_a_line_through_its_segment_ends() {
         let instance = instance();
         let timelines = timelines_of(&instance);
-        let end = crate::mission::mission_end_s(&timelines);
+        let end = crate::state::mission::mission_end_s(&timelines);
         let energy = energy_series(&timelines);
         let payload = payload_series(&timelines);
         assert_eq!(energy.len(), 4);
@@ -284,7 +282,10 @@ mod tests {
         assert_eq!(chart.y_min, 0.0);
         assert_eq!(chart.y_max, instance.fleet.energy_j / 1.0e6);
         assert_eq!(chart.now_s, 120.0);
-        assert_eq!(chart.x_max_s, crate::mission::mission_end_s(&timelines));
+        assert_eq!(
+            chart.x_max_s,
+            crate::state::mission::mission_end_s(&timelines)
+        );
         assert_eq!(chart.series[0].points[0].1, instance.fleet.energy_j / 1.0e6);
         assert_eq!(chart.legend, LegendCorner::LowerLeft);
         assert_eq!(energy_chart(&timelines, 1e12).now_s, chart.x_max_s);

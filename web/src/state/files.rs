@@ -10,8 +10,8 @@ use sward_core::geojson_import::{self, Georeference, ImportError, Imported, Note
 use sward_core::shape;
 use sward_core::{Instance, Point};
 
-use crate::document::{Document, Outline};
-use crate::format::{file_name_safe, grouped};
+use crate::state::document::{Document, Outline};
+use crate::state::format::{file_name_safe, grouped};
 
 /// The media type of an instance file.
 pub const INSTANCE_MEDIA_TYPE: &str = "application/json";
@@ -234,9 +234,9 @@ pub fn export_instance(document: &Document) -> ExportedFile {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::document::tests::{small_document, DEMO};
-    use crate::history::{Edit, History};
-    use crate::tools::rectangle_ring;
+    use crate::state::document::tests::{small_document, DEMO};
+    use crate::state::history::{Edit, History};
+    use crate::state::tools::rectangle_ring;
     use sward_core::Point;
 
     /// Three regions around a depot point, one of them refused, and a landing point.

@@ -10,15 +10,13 @@
 //! with a valid URL and the document is georeferenced: the page works offline. It is a
 //! view preference, kept apart from the edited document and its undo history.
 
-pub mod images;
-
 use std::f64::consts::PI;
 
 use serde_json::{json, Value};
 use sward_core::geo::LocalFrame;
 use sward_core::GeoOrigin;
 
-use crate::view::{ScreenRect, View};
+use crate::state::view::{ScreenRect, View};
 
 /// The side of a tile, in its own pixels.
 #[cfg(test)]
@@ -563,8 +561,8 @@ mod tests {
         // Whatever the scale and latitude, the drawn tile is within √2 of 256 pixels, or
         // the zoom is at a limit.
         for lat in [-70.0, -33.9, 0.0, 36.05, 52.5, 80.0] {
-            let mut pixels_per_metre = crate::view::MIN_PIXELS_PER_METRE;
-            while pixels_per_metre <= crate::view::MAX_PIXELS_PER_METRE {
+            let mut pixels_per_metre = crate::state::view::MIN_PIXELS_PER_METRE;
+            while pixels_per_metre <= crate::state::view::MAX_PIXELS_PER_METRE {
                 let z = choose_zoom(pixels_per_metre, lat, MAX_ZOOM);
                 let drawn = TILE_SIZE_PX * metres_per_pixel(lat, z) * pixels_per_metre;
                 let native = (TILE_SIZE_PX / 2f64.sqrt() - 1e-6
@@ -578,7 +576,10 @@ mod tests {
             }
         }
         // Clamped: to 0..=19 and to a lower maximum; bad scales give 0.
-        assert_eq!(choose_zoom(crate::view::MAX_PIXELS_PER_METRE, 0.0, 30), 19);
+        assert_eq!(
+            choose_zoom(crate::state::view::MAX_PIXELS_PER_METRE, 0.0, 30),
+            19
+        );
         assert_eq!(choose_zoom(native_15, 0.0, 12), 12);
         assert_eq!(choose_zoom(1e-9, 0.0, MAX_ZOOM), 0);
         for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
@@ -726,7 +727,7 @@ mod tests {
         // The farthest zoom-out the map allows asks for a handful, not thousands.
         let far = cover(
             BERLIN,
-            centred_view(crate::view::MIN_PIXELS_PER_METRE),
+            centred_view(crate::state::view::MIN_PIXELS_PER_METRE),
             AREA,
             MAX_ZOOM,
             MAX_TILES,
@@ -739,7 +740,7 @@ mod tests {
         // The closest zoom-in stops at zoom 19 and draws the tiles larger.
         let near = cover(
             BERLIN,
-            centred_view(crate::view::MAX_PIXELS_PER_METRE),
+            centred_view(crate::state::view::MAX_PIXELS_PER_METRE),
             AREA,
             MAX_ZOOM,
             MAX_TILES,

@@ -6,8 +6,8 @@ use plotters_canvas::CanvasBackend;
 use sward_core::timeline::UavTimeline;
 use web_sys::HtmlCanvasElement;
 
-use super::{energy_chart, payload_chart, rgb, Chart, LegendCorner};
-use crate::mission::clock;
+use crate::state::mission::clock;
+use crate::state::plots::{energy_chart, payload_chart, rgb, Chart, LegendCorner};
 
 /// The energy-left chart of `timelines` at playback time `now_s`, drawn on `canvas` at
 /// the canvas' own pixel size.

@@ -14,15 +14,15 @@ use leptos::prelude::*;
 use sward_core::timeline::UavTimeline;
 use sward_core::{Instance, Point};
 
-use crate::autosave::{save_string, store, SaveGate, AUTOSAVE_KEY};
-use crate::canvas::fitted_view;
-use crate::document::{BuiltInstance, Document, Outline, RegionInfo};
-use crate::fields::capitalized;
-use crate::history::{Edit, History};
-use crate::mission::Playback;
-use crate::planning::PlannedRun;
-use crate::tools::{Selection, Tool, ToolPreview, ToolState};
-use crate::view::View;
+use crate::state::autosave::{save_string, store, SaveGate, AUTOSAVE_KEY};
+use crate::state::document::{BuiltInstance, Document, Outline, RegionInfo};
+use crate::state::fields::capitalized;
+use crate::state::history::{Edit, History};
+use crate::state::mission::Playback;
+use crate::state::planning::PlannedRun;
+use crate::state::tools::{Selection, Tool, ToolPreview, ToolState};
+use crate::state::view::View;
+use crate::ui::canvas::fitted_view;
 
 /// The one-line message over the map.
 #[derive(Debug, Clone, PartialEq)]
@@ -440,7 +440,7 @@ fn sentence(text: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::document::tests::small_document;
+    use crate::state::document::tests::small_document;
     use sward_core::Point;
 
     /// A depot move shifts the frame by minus the move, its undo by the move, and the

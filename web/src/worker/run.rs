@@ -1,6 +1,6 @@
 //! The planning worker: runs in a Web Worker beside the page, loads the learned policy
 //! (its two ONNX graphs, which Trunk copies into `dist/assets/policy/`), and answers the
-//! page's plan requests ([`crate::protocol`]) with progress on the way. Planning holds
+//! page's plan requests ([`crate::worker::protocol`]) with progress on the way. Planning holds
 //! this thread, not the page's; the page cancels a plan by ending the worker.
 //!
 //! A request for a learned planner that comes while the policy still loads waits for it;
@@ -22,9 +22,9 @@ use wasm_bindgen_futures::{spawn_local, JsFuture};
 use web_sys::{DedicatedWorkerGlobalScope, MessageEvent, Response, WorkerGlobalScope};
 
 use crate::browser::{describe, now_ms};
-use crate::planning::{solve_instance, Solved};
-use crate::policy::PolicyPhase;
-use crate::protocol::{decode, encode, FromWorker, ToWorker};
+use crate::state::planning::{solve_instance, Solved};
+use crate::state::policy::PolicyPhase;
+use crate::worker::protocol::{decode, encode, FromWorker, ToWorker};
 
 /// The encoder graph, relative to the worker's script (the site's root), so the site
 /// works under any path.
@@ -265,17 +265,17 @@ fn fetch_bytes(url: &'static str) -> impl Future<Output = Result<Vec<u8>, String
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::planning::{fleet_instance, PlannedRun};
+    use crate::state::planning::{fleet_instance, PlannedRun};
 
-    const DEMO: &str = include_str!("../assets/demo.sward.json");
+    const DEMO: &str = include_str!("../../assets/demo.sward.json");
 
     /// The worker's planning path with the shipped policy, natively: a learned planner
     /// plans the demo feasibly, and the progress it reports rises to the end.
     #[test]
     fn the_shipped_policy_plans_feasibly_with_progress() {
         let policy = Policy::from_onnx(
-            include_bytes!("../assets/policy/encoder.onnx"),
-            include_bytes!("../assets/policy/decoder.onnx"),
+            include_bytes!("../../assets/policy/encoder.onnx"),
+            include_bytes!("../../assets/policy/decoder.onnx"),
         )
         .expect("the shipped policy loads");
         let scenario = Instance::from_json(DEMO).expect("demo loads").instance;

@@ -1,7 +1,7 @@
 //! What the page knows of the learned policy, which the planning worker loads and runs:
 //! whether it is still loading, ready, or failed and why, and how the controls say so.
 
-use crate::planning::FALLBACK_PLANNER;
+use crate::state::planning::FALLBACK_PLANNER;
 
 /// What the page knows of the learned policy, as the planning worker reported it.
 #[derive(Debug, Clone, PartialEq)]

@@ -1,6 +1,6 @@
 //! The page's shell: the state it opens with (the autosaved work, else the bundled demo),
 //! the scenario section (chooser, name, facts), the plan section (planner, Plan), the
-//! region, fleet and file panels ([`crate::panels`]), the map ([`crate::map`]) with the
+//! region, fleet and file panels ([`crate::ui::panels`]), the map ([`crate::ui::map`]) with the
 //! status line, and the metrics table.
 //!
 //! State lives in the [`Workbench`]'s signals, written only by event handlers and by the
@@ -15,23 +15,25 @@ use sward_core::scenario::{PAPER_REGIONS, PAPER_UAVS};
 use sward_core::style::uav_colour;
 use sward_core::{Evaluation, Fleet, Instance, Scenario};
 
-use crate::autosave::{self, SaveGate, Startup, AUTOSAVE_KEY};
-use crate::document::Document;
-use crate::download::{download_text, GEOJSON_MEDIA_TYPE};
-use crate::format::{duration, grouped, percent};
-use crate::history::Edit;
-use crate::map::MapPanel;
-use crate::panels::{input_text, BoundInput, FilesPanel, FleetPanel, RegionChooser, RegionPanel};
-use crate::planning::{
+use crate::state::autosave::{self, SaveGate, Startup, AUTOSAVE_KEY};
+use crate::state::document::Document;
+use crate::state::format::{duration, grouped, percent};
+use crate::state::history::Edit;
+use crate::state::planning::{
     parse_fleet_size, planner_entries, PlannedRun, DEFAULT_PLANNER, FALLBACK_PLANNER,
 };
-use crate::policy::{PolicyPhase, PolicyState};
-use crate::results::{MissionResults, PlaybackBar};
-use crate::workbench::{StatusLine, Workbench};
-use crate::worker_client::{wants_replan, PlanWorker};
+use crate::state::policy::{PolicyPhase, PolicyState};
+use crate::ui::download::{download_text, GEOJSON_MEDIA_TYPE};
+use crate::ui::map::MapPanel;
+use crate::ui::panels::{
+    input_text, BoundInput, FilesPanel, FleetPanel, RegionChooser, RegionPanel,
+};
+use crate::ui::results::{MissionResults, PlaybackBar};
+use crate::ui::workbench::{StatusLine, Workbench};
+use crate::ui::worker_client::{wants_replan, PlanWorker};
 
 /// The scenario the page opens with.
-const DEMO_SCENARIO: &str = include_str!("../assets/demo.sward.json");
+const DEMO_SCENARIO: &str = include_str!("../../assets/demo.sward.json");
 
 /// The scenario chooser's value for the bundled demo.
 const DEMO_CHOICE: &str = "demo";

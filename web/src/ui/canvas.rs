@@ -3,8 +3,8 @@
 //! (ineligible ones hatched with a dashed outline), the outline of each region split into
 //! cells, depot and landing site, each flying UAV's route with numbered stops, the selected
 //! region with its vertex and edge-midpoint handles, the editing tools' preview, a north
-//! arrow, a scale bar and the degradation legend. The geometry comes from [`crate::view`]
-//! and [`crate::tools`]; this module only paints, from plain data.
+//! arrow, a scale bar and the degradation legend. The geometry comes from [`crate::state::view`]
+//! and [`crate::state::tools`]; this module only paints, from plain data.
 
 use sward_core::planner::Solution;
 use sward_core::style::{degradation_colour, uav_colour};
@@ -13,10 +13,10 @@ use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, HtmlImageElement};
 
 use crate::browser::describe;
-use crate::format::text_colour_on;
-use crate::mission::{battery_colour, Marker};
-use crate::tools::{edge_midpoints, ToolPreview};
-use crate::view::{
+use crate::state::format::text_colour_on;
+use crate::state::mission::{battery_colour, Marker};
+use crate::state::tools::{edge_midpoints, ToolPreview};
+use crate::state::view::{
     content_bounds, grid_lines, region_disc_radius_m, route_polylines, scale_bar_metres,
     serving_uavs, ScreenRect, View,
 };
@@ -902,7 +902,7 @@ impl Painter<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::document::Document;
+    use crate::state::document::Document;
 
     /// A field with nothing drawn opens at field scale, the depot in the middle, so a
     /// region drawn with a few clicks is tens of metres across, not a few.

@@ -17,11 +17,11 @@ use wasm_bindgen::JsCast;
 use web_sys::{ErrorEvent, Event, MessageEvent, Worker};
 
 use crate::browser::now_ms;
-use crate::planning::{fleet_instance, plan_here, PlannedRun};
-use crate::policy::{failure_message, PolicyPhase, PolicyState};
-use crate::protocol::{decode, encode, FromWorker, ToWorker};
-use crate::results::follow_new_plan;
-use crate::workbench::{plans_alike, StatusLine, Workbench};
+use crate::state::planning::{fleet_instance, plan_here, PlannedRun};
+use crate::state::policy::{failure_message, PolicyPhase, PolicyState};
+use crate::ui::results::follow_new_plan;
+use crate::ui::workbench::{plans_alike, StatusLine, Workbench};
+use crate::worker::protocol::{decode, encode, FromWorker, ToWorker};
 
 /// The worker's script: Trunk's loader for the `sward-worker` binary, beside the page.
 pub const WORKER_URL: &str = "sward-worker_loader.js";
@@ -459,7 +459,7 @@ mod tests {
     use super::*;
 
     fn demo() -> Instance {
-        Instance::from_json(include_str!("../assets/demo.sward.json"))
+        Instance::from_json(include_str!("../../assets/demo.sward.json"))
             .expect("the demo loads")
             .instance
     }

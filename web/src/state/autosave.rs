@@ -34,7 +34,7 @@ use sward_core::shape::CellRule;
 use sward_core::{Fleet, GeoOrigin, Physics, Point};
 
 use crate::browser::describe;
-use crate::document::{Document, DocumentRegion, Outline};
+use crate::state::document::{Document, DocumentRegion, Outline};
 
 /// The `format` tag of the saved form.
 pub const SAVE_FORMAT: &str = "sward-workbench/1";
@@ -448,7 +448,7 @@ pub fn remove(key: &str) -> Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::document::tests::{small_document, DEMO};
+    use crate::state::document::tests::{small_document, DEMO};
     use sward_core::Instance;
 
     /// A document with every optional field in use: a point region, overrides, a landing.
@@ -567,7 +567,7 @@ mod tests {
 #[cfg(all(test, target_arch = "wasm32"))]
 mod browser_tests {
     use super::*;
-    use crate::document::tests::small_document;
+    use crate::state::document::tests::small_document;
     use wasm_bindgen_test::*;
 
     wasm_bindgen_test_configure!(run_in_browser);

@@ -11,7 +11,7 @@
 //! they were on the ground; the page shifts its view by the same amount so the map does not
 //! jump.
 //!
-//! Edits go through [`crate::history`], which validates them and makes them undoable; the
+//! Edits go through [`crate::state::history`], which validates them and makes them undoable; the
 //! fields are public so that the page can read them.
 //!
 //! The page uses every item here.
@@ -572,9 +572,9 @@ impl Document {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::tools::{circle_ring, rectangle_ring};
+    use crate::state::tools::{circle_ring, rectangle_ring};
 
-    pub(crate) const DEMO: &str = include_str!("../assets/demo.sward.json");
+    pub(crate) const DEMO: &str = include_str!("../../assets/demo.sward.json");
 
     /// A document with one small square region `r1` (20 m side: 5 circles at 5 m).
     pub(crate) fn small_document() -> Document {

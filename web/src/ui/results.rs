@@ -13,9 +13,9 @@ use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 
 use crate::browser::now_ms;
-use crate::mission::{clock_label, markers_at, phase_label, speed_label, Playback, SPEEDS};
-use crate::plots::canvas::{draw_energy, draw_payload};
-use crate::workbench::{StatusLine, Workbench};
+use crate::state::mission::{clock_label, markers_at, phase_label, speed_label, Playback, SPEEDS};
+use crate::ui::plot_canvas::{draw_energy, draw_payload};
+use crate::ui::workbench::{StatusLine, Workbench};
 
 /// The plots' size, in canvas pixels.
 const PLOT_WIDTH: u32 = 560;

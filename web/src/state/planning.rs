@@ -13,8 +13,8 @@ use sward_core::timeline::{timeline, unserved_reasons, UavTimeline, UnservedReas
 use sward_core::{Evaluation, Instance, Plan, Problem};
 use sward_policy::planners::{catalog, is_learned, KC_BFPRL};
 
-use crate::format::{file_name_safe, grouped};
-use crate::policy::PolicyPhase;
+use crate::state::format::{file_name_safe, grouped};
+use crate::state::policy::PolicyPhase;
 
 /// The smallest fleet the page plans for.
 pub const MIN_FLEET_SIZE: usize = 1;
@@ -233,7 +233,7 @@ pub fn plan_here(
 mod tests {
     use super::*;
 
-    const DEMO: &str = include_str!("../assets/demo.sward.json");
+    const DEMO: &str = include_str!("../../assets/demo.sward.json");
 
     fn demo() -> Instance {
         Instance::from_json(DEMO)
@@ -335,8 +335,8 @@ mod tests {
             &|| 0.0,
         )
         .expect("plans");
-        let sent = crate::protocol::encode(&solved);
-        let received: Solved = crate::protocol::decode(&sent).expect("decodes");
+        let sent = crate::worker::protocol::encode(&solved);
+        let received: Solved = crate::worker::protocol::decode(&sent).expect("decodes");
         let here = plan_here(&demo(), 2, "kc", &|| 0.0).expect("plans");
         assert_eq!(PlannedRun::new(instance, received), here);
     }

@@ -25,7 +25,7 @@
 use sward_core::shape::counter_clockwise;
 use sward_core::Point;
 
-use crate::view::View;
+use crate::state::view::View;
 
 /// Vertices of the ring that the circle tool draws: enough that the ring's area is within
 /// 0.7 % of the disc's, few enough that each vertex stays a handle one can grab.

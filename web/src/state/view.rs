@@ -422,7 +422,7 @@ mod tests {
 
     #[test]
     fn content_bounds_cover_depot_landing_polygons_and_discs() {
-        let text = include_str!("../assets/demo.sward.json");
+        let text = include_str!("../../assets/demo.sward.json");
         let mut instance = sward_core::Instance::from_json(text)
             .expect("demo loads")
             .instance;
@@ -446,7 +446,7 @@ mod tests {
 
     #[test]
     fn polylines_run_depot_stops_landing_and_skip_idle_uavs() {
-        let text = include_str!("../assets/demo.sward.json");
+        let text = include_str!("../../assets/demo.sward.json");
         let instance = sward_core::Instance::from_json(text)
             .expect("demo loads")
             .instance;

@@ -16,8 +16,8 @@ use std::fmt;
 use sward_core::shape::{self, CellRule};
 use sward_core::{Fleet, GeoOrigin, Instance, Physics, Point};
 
-use crate::document::{Document, DocumentRegion, Outline, MAX_CELLS_PER_REGION};
-use crate::planning::{MAX_FLEET_SIZE, MIN_FLEET_SIZE};
+use crate::state::document::{Document, DocumentRegion, Outline, MAX_CELLS_PER_REGION};
+use crate::state::planning::{MAX_FLEET_SIZE, MIN_FLEET_SIZE};
 
 /// One change the user makes. Regions are named by id, which stays stable while others
 /// are added or removed; vertices by their index in the polygon, from 0.
@@ -588,8 +588,8 @@ impl History {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::document::tests::small_document;
-    use crate::tools::{circle_ring, rectangle_ring};
+    use crate::state::document::tests::small_document;
+    use crate::state::tools::{circle_ring, rectangle_ring};
 
     fn id() -> String {
         "r1".to_string()

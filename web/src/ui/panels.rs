@@ -14,17 +14,17 @@ use sward_core::{Fleet, GeoOrigin};
 use wasm_bindgen::JsCast;
 use wasm_bindgen_futures::JsFuture;
 
-use crate::document::{joules_to_wh, wh_to_joules, RegionInfo};
-use crate::download::download_text;
-use crate::fields::{
+use crate::state::document::{joules_to_wh, wh_to_joules, RegionInfo};
+use crate::state::fields::{
     capitalized, exact_text, number_text, parse_count, parse_number, parse_optional_count,
     parse_optional_number, PhysicsField, PHYSICS_FIELDS,
 };
-use crate::files::{export_instance, import_any, FileImport};
-use crate::format::grouped;
-use crate::history::Edit;
-use crate::planning::{MAX_FLEET_SIZE, MIN_FLEET_SIZE};
-use crate::workbench::{StatusLine, Workbench};
+use crate::state::files::{export_instance, import_any, FileImport};
+use crate::state::format::grouped;
+use crate::state::history::Edit;
+use crate::state::planning::{MAX_FLEET_SIZE, MIN_FLEET_SIZE};
+use crate::ui::download::download_text;
+use crate::ui::workbench::{StatusLine, Workbench};
 
 /// What typed text asks of the document: an edit, nothing yet (`Ok(None)`), or why it
 /// cannot be applied.
@@ -297,7 +297,7 @@ pub fn RegionChooser(wb: Workbench) -> impl IntoView {
 #[component]
 pub fn RegionPanel(wb: Workbench, index: usize) -> impl IntoView {
     let info = Memo::new(move |_| wb.info.with(|info| info.get(index).cloned()));
-    let field = move |read: fn(&crate::document::DocumentRegion) -> String| {
+    let field = move |read: fn(&crate::state::document::DocumentRegion) -> String| {
         Signal::derive(move || {
             wb.doc
                 .with(|doc| doc.regions.get(index).map(read).unwrap_or_default())
@@ -840,7 +840,7 @@ pub fn FilesPanel(wb: Workbench, children: Children) -> impl IntoView {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::document::tests::small_document;
+    use crate::state::document::tests::small_document;
 
     #[test]
     fn the_region_sentence_says_eligibility_area_and_cells() {
