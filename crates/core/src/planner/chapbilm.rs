@@ -640,4 +640,36 @@ mod tests {
             r[0].1
         );
     }
+
+    /// CHAPBILM's own pass over a route costs it as `Problem::route_cost` does, to the
+    /// last bit (it repeats the order of operations), for random orders and circles.
+    #[test]
+    fn its_energy_pass_is_the_route_cost() {
+        let inst = instance();
+        let problem = Problem::new(&inst);
+        let sites: Vec<usize> = (0..problem.sites.len()).collect();
+        let local = Local::new(&problem, sites.clone(), 2);
+        let mut rng = SeededRng::new(9);
+        let mut scratch = Scratch::default();
+        for _ in 0..200 {
+            let mut order: Vec<usize> = (0..sites.len()).collect();
+            for k in (1..order.len()).rev() {
+                order.swap(k, rng.index(k + 1));
+            }
+            order.truncate(1 + rng.index(order.len()));
+            let route: Vec<LocalStop> = order
+                .iter()
+                .map(|&k| {
+                    (
+                        k,
+                        1 + rng.index(problem.sites[sites[k]].circles as usize) as u32,
+                    )
+                })
+                .collect();
+            let (energy, load) = local.pass(&route, &mut scratch);
+            let cost = problem.route_cost(&local.to_indexed(&route));
+            assert_eq!(energy, cost.energy_j);
+            assert_eq!(load, cost.load_kg);
+        }
+    }
 }
