@@ -120,6 +120,25 @@ fn metric(plan: &Plan) -> String {
         .map_or_else(|| "none".to_string(), |m| format!("{:?}", m.objective))
 }
 
+/// The native tests' verdict: with `SWARD_BLESS` set, rewrites the pinned lines of
+/// `planners` from `made`; otherwise fails listing `differences`, if any.
+#[allow(dead_code)] // the browser tests compare; only the native ones re-pin
+pub fn assert_pinned_or_bless(planners: &[&str], differences: &[String], made: &[Plan]) {
+    if std::env::var_os("SWARD_BLESS").is_some() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../tests/data/pinned/expected.jsonl"
+        );
+        std::fs::write(path, blessed(planners, made)).expect("write the pinned plans");
+        return;
+    }
+    assert!(
+        differences.is_empty(),
+        "plans moved (SWARD_BLESS=1 re-pins them, if that is meant):\n{}",
+        differences.join("\n")
+    );
+}
+
 /// The file's text with the lines of `planners` replaced by `made` (the other planners'
 /// lines kept), sorted by instance then planner.
 #[allow(dead_code)] // the browser tests compare; only the native ones re-pin

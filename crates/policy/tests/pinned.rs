@@ -18,17 +18,5 @@ fn every_learned_planner_plans_each_pinned_instance_as_pinned() {
     .expect("the shipped policy loads");
     let planners: Vec<&str> = LEARNED.iter().map(|i| i.name).collect();
     let (differences, made) = pinned::compare(&registry(), &planners, Some(&policy));
-    if std::env::var_os("SWARD_BLESS").is_some() {
-        let path = concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../../tests/data/pinned/expected.jsonl"
-        );
-        std::fs::write(path, pinned::blessed(&planners, &made)).expect("write the pinned plans");
-        return;
-    }
-    assert!(
-        differences.is_empty(),
-        "plans moved (SWARD_BLESS=1 re-pins them, if that is meant):\n{}",
-        differences.join("\n")
-    );
+    pinned::assert_pinned_or_bless(&planners, &differences, &made);
 }
