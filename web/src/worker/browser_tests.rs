@@ -1,8 +1,8 @@
-//! The learned policy in a browser (wasm-bindgen-test, headless Chromium): the shipped
+//! The learned policy in a browser as the planning worker builds it (wasm-bindgen-test,
+//! headless Chromium; a module of the library, so that its test build links no binary): the shipped
 //! ONNX graphs load with tract in wasm32, the learned planners plan feasibly with them
 //! (timed with `performance.now()` and printed, as the page would see it), and files that
 //! are not the policy are an error, not a panic.
-#![cfg(target_arch = "wasm32")]
 
 use sward_core::planner::{self, PlanContext};
 use sward_core::{evaluate, Instance, Problem, Scenario};
@@ -12,8 +12,8 @@ use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
 
-const ENCODER: &[u8] = include_bytes!("../assets/policy/encoder.onnx");
-const DECODER: &[u8] = include_bytes!("../assets/policy/decoder.onnx");
+const ENCODER: &[u8] = include_bytes!("../../assets/policy/encoder.onnx");
+const DECODER: &[u8] = include_bytes!("../../assets/policy/decoder.onnx");
 
 /// Milliseconds since `started`, from the page's `performance.now()`.
 fn ms_since(started: Instant) -> f64 {
@@ -104,7 +104,7 @@ fn files_that_are_not_the_policy_are_errors() {
     );
 }
 
-#[path = "../../tests/pinned.rs"]
+#[path = "../../../tests/pinned.rs"]
 mod pinned;
 
 /// The learned planners plan in the browser, in the worker's build, exactly as natively:
