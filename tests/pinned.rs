@@ -10,7 +10,10 @@
 //! `SWARD_BLESS=1 cargo test -p sward-policy --test pinned` rewrite the planners' lines
 //! (each keeps the other's); say in the commit which plans moved and why.
 //!
-//! Included with `#[path]` by those tests, so it uses only `sward-core`.
+//! Included with `#[path]` by those tests (and by the end-to-end test, which checks the
+//! shipped worker's answers against the pinned plans), so it uses only `sward-core` and
+//! `serde_json`; each of them uses part of it.
+#![allow(dead_code)]
 
 use sward_core::planner::{to_plan, PlanContext, Registry};
 use sward_core::{Instance, Plan, Problem};
@@ -122,7 +125,6 @@ fn metric(plan: &Plan) -> String {
 
 /// The native tests' verdict: with `SWARD_BLESS` set, rewrites the pinned lines of
 /// `planners` from `made`; otherwise fails listing `differences`, if any.
-#[allow(dead_code)] // the browser tests compare; only the native ones re-pin
 pub fn assert_pinned_or_bless(planners: &[&str], differences: &[String], made: &[Plan]) {
     if std::env::var_os("SWARD_BLESS").is_some() {
         let path = concat!(
@@ -141,7 +143,6 @@ pub fn assert_pinned_or_bless(planners: &[&str], differences: &[String], made: &
 
 /// The file's text with the lines of `planners` replaced by `made` (the other planners'
 /// lines kept), sorted by instance then planner.
-#[allow(dead_code)] // the browser tests compare; only the native ones re-pin
 pub fn blessed(planners: &[&str], made: &[Plan]) -> String {
     let mut lines: Vec<(String, String, String)> = EXPECTED
         .lines()

@@ -520,6 +520,94 @@ fn open_page(test: &str, policy: PolicyFiles) -> Result<Page> {
     Ok(Page { out, url, browser })
 }
 
+#[path = "../pinned.rs"]
+mod pinned;
+
+/// The shipped planning worker, the very file the page starts, plans every pinned
+/// instance with every planner exactly as the native build does: each answer, turned into
+/// a plan natively, is the pinned plan to the last bit of every metric (the learned
+/// planners run tract's wasm32 kernels in it, the core's planners libm's arithmetic).
+#[test]
+#[ignore = "needs the Trunk-built site and Chromium: run by `cargo xtask test`"]
+fn the_shipped_worker_plans_every_pinned_instance_as_natively() -> Result<()> {
+    let Page { browser, .. } = open_page("worker-pinned", PolicyFiles::Delayed(Duration::ZERO))?;
+    browser.script(
+        "window.__answers = {};
+         const worker = new Worker('sward-worker_loader.js');
+         window.__worker_started = false;
+         worker.onmessage = (event) => {
+           const m = JSON.parse(event.data);
+           if (m === 'Started') { window.__worker_started = true; }
+           if (m.Planned) { window.__answers[m.Planned.id] = m.Planned.solved; }
+           if (m.Failed) { window.__answers[m.Failed.id] = { error: m.Failed.error }; }
+         };
+         window.__pinned_worker = worker;",
+    )?;
+    // What is posted before the worker has installed its handler is lost: wait for it.
+    let started = Instant::now();
+    while browser.script("return window.__worker_started;")? != json!(true) {
+        if started.elapsed() > Duration::from_secs(60) {
+            bail!("the worker did not say it started");
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    let planners: Vec<&str> = sward_policy::planners::catalog()
+        .iter()
+        .map(|i| i.name)
+        .collect();
+    let mut asked = Vec::new();
+    for (name, text, _) in pinned::INSTANCES {
+        for planner in &planners {
+            let id = asked.len() + 1;
+            let message = json!({"Plan": {"id": id, "instance": text, "planner": planner}});
+            browser.script(&format!(
+                "window.__pinned_worker.postMessage({});",
+                serde_json::to_string(&message.to_string())?
+            ))?;
+            asked.push((id, name, text, *planner));
+        }
+    }
+    let deadline = Instant::now() + PLAN_TIMEOUT;
+    let answers: Value = loop {
+        let answers = browser.script("return window.__answers;")?;
+        if answers.as_object().map_or(0, |a| a.len()) == asked.len() {
+            break answers;
+        }
+        if Instant::now() > deadline {
+            bail!("the worker answered {answers} of {} requests", asked.len());
+        }
+        std::thread::sleep(Duration::from_millis(200));
+    };
+    let mut differences = Vec::new();
+    for (id, name, text, planner) in asked {
+        let answer = &answers[id.to_string()];
+        if let Some(error) = answer.get("error") {
+            differences.push(format!("{planner} on {name}: {error}"));
+            continue;
+        }
+        if answer["planner"] != planner {
+            differences.push(format!("{planner} on {name}: {} ran", answer["planner"]));
+            continue;
+        }
+        let solution: Vec<Vec<(usize, u32)>> = serde_json::from_value(answer["solution"].clone())?;
+        let instance = sward_core::Instance::from_json(text)?.instance;
+        let problem = sward_core::Problem::new(&instance);
+        let plan = sward_core::planner::to_plan(&problem, planner, &solution, 0.0);
+        if pinned::expected(&instance.name, planner).as_ref() != Some(&plan) {
+            differences.push(format!(
+                "{planner} on {name}: the worker's plan is not the pinned one"
+            ));
+        }
+    }
+    eprintln!(
+        "e2e: the shipped worker planned {} pinned requests, {} differ",
+        answers.as_object().map_or(0, |a| a.len()),
+        differences.len()
+    );
+    assert!(differences.is_empty(), "{}", differences.join("\n"));
+    Ok(())
+}
+
 /// Planning in the browser can be slow: the learned planners run tract in wasm32.
 const PLAN_TIMEOUT: Duration = Duration::from_secs(300);
 

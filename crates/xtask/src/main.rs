@@ -173,21 +173,20 @@ fn test() -> Result<()> {
     step("sward-core on wasm32 in headless Chromium", &mut || {
         wasm_test("sward-core", &["--test", "wasm"], &[], "120")
     })?;
-    // The page's state in a real browser (localStorage, undo, splitting, imports) and the
-    // learned policy as the planning worker builds it (worker::browser_tests): one test
-    // binary of the library with the worker feature, so no binary is linked for it and the
-    // site build below reuses its dependencies.
-    step(
-        "sward-web and the learned policy on wasm32 in headless Chromium",
-        &mut || wasm_test("sward-web", &["--lib"], &[], "600"),
-    )?;
+    // The page's state in a real browser (localStorage, undo, splitting, imports), built
+    // as the page is (without the worker, so without tract): the site build reuses its
+    // dependencies. The learned policy in the browser is tested through the shipped
+    // worker itself, in the end-to-end tests below.
+    step("sward-web on wasm32 in headless Chromium", &mut || {
+        wasm_test("sward-web", &["--lib"], &["--no-default-features"], "120")
+    })?;
     step("site build (trunk)", &mut build_site)?;
     step("end-to-end browser test", &mut || {
         run(cargo()
+            // `--workspace`: the features of the native stage, so nothing is rebuilt.
             .args([
                 "test",
-                "-p",
-                "sward-tests",
+                "--workspace",
                 "--test",
                 "e2e_browser",
                 "--",

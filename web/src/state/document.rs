@@ -180,6 +180,37 @@ pub struct BuiltInstance {
     pub source: Vec<usize>,
 }
 
+impl BuiltInstance {
+    /// The cells (instance regions) built from document region `region`, in order: what
+    /// the map highlights when that region is selected.
+    pub fn cells_of(&self, region: usize) -> Vec<usize> {
+        self.source
+            .iter()
+            .enumerate()
+            .filter(|(_, source)| **source == region)
+            .map(|(cell, _)| cell)
+            .collect()
+    }
+
+    /// The outlines of the regions of `document` (the one this was built from) that were
+    /// split into more than one cell: the map draws them over their cells.
+    pub fn split_outlines<'d>(&self, document: &'d Document) -> Vec<&'d [[f64; 2]]> {
+        let mut cells = vec![0usize; document.regions.len()];
+        for &region in &self.source {
+            if let Some(count) = cells.get_mut(region) {
+                *count += 1;
+            }
+        }
+        document
+            .regions
+            .iter()
+            .zip(&cells)
+            .filter(|(_, cells)| **cells > 1)
+            .filter_map(|(region, _)| region.outline.polygon())
+            .collect()
+    }
+}
+
 /// Everything the user edits.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Document {
@@ -625,6 +656,27 @@ pub(crate) mod tests {
             assert_eq!((cell.x, cell.y), (x, y));
         }
         assert!(built.instance.check().is_ok());
+    }
+
+    /// The map's scene: a region split into 15 cells is drawn as one outline over them,
+    /// and selecting it highlights its 15 cells; a region within one stop is neither.
+    #[test]
+    fn the_map_outlines_split_regions_and_highlights_a_selected_regions_cells() {
+        let small = small_document();
+        let built = small.build();
+        assert!(built.split_outlines(&small).is_empty());
+        assert_eq!(built.cells_of(0), vec![0]);
+        assert!(built.cells_of(1).is_empty());
+        let mut document = small_document();
+        document.regions[0].outline = Outline::Polygon(rectangle_ring(
+            Point::new(0.0, 0.0),
+            Point::new(200.0, 200.0),
+        ));
+        let built = document.build();
+        let outlines = built.split_outlines(&document);
+        assert_eq!(outlines.len(), 1);
+        assert_eq!(Some(outlines[0]), document.regions[0].outline.polygon());
+        assert_eq!(built.cells_of(0), (0..15).collect::<Vec<_>>());
     }
 
     /// An emptied field keeps where it lies and what flies, and nothing to seed.

@@ -383,29 +383,9 @@ pub fn MapPanel(wb: Workbench, children: Children) -> impl IntoView {
                             }
                             None => Vec::new(),
                         };
-                        let mut cells_of = vec![0usize; doc.regions.len()];
-                        for &region in &built.source {
-                            if let Some(count) = cells_of.get_mut(region) {
-                                *count += 1;
-                            }
-                        }
-                        let split_outlines: Vec<&[[f64; 2]]> = doc
-                            .regions
-                            .iter()
-                            .zip(&cells_of)
-                            .filter(|(_, cells)| **cells > 1)
-                            .filter_map(|(region, _)| region.outline.polygon())
-                            .collect();
+                        let split_outlines = built.split_outlines(doc);
                         let selected_cells: Vec<usize> = selection
-                            .map(|selection| {
-                                built
-                                    .source
-                                    .iter()
-                                    .enumerate()
-                                    .filter(|(_, region)| **region == selection.region)
-                                    .map(|(cell, _)| cell)
-                                    .collect()
-                            })
+                            .map(|selection| built.cells_of(selection.region))
                             .unwrap_or_default();
                         let selected = selection.and_then(|selection| {
                             doc.regions

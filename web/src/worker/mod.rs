@@ -7,7 +7,3 @@ mod run;
 
 #[cfg(feature = "worker")]
 pub use run::run;
-
-// The learned policy in headless Chromium, in the worker's own build.
-#[cfg(all(test, feature = "worker", target_arch = "wasm32"))]
-mod browser_tests;
