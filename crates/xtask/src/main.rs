@@ -183,10 +183,10 @@ fn test() -> Result<()> {
     step("site build (trunk)", &mut build_site)?;
     step("end-to-end browser test", &mut || {
         run(cargo()
-            // `--workspace`: the features of the native stage, so nothing is rebuilt.
             .args([
                 "test",
-                "--workspace",
+                "-p",
+                "sward-tests",
                 "--test",
                 "e2e_browser",
                 "--",
