@@ -21,6 +21,7 @@
 //! batch pads regions at the end and node 0 means the same in every row.
 
 pub mod batch;
+pub mod fleet;
 pub mod generator;
 
 use crate::planner::insertion::most_circles_at;
@@ -246,6 +247,16 @@ impl<'p> SingleUavEnv<'p> {
             circles,
             done: self.done,
         })
+    }
+
+    /// Takes region node `node` (`1..=n`) off this UAV's candidates without visiting it:
+    /// another UAV of the fleet seeds it (`fleet`). Masks cannot widen, so nothing else
+    /// is recomputed.
+    pub(crate) fn exclude(&mut self, node: usize) {
+        if let Some(j) = node.checked_sub(1).filter(|&j| j < self.candidates.len()) {
+            self.visited[j] = true;
+            self.feasible[j] = 0;
+        }
     }
 
     /// The episode's return `R = alpha_r sum w sigma - alpha_p p_e`, where `p_e` is the
