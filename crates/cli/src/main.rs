@@ -70,8 +70,9 @@ enum Command {
         /// kc-bfprl); without --iterations the search runs until then.
         #[arg(long, value_name = "SECONDS", value_parser = parse_time_limit, allow_hyphen_values = true)]
         time_limit: Option<f64>,
-        /// The learned planners' policy: a directory with encoder.onnx and decoder.onnx
-        /// [default: the shipped policy].
+        /// The learned planners' models: a directory laid out as web/assets/policy
+        /// (encoder.onnx and decoder.onnx of the BFPRL policy; mapdp/ and camp/ with
+        /// theirs) [default: the shipped models].
         #[arg(long, value_name = "DIR")]
         policy: Option<std::path::PathBuf>,
         #[arg(short, long, default_value = "-")]
@@ -282,8 +283,12 @@ fn run(command: Command) -> Result<ExitCode> {
             let registry = sward_policy::decode::registry();
             let planner = registry.get(&name)?;
             let instance = read_instance(&instance)?;
-            let policy = if planner.info().needs_model {
-                Some(policy::load(policy.as_deref())?)
+            let models = if planner.info().needs_model {
+                let (models, errors) = policy::load(policy.as_deref(), &[name.as_str()]);
+                if let Some(e) = errors.into_iter().next() {
+                    return Err(e);
+                }
+                Some(models)
             } else {
                 None
             };
@@ -312,8 +317,8 @@ fn run(command: Command) -> Result<ExitCode> {
             if let Some(clock) = &clock {
                 ctx.deadline = Deadline::new(clock);
             }
-            if let Some(policy) = &policy {
-                ctx = ctx.with_models(policy);
+            if let Some(models) = &models {
+                ctx = ctx.with_models(models);
             }
             let solution = planner.solve(&problem, &ctx)?;
             let ms = start.elapsed().as_secs_f64() * 1e3;

@@ -1,30 +1,97 @@
-//! The learned planners' policy for `sward solve` and `sward bench`: the shipped one,
-//! embedded in the binary from `web/assets/policy/`, or the pair of ONNX files in a
-//! directory given with `--policy`.
+//! The learned planners' models for `sward solve` and `sward bench`: the shipped ones,
+//! embedded in the binary from `web/assets/policy/`, or those in a directory given with
+//! `--policy`, laid out as `web/assets/policy/` is (the BFPRL policy's `encoder.onnx` and
+//! `decoder.onnx` at the top, each fleet model's pair under its name: `mapdp/`, `camp/`).
+//! Only the models that the planners asked for are loaded (tract's optimization of a
+//! graph takes a while).
 
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use sward_policy::Policy;
+use sward_policy::fleet_contract::{FleetModel, CAMP, MAPDP};
+use sward_policy::{FleetPolicy, Models, Policy};
 
 /// The shipped policy's encoder graph.
 const SHIPPED_ENCODER: &[u8] = include_bytes!("../../../web/assets/policy/encoder.onnx");
 /// The shipped policy's decoder-step graph.
 const SHIPPED_DECODER: &[u8] = include_bytes!("../../../web/assets/policy/decoder.onnx");
 
-/// The policy in `dir` (its `encoder.onnx` and `decoder.onnx`), or the shipped one.
-pub fn load(dir: Option<&Path>) -> Result<Policy> {
+/// The shipped fleet models' graphs, (encoder, decoder), by model.
+fn shipped_fleet(model: FleetModel) -> Option<(&'static [u8], &'static [u8])> {
+    match model.name {
+        "mapdp" => Some((
+            include_bytes!("../../../web/assets/policy/mapdp/encoder.onnx"),
+            include_bytes!("../../../web/assets/policy/mapdp/decoder.onnx"),
+        )),
+        "camp" => Some((
+            include_bytes!("../../../web/assets/policy/camp/encoder.onnx"),
+            include_bytes!("../../../web/assets/policy/camp/decoder.onnx"),
+        )),
+        _ => None,
+    }
+}
+
+/// The pair of graphs in `dir`.
+fn read_pair(dir: &Path) -> Result<(Vec<u8>, Vec<u8>)> {
+    let read = |name: &str| {
+        let path = dir.join(name);
+        std::fs::read(&path).with_context(|| format!("--policy: {}", path.display()))
+    };
+    Ok((read("encoder.onnx")?, read("decoder.onnx")?))
+}
+
+/// The BFPRL policy in `dir`, or the shipped one.
+fn load_policy(dir: Option<&Path>) -> Result<Policy> {
     match dir {
         None => Policy::from_onnx(SHIPPED_ENCODER, SHIPPED_DECODER)
             .context("the shipped policy (web/assets/policy)"),
         Some(dir) => {
-            let read = |name: &str| {
-                let path = dir.join(name);
-                std::fs::read(&path).with_context(|| format!("--policy: {}", path.display()))
-            };
-            let (encoder, decoder) = (read("encoder.onnx")?, read("decoder.onnx")?);
+            let (encoder, decoder) = read_pair(dir)?;
             Policy::from_onnx(&encoder, &decoder)
                 .with_context(|| format!("--policy {}", dir.display()))
         }
     }
+}
+
+/// Fleet model `model` in `dir/NAME/`, or the shipped one.
+fn load_fleet(model: FleetModel, dir: Option<&Path>) -> Result<FleetPolicy> {
+    match dir {
+        None => {
+            let (encoder, decoder) = shipped_fleet(model)
+                .with_context(|| format!("no {} model is shipped", model.name))?;
+            FleetPolicy::from_onnx(model, encoder, decoder)
+                .with_context(|| format!("the shipped {0} model (web/assets/policy/{0})", model.name))
+        }
+        Some(dir) => {
+            let dir = dir.join(model.name);
+            let (encoder, decoder) = read_pair(&dir)?;
+            FleetPolicy::from_onnx(model, &encoder, &decoder)
+                .with_context(|| format!("--policy {}", dir.display()))
+        }
+    }
+}
+
+/// The models the planners `names` need, from `dir` or the shipped ones. A model that
+/// fails to load is its error, with the others' already loaded kept in `partial`.
+pub fn load(dir: Option<&Path>, names: &[&str]) -> (Models, Vec<anyhow::Error>) {
+    let mut models = Models::default();
+    let mut errors = Vec::new();
+    let needs_policy = names
+        .iter()
+        .any(|n| sward_policy::planners::is_learned(n) && FleetModel::named(n).is_none());
+    if needs_policy {
+        match load_policy(dir) {
+            Ok(p) => models.policy = Some(p),
+            Err(e) => errors.push(e),
+        }
+    }
+    for model in [MAPDP, CAMP] {
+        if names.contains(&model.name) {
+            match load_fleet(model, dir) {
+                Ok(p) => models.fleet.push(p),
+                Err(e) => errors.push(e),
+            }
+        }
+    }
+    (models, errors)
 }

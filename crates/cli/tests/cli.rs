@@ -393,7 +393,7 @@ fn solve_takes_a_time_limit() {
 #[test]
 fn learned_planners_plan_feasibly_with_the_shipped_policy() {
     let plans = sward(&["planners"], None);
-    for name in ["bfprl", "kc-bfprl", "kc-bfprl-raw"] {
+    for name in ["bfprl", "kc-bfprl", "kc-bfprl-raw", "mapdp", "camp"] {
         assert!(stdout(&plans).contains(name), "planners lacks {name}");
         let o = sward(
             &["solve", &data("small.sward.json"), "--planner", name],
@@ -439,6 +439,19 @@ fn bad_policy_files_are_refused_in_one_line() {
         None,
     );
     assert_refused(&o, "not a usable ONNX model");
+    // A fleet model is looked for under its name in the --policy directory.
+    let o = sward(
+        &[
+            "solve",
+            &data("small.sward.json"),
+            "--planner",
+            "camp",
+            "--policy",
+            &bad.to_string_lossy(),
+        ],
+        None,
+    );
+    assert_refused(&o, "camp/encoder.onnx");
 }
 
 /// Hostile instances are refused in one line that names the limit or the fault, before

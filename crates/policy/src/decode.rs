@@ -17,6 +17,7 @@ use sward_core::problem::{IndexedStop, Problem};
 use sward_core::rng::SeededRng;
 
 use crate::planners::{BFPRL, KC_BFPRL, KC_BFPRL_RAW};
+use crate::models::Models;
 use crate::runtime::{Policy, PolicyError};
 
 /// Sampled episodes per route besides the greedy one, when the policy plans the fleet on
@@ -238,7 +239,7 @@ impl Planner for Bfprl {
     }
 
     fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
-        let route = PolicyRoute::new(ctx.model::<Policy>(BFPRL.name)?, DEFAULT_SAMPLES);
+        let route = PolicyRoute::new(ctx.model::<Models>(BFPRL.name)?.policy(BFPRL.name)?, DEFAULT_SAMPLES);
         let mut open: Vec<usize> = (0..problem.sites.len())
             .filter(|&s| problem.sites[s].eligible)
             .collect();
@@ -270,7 +271,7 @@ impl Planner for KcBfprlRaw {
     }
 
     fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
-        let in_kc = PolicyRoute::new(ctx.model::<Policy>(KC_BFPRL_RAW.name)?, KC_SAMPLES);
+        let in_kc = PolicyRoute::new(ctx.model::<Models>(KC_BFPRL_RAW.name)?.policy(KC_BFPRL_RAW.name)?, KC_SAMPLES);
         kc::plan(
             problem,
             &in_kc,
@@ -291,7 +292,7 @@ impl Planner for KcBfprl {
     }
 
     fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
-        let in_kc = PolicyRoute::new(ctx.model::<Policy>(KC_BFPRL.name)?, KC_SAMPLES);
+        let in_kc = PolicyRoute::new(ctx.model::<Models>(KC_BFPRL.name)?.policy(KC_BFPRL.name)?, KC_SAMPLES);
         let scheduled = kc::plan(
             problem,
             &in_kc,
@@ -307,13 +308,15 @@ impl Planner for KcBfprl {
     }
 }
 
-/// Every planner this build runs: the core's, then the learned ones (which need the
-/// policy in [`PlanContext::models`] as a [`Policy`]), as `planners::catalog` lists them.
+/// Every planner this build runs: the core's, then the learned ones (which need their
+/// models in [`PlanContext::models`] as [`Models`]), as `planners::catalog` lists them.
 pub fn registry() -> Registry {
     Registry::core()
         .with(&Bfprl)
         .with(&KcBfprlRaw)
         .with(&KcBfprl)
+        .with(&crate::fleet_decode::MAPDP_PLANNER)
+        .with(&crate::fleet_decode::CAMP_PLANNER)
 }
 
 #[cfg(test)]
@@ -334,7 +337,7 @@ mod tests {
         }
         .generate(Some(10), 1);
         let problem = Problem::new(&instance);
-        for name in ["bfprl", "kc-bfprl", "kc-bfprl-raw"] {
+        for name in ["bfprl", "kc-bfprl", "kc-bfprl-raw", "mapdp", "camp"] {
             let err = registry()
                 .solve(name, &problem, &PlanContext::default())
                 .expect_err("no policy");

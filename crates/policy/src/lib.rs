@@ -11,6 +11,9 @@
 //!   as a single-UAV `RoutePlanner`, and the learned planners `bfprl`, `kc-bfprl` and
 //!   `kc-bfprl-raw`, each a `Planner`, with [`decode::registry`] adding them to the
 //!   core's.
+//! - [`fleet_contract`], [`fleet_runtime`], [`fleet_decode`]: the same three for the
+//!   fleet-level baselines MAPDP and CAMP (parallel decoding of every UAV at once).
+//! - [`models`]: [`Models`], every loaded model in one value for `PlanContext::with_models`.
 //! - [`planners`]: what the learned planners are (`PlannerInfo`), and the catalog of
 //!   every planner, known without the runtime.
 //!
@@ -21,9 +24,20 @@
 pub mod contract;
 #[cfg(feature = "runtime")]
 pub mod decode;
+pub mod fleet_contract;
+#[cfg(feature = "runtime")]
+pub mod fleet_decode;
+#[cfg(feature = "runtime")]
+pub mod fleet_runtime;
+#[cfg(feature = "runtime")]
+pub mod models;
 pub mod planners;
 #[cfg(feature = "runtime")]
 pub mod runtime;
 
+#[cfg(feature = "runtime")]
+pub use fleet_runtime::{FleetEncoded, FleetPolicy, FleetSession, FleetStepOutput};
+#[cfg(feature = "runtime")]
+pub use models::Models;
 #[cfg(feature = "runtime")]
 pub use runtime::{Encoded, Policy, PolicyError, Session, StepOutput};

@@ -31,8 +31,24 @@ pub const KC_BFPRL_RAW: PlannerInfo = PlannerInfo {
     searches: false,
 };
 
+/// `mapdp`: MAPDP's fleet model, every UAV deciding at once.
+pub const MAPDP: PlannerInfo = PlannerInfo {
+    name: "mapdp",
+    description: "the MAPDP baseline: a fleet model of paired embeddings and a pooled communication embedding, all UAVs deciding at once, conflicts to the likelier (trained by cooperative A2C)",
+    needs_model: true,
+    searches: false,
+};
+
+/// `camp`: CAMP's fleet model, every UAV deciding at once.
+pub const CAMP: PlannerInfo = PlannerInfo {
+    name: "camp",
+    description: "the CAMP baseline: a fleet model of agent and node tokens with attention between UAVs at every step, all deciding at once, best of eight symmetric decodings (trained by REINFORCE with a symmetric baseline)",
+    needs_model: true,
+    searches: false,
+};
+
 /// The learned planners, in the order they are listed after the core's.
-pub const LEARNED: [&PlannerInfo; 3] = [&BFPRL, &KC_BFPRL_RAW, &KC_BFPRL];
+pub const LEARNED: [&PlannerInfo; 5] = [&BFPRL, &KC_BFPRL_RAW, &KC_BFPRL, &MAPDP, &CAMP];
 
 /// Every planner a program can offer, the core's then the learned ones, whether or not
 /// this build can run the learned ones.

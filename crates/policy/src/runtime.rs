@@ -20,23 +20,23 @@ pub enum PolicyError {
 }
 
 /// tract's error with its causes, on one line (the error type's promise).
-fn one_line(e: &TractError) -> String {
+pub(crate) fn one_line(e: &TractError) -> String {
     format!("{e:#}").replace('\n', " ")
 }
 
-fn load_error(graph: &str) -> impl Fn(TractError) -> PolicyError + '_ {
+pub(crate) fn load_error(graph: &str) -> impl Fn(TractError) -> PolicyError + '_ {
     move |e| PolicyError::Load(format!("{graph}: {}", one_line(&e)))
 }
 
-fn run_error(e: TractError) -> PolicyError {
+pub(crate) fn run_error(e: TractError) -> PolicyError {
     PolicyError::Run(one_line(&e))
 }
 
-type Plan = std::sync::Arc<TypedRunnableModel>;
+pub(crate) type Plan = std::sync::Arc<TypedRunnableModel>;
 
 /// A dimension the contract expects of a graph input or output.
 #[derive(Debug, Clone, Copy)]
-enum Dim {
+pub(crate) enum Dim {
     /// `B` or `N`: must stay symbolic on inputs, so one loaded file serves every size.
     Symbolic,
     /// A fixed size the contract names.
@@ -46,13 +46,13 @@ enum Dim {
 }
 
 /// One graph, typed, with its inputs' and outputs' names checked against the contract.
-struct Graph<'a> {
+pub(crate) struct Graph<'a> {
     what: &'a str,
     model: TypedModel,
 }
 
 impl<'a> Graph<'a> {
-    fn load(
+    pub(crate) fn load(
         what: &'a str,
         bytes: &[u8],
         inputs: &[&str],
@@ -90,7 +90,7 @@ impl<'a> Graph<'a> {
 
     /// Checks input (`output` false) or output `ix`, named `name`, for element type
     /// `datum` and the dims `want`; returns the sizes of the `Chosen` dims.
-    fn check(
+    pub(crate) fn check(
         &self,
         output: bool,
         ix: usize,
@@ -145,7 +145,7 @@ impl<'a> Graph<'a> {
     }
 
     /// The optimized, runnable graph; `B` and `N` stay symbolic and are bound per run.
-    fn into_plan(self) -> Result<Plan, PolicyError> {
+    pub(crate) fn into_plan(self) -> Result<Plan, PolicyError> {
         self.model
             .into_optimized()
             .and_then(|m| m.into_runnable())
@@ -223,12 +223,12 @@ pub struct StepOutput {
     pub hidden: Vec<f32>,
 }
 
-fn plain_f32(t: &Tensor) -> TractResult<&[f32]> {
+pub(crate) fn plain_f32(t: &Tensor) -> TractResult<&[f32]> {
     t.try_as_plain_ram()?.as_slice::<f32>()
 }
 
 /// A row-major input tensor of `shape`, refused unless `data` has its length.
-fn input<T: Datum + Copy>(name: &str, shape: &[usize], data: &[T]) -> Result<TValue, PolicyError> {
+pub(crate) fn input<T: Datum + Copy>(name: &str, shape: &[usize], data: &[T]) -> Result<TValue, PolicyError> {
     let want: usize = shape.iter().product();
     if data.len() != want {
         return Err(PolicyError::Run(format!(
@@ -247,7 +247,7 @@ fn input<T: Datum + Copy>(name: &str, shape: &[usize], data: &[T]) -> Result<TVa
 }
 
 /// Output `ix` as a vector, checked to hold `len` values.
-fn output(out: &TVec<TValue>, ix: usize, name: &str, len: usize) -> Result<Vec<f32>, PolicyError> {
+pub(crate) fn output(out: &TVec<TValue>, ix: usize, name: &str, len: usize) -> Result<Vec<f32>, PolicyError> {
     let values = out
         .get(ix)
         .ok_or_else(|| PolicyError::Run(format!("{name} is missing from the outputs")))?;

@@ -6,16 +6,26 @@ use std::process::ExitCode;
 
 use clap::Parser;
 use indicatif::{ProgressBar, ProgressStyle};
+use sward_train::fleet::training::FleetTrainConfig;
 use sward_train::training::{self, Baseline, LogRow, Progress, TrainConfig};
 
-/// Train the single-UAV policy: imitation warm start, then actor-critic.
+/// Train a learned planner: the single-UAV BFPRL policy (imitation warm start, then
+/// actor-critic), or a fleet-level baseline (MAPDP by cooperative A2C, CAMP by REINFORCE
+/// with a shared symmetric baseline).
 #[derive(Debug, Parser)]
 #[command(name = "sward-train", version)]
 struct Args {
+    /// The model to train.
+    #[arg(long, value_enum, default_value = "bfprl")]
+    model: ModelArg,
     /// Output directory: encoder.onnx, decoder.onnx, config.json, train.csv, curve.svg,
-    /// u4r60.svg, checkpoint/.
-    #[arg(long, default_value = "web/assets/policy")]
-    out: PathBuf,
+    /// u4r60.svg, checkpoint/ [default: web/assets/policy, or web/assets/policy/MODEL for
+    /// a fleet model].
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Minutes of training of a fleet model [default: 55].
+    #[arg(long)]
+    minutes: Option<f64>,
     /// Continue the run in --out from its checkpoint.
     #[arg(long)]
     resume: bool,
@@ -59,6 +69,13 @@ struct Args {
     /// Training device: cpu (burn's flex backend) or cuda (built with `--features cuda`).
     #[arg(long, default_value = "cpu")]
     device: String,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum ModelArg {
+    Bfprl,
+    Mapdp,
+    Camp,
 }
 
 #[derive(Debug, Clone, Copy, clap::ValueEnum)]
@@ -127,11 +144,83 @@ fn compare(runs: &[String], out: &std::path::Path) -> Result<(), String> {
     Ok(())
 }
 
+/// Trains a fleet model with the flags that apply to it.
+fn train_fleet(args: &Args, out: &std::path::Path, device: &burn::tensor::Device) -> Result<String, String> {
+    let mut config = FleetTrainConfig {
+        model: match args.model {
+            ModelArg::Camp => "camp",
+            _ => "mapdp",
+        }
+        .into(),
+        ..FleetTrainConfig::default()
+    };
+    if let Some(v) = args.minutes {
+        config.minutes = v;
+    }
+    if let Some(v) = args.learning_rate {
+        config.learning_rate = v;
+    }
+    if let Some(v) = args.batch {
+        config.batch = v;
+    }
+    if let Some(v) = args.width {
+        config.width = v;
+    }
+    if let Some(v) = args.layers {
+        config.layers = v;
+    }
+    if let Some(v) = args.validate_every {
+        config.validate_every = v;
+    }
+    if let Some(v) = args.seed {
+        config.seed = v;
+    }
+    let mut bar = Bar(None);
+    let log = sward_train::fleet::training::train(&config, out, args.resume, device, &mut bar)?;
+    if let Some(b) = bar.0.take() {
+        b.finish();
+    }
+    let best = log
+        .iter()
+        .filter_map(|r| r.validation_vs_greedy)
+        .fold(f64::NEG_INFINITY, f64::max);
+    Ok(format!(
+        "trained {} steps; best validation objective {:.1} % of greedy's; written to {}",
+        log.len().saturating_sub(1),
+        100.0 * best,
+        out.display()
+    ))
+}
+
 fn main() -> ExitCode {
     let args = Args::parse();
+    let out = args.out.clone().unwrap_or_else(|| match args.model {
+        ModelArg::Bfprl => PathBuf::from("web/assets/policy"),
+        ModelArg::Mapdp => PathBuf::from("web/assets/policy/mapdp"),
+        ModelArg::Camp => PathBuf::from("web/assets/policy/camp"),
+    });
     if !args.compare.is_empty() {
-        return match compare(&args.compare, &args.out) {
+        return match compare(&args.compare, &out) {
             Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::FAILURE
+            }
+        };
+    }
+    let device = match sward_train::device::by_name(&args.device) {
+        Ok(d) => d,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    if args.model != ModelArg::Bfprl {
+        return match train_fleet(&args, &out, &device) {
+            Ok(line) => {
+                println!("{line}");
+                ExitCode::SUCCESS
+            }
             Err(e) => {
                 eprintln!("error: {e}");
                 ExitCode::FAILURE
@@ -175,15 +264,8 @@ fn main() -> ExitCode {
     if let Some(v) = args.seed {
         config.seed = v;
     }
-    let device = match sward_train::device::by_name(&args.device) {
-        Ok(d) => d,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return ExitCode::FAILURE;
-        }
-    };
     let mut bar = Bar(None);
-    match training::train(&config, &args.out, args.resume, &device, &mut bar) {
+    match training::train(&config, &out, args.resume, &device, &mut bar) {
         Ok(log) => {
             if let Some(b) = bar.0.take() {
                 b.finish();
@@ -195,7 +277,7 @@ fn main() -> ExitCode {
             println!(
                 "trained {} steps; best validation return {best:.4}; written to {}",
                 log.len(),
-                args.out.display()
+                out.display()
             );
             ExitCode::SUCCESS
         }

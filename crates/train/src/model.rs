@@ -78,7 +78,7 @@ pub struct StepOut {
     pub hidden: Tensor<2>,
 }
 
-fn linear(input: usize, output: usize, bias: bool, device: &Device) -> Linear {
+pub(crate) fn linear(input: usize, output: usize, bias: bool, device: &Device) -> Linear {
     LinearConfig::new(input, output)
         .with_bias(bias)
         .init(device)
@@ -86,7 +86,7 @@ fn linear(input: usize, output: usize, bias: bool, device: &Device) -> Linear {
 
 /// Multi-head attention of queries `[B, Q, d]` over keys and values `[B, N, d]`; where
 /// `allowed` (`[B, N]`) is false a key gets [`MASKED_LOGIT`].
-fn attention(
+pub(crate) fn attention(
     q: Tensor<3>,
     k: Tensor<3>,
     v: Tensor<3>,
@@ -119,7 +119,7 @@ fn normalize(bn: &BatchNorm, x: Tensor<3>) -> Tensor<3> {
 }
 
 impl EncoderLayer {
-    fn new(shape: &Shape, device: &Device) -> Self {
+    pub(crate) fn new(shape: &Shape, device: &Device) -> Self {
         let d = shape.width;
         EncoderLayer {
             wq: linear(d, d, false, device),
@@ -133,7 +133,21 @@ impl EncoderLayer {
         }
     }
 
-    fn forward(&self, x: Tensor<3>, heads: usize) -> Tensor<3> {
+    /// The weights of encoder layer `l` under the contract's names (`weights::layer`),
+    /// batch norm folded for inference.
+    pub(crate) fn put_weights(&self, w: &mut Weights, l: usize) {
+        let n = |s: &str| names::layer(l, s);
+        put_linear(w, &self.wq, &n("wq"), None);
+        put_linear(w, &self.wk, &n("wk"), None);
+        put_linear(w, &self.wv, &n("wv"), None);
+        put_linear(w, &self.wo, &n("wo"), Some(&n("bo")));
+        put_batch_norm(w, &self.bn1, &n("bn1.scale"), &n("bn1.shift"));
+        put_linear(w, &self.ff1, &n("ff1.weight"), Some(&n("ff1.bias")));
+        put_linear(w, &self.ff2, &n("ff2.weight"), Some(&n("ff2.bias")));
+        put_batch_norm(w, &self.bn2, &n("bn2.scale"), &n("bn2.shift"));
+    }
+
+    pub(crate) fn forward(&self, x: Tensor<3>, heads: usize) -> Tensor<3> {
         let a = self.wo.forward(attention(
             self.wq.forward(x.clone()),
             self.wk.forward(x.clone()),
@@ -264,15 +278,7 @@ impl PolicyNet {
         };
         put_linear(&mut w, &self.embed, names::EMBED_W, Some(names::EMBED_B));
         for (l, layer) in self.layers.iter().enumerate() {
-            let n = |s: &str| names::layer(l, s);
-            put_linear(&mut w, &layer.wq, &n("wq"), None);
-            put_linear(&mut w, &layer.wk, &n("wk"), None);
-            put_linear(&mut w, &layer.wv, &n("wv"), None);
-            put_linear(&mut w, &layer.wo, &n("wo"), Some(&n("bo")));
-            put_batch_norm(&mut w, &layer.bn1, &n("bn1.scale"), &n("bn1.shift"));
-            put_linear(&mut w, &layer.ff1, &n("ff1.weight"), Some(&n("ff1.bias")));
-            put_linear(&mut w, &layer.ff2, &n("ff2.weight"), Some(&n("ff2.bias")));
-            put_batch_norm(&mut w, &layer.bn2, &n("bn2.scale"), &n("bn2.shift"));
+            layer.put_weights(&mut w, l);
         }
         put_linear(
             &mut w,
@@ -344,15 +350,15 @@ impl Critic {
     }
 }
 
-fn values(t: Tensor<1>) -> Vec<f32> {
+pub(crate) fn values(t: Tensor<1>) -> Vec<f32> {
     t.into_data().try_to_vec::<f32>().unwrap_or_default()
 }
 
-fn put(w: &mut Weights, name: &str, dims: Vec<usize>, data: Vec<f32>) {
+pub(crate) fn put(w: &mut Weights, name: &str, dims: Vec<usize>, data: Vec<f32>) {
     w.tensors.insert(name.to_string(), (dims, data));
 }
 
-fn put_linear(w: &mut Weights, l: &Linear, weight: &str, bias: Option<&str>) {
+pub(crate) fn put_linear(w: &mut Weights, l: &Linear, weight: &str, bias: Option<&str>) {
     let t = l.weight.val();
     let dims = t.dims().to_vec();
     put(
@@ -367,7 +373,7 @@ fn put_linear(w: &mut Weights, l: &Linear, weight: &str, bias: Option<&str>) {
     }
 }
 
-fn put_batch_norm(w: &mut Weights, bn: &BatchNorm, scale: &str, shift: &str) {
+pub(crate) fn put_batch_norm(w: &mut Weights, bn: &BatchNorm, scale: &str, shift: &str) {
     let gamma = values(bn.gamma.val());
     let beta = values(bn.beta.val());
     let mean = values(bn.running_mean.value());

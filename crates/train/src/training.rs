@@ -277,13 +277,13 @@ impl Validation {
 }
 
 /// Paths of a run directory.
-struct RunDir(PathBuf);
+pub(crate) struct RunDir(pub(crate) PathBuf);
 
 impl RunDir {
-    fn file(&self, name: &str) -> PathBuf {
+    pub(crate) fn file(&self, name: &str) -> PathBuf {
         self.0.join(name)
     }
-    fn checkpoint(&self, name: &str) -> PathBuf {
+    pub(crate) fn checkpoint(&self, name: &str) -> PathBuf {
         self.0.join("checkpoint").join(name)
     }
 }
@@ -294,7 +294,7 @@ fn adam(config: &TrainConfig) -> ModuleOptimizer {
         .init()
 }
 
-fn io(e: impl std::fmt::Display, what: &Path) -> String {
+pub(crate) fn io(e: impl std::fmt::Display, what: &Path) -> String {
     format!("{}: {e}", what.display())
 }
 
@@ -309,7 +309,7 @@ pub fn export(net: &PolicyNet, dir: &Path) -> Result<(), String> {
     Ok(())
 }
 
-fn write_log(rows: &[LogRow], path: &Path) -> Result<(), String> {
+pub(crate) fn write_log(rows: &[LogRow], path: &Path) -> Result<(), String> {
     let mut out = String::from(
         "phase,step,seconds,instances,loss,train_return,validation_return,validation_vs_greedy,u4r60_circles\n",
     );
@@ -538,7 +538,7 @@ fn checkpoint(
     fs::write(&p, text).map_err(|e| io(e, &p))
 }
 
-fn scalar(t: &Tensor<1>) -> f64 {
+pub(crate) fn scalar(t: &Tensor<1>) -> f64 {
     t.clone()
         .into_data()
         .try_to_vec::<f32>()
@@ -547,6 +547,6 @@ fn scalar(t: &Tensor<1>) -> f64 {
         .unwrap_or(f32::NAN) as f64
 }
 
-fn mean(v: &[f32]) -> f64 {
+pub(crate) fn mean(v: &[f32]) -> f64 {
     v.iter().map(|&x| x as f64).sum::<f64>() / v.len().max(1) as f64
 }

@@ -290,7 +290,9 @@ mod tests {
                 "kc+ls",
                 "bfprl",
                 "kc-bfprl-raw",
-                "kc-bfprl"
+                "kc-bfprl",
+                "mapdp",
+                "camp"
             ]
         );
         assert!(entries.iter().all(|e| e.needs_model == is_learned(e.name)));

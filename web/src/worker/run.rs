@@ -15,7 +15,8 @@ use sward_core::planner::{Budget, Deadline, PlanContext, PlanError, Progress, So
 use sward_core::{Instance, Problem};
 use sward_policy::decode::registry;
 use sward_policy::planners::is_learned;
-use sward_policy::Policy;
+use sward_policy::fleet_contract::{FleetModel, CAMP, MAPDP};
+use sward_policy::{FleetPolicy, Models, Policy};
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_futures::{spawn_local, JsFuture};
@@ -31,32 +32,46 @@ use crate::worker::protocol::{decode, encode, FromWorker, ToWorker};
 pub const ENCODER_URL: &str = "assets/policy/encoder.onnx";
 /// The decoder-step graph.
 pub const DECODER_URL: &str = "assets/policy/decoder.onnx";
+/// The fleet models' graphs (encoder, decoder), under `assets/policy/NAME/`.
+const FLEET_URLS: [(FleetModel, &str, &str); 2] = [
+    (
+        MAPDP,
+        "assets/policy/mapdp/encoder.onnx",
+        "assets/policy/mapdp/decoder.onnx",
+    ),
+    (
+        CAMP,
+        "assets/policy/camp/encoder.onnx",
+        "assets/policy/camp/decoder.onnx",
+    ),
+];
 
 /// Progress is posted at most this often: enough for a smooth bar, few messages.
 const PROGRESS_EVERY_MS: f64 = 50.0;
 
-/// The learned policy, as far as the worker has it.
+/// The learned models, as far as the worker has them: loading, or loaded (each model
+/// that failed to load is absent, and its planner falls back).
 #[derive(Debug, Default)]
 enum WorkerPolicy {
     #[default]
     Loading,
-    Loaded(Policy),
-    Failed,
+    Done(Models),
 }
 
 impl WorkerPolicy {
-    fn phase(&self) -> PolicyPhase {
+    /// Where the model of `planner` stands.
+    fn phase_for(&self, planner: &str) -> PolicyPhase {
         match self {
             WorkerPolicy::Loading => PolicyPhase::Loading,
-            WorkerPolicy::Loaded(_) => PolicyPhase::Loaded,
-            WorkerPolicy::Failed => PolicyPhase::Failed,
+            WorkerPolicy::Done(models) if models.serves(planner) => PolicyPhase::Loaded,
+            WorkerPolicy::Done(_) => PolicyPhase::Failed,
         }
     }
 
-    fn loaded(&self) -> Option<&Policy> {
+    fn loaded(&self) -> Option<&Models> {
         match self {
-            WorkerPolicy::Loaded(policy) => Some(policy),
-            WorkerPolicy::Loading | WorkerPolicy::Failed => None,
+            WorkerPolicy::Done(models) => Some(models),
+            WorkerPolicy::Loading => None,
         }
     }
 }
@@ -117,16 +132,24 @@ pub fn run() {
         let took_ms = now_ms() - started_ms;
         let waiting = {
             let mut state = worker.borrow_mut();
-            match outcome {
+            let (policy, fleet) = outcome;
+            let mut models = Models::default();
+            match policy {
                 Ok(policy) => {
-                    state.policy = WorkerPolicy::Loaded(policy);
+                    models.policy = Some(policy);
                     post(&FromWorker::PolicyLoaded { took_ms });
                 }
-                Err(reason) => {
-                    state.policy = WorkerPolicy::Failed;
-                    post(&FromWorker::PolicyFailed { reason });
+                Err(reason) => post(&FromWorker::PolicyFailed { reason }),
+            }
+            for loaded in fleet {
+                match loaded {
+                    Ok(model) => models.fleet.push(model),
+                    // Its planner falls back, as a learned planner without its policy
+                    // does; the reason goes to the console.
+                    Err(reason) => web_sys::console::warn_1(&format!("sward worker: {reason}").into()),
                 }
             }
+            state.policy = WorkerPolicy::Done(models);
             std::mem::take(&mut state.waiting)
         };
         for request in waiting {
@@ -138,7 +161,7 @@ pub fn run() {
 /// Plans `request` now, or keeps it until the policy has loaded where it needs it.
 fn take(worker: &Rc<RefCell<Worker>>, request: Request) {
     let mut state = worker.borrow_mut();
-    if is_learned(&request.planner) && state.policy.phase() == PolicyPhase::Loading {
+    if is_learned(&request.planner) && state.policy.phase_for(&request.planner) == PolicyPhase::Loading {
         state.waiting.push(request);
         return;
     }
@@ -187,7 +210,13 @@ fn answer(request: &Request, policy: &WorkerPolicy) -> Result<Solved, String> {
         )
         .map_err(|e| e.to_string())
     };
-    solve_instance(&instance, &request.planner, policy.phase(), &solve, &now_ms)
+    solve_instance(
+        &instance,
+        &request.planner,
+        policy.phase_for(&request.planner),
+        &solve,
+        &now_ms,
+    )
 }
 
 /// Runs the planner `name` of the registry, with the policy where it has loaded, until
@@ -195,7 +224,7 @@ fn answer(request: &Request, policy: &WorkerPolicy) -> Result<Solved, String> {
 fn solve_with(
     name: &str,
     problem: &Problem,
-    policy: Option<&Policy>,
+    models: Option<&Models>,
     progress: Progress<'_>,
     deadline: Deadline<'_>,
 ) -> Result<Solution, PlanError> {
@@ -204,8 +233,8 @@ fn solve_with(
         ctx.deadline = deadline;
         ctx.budget.iterations = Budget::UNTIL_DEADLINE;
     }
-    if let Some(policy) = policy {
-        ctx = ctx.with_models(policy);
+    if let Some(models) = models {
+        ctx = ctx.with_models(models);
     }
     registry().solve(name, problem, &ctx)
 }
@@ -220,13 +249,31 @@ fn post(message: &FromWorker) {
     }
 }
 
-/// Fetches both graphs and builds the policy from them; any failure (network, HTTP
-/// status, a malformed file, a broken I/O contract) is one line.
-async fn load() -> Result<Policy, String> {
-    // Both requests go out before either is awaited, so they download side by side.
+/// Fetches every model's graphs and builds the models from them: the BFPRL policy, and
+/// each fleet model; any failure of one (network, HTTP status, a malformed file, a broken
+/// I/O contract) is one line, and the others load all the same.
+async fn load() -> (Result<Policy, String>, Vec<Result<FleetPolicy, String>>) {
+    // Every request goes out before any is awaited, so they download side by side.
     let (encoder, decoder) = (fetch_bytes(ENCODER_URL), fetch_bytes(DECODER_URL));
-    let (encoder, decoder) = (encoder.await?, decoder.await?);
-    Policy::from_onnx(&encoder, &decoder).map_err(|error| error.to_string())
+    let fleet: Vec<_> = FLEET_URLS
+        .iter()
+        .map(|&(model, e, d)| (model, fetch_bytes(e), fetch_bytes(d)))
+        .collect();
+    let policy = async {
+        let (encoder, decoder) = (encoder.await?, decoder.await?);
+        Policy::from_onnx(&encoder, &decoder).map_err(|error| error.to_string())
+    }
+    .await;
+    let mut loaded = Vec::new();
+    for (model, encoder, decoder) in fleet {
+        let one = async {
+            let (encoder, decoder) = (encoder.await?, decoder.await?);
+            FleetPolicy::from_onnx(model, &encoder, &decoder)
+                .map_err(|error| format!("the {} model: {error}", model.name))
+        };
+        loaded.push(one.await);
+    }
+    (policy, loaded)
 }
 
 /// The body of `url`, refused unless the server answers 2xx. The request goes out when
@@ -269,43 +316,84 @@ mod tests {
 
     const DEMO: &str = include_str!("../../assets/demo.sward.json");
 
-    /// The worker's planning path with the shipped policy, natively: a learned planner
-    /// plans the demo feasibly, and the progress it reports rises to the end.
+    /// The shipped models, as the worker loads them.
+    fn shipped() -> Models {
+        let fleet = |model, encoder: &[u8], decoder: &[u8]| {
+            FleetPolicy::from_onnx(model, encoder, decoder).expect("the shipped model loads")
+        };
+        Models {
+            policy: Some(
+                Policy::from_onnx(
+                    include_bytes!("../../assets/policy/encoder.onnx"),
+                    include_bytes!("../../assets/policy/decoder.onnx"),
+                )
+                .expect("the shipped policy loads"),
+            ),
+            fleet: vec![
+                fleet(
+                    MAPDP,
+                    include_bytes!("../../assets/policy/mapdp/encoder.onnx"),
+                    include_bytes!("../../assets/policy/mapdp/decoder.onnx"),
+                ),
+                fleet(
+                    CAMP,
+                    include_bytes!("../../assets/policy/camp/encoder.onnx"),
+                    include_bytes!("../../assets/policy/camp/decoder.onnx"),
+                ),
+            ],
+        }
+    }
+
+    /// The worker's planning path with the shipped models, natively: each learned
+    /// planner plans the demo feasibly, and the progress it reports rises to the end.
     #[test]
-    fn the_shipped_policy_plans_feasibly_with_progress() {
-        let policy = Policy::from_onnx(
-            include_bytes!("../../assets/policy/encoder.onnx"),
-            include_bytes!("../../assets/policy/decoder.onnx"),
-        )
-        .expect("the shipped policy loads");
+    fn the_shipped_models_plan_feasibly_with_progress() {
+        let models = shipped();
         let scenario = Instance::from_json(DEMO).expect("demo loads").instance;
         let instance = fleet_instance(&scenario, 2).expect("checks");
-        let reports = RefCell::new(Vec::new());
-        let report = |done: f64| reports.borrow_mut().push(done);
-        let solve = |name: &str, problem: &Problem| {
-            solve_with(
-                name,
-                problem,
-                Some(&policy),
-                Progress::new(&report),
-                Deadline::NONE,
-            )
-            .map_err(|e| e.to_string())
-        };
-        let solved = solve_instance(&instance, "bfprl", PolicyPhase::Loaded, &solve, &|| 0.0)
-            .expect("plans");
-        assert_eq!(
-            (solved.planner.as_str(), solved.fell_back_from.as_deref()),
-            ("bfprl", None)
-        );
-        let reports = reports.into_inner();
-        assert!(!reports.is_empty(), "no progress reported");
-        assert!(reports.windows(2).all(|w| w[0] <= w[1]), "{reports:?}");
-        assert_eq!(reports.last(), Some(&1.0));
-        let run = PlannedRun::new(instance, solved);
-        let evaluation = sward_core::evaluate(&run.instance, &run.plan);
-        assert!(evaluation.feasible, "{:?}", evaluation.violations);
-        assert!(evaluation.metrics.objective > 0.0);
+        for planner in ["bfprl", "mapdp", "camp"] {
+            let reports = RefCell::new(Vec::new());
+            let report = |done: f64| reports.borrow_mut().push(done);
+            let solve = |name: &str, problem: &Problem| {
+                solve_with(
+                    name,
+                    problem,
+                    Some(&models),
+                    Progress::new(&report),
+                    Deadline::NONE,
+                )
+                .map_err(|e| e.to_string())
+            };
+            let phase = WorkerPolicy::Done(shipped()).phase_for(planner);
+            let solved =
+                solve_instance(&instance, planner, phase, &solve, &|| 0.0).expect("plans");
+            assert_eq!(
+                (solved.planner.as_str(), solved.fell_back_from.as_deref()),
+                (planner, None)
+            );
+            let reports = reports.into_inner();
+            assert!(!reports.is_empty(), "{planner}: no progress reported");
+            assert!(reports.windows(2).all(|w| w[0] <= w[1]), "{reports:?}");
+            assert_eq!(reports.last(), Some(&1.0));
+            let run = PlannedRun::new(instance.clone(), solved);
+            let evaluation = sward_core::evaluate(&run.instance, &run.plan);
+            assert!(evaluation.feasible, "{planner}: {:?}", evaluation.violations);
+            assert!(evaluation.metrics.objective > 0.0, "{planner}");
+        }
+    }
+
+    /// A fleet model that failed to load leaves its planner to fall back, while the
+    /// others still run with theirs.
+    #[test]
+    fn a_missing_fleet_model_falls_back_alone() {
+        let mut models = shipped();
+        models.fleet.retain(|p| p.model() != CAMP);
+        let state = WorkerPolicy::Done(models);
+        assert_eq!(state.phase_for("camp"), PolicyPhase::Failed);
+        assert_eq!(state.phase_for("mapdp"), PolicyPhase::Loaded);
+        assert_eq!(state.phase_for("bfprl"), PolicyPhase::Loaded);
+        assert_eq!(state.phase_for("greedy"), PolicyPhase::Loaded);
+        assert_eq!(WorkerPolicy::Loading.phase_for("camp"), PolicyPhase::Loading);
     }
 
     /// A time limit reaches the search: with a clock already past the limit, `kc+ls`

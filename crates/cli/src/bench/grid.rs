@@ -8,7 +8,7 @@ use indicatif::ProgressBar;
 use sward_core::planner::{self, Budget, PlanContext};
 use sward_core::{evaluate, Instance, Problem};
 use sward_policy::decode::registry;
-use sward_policy::Policy;
+use sward_policy::Models;
 
 /// One configuration of the grid.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -89,7 +89,7 @@ pub(super) fn run_instance(
     planners: &[String],
     seed: u64,
     budget: Budget,
-    policy: Option<&Policy>,
+    policy: Option<&Models>,
     progress: &ProgressBar,
 ) -> Result<InstanceResult> {
     let problem = Problem::new(instance);

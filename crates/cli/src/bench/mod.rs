@@ -21,7 +21,7 @@ use sward_core::scenario::{check_workload, PAPER_REGIONS, PAPER_UAVS, WORKLOADS}
 use sward_core::Scenario;
 use sward_policy::decode::registry;
 use sward_policy::planners::is_learned;
-use sward_policy::Policy;
+use sward_policy::Models;
 
 use crate::io::write_text;
 
@@ -101,24 +101,23 @@ pub(super) struct Setup {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    // The policy takes a while to optimize: only when a learned planner may run.
-    let wants_policy = args
-        .planners
-        .as_deref()
-        .is_none_or(|list| list.split(',').any(|name| is_learned(name.trim())));
-    let policy = if wants_policy {
-        crate::policy::load(args.policy.as_deref())
-    } else {
-        Err(anyhow!("no learned planner was asked for"))
+    // Models take a while to optimize: only those of planners that may run.
+    let asked: Vec<String> = match args.planners.as_deref() {
+        Some(list) => list.split(',').map(|n| n.trim().to_string()).collect(),
+        None => registry().names().map(str::to_string).collect(),
     };
-    let (planners, skipped) = choose_planners(args.planners.as_deref(), policy.as_ref().ok())?;
-    if let Err(e) = &policy {
-        if planners.iter().any(|p| is_learned(p)) {
+    let asked: Vec<&str> = asked.iter().map(String::as_str).collect();
+    let (models, errors) = crate::policy::load(args.policy.as_deref(), &asked);
+    let (planners, skipped) = choose_planners(args.planners.as_deref(), &models)?;
+    if let Some(e) = errors.into_iter().next() {
+        if planners
+            .iter()
+            .any(|p| is_learned(p) && !models.serves(p))
+        {
             bail!("{e:#}");
         }
     }
-    let policy = policy.ok();
-    let policy = policy.as_ref();
+    let policy = Some(&models);
     if args.full && args.workloads.is_some() {
         bail!("--full already runs every workload level; give either --full or --workloads");
     }
@@ -304,16 +303,10 @@ pub fn run(args: Args) -> Result<()> {
 
 /// The planners to run and the default ones skipped because they are not registered (or
 /// are learned and no policy loaded).
-fn choose_planners(
-    list: Option<&str>,
-    policy: Option<&Policy>,
-) -> Result<(Vec<String>, Vec<String>)> {
+fn choose_planners(list: Option<&str>, models: &Models) -> Result<(Vec<String>, Vec<String>)> {
     let registry = registry();
-    let runnable = |name: &str| {
-        registry
-            .get(name)
-            .is_ok_and(|p| !p.info().needs_model || policy.is_some())
-    };
+    let runnable =
+        |name: &str| registry.get(name).is_ok() && models.serves(name);
     match list {
         Some(s) => {
             let names: Vec<String> = parse_list("--planners", s)?;

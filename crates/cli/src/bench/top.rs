@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{anyhow, bail, Context, Result};
 use indicatif::ProgressBar;
 use sward_core::planner::Budget;
-use sward_policy::Policy;
+use sward_policy::Models;
 
 use super::grid::{gap_pct, mean, run_instance};
 use super::parallel;
@@ -118,7 +118,7 @@ pub(super) fn run_top(
     planners: &[String],
     budget: Budget,
     threads: usize,
-    policy: Option<&Policy>,
+    policy: Option<&Models>,
     progress: &ProgressBar,
 ) -> Result<TopReport> {
     let instances = parallel(&inputs.files, threads, |path| {

@@ -258,6 +258,44 @@ pub struct FleetObservation {
     pub mask: Vec<bool>,
 }
 
+/// Observations of one shape (`m` agents, `N` nodes) stacked along a batch, row-major,
+/// with each agent's node as a one-hot row: the decoder's inputs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stacked {
+    /// `[B x N x STATIC_FEATURES]`.
+    pub static_features: Vec<f32>,
+    /// `[B x m x N x DYNAMIC_FEATURES]`.
+    pub dynamic: Vec<f32>,
+    /// `[B x m x FLEET_CONTEXT_FEATURES]`.
+    pub context: Vec<f32>,
+    /// `[B x m x N]`, one-hot of the node each agent is at.
+    pub last: Vec<f32>,
+    /// `[B x m x N]`.
+    pub mask: Vec<bool>,
+}
+
+/// Stacks observations of one shape.
+pub fn stack(observations: &[FleetObservation]) -> Stacked {
+    let mut s = Stacked {
+        static_features: Vec::new(),
+        dynamic: Vec::new(),
+        context: Vec::new(),
+        last: Vec::new(),
+        mask: Vec::new(),
+    };
+    for o in observations {
+        s.static_features.extend_from_slice(&o.static_features);
+        s.dynamic.extend_from_slice(&o.dynamic);
+        s.context.extend_from_slice(&o.context);
+        s.mask.extend_from_slice(&o.mask);
+        for &at in &o.at {
+            s.last
+                .extend((0..o.nodes).map(|j| if j == at { 1.0 } else { 0.0 }));
+        }
+    }
+    s
+}
+
 /// How agents that chose the same region in one step are reconciled.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ConflictRule {
@@ -284,7 +322,7 @@ pub struct Resolved {
 /// when it has landed), `log_probs` and `mask` its rows (`[m x N]`), and
 /// `choose(u, log_probs_row, allowed_row)` chooses again (greedily or by sampling) for
 /// [`ConflictRule::Rechoose`]. Agents are ranked by the probability of their choice, ties
-/// to the lower index. "Go home" (node 0) never conflicts.
+/// (within 1e-4 in log-probability) to the lower index. "Go home" (node 0) never conflicts.
 pub fn resolve(
     rule: ConflictRule,
     proposals: &[Option<usize>],
@@ -295,8 +333,13 @@ pub fn resolve(
     let m = proposals.len();
     let n = if m == 0 { 0 } else { mask.len() / m };
     let mut order: Vec<usize> = (0..m).filter(|&u| proposals[u].is_some()).collect();
-    let prob = |u: usize| proposals[u].map_or(f32::NEG_INFINITY, |j| log_probs[u * n + j]);
-    order.sort_by(|&a, &b| prob(b).total_cmp(&prob(a)).then(a.cmp(&b)));
+    // Log-probabilities on a grid of 1e-4: identical agents score alike up to the last
+    // bits, which differ between inference engines (and their SIMD lanes); such near
+    // ties go to the lower index everywhere.
+    let rank = |u: usize| {
+        proposals[u].map_or(i64::MIN, |j| (f64::from(log_probs[u * n + j]) * 1e4).round() as i64)
+    };
+    order.sort_by(|&a, &b| rank(b).cmp(&rank(a)).then(a.cmp(&b)));
     let mut taken = vec![false; n];
     let mut out = vec![
         Resolved {
@@ -327,6 +370,76 @@ pub fn resolve(
         out[u].node = Some(node);
     }
     out
+}
+
+/// One agent's part of a fleet decision.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AgentDecision {
+    /// The node it proposed (`None`: it has landed).
+    pub proposal: Option<usize>,
+    /// What the conflict rule made of it.
+    pub resolved: Resolved,
+    /// The amount level, where it moves to a region.
+    pub level: Option<usize>,
+}
+
+impl AgentDecision {
+    /// The move it makes.
+    pub fn to_move(&self) -> Move {
+        match self.resolved.node {
+            Some(node) => Move::Go(Action {
+                node,
+                level: self.level.unwrap_or(0),
+            }),
+            None => Move::Wait,
+        }
+    }
+}
+
+/// A fleet decision from one decoder step's scores, the same in training and inference:
+/// each agent with an allowed node proposes one with `pick(log_probs_row, allowed_row)`
+/// (greedy or sampled), the rule resolves the proposals (losers choose again through
+/// `pick` under [`ConflictRule::Rechoose`]), and each agent moving to a region picks its
+/// amount level from `level_log_probs` (`[m x N x K]`).
+pub fn decide(
+    rule: ConflictRule,
+    log_probs: &[f32],
+    level_log_probs: &[f32],
+    mask: &[bool],
+    agents: usize,
+    levels: usize,
+    pick: &mut dyn FnMut(&[f32], &[bool]) -> usize,
+) -> Vec<AgentDecision> {
+    let n = if agents == 0 { 0 } else { mask.len() / agents };
+    let proposals: Vec<Option<usize>> = (0..agents)
+        .map(|u| {
+            let allowed = &mask[u * n..(u + 1) * n];
+            allowed
+                .iter()
+                .any(|&a| a)
+                .then(|| pick(&log_probs[u * n..(u + 1) * n], allowed))
+        })
+        .collect();
+    let resolved = resolve(rule, &proposals, log_probs, mask, &mut |_, row, allowed| {
+        pick(row, allowed)
+    });
+    let any_level = vec![true; levels];
+    proposals
+        .into_iter()
+        .zip(resolved)
+        .enumerate()
+        .map(|(u, (proposal, resolved))| {
+            let level = resolved.node.filter(|&j| j != 0).map(|j| {
+                let at = (u * n + j) * levels;
+                pick(&level_log_probs[at..at + levels], &any_level)
+            });
+            AgentDecision {
+                proposal,
+                resolved,
+                level,
+            }
+        })
+        .collect()
 }
 
 #[cfg(test)]

@@ -161,41 +161,68 @@ impl Weights {
 }
 
 /// A graph builder over a checked weight set, with the few compound steps both graphs use.
-struct Builder<'w> {
-    g: GraphBuilder,
-    w: &'w Weights,
+pub(crate) struct Builder<'w> {
+    pub(crate) g: GraphBuilder,
+    pub(crate) w: &'w Weights,
+    /// Weights the graph asked for that the set lacks (the graph is refused then).
+    pub(crate) missing: Vec<String>,
 }
 
-impl Builder<'_> {
-    /// The initializer of weight `name`.
-    fn weight(&mut self, name: &str) -> String {
-        // `check` ran first, so the name is there.
-        let (dims, data) = &self.w.tensors[name];
-        self.g.initializer(f32_tensor(name, dims, data))
+impl<'w> Builder<'w> {
+    pub(crate) fn new(w: &'w Weights) -> Self {
+        Builder {
+            g: GraphBuilder::default(),
+            w,
+            missing: Vec::new(),
+        }
+    }
+
+    /// The initializer of weight `name`; a missing one is recorded (see `missing`).
+    pub(crate) fn weight(&mut self, name: &str) -> String {
+        match self.w.tensors.get(name) {
+            Some((dims, data)) => self.g.initializer(f32_tensor(name, dims, data)),
+            None => {
+                self.missing.push(name.to_string());
+                name.to_string()
+            }
+        }
+    }
+
+    /// The graph, unless a weight was missing.
+    pub(crate) fn finish(
+        self,
+        name: &str,
+        input: Vec<pb::ValueInfoProto>,
+        output: Vec<pb::ValueInfoProto>,
+    ) -> Result<pb::GraphProto, String> {
+        match self.missing.first() {
+            Some(m) => Err(format!("weight {m} is missing")),
+            None => Ok(self.g.finish(name, input, output)),
+        }
     }
 
     /// `x W`.
-    fn matmul(&mut self, x: &str, w: &str, out: &str) -> String {
+    pub(crate) fn matmul(&mut self, x: &str, w: &str, out: &str) -> String {
         let w = self.weight(w);
         self.g.op("MatMul", &[x, &w], out, vec![])
     }
 
     /// `x W + b`.
-    fn linear(&mut self, x: &str, w: &str, b: &str, out: &str) -> String {
+    pub(crate) fn linear(&mut self, x: &str, w: &str, b: &str, out: &str) -> String {
         let xw = self.matmul(x, w, &format!("{out}/matmul"));
         let b = self.weight(b);
         self.g.op("Add", &[&xw, &b], out, vec![])
     }
 
     /// `x * s + t`, a batch norm folded for inference.
-    fn scale_shift(&mut self, x: &str, s: &str, t: &str, out: &str) -> String {
+    pub(crate) fn scale_shift(&mut self, x: &str, s: &str, t: &str, out: &str) -> String {
         let s = self.weight(s);
         let t = self.weight(t);
         let xs = self.g.op("Mul", &[x, &s], &format!("{out}/scale"), vec![]);
         self.g.op("Add", &[&xs, &t], out, vec![])
     }
 
-    fn transpose(&mut self, x: &str, perm: &[i64], out: &str) -> String {
+    pub(crate) fn transpose(&mut self, x: &str, perm: &[i64], out: &str) -> String {
         self.g
             .op("Transpose", &[x], out, vec![ints_attribute("perm", perm)])
     }
@@ -203,7 +230,7 @@ impl Builder<'_> {
     /// `[B, N, d] -> [B, h, N, d/h]`, head `i` the channels `i*d/h .. (i+1)*d/h`; with
     /// `keys`, `[B, h, d/h, N]` instead, ready to multiply queries by. The 0s of the
     /// shape copy `B` and `N`, which stay symbolic.
-    fn split_heads(&mut self, x: &str, keys: bool, out: &str) -> String {
+    pub(crate) fn split_heads(&mut self, x: &str, keys: bool, out: &str) -> String {
         let Shape { width, heads, .. } = self.w.shape;
         let shape = self.g.ints(
             "shape.split_heads",
@@ -217,7 +244,7 @@ impl Builder<'_> {
     }
 
     /// `[B, h, N, d/h] -> [B, N, d]`, the heads concatenated.
-    fn merge_heads(&mut self, x: &str, out: &str) -> String {
+    pub(crate) fn merge_heads(&mut self, x: &str, out: &str) -> String {
         let shape = self
             .g
             .ints("shape.merge_heads", &[0, 0, self.w.shape.width as i64]);
@@ -226,23 +253,23 @@ impl Builder<'_> {
     }
 
     /// `Where(mask, logits, MASKED_LOGIT)`, `mask` broadcasting against `logits`.
-    fn masked(&mut self, mask: &str, logits: &str, out: &str) -> String {
+    pub(crate) fn masked(&mut self, mask: &str, logits: &str, out: &str) -> String {
         let masked = self.g.scalar("masked_logit", MASKED_LOGIT);
         self.g.op("Where", &[mask, logits, &masked], out, vec![])
     }
 
-    fn unsqueeze(&mut self, x: &str, axes: &[i64], out: &str) -> String {
+    pub(crate) fn unsqueeze(&mut self, x: &str, axes: &[i64], out: &str) -> String {
         let axes = self.axes(axes);
         self.g.op("Unsqueeze", &[x, &axes], out, vec![])
     }
 
-    fn squeeze(&mut self, x: &str, axes: &[i64], out: &str) -> String {
+    pub(crate) fn squeeze(&mut self, x: &str, axes: &[i64], out: &str) -> String {
         let axes = self.axes(axes);
         self.g.op("Squeeze", &[x, &axes], out, vec![])
     }
 
     /// An axes constant, one per distinct list.
-    fn axes(&mut self, axes: &[i64]) -> String {
+    pub(crate) fn axes(&mut self, axes: &[i64]) -> String {
         let name = format!(
             "axes.{}",
             axes.iter()
@@ -253,9 +280,24 @@ impl Builder<'_> {
         self.g.ints(&name, axes)
     }
 
+    /// Encoder layer `l` (the contract's: attention, batch norm, feed-forward, batch
+    /// norm), over `x` `[B, N, d]`.
+    pub(crate) fn encoder_layer(&mut self, x: &str, l: usize) -> String {
+        let p = |s: &str| format!("layers.{l}/{s}");
+        let n = |s: &str| names::layer(l, s);
+        let a = self.self_attention(x, l);
+        let sum = self.g.op("Add", &[x, &a], &p("residual1"), vec![]);
+        let x = self.scale_shift(&sum, &n("bn1.scale"), &n("bn1.shift"), &p("bn1"));
+        let f = self.linear(&x, &n("ff1.weight"), &n("ff1.bias"), &p("ff1"));
+        let f = self.g.op("Relu", &[&f], &p("ff1/relu"), vec![]);
+        let f = self.linear(&f, &n("ff2.weight"), &n("ff2.bias"), &p("ff2"));
+        let sum = self.g.op("Add", &[&x, &f], &p("residual2"), vec![]);
+        self.scale_shift(&sum, &n("bn2.scale"), &n("bn2.shift"), &p("bn2"))
+    }
+
     /// The encoder's self-attention of layer `l`: `heads Wo + bo` with unmasked
     /// `softmax(Q K^T / sqrt(d/h)) V` per head.
-    fn self_attention(&mut self, x: &str, l: usize) -> String {
+    pub(crate) fn self_attention(&mut self, x: &str, l: usize) -> String {
         let p = |s: &str| format!("layers.{l}/attention/{s}");
         let w = |s: &str| names::layer(l, s);
         let head_width = (self.w.shape.width / self.w.shape.heads) as f32;
@@ -286,22 +328,10 @@ impl Builder<'_> {
 pub fn encoder_bytes(w: &Weights) -> Result<Vec<u8>, String> {
     w.check()?;
     let d = w.shape.width.to_string();
-    let mut b = Builder {
-        g: GraphBuilder::default(),
-        w,
-    };
+    let mut b = Builder::new(w);
     let mut x = b.linear(encoder::STATIC, names::EMBED_W, names::EMBED_B, "embed");
     for l in 0..w.shape.layers {
-        let p = |s: &str| format!("layers.{l}/{s}");
-        let n = |s: &str| names::layer(l, s);
-        let a = b.self_attention(&x, l);
-        let sum = b.g.op("Add", &[&x, &a], &p("residual1"), vec![]);
-        x = b.scale_shift(&sum, &n("bn1.scale"), &n("bn1.shift"), &p("bn1"));
-        let f = b.linear(&x, &n("ff1.weight"), &n("ff1.bias"), &p("ff1"));
-        let f = b.g.op("Relu", &[&f], &p("ff1/relu"), vec![]);
-        let f = b.linear(&f, &n("ff2.weight"), &n("ff2.bias"), &p("ff2"));
-        let sum = b.g.op("Add", &[&x, &f], &p("residual2"), vec![]);
-        x = b.scale_shift(&sum, &n("bn2.scale"), &n("bn2.shift"), &p("bn2"));
+        x = b.encoder_layer(&x, l);
     }
     // Identity names the output whatever the layer count.
     b.g.op("Identity", &[&x], encoder::EMBEDDINGS, vec![]);
@@ -311,7 +341,7 @@ pub fn encoder_bytes(w: &Weights) -> Result<Vec<u8>, String> {
         encoder::GRAPH_EMBEDDING,
         vec![ints_attribute("axes", &[1]), int_attribute("keepdims", 0)],
     );
-    let graph = b.g.finish(
+    let graph = b.finish(
         "sward-policy-encoder",
         vec![value_info(
             encoder::STATIC,
@@ -322,7 +352,7 @@ pub fn encoder_bytes(w: &Weights) -> Result<Vec<u8>, String> {
             value_info(encoder::EMBEDDINGS, DataType::Float, &["B", "N", &d]),
             value_info(encoder::GRAPH_EMBEDDING, DataType::Float, &["B", &d]),
         ],
-    );
+    )?;
     Ok(model_bytes(graph))
 }
 
@@ -336,10 +366,7 @@ pub fn decoder_bytes(w: &Weights) -> Result<Vec<u8>, String> {
         levels,
         ..
     } = w.shape;
-    let mut b = Builder {
-        g: GraphBuilder::default(),
-        w,
-    };
+    let mut b = Builder::new(w);
     let (embeddings, mask) = (decoder::EMBEDDINGS, decoder::MASK);
 
     // x = last·embeddings + context W_ctx + b_ctx: the one-hot picks the current node.
@@ -482,6 +509,6 @@ pub fn decoder_bytes(w: &Weights) -> Result<Vec<u8>, String> {
         f(decoder::LEVEL_LOG_PROBS, &["B", "N", &levels.to_string()]),
         f(decoder::HIDDEN_NEXT, &["B", &d]),
     ];
-    let graph = b.g.finish("sward-policy-decoder-step", inputs, outputs);
+    let graph = b.finish("sward-policy-decoder-step", inputs, outputs)?;
     Ok(model_bytes(graph))
 }

@@ -1,0 +1,117 @@
+//! The fleet-level learned planners `mapdp` and `camp`: greedy parallel decoding of the
+//! fleet model over the core's fleet environment (every agent proposes each step, the
+//! model's conflict rule resolves, `sward_core::env::fleet::decide` as in training), under
+//! each of the model's symmetric augmentations (CAMP: the square's eight, as its source
+//! evaluates; MAPDP: one), the best plan kept. Plans are the decoding's as they come:
+//! no local search or allocation finish, as the baselines of the paper.
+
+use sward_core::env::fleet::{decide, stack, AgentDecision, FleetEnv, Move};
+use sward_core::env::EnvConfig;
+use sward_core::planner::{PlanContext, PlanError, Planner, PlannerInfo, Progress, Solution};
+use sward_core::Problem;
+
+use crate::decode::argmax;
+use crate::fleet_contract::{FleetModel, CAMP, MAPDP};
+use crate::fleet_runtime::FleetPolicy;
+use crate::models::Models;
+use crate::planners;
+use crate::PolicyError;
+
+/// Plans `problem` with `policy`: greedy decoding under each augmentation, the best kept
+/// (ties to the lower augmentation). Progress is the share of regions settled.
+pub fn plan(
+    policy: &FleetPolicy,
+    problem: &Problem,
+    progress: Progress<'_>,
+) -> Result<Solution, PolicyError> {
+    let model = policy.model();
+    let config = EnvConfig {
+        amount_levels: policy.levels(),
+        ..EnvConfig::default()
+    };
+    let m = problem.uavs;
+    if m == 0 || problem.sites.is_empty() {
+        progress.report(1.0);
+        return Ok(vec![Vec::new(); m]);
+    }
+    let mut envs: Vec<FleetEnv> = (0..model.augmentations.max(1))
+        .map(|s| {
+            let mut env = FleetEnv::new(problem, config);
+            env.set_symmetry(s);
+            env
+        })
+        .collect();
+    let (b, n) = (envs.len(), envs[0].nodes());
+    let first = stack(&envs.iter().map(FleetEnv::observe).collect::<Vec<_>>());
+    let encoded = policy.encode(b, m, n, &first.static_features)?;
+    let mut session = policy.session()?;
+    let levels = policy.levels();
+    // Each step at least one agent lands or claims a region (`fleet`'s module doc).
+    let most_steps = n + m;
+    for step in 0..most_steps {
+        if envs.iter().all(FleetEnv::is_done) {
+            break;
+        }
+        let s = stack(&envs.iter().map(FleetEnv::observe).collect::<Vec<_>>());
+        let out = session.step(&encoded, &s.dynamic, &s.context, &s.last, &s.mask)?;
+        for (e, env) in envs.iter_mut().enumerate() {
+            if env.is_done() {
+                continue;
+            }
+            let rows = e * m * n..(e + 1) * m * n;
+            let decisions = decide(
+                model.conflicts,
+                &out.node_log_probs[rows.clone()],
+                &out.level_log_probs[e * m * n * levels..(e + 1) * m * n * levels],
+                &s.mask[rows],
+                m,
+                levels,
+                &mut |row, allowed| argmax(row, allowed),
+            );
+            let moves: Vec<Move> = decisions.iter().map(AgentDecision::to_move).collect();
+            env.step(&moves)
+                .map_err(|e| PolicyError::Run(format!("the fleet environment refused a step: {e:?}")))?;
+        }
+        progress.report((step + 1) as f64 / most_steps as f64);
+    }
+    progress.report(1.0);
+    let best = envs
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.collected().total_cmp(&b.1.collected()).then(b.0.cmp(&a.0)))
+        .map(|(_, env)| env.solution())
+        .unwrap_or_default();
+    Ok(best)
+}
+
+/// A fleet model as a planner.
+#[derive(Debug, Clone, Copy)]
+pub struct FleetPlanner {
+    model: FleetModel,
+    info: &'static PlannerInfo,
+}
+
+/// `mapdp`.
+pub const MAPDP_PLANNER: FleetPlanner = FleetPlanner {
+    model: MAPDP,
+    info: &planners::MAPDP,
+};
+
+/// `camp`.
+pub const CAMP_PLANNER: FleetPlanner = FleetPlanner {
+    model: CAMP,
+    info: &planners::CAMP,
+};
+
+impl Planner for FleetPlanner {
+    fn info(&self) -> &'static PlannerInfo {
+        self.info
+    }
+
+    fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
+        let policy = ctx
+            .model::<Models>(self.info.name)?
+            .fleet(self.model, self.info.name)?;
+        plan(policy, problem, ctx.progress).map_err(|e| PlanError::model(self.info.name, e))
+    }
+}

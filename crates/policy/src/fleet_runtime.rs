@@ -1,0 +1,271 @@
+//! Loading a fleet model's two ONNX graphs (`crate::fleet_contract`) with tract and
+//! running them: the encoder once per episode batch, the decoder step once per fleet
+//! decision, through a [`FleetSession`] that keeps tract's state between steps. A file
+//! that breaks the contract or inputs of the wrong length are a one-line
+//! [`PolicyError`], as for the BFPRL policy.
+
+use tract_onnx::prelude::*;
+
+use crate::fleet_contract::{
+    agent_codes, decoder, encoder, FleetModel, DYNAMIC_FEATURES, FLEET_CONTEXT_FEATURES,
+    STATIC_FEATURES,
+};
+use crate::runtime::{input, output, run_error, Dim, Graph, Plan, PolicyError};
+
+/// A fleet model, loaded.
+#[derive(Debug)]
+pub struct FleetPolicy {
+    model: FleetModel,
+    encoder: Plan,
+    decoder: Plan,
+    width: usize,
+    amount_hidden: usize,
+    levels: usize,
+}
+
+/// An episode batch's encoding: the encoder's outputs, kept as tract's values.
+#[derive(Debug, Clone)]
+pub struct FleetEncoded {
+    batch: usize,
+    agents: usize,
+    nodes: usize,
+    values: TVec<TValue>,
+}
+
+impl FleetEncoded {
+    pub fn batch(&self) -> usize {
+        self.batch
+    }
+    pub fn agents(&self) -> usize {
+        self.agents
+    }
+    pub fn nodes(&self) -> usize {
+        self.nodes
+    }
+}
+
+/// One decoder step's outputs, row-major.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FleetStepOutput {
+    /// `[B x M x N]`.
+    pub node_log_probs: Vec<f32>,
+    /// `[B x M x N x K]`.
+    pub level_log_probs: Vec<f32>,
+}
+
+impl FleetPolicy {
+    /// Loads `model`'s encoder and decoder step from their ONNX bytes, checked against
+    /// the contract (names and order, element types, feature dims, one width `d`).
+    pub fn from_onnx(
+        model: FleetModel,
+        encoder: &[u8],
+        decoder: &[u8],
+    ) -> Result<FleetPolicy, PolicyError> {
+        use Dim::{Chosen, Fixed, Symbolic};
+        let (f32_, bool_) = (f32::datum_type(), bool::datum_type());
+        let enc = Graph::load(
+            "encoder",
+            encoder,
+            &model.encoder_inputs(),
+            &model.encoder_outputs(),
+        )?;
+        enc.check(
+            false,
+            0,
+            encoder::STATIC,
+            f32_,
+            &[Symbolic, Symbolic, Fixed(STATIC_FEATURES)],
+        )?;
+        let width = enc.check(
+            true,
+            0,
+            encoder::NODE_EMBEDDINGS,
+            f32_,
+            &[Symbolic, Symbolic, Chosen],
+        )?[0];
+        let d = Fixed(width);
+        for (ix, name) in encoder::OUTPUTS.iter().enumerate().skip(1).take(3) {
+            enc.check(true, ix, name, f32_, &[Symbolic, Symbolic, d])?;
+        }
+        let amount_hidden = enc.check(
+            true,
+            4,
+            encoder::AMOUNT_KEYS,
+            f32_,
+            &[Symbolic, Symbolic, Chosen],
+        )?[0];
+        if model.agent_tokens {
+            enc.check(false, 1, encoder::AGENT_CODES, f32_, &[Symbolic, Symbolic, d])?;
+            enc.check(true, 5, encoder::AGENT_EMBEDDINGS, f32_, &[Symbolic, Symbolic, d])?;
+        }
+        let dec = Graph::load(
+            "decoder",
+            decoder,
+            &model.decoder_inputs(),
+            &decoder::OUTPUTS,
+        )?;
+        let first = model.encoder_outputs().len();
+        let step_inputs: [(&str, DatumType, &[Dim]); 4] = [
+            (
+                decoder::DYNAMIC,
+                f32_,
+                &[Symbolic, Symbolic, Symbolic, Fixed(DYNAMIC_FEATURES)],
+            ),
+            (
+                decoder::CONTEXT,
+                f32_,
+                &[Symbolic, Symbolic, Fixed(FLEET_CONTEXT_FEATURES)],
+            ),
+            (decoder::LAST, f32_, &[Symbolic, Symbolic, Symbolic]),
+            (decoder::MASK, bool_, &[Symbolic, Symbolic, Symbolic]),
+        ];
+        for (ix, (name, datum, dims)) in step_inputs.into_iter().enumerate() {
+            dec.check(false, first + ix, name, datum, dims)?;
+        }
+        let dec_width = dec.check(
+            false,
+            0,
+            encoder::NODE_EMBEDDINGS,
+            f32_,
+            &[Symbolic, Symbolic, Chosen],
+        )?[0];
+        if dec_width != width {
+            return Err(PolicyError::Contract(format!(
+                "the decoder takes embeddings of width {dec_width}, the encoder gives {width}"
+            )));
+        }
+        dec.check(
+            true,
+            0,
+            decoder::NODE_LOG_PROBS,
+            f32_,
+            &[Symbolic, Symbolic, Symbolic],
+        )?;
+        let levels = dec.check(
+            true,
+            1,
+            decoder::LEVEL_LOG_PROBS,
+            f32_,
+            &[Symbolic, Symbolic, Symbolic, Chosen],
+        )?[0];
+        Ok(FleetPolicy {
+            model,
+            encoder: enc.into_plan()?,
+            decoder: dec.into_plan()?,
+            width,
+            amount_hidden,
+            levels,
+        })
+    }
+
+    pub fn model(&self) -> FleetModel {
+        self.model
+    }
+
+    /// The embedding width `d`.
+    pub fn width(&self) -> usize {
+        self.width
+    }
+
+    /// The amount levels `K`.
+    pub fn levels(&self) -> usize {
+        self.levels
+    }
+
+    /// Runs the encoder on `static_features` (`[batch x nodes x STATIC_FEATURES]`) for a
+    /// fleet of `agents`.
+    pub fn encode(
+        &self,
+        batch: usize,
+        agents: usize,
+        nodes: usize,
+        static_features: &[f32],
+    ) -> Result<FleetEncoded, PolicyError> {
+        if batch == 0 || agents == 0 || nodes == 0 {
+            return Err(PolicyError::Run(format!(
+                "batch {batch}, agents {agents} and nodes {nodes} must all be positive"
+            )));
+        }
+        let mut inputs = tvec!(input(
+            encoder::STATIC,
+            &[batch, nodes, STATIC_FEATURES],
+            static_features,
+        )?);
+        if self.model.agent_tokens {
+            inputs.push(input(
+                encoder::AGENT_CODES,
+                &[batch, agents, self.width],
+                &agent_codes(batch, agents, self.width),
+            )?);
+        }
+        let values = self.encoder.run(inputs).map_err(run_error)?;
+        let d = self.width;
+        let mut lens = vec![batch * nodes * d; 4];
+        lens.push(batch * nodes * self.amount_hidden);
+        if self.model.agent_tokens {
+            lens.push(batch * agents * d);
+        }
+        for (ix, (name, len)) in self.model.encoder_outputs().iter().zip(lens).enumerate() {
+            output(&values, ix, name, len)?;
+        }
+        Ok(FleetEncoded {
+            batch,
+            agents,
+            nodes,
+            values,
+        })
+    }
+
+    /// A session of decoder steps over one encoding's size.
+    pub fn session(&self) -> Result<FleetSession<'_>, PolicyError> {
+        Ok(FleetSession {
+            policy: self,
+            state: self.decoder.spawn().map_err(run_error)?,
+        })
+    }
+}
+
+/// Decoder steps sharing tract's run state.
+#[derive(Debug)]
+pub struct FleetSession<'p> {
+    policy: &'p FleetPolicy,
+    state: TypedSimpleState,
+}
+
+impl FleetSession<'_> {
+    /// One decoder step: `dynamic` `[B x M x N x 4]`, `context` `[B x M x 9]`, `last` the
+    /// one-hot `[B x M x N]`, `mask` `[B x M x N]`.
+    pub fn step(
+        &mut self,
+        encoded: &FleetEncoded,
+        dynamic: &[f32],
+        context: &[f32],
+        last: &[f32],
+        mask: &[bool],
+    ) -> Result<FleetStepOutput, PolicyError> {
+        let (b, m, n) = (encoded.batch, encoded.agents, encoded.nodes);
+        if encoded.values.len() != self.policy.model.encoder_outputs().len() {
+            return Err(PolicyError::Run(format!(
+                "the encoding is not {}'s",
+                self.policy.model.name
+            )));
+        }
+        let mut inputs: TVec<TValue> = encoded.values.iter().cloned().collect();
+        inputs.extend([
+            input(decoder::DYNAMIC, &[b, m, n, DYNAMIC_FEATURES], dynamic)?,
+            input(decoder::CONTEXT, &[b, m, FLEET_CONTEXT_FEATURES], context)?,
+            input(decoder::LAST, &[b, m, n], last)?,
+            input(decoder::MASK, &[b, m, n], mask)?,
+        ]);
+        let out = self.state.run(inputs).map_err(run_error)?;
+        Ok(FleetStepOutput {
+            node_log_probs: output(&out, 0, decoder::NODE_LOG_PROBS, b * m * n)?,
+            level_log_probs: output(
+                &out,
+                1,
+                decoder::LEVEL_LOG_PROBS,
+                b * m * n * self.policy.levels,
+            )?,
+        })
+    }
+}

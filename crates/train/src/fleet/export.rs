@@ -1,0 +1,339 @@
+//! The fleet models' ONNX graphs, the encoder and the decoder step, built from the
+//! trainer's weights exactly as `sward_policy::fleet_contract` writes them down, with the
+//! BFPRL exporter's builder (`crate::export::policy::Builder`).
+
+use std::fs;
+use std::path::Path;
+
+use sward_policy::fleet_contract::{
+    decoder, encoder, FleetModel, Shape, CLIP, DYNAMIC_FEATURES, FLEET_CONTEXT_FEATURES,
+    RMS_EPS, STATIC_FEATURES,
+};
+use tract_onnx::pb;
+
+use crate::export::onnx::{int_attribute, ints_attribute, model_bytes, value_info, DataType};
+use crate::export::policy::{Builder, Weights};
+use crate::training::io;
+
+/// The file names of a fleet model's graphs.
+pub const ENCODER_FILE: &str = "encoder.onnx";
+pub const DECODER_FILE: &str = "decoder.onnx";
+
+/// Writes the model's two graphs into `dir`.
+pub fn write(w: &Weights, model: FleetModel, dir: &Path) -> Result<(), String> {
+    let (enc, dec) = (dir.join(ENCODER_FILE), dir.join(DECODER_FILE));
+    fs::write(&enc, encoder_bytes(w, model)?).map_err(|e| io(e, &enc))?;
+    fs::write(&dec, decoder_bytes(w, model)?).map_err(|e| io(e, &dec))
+}
+
+impl Builder<'_> {
+    /// `x W + b` of the trainer's layer `name` (`name.weight`, `name.bias`).
+    fn layer(&mut self, x: &str, name: &str, out: &str) -> String {
+        self.linear(x, &format!("{name}.weight"), &format!("{name}.bias"), out)
+    }
+
+    /// `x W` of the trainer's bias-free layer `name`.
+    fn layer_nobias(&mut self, x: &str, name: &str, out: &str) -> String {
+        self.matmul(x, &format!("{name}.weight"), out)
+    }
+
+    fn add(&mut self, a: &str, b: &str, out: &str) -> String {
+        self.g.op("Add", &[a, b], out, vec![])
+    }
+
+    /// RMS normalization over the last axis with gain `name.gain`.
+    fn rms(&mut self, x: &str, name: &str, out: &str) -> String {
+        let sq = self.g.op("Mul", &[x, x], &format!("{out}/square"), vec![]);
+        let ms = self.g.op(
+            "ReduceMean",
+            &[&sq],
+            &format!("{out}/mean"),
+            vec![ints_attribute("axes", &[-1]), int_attribute("keepdims", 1)],
+        );
+        let eps = self.g.scalar("rms_eps", RMS_EPS);
+        let ms = self.add(&ms, &eps, &format!("{out}/eps"));
+        let root = self.g.op("Sqrt", &[&ms], &format!("{out}/root"), vec![]);
+        let normed = self.g.op("Div", &[x, &root], &format!("{out}/normed"), vec![]);
+        let gain = self.weight(&format!("{name}.gain"));
+        self.g.op("Mul", &[&normed, &gain], out, vec![])
+    }
+
+    /// Unmasked multi-head attention of queries `[B, Q, d]` over keys and values
+    /// `[B, K, d]` (already projected), the heads concatenated.
+    fn attend(&mut self, q: &str, k: &str, v: &str, out: &str) -> String {
+        let Shape { width, heads, .. } = self.w.shape;
+        let q = self.split_heads(q, false, &format!("{out}/q_heads"));
+        let k = self.split_heads(k, true, &format!("{out}/k_heads"));
+        let v = self.split_heads(v, false, &format!("{out}/v_heads"));
+        let dots = self.g.op("MatMul", &[&q, &k], &format!("{out}/dots"), vec![]);
+        let scale = self
+            .g
+            .scalar("inv_sqrt_head_width", 1.0 / ((width / heads) as f32).sqrt());
+        let scores = self.g.op("Mul", &[&dots, &scale], &format!("{out}/scores"), vec![]);
+        let attn = self.g.op(
+            "Softmax",
+            &[&scores],
+            &format!("{out}/weights"),
+            vec![int_attribute("axis", -1)],
+        );
+        let heads_out = self.g.op("MatMul", &[&attn, &v], &format!("{out}/heads"), vec![]);
+        self.merge_heads(&heads_out, out)
+    }
+
+    /// CAMP's feed-forward half of a pre-norm block: `x + FF(RMS(x))`.
+    fn camp_feed_forward(&mut self, x: &str, p: &str, out: &str) -> String {
+        let n = self.rms(x, &format!("{p}.norm2"), &format!("{out}/norm2"));
+        let f = self.layer(&n, &format!("{p}.ff1"), &format!("{out}/ff1"));
+        let f = self.g.op("Relu", &[&f], &format!("{out}/ff1/relu"), vec![]);
+        let f = self.layer(&f, &format!("{p}.ff2"), &format!("{out}/ff2"));
+        self.add(x, &f, out)
+    }
+
+    /// `[B, N, c]` broadcast over the agents plus `dynamic` projected by `name`:
+    /// `[B, M, N, c]`.
+    fn per_agent(&mut self, keys: &str, name: &str, out: &str) -> String {
+        let d = self.layer_nobias(decoder::DYNAMIC, name, &format!("{out}/dynamic"));
+        let k = self.unsqueeze(keys, &[1], &format!("{out}/broadcast"));
+        self.add(&k, &d, out)
+    }
+
+    /// `[B, M, N, d] -> [B, M, h, N, d/h]`, or `[B, M, h, d/h, N]` for keys.
+    fn split_agent_heads(&mut self, x: &str, keys: bool, out: &str) -> String {
+        let Shape { width, heads, .. } = self.w.shape;
+        let shape = self.g.ints(
+            "shape.split_agent_heads",
+            &[0, 0, 0, heads as i64, (width / heads) as i64],
+        );
+        let split = self
+            .g
+            .op("Reshape", &[x, &shape], &format!("{out}/split"), vec![]);
+        let perm: &[i64] = if keys { &[0, 1, 3, 4, 2] } else { &[0, 1, 3, 2, 4] };
+        self.transpose(&split, perm, out)
+    }
+
+    /// The shared decoder head over agent queries `q` `[B, M, d]`.
+    fn head(&mut self, q: &str) -> (String, String) {
+        let Shape { width, heads, .. } = self.w.shape;
+        let dh = width / heads;
+        let mask = decoder::MASK;
+        let kg = self.per_agent(encoder::GLIMPSE_KEYS, "head.dynamic_gk", "head/kg");
+        let vg = self.per_agent(encoder::GLIMPSE_VALUES, "head.dynamic_gv", "head/vg");
+        let kp = self.per_agent(encoder::POINTER_KEYS, "head.dynamic_pk", "head/kp");
+        let an = self.per_agent(encoder::AMOUNT_KEYS, "head.dynamic_a", "head/an");
+
+        // Glimpse: per agent one query per head, [B, M, h, 1, d/h], over its own keys.
+        let gq = self.layer_nobias(q, "head.glimpse_q", "glimpse/q");
+        let q_shape = self
+            .g
+            .ints("shape.agent_query_heads", &[0, 0, heads as i64, 1, dh as i64]);
+        let gq = self.g.op("Reshape", &[&gq, &q_shape], "glimpse/q_heads", vec![]);
+        let k = self.split_agent_heads(&kg, true, "glimpse/k_heads");
+        let v = self.split_agent_heads(&vg, false, "glimpse/v_heads");
+        let dots = self.g.op("MatMul", &[&gq, &k], "glimpse/dots", vec![]);
+        let scale = self
+            .g
+            .scalar("inv_sqrt_head_width", 1.0 / (dh as f32).sqrt());
+        let scores = self.g.op("Mul", &[&dots, &scale], "glimpse/scores", vec![]);
+        let head_mask = self.unsqueeze(mask, &[2, 3], "glimpse/mask");
+        let scores = self.masked(&head_mask, &scores, "glimpse/masked");
+        let attn = self.g.op(
+            "Softmax",
+            &[&scores],
+            "glimpse/weights",
+            vec![int_attribute("axis", -1)],
+        );
+        let heads_out = self.g.op("MatMul", &[&attn, &v], "glimpse/heads", vec![]);
+        let concat_shape = self.g.ints("shape.agent_rows", &[0, 0, width as i64]);
+        let concat = self
+            .g
+            .op("Reshape", &[&heads_out, &concat_shape], "glimpse/concat", vec![]);
+        let g = self.layer_nobias(&concat, "head.glimpse_o", "glimpse");
+
+        // Pointer.
+        let pq = self.layer_nobias(&g, "head.pointer_q", "pointer/q");
+        let pq = self.unsqueeze(&pq, &[-1], "pointer/q_column");
+        let dots = self.g.op("MatMul", &[&kp, &pq], "pointer/dots_column", vec![]);
+        let dots = self.squeeze(&dots, &[-1], "pointer/dots");
+        let scale = self.g.scalar("inv_sqrt_width", 1.0 / (width as f32).sqrt());
+        let scaled = self.g.op("Mul", &[&dots, &scale], "pointer/scaled", vec![]);
+        let squashed = self.g.op("Tanh", &[&scaled], "pointer/tanh", vec![]);
+        let clip = self.g.scalar("clip", CLIP);
+        let logits = self.g.op("Mul", &[&squashed, &clip], "pointer/logits", vec![]);
+        let logits = self.masked(mask, &logits, "pointer/masked");
+        let node = self.g.op(
+            "LogSoftmax",
+            &[&logits],
+            decoder::NODE_LOG_PROBS,
+            vec![int_attribute("axis", -1)],
+        );
+
+        // Amount head.
+        let ag = self.layer(&g, "head.amount_g", "amount/glimpse");
+        let ag = self.unsqueeze(&ag, &[2], "amount/glimpse_row");
+        let pre = self.add(&ag, &an, "amount/pre");
+        let hidden = self.g.op("Relu", &[&pre], "amount/hidden", vec![]);
+        let logits = self.layer(&hidden, "head.amount_o", "amount/logits");
+        let level = self.g.op(
+            "LogSoftmax",
+            &[&logits],
+            decoder::LEVEL_LOG_PROBS,
+            vec![int_attribute("axis", -1)],
+        );
+        (node, level)
+    }
+}
+
+fn float(name: &str, dims: &[&str]) -> pb::ValueInfoProto {
+    value_info(name, DataType::Float, dims)
+}
+
+/// The encoder graph's ONNX bytes.
+pub fn encoder_bytes(w: &Weights, model: FleetModel) -> Result<Vec<u8>, String> {
+    let mut b = Builder::new(w);
+    let d = w.shape.width.to_string();
+    let a = w.shape.amount_hidden.to_string();
+    let mut inputs = vec![float(
+        encoder::STATIC,
+        &["B", "N", &STATIC_FEATURES.to_string()],
+    )];
+    let mut outputs = vec![
+        float(encoder::NODE_EMBEDDINGS, &["B", "N", &d]),
+        float(encoder::GLIMPSE_KEYS, &["B", "N", &d]),
+        float(encoder::GLIMPSE_VALUES, &["B", "N", &d]),
+        float(encoder::POINTER_KEYS, &["B", "N", &d]),
+        float(encoder::AMOUNT_KEYS, &["B", "N", &a]),
+    ];
+    let nodes = if model.agent_tokens {
+        inputs.push(float(encoder::AGENT_CODES, &["B", "M", &d]));
+        outputs.push(float(encoder::AGENT_EMBEDDINGS, &["B", "M", &d]));
+        let mut agents = b.layer(encoder::AGENT_CODES, "agent", "agent/embed");
+        let mut nodes = b.layer_nobias(encoder::STATIC, "embed", "embed");
+        for l in 0..w.shape.layers {
+            let p = format!("layers.{l}");
+            let o = |s: &str| format!("layers.{l}/{s}");
+            let na = b.rms(&agents, &format!("{p}.norm1"), &o("agents/norm1"));
+            let nn = b.rms(&nodes, &format!("{p}.norm1"), &o("nodes/norm1"));
+            let tokens = b.g.op(
+                "Concat",
+                &[&na, &nn],
+                &o("tokens"),
+                vec![int_attribute("axis", 1)],
+            );
+            let k = b.layer_nobias(&tokens, &format!("{p}.wk"), &o("k"));
+            let v = b.layer_nobias(&tokens, &format!("{p}.wv"), &o("v"));
+            let mut streams = Vec::new();
+            for (x, n, tag) in [(&agents, &na, "agents"), (&nodes, &nn, "nodes")] {
+                let q = b.layer_nobias(n, &format!("{p}.wq"), &o(&format!("{tag}/q")));
+                let att = b.attend(&q, &k, &v, &o(&format!("{tag}/attention")));
+                let att = b.layer(&att, &format!("{p}.wo"), &o(&format!("{tag}/out")));
+                let x = b.add(x, &att, &o(&format!("{tag}/residual1")));
+                streams.push(b.camp_feed_forward(&x, &p, &o(&format!("{tag}/residual2"))));
+            }
+            nodes = streams.pop().unwrap_or_default();
+            agents = streams.pop().unwrap_or_default();
+        }
+        let agents = b.rms(&agents, "out_norm", "agents/out_norm");
+        b.g.op("Identity", &[&agents], encoder::AGENT_EMBEDDINGS, vec![]);
+        b.rms(&nodes, "out_norm", "nodes/out_norm")
+    } else {
+        let h = b.layer(encoder::STATIC, "embed", "embed");
+        let first = b.g.ints("slice.first", &[0]);
+        let second = b.g.ints("slice.second", &[1]);
+        let end = b.g.ints("slice.end", &[i64::MAX]);
+        let axis = b.g.ints("slice.axis", &[1]);
+        let h0 = b.g.op("Slice", &[&h, &first, &second, &axis], "landing", vec![]);
+        let regions = b.g.op("Slice", &[&h, &second, &end, &axis], "regions", vec![]);
+        let land = b.layer(&h0, "land", "landing/embed");
+        let pair = b.layer(&regions, "pair", "regions/pair");
+        let pair_land = b.layer_nobias(&h0, "pair_land", "regions/pair_landing");
+        let paired = b.add(&pair, &pair_land, "regions/paired");
+        let mut x = b.g.op(
+            "Concat",
+            &[&land, &paired],
+            "paired",
+            vec![int_attribute("axis", 1)],
+        );
+        for l in 0..w.shape.layers {
+            x = b.encoder_layer(&x, l);
+        }
+        x
+    };
+    b.g.op("Identity", &[&nodes], encoder::NODE_EMBEDDINGS, vec![]);
+    b.layer_nobias(&nodes, "head.glimpse_k", encoder::GLIMPSE_KEYS);
+    b.layer_nobias(&nodes, "head.glimpse_v", encoder::GLIMPSE_VALUES);
+    b.layer_nobias(&nodes, "head.pointer_k", encoder::POINTER_KEYS);
+    b.layer_nobias(&nodes, "head.amount_n", encoder::AMOUNT_KEYS);
+    let graph = b.finish(&format!("sward-{}-encoder", model.name), inputs, outputs)?;
+    Ok(model_bytes(graph))
+}
+
+/// The decoder step graph's ONNX bytes.
+pub fn decoder_bytes(w: &Weights, model: FleetModel) -> Result<Vec<u8>, String> {
+    let mut b = Builder::new(w);
+    let d = w.shape.width.to_string();
+    let a = w.shape.amount_hidden.to_string();
+    let k = w.shape.levels.to_string();
+    let mut inputs = vec![
+        float(encoder::NODE_EMBEDDINGS, &["B", "N", &d]),
+        float(encoder::GLIMPSE_KEYS, &["B", "N", &d]),
+        float(encoder::GLIMPSE_VALUES, &["B", "N", &d]),
+        float(encoder::POINTER_KEYS, &["B", "N", &d]),
+        float(encoder::AMOUNT_KEYS, &["B", "N", &a]),
+    ];
+    if model.agent_tokens {
+        inputs.push(float(encoder::AGENT_EMBEDDINGS, &["B", "M", &d]));
+    }
+    inputs.extend([
+        float(
+            decoder::DYNAMIC,
+            &["B", "M", "N", &DYNAMIC_FEATURES.to_string()],
+        ),
+        float(
+            decoder::CONTEXT,
+            &["B", "M", &FLEET_CONTEXT_FEATURES.to_string()],
+        ),
+        float(decoder::LAST, &["B", "M", "N"]),
+        value_info(decoder::MASK, DataType::Bool, &["B", "M", "N"]),
+    ]);
+    // The agent's current node: last · E, [B, M, N] x [B, N, d].
+    let current = b.g.op(
+        "MatMul",
+        &[decoder::LAST, encoder::NODE_EMBEDDINGS],
+        "query/current",
+        vec![],
+    );
+    let cur = b.layer_nobias(&current, "query.cur", "query/cur");
+    let own = b.layer(decoder::CONTEXT, "query.own", "query/own");
+    let q = b.add(&cur, &own, "query/cur_own");
+    let q = if model.agent_tokens {
+        let agent = b.layer_nobias(encoder::AGENT_EMBEDDINGS, "query.agent", "query/agent");
+        let q0 = b.add(&q, &agent, "query/q0");
+        // Communication: one pre-norm block of attention across the agents.
+        let p = "communication";
+        let n = b.rms(&q0, &format!("{p}.norm1"), "communication/norm1");
+        let cq = b.layer_nobias(&n, &format!("{p}.wq"), "communication/q");
+        let ck = b.layer_nobias(&n, &format!("{p}.wk"), "communication/k");
+        let cv = b.layer_nobias(&n, &format!("{p}.wv"), "communication/v");
+        let att = b.attend(&cq, &ck, &cv, "communication/attention");
+        let att = b.layer(&att, &format!("{p}.wo"), "communication/out");
+        let q1 = b.add(&q0, &att, "communication/residual1");
+        b.camp_feed_forward(&q1, p, "communication/residual2")
+    } else {
+        // The communication embedding: the fleet's pooled state.
+        let fleet = b.layer_nobias(decoder::CONTEXT, "query.fleet", "query/fleet");
+        let pooled = b.g.op(
+            "ReduceMean",
+            &[&fleet],
+            "query/fleet_mean",
+            vec![ints_attribute("axes", &[1]), int_attribute("keepdims", 1)],
+        );
+        b.add(&q, &pooled, "query")
+    };
+    b.head(&q);
+    let outputs = vec![
+        float(decoder::NODE_LOG_PROBS, &["B", "M", "N"]),
+        float(decoder::LEVEL_LOG_PROBS, &["B", "M", "N", &k]),
+    ];
+    let graph = b.finish(&format!("sward-{}-decoder-step", model.name), inputs, outputs)?;
+    Ok(model_bytes(graph))
+}

@@ -1,0 +1,442 @@
+//! Training a fleet model, each with its source's algorithm (`docs/BASELINES.md`):
+//! - **CAMP**: REINFORCE with the shared baseline of SymNCO: each instance is decoded
+//!   under the square's eight symmetries by sampling, and each decoding's advantage is
+//!   its return minus the mean return of the eight.
+//! - **MAPDP**: cooperative A2C with a centralised critic: one shared team reward, the
+//!   critic's value of the fleet's state at every step, and per-step advantages (the
+//!   return still to come minus the value), the critic trained by mean squared error.
+//!
+//! Around both: Adam (3e-4, gradient clipping 0.5, the paper's), the fixed validation set
+//! decoded greedily every few steps, the paper's U4-R60 curve of restored circles, the
+//! best model kept and exported, the CSV log, and resumable checkpoints.
+
+use std::fs;
+use std::path::Path;
+use std::time::Instant;
+
+use burn::module::Module;
+use burn::optim::grad_clipping::GradientClippingConfig;
+use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
+use burn::tensor::{Device, Tensor, TensorData};
+use serde::{Deserialize, Serialize};
+use sward_core::env::fleet::{FleetEnv, SYMMETRIES};
+use sward_core::env::EnvConfig;
+use sward_core::eval::metrics_of;
+use sward_core::planner::{PlanContext, Registry};
+use sward_core::rng::SeededRng;
+use sward_core::{Instance, Problem};
+use sward_policy::contract::Shape;
+use sward_policy::fleet_contract::FleetModel;
+
+use super::camp::CampNet;
+use super::data;
+use super::export;
+use super::mapdp::{FleetCritic, MapdpNet};
+use super::model::FleetNet;
+use super::rollout::{self, Decode};
+use crate::field::{FIELD_INSTANCES, FIELD_SCENARIO};
+use crate::training::{io, mean, scalar, write_log, LogRow, Progress, RunDir};
+
+/// Everything a run depends on, saved as `config.json` beside the weights.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct FleetTrainConfig {
+    /// `mapdp` or `camp`.
+    pub model: String,
+    pub width: usize,
+    pub heads: usize,
+    pub layers: usize,
+    pub feed_forward: usize,
+    pub amount_hidden: usize,
+    pub levels: usize,
+    pub critic_hidden: usize,
+    /// Episodes per step (CAMP: instances times the eight symmetries).
+    pub batch: usize,
+    pub learning_rate: f64,
+    pub gradient_clip: f32,
+    pub minutes: f64,
+    /// Validation instances per scenario (three scenarios).
+    pub validation_per_scenario: usize,
+    pub validate_every: u64,
+    /// A2C steps at the start that train only the critic.
+    pub critic_warmup: u64,
+    pub seed: u64,
+}
+
+impl Default for FleetTrainConfig {
+    fn default() -> Self {
+        let shape = Shape::default();
+        FleetTrainConfig {
+            model: "mapdp".into(),
+            width: shape.width,
+            heads: shape.heads,
+            layers: shape.layers,
+            feed_forward: shape.feed_forward,
+            amount_hidden: shape.amount_hidden,
+            levels: shape.levels,
+            critic_hidden: 64,
+            batch: 64,
+            learning_rate: 3e-4,
+            gradient_clip: 0.5,
+            minutes: 55.0,
+            validation_per_scenario: 8,
+            validate_every: 25,
+            critic_warmup: 20,
+            seed: 1,
+        }
+    }
+}
+
+impl FleetTrainConfig {
+    pub fn shape(&self) -> Shape {
+        Shape {
+            width: self.width,
+            heads: self.heads,
+            layers: self.layers,
+            feed_forward: self.feed_forward,
+            amount_hidden: self.amount_hidden,
+            levels: self.levels,
+        }
+    }
+
+    fn env(&self) -> EnvConfig {
+        EnvConfig {
+            amount_levels: self.levels,
+            ..EnvConfig::default()
+        }
+    }
+}
+
+/// Where a run stands, saved with each checkpoint.
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+struct RunState {
+    step: u64,
+    instances: u64,
+    seconds: f64,
+    best_validation: f64,
+    log: Vec<LogRow>,
+}
+
+/// The total weight of circles on offer.
+fn prize(problem: &Problem) -> f64 {
+    problem
+        .sites
+        .iter()
+        .filter(|s| s.eligible)
+        .map(|s| s.weight * s.circles as f64)
+        .sum::<f64>()
+        .max(1e-9)
+}
+
+/// Fresh environments, one per (problem, symmetry).
+fn envs<'p>(problems: &'p [Problem<'p>], symmetries: usize, config: EnvConfig) -> Vec<FleetEnv<'p>> {
+    problems
+        .iter()
+        .flat_map(|p| {
+            (0..symmetries).map(move |s| {
+                let mut env = FleetEnv::new(p, config);
+                env.set_symmetry(s);
+                env
+            })
+        })
+        .collect()
+}
+
+/// Greedy decodings' mean share of the prize and objective over a set of instance groups.
+fn greedy_scores<N: FleetNet>(
+    net: &N,
+    groups: &[Vec<Instance>],
+    config: EnvConfig,
+    device: &Device,
+) -> (f64, f64, u64) {
+    let (mut share, mut objective, mut circles, mut count) = (0.0, 0.0, 0u64, 0usize);
+    for group in groups {
+        let problems: Vec<Problem> = group.iter().map(Problem::new).collect();
+        let mut batch = envs(&problems, 1, config);
+        rollout::run(net, &mut batch, Decode::Greedy, device);
+        for (env, p) in batch.iter().zip(&problems) {
+            let m = metrics_of(p, &env.solution(), 0.0);
+            share += m.objective / prize(p);
+            objective += m.objective;
+            circles += m.circles;
+            count += 1;
+        }
+    }
+    (share / count.max(1) as f64, objective, circles)
+}
+
+/// The validation set with the greedy planner's objective on it.
+struct Validation {
+    groups: Vec<Vec<Instance>>,
+    greedy_objective: f64,
+    field: Vec<Instance>,
+}
+
+impl Validation {
+    fn new(per_scenario: usize) -> Self {
+        let groups = data::validation_set(per_scenario);
+        let greedy_objective = groups
+            .iter()
+            .flatten()
+            .map(|inst| {
+                let p = Problem::new(inst);
+                let plan = Registry::core()
+                    .solve("greedy", &p, &PlanContext::seeded(0))
+                    .expect("the greedy planner runs no model, so it cannot fail");
+                metrics_of(&p, &plan, 0.0).objective
+            })
+            .sum();
+        let field = (1..=FIELD_INSTANCES)
+            .map(|seed| FIELD_SCENARIO.generate(None, seed))
+            .collect();
+        Validation {
+            groups,
+            greedy_objective,
+            field,
+        }
+    }
+
+    /// (mean share of the prize, objective over greedy's, mean U4-R60 circles).
+    fn score<N: FleetNet>(&self, net: &N, config: EnvConfig, device: &Device) -> (f64, f64, f64) {
+        let net = net.valid();
+        let (share, objective, _) = greedy_scores(&net, &self.groups, config, device);
+        let (_, _, circles) = greedy_scores(&net, std::slice::from_ref(&self.field), config, device);
+        (
+            share,
+            objective / self.greedy_objective.max(1e-9),
+            circles as f64 / self.field.len().max(1) as f64,
+        )
+    }
+}
+
+fn adam(config: &FleetTrainConfig) -> ModuleOptimizer {
+    AdamConfig::new()
+        .with_grad_clipping(Some(GradientClippingConfig::Norm(config.gradient_clip)))
+        .init()
+}
+
+fn tensor1(data: Vec<f32>, device: &Device) -> Tensor<1> {
+    let n = data.len();
+    Tensor::from_data(TensorData::new(data, [n]), device)
+}
+
+/// One training step's loss (and the batch's mean share of the prize) by the model's own
+/// algorithm.
+fn loss<N: FleetNet>(
+    net: &N,
+    critic: &FleetCritic,
+    instances: &[Instance],
+    config: &FleetTrainConfig,
+    rng: &mut SeededRng,
+    device: &Device,
+) -> (Tensor<1>, f64) {
+    let problems: Vec<Problem> = instances.iter().map(Problem::new).collect();
+    let camp = net.model().agent_tokens;
+    let symmetries = if camp { SYMMETRIES } else { 1 };
+    let mut batch = envs(&problems, symmetries, config.env());
+    let mut sample_rng = SeededRng::new(rng.next_u64());
+    let ep = rollout::run(net, &mut batch, Decode::Sample(&mut sample_rng), device);
+    let shares: Vec<f32> = batch
+        .iter()
+        .map(|e| (e.collected() / prize(e.problem())) as f32)
+        .collect();
+    let b = shares.len();
+    let train_share = mean(&shares);
+    if camp {
+        // The shared baseline: the mean over each instance's symmetric decodings.
+        let advantage: Vec<f32> = shares
+            .chunks(symmetries)
+            .flat_map(|c| {
+                let base = c.iter().sum::<f32>() / c.len() as f32;
+                c.iter().map(move |r| r - base)
+            })
+            .collect();
+        let loss = (tensor1(advantage, device) * ep.log_prob).mean().neg();
+        return (loss, train_share);
+    }
+    // Cooperative A2C: returns to go, as shares of the prize, against the critic's value
+    // of the state at each step.
+    let scale: Vec<f32> = batch.iter().map(|e| (1.0 / prize(e.problem())) as f32).collect();
+    let steps = ep.step_rewards.len();
+    let mut to_go = vec![vec![0f32; b]; steps];
+    let mut acc = vec![0f32; b];
+    for t in (0..steps).rev() {
+        for e in 0..b {
+            acc[e] += ep.step_rewards[t][e] * scale[e];
+            to_go[t][e] = acc[e];
+        }
+    }
+    let graph = ep.graph.clone().detach();
+    let mut actor: Tensor<1> = Tensor::zeros([b], device);
+    let mut value_loss: Tensor<1> = Tensor::zeros([b], device);
+    for t in 0..steps {
+        let g = tensor1(to_go[t].clone(), device);
+        let v = critic.forward(graph.clone(), ep.step_contexts[t].clone());
+        let advantage = (g.clone() - v.clone()).detach();
+        actor = actor + advantage * ep.step_log_probs[t].clone();
+        value_loss = value_loss + (v - g).powi_scalar(2);
+    }
+    let loss = actor.mean().neg() + value_loss.mean().div_scalar(steps.max(1) as f32);
+    (loss, train_share)
+}
+
+/// Trains the model of `config.model` into `out`; with `resume`, continues from there.
+pub fn train(
+    config: &FleetTrainConfig,
+    out: &Path,
+    resume: bool,
+    device: &Device,
+    progress: &mut dyn Progress,
+) -> Result<Vec<LogRow>, String> {
+    let shape = config.shape();
+    let autodiff = device.clone().autodiff();
+    autodiff.seed(config.seed);
+    match FleetModel::named(&config.model).map(|m| m.name) {
+        Some("mapdp") => train_net(MapdpNet::new(&shape, &autodiff), config, out, resume, device, progress),
+        Some("camp") => train_net(CampNet::new(&shape, &autodiff), config, out, resume, device, progress),
+        _ => Err(format!(
+            "unknown fleet model {:?}; known: mapdp, camp",
+            config.model
+        )),
+    }
+}
+
+fn train_net<N: FleetNet>(
+    mut net: N,
+    config: &FleetTrainConfig,
+    out: &Path,
+    resume: bool,
+    device: &Device,
+    progress: &mut dyn Progress,
+) -> Result<Vec<LogRow>, String> {
+    let dir = RunDir(out.to_path_buf());
+    fs::create_dir_all(dir.0.join("checkpoint")).map_err(|e| io(e, out))?;
+    let config_path = dir.file("config.json");
+    let config_json = serde_json::to_string_pretty(config).map_err(|e| e.to_string())?;
+    fs::write(&config_path, config_json).map_err(|e| io(e, &config_path))?;
+    let autodiff = device.clone().autodiff();
+    let mut critic = FleetCritic::new(config.width, config.critic_hidden, &autodiff);
+    let mut opt_net = adam(config);
+    let mut opt_critic = adam(config);
+    let mut state = RunState {
+        best_validation: f64::NEG_INFINITY,
+        ..RunState::default()
+    };
+    if resume {
+        let s = dir.checkpoint("state.json");
+        let text = fs::read_to_string(&s).map_err(|e| io(e, &s))?;
+        state = serde_json::from_str(&text).map_err(|e| io(e, &s))?;
+        let load = |name: &str| dir.checkpoint(name);
+        net = net
+            .try_load_file(load("actor.bpk"))
+            .map_err(|e| io(format!("{e:?}"), &load("actor.bpk")))?;
+        critic = critic
+            .try_load_file(load("critic.bpk"))
+            .map_err(|e| io(format!("{e:?}"), &load("critic.bpk")))?;
+        opt_net = opt_net
+            .load(load("adam-actor.bpk"))
+            .map_err(|e| io(format!("{e:?}"), &load("adam-actor.bpk")))?;
+        opt_critic = opt_critic
+            .load(load("adam-critic.bpk"))
+            .map_err(|e| io(format!("{e:?}"), &load("adam-critic.bpk")))?;
+    }
+    let env_config = config.env();
+    let validation = Validation::new(config.validation_per_scenario);
+    let budget = 60.0 * config.minutes;
+    let camp = net.model().agent_tokens;
+    let per_batch = if camp {
+        (config.batch / SYMMETRIES).max(1)
+    } else {
+        config.batch
+    };
+    progress.phase(net.model().name, budget);
+    if state.step == 0 {
+        // The untrained network's score: the curve's first point.
+        let (share, vs_greedy, circles) = validation.score(&net, env_config, device);
+        state.log.push(LogRow {
+            phase: "reinforce".into(),
+            step: 0,
+            seconds: 0.0,
+            instances: 0,
+            loss: 0.0,
+            train_return: 0.0,
+            validation_return: Some(share),
+            validation_vs_greedy: Some(vs_greedy),
+            u4r60_circles: Some(circles),
+        });
+    }
+    let mut rng = SeededRng::new(config.seed ^ state.step ^ 0xf1ee7);
+    while state.seconds < budget {
+        let start = Instant::now();
+        let (_, instances) = data::training_batch(config.seed, state.step, per_batch);
+        let (loss, train_share) = loss(&net, &critic, &instances, config, &mut rng, &autodiff);
+        let value = scalar(&loss);
+        let mut grads = loss.backward();
+        let g_net = GradientsParams::from_module(&mut grads, &net);
+        let g_critic = GradientsParams::from_module(&mut grads, &critic);
+        if camp || state.step >= config.critic_warmup {
+            net = opt_net.step(config.learning_rate, net, g_net);
+        }
+        if !camp {
+            critic = opt_critic.step(config.learning_rate, critic, g_critic);
+        }
+        state.step += 1;
+        state.instances += (per_batch * if camp { SYMMETRIES } else { 1 }) as u64;
+        state.seconds += start.elapsed().as_secs_f64();
+        let mut row = LogRow {
+            phase: "reinforce".into(),
+            step: state.step,
+            seconds: state.seconds,
+            instances: state.instances,
+            loss: value,
+            train_return: train_share,
+            validation_return: None,
+            validation_vs_greedy: None,
+            u4r60_circles: None,
+        };
+        let last = state.seconds >= budget;
+        if state.step % config.validate_every == 0 || last {
+            let (share, vs_greedy, circles) = validation.score(&net, env_config, device);
+            row.validation_return = Some(share);
+            row.validation_vs_greedy = Some(vs_greedy);
+            row.u4r60_circles = Some(circles);
+            if share > state.best_validation {
+                state.best_validation = share;
+                export::write(&net.to_weights(), net.model(), out)?;
+                let p = dir.checkpoint("best-actor.bpk");
+                net.clone()
+                    .save_file(&p)
+                    .map_err(|e| io(format!("{e:?}"), &p))?;
+            }
+            checkpoint(&dir, &net, &critic, &opt_net, &opt_critic, &state)?;
+        }
+        progress.update(state.seconds, &row);
+        state.log.push(row);
+        write_log(&state.log, &dir.file("train.csv"))?;
+    }
+    let runs = [(net.model().name, state.log.as_slice())];
+    crate::curve::plot(&runs, &dir.file("curve.svg"))?;
+    Ok(state.log)
+}
+
+fn checkpoint<N: FleetNet>(
+    dir: &RunDir,
+    net: &N,
+    critic: &FleetCritic,
+    opt_net: &ModuleOptimizer,
+    opt_critic: &ModuleOptimizer,
+    state: &RunState,
+) -> Result<(), String> {
+    let err = |p: std::path::PathBuf| move |e: burn::store::RecordError| io(format!("{e:?}"), &p);
+    let p = dir.checkpoint("actor.bpk");
+    net.clone().save_file(&p).map_err(err(p.clone()))?;
+    let p = dir.checkpoint("critic.bpk");
+    critic.clone().save_file(&p).map_err(err(p.clone()))?;
+    let p = dir.checkpoint("adam-actor.bpk");
+    opt_net.save(&p).map_err(err(p.clone()))?;
+    let p = dir.checkpoint("adam-critic.bpk");
+    opt_critic.save(&p).map_err(err(p.clone()))?;
+    let p = dir.checkpoint("state.json");
+    let text = serde_json::to_string(state).map_err(|e| e.to_string())?;
+    fs::write(&p, text).map_err(|e| io(e, &p))
+}
