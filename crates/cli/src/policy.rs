@@ -76,9 +76,10 @@ fn load_fleet(model: FleetModel, dir: Option<&Path>) -> Result<FleetPolicy> {
 pub fn load(dir: Option<&Path>, names: &[&str]) -> (Models, Vec<anyhow::Error>) {
     let mut models = Models::default();
     let mut errors = Vec::new();
+    let fleet_of = sward_policy::planners::fleet_model_of;
     let needs_policy = names
         .iter()
-        .any(|n| sward_policy::planners::is_learned(n) && FleetModel::named(n).is_none());
+        .any(|n| sward_policy::planners::is_learned(n) && fleet_of(n).is_none());
     if needs_policy {
         match load_policy(dir) {
             Ok(p) => models.policy = Some(p),
@@ -86,7 +87,7 @@ pub fn load(dir: Option<&Path>, names: &[&str]) -> (Models, Vec<anyhow::Error>) 
         }
     }
     for model in [MAPDP, CAMP] {
-        if names.contains(&model.name) {
+        if names.iter().any(|n| fleet_of(n) == Some(model)) {
             match load_fleet(model, dir) {
                 Ok(p) => models.fleet.push(p),
                 Err(e) => errors.push(e),

@@ -170,3 +170,55 @@ fn bench_refuses_bad_flags_in_one_line() {
         assert!(out.stdout.is_empty(), "{args:?} printed a report");
     }
 }
+
+/// `--paper` writes the paper's comparison for its four algorithms: the fleet's table with
+/// ours beside the paper's figures, the average table, the claims, and the box plot; with
+/// planners that are not the paper's it is a one-line error.
+#[test]
+fn the_paper_comparison_is_written_with_its_box_plot() {
+    let md = temp("PAPER.md");
+    let out = sward(&[
+        "bench",
+        "--instances",
+        "1",
+        "--regions",
+        "60",
+        "--uavs",
+        "4",
+        "--threads",
+        "2",
+        "--paper",
+        &md.to_string_lossy(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = std::fs::read_to_string(&md).expect("PAPER.md written");
+    for needle in [
+        "## 4 UAVs (the paper's Table UAV4-performance)",
+        // The paper's CAMP objective of U4-R60, beside ours.
+        "| 675.6 |",
+        "## Average performance over every run",
+        "| Objective | KC-BFPRL |",
+        "## The paper's claims, checked here",
+        "+58 % restored areas over CAMP",
+    ] {
+        assert!(text.contains(needle), "{needle:?} missing from:\n{text}");
+    }
+    let svg = std::fs::read_to_string(temp("PAPER-boxplot.svg")).expect("box plot written");
+    assert!(svg.starts_with("<svg") && svg.matches("<rect").count() >= 17, "{svg}");
+    let out = sward(&[
+        "bench",
+        "--instances",
+        "1",
+        "--regions",
+        "60",
+        "--uavs",
+        "4",
+        "--planners",
+        "greedy",
+        "--paper",
+        &md.to_string_lossy(),
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && stderr.contains("--paper compares the paper's algorithms"));
+    assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
+}

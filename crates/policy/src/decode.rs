@@ -317,6 +317,7 @@ pub fn registry() -> Registry {
         .with(&KcBfprl)
         .with(&crate::fleet_decode::MAPDP_PLANNER)
         .with(&crate::fleet_decode::CAMP_PLANNER)
+        .with(&crate::fleet_decode::MapdpLs)
 }
 
 #[cfg(test)]
@@ -337,7 +338,7 @@ mod tests {
         }
         .generate(Some(10), 1);
         let problem = Problem::new(&instance);
-        for name in ["bfprl", "kc-bfprl", "kc-bfprl-raw", "mapdp", "camp"] {
+        for name in ["bfprl", "kc-bfprl", "kc-bfprl-raw", "mapdp", "camp", "mapdp+ls"] {
             let err = registry()
                 .solve(name, &problem, &PlanContext::default())
                 .expect_err("no policy");

@@ -7,6 +7,8 @@
 
 use sward_core::env::fleet::{decide, stack, AgentDecision, FleetEnv, Move};
 use sward_core::env::EnvConfig;
+use sward_core::planner::kc_ls::best_of_restarts;
+use sward_core::planner::local_search;
 use sward_core::planner::{PlanContext, PlanError, Planner, PlannerInfo, Progress, Solution};
 use sward_core::Problem;
 
@@ -113,5 +115,33 @@ impl Planner for FleetPlanner {
             .model::<Models>(self.info.name)?
             .fleet(self.model, self.info.name)?;
         plan(policy, problem, ctx.progress).map_err(|e| PlanError::model(self.info.name, e))
+    }
+}
+
+/// The share of each `mapdp+ls` restart that the fleet model's decoding stands for in the
+/// progress reports; the local search has the rest.
+const DECODE_SHARE: f64 = 0.2;
+
+/// `mapdp+ls`: the MAPDP plan as the start of the iterated local search of `kc+ls` (in
+/// place of KC's schedule), best of the budget's restarts.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct MapdpLs;
+
+impl Planner for MapdpLs {
+    fn info(&self) -> &'static PlannerInfo {
+        &planners::MAPDP_LS
+    }
+
+    fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
+        let name = planners::MAPDP_LS.name;
+        let policy = ctx.model::<Models>(name)?.fleet(MAPDP, name)?;
+        // The decoding is greedy, so one start serves every restart; each restart's
+        // search draws its own seed.
+        let start = plan(policy, problem, ctx.progress.span(0.0, DECODE_SHARE))
+            .map_err(|e| PlanError::model(name, e))?;
+        let searched = ctx.with_progress(ctx.progress.span(DECODE_SHARE, 1.0));
+        best_of_restarts(problem, &searched, |ctx| {
+            Ok(local_search::improve(problem, start.clone(), ctx))
+        })
     }
 }

@@ -47,7 +47,7 @@ impl Models {
         if !crate::planners::is_learned(name) {
             return true;
         }
-        match FleetModel::named(name) {
+        match crate::planners::fleet_model_of(name) {
             Some(m) => self.fleet.iter().any(|p| p.model() == m),
             None => self.policy.is_some(),
         }

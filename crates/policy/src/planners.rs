@@ -47,8 +47,31 @@ pub const CAMP: PlannerInfo = PlannerInfo {
     searches: false,
 };
 
+/// `mapdp+ls`: the MAPDP plan as the local search's start.
+pub const MAPDP_LS: PlannerInfo = PlannerInfo {
+    name: "mapdp+ls",
+    description: "the MAPDP fleet model's plan as the start of kc+ls's iterated local search, in place of the KC schedule",
+    needs_model: true,
+    searches: true,
+};
+
 /// The learned planners, in the order they are listed after the core's.
-pub const LEARNED: [&PlannerInfo; 5] = [&BFPRL, &KC_BFPRL_RAW, &KC_BFPRL, &MAPDP, &CAMP];
+pub const LEARNED: [&PlannerInfo; 6] =
+    [&BFPRL, &KC_BFPRL_RAW, &KC_BFPRL, &MAPDP, &CAMP, &MAPDP_LS];
+
+/// The fleet model each fleet-level planner needs (the others need the BFPRL policy, or
+/// no model).
+pub fn fleet_model_of(name: &str) -> Option<crate::fleet_contract::FleetModel> {
+    use crate::fleet_contract::{CAMP as CAMP_MODEL, MAPDP as MAPDP_MODEL};
+    [
+        (MAPDP.name, MAPDP_MODEL),
+        (CAMP.name, CAMP_MODEL),
+        (MAPDP_LS.name, MAPDP_MODEL),
+    ]
+    .into_iter()
+    .find(|(n, _)| *n == name)
+    .map(|(_, m)| m)
+}
 
 /// Every planner a program can offer, the core's then the learned ones, whether or not
 /// this build can run the learned ones.

@@ -292,7 +292,8 @@ mod tests {
                 "kc-bfprl-raw",
                 "kc-bfprl",
                 "mapdp",
-                "camp"
+                "camp",
+                "mapdp+ls"
             ]
         );
         assert!(entries.iter().all(|e| e.needs_model == is_learned(e.name)));

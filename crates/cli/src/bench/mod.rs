@@ -26,6 +26,7 @@ use sward_policy::Models;
 use crate::io::write_text;
 
 mod grid;
+mod paper;
 mod report;
 mod top;
 
@@ -39,8 +40,9 @@ pub struct Args {
     /// `sward planners` lists them, skipping the learned ones when no policy loads].
     #[arg(long)]
     planners: Option<String>,
-    /// The learned planners' policy: a directory with encoder.onnx and decoder.onnx
-    /// [default: the shipped policy].
+    /// The learned planners' models: a directory laid out as web/assets/policy
+    /// (encoder.onnx and decoder.onnx of the BFPRL policy; mapdp/ and camp/ with theirs)
+    /// [default: the shipped models].
     #[arg(long, value_name = "DIR")]
     policy: Option<PathBuf>,
     /// Fleet sizes, comma-separated [default: 4,6,8].
@@ -75,6 +77,12 @@ pub struct Args {
     /// Write the raw aggregates and per-instance numbers as JSON here (`-`: standard output).
     #[arg(long)]
     json: Option<String>,
+    /// Write the paper's comparison here (Markdown; e.g. docs/PAPER.md), with its box plot
+    /// beside it (`FILE` with `-boxplot.svg` for `.md`): the paper's four algorithms
+    /// (camp, chapbilm, mapdp, kc-bfprl, the default planners then) on the grid, beside
+    /// the figures the paper reports, and which of its claims hold here.
+    #[arg(long, value_name = "FILE")]
+    paper: Option<PathBuf>,
     /// Also run the planners on every `*.txt` team-orienteering file of DIR and report the
     /// gap to `DIR/bks.csv`. With --top the scenario grid runs only when one of --uavs,
     /// --regions, --workloads or --full is given.
@@ -102,13 +110,15 @@ pub(super) struct Setup {
 
 pub fn run(args: Args) -> Result<()> {
     // Models take a while to optimize: only those of planners that may run.
-    let asked: Vec<String> = match args.planners.as_deref() {
+    let default_list = args.paper.is_some().then(|| paper::PAPER_PLANNERS.join(","));
+    let list = args.planners.clone().or(default_list);
+    let asked: Vec<String> = match list.as_deref() {
         Some(list) => list.split(',').map(|n| n.trim().to_string()).collect(),
         None => registry().names().map(str::to_string).collect(),
     };
     let asked: Vec<&str> = asked.iter().map(String::as_str).collect();
     let (models, errors) = crate::policy::load(args.policy.as_deref(), &asked);
-    let (planners, skipped) = choose_planners(args.planners.as_deref(), &models)?;
+    let (planners, skipped) = choose_planners(list.as_deref(), &models)?;
     if let Some(e) = errors.into_iter().next() {
         if planners
             .iter()
@@ -160,6 +170,9 @@ pub fn run(args: Args) -> Result<()> {
         || args.regions.is_some()
         || args.workloads.is_some();
     let (markdown_out, json_out) = outputs(args.markdown.as_deref(), args.json.as_deref())?;
+    if let Some(path) = &args.paper {
+        check_output("--paper", &path.to_string_lossy())?;
+    }
     let top_files = match &args.top {
         Some(dir) => Some(top_inputs(dir)?),
         None => None,
@@ -291,6 +304,18 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(path) = json_out {
         let value = to_json(&setup, &config_results, &summary, top.as_ref());
         write_text(&path, &serde_json::to_string_pretty(&value)?)?;
+    }
+    if let Some(path) = &args.paper {
+        let svg_path = path.with_file_name(format!(
+            "{}-boxplot.svg",
+            path.file_stem().map_or("paper".into(), |s| s.to_string_lossy())
+        ));
+        let svg_name = svg_path
+            .file_name()
+            .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+        let (md, svg) = paper::report(&setup.planners, &config_results, args.instances, &svg_name)?;
+        write_text(&path.to_string_lossy(), &md)?;
+        write_text(&svg_path.to_string_lossy(), &svg)?;
     }
     if let Some(path) = markdown_out {
         write_text(
