@@ -22,8 +22,9 @@ pub fn plot(runs: &[(&str, &[LogRow])], path: &Path) -> Result<(), String> {
     )
 }
 
-/// Plots the paper's U4-R60 curve of `runs` into `path`: mean circles restored with the
-/// policy inside KC, the heuristics' figures on the same instances as flat lines.
+/// Plots the paper's U4-R60 curve of `runs` into `path`: mean circles restored (by the
+/// BFPRL policy inside KC, by a fleet model alone), the heuristics' figures on the same
+/// instances as flat lines.
 pub fn plot_field(
     runs: &[(&str, &[LogRow])],
     references: &[(&str, f64)],
@@ -32,7 +33,7 @@ pub fn plot_field(
     plot_metric(
         runs,
         &Chart {
-            title: "U4-R60: circles restored, policy inside KC (4 instances)",
+            title: "U4-R60: circles restored (4 instances; BFPRL inside KC, fleet models alone)",
             y_desc: "restored circles (mean per instance)",
             metric: |r| r.u4r60_circles,
             references,

@@ -416,6 +416,8 @@ fn train_net<N: FleetNet>(
     }
     let runs = [(net.model().name, state.log.as_slice())];
     crate::curve::plot(&runs, &dir.file("curve.svg"))?;
+    let field = crate::field::FieldCheck::new(FIELD_INSTANCES);
+    crate::curve::plot_field(&runs, &field.references, &dir.file("u4r60.svg"))?;
     Ok(state.log)
 }
 
