@@ -118,7 +118,11 @@ pub(super) fn report(
          UAV4/UAV6/UAV8-performance and average-performance-comparison). Our times are \
          wall-clock milliseconds of one planner run on this machine; the paper's are seconds \
          on its own. Gap = (best Obj. − Obj.) / best Obj. of the scenario, the paper's \
-         definition, over the four algorithms.\n",
+         definition, over the four algorithms. The paper's instances are not published: ours come \
+         from its generator as `sward generate` implements it (`docs/CALIBRATION.md`), so \
+         absolute objectives differ between the two sources; compare the algorithms within \
+         each. MAPDP and CAMP are our reconstructions (`docs/BASELINES.md`), trained 40 \
+         minutes each on two CPU cores.\n",
         command_line(),
         cpu_model().map_or(String::new(), |c| format!(" on {c}"))
     );
