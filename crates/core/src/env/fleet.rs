@@ -318,6 +318,9 @@ pub struct Resolved {
     pub rechosen_from: Option<Vec<bool>>,
 }
 
+/// How a conflict's loser chooses again: `(agent, log_probs_row, allowed_row) -> node`.
+pub type Rechooser<'a> = dyn FnMut(usize, &[f32], &[bool]) -> usize + 'a;
+
 /// Resolves the parallel choices of a step. `proposals[u]` is agent `u`'s choice (`None`
 /// when it has landed), `log_probs` and `mask` its rows (`[m x N]`), and
 /// `choose(u, log_probs_row, allowed_row)` chooses again (greedily or by sampling) for
@@ -328,10 +331,10 @@ pub fn resolve(
     proposals: &[Option<usize>],
     log_probs: &[f32],
     mask: &[bool],
-    choose: &mut dyn FnMut(usize, &[f32], &[bool]) -> usize,
+    choose: &mut Rechooser<'_>,
 ) -> Vec<Resolved> {
     let m = proposals.len();
-    let n = if m == 0 { 0 } else { mask.len() / m };
+    let n = mask.len().checked_div(m).unwrap_or(0);
     let mut order: Vec<usize> = (0..m).filter(|&u| proposals[u].is_some()).collect();
     // Log-probabilities on a grid of 1e-4: identical agents score alike up to the last
     // bits, which differ between inference engines (and their SIMD lanes); such near
@@ -410,7 +413,7 @@ pub fn decide(
     levels: usize,
     pick: &mut dyn FnMut(&[f32], &[bool]) -> usize,
 ) -> Vec<AgentDecision> {
-    let n = if agents == 0 { 0 } else { mask.len() / agents };
+    let n = mask.len().checked_div(agents).unwrap_or(0);
     let proposals: Vec<Option<usize>> = (0..agents)
         .map(|u| {
             let allowed = &mask[u * n..(u + 1) * n];
