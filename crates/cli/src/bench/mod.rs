@@ -172,6 +172,8 @@ pub fn run(args: Args) -> Result<()> {
     let (markdown_out, json_out) = outputs(args.markdown.as_deref(), args.json.as_deref())?;
     if let Some(path) = &args.paper {
         check_output("--paper", &path.to_string_lossy())?;
+        // Before any work: the paper's report needs its four algorithms.
+        paper::columns(&planners)?;
     }
     let top_files = match &args.top {
         Some(dir) => Some(top_inputs(dir)?),

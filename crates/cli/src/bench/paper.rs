@@ -83,7 +83,7 @@ const METRICS: [Metric; 4] = [
 ];
 
 /// The column of each paper algorithm among the bench's planners.
-fn columns(planners: &[String]) -> Result<[usize; 4]> {
+pub(super) fn columns(planners: &[String]) -> Result<[usize; 4]> {
     let mut out = [0; 4];
     for (i, name) in PAPER_PLANNERS.iter().enumerate() {
         match planners.iter().position(|p| p == name) {
