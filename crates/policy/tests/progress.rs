@@ -8,7 +8,7 @@ use std::cell::RefCell;
 use sward_core::planner::{Budget, PlanContext, Progress};
 use sward_core::{Problem, Scenario};
 use sward_policy::decode::registry;
-use sward_policy::planners::LEARNED;
+use sward_policy::planners::{fleet_model_of, LEARNED};
 use sward_policy::fleet_contract::{CAMP, MAPDP};
 use sward_policy::{FleetPolicy, Models, Policy};
 
@@ -80,8 +80,11 @@ fn the_learned_planners_report_monotone_progress_to_1_without_changing_their_pla
             "{name}: went back: {seen:?}"
         );
         assert_eq!(seen.last(), Some(&1.0), "{name}: {seen:?}");
-        // More than one report per UAV: the decoding steps report too.
-        assert!(seen.len() > 2 * inst.fleet.uavs, "{name}: {seen:?}");
+        // The decoding steps report too: more than two reports per UAV where each UAV is
+        // decoded in turn, more than one where a fleet model decides for all at once
+        // (one report per fleet step).
+        let per_uav = if fleet_model_of(name).is_some() { 1 } else { 2 };
+        assert!(seen.len() > per_uav * inst.fleet.uavs, "{name}: {seen:?}");
     }
 }
 
