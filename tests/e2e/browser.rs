@@ -892,7 +892,9 @@ fn u8_r160_plans_in_the_worker_and_the_page_stays_responsive() -> Result<()> {
         serde_json::to_string_pretty(&json!({ "scenario": "U8-R160-wmix-s1", "runs": rows }))?,
     )?;
 
-    // Progress and Cancel: a learned plan is stopped once the bar has moved.
+    // Progress and Cancel: a learned plan (kc-bfprl's) is stopped once the bar has moved.
+    browser.choose_planner("kc-bfprl")?;
+    std::thread::sleep(Duration::from_millis(300));
     let objective_before = browser.objective()?;
     browser.click(&browser.find("#plan-button")?)?;
     let deadline = Instant::now() + PLAN_TIMEOUT;
