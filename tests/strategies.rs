@@ -58,4 +58,3 @@ pub fn instance() -> impl Strategy<Value = Instance> {
             },
         )
 }
-

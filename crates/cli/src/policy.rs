@@ -59,8 +59,9 @@ fn load_fleet(model: FleetModel, dir: Option<&Path>) -> Result<FleetPolicy> {
         None => {
             let (encoder, decoder) = shipped_fleet(model)
                 .with_context(|| format!("no {} model is shipped", model.name))?;
-            FleetPolicy::from_onnx(model, encoder, decoder)
-                .with_context(|| format!("the shipped {0} model (web/assets/policy/{0})", model.name))
+            FleetPolicy::from_onnx(model, encoder, decoder).with_context(|| {
+                format!("the shipped {0} model (web/assets/policy/{0})", model.name)
+            })
         }
         Some(dir) => {
             let dir = dir.join(model.name);

@@ -190,7 +190,11 @@ fn the_paper_comparison_is_written_with_its_box_plot() {
         "--paper",
         &md.to_string_lossy(),
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = std::fs::read_to_string(&md).expect("PAPER.md written");
     for needle in [
         "## 4 UAVs (the paper's Table UAV4-performance)",
@@ -204,7 +208,10 @@ fn the_paper_comparison_is_written_with_its_box_plot() {
         assert!(text.contains(needle), "{needle:?} missing from:\n{text}");
     }
     let svg = std::fs::read_to_string(temp("PAPER-boxplot.svg")).expect("box plot written");
-    assert!(svg.starts_with("<svg") && svg.matches("<rect").count() >= 17, "{svg}");
+    assert!(
+        svg.starts_with("<svg") && svg.matches("<rect").count() >= 17,
+        "{svg}"
+    );
     let out = sward(&[
         "bench",
         "--instances",

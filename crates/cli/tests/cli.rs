@@ -393,7 +393,14 @@ fn solve_takes_a_time_limit() {
 #[test]
 fn learned_planners_plan_feasibly_with_the_shipped_policy() {
     let plans = sward(&["planners"], None);
-    for name in ["bfprl", "kc-bfprl", "kc-bfprl-raw", "mapdp", "camp", "mapdp+ls"] {
+    for name in [
+        "bfprl",
+        "kc-bfprl",
+        "kc-bfprl-raw",
+        "mapdp",
+        "camp",
+        "mapdp+ls",
+    ] {
         assert!(stdout(&plans).contains(name), "planners lacks {name}");
         let o = sward(
             &["solve", &data("small.sward.json"), "--planner", name],

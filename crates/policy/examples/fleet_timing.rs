@@ -12,7 +12,10 @@ use sward_policy::fleet_contract::{CAMP, MAPDP};
 use sward_policy::FleetPolicy;
 
 fn main() {
-    let args: Vec<usize> = std::env::args().skip(1).filter_map(|a| a.parse().ok()).collect();
+    let args: Vec<usize> = std::env::args()
+        .skip(1)
+        .filter_map(|a| a.parse().ok())
+        .collect();
     let (uavs, regions, seed) = match args.as_slice() {
         [u, r, s] => (*u, *r, *s as u64),
         _ => (8, 160, 1),
@@ -47,7 +50,9 @@ fn main() {
         let (b, n, m) = (envs.len(), envs[0].nodes(), problem.uavs);
         let first = stack(&envs.iter().map(FleetEnv::observe).collect::<Vec<_>>());
         let t = Instant::now();
-        let encoded = policy.encode(b, m, n, &first.static_features).expect("encodes");
+        let encoded = policy
+            .encode(b, m, n, &first.static_features)
+            .expect("encodes");
         let encode_ms = t.elapsed().as_secs_f64() * 1e3;
         let mut session = policy.session().expect("session");
         let (mut observe_ms, mut step_ms, mut env_ms, mut steps) = (0.0, 0.0, 0.0, 0);

@@ -16,8 +16,8 @@ use sward_core::planner::{
 use sward_core::problem::{IndexedStop, Problem};
 use sward_core::rng::SeededRng;
 
-use crate::planners::{BFPRL, KC_BFPRL, KC_BFPRL_RAW};
 use crate::models::Models;
+use crate::planners::{BFPRL, KC_BFPRL, KC_BFPRL_RAW};
 use crate::runtime::{Policy, PolicyError};
 
 /// Sampled episodes per route besides the greedy one, when the policy plans the fleet on
@@ -239,7 +239,10 @@ impl Planner for Bfprl {
     }
 
     fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
-        let route = PolicyRoute::new(ctx.model::<Models>(BFPRL.name)?.policy(BFPRL.name)?, DEFAULT_SAMPLES);
+        let route = PolicyRoute::new(
+            ctx.model::<Models>(BFPRL.name)?.policy(BFPRL.name)?,
+            DEFAULT_SAMPLES,
+        );
         let mut open: Vec<usize> = (0..problem.sites.len())
             .filter(|&s| problem.sites[s].eligible)
             .collect();
@@ -271,7 +274,11 @@ impl Planner for KcBfprlRaw {
     }
 
     fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
-        let in_kc = PolicyRoute::new(ctx.model::<Models>(KC_BFPRL_RAW.name)?.policy(KC_BFPRL_RAW.name)?, KC_SAMPLES);
+        let in_kc = PolicyRoute::new(
+            ctx.model::<Models>(KC_BFPRL_RAW.name)?
+                .policy(KC_BFPRL_RAW.name)?,
+            KC_SAMPLES,
+        );
         kc::plan(
             problem,
             &in_kc,
@@ -292,7 +299,10 @@ impl Planner for KcBfprl {
     }
 
     fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
-        let in_kc = PolicyRoute::new(ctx.model::<Models>(KC_BFPRL.name)?.policy(KC_BFPRL.name)?, KC_SAMPLES);
+        let in_kc = PolicyRoute::new(
+            ctx.model::<Models>(KC_BFPRL.name)?.policy(KC_BFPRL.name)?,
+            KC_SAMPLES,
+        );
         let scheduled = kc::plan(
             problem,
             &in_kc,
@@ -338,7 +348,14 @@ mod tests {
         }
         .generate(Some(10), 1);
         let problem = Problem::new(&instance);
-        for name in ["bfprl", "kc-bfprl", "kc-bfprl-raw", "mapdp", "camp", "mapdp+ls"] {
+        for name in [
+            "bfprl",
+            "kc-bfprl",
+            "kc-bfprl-raw",
+            "mapdp",
+            "camp",
+            "mapdp+ls",
+        ] {
             let err = registry()
                 .solve(name, &problem, &PlanContext::default())
                 .expect_err("no policy");

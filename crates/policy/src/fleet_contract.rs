@@ -58,9 +58,9 @@
 //! FF `relu(x W1 + b1) W2 + b2`. `RMS(x) = x / sqrt(mean_channels(x²) + eps) * gain`.
 
 pub use crate::contract::{Shape, CLIP, MASKED_LOGIT};
+use sward_core::env::fleet::ConflictRule;
 pub use sward_core::env::fleet::FLEET_CONTEXT_FEATURES;
 pub use sward_core::env::{DYNAMIC_FEATURES, STATIC_FEATURES};
-use sward_core::env::fleet::ConflictRule;
 
 /// The `eps` of RMS normalization.
 pub const RMS_EPS: f32 = 1e-6;

@@ -71,8 +71,9 @@ pub fn plan(
                 &mut |row, allowed| argmax(row, allowed),
             );
             let moves: Vec<Move> = decisions.iter().map(AgentDecision::to_move).collect();
-            env.step(&moves)
-                .map_err(|e| PolicyError::Run(format!("the fleet environment refused a step: {e:?}")))?;
+            env.step(&moves).map_err(|e| {
+                PolicyError::Run(format!("the fleet environment refused a step: {e:?}"))
+            })?;
         }
         progress.report((step + 1) as f64 / most_steps as f64);
     }
@@ -80,7 +81,11 @@ pub fn plan(
     let best = envs
         .iter()
         .enumerate()
-        .max_by(|a, b| a.1.collected().total_cmp(&b.1.collected()).then(b.0.cmp(&a.0)))
+        .max_by(|a, b| {
+            a.1.collected()
+                .total_cmp(&b.1.collected())
+                .then(b.0.cmp(&a.0))
+        })
         .map(|(_, env)| env.solution())
         .unwrap_or_default();
     Ok(best)

@@ -95,8 +95,20 @@ impl FleetPolicy {
             &[Symbolic, Symbolic, Chosen],
         )?[0];
         if model.agent_tokens {
-            enc.check(false, 1, encoder::AGENT_CODES, f32_, &[Symbolic, Symbolic, d])?;
-            enc.check(true, 5, encoder::AGENT_EMBEDDINGS, f32_, &[Symbolic, Symbolic, d])?;
+            enc.check(
+                false,
+                1,
+                encoder::AGENT_CODES,
+                f32_,
+                &[Symbolic, Symbolic, d],
+            )?;
+            enc.check(
+                true,
+                5,
+                encoder::AGENT_EMBEDDINGS,
+                f32_,
+                &[Symbolic, Symbolic, d],
+            )?;
         }
         let dec = Graph::load(
             "decoder",

@@ -34,7 +34,11 @@ impl Models {
     }
 
     /// The fleet model `model`, or the error that `planner` needs it.
-    pub fn fleet(&self, model: FleetModel, planner: &'static str) -> Result<&FleetPolicy, PlanError> {
+    pub fn fleet(
+        &self,
+        model: FleetModel,
+        planner: &'static str,
+    ) -> Result<&FleetPolicy, PlanError> {
         self.fleet
             .iter()
             .find(|p| p.model() == model)

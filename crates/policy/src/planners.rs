@@ -56,8 +56,7 @@ pub const MAPDP_LS: PlannerInfo = PlannerInfo {
 };
 
 /// The learned planners, in the order they are listed after the core's.
-pub const LEARNED: [&PlannerInfo; 6] =
-    [&BFPRL, &KC_BFPRL_RAW, &KC_BFPRL, &MAPDP, &CAMP, &MAPDP_LS];
+pub const LEARNED: [&PlannerInfo; 6] = [&BFPRL, &KC_BFPRL_RAW, &KC_BFPRL, &MAPDP, &CAMP, &MAPDP_LS];
 
 /// The fleet model each fleet-level planner needs (the others need the BFPRL policy, or
 /// no model).

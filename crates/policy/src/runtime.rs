@@ -228,7 +228,11 @@ pub(crate) fn plain_f32(t: &Tensor) -> TractResult<&[f32]> {
 }
 
 /// A row-major input tensor of `shape`, refused unless `data` has its length.
-pub(crate) fn input<T: Datum + Copy>(name: &str, shape: &[usize], data: &[T]) -> Result<TValue, PolicyError> {
+pub(crate) fn input<T: Datum + Copy>(
+    name: &str,
+    shape: &[usize],
+    data: &[T],
+) -> Result<TValue, PolicyError> {
     let want: usize = shape.iter().product();
     if data.len() != want {
         return Err(PolicyError::Run(format!(
@@ -247,7 +251,12 @@ pub(crate) fn input<T: Datum + Copy>(name: &str, shape: &[usize], data: &[T]) ->
 }
 
 /// Output `ix` as a vector, checked to hold `len` values.
-pub(crate) fn output(out: &TVec<TValue>, ix: usize, name: &str, len: usize) -> Result<Vec<f32>, PolicyError> {
+pub(crate) fn output(
+    out: &TVec<TValue>,
+    ix: usize,
+    name: &str,
+    len: usize,
+) -> Result<Vec<f32>, PolicyError> {
     let values = out
         .get(ix)
         .ok_or_else(|| PolicyError::Run(format!("{name} is missing from the outputs")))?;

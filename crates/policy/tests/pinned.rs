@@ -6,8 +6,8 @@
 mod pinned;
 
 use sward_policy::decode::registry;
-use sward_policy::planners::LEARNED;
 use sward_policy::fleet_contract::{CAMP, MAPDP};
+use sward_policy::planners::LEARNED;
 use sward_policy::{FleetPolicy, Models, Policy};
 
 /// The shipped models: the BFPRL policy and both fleet models.

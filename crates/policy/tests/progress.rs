@@ -8,8 +8,8 @@ use std::cell::RefCell;
 use sward_core::planner::{Budget, PlanContext, Progress};
 use sward_core::{Problem, Scenario};
 use sward_policy::decode::registry;
-use sward_policy::planners::{fleet_model_of, LEARNED};
 use sward_policy::fleet_contract::{CAMP, MAPDP};
+use sward_policy::planners::{fleet_model_of, LEARNED};
 use sward_policy::{FleetPolicy, Models, Policy};
 
 /// The shipped models: the BFPRL policy and both fleet models.

@@ -145,7 +145,11 @@ fn compare(runs: &[String], out: &std::path::Path) -> Result<(), String> {
 }
 
 /// Trains a fleet model with the flags that apply to it.
-fn train_fleet(args: &Args, out: &std::path::Path, device: &burn::tensor::Device) -> Result<String, String> {
+fn train_fleet(
+    args: &Args,
+    out: &std::path::Path,
+    device: &burn::tensor::Device,
+) -> Result<String, String> {
     let mut config = FleetTrainConfig {
         model: match args.model {
             ModelArg::Camp => "camp",

@@ -14,8 +14,8 @@ use js_sys::{ArrayBuffer, Uint8Array};
 use sward_core::planner::{Budget, Deadline, PlanContext, PlanError, Progress, Solution};
 use sward_core::{Instance, Problem};
 use sward_policy::decode::registry;
-use sward_policy::planners::is_learned;
 use sward_policy::fleet_contract::{FleetModel, CAMP, MAPDP};
+use sward_policy::planners::is_learned;
 use sward_policy::{FleetPolicy, Models, Policy};
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::{JsCast, JsValue};
@@ -146,7 +146,9 @@ pub fn run() {
                     Ok(model) => models.fleet.push(model),
                     // Its planner falls back, as a learned planner without its policy
                     // does; the reason goes to the console.
-                    Err(reason) => web_sys::console::warn_1(&format!("sward worker: {reason}").into()),
+                    Err(reason) => {
+                        web_sys::console::warn_1(&format!("sward worker: {reason}").into())
+                    }
                 }
             }
             state.policy = WorkerPolicy::Done(models);
@@ -161,7 +163,9 @@ pub fn run() {
 /// Plans `request` now, or keeps it until the policy has loaded where it needs it.
 fn take(worker: &Rc<RefCell<Worker>>, request: Request) {
     let mut state = worker.borrow_mut();
-    if is_learned(&request.planner) && state.policy.phase_for(&request.planner) == PolicyPhase::Loading {
+    if is_learned(&request.planner)
+        && state.policy.phase_for(&request.planner) == PolicyPhase::Loading
+    {
         state.waiting.push(request);
         return;
     }
@@ -365,8 +369,7 @@ mod tests {
                 .map_err(|e| e.to_string())
             };
             let phase = WorkerPolicy::Done(shipped()).phase_for(planner);
-            let solved =
-                solve_instance(&instance, planner, phase, &solve, &|| 0.0).expect("plans");
+            let solved = solve_instance(&instance, planner, phase, &solve, &|| 0.0).expect("plans");
             assert_eq!(
                 (solved.planner.as_str(), solved.fell_back_from.as_deref()),
                 (planner, None)
@@ -377,7 +380,11 @@ mod tests {
             assert_eq!(reports.last(), Some(&1.0));
             let run = PlannedRun::new(instance.clone(), solved);
             let evaluation = sward_core::evaluate(&run.instance, &run.plan);
-            assert!(evaluation.feasible, "{planner}: {:?}", evaluation.violations);
+            assert!(
+                evaluation.feasible,
+                "{planner}: {:?}",
+                evaluation.violations
+            );
             assert!(evaluation.metrics.objective > 0.0, "{planner}");
         }
     }
@@ -393,7 +400,10 @@ mod tests {
         assert_eq!(state.phase_for("mapdp"), PolicyPhase::Loaded);
         assert_eq!(state.phase_for("bfprl"), PolicyPhase::Loaded);
         assert_eq!(state.phase_for("greedy"), PolicyPhase::Loaded);
-        assert_eq!(WorkerPolicy::Loading.phase_for("camp"), PolicyPhase::Loading);
+        assert_eq!(
+            WorkerPolicy::Loading.phase_for("camp"),
+            PolicyPhase::Loading
+        );
     }
 
     /// A time limit reaches the search: with a clock already past the limit, `kc+ls`

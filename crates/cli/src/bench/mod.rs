@@ -110,7 +110,10 @@ pub(super) struct Setup {
 
 pub fn run(args: Args) -> Result<()> {
     // Models take a while to optimize: only those of planners that may run.
-    let default_list = args.paper.is_some().then(|| paper::PAPER_PLANNERS.join(","));
+    let default_list = args
+        .paper
+        .is_some()
+        .then(|| paper::PAPER_PLANNERS.join(","));
     let list = args.planners.clone().or(default_list);
     let asked: Vec<String> = match list.as_deref() {
         Some(list) => list.split(',').map(|n| n.trim().to_string()).collect(),
@@ -120,10 +123,7 @@ pub fn run(args: Args) -> Result<()> {
     let (models, errors) = crate::policy::load(args.policy.as_deref(), &asked);
     let (planners, skipped) = choose_planners(list.as_deref(), &models)?;
     if let Some(e) = errors.into_iter().next() {
-        if planners
-            .iter()
-            .any(|p| is_learned(p) && !models.serves(p))
-        {
+        if planners.iter().any(|p| is_learned(p) && !models.serves(p)) {
             bail!("{e:#}");
         }
     }
@@ -310,7 +310,8 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(path) = &args.paper {
         let svg_path = path.with_file_name(format!(
             "{}-boxplot.svg",
-            path.file_stem().map_or("paper".into(), |s| s.to_string_lossy())
+            path.file_stem()
+                .map_or("paper".into(), |s| s.to_string_lossy())
         ));
         let svg_name = svg_path
             .file_name()
@@ -332,8 +333,7 @@ pub fn run(args: Args) -> Result<()> {
 /// are learned and no policy loaded).
 fn choose_planners(list: Option<&str>, models: &Models) -> Result<(Vec<String>, Vec<String>)> {
     let registry = registry();
-    let runnable =
-        |name: &str| registry.get(name).is_ok() && models.serves(name);
+    let runnable = |name: &str| registry.get(name).is_ok() && models.serves(name);
     match list {
         Some(s) => {
             let names: Vec<String> = parse_list("--planners", s)?;

@@ -28,7 +28,12 @@ fn paper_value(uavs: usize, regions: usize, metric: &str, planner: usize) -> Opt
         .filter(|l| !l.starts_with('#'))
         .skip(1)
         .map(|l| l.split(',').collect::<Vec<_>>())
-        .find(|f| f.len() == 7 && f[0] == uavs.to_string() && f[1] == regions.to_string() && f[2] == metric)
+        .find(|f| {
+            f.len() == 7
+                && f[0] == uavs.to_string()
+                && f[1] == regions.to_string()
+                && f[2] == metric
+        })
         .and_then(|f| f[3 + planner].parse().ok())
 }
 
@@ -76,8 +81,12 @@ fn quantile(sorted: &[f64], q: f64) -> f64 {
 /// The four metrics of the average table, as (paper's name, title, value of a run).
 type Metric = (&'static str, &'static str, fn(&super::grid::Run) -> f64);
 const METRICS: [Metric; 4] = [
-    ("restoration areas", "Restored areas (circles)", |r| r.circles as f64),
-    ("energy efficiency", "Energy efficiency", |r| r.energy_efficiency),
+    ("restoration areas", "Restored areas (circles)", |r| {
+        r.circles as f64
+    }),
+    ("energy efficiency", "Energy efficiency", |r| {
+        r.energy_efficiency
+    }),
     ("trajectory length", "Trajectory length (m)", |r| r.length_m),
     ("objective value", "Objective", |r| r.objective),
 ];
@@ -149,8 +158,16 @@ pub(super) fn report(
                 .map(|&c| r.aggs[c].objective)
                 .fold(f64::NEG_INFINITY, f64::max);
             let rows: [(&str, &str, Box<dyn Fn(usize) -> String>); 4] = [
-                ("Obj.", "objective", Box::new(|c: usize| num(r.aggs[c].objective, 2))),
-                ("Areas", "areas", Box::new(|c: usize| num(r.aggs[c].circles, 0))),
+                (
+                    "Obj.",
+                    "objective",
+                    Box::new(|c: usize| num(r.aggs[c].objective, 2)),
+                ),
+                (
+                    "Areas",
+                    "areas",
+                    Box::new(|c: usize| num(r.aggs[c].circles, 0)),
+                ),
                 (
                     "Time",
                     "time_s",
@@ -203,13 +220,22 @@ pub(super) fn report(
             all_stats.push((key, i, s));
             let theirs = paper_average(key, i).map_or_else(
                 || "– | – | – | – | – | –".to_string(),
-                |v| v.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(" | "),
+                |v| {
+                    v.iter()
+                        .map(|x| x.to_string())
+                        .collect::<Vec<_>>()
+                        .join(" | ")
+                },
             );
             let _ = writeln!(
                 md,
                 "| {title} | {} | {} | {theirs} |",
                 PAPER_NAMES[i],
-                s[..6].iter().map(|x| num(*x, decimals)).collect::<Vec<_>>().join(" | ")
+                s[..6]
+                    .iter()
+                    .map(|x| num(*x, decimals))
+                    .collect::<Vec<_>>()
+                    .join(" | ")
             );
         }
     }
@@ -305,7 +331,12 @@ fn boxplot(stats: &[(&str, usize, [f64; 7])]) -> String {
     for (k, (key, title, _)) in METRICS.iter().enumerate() {
         let x0 = k as f64 * panel_w;
         let rows: Vec<&[f64; 7]> = (0..4)
-            .filter_map(|i| stats.iter().find(|(m, j, _)| m == key && *j == i).map(|(_, _, s)| s))
+            .filter_map(|i| {
+                stats
+                    .iter()
+                    .find(|(m, j, _)| m == key && *j == i)
+                    .map(|(_, _, s)| s)
+            })
             .collect();
         let lo = rows.iter().map(|s| s[3]).fold(f64::INFINITY, f64::min);
         let hi = rows.iter().map(|s| s[4]).fold(f64::NEG_INFINITY, f64::max);
@@ -322,7 +353,11 @@ fn boxplot(stats: &[(&str, usize, [f64; 7])]) -> String {
                 "<text x=\"{}\" y=\"{}\" text-anchor=\"end\" fill=\"#555\">{}</text>",
                 x0 + 36.0,
                 y(v) + 4.0,
-                if label.abs() < 10.0 { format!("{label:.3}") } else { format!("{label:.0}") }
+                if label.abs() < 10.0 {
+                    format!("{label:.3}")
+                } else {
+                    format!("{label:.0}")
+                }
             );
         }
         for (i, s) in rows.iter().enumerate() {

@@ -217,7 +217,8 @@ impl<'p> FleetEnv<'p> {
                 if uav == 0 {
                     let (x, y) = symmetric(s, row[0], row[1]);
                     obs.static_features.extend_from_slice(&[x, y]);
-                    obs.static_features.extend_from_slice(&row[2..STATIC_FEATURES]);
+                    obs.static_features
+                        .extend_from_slice(&row[2..STATIC_FEATURES]);
                 }
                 obs.dynamic.extend_from_slice(&row[STATIC_FEATURES..]);
             }
@@ -340,7 +341,9 @@ pub fn resolve(
     // bits, which differ between inference engines (and their SIMD lanes); such near
     // ties go to the lower index everywhere.
     let rank = |u: usize| {
-        proposals[u].map_or(i64::MIN, |j| (f64::from(log_probs[u * n + j]) * 1e4).round() as i64)
+        proposals[u].map_or(i64::MIN, |j| {
+            (f64::from(log_probs[u * n + j]) * 1e4).round() as i64
+        })
     };
     order.sort_by(|&a, &b| rank(b).cmp(&rank(a)).then(a.cmp(&b)));
     let mut taken = vec![false; n];
@@ -544,7 +547,13 @@ mod tests {
                 .max_by(|&a, &b| row[a].total_cmp(&row[b]))
                 .unwrap_or(0)
         };
-        let wait = resolve(ConflictRule::Wait, &proposals, &log_probs, &mask, &mut greedy);
+        let wait = resolve(
+            ConflictRule::Wait,
+            &proposals,
+            &log_probs,
+            &mask,
+            &mut greedy,
+        );
         assert_eq!(wait[0].node, Some(1));
         assert_eq!(wait[1].node, None);
         let again = resolve(

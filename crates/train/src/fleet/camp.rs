@@ -58,9 +58,13 @@ impl CampLayer {
         let tokens = Tensor::cat(vec![na.clone(), nh.clone()], 1);
         let k = self.wk.forward(tokens.clone());
         let v = self.wv.forward(tokens);
-        let a = a + self
-            .wo
-            .forward(attention(self.wq.forward(na), k.clone(), v.clone(), heads, None));
+        let a = a + self.wo.forward(attention(
+            self.wq.forward(na),
+            k.clone(),
+            v.clone(),
+            heads,
+            None,
+        ));
         let h = h + self
             .wo
             .forward(attention(self.wq.forward(nh), k, v, heads, None));

@@ -6,8 +6,8 @@ use std::fs;
 use std::path::Path;
 
 use sward_policy::fleet_contract::{
-    decoder, encoder, FleetModel, Shape, CLIP, DYNAMIC_FEATURES, FLEET_CONTEXT_FEATURES,
-    RMS_EPS, STATIC_FEATURES,
+    decoder, encoder, FleetModel, Shape, CLIP, DYNAMIC_FEATURES, FLEET_CONTEXT_FEATURES, RMS_EPS,
+    STATIC_FEATURES,
 };
 use tract_onnx::pb;
 
@@ -53,7 +53,9 @@ impl Builder<'_> {
         let eps = self.g.scalar("rms_eps", RMS_EPS);
         let ms = self.add(&ms, &eps, &format!("{out}/eps"));
         let root = self.g.op("Sqrt", &[&ms], &format!("{out}/root"), vec![]);
-        let normed = self.g.op("Div", &[x, &root], &format!("{out}/normed"), vec![]);
+        let normed = self
+            .g
+            .op("Div", &[x, &root], &format!("{out}/normed"), vec![]);
         let gain = self.weight(&format!("{name}.gain"));
         self.g.op("Mul", &[&normed, &gain], out, vec![])
     }
@@ -65,18 +67,24 @@ impl Builder<'_> {
         let q = self.split_heads(q, false, &format!("{out}/q_heads"));
         let k = self.split_heads(k, true, &format!("{out}/k_heads"));
         let v = self.split_heads(v, false, &format!("{out}/v_heads"));
-        let dots = self.g.op("MatMul", &[&q, &k], &format!("{out}/dots"), vec![]);
+        let dots = self
+            .g
+            .op("MatMul", &[&q, &k], &format!("{out}/dots"), vec![]);
         let scale = self
             .g
             .scalar("inv_sqrt_head_width", 1.0 / ((width / heads) as f32).sqrt());
-        let scores = self.g.op("Mul", &[&dots, &scale], &format!("{out}/scores"), vec![]);
+        let scores = self
+            .g
+            .op("Mul", &[&dots, &scale], &format!("{out}/scores"), vec![]);
         let attn = self.g.op(
             "Softmax",
             &[&scores],
             &format!("{out}/weights"),
             vec![int_attribute("axis", -1)],
         );
-        let heads_out = self.g.op("MatMul", &[&attn, &v], &format!("{out}/heads"), vec![]);
+        let heads_out = self
+            .g
+            .op("MatMul", &[&attn, &v], &format!("{out}/heads"), vec![]);
         self.merge_heads(&heads_out, out)
     }
 
@@ -107,7 +115,11 @@ impl Builder<'_> {
         let split = self
             .g
             .op("Reshape", &[x, &shape], &format!("{out}/split"), vec![]);
-        let perm: &[i64] = if keys { &[0, 1, 3, 4, 2] } else { &[0, 1, 3, 2, 4] };
+        let perm: &[i64] = if keys {
+            &[0, 1, 3, 4, 2]
+        } else {
+            &[0, 1, 3, 2, 4]
+        };
         self.transpose(&split, perm, out)
     }
 
@@ -123,10 +135,13 @@ impl Builder<'_> {
 
         // Glimpse: per agent one query per head, [B, M, h, 1, d/h], over its own keys.
         let gq = self.layer_nobias(q, "head.glimpse_q", "glimpse/q");
-        let q_shape = self
+        let q_shape = self.g.ints(
+            "shape.agent_query_heads",
+            &[0, 0, heads as i64, 1, dh as i64],
+        );
+        let gq = self
             .g
-            .ints("shape.agent_query_heads", &[0, 0, heads as i64, 1, dh as i64]);
-        let gq = self.g.op("Reshape", &[&gq, &q_shape], "glimpse/q_heads", vec![]);
+            .op("Reshape", &[&gq, &q_shape], "glimpse/q_heads", vec![]);
         let k = self.split_agent_heads(&kg, true, "glimpse/k_heads");
         let v = self.split_agent_heads(&vg, false, "glimpse/v_heads");
         let dots = self.g.op("MatMul", &[&gq, &k], "glimpse/dots", vec![]);
@@ -144,21 +159,28 @@ impl Builder<'_> {
         );
         let heads_out = self.g.op("MatMul", &[&attn, &v], "glimpse/heads", vec![]);
         let concat_shape = self.g.ints("shape.agent_rows", &[0, 0, width as i64]);
-        let concat = self
-            .g
-            .op("Reshape", &[&heads_out, &concat_shape], "glimpse/concat", vec![]);
+        let concat = self.g.op(
+            "Reshape",
+            &[&heads_out, &concat_shape],
+            "glimpse/concat",
+            vec![],
+        );
         let g = self.layer_nobias(&concat, "head.glimpse_o", "glimpse");
 
         // Pointer.
         let pq = self.layer_nobias(&g, "head.pointer_q", "pointer/q");
         let pq = self.unsqueeze(&pq, &[-1], "pointer/q_column");
-        let dots = self.g.op("MatMul", &[&kp, &pq], "pointer/dots_column", vec![]);
+        let dots = self
+            .g
+            .op("MatMul", &[&kp, &pq], "pointer/dots_column", vec![]);
         let dots = self.squeeze(&dots, &[-1], "pointer/dots");
         let scale = self.g.scalar("inv_sqrt_width", 1.0 / (width as f32).sqrt());
         let scaled = self.g.op("Mul", &[&dots, &scale], "pointer/scaled", vec![]);
         let squashed = self.g.op("Tanh", &[&scaled], "pointer/tanh", vec![]);
         let clip = self.g.scalar("clip", CLIP);
-        let logits = self.g.op("Mul", &[&squashed, &clip], "pointer/logits", vec![]);
+        let logits = self
+            .g
+            .op("Mul", &[&squashed, &clip], "pointer/logits", vec![]);
         let logits = self.masked(mask, &logits, "pointer/masked");
         let node = self.g.op(
             "LogSoftmax",
@@ -241,8 +263,10 @@ pub fn encoder_bytes(w: &Weights, model: FleetModel) -> Result<Vec<u8>, String> 
         let second = b.g.ints("slice.second", &[1]);
         let end = b.g.ints("slice.end", &[i64::MAX]);
         let axis = b.g.ints("slice.axis", &[1]);
-        let h0 = b.g.op("Slice", &[&h, &first, &second, &axis], "landing", vec![]);
-        let regions = b.g.op("Slice", &[&h, &second, &end, &axis], "regions", vec![]);
+        let h0 =
+            b.g.op("Slice", &[&h, &first, &second, &axis], "landing", vec![]);
+        let regions =
+            b.g.op("Slice", &[&h, &second, &end, &axis], "regions", vec![]);
         let land = b.layer(&h0, "land", "landing/embed");
         let pair = b.layer(&regions, "pair", "regions/pair");
         let pair_land = b.layer_nobias(&h0, "pair_land", "regions/pair_landing");
@@ -334,6 +358,10 @@ pub fn decoder_bytes(w: &Weights, model: FleetModel) -> Result<Vec<u8>, String> 
         float(decoder::NODE_LOG_PROBS, &["B", "M", "N"]),
         float(decoder::LEVEL_LOG_PROBS, &["B", "M", "N", &k]),
     ];
-    let graph = b.finish(&format!("sward-{}-decoder-step", model.name), inputs, outputs)?;
+    let graph = b.finish(
+        &format!("sward-{}-decoder-step", model.name),
+        inputs,
+        outputs,
+    )?;
     Ok(model_bytes(graph))
 }

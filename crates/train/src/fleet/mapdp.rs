@@ -8,7 +8,9 @@ use burn::module::Module;
 use burn::nn::Linear;
 use burn::tensor::activation::relu;
 use burn::tensor::{Device, Tensor};
-use sward_policy::fleet_contract::{FleetModel, Shape, FLEET_CONTEXT_FEATURES, MAPDP, STATIC_FEATURES};
+use sward_policy::fleet_contract::{
+    FleetModel, Shape, FLEET_CONTEXT_FEATURES, MAPDP, STATIC_FEATURES,
+};
 
 use super::model::{put_named, FleetNet, Head, Keys};
 use crate::export::policy::Weights;

@@ -117,11 +117,7 @@ impl Head {
     }
 
     /// The encoder's projections of the node embeddings.
-    pub fn keys(
-        &self,
-        node_embeddings: Tensor<3>,
-        agent_embeddings: Option<Tensor<3>>,
-    ) -> Keys {
+    pub fn keys(&self, node_embeddings: Tensor<3>, agent_embeddings: Option<Tensor<3>>) -> Keys {
         let graph = node_embeddings.clone().mean_dim(1).squeeze_dim::<2>(1);
         Keys {
             glimpse_keys: self.glimpse_k.forward(node_embeddings.clone()),
@@ -176,9 +172,7 @@ impl Head {
             .reshape([b, m, n])
             .mask_fill(allowed.bool_not(), MASKED_LOGIT);
         let g = g.reshape([b, m, 1, d]);
-        let amount = self
-            .amount_o
-            .forward(relu(self.amount_g.forward(g) + an));
+        let amount = self.amount_o.forward(relu(self.amount_g.forward(g) + an));
         FleetStep {
             node_log_probs: log_softmax(logits, 2),
             level_log_probs: log_softmax(amount, 3),
@@ -208,7 +202,12 @@ impl Head {
 
 /// `name.weight` and, if the layer has one, `name.bias`.
 pub fn put_named(w: &mut Weights, l: &Linear, name: &str) {
-    put_linear(w, l, &format!("{name}.weight"), Some(&format!("{name}.bias")));
+    put_linear(
+        w,
+        l,
+        &format!("{name}.weight"),
+        Some(&format!("{name}.bias")),
+    );
 }
 
 /// RMS normalization with the contract's `eps`.

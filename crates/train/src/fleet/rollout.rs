@@ -5,7 +5,9 @@
 //! kept per step (for A2C's per-step advantages) and per episode.
 
 use burn::tensor::{Bool, Device, Int, Tensor, TensorData};
-use sward_core::env::fleet::{decide, stack, AgentDecision, ConflictRule, FleetEnv, FleetObservation, Move};
+use sward_core::env::fleet::{
+    decide, stack, AgentDecision, ConflictRule, FleetEnv, FleetObservation, Move,
+};
 use sward_core::env::{DYNAMIC_FEATURES, STATIC_FEATURES};
 use sward_core::rng::SeededRng;
 use sward_policy::decode::{argmax, sample};
@@ -49,7 +51,10 @@ fn tensor<const D: usize>(data: Vec<f32>, dims: [usize; D], device: &Device) -> 
 }
 
 fn to_vec<const D: usize>(t: &Tensor<D>) -> Vec<f32> {
-    t.clone().into_data().try_to_vec::<f32>().unwrap_or_default()
+    t.clone()
+        .into_data()
+        .try_to_vec::<f32>()
+        .unwrap_or_default()
 }
 
 /// Runs every episode of `envs` (all with the same agents and nodes) to its end.
@@ -142,10 +147,15 @@ pub fn run<N: FleetNet>(
             2,
         );
         let node_index = Tensor::<3, Int>::from_data(TensorData::new(chosen, [b, m, 1]), device);
-        let node_term = renormalized.gather(2, node_index.clone()).squeeze_dim::<2>(2);
+        let node_term = renormalized
+            .gather(2, node_index.clone())
+            .squeeze_dim::<2>(2);
         let level_rows = out
             .level_log_probs
-            .gather(2, node_index.unsqueeze_dim::<4>(3).expand([b, m, 1, levels]))
+            .gather(
+                2,
+                node_index.unsqueeze_dim::<4>(3).expand([b, m, 1, levels]),
+            )
             .squeeze_dim::<3>(2);
         let level_term = level_rows
             .gather(

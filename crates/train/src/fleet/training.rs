@@ -129,7 +129,11 @@ fn prize(problem: &Problem) -> f64 {
 }
 
 /// Fresh environments, one per (problem, symmetry).
-fn envs<'p>(problems: &'p [Problem<'p>], symmetries: usize, config: EnvConfig) -> Vec<FleetEnv<'p>> {
+fn envs<'p>(
+    problems: &'p [Problem<'p>],
+    symmetries: usize,
+    config: EnvConfig,
+) -> Vec<FleetEnv<'p>> {
     problems
         .iter()
         .flat_map(|p| {
@@ -200,7 +204,8 @@ impl Validation {
     fn score<N: FleetNet>(&self, net: &N, config: EnvConfig, device: &Device) -> (f64, f64, f64) {
         let net = net.valid();
         let (share, objective, _) = greedy_scores(&net, &self.groups, config, device);
-        let (_, _, circles) = greedy_scores(&net, std::slice::from_ref(&self.field), config, device);
+        let (_, _, circles) =
+            greedy_scores(&net, std::slice::from_ref(&self.field), config, device);
         (
             share,
             objective / self.greedy_objective.max(1e-9),
@@ -256,7 +261,10 @@ fn loss<N: FleetNet>(
     }
     // Cooperative A2C: returns to go, as shares of the prize, against the critic's value
     // of the state at each step.
-    let scale: Vec<f32> = batch.iter().map(|e| (1.0 / prize(e.problem())) as f32).collect();
+    let scale: Vec<f32> = batch
+        .iter()
+        .map(|e| (1.0 / prize(e.problem())) as f32)
+        .collect();
     let steps = ep.step_rewards.len();
     let mut to_go = vec![vec![0f32; b]; steps];
     let mut acc = vec![0f32; b];
@@ -292,8 +300,22 @@ pub fn train(
     let autodiff = device.clone().autodiff();
     autodiff.seed(config.seed);
     match FleetModel::named(&config.model).map(|m| m.name) {
-        Some("mapdp") => train_net(MapdpNet::new(&shape, &autodiff), config, out, resume, device, progress),
-        Some("camp") => train_net(CampNet::new(&shape, &autodiff), config, out, resume, device, progress),
+        Some("mapdp") => train_net(
+            MapdpNet::new(&shape, &autodiff),
+            config,
+            out,
+            resume,
+            device,
+            progress,
+        ),
+        Some("camp") => train_net(
+            CampNet::new(&shape, &autodiff),
+            config,
+            out,
+            resume,
+            device,
+            progress,
+        ),
         _ => Err(format!(
             "unknown fleet model {:?}; known: mapdp, camp",
             config.model
