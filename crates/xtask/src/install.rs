@@ -1,5 +1,5 @@
 //! Installs what the build and the tests need when it is missing, from the registries
-//! this machine reaches: rustup's wasm32 target and clippy, Trunk 0.21.14 (`--locked`: later
+//! this machine reaches: rustup's wasm32 target, clippy and rustfmt, Trunk 0.21.14 (`--locked`: later
 //! versions need a newer rustc), wasm-bindgen-cli at exactly Cargo.lock's wasm-bindgen
 //! version (Trunk and the test runner refuse any other), Debian's Chromium, and PyPI's
 //! `onnx` package (its checker tests the exported policy files).
@@ -66,16 +66,23 @@ pub fn tools(browser: bool) -> Result<()> {
     if !String::from_utf8_lossy(&targets.stdout).contains("wasm32-unknown-unknown") {
         run(Command::new("rustup").args(["target", "add", "wasm32-unknown-unknown"]))?;
     }
-    // The invariants stage of `cargo xtask test` runs clippy, which a minimal rustup
-    // profile leaves out.
-    let clippy = Command::new("cargo")
-        .args(["clippy", "--version"])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .status()
-        .is_ok_and(|s| s.success());
-    if !clippy {
-        run(Command::new("rustup").args(["component", "add", "clippy"]))?;
+    // The invariants stage of `cargo xtask test` runs clippy and rustfmt, which a
+    // minimal rustup profile leaves out.
+    for component in ["clippy", "fmt"] {
+        let present = Command::new("cargo")
+            .args([component, "--version"])
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .status()
+            .is_ok_and(|s| s.success());
+        if !present {
+            let name = if component == "fmt" {
+                "rustfmt"
+            } else {
+                component
+            };
+            run(Command::new("rustup").args(["component", "add", name]))?;
+        }
     }
     let trunk = cargo_bin("trunk");
     if !version_of(&trunk).is_some_and(|v| v.contains(TRUNK_VERSION)) {

@@ -102,10 +102,12 @@ fn wasm_test(package: &str, targets: &[&str], flags: &[&str], timeout_s: &str) -
         .env("WASM_BINDGEN_TEST_TIMEOUT", timeout_s))
 }
 
-/// The architecture invariants that lints and the dependency graph can check:
-/// the core's disallowed clocks, threads, IO and hash maps (`crates/core/clippy.toml`),
-/// and a page built without the worker feature that links no tract.
+/// The architecture invariants that lints and the dependency graph can check: every
+/// file formatted by rustfmt, the core's disallowed clocks, threads, IO and hash maps
+/// (`crates/core/clippy.toml`), and a page built without the worker feature that links
+/// no tract.
 fn invariants() -> Result<()> {
+    run(cargo().args(["fmt", "--all", "--check"]))?;
     run(cargo().args([
         "clippy",
         "-p",
@@ -160,7 +162,7 @@ fn test() -> Result<()> {
         Ok(())
     };
     step(
-        "invariants (clippy on the core, the page's dependencies)",
+        "invariants (formatting, clippy on the core, the page's dependencies)",
         &mut invariants,
     )?;
     // One cargo run for every crate, the page's pure modules (document, history, tools,
