@@ -16,20 +16,19 @@ const SHIPPED_ENCODER: &[u8] = include_bytes!("../../../web/assets/policy/encode
 /// The shipped policy's decoder-step graph.
 const SHIPPED_DECODER: &[u8] = include_bytes!("../../../web/assets/policy/decoder.onnx");
 
-/// The shipped fleet models' graphs, (encoder, decoder), by model.
-fn shipped_fleet(model: FleetModel) -> Option<(&'static [u8], &'static [u8])> {
-    match model.name {
-        "mapdp" => Some((
-            include_bytes!("../../../web/assets/policy/mapdp/encoder.onnx"),
-            include_bytes!("../../../web/assets/policy/mapdp/decoder.onnx"),
-        )),
-        "camp" => Some((
-            include_bytes!("../../../web/assets/policy/camp/encoder.onnx"),
-            include_bytes!("../../../web/assets/policy/camp/decoder.onnx"),
-        )),
-        _ => None,
-    }
-}
+/// The shipped fleet models' graphs: (model, encoder, decoder).
+const SHIPPED_FLEET: [(FleetModel, &[u8], &[u8]); 2] = [
+    (
+        MAPDP,
+        include_bytes!("../../../web/assets/policy/mapdp/encoder.onnx"),
+        include_bytes!("../../../web/assets/policy/mapdp/decoder.onnx"),
+    ),
+    (
+        CAMP,
+        include_bytes!("../../../web/assets/policy/camp/encoder.onnx"),
+        include_bytes!("../../../web/assets/policy/camp/decoder.onnx"),
+    ),
+];
 
 /// The pair of graphs in `dir`.
 fn read_pair(dir: &Path) -> Result<(Vec<u8>, Vec<u8>)> {
@@ -57,7 +56,9 @@ fn load_policy(dir: Option<&Path>) -> Result<Policy> {
 fn load_fleet(model: FleetModel, dir: Option<&Path>) -> Result<FleetPolicy> {
     match dir {
         None => {
-            let (encoder, decoder) = shipped_fleet(model)
+            let (_, encoder, decoder) = SHIPPED_FLEET
+                .into_iter()
+                .find(|(m, _, _)| *m == model)
                 .with_context(|| format!("no {} model is shipped", model.name))?;
             FleetPolicy::from_onnx(model, encoder, decoder).with_context(|| {
                 format!("the shipped {0} model (web/assets/policy/{0})", model.name)
@@ -87,7 +88,7 @@ pub fn load(dir: Option<&Path>, names: &[&str]) -> (Models, Vec<anyhow::Error>) 
             Err(e) => errors.push(e),
         }
     }
-    for model in [MAPDP, CAMP] {
+    for (model, _, _) in SHIPPED_FLEET {
         if names.iter().any(|n| fleet_of(n) == Some(model)) {
             match load_fleet(model, dir) {
                 Ok(p) => models.fleet.push(p),

@@ -44,8 +44,12 @@ pub fn plan(
         })
         .collect();
     let (b, n) = (envs.len(), envs[0].nodes());
-    let first = stack(&envs.iter().map(FleetEnv::observe).collect::<Vec<_>>());
-    let encoded = policy.encode(b, m, n, &first.static_features)?;
+    // The first observation feeds both the encoder and the first step.
+    let mut observed = Some(stack(
+        &envs.iter().map(FleetEnv::observe).collect::<Vec<_>>(),
+    ));
+    let static_features = observed.as_ref().map_or(&[][..], |s| &s.static_features);
+    let encoded = policy.encode(b, m, n, static_features)?;
     let mut session = policy.session()?;
     let levels = policy.levels();
     // Each step at least one agent lands or claims a region (`fleet`'s module doc).
@@ -54,7 +58,9 @@ pub fn plan(
         if envs.iter().all(FleetEnv::is_done) {
             break;
         }
-        let s = stack(&envs.iter().map(FleetEnv::observe).collect::<Vec<_>>());
+        let s = observed
+            .take()
+            .unwrap_or_else(|| stack(&envs.iter().map(FleetEnv::observe).collect::<Vec<_>>()));
         let out = session.step(&encoded, &s.dynamic, &s.context, &s.last, &s.mask)?;
         for (e, env) in envs.iter_mut().enumerate() {
             if env.is_done() {

@@ -18,14 +18,6 @@ pub struct Models {
 }
 
 impl Models {
-    /// Just the BFPRL policy.
-    pub fn with_policy(policy: Policy) -> Models {
-        Models {
-            policy: Some(policy),
-            fleet: Vec::new(),
-        }
-    }
-
     /// The BFPRL policy, or the error that `planner` needs it.
     pub fn policy(&self, planner: &'static str) -> Result<&Policy, PlanError> {
         self.policy

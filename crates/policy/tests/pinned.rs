@@ -6,37 +6,11 @@
 mod pinned;
 
 use sward_policy::decode::registry;
-use sward_policy::fleet_contract::{CAMP, MAPDP};
 use sward_policy::planners::LEARNED;
-use sward_policy::{FleetPolicy, Models, Policy};
 
-/// The shipped models: the BFPRL policy and both fleet models.
-fn shipped() -> Models {
-    let fleet = |model, encoder: &[u8], decoder: &[u8]| {
-        FleetPolicy::from_onnx(model, encoder, decoder).expect("the shipped fleet model loads")
-    };
-    Models {
-        policy: Some(
-            Policy::from_onnx(
-                include_bytes!("../../../web/assets/policy/encoder.onnx"),
-                include_bytes!("../../../web/assets/policy/decoder.onnx"),
-            )
-            .expect("the shipped policy loads"),
-        ),
-        fleet: vec![
-            fleet(
-                MAPDP,
-                include_bytes!("../../../web/assets/policy/mapdp/encoder.onnx"),
-                include_bytes!("../../../web/assets/policy/mapdp/decoder.onnx"),
-            ),
-            fleet(
-                CAMP,
-                include_bytes!("../../../web/assets/policy/camp/encoder.onnx"),
-                include_bytes!("../../../web/assets/policy/camp/decoder.onnx"),
-            ),
-        ],
-    }
-}
+#[path = "../../../tests/shipped.rs"]
+mod shipped;
+use shipped::shipped;
 
 #[test]
 fn every_learned_planner_plans_each_pinned_instance_as_pinned() {

@@ -8,40 +8,16 @@ use proptest::prelude::*;
 use sward_core::planner::{self, PlanContext};
 use sward_core::{evaluate, Problem};
 use sward_policy::decode::registry;
-use sward_policy::fleet_contract::{CAMP, MAPDP};
 use sward_policy::planners::LEARNED;
-use sward_policy::{FleetPolicy, Models, Policy};
+use sward_policy::Models;
 
 #[path = "../../../tests/strategies.rs"]
 mod strategies;
 use strategies::instance;
 
-fn shipped() -> Models {
-    let fleet = |model, encoder: &[u8], decoder: &[u8]| {
-        FleetPolicy::from_onnx(model, encoder, decoder).expect("the shipped fleet model loads")
-    };
-    Models {
-        policy: Some(
-            Policy::from_onnx(
-                include_bytes!("../../../web/assets/policy/encoder.onnx"),
-                include_bytes!("../../../web/assets/policy/decoder.onnx"),
-            )
-            .expect("the shipped policy loads"),
-        ),
-        fleet: vec![
-            fleet(
-                MAPDP,
-                include_bytes!("../../../web/assets/policy/mapdp/encoder.onnx"),
-                include_bytes!("../../../web/assets/policy/mapdp/decoder.onnx"),
-            ),
-            fleet(
-                CAMP,
-                include_bytes!("../../../web/assets/policy/camp/encoder.onnx"),
-                include_bytes!("../../../web/assets/policy/camp/decoder.onnx"),
-            ),
-        ],
-    }
-}
+#[path = "../../../tests/shipped.rs"]
+mod shipped;
+use shipped::shipped;
 
 proptest! {
     #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]

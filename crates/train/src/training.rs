@@ -288,9 +288,10 @@ impl RunDir {
     }
 }
 
-fn adam(config: &TrainConfig) -> ModuleOptimizer {
+/// Adam with the given per-tensor gradient clipping (burn's `Norm` clips each tensor).
+pub(crate) fn adam(gradient_clip: f32) -> ModuleOptimizer {
     AdamConfig::new()
-        .with_grad_clipping(Some(GradientClippingConfig::Norm(config.gradient_clip)))
+        .with_grad_clipping(Some(GradientClippingConfig::Norm(gradient_clip)))
         .init()
 }
 
@@ -356,29 +357,26 @@ pub fn train(
     let shape = config.shape();
     let mut net = PolicyNet::new(&shape, &autodiff);
     let mut critic = Critic::new(shape.width, config.critic_hidden, &autodiff);
-    let mut opt_net = adam(config);
-    let mut opt_critic = adam(config);
+    let mut opt_net = adam(config.gradient_clip);
+    let mut opt_critic = adam(config.gradient_clip);
     let mut state = RunState {
         phase: "imitation".into(),
         best_validation: f64::NEG_INFINITY,
         ..RunState::default()
     };
     if resume {
-        let s = dir.checkpoint("state.json");
-        let text = fs::read_to_string(&s).map_err(|e| io(e, &s))?;
-        state = serde_json::from_str(&text).map_err(|e| io(e, &s))?;
-        net = net
-            .try_load_file(dir.checkpoint("actor.bpk"))
-            .map_err(|e| io(format!("{e:?}"), &dir.checkpoint("actor.bpk")))?;
-        critic = critic
-            .try_load_file(dir.checkpoint("critic.bpk"))
-            .map_err(|e| io(format!("{e:?}"), &dir.checkpoint("critic.bpk")))?;
-        opt_net = opt_net
-            .load(dir.checkpoint("adam-actor.bpk"))
-            .map_err(|e| io(format!("{e:?}"), &dir.checkpoint("adam-actor.bpk")))?;
-        opt_critic = opt_critic
-            .load(dir.checkpoint("adam-critic.bpk"))
-            .map_err(|e| io(format!("{e:?}"), &dir.checkpoint("adam-critic.bpk")))?;
+        let run = restore(
+            &dir,
+            Run {
+                net,
+                critic,
+                opt_net,
+                opt_critic,
+                state,
+            },
+        )?;
+        (net, critic, opt_net, opt_critic, state) =
+            (run.net, run.critic, run.opt_net, run.opt_critic, run.state);
     }
     let env_config = config.env();
     let validation = Validation::new(config.validation_per_size);
@@ -516,26 +514,75 @@ pub fn train(
     Ok(state.log)
 }
 
-fn checkpoint(
+/// What a checkpoint holds: the actor, the critic, their optimizers and where the run
+/// stands (both trainers' runs).
+pub(crate) struct Run<A, C, S> {
+    pub(crate) net: A,
+    pub(crate) critic: C,
+    pub(crate) opt_net: ModuleOptimizer,
+    pub(crate) opt_critic: ModuleOptimizer,
+    pub(crate) state: S,
+}
+
+fn record_error(p: PathBuf) -> impl FnOnce(burn::store::RecordError) -> String {
+    move |e| io(format!("{e:?}"), &p)
+}
+
+/// Writes `dir/checkpoint/`: `actor.bpk`, `critic.bpk`, `adam-actor.bpk`,
+/// `adam-critic.bpk` and `state.json`.
+pub(crate) fn checkpoint<A: Module, C: Module, S: Serialize>(
     dir: &RunDir,
-    net: &PolicyNet,
-    critic: &Critic,
+    net: &A,
+    critic: &C,
     opt_net: &ModuleOptimizer,
     opt_critic: &ModuleOptimizer,
-    state: &RunState,
+    state: &S,
 ) -> Result<(), String> {
-    let err = |p: PathBuf| move |e: burn::store::RecordError| io(format!("{e:?}"), &p);
     let p = dir.checkpoint("actor.bpk");
-    net.clone().save_file(&p).map_err(err(p.clone()))?;
+    net.clone().save_file(&p).map_err(record_error(p.clone()))?;
     let p = dir.checkpoint("critic.bpk");
-    critic.clone().save_file(&p).map_err(err(p.clone()))?;
+    critic
+        .clone()
+        .save_file(&p)
+        .map_err(record_error(p.clone()))?;
     let p = dir.checkpoint("adam-actor.bpk");
-    opt_net.save(&p).map_err(err(p.clone()))?;
+    opt_net.save(&p).map_err(record_error(p.clone()))?;
     let p = dir.checkpoint("adam-critic.bpk");
-    opt_critic.save(&p).map_err(err(p.clone()))?;
+    opt_critic.save(&p).map_err(record_error(p.clone()))?;
     let p = dir.checkpoint("state.json");
     let text = serde_json::to_string(state).map_err(|e| e.to_string())?;
     fs::write(&p, text).map_err(|e| io(e, &p))
+}
+
+/// Loads what [`checkpoint`] wrote into `fresh`'s modules and optimizers.
+pub(crate) fn restore<A: Module, C: Module, S: serde::de::DeserializeOwned>(
+    dir: &RunDir,
+    fresh: Run<A, C, S>,
+) -> Result<Run<A, C, S>, String> {
+    let p = dir.checkpoint("state.json");
+    let text = fs::read_to_string(&p).map_err(|e| io(e, &p))?;
+    let state = serde_json::from_str(&text).map_err(|e| io(e, &p))?;
+    let p = dir.checkpoint("actor.bpk");
+    let net = fresh
+        .net
+        .try_load_file(&p)
+        .map_err(record_error(p.clone()))?;
+    let p = dir.checkpoint("critic.bpk");
+    let critic = fresh
+        .critic
+        .try_load_file(&p)
+        .map_err(record_error(p.clone()))?;
+    let p = dir.checkpoint("adam-actor.bpk");
+    let opt_net = fresh.opt_net.load(&p).map_err(record_error(p.clone()))?;
+    let p = dir.checkpoint("adam-critic.bpk");
+    let opt_critic = fresh.opt_critic.load(&p).map_err(record_error(p.clone()))?;
+    Ok(Run {
+        net,
+        critic,
+        opt_net,
+        opt_critic,
+        state,
+    })
 }
 
 pub(crate) fn scalar(t: &Tensor<1>) -> f64 {

@@ -15,7 +15,7 @@ use sward_core::planner::{Budget, Deadline, PlanContext, PlanError, Progress, So
 use sward_core::{Instance, Problem};
 use sward_policy::decode::registry;
 use sward_policy::fleet_contract::{FleetModel, CAMP, MAPDP};
-use sward_policy::planners::is_learned;
+use sward_policy::planners::{fleet_model_of, is_learned};
 use sward_policy::{FleetPolicy, Models, Policy};
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::{JsCast, JsValue};
@@ -49,30 +49,47 @@ const FLEET_URLS: [(FleetModel, &str, &str); 2] = [
 /// Progress is posted at most this often: enough for a smooth bar, few messages.
 const PROGRESS_EVERY_MS: f64 = 50.0;
 
-/// The learned models, as far as the worker has them: loading, or loaded (each model
-/// that failed to load is absent, and its planner falls back).
+/// The learned models, as far as the worker has them. The BFPRL policy loads first and
+/// the fleet models after it, so that the default planner is ready without waiting for
+/// them; a model that failed to load is absent, and its planner falls back.
 #[derive(Debug, Default)]
-enum WorkerPolicy {
-    #[default]
-    Loading,
-    Done(Models),
+struct WorkerPolicy {
+    models: Models,
+    /// Whether the BFPRL policy's load has ended (loaded or failed).
+    policy_done: bool,
+    /// Whether the fleet models' loads have ended.
+    fleet_done: bool,
 }
 
 impl WorkerPolicy {
+    /// Every load ended, with `models` what loaded.
+    #[cfg(test)]
+    fn done(models: Models) -> Self {
+        WorkerPolicy {
+            models,
+            policy_done: true,
+            fleet_done: true,
+        }
+    }
+
     /// Where the model of `planner` stands.
     fn phase_for(&self, planner: &str) -> PolicyPhase {
-        match self {
-            WorkerPolicy::Loading => PolicyPhase::Loading,
-            WorkerPolicy::Done(models) if models.serves(planner) => PolicyPhase::Loaded,
-            WorkerPolicy::Done(_) => PolicyPhase::Failed,
+        let ended = if fleet_model_of(planner).is_some() {
+            self.fleet_done
+        } else {
+            self.policy_done
+        };
+        if !ended && is_learned(planner) {
+            PolicyPhase::Loading
+        } else if self.models.serves(planner) {
+            PolicyPhase::Loaded
+        } else {
+            PolicyPhase::Failed
         }
     }
 
     fn loaded(&self) -> Option<&Models> {
-        match self {
-            WorkerPolicy::Done(models) => Some(models),
-            WorkerPolicy::Loading => None,
-        }
+        Some(&self.models)
     }
 }
 
@@ -128,36 +145,55 @@ pub fn run() {
 
     spawn_local(async move {
         let started_ms = now_ms();
-        let outcome = load().await;
+        // Every request goes out before any is awaited, so they download side by side.
+        let (encoder, decoder) = (fetch_bytes(ENCODER_URL), fetch_bytes(DECODER_URL));
+        let fleet: Vec<_> = FLEET_URLS
+            .iter()
+            .map(|&(model, e, d)| (model, fetch_bytes(e), fetch_bytes(d)))
+            .collect();
+        let policy = async {
+            let (encoder, decoder) = (encoder.await?, decoder.await?);
+            Policy::from_onnx(&encoder, &decoder).map_err(|error| error.to_string())
+        }
+        .await;
         let took_ms = now_ms() - started_ms;
-        let waiting = {
+        {
             let mut state = worker.borrow_mut();
-            let (policy, fleet) = outcome;
-            let mut models = Models::default();
             match policy {
                 Ok(policy) => {
-                    models.policy = Some(policy);
+                    state.policy.models.policy = Some(policy);
                     post(&FromWorker::PolicyLoaded { took_ms });
                 }
                 Err(reason) => post(&FromWorker::PolicyFailed { reason }),
             }
-            for loaded in fleet {
-                match loaded {
-                    Ok(model) => models.fleet.push(model),
-                    // Its planner falls back, as a learned planner without its policy
-                    // does; the reason goes to the console.
-                    Err(reason) => {
-                        web_sys::console::warn_1(&format!("sward worker: {reason}").into())
-                    }
-                }
-            }
-            state.policy = WorkerPolicy::Done(models);
-            std::mem::take(&mut state.waiting)
-        };
-        for request in waiting {
-            take(&worker, request);
+            state.policy.policy_done = true;
         }
+        take_waiting(&worker);
+        for (model, encoder, decoder) in fleet {
+            let loaded = async {
+                let (encoder, decoder) = (encoder.await?, decoder.await?);
+                FleetPolicy::from_onnx(model, &encoder, &decoder)
+                    .map_err(|error| format!("the {} model: {error}", model.name))
+            }
+            .await;
+            match loaded {
+                Ok(model) => worker.borrow_mut().policy.models.fleet.push(model),
+                // Its planner falls back, as a learned planner without its policy does;
+                // the reason goes to the console.
+                Err(reason) => web_sys::console::warn_1(&format!("sward worker: {reason}").into()),
+            }
+        }
+        worker.borrow_mut().policy.fleet_done = true;
+        take_waiting(&worker);
     });
+}
+
+/// Takes again every request that waited for a model (those still waiting stay queued).
+fn take_waiting(worker: &Rc<RefCell<Worker>>) {
+    let waiting = std::mem::take(&mut worker.borrow_mut().waiting);
+    for request in waiting {
+        take(worker, request);
+    }
 }
 
 /// Plans `request` now, or keeps it until the policy has loaded where it needs it.
@@ -253,33 +289,6 @@ fn post(message: &FromWorker) {
     }
 }
 
-/// Fetches every model's graphs and builds the models from them: the BFPRL policy, and
-/// each fleet model; any failure of one (network, HTTP status, a malformed file, a broken
-/// I/O contract) is one line, and the others load all the same.
-async fn load() -> (Result<Policy, String>, Vec<Result<FleetPolicy, String>>) {
-    // Every request goes out before any is awaited, so they download side by side.
-    let (encoder, decoder) = (fetch_bytes(ENCODER_URL), fetch_bytes(DECODER_URL));
-    let fleet: Vec<_> = FLEET_URLS
-        .iter()
-        .map(|&(model, e, d)| (model, fetch_bytes(e), fetch_bytes(d)))
-        .collect();
-    let policy = async {
-        let (encoder, decoder) = (encoder.await?, decoder.await?);
-        Policy::from_onnx(&encoder, &decoder).map_err(|error| error.to_string())
-    }
-    .await;
-    let mut loaded = Vec::new();
-    for (model, encoder, decoder) in fleet {
-        let one = async {
-            let (encoder, decoder) = (encoder.await?, decoder.await?);
-            FleetPolicy::from_onnx(model, &encoder, &decoder)
-                .map_err(|error| format!("the {} model: {error}", model.name))
-        };
-        loaded.push(one.await);
-    }
-    (policy, loaded)
-}
-
 /// The body of `url`, refused unless the server answers 2xx. The request goes out when
 /// this is called, not when the future is first polled.
 fn fetch_bytes(url: &'static str) -> impl Future<Output = Result<Vec<u8>, String>> {
@@ -313,6 +322,11 @@ fn fetch_bytes(url: &'static str) -> impl Future<Output = Result<Vec<u8>, String
     }
 }
 
+/// The shipped models, for the tests (`tests/shipped.rs`).
+#[cfg(test)]
+#[path = "../../../tests/shipped.rs"]
+mod shipped;
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -320,33 +334,7 @@ mod tests {
 
     const DEMO: &str = include_str!("../../assets/demo.sward.json");
 
-    /// The shipped models, as the worker loads them.
-    fn shipped() -> Models {
-        let fleet = |model, encoder: &[u8], decoder: &[u8]| {
-            FleetPolicy::from_onnx(model, encoder, decoder).expect("the shipped model loads")
-        };
-        Models {
-            policy: Some(
-                Policy::from_onnx(
-                    include_bytes!("../../assets/policy/encoder.onnx"),
-                    include_bytes!("../../assets/policy/decoder.onnx"),
-                )
-                .expect("the shipped policy loads"),
-            ),
-            fleet: vec![
-                fleet(
-                    MAPDP,
-                    include_bytes!("../../assets/policy/mapdp/encoder.onnx"),
-                    include_bytes!("../../assets/policy/mapdp/decoder.onnx"),
-                ),
-                fleet(
-                    CAMP,
-                    include_bytes!("../../assets/policy/camp/encoder.onnx"),
-                    include_bytes!("../../assets/policy/camp/decoder.onnx"),
-                ),
-            ],
-        }
-    }
+    use super::shipped::shipped;
 
     /// The worker's planning path with the shipped models, natively: each learned
     /// planner plans the demo feasibly, and the progress it reports rises to the end.
@@ -368,7 +356,7 @@ mod tests {
                 )
                 .map_err(|e| e.to_string())
             };
-            let phase = WorkerPolicy::Done(shipped()).phase_for(planner);
+            let phase = WorkerPolicy::done(shipped()).phase_for(planner);
             let solved = solve_instance(&instance, planner, phase, &solve, &|| 0.0).expect("plans");
             assert_eq!(
                 (solved.planner.as_str(), solved.fell_back_from.as_deref()),
@@ -395,13 +383,13 @@ mod tests {
     fn a_missing_fleet_model_falls_back_alone() {
         let mut models = shipped();
         models.fleet.retain(|p| p.model() != CAMP);
-        let state = WorkerPolicy::Done(models);
+        let state = WorkerPolicy::done(models);
         assert_eq!(state.phase_for("camp"), PolicyPhase::Failed);
         assert_eq!(state.phase_for("mapdp"), PolicyPhase::Loaded);
         assert_eq!(state.phase_for("bfprl"), PolicyPhase::Loaded);
         assert_eq!(state.phase_for("greedy"), PolicyPhase::Loaded);
         assert_eq!(
-            WorkerPolicy::Loading.phase_for("camp"),
+            WorkerPolicy::default().phase_for("camp"),
             PolicyPhase::Loading
         );
     }

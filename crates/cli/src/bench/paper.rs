@@ -11,7 +11,7 @@ use std::fmt::Write as _;
 use anyhow::{bail, Result};
 
 use super::grid::{gap_pct, ConfigResult};
-use super::report::{command_line, cpu_model};
+use super::report::{command_line, cpu_model, num};
 
 /// The paper's algorithms, in its column order, as our planner names.
 pub(super) const PAPER_PLANNERS: [&str; 4] = ["camp", "chapbilm", "mapdp", "kc-bfprl"];
@@ -104,10 +104,6 @@ pub(super) fn columns(planners: &[String]) -> Result<[usize; 4]> {
         }
     }
     Ok(out)
-}
-
-fn num(x: f64, decimals: usize) -> String {
-    format!("{x:.decimals$}")
 }
 
 /// The report's Markdown, and the box plot's SVG.

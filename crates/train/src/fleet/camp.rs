@@ -111,11 +111,9 @@ pub struct CampNet {
     q_own: Linear,
     communication: CampLayer,
     head: Head,
-    width: usize,
-    heads: usize,
-    feed_forward: usize,
-    amount_hidden: usize,
-    levels: usize,
+    /// The sizes it was made with (not a parameter: no record holds it).
+    #[module(skip)]
+    shape: Shape,
 }
 
 impl CampNet {
@@ -133,11 +131,7 @@ impl CampNet {
             q_own: linear(FLEET_CONTEXT_FEATURES, d, true, device),
             communication: CampLayer::new(shape, device),
             head: Head::new(shape, device),
-            width: d,
-            heads: shape.heads,
-            feed_forward: shape.feed_forward,
-            amount_hidden: shape.amount_hidden,
-            levels: shape.levels,
+            shape: *shape,
         }
     }
 }
@@ -148,19 +142,12 @@ impl FleetNet for CampNet {
     }
 
     fn shape(&self) -> Shape {
-        Shape {
-            width: self.width,
-            heads: self.heads,
-            layers: self.layers.len(),
-            feed_forward: self.feed_forward,
-            amount_hidden: self.amount_hidden,
-            levels: self.levels,
-        }
+        self.shape
     }
 
     fn encode(&self, static_features: Tensor<3>, agents: usize) -> Keys {
         let [b, _, _] = static_features.dims();
-        let d = self.width;
+        let d = self.shape.width;
         let device = static_features.device();
         let codes = Tensor::<3>::from_data(
             TensorData::new(agent_codes(b, agents, d), [b, agents, d]),
@@ -169,7 +156,7 @@ impl FleetNet for CampNet {
         let mut a = self.agent.forward(codes);
         let mut h = self.embed.forward(static_features);
         for layer in &self.layers {
-            (a, h) = layer.forward_pair(a, h, self.heads);
+            (a, h) = layer.forward_pair(a, h, self.shape.heads);
         }
         let (a, h) = (self.out_norm.forward(a), self.out_norm.forward(h));
         self.head.keys(h, Some(a))
@@ -183,7 +170,7 @@ impl FleetNet for CampNet {
         let q = self.q_cur.forward(current(keys, last))
             + self.q_agent.forward(agents)
             + self.q_own.forward(context);
-        self.communication.forward_self(q, self.heads)
+        self.communication.forward_self(q, self.shape.heads)
     }
 
     fn head(&self) -> &Head {

@@ -27,11 +27,9 @@ pub struct MapdpNet {
     q_own: Linear,
     q_fleet: Linear,
     head: Head,
-    width: usize,
-    heads: usize,
-    feed_forward: usize,
-    amount_hidden: usize,
-    levels: usize,
+    /// The sizes it was made with (not a parameter: no record holds it).
+    #[module(skip)]
+    shape: Shape,
 }
 
 impl MapdpNet {
@@ -49,11 +47,7 @@ impl MapdpNet {
             q_own: linear(FLEET_CONTEXT_FEATURES, d, true, device),
             q_fleet: linear(FLEET_CONTEXT_FEATURES, d, false, device),
             head: Head::new(shape, device),
-            width: d,
-            heads: shape.heads,
-            feed_forward: shape.feed_forward,
-            amount_hidden: shape.amount_hidden,
-            levels: shape.levels,
+            shape: *shape,
         }
     }
 }
@@ -69,14 +63,7 @@ impl FleetNet for MapdpNet {
     }
 
     fn shape(&self) -> Shape {
-        Shape {
-            width: self.width,
-            heads: self.heads,
-            layers: self.layers.len(),
-            feed_forward: self.feed_forward,
-            amount_hidden: self.amount_hidden,
-            levels: self.levels,
-        }
+        self.shape
     }
 
     fn encode(&self, static_features: Tensor<3>, _agents: usize) -> Keys {
@@ -87,7 +74,7 @@ impl FleetNet for MapdpNet {
         let paired = self.pair.forward(regions) + self.pair_land.forward(h0.clone());
         let mut x = Tensor::cat(vec![self.land.forward(h0), paired], 1);
         for layer in &self.layers {
-            x = layer.forward(x, self.heads);
+            x = layer.forward(x, self.shape.heads);
         }
         self.head.keys(x, None)
     }

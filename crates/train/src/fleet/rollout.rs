@@ -5,9 +5,7 @@
 //! kept per step (for A2C's per-step advantages) and per episode.
 
 use burn::tensor::{Bool, Device, Int, Tensor, TensorData};
-use sward_core::env::fleet::{
-    decide, stack, AgentDecision, ConflictRule, FleetEnv, FleetObservation, Move,
-};
+use sward_core::env::fleet::{decide, stack, AgentDecision, ConflictRule, FleetEnv, Move};
 use sward_core::env::{DYNAMIC_FEATURES, STATIC_FEATURES};
 use sward_core::rng::SeededRng;
 use sward_policy::decode::{argmax, sample};
@@ -68,11 +66,17 @@ pub fn run<N: FleetNet>(
     let (m, n) = (envs[0].uavs(), envs[0].nodes());
     let levels = net.shape().levels;
     let rule = net.model().conflicts;
+    // The first observation feeds both the encoder and the first step.
     let first = stack(&envs.iter().map(FleetEnv::observe).collect::<Vec<_>>());
     let keys = net.encode(
-        tensor(first.static_features, [b, n, STATIC_FEATURES], device),
+        tensor(
+            first.static_features.clone(),
+            [b, n, STATIC_FEATURES],
+            device,
+        ),
         m,
     );
+    let mut observed = Some(first);
     let mut episodes = FleetEpisodes {
         log_prob: Tensor::zeros([b], device),
         step_log_probs: Vec::new(),
@@ -81,8 +85,9 @@ pub fn run<N: FleetNet>(
         graph: keys.graph.clone(),
     };
     while !envs.iter().all(FleetEnv::is_done) {
-        let obs: Vec<FleetObservation> = envs.iter().map(FleetEnv::observe).collect();
-        let s = stack(&obs);
+        let s = observed
+            .take()
+            .unwrap_or_else(|| stack(&envs.iter().map(FleetEnv::observe).collect::<Vec<_>>()));
         let context = tensor(s.context, [b, m, FLEET_CONTEXT_FEATURES], device);
         let out = net.step(
             &keys,

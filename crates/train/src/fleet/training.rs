@@ -14,9 +14,7 @@ use std::fs;
 use std::path::Path;
 use std::time::Instant;
 
-use burn::module::Module;
-use burn::optim::grad_clipping::GradientClippingConfig;
-use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
+use burn::optim::GradientsParams;
 use burn::tensor::{Device, Tensor, TensorData};
 use serde::{Deserialize, Serialize};
 use sward_core::env::fleet::{FleetEnv, SYMMETRIES};
@@ -34,8 +32,11 @@ use super::export;
 use super::mapdp::{FleetCritic, MapdpNet};
 use super::model::FleetNet;
 use super::rollout::{self, Decode};
+use crate::data::weight_on_offer;
 use crate::field::{FIELD_INSTANCES, FIELD_SCENARIO};
-use crate::training::{io, mean, scalar, write_log, LogRow, Progress, RunDir};
+use crate::training::{
+    adam, checkpoint, io, mean, restore, scalar, write_log, LogRow, Progress, Run, RunDir,
+};
 
 /// Everything a run depends on, saved as `config.json` beside the weights.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -117,17 +118,6 @@ struct RunState {
     log: Vec<LogRow>,
 }
 
-/// The total weight of circles on offer.
-fn prize(problem: &Problem) -> f64 {
-    problem
-        .sites
-        .iter()
-        .filter(|s| s.eligible)
-        .map(|s| s.weight * s.circles as f64)
-        .sum::<f64>()
-        .max(1e-9)
-}
-
 /// Fresh environments, one per (problem, symmetry).
 fn envs<'p>(
     problems: &'p [Problem<'p>],
@@ -160,7 +150,7 @@ fn greedy_scores<N: FleetNet>(
         rollout::run(net, &mut batch, Decode::Greedy, device);
         for (env, p) in batch.iter().zip(&problems) {
             let m = metrics_of(p, &env.solution(), 0.0);
-            share += m.objective / prize(p);
+            share += m.objective / weight_on_offer(p);
             objective += m.objective;
             circles += m.circles;
             count += 1;
@@ -214,12 +204,6 @@ impl Validation {
     }
 }
 
-fn adam(config: &FleetTrainConfig) -> ModuleOptimizer {
-    AdamConfig::new()
-        .with_grad_clipping(Some(GradientClippingConfig::Norm(config.gradient_clip)))
-        .init()
-}
-
 fn tensor1(data: Vec<f32>, device: &Device) -> Tensor<1> {
     let n = data.len();
     Tensor::from_data(TensorData::new(data, [n]), device)
@@ -243,7 +227,7 @@ fn loss<N: FleetNet>(
     let ep = rollout::run(net, &mut batch, Decode::Sample(&mut sample_rng), device);
     let shares: Vec<f32> = batch
         .iter()
-        .map(|e| (e.collected() / prize(e.problem())) as f32)
+        .map(|e| (e.collected() / weight_on_offer(e.problem())) as f32)
         .collect();
     let b = shares.len();
     let train_share = mean(&shares);
@@ -263,7 +247,7 @@ fn loss<N: FleetNet>(
     // of the state at each step.
     let scale: Vec<f32> = batch
         .iter()
-        .map(|e| (1.0 / prize(e.problem())) as f32)
+        .map(|e| (1.0 / weight_on_offer(e.problem())) as f32)
         .collect();
     let steps = ep.step_rewards.len();
     let mut to_go = vec![vec![0f32; b]; steps];
@@ -305,7 +289,7 @@ pub fn train(
             config,
             out,
             resume,
-            device,
+            (device, &autodiff),
             progress,
         ),
         Some("camp") => train_net(
@@ -313,7 +297,7 @@ pub fn train(
             config,
             out,
             resume,
-            device,
+            (device, &autodiff),
             progress,
         ),
         _ => Err(format!(
@@ -323,12 +307,13 @@ pub fn train(
     }
 }
 
+/// Trains `net` (made on `autodiff`, the training device; `device` runs the validation).
 fn train_net<N: FleetNet>(
     mut net: N,
     config: &FleetTrainConfig,
     out: &Path,
     resume: bool,
-    device: &Device,
+    (device, autodiff): (&Device, &Device),
     progress: &mut dyn Progress,
 ) -> Result<Vec<LogRow>, String> {
     let dir = RunDir(out.to_path_buf());
@@ -336,31 +321,26 @@ fn train_net<N: FleetNet>(
     let config_path = dir.file("config.json");
     let config_json = serde_json::to_string_pretty(config).map_err(|e| e.to_string())?;
     fs::write(&config_path, config_json).map_err(|e| io(e, &config_path))?;
-    let autodiff = device.clone().autodiff();
-    let mut critic = FleetCritic::new(config.width, config.critic_hidden, &autodiff);
-    let mut opt_net = adam(config);
-    let mut opt_critic = adam(config);
+    let mut critic = FleetCritic::new(config.width, config.critic_hidden, autodiff);
+    let mut opt_net = adam(config.gradient_clip);
+    let mut opt_critic = adam(config.gradient_clip);
     let mut state = RunState {
         best_validation: f64::NEG_INFINITY,
         ..RunState::default()
     };
     if resume {
-        let s = dir.checkpoint("state.json");
-        let text = fs::read_to_string(&s).map_err(|e| io(e, &s))?;
-        state = serde_json::from_str(&text).map_err(|e| io(e, &s))?;
-        let load = |name: &str| dir.checkpoint(name);
-        net = net
-            .try_load_file(load("actor.bpk"))
-            .map_err(|e| io(format!("{e:?}"), &load("actor.bpk")))?;
-        critic = critic
-            .try_load_file(load("critic.bpk"))
-            .map_err(|e| io(format!("{e:?}"), &load("critic.bpk")))?;
-        opt_net = opt_net
-            .load(load("adam-actor.bpk"))
-            .map_err(|e| io(format!("{e:?}"), &load("adam-actor.bpk")))?;
-        opt_critic = opt_critic
-            .load(load("adam-critic.bpk"))
-            .map_err(|e| io(format!("{e:?}"), &load("adam-critic.bpk")))?;
+        let run = restore(
+            &dir,
+            Run {
+                net,
+                critic,
+                opt_net,
+                opt_critic,
+                state,
+            },
+        )?;
+        (net, critic, opt_net, opt_critic, state) =
+            (run.net, run.critic, run.opt_net, run.opt_critic, run.state);
     }
     let env_config = config.env();
     let validation = Validation::new(config.validation_per_scenario);
@@ -391,7 +371,7 @@ fn train_net<N: FleetNet>(
     while state.seconds < budget {
         let start = Instant::now();
         let (_, instances) = data::training_batch(config.seed, state.step, per_batch);
-        let (loss, train_share) = loss(&net, &critic, &instances, config, &mut rng, &autodiff);
+        let (loss, train_share) = loss(&net, &critic, &instances, config, &mut rng, autodiff);
         let value = scalar(&loss);
         let mut grads = loss.backward();
         let g_net = GradientsParams::from_module(&mut grads, &net);
@@ -441,26 +421,4 @@ fn train_net<N: FleetNet>(
     let field = crate::field::FieldCheck::new(FIELD_INSTANCES);
     crate::curve::plot_field(&runs, &field.references, &dir.file("u4r60.svg"))?;
     Ok(state.log)
-}
-
-fn checkpoint<N: FleetNet>(
-    dir: &RunDir,
-    net: &N,
-    critic: &FleetCritic,
-    opt_net: &ModuleOptimizer,
-    opt_critic: &ModuleOptimizer,
-    state: &RunState,
-) -> Result<(), String> {
-    let err = |p: std::path::PathBuf| move |e: burn::store::RecordError| io(format!("{e:?}"), &p);
-    let p = dir.checkpoint("actor.bpk");
-    net.clone().save_file(&p).map_err(err(p.clone()))?;
-    let p = dir.checkpoint("critic.bpk");
-    critic.clone().save_file(&p).map_err(err(p.clone()))?;
-    let p = dir.checkpoint("adam-actor.bpk");
-    opt_net.save(&p).map_err(err(p.clone()))?;
-    let p = dir.checkpoint("adam-critic.bpk");
-    opt_critic.save(&p).map_err(err(p.clone()))?;
-    let p = dir.checkpoint("state.json");
-    let text = serde_json::to_string(state).map_err(|e| e.to_string())?;
-    fs::write(&p, text).map_err(|e| io(e, &p))
 }
