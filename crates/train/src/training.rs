@@ -365,18 +365,14 @@ pub fn train(
         ..RunState::default()
     };
     if resume {
-        let run = restore(
+        resume_into(
             &dir,
-            Run {
-                net,
-                critic,
-                opt_net,
-                opt_critic,
-                state,
-            },
+            &mut net,
+            &mut critic,
+            &mut opt_net,
+            &mut opt_critic,
+            &mut state,
         )?;
-        (net, critic, opt_net, opt_critic, state) =
-            (run.net, run.critic, run.opt_net, run.opt_critic, run.state);
     }
     let env_config = config.env();
     let validation = Validation::new(config.validation_per_size);
@@ -514,16 +510,6 @@ pub fn train(
     Ok(state.log)
 }
 
-/// What a checkpoint holds: the actor, the critic, their optimizers and where the run
-/// stands (both trainers' runs).
-pub(crate) struct Run<A, C, S> {
-    pub(crate) net: A,
-    pub(crate) critic: C,
-    pub(crate) opt_net: ModuleOptimizer,
-    pub(crate) opt_critic: ModuleOptimizer,
-    pub(crate) state: S,
-}
-
 fn record_error(p: PathBuf) -> impl FnOnce(burn::store::RecordError) -> String {
     move |e| io(format!("{e:?}"), &p)
 }
@@ -554,35 +540,36 @@ pub(crate) fn checkpoint<A: Module, C: Module, S: Serialize>(
     fs::write(&p, text).map_err(|e| io(e, &p))
 }
 
-/// Loads what [`checkpoint`] wrote into `fresh`'s modules and optimizers.
-pub(crate) fn restore<A: Module, C: Module, S: serde::de::DeserializeOwned>(
+/// Loads what [`checkpoint`] wrote over the run's modules, optimizers and state.
+pub(crate) fn resume_into<A: Module, C: Module, S: serde::de::DeserializeOwned>(
     dir: &RunDir,
-    fresh: Run<A, C, S>,
-) -> Result<Run<A, C, S>, String> {
+    net: &mut A,
+    critic: &mut C,
+    opt_net: &mut ModuleOptimizer,
+    opt_critic: &mut ModuleOptimizer,
+    state: &mut S,
+) -> Result<(), String> {
     let p = dir.checkpoint("state.json");
     let text = fs::read_to_string(&p).map_err(|e| io(e, &p))?;
-    let state = serde_json::from_str(&text).map_err(|e| io(e, &p))?;
+    *state = serde_json::from_str(&text).map_err(|e| io(e, &p))?;
     let p = dir.checkpoint("actor.bpk");
-    let net = fresh
-        .net
+    *net = net
+        .clone()
         .try_load_file(&p)
         .map_err(record_error(p.clone()))?;
     let p = dir.checkpoint("critic.bpk");
-    let critic = fresh
-        .critic
+    *critic = critic
+        .clone()
         .try_load_file(&p)
         .map_err(record_error(p.clone()))?;
     let p = dir.checkpoint("adam-actor.bpk");
-    let opt_net = fresh.opt_net.load(&p).map_err(record_error(p.clone()))?;
+    *opt_net = opt_net.clone().load(&p).map_err(record_error(p.clone()))?;
     let p = dir.checkpoint("adam-critic.bpk");
-    let opt_critic = fresh.opt_critic.load(&p).map_err(record_error(p.clone()))?;
-    Ok(Run {
-        net,
-        critic,
-        opt_net,
-        opt_critic,
-        state,
-    })
+    *opt_critic = opt_critic
+        .clone()
+        .load(&p)
+        .map_err(record_error(p.clone()))?;
+    Ok(())
 }
 
 pub(crate) fn scalar(t: &Tensor<1>) -> f64 {

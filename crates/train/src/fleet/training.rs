@@ -35,7 +35,7 @@ use super::rollout::{self, Decode};
 use crate::data::weight_on_offer;
 use crate::field::{FIELD_INSTANCES, FIELD_SCENARIO};
 use crate::training::{
-    adam, checkpoint, io, mean, restore, scalar, write_log, LogRow, Progress, Run, RunDir,
+    adam, checkpoint, io, mean, resume_into, scalar, write_log, LogRow, Progress, RunDir,
 };
 
 /// Everything a run depends on, saved as `config.json` beside the weights.
@@ -329,18 +329,14 @@ fn train_net<N: FleetNet>(
         ..RunState::default()
     };
     if resume {
-        let run = restore(
+        resume_into(
             &dir,
-            Run {
-                net,
-                critic,
-                opt_net,
-                opt_critic,
-                state,
-            },
+            &mut net,
+            &mut critic,
+            &mut opt_net,
+            &mut opt_critic,
+            &mut state,
         )?;
-        (net, critic, opt_net, opt_critic, state) =
-            (run.net, run.critic, run.opt_net, run.opt_critic, run.state);
     }
     let env_config = config.env();
     let validation = Validation::new(config.validation_per_scenario);
