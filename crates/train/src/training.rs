@@ -497,10 +497,14 @@ pub fn train(
                         .save_file(&p)
                         .map_err(|e| io(format!("{e:?}"), &p))?;
                 }
-                checkpoint(&dir, &net, &critic, &opt_net, &opt_critic, &state)?;
             }
             progress.update(spent(&state), &row);
+            let validated = row.validation_return.is_some();
             state.log.push(row);
+            // After the push: a resumed run's log then holds this step's row too.
+            if validated {
+                checkpoint(&dir, &net, &critic, &opt_net, &opt_critic, &state)?;
+            }
             write_log(&state.log, &dir.file("train.csv"))?;
         }
     }

@@ -406,10 +406,14 @@ fn train_net<N: FleetNet>(
                     .save_file(&p)
                     .map_err(|e| io(format!("{e:?}"), &p))?;
             }
-            checkpoint(&dir, &net, &critic, &opt_net, &opt_critic, &state)?;
         }
         progress.update(state.seconds, &row);
+        let validated = row.validation_return.is_some();
         state.log.push(row);
+        // After the push: a resumed run's log then holds this step's row too.
+        if validated {
+            checkpoint(&dir, &net, &critic, &opt_net, &opt_critic, &state)?;
+        }
         write_log(&state.log, &dir.file("train.csv"))?;
     }
     let runs = [(net.model().name, state.log.as_slice())];
