@@ -3,6 +3,7 @@
 //! missing: the wasm32 target, Trunk, wasm-bindgen-cli at Cargo.lock's version, and (for
 //! tests) Debian's Chromium and ChromeDriver.
 
+mod fuzz;
 mod install;
 
 use std::path::{Path, PathBuf};
@@ -16,7 +17,9 @@ const USAGE: &str = "usage: cargo xtask <serve | test | build | install>
   test     install what is missing, then run every test (native, wasm32 in headless
            Chromium, and the end-to-end browser test)
   build    install what is missing and build the site into dist/
-  install  only install what is missing";
+  install  only install what is missing
+  fuzz     [--seconds N] [TARGET ...]  build the core's libFuzzer targets (instance, plan,
+           geojson, top) and run each N seconds (60 unless told)";
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -25,6 +28,7 @@ fn main() {
         Some("test") => test(),
         Some("build") => install::tools(false).and_then(|()| build_site()),
         Some("install") => install::tools(true),
+        Some("fuzz") => fuzz::main(&args[1..]),
         _ => {
             eprintln!("{USAGE}");
             std::process::exit(2);
@@ -108,6 +112,10 @@ fn wasm_test(package: &str, targets: &[&str], flags: &[&str], timeout_s: &str) -
 /// no tract.
 fn invariants() -> Result<()> {
     run(cargo().args(["fmt", "--all", "--check"]))?;
+    // The fuzz targets are a workspace of their own, so `--all` does not reach them.
+    run(cargo()
+        .args(["fmt", "--check", "--manifest-path"])
+        .arg(root().join("crates/core/fuzz/Cargo.toml")))?;
     run(cargo().args([
         "clippy",
         "-p",
@@ -169,6 +177,9 @@ fn test() -> Result<()> {
     // view, ...) included: both cores stay busy while the slow crates compile.
     step("native unit and integration tests", &mut || {
         run(cargo().args(["test", "--workspace", "--all-targets"]))
+    })?;
+    step("fuzzing the core's readers (libFuzzer)", &mut || {
+        fuzz::fuzz(&[], fuzz::CI_SECONDS)
     })?;
     // Every wasm32 build uses the site's profile: tract's debug build runs the policy far
     // too slowly in the browser, and the site build below reuses these artifacts.
