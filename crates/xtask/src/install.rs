@@ -113,9 +113,18 @@ pub fn tools(browser: bool) -> Result<()> {
     if browser {
         python_onnx()?;
     }
+    // Debian packages: the browser and its driver for the browser tests, and a C++
+    // compiler for libFuzzer (the fuzz stage builds it from source).
+    let mut packages = Vec::new();
     if browser
         && !(std::path::Path::new(CHROMIUM).exists() && std::path::Path::new(CHROMEDRIVER).exists())
     {
+        packages.extend(["chromium", "chromium-driver"]);
+    }
+    if browser && version_of(std::path::Path::new("c++")).is_none() {
+        packages.push("g++");
+    }
+    if !packages.is_empty() {
         let sudo = !is_root();
         let apt = |args: &[&str]| {
             let mut cmd = if sudo {
@@ -130,7 +139,9 @@ pub fn tools(browser: bool) -> Result<()> {
             run(&mut cmd)
         };
         apt(&["update", "-qq"])?;
-        apt(&["install", "-y", "-qq", "chromium", "chromium-driver"])?;
+        let mut install = vec!["install", "-y", "-qq"];
+        install.extend(&packages);
+        apt(&install)?;
     }
     Ok(())
 }
