@@ -1,8 +1,44 @@
 //! What the workbench's input fields show and accept, free of the DOM: numbers as short
 //! text and back, the optional overrides (empty means "computed"), and the table of
-//! MODEL.md's physics fields that the physics panel is built from. Unit-tested natively.
+//! MODEL.md's physics fields that the physics panel is built from, and the fields whose
+//! text was refused. Unit-tested natively.
+
+use std::collections::BTreeMap;
 
 use sward_core::Physics;
+
+use crate::state::history::Edit;
+
+/// What typed text asks of the document: an edit, nothing yet (`Ok(None)`), or why it
+/// cannot be applied.
+pub type FieldEdit = Result<Option<Edit>, String>;
+
+/// The input fields whose text the document refused, by element id, with why. A plan
+/// waits while any is left (Plan would otherwise run on the value the field no longer
+/// shows); a field leaves it when its text is accepted or it shows the document's value
+/// again.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct RefusedFields(BTreeMap<String, String>);
+
+impl RefusedFields {
+    /// Notes the outcome of the text typed into field `id`: refused with why, or not.
+    /// Returns whether anything changed.
+    pub fn note(&mut self, id: &str, refusal: Option<&str>) -> bool {
+        match refusal {
+            Some(why) if self.0.get(id).map(String::as_str) != Some(why) => {
+                self.0.insert(id.to_string(), why.to_string());
+                true
+            }
+            Some(_) => false,
+            None => self.0.remove(id).is_some(),
+        }
+    }
+
+    /// Why the first refused field (in id order) was refused.
+    pub fn first(&self) -> Option<String> {
+        self.0.values().next().cloned()
+    }
+}
 
 /// `value` with at most `max_decimals` decimals, trailing zeros dropped (`2777.78`,
 /// `0.5`, `10000000`); a non-finite value as empty text.
@@ -286,5 +322,25 @@ mod tests {
             .expect("rotors");
         assert!(rotors.parse_into(Physics::default(), "4.5").is_err());
         assert_eq!(rotors.default_text(), "6");
+    }
+
+    /// A refused field is remembered until its text is accepted; the first in id order
+    /// speaks for all, and noting the same refusal again changes nothing.
+    #[test]
+    fn refused_fields_are_kept_until_accepted() {
+        let mut fields = RefusedFields::default();
+        assert_eq!(fields.first(), None);
+        assert!(fields.note("uav-count", Some("Fleet size must be ...")));
+        assert!(!fields.note("uav-count", Some("Fleet size must be ...")));
+        assert!(fields.note("energy-j", Some("The battery energy must be a number")));
+        assert_eq!(
+            fields.first().as_deref(),
+            Some("The battery energy must be a number")
+        );
+        assert!(fields.note("energy-j", None));
+        assert_eq!(fields.first().as_deref(), Some("Fleet size must be ..."));
+        assert!(fields.note("uav-count", None));
+        assert!(!fields.note("uav-count", None));
+        assert_eq!(fields.first(), None);
     }
 }

@@ -12,6 +12,7 @@ use sward_core::{Instance, Point};
 
 use crate::state::document::{Document, Outline};
 use crate::state::format::{file_name_safe, grouped};
+use crate::state::status::one_line;
 
 /// The media type of an instance file.
 pub const INSTANCE_MEDIA_TYPE: &str = "application/json";
@@ -30,11 +31,6 @@ pub struct ExportedFile {
     pub file_name: String,
     pub text: String,
     pub media_type: &'static str,
-}
-
-/// Collapses a message onto one line.
-fn one_line(text: &str) -> String {
-    text.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
 /// Reads `text` as whichever file it is: a Sward instance (its `format` says so) or

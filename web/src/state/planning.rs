@@ -86,6 +86,12 @@ pub struct PlannedRun {
     pub unserved: Vec<(usize, UnservedReason)>,
 }
 
+/// The mission timelines of the plan shown, none without one: what the animation and
+/// the plots read straight from the run (no copy of them is kept).
+pub fn timelines_of(run: &Option<PlannedRun>) -> &[UavTimeline] {
+    run.as_ref().map_or(&[], |run| &run.timelines)
+}
+
 impl PlannedRun {
     /// The run of `solved` on `instance` (the copy that was planned), with its
     /// `sward-plan/1`, its evaluation, bound, timelines and unserved regions.

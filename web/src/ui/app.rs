@@ -6,103 +6,30 @@
 //! State lives in the [`Workbench`]'s signals, written only by event handlers and by the
 //! planning worker's messages ([`PlanWorker`]); everything shown is derived from it by
 //! memos, and effects only synchronize with the outside world (the canvas, the fields'
-//! text, localStorage, the planning worker).
+//! text, localStorage, the planning worker). What a handler decides (the document a
+//! scenario choice loads, the export of a run, the status lines) is
+//! [`crate::state::commands`]'s, tested natively; the handlers read the event and carry
+//! the answer out.
 
 use leptos::ev;
 use leptos::prelude::*;
-use sward_core::geojson_export::export_string;
-use sward_core::scenario::{PAPER_REGIONS, PAPER_UAVS};
 use sward_core::style::uav_colour;
-use sward_core::{Evaluation, Fleet, Instance, Scenario};
+use sward_core::Evaluation;
 
 use crate::state::autosave::{self, SaveGate, Startup, AUTOSAVE_KEY};
-use crate::state::document::Document;
+use crate::state::commands::{
+    chosen_document, geojson_export, loaded_message, opening, paper_scenarios,
+    planner_chosen_message, rename_edit, DEMO_CHOICE, EMPTY_CHOICE, GENERATED_SEED,
+};
 use crate::state::format::{duration, grouped, percent};
-use crate::state::history::Edit;
-use crate::state::planning::{
-    parse_fleet_size, planner_entries, PlannedRun, DEFAULT_PLANNER, FALLBACK_PLANNER,
-};
+use crate::state::planning::{planner_entries, PlannedRun, DEFAULT_PLANNER, FALLBACK_PLANNER};
 use crate::state::policy::{PolicyPhase, PolicyState};
-use crate::ui::download::{download_text, GEOJSON_MEDIA_TYPE};
+use crate::ui::download::download_text;
 use crate::ui::map::MapPanel;
-use crate::ui::panels::{
-    input_text, BoundInput, FilesPanel, FleetPanel, RegionChooser, RegionPanel,
-};
+use crate::ui::panels::{BoundInput, FilesPanel, FleetPanel, RegionChooser, RegionPanel};
 use crate::ui::results::{MissionResults, PlaybackBar};
 use crate::ui::workbench::{StatusLine, Workbench};
 use crate::ui::worker_client::{wants_replan, PlanWorker};
-
-/// The scenario the page opens with.
-const DEMO_SCENARIO: &str = include_str!("../../assets/demo.sward.json");
-
-/// The scenario chooser's value for the bundled demo.
-const DEMO_CHOICE: &str = "demo";
-/// The scenario chooser's value for an empty field where the current one lies.
-const EMPTY_CHOICE: &str = "empty";
-/// The seed of the paper scenarios the page generates.
-const GENERATED_SEED: u64 = 1;
-
-/// The paper's configurations, `U4-R60` to `U8-R160`, in the chooser's order.
-fn paper_scenarios() -> impl Iterator<Item = String> {
-    PAPER_UAVS.iter().flat_map(|&uavs| {
-        PAPER_REGIONS
-            .iter()
-            .map(move |&regions| Scenario { uavs, regions }.to_string())
-    })
-}
-
-/// The scenario the chooser names: the demo, or a paper configuration generated with
-/// [`GENERATED_SEED`] (circles drawn per region from the paper's workload levels).
-fn scenario_named(choice: &str) -> Result<Instance, String> {
-    if choice == DEMO_CHOICE {
-        return Instance::from_json(DEMO_SCENARIO)
-            .map(|loaded| loaded.instance)
-            .map_err(|error| format!("The demo scenario does not load: {error}"));
-    }
-    let scenario: Scenario = choice.parse().map_err(|error| format!("{error}"))?;
-    Ok(scenario.generate(None, GENERATED_SEED))
-}
-
-/// Whether the page offers a planner of that name.
-fn is_offered(planner: &str) -> bool {
-    planner_entries().any(|entry| entry.name == planner)
-}
-
-/// What the page opens: the restored work with its planner, else the demo; and the
-/// status line that says which.
-fn opening(startup: &Startup, default_planner: &str) -> (Document, String, StatusLine) {
-    let demo = scenario_named(DEMO_CHOICE);
-    let demo_name = demo.as_ref().map_or_else(
-        |_| "an empty field".to_string(),
-        |instance| instance.name.clone(),
-    );
-    let message = startup.message(&demo_name);
-    let fresh = |status: StatusLine| match &demo {
-        Ok(instance) => (
-            Document::from_instance(instance),
-            default_planner.to_string(),
-            status,
-        ),
-        Err(error) => (
-            Document::default(),
-            default_planner.to_string(),
-            StatusLine::error(error.clone()),
-        ),
-    };
-    match startup {
-        Startup::Restored(saved) => (
-            saved.document.clone(),
-            saved
-                .planner
-                .clone()
-                .filter(|planner| is_offered(planner))
-                .unwrap_or_else(|| default_planner.to_string()),
-            StatusLine::info(message),
-        ),
-        Startup::Fresh => fresh(StatusLine::info(message)),
-        Startup::Unreadable(_) => fresh(StatusLine::error(message)),
-    }
-}
 
 /// The whole page.
 #[component]
@@ -155,7 +82,7 @@ pub fn App() -> impl IntoView {
 
     let on_planner_change = move |event: ev::Event| {
         let chosen = event_target_value(&event);
-        wb.say(StatusLine::info(format!("Planner {chosen}. Press Plan.")));
+        wb.say(StatusLine::info(planner_chosen_message(&chosen)));
         wb.planner.set(chosen);
         forget_plan();
         wb.save();
@@ -165,33 +92,19 @@ pub fn App() -> impl IntoView {
     // the document as one undoable edit.
     let on_scenario_change = move |event: ev::Event| {
         let chosen = event_target_value(&event);
-        let document = if chosen == EMPTY_CHOICE {
-            Ok(wb.doc.with_untracked(Document::emptied))
-        } else {
-            scenario_named(&chosen).map(|instance| Document::from_instance(&instance))
-        };
-        let outcome = document.and_then(|document| {
-            let (name, regions, uavs) = (
-                document.name.clone(),
-                document.regions.len(),
-                document.fleet.uavs,
-            );
-            wb.replace_document(document)
-                .map(|_| (name, regions, uavs))
-                .map_err(|error| format!("Cannot load {chosen}: {error}"))
-        });
+        let outcome = wb
+            .doc
+            .with_untracked(|current| chosen_document(&chosen, current))
+            .and_then(|document| {
+                let message = loaded_message(&document);
+                wb.replace_document(document)
+                    .map(|_| message)
+                    .map_err(|error| format!("Cannot load {chosen}: {error}"))
+            });
         match outcome {
-            Ok((_, 0, uavs)) => {
+            Ok(message) => {
                 forget_plan();
-                wb.say(StatusLine::info(format!(
-                    "An empty field at the same depot, {uavs} UAVs: draw the degraded regions with the Polygon, Rectangle or Circle tool. Ctrl+Z brings the old field back."
-                )));
-            }
-            Ok((name, regions, uavs)) => {
-                forget_plan();
-                wb.say(StatusLine::info(format!(
-                    "Loaded {name}: {regions} regions, {uavs} UAVs. Press Plan."
-                )));
+                wb.say(StatusLine::info(message));
             }
             Err(error) => wb.say(StatusLine::error(error)),
         }
@@ -201,21 +114,12 @@ pub fn App() -> impl IntoView {
         if planning.busy() {
             return;
         }
-        // A fleet size set without an `input` event (autofill, WebDriver's clear) counts.
+        // A field being typed in is done once Plan is pressed; one whose text was refused
+        // holds the plan back, saying why.
         wb.end_gesture();
-        match parse_fleet_size(&input_text("uav-count")) {
-            Ok(size) if size != wb.doc.with_untracked(|doc| doc.fleet.uavs) => {
-                let fleet = wb.doc.with_untracked(|doc| Fleet {
-                    uavs: size,
-                    ..doc.fleet
-                });
-                wb.edit(Edit::SetFleet(fleet));
-            }
-            Ok(_) => {}
-            Err(error) => {
-                wb.say(StatusLine::error(error));
-                return;
-            }
+        if let Some(refusal) = wb.refused_fields.with_untracked(|fields| fields.first()) {
+            wb.say(StatusLine::error(refusal));
+            return;
         }
         planning.plan(wb.planner.get_untracked(), false);
     };
@@ -228,37 +132,24 @@ pub fn App() -> impl IntoView {
 
     let on_export = move |_: ev::MouseEvent| {
         let origin = wb.doc.with_untracked(|doc| doc.origin);
-        let outcome = wb.last_run.with_untracked(|run| {
-            let run = run
-                .as_ref()
-                .ok_or("Plan first: there is nothing to export yet")?;
-            let origin = origin.or(run.instance.origin).ok_or(
-                "GeoJSON needs to know where the depot is on the Earth: enter its longitude and latitude under Fleet, then export again",
-            )?;
-            let text = export_string(&run.instance, &run.plan, Some(origin))
-                .map_err(|error| format!("Export failed: {error}"))?;
-            let file_name = run.export_file_name();
-            download_text(&file_name, &text, GEOJSON_MEDIA_TYPE)?;
-            Ok::<_, String>((run.summary(), file_name, text.len()))
-        });
+        let outcome = wb
+            .last_run
+            .with_untracked(|run| geojson_export(run.as_ref(), origin))
+            .and_then(|export| {
+                let file = &export.file;
+                download_text(&file.file_name, &file.text, file.media_type)?;
+                Ok(export)
+            });
         match outcome {
-            Ok((summary, file_name, bytes)) => {
-                wb.exported_bytes.set(Some(bytes));
-                wb.say(StatusLine::info(format!(
-                    "{summary} · saved {file_name} ({} bytes)",
-                    grouped(bytes as f64, 0)
-                )));
+            Ok(export) => {
+                wb.exported_bytes.set(Some(export.file.text.len()));
+                wb.say(StatusLine::info(export.saved_message()));
             }
             Err(error) => wb.say(StatusLine::error(error)),
         }
     };
 
-    let rename_scenario = Callback::new(move |text: String| {
-        if text.trim().is_empty() {
-            return Err("The scenario needs a name".to_string());
-        }
-        Ok(Some(Edit::RenameScenario(text)))
-    });
+    let rename_scenario = Callback::new(rename_edit);
 
     view! {
         <header class="app-header">

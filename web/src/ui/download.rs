@@ -5,9 +5,6 @@ use wasm_bindgen::closure::Closure;
 use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{Blob, BlobPropertyBag, HtmlAnchorElement, Url};
 
-/// The media type of a GeoJSON file (RFC 7946).
-pub const GEOJSON_MEDIA_TYPE: &str = "application/geo+json";
-
 /// Offers `text` to the user as a download named `file_name`.
 pub fn download_text(file_name: &str, text: &str, media_type: &str) -> Result<(), String> {
     let failed = |what: &'static str| {

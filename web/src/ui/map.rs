@@ -3,11 +3,14 @@
 //! (optional map tiles, [`crate::state::tiles`]) and the keyboard-shortcut dialog.
 //!
 //! The canvas's pointer events, converted to metres through the current view, go to the
-//! editing tools ([`crate::state::tools`]); what a tool reports becomes one document edit through
-//! [`Workbench::edit`], a pan or a zoom of the view, or a redraw of its preview. Keys are
-//! read on the window (not while typing in a field). The one effect redraws the canvas
-//! from the document's instance, the plan, the view, the selection and the preview, over
-//! the background tiles once their images load.
+//! editing tools ([`crate::state::tools`]); what a tool reports becomes one action
+//! ([`crate::state::map_input::map_action`]: a document edit through [`Workbench::edit`],
+//! a depot move or a pan), or a redraw of its preview. Keys are read on the window (not
+//! while typing in a field) and turned into shortcuts by
+//! [`crate::state::map_input::shortcut`]. The one effect draws the layers that
+//! [`crate::state::scene::map_layers`] assembles from the document, the plan, the
+//! selection and the animation's time, with the view and the preview, over the
+//! background tiles once their images load.
 //!
 //! The background is a view preference, not part of the document: it bypasses the undo
 //! history and is kept in `localStorage` under [`TILES_KEY`]. Off by default, it asks
@@ -24,9 +27,11 @@ use wasm_bindgen::JsCast;
 use web_sys::{KeyboardEvent, MouseEvent, PointerEvent, WheelEvent};
 
 use crate::state::autosave::{load, store};
-use crate::state::document::Outline;
-use crate::state::history::Edit;
-use crate::state::mission::markers_at;
+use crate::state::map_input::{
+    added_region_message, arrow_pan, map_action, reopened_polygon_message, shortcut, wheel_pixels,
+    KeyPress, MapAction, Shortcut, WheelMode,
+};
+use crate::state::scene::map_layers;
 use crate::state::tiles::{
     cover, tile_layer, tile_note, TileLayer, TileSettings, EXAMPLE_URL, MAX_TILES, MAX_ZOOM,
     TILES_KEY,
@@ -41,9 +46,6 @@ use crate::ui::canvas::{
 };
 use crate::ui::tile_images::TileImages;
 use crate::ui::workbench::{StatusLine, Workbench};
-
-/// How far one arrow key pans the map, in CSS pixels.
-const ARROW_PAN_PX: f64 = 60.0;
 
 /// The browser's device pixel ratio (1 where there is no window).
 fn device_pixel_ratio() -> f64 {
@@ -148,16 +150,12 @@ fn typing_into(target: Option<&web_sys::Element>) -> bool {
     })
 }
 
-/// Turns what a tool reported into an edit, a view change or nothing.
+/// Carries out what a tool reported ([`map_action`]): an edit, a depot move, a pan.
 fn apply_outcome(wb: Workbench, outcome: ToolOutcome) {
-    match outcome {
-        ToolOutcome::None | ToolOutcome::Preview | ToolOutcome::Select(_) => {}
-        ToolOutcome::Finished(ring) => {
-            let region = wb
-                .doc
-                .with_untracked(|doc| doc.new_region(Outline::Polygon(ring)));
-            let id = region.id.clone();
-            if wb.edit(Edit::AddRegion(region)) {
+    match wb.doc.with_untracked(|doc| map_action(outcome, doc)) {
+        MapAction::Nothing => {}
+        MapAction::AddRegion { id, edit } => {
+            if wb.edit(edit) {
                 let index = wb
                     .doc
                     .with_untracked(|doc| doc.region(&id).map(|(index, _)| index));
@@ -168,63 +166,26 @@ fn apply_outcome(wb: Workbench, outcome: ToolOutcome) {
                             .with_untracked(|info| info.get(index).map(|i| i.circles))
                     })
                     .unwrap_or_default();
-                wb.say(StatusLine::info(format!(
-                    "Added region {id}: {circles} circle{}. Set its degradation in the region panel; Ctrl+Z undoes.",
-                    if circles == 1 { "" } else { "s" }
-                )));
+                wb.say(StatusLine::info(added_region_message(&id, circles)));
             } else if wb.tools.with_value(|tools| tools.tool()) == Tool::Polygon {
                 // Give the refused ring back so the user can mend it.
                 wb.tools.update_value(|tools| tools.reopen_last_polygon());
                 let said = wb.status.with_untracked(|line| line.text.clone());
-                wb.say(StatusLine::error(format!(
-                    "{said} The polygon is open again: Backspace removes its last vertex, Esc discards it."
+                wb.say(StatusLine::error(reopened_polygon_message(&said)));
+            }
+        }
+        MapAction::DeleteRegion { id, edit } => {
+            if wb.edit(edit) {
+                wb.say(StatusLine::info(format!(
+                    "Deleted region {id}. Ctrl+Z brings it back."
                 )));
             }
         }
-        ToolOutcome::MoveVertex { region, vertex, to } => {
-            if let Some(id) = wb.region_id(region) {
-                wb.edit(Edit::MoveVertex { id, vertex, to });
-            }
+        MapAction::Edit(edit) => {
+            wb.edit(edit);
         }
-        ToolOutcome::InsertVertex { region, after, at } => {
-            if let Some(id) = wb.region_id(region) {
-                wb.edit(Edit::InsertVertex {
-                    id,
-                    vertex: after + 1,
-                    at,
-                });
-            }
-        }
-        ToolOutcome::DeleteVertex { region, vertex } => {
-            if let Some(id) = wb.region_id(region) {
-                wb.edit(Edit::DeleteVertex { id, vertex });
-            }
-        }
-        ToolOutcome::MoveRegion { region, by } => {
-            if let Some(id) = wb.region_id(region) {
-                wb.edit(Edit::MoveRegion {
-                    id,
-                    dx: by[0],
-                    dy: by[1],
-                });
-            }
-        }
-        ToolOutcome::DeleteRegion { region } => {
-            if let Some(id) = wb.region_id(region) {
-                if wb.edit(Edit::RemoveRegion { id: id.clone() }) {
-                    wb.say(StatusLine::info(format!(
-                        "Deleted region {id}. Ctrl+Z brings it back."
-                    )));
-                }
-            }
-        }
-        ToolOutcome::MoveDepot { to } => wb.move_depot(to),
-        ToolOutcome::MoveLanding { to } => {
-            wb.edit(Edit::MoveLanding { to: Some(to) });
-        }
-        ToolOutcome::Pan { by_screen } => wb
-            .view
-            .update(|view| *view = view.panned(by_screen[0], by_screen[1])),
+        MapAction::MoveDepot(to) => wb.move_depot(to),
+        MapAction::Pan(by) => wb.view.update(|view| *view = view.panned(by[0], by[1])),
     }
     wb.sync_tools();
 }
@@ -366,47 +327,31 @@ pub fn MapPanel(wb: Workbench, children: Children) -> impl IntoView {
                 tiles: &tiles,
                 attribution: &attribution,
             });
+        let t_s = wb.playback.with(|playback| playback.t_s);
         let drawn = wb.preview.with(|preview| {
             wb.built.with(|built| {
                 wb.last_run.with(|run| {
                     wb.doc.with(|doc| {
-                        // A plan is kept only while it matches the document's instance.
-                        let (instance, solution) = match run {
-                            Some(run) => (&run.instance, Some(&run.solution)),
-                            None => (&built.instance, None),
-                        };
-                        // The markers, and so the playback time, only while a plan exists.
-                        let markers = match run {
-                            Some(_) => {
-                                let t_s = wb.playback.with(|playback| playback.t_s);
-                                wb.timelines.with(|timelines| markers_at(timelines, t_s))
-                            }
-                            None => Vec::new(),
-                        };
-                        let split_outlines = built.split_outlines(doc);
-                        let selected_cells: Vec<usize> = selection
-                            .map(|selection| built.cells_of(selection.region))
-                            .unwrap_or_default();
-                        let selected = selection.and_then(|selection| {
-                            doc.regions
-                                .get(selection.region)
-                                .map(|region| MapSelection {
-                                    region: selection.region,
-                                    vertex: selection.vertex,
-                                    ring: region.outline.polygon(),
-                                    cells: &selected_cells,
-                                })
+                        let layers = map_layers(doc, built, run.as_ref(), selection, t_s);
+                        let selection = layers.selection.as_ref().map(|selected| MapSelection {
+                            region: selected.region,
+                            vertex: selected.vertex,
+                            ring: selected.ring,
+                            cells: &selected.cells,
                         });
                         draw_map_with(
                             &canvas,
-                            MapScene { instance, solution },
+                            MapScene {
+                                instance: layers.instance,
+                                solution: layers.solution,
+                            },
                             MapOverlay {
                                 view: Some(view),
                                 grid: true,
-                                split_outlines: &split_outlines,
-                                selection: selected,
+                                split_outlines: &layers.split_outlines,
+                                selection,
                                 preview: preview.as_ref(),
-                                markers: &markers,
+                                markers: &layers.markers,
                                 background,
                             },
                             ratio,
@@ -478,12 +423,11 @@ pub fn MapPanel(wb: Workbench, children: Children) -> impl IntoView {
     };
     let on_wheel = move |event: WheelEvent| {
         event.prevent_default();
-        let delta = event.delta_y()
-            * match event.delta_mode() {
-                WheelEvent::DOM_DELTA_LINE => 16.0,
-                WheelEvent::DOM_DELTA_PAGE => MAP_AREA.height,
-                _ => 1.0,
-            };
+        let delta = wheel_pixels(
+            event.delta_y(),
+            WheelMode::from_dom(event.delta_mode()),
+            MAP_AREA.height,
+        );
         let (left, top) = canvas_position(&event, canvas_ref.get_untracked().as_ref());
         let factor = wheel_zoom_factor(delta);
         wb.view
@@ -494,15 +438,11 @@ pub fn MapPanel(wb: Workbench, children: Children) -> impl IntoView {
         if event.ctrl_key() || event.meta_key() || event.alt_key() {
             return;
         }
-        let by = match event.key().as_str() {
-            "ArrowLeft" => (ARROW_PAN_PX, 0.0),
-            "ArrowRight" => (-ARROW_PAN_PX, 0.0),
-            "ArrowUp" => (0.0, ARROW_PAN_PX),
-            "ArrowDown" => (0.0, -ARROW_PAN_PX),
-            _ => return,
+        let Some(by) = arrow_pan(&event.key()) else {
+            return;
         };
         event.prevent_default();
-        wb.view.update(|view| *view = view.panned(by.0, by.1));
+        wb.view.update(|view| *view = view.panned(by[0], by[1]));
     };
 
     let help_open = RwSignal::new(false);
@@ -529,31 +469,6 @@ pub fn MapPanel(wb: Workbench, children: Children) -> impl IntoView {
             return;
         }
         let key = event.key();
-        let command = event.ctrl_key() || event.meta_key();
-        if command && !event.alt_key() {
-            match key.to_ascii_lowercase().as_str() {
-                "z" if event.shift_key() => wb.redo(),
-                "z" => wb.undo(),
-                "y" => wb.redo(),
-                _ => return,
-            }
-            event.prevent_default();
-            return;
-        }
-        if command || event.alt_key() {
-            return;
-        }
-        if key == "?" {
-            event.prevent_default();
-            toggle_help();
-            return;
-        }
-        if dialog_ref
-            .get_untracked()
-            .is_some_and(|dialog| dialog.open())
-        {
-            return;
-        }
         // Enter on a button presses the button, not the polygon.
         let on_control = target.as_ref().is_some_and(|element| {
             matches!(
@@ -561,28 +476,34 @@ pub fn MapPanel(wb: Workbench, children: Children) -> impl IntoView {
                 "button" | "a" | "summary"
             )
         });
-        let tool_key = match key.as_str() {
-            "Enter" if !on_control => Some(Key::Enter),
-            "Escape" => Some(Key::Escape),
-            "Backspace" => Some(Key::Backspace),
-            "Delete" => Some(Key::Delete),
-            _ => None,
+        let press = KeyPress {
+            key: &key,
+            ctrl: event.ctrl_key(),
+            meta: event.meta_key(),
+            alt: event.alt_key(),
+            shift: event.shift_key(),
+            on_control,
+            help_open: dialog_ref
+                .get_untracked()
+                .is_some_and(|dialog| dialog.open()),
         };
-        if let Some(tool_key) = tool_key {
-            if dispatch(wb, ToolEvent::Key(tool_key)) {
-                event.prevent_default();
-            }
+        let Some(shortcut) = shortcut(press) else {
             return;
-        }
-        match key.as_str() {
-            "v" | "V" => wb.choose_tool(Tool::Select),
-            "p" | "P" => wb.choose_tool(Tool::Polygon),
-            "r" | "R" => wb.choose_tool(Tool::Rectangle),
-            "c" | "C" => wb.choose_tool(Tool::Circle),
-            "+" | "=" => zoom_centre(wb, ZOOM_STEP),
-            "-" | "_" => zoom_centre(wb, 1.0 / ZOOM_STEP),
-            "f" | "F" => wb.fit_view(),
-            _ => return,
+        };
+        match shortcut {
+            Shortcut::Undo => wb.undo(),
+            Shortcut::Redo => wb.redo(),
+            Shortcut::ToggleHelp => toggle_help(),
+            // A tool key the tools ignore stays the browser's (Backspace in no shape).
+            Shortcut::Tool(tool_key) => {
+                if !dispatch(wb, ToolEvent::Key(tool_key)) {
+                    return;
+                }
+            }
+            Shortcut::Choose(tool) => wb.choose_tool(tool),
+            Shortcut::ZoomIn => zoom_centre(wb, ZOOM_STEP),
+            Shortcut::ZoomOut => zoom_centre(wb, 1.0 / ZOOM_STEP),
+            Shortcut::Fit => wb.fit_view(),
         }
         event.prevent_default();
     });

@@ -14,21 +14,17 @@ use sward_core::{Fleet, GeoOrigin};
 use wasm_bindgen::JsCast;
 use wasm_bindgen_futures::JsFuture;
 
+use crate::state::commands::fleet_of_size;
 use crate::state::document::{joules_to_wh, wh_to_joules, RegionInfo};
 use crate::state::fields::{
     capitalized, exact_text, number_text, parse_count, parse_number, parse_optional_count,
-    parse_optional_number, PhysicsField, PHYSICS_FIELDS,
+    parse_optional_number, FieldEdit, PhysicsField, PHYSICS_FIELDS,
 };
 use crate::state::files::{export_instance, import_any, FileImport};
 use crate::state::format::grouped;
 use crate::state::history::Edit;
-use crate::state::planning::{MAX_FLEET_SIZE, MIN_FLEET_SIZE};
 use crate::ui::download::download_text;
 use crate::ui::workbench::{StatusLine, Workbench};
-
-/// What typed text asks of the document: an edit, nothing yet (`Ok(None)`), or why it
-/// cannot be applied.
-pub type FieldEdit = Result<Option<Edit>, String>;
 
 /// Whether `element` has the keyboard focus.
 fn has_focus(element: &web_sys::Element) -> bool {
@@ -69,12 +65,22 @@ pub fn BoundInput(
     #[prop(optional)] class: Option<&'static str>,
 ) -> impl IntoView {
     let node = NodeRef::<html::Input>::new();
-    // Keeps the field on the document's value, but never under the user's fingers.
+    let id = StoredValue::new(id);
+    // Whether the document refused the field's text, for Plan to hold back on.
+    let note_refusal = move |refusal: Option<&str>| {
+        id.with_value(|id| {
+            wb.refused_fields
+                .maybe_update(|fields| fields.note(id, refusal))
+        })
+    };
+    // Keeps the field on the document's value, but never under the user's fingers; a
+    // field that shows the document's value again holds nothing back.
     Effect::new(move |_| {
         let text = value.get();
         if let Some(input) = node.get() {
             if !has_focus(&input) && input.value() != text {
                 input.set_value(&text);
+                note_refusal(None);
             }
         }
     });
@@ -92,8 +98,14 @@ pub fn BoundInput(
             return;
         }
         wb.begin_gesture();
-        if let Ok(Some(edit)) = to_edit.run(input.value()) {
-            wb.edit(edit);
+        match to_edit.run(input.value()) {
+            Ok(edit) => {
+                note_refusal(None);
+                if let Some(edit) = edit {
+                    wb.edit(edit);
+                }
+            }
+            Err(error) => note_refusal(Some(&error)),
         }
     };
     let on_change = move |event: leptos::ev::Event| {
@@ -111,12 +123,17 @@ pub fn BoundInput(
         };
         let accepted = match outcome {
             Ok(Some(edit)) => {
+                note_refusal(None);
                 wb.edit(edit);
                 true
             }
             // Nothing to apply yet (half a georeference): keep what was typed.
-            Ok(None) => false,
+            Ok(None) => {
+                note_refusal(None);
+                false
+            }
             Err(error) => {
+                note_refusal(Some(&error));
                 wb.say(StatusLine::error(error));
                 false
             }
@@ -134,7 +151,7 @@ pub fn BoundInput(
     };
     view! {
         <input
-            id=id
+            id=id.get_value()
             type=kind
             class=class
             node_ref=node
@@ -475,15 +492,7 @@ pub fn FleetPanel(wb: Workbench) -> impl IntoView {
             Ok(Some(Edit::SetFleet(make(current, &text)?)))
         })
     };
-    let uavs_edit = fleet_edit(|fleet, text| {
-        let uavs = parse_count(text, "the fleet size")? as usize;
-        if !(MIN_FLEET_SIZE..=MAX_FLEET_SIZE).contains(&uavs) {
-            return Err(format!(
-                "Fleet size must be a whole number from {MIN_FLEET_SIZE} to {MAX_FLEET_SIZE}, got {uavs}"
-            ));
-        }
-        Ok(Fleet { uavs, ..fleet })
-    });
+    let uavs_edit = fleet_edit(fleet_of_size);
     let joules_edit = fleet_edit(|fleet, text| {
         Ok(Fleet {
             energy_j: parse_number(text, "the battery energy")?,

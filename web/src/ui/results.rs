@@ -5,7 +5,7 @@
 //!
 //! The playback clock is state ([`Workbench::playback`]), written by the bar's handlers
 //! and by the animation frames, which run only while playing; the timelines and the
-//! unserved list are memos of the last plan; the plots' effect only paints.
+//! unserved list are read from the last run; the plots' effect only paints.
 
 use leptos::ev;
 use leptos::html;
@@ -14,6 +14,7 @@ use wasm_bindgen::JsCast;
 
 use crate::browser::now_ms;
 use crate::state::mission::{clock_label, markers_at, phase_label, speed_label, Playback, SPEEDS};
+use crate::state::planning::timelines_of;
 use crate::ui::plot_canvas::{draw_energy, draw_payload};
 use crate::ui::workbench::{StatusLine, Workbench};
 
@@ -53,8 +54,8 @@ fn start_frames(wb: Workbench, looping: StoredValue<bool>) {
 /// so the time shown stays where the new mission still reaches.
 pub fn follow_new_plan(wb: Workbench) {
     let end_s = wb
-        .timelines
-        .with_untracked(|timelines| Playback::for_timelines(timelines).end_s);
+        .last_run
+        .with_untracked(|run| Playback::for_timelines(timelines_of(run)).end_s);
     wb.playback.update(|playback| playback.set_end(end_s));
 }
 
@@ -176,7 +177,7 @@ pub fn MissionResults(wb: Workbench) -> impl IntoView {
     let frame_pending = StoredValue::new(false);
     Effect::new(move |_| {
         wb.playback.with(|p| p.t_s);
-        wb.timelines.track();
+        wb.last_run.track();
         if energy_ref.get().is_none() || payload_ref.get().is_none() || frame_pending.get_value() {
             return;
         }
@@ -191,7 +192,8 @@ pub fn MissionResults(wb: Workbench) -> impl IntoView {
                 return;
             };
             let t_s = wb.playback.try_with_untracked(|p| p.t_s).unwrap_or(0.0);
-            let drawn = wb.timelines.try_with_untracked(|timelines| {
+            let drawn = wb.last_run.try_with_untracked(|run| {
+                let timelines = timelines_of(run);
                 draw_energy(&energy, timelines, t_s)?;
                 draw_payload(&payload, timelines, t_s)
             });
@@ -224,8 +226,8 @@ pub fn MissionResults(wb: Workbench) -> impl IntoView {
             <ul id="uav-status" class="uav-status">
                 {move || {
                     let t_s = wb.playback.with(|p| p.t_s);
-                    let markers = wb.timelines.with(|timelines| markers_at(timelines, t_s));
                     wb.last_run.with(|run| {
+                        let markers = markers_at(timelines_of(run), t_s);
                         run.as_ref().map(|run| {
                             markers
                                 .into_iter()

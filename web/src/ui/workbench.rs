@@ -11,46 +11,18 @@
 //! [`Workbench::shapes`]).
 
 use leptos::prelude::*;
-use sward_core::timeline::UavTimeline;
 use sward_core::{Instance, Point};
 
 use crate::state::autosave::{save_string, store, SaveGate, AUTOSAVE_KEY};
 use crate::state::document::{BuiltInstance, Document, Outline, RegionInfo};
-use crate::state::fields::capitalized;
+use crate::state::fields::{capitalized, RefusedFields};
 use crate::state::history::{Edit, History};
 use crate::state::mission::Playback;
 use crate::state::planning::PlannedRun;
+pub use crate::state::status::StatusLine;
 use crate::state::tools::{Selection, Tool, ToolPreview, ToolState};
 use crate::state::view::View;
 use crate::ui::canvas::fitted_view;
-
-/// The one-line message over the map.
-#[derive(Debug, Clone, PartialEq)]
-pub struct StatusLine {
-    pub text: String,
-    pub is_error: bool,
-}
-
-impl StatusLine {
-    pub fn info(text: impl Into<String>) -> Self {
-        StatusLine {
-            text: one_line(text.into()),
-            is_error: false,
-        }
-    }
-
-    pub fn error(text: impl Into<String>) -> Self {
-        StatusLine {
-            text: one_line(text.into()),
-            is_error: true,
-        }
-    }
-}
-
-/// Collapses line breaks so every message fits the status line.
-fn one_line(text: String) -> String {
-    text.split_whitespace().collect::<Vec<_>>().join(" ")
-}
 
 /// How far the local frame moved between two versions of a document, in metres: what a
 /// depot move (or its undo) shifted every region and the landing site by. Read off a
@@ -123,12 +95,11 @@ pub struct Workbench {
     pub last_run: ReadSignal<Option<PlannedRun>>,
     set_last_run: WriteSignal<Option<PlannedRun>>,
     pub exported_bytes: RwSignal<Option<usize>>,
+    /// The fields whose text the document refused (Plan waits until none is left).
+    pub refused_fields: RwSignal<RefusedFields>,
     /// The mission animation's clock over the last plan (written by the results bar's
     /// handlers and its animation frames).
     pub playback: RwSignal<Playback>,
-    /// The last plan's per-UAV mission timelines (empty without a plan), as the run
-    /// computed them.
-    pub timelines: Memo<Vec<UavTimeline>>,
     /// The instance the planners see (big regions as cells), from the document.
     pub built: Memo<BuiltInstance>,
     /// What the region panel shows about each document region.
@@ -163,13 +134,8 @@ impl Workbench {
             last_run,
             set_last_run,
             exported_bytes: RwSignal::new(None),
+            refused_fields: RwSignal::new(RefusedFields::default()),
             playback: RwSignal::new(Playback::default()),
-            timelines: Memo::new(move |_| {
-                last_run.with(|run: &Option<PlannedRun>| {
-                    run.as_ref()
-                        .map_or_else(Vec::new, |run| run.timelines.clone())
-                })
-            }),
             built,
             info: Memo::new(move |_| doc.with(Document::region_info)),
             shapes: Memo::new(move |_| doc.with(tool_rings)),

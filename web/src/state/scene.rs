@@ -1,0 +1,144 @@
+//! What the map shows of the workbench's state, assembled as data: the instance drawn
+//! (the planned copy while a plan is shown, else the document's), its routes, the
+//! outlines of regions split into cells, the selected region with its cells, and the UAV
+//! markers at the animation's time. Pure, so it is tested natively; the map's effect
+//! only draws it.
+
+use sward_core::planner::Solution;
+use sward_core::Instance;
+
+use crate::state::document::{BuiltInstance, Document};
+use crate::state::mission::{markers_at, Marker};
+use crate::state::planning::PlannedRun;
+use crate::state::tools::Selection;
+
+/// The selected document region as the map draws it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SelectedRegion<'a> {
+    /// Its document index.
+    pub region: usize,
+    pub vertex: Option<usize>,
+    /// Its polygon; `None` for a region known by its position.
+    pub ring: Option<&'a [[f64; 2]]>,
+    /// The drawn instance's regions that stand for it (its cells).
+    pub cells: Vec<usize>,
+}
+
+/// Everything the map draws of the state, but the view, the preview and the background.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapLayers<'a> {
+    pub instance: &'a Instance,
+    /// The plan's routes, while a plan is shown.
+    pub solution: Option<&'a Solution>,
+    /// The polygons of document regions drawn as several cells.
+    pub split_outlines: Vec<&'a [[f64; 2]]>,
+    pub selection: Option<SelectedRegion<'a>>,
+    /// The UAVs at playback time `t_s`, while a plan is shown.
+    pub markers: Vec<Marker>,
+}
+
+/// The map's layers for `doc` (built as `built`), the plan shown (`run`), the tools'
+/// `selection` and the animation's time `t_s`. A plan is only ever shown while it fits
+/// the document, so its instance is the one drawn; a selection of a region the document
+/// no longer has draws nothing.
+pub fn map_layers<'a>(
+    doc: &'a Document,
+    built: &'a BuiltInstance,
+    run: Option<&'a PlannedRun>,
+    selection: Option<Selection>,
+    t_s: f64,
+) -> MapLayers<'a> {
+    let selection = selection.and_then(|selection| {
+        let region = doc.regions.get(selection.region)?;
+        Some(SelectedRegion {
+            region: selection.region,
+            vertex: selection.vertex,
+            ring: region.outline.polygon(),
+            cells: built.cells_of(selection.region),
+        })
+    });
+    MapLayers {
+        instance: run.map_or(&built.instance, |run| &run.instance),
+        solution: run.map(|run| &run.solution),
+        split_outlines: built.split_outlines(doc),
+        selection,
+        markers: run.map_or_else(Vec::new, |run| markers_at(&run.timelines, t_s)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::document::tests::small_document;
+    use crate::state::document::Outline;
+    use crate::state::planning::plan_here;
+    use crate::state::tools::rectangle_ring;
+    use sward_core::Point;
+
+    /// A document of one region split into cells (a 200 m square) and one small region.
+    fn split_document() -> Document {
+        let mut document = small_document();
+        let big = document.new_region(Outline::Polygon(rectangle_ring(
+            Point::new(-300.0, -300.0),
+            Point::new(-100.0, -100.0),
+        )));
+        document.regions.push(big);
+        document
+    }
+
+    /// Without a plan the document's instance is drawn, with no routes and no markers;
+    /// the split region's outline is drawn over its cells.
+    #[test]
+    fn without_a_plan_the_document_is_drawn_bare() {
+        let doc = split_document();
+        let built = doc.build();
+        let layers = map_layers(&doc, &built, None, None, 0.0);
+        assert_eq!(layers.instance, &built.instance);
+        assert!(layers.solution.is_none() && layers.markers.is_empty());
+        assert_eq!(layers.split_outlines.len(), 1);
+        assert_eq!(
+            Some(layers.split_outlines[0]),
+            doc.regions[1].outline.polygon()
+        );
+        assert!(layers.selection.is_none());
+    }
+
+    /// With a plan, its instance and routes are drawn and every UAV has a marker at the
+    /// animation's time.
+    #[test]
+    fn a_plan_draws_its_routes_and_a_marker_per_uav() {
+        let doc = split_document();
+        let built = doc.build();
+        let run = plan_here(&built.instance, 2, "greedy", &|| 0.0).expect("plans");
+        let layers = map_layers(&doc, &built, Some(&run), None, 30.0);
+        assert_eq!(layers.instance, &run.instance);
+        assert_eq!(layers.solution, Some(&run.solution));
+        assert_eq!(layers.markers.len(), run.timelines.len());
+        assert_eq!(layers.markers, markers_at(&run.timelines, 30.0));
+    }
+
+    /// A selected split region brings its ring, vertex and all its cells; a selection
+    /// past the document's regions (stale after an undo) draws nothing.
+    #[test]
+    fn the_selection_brings_its_ring_and_cells() {
+        let doc = split_document();
+        let built = doc.build();
+        let selected = Selection {
+            region: 1,
+            vertex: Some(2),
+        };
+        let layers = map_layers(&doc, &built, None, Some(selected), 0.0);
+        let selection = layers.selection.expect("selected");
+        assert_eq!(selection.ring, doc.regions[1].outline.polygon());
+        assert_eq!(selection.vertex, Some(2));
+        assert_eq!(selection.cells, built.cells_of(1));
+        assert!(selection.cells.len() > 1, "the big square is split");
+        let stale = Selection {
+            region: doc.regions.len(),
+            vertex: None,
+        };
+        assert!(map_layers(&doc, &built, None, Some(stale), 0.0)
+            .selection
+            .is_none());
+    }
+}
