@@ -1046,6 +1046,20 @@ fn a_whole_campaign_of_five_regions_and_four_drones_survives_a_reload() -> Resul
     assert_eq!(degradation()?, 0.55, "redo applies it again");
     browser.screenshot(&out.join("3-degradation.png"))?;
 
+    // A fleet size the document refuses holds Plan back, saying why, until mended.
+    browser.set_value("#uav-count", "0")?;
+    browser.click(&browser.find("#plan-button")?)?;
+    let refused = browser.status()?;
+    assert!(
+        refused.starts_with("Fleet size must be a whole number"),
+        "Plan with a refused fleet size: {refused:?}"
+    );
+    let status = browser.find("#status")?;
+    assert_eq!(
+        browser.attribute(&status, "data-planning")?.as_deref(),
+        Some("false"),
+        "Plan went ahead with a refused fleet size"
+    );
     browser.set_value("#uav-count", "4")?;
     browser.wait_for_policy("loaded", Duration::from_secs(120))?;
     let status = browser.plan("kc-bfprl", PLAN_TIMEOUT)?;
