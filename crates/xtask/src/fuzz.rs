@@ -1,25 +1,25 @@
 //! `cargo xtask fuzz`: builds the core's libFuzzer targets (`crates/core/fuzz`) with
 //! cargo-fuzz's coverage instrumentation on stable Rust (no sanitizer, which needs
 //! nightly) and runs each for a bounded time from a seed corpus of the repository's own
-//! test files, good and malformed, with `hostile.dict`. A crash fails the run and names
-//! the input that libFuzzer saved under `target/fuzz/artifacts/`.
+//! test files, good and malformed, with `hostile.dict`, every target at once. A crash
+//! fails the run and names the input that libFuzzer saved under `target/fuzz/artifacts/`.
 
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Child, Command, Stdio};
 
 use anyhow::{bail, Context, Result};
 
-use crate::{cargo, root, run};
+use crate::{cargo, root};
 
 /// One fuzz target and where its seeds come from: every file of `dir` whose name ends
 /// with one of `suffixes`.
-struct Target {
+pub struct Target {
     name: &'static str,
     seeds: &'static [(&'static str, &'static [&'static str])],
 }
 
-const TARGETS: [Target; 4] = [
+pub const TARGETS: [Target; 4] = [
     Target {
         name: "instance",
         seeds: &[
@@ -43,8 +43,8 @@ const TARGETS: [Target; 4] = [
     },
 ];
 
-/// Seconds per target in `cargo xtask test`.
-pub const CI_SECONDS: u64 = 12;
+/// Seconds that `cargo xtask test` fuzzes for, every target at once.
+pub const CI_SECONDS: u64 = 25;
 
 /// cargo-fuzz's instrumentation (`--sanitizer none`), as stable rustc takes it.
 const RUSTFLAGS: &str = "--cfg fuzzing -Cpasses=sancov-module \
@@ -79,53 +79,166 @@ pub fn main(args: &[String]) -> Result<()> {
             names.push(arg.as_str());
         }
     }
-    fuzz(&names, seconds)
+    let chosen = chosen(&names)?;
+    Build::start(false)?.finish()?;
+    run_targets(&chosen, seconds)
 }
 
-/// Builds the targets, then runs those named (all when `names` is empty) `seconds` each.
-pub fn fuzz(names: &[&str], seconds: u64) -> Result<()> {
-    let chosen: Vec<&Target> = if names.is_empty() {
-        TARGETS.iter().collect()
-    } else {
-        names
-            .iter()
-            .map(|n| {
-                TARGETS.iter().find(|t| t.name == *n).with_context(|| {
-                    let known: Vec<&str> = TARGETS.iter().map(|t| t.name).collect();
-                    format!("no fuzz target {n}; the targets: {}", known.join(", "))
-                })
-            })
-            .collect::<Result<_>>()?
-    };
-    run(cargo()
-        .args(["build", "--release", "--bins", "--target", HOST])
-        .arg("--manifest-path")
-        .arg(fuzz_dir().join("Cargo.toml"))
-        .arg("--target-dir")
-        .arg(out_dir().join("build"))
-        .env("RUSTFLAGS", RUSTFLAGS))?;
-    for target in chosen {
-        run_target(target, seconds)?;
+/// The targets `names` names, all of them when it is empty.
+fn chosen(names: &[&str]) -> Result<Vec<&'static Target>> {
+    if names.is_empty() {
+        return Ok(TARGETS.iter().collect());
     }
-    Ok(())
+    names
+        .iter()
+        .map(|n| {
+            TARGETS.iter().find(|t| t.name == *n).with_context(|| {
+                let known: Vec<&str> = TARGETS.iter().map(|t| t.name).collect();
+                format!("no fuzz target {n}; the targets: {}", known.join(", "))
+            })
+        })
+        .collect()
 }
 
-fn run_target(target: &Target, seconds: u64) -> Result<()> {
+/// The build of the fuzz targets, running.
+pub struct Build {
+    child: Child,
+    log: PathBuf,
+}
+
+impl Build {
+    /// Starts building the targets; `background` builds at the lowest CPU priority into a
+    /// log, so that it only takes the cores another build leaves idle (`cargo xtask test`
+    /// starts it beside the native build), else in the foreground.
+    pub fn start(background: bool) -> Result<Build> {
+        fs::create_dir_all(out_dir())?;
+        let log = out_dir().join("build.log");
+        let mut command = if background {
+            let mut nice = Command::new("nice");
+            nice.args(["-n", "19"]).arg(cargo().get_program());
+            nice
+        } else {
+            cargo()
+        };
+        command
+            .current_dir(root())
+            .args(["build", "--release", "--bins", "--target", HOST])
+            .arg("--manifest-path")
+            .arg(fuzz_dir().join("Cargo.toml"))
+            .arg("--target-dir")
+            .arg(out_dir().join("build"))
+            .env("RUSTFLAGS", RUSTFLAGS);
+        if background {
+            let file =
+                fs::File::create(&log).with_context(|| format!("creating {}", log.display()))?;
+            command.stdout(file.try_clone()?).stderr(file);
+        }
+        eprintln!(
+            "xtask: building the fuzz targets{}",
+            if background { " in the background" } else { "" }
+        );
+        let child = command
+            .spawn()
+            .context("starting the fuzz targets' build")?;
+        Ok(Build { child, log })
+    }
+
+    /// Waits for the build; a failure shows the end of its log.
+    pub fn finish(mut self) -> Result<()> {
+        let status = self.child.wait().context("waiting for the fuzz build")?;
+        if !status.success() {
+            if let Ok(text) = fs::read_to_string(&self.log) {
+                let lines: Vec<&str> = text.lines().collect();
+                for line in &lines[lines.len().saturating_sub(40)..] {
+                    eprintln!("  {line}");
+                }
+            }
+            bail!("building the fuzz targets failed ({status})");
+        }
+        Ok(())
+    }
+}
+
+impl Drop for Build {
+    /// A build left behind (a stage before the fuzz stage failed) is stopped.
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// Runs every target of `targets` for `seconds`, all at once (each is one process, and
+/// the machine's cores share them), and fails on the first that found a crash.
+pub fn run_targets(targets: &[&Target], seconds: u64) -> Result<()> {
+    let running: Vec<(&Target, Child, usize)> = targets
+        .iter()
+        .map(|target| {
+            let (child, seeded) = start_target(target, seconds)?;
+            Ok((*target, child, seeded))
+        })
+        .collect::<Result<_>>()?;
+    let mut failures = Vec::new();
+    for (target, child, seeded) in running {
+        let out = child
+            .wait_with_output()
+            .with_context(|| format!("waiting for fuzz target {}", target.name))?;
+        // libFuzzer reports on stderr, a line per new input: show the summary, or the
+        // whole tail when it failed.
+        let log = String::from_utf8_lossy(&out.stderr);
+        let lines: Vec<&str> = log.lines().collect();
+        eprintln!(
+            "xtask: fuzz target {} ({seeded} seeds, {seconds} s):",
+            target.name
+        );
+        if out.status.success() {
+            for line in lines
+                .iter()
+                .filter(|l| l.starts_with("Done ") || l.starts_with("stat::"))
+            {
+                eprintln!("  {line}");
+            }
+        } else {
+            for line in &lines[lines.len().saturating_sub(60)..] {
+                eprintln!("  {line}");
+            }
+            failures.push(format!(
+                "fuzz target {} failed ({}); the input is under {} (replay: {} FILE)",
+                target.name,
+                out.status,
+                artifacts(target).display(),
+                binary(target).display()
+            ));
+        }
+    }
+    match failures.first() {
+        None => Ok(()),
+        Some(first) => bail!("{first}"),
+    }
+}
+
+fn artifacts(target: &Target) -> PathBuf {
+    out_dir().join("artifacts").join(target.name)
+}
+
+fn binary(target: &Target) -> PathBuf {
+    out_dir()
+        .join("build")
+        .join(HOST)
+        .join("release")
+        .join(target.name)
+}
+
+/// Starts `target` on its corpus (seeded from the repository) for `seconds`; returns the
+/// process and the number of seeds.
+fn start_target(target: &Target, seconds: u64) -> Result<(Child, usize)> {
     let corpus = out_dir().join("corpus").join(target.name);
-    let artifacts = out_dir().join("artifacts").join(target.name);
     fs::create_dir_all(&corpus).with_context(|| format!("creating {}", corpus.display()))?;
-    fs::create_dir_all(&artifacts)?;
+    fs::create_dir_all(artifacts(target))?;
     let seeded = copy_seeds(target, &corpus)?;
     if seeded == 0 {
         bail!("fuzz target {} found no seed files", target.name);
     }
-    let binary = out_dir()
-        .join("build")
-        .join(HOST)
-        .join("release")
-        .join(target.name);
-    let mut command = Command::new(&binary);
-    command
+    let child = Command::new(binary(target))
         .current_dir(root())
         .arg(format!("-max_total_time={seconds}"))
         .arg("-seed=1")
@@ -136,38 +249,13 @@ fn run_target(target: &Target, seconds: u64) -> Result<()> {
             "-dict={}",
             fuzz_dir().join("hostile.dict").display()
         ))
-        .arg(format!("-artifact_prefix={}/", artifacts.display()))
-        .arg(&corpus);
-    eprintln!(
-        "xtask: fuzzing {} for {seconds} s from {seeded} seeds",
-        target.name
-    );
-    let out = command
-        .output()
-        .with_context(|| format!("starting {}", binary.display()))?;
-    // libFuzzer reports on stderr, a line per new input: show the summary, or the whole
-    // tail when it failed.
-    let log = String::from_utf8_lossy(&out.stderr);
-    let lines: Vec<&str> = log.lines().collect();
-    if !out.status.success() {
-        for line in &lines[lines.len().saturating_sub(60)..] {
-            eprintln!("  {line}");
-        }
-        bail!(
-            "fuzz target {} failed ({}); the input is under {} (replay: {} FILE)",
-            target.name,
-            out.status,
-            artifacts.display(),
-            binary.display()
-        );
-    }
-    for line in lines
-        .iter()
-        .filter(|l| l.starts_with("Done ") || l.starts_with("stat::"))
-    {
-        eprintln!("  {line}");
-    }
-    Ok(())
+        .arg(format!("-artifact_prefix={}/", artifacts(target).display()))
+        .arg(&corpus)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .with_context(|| format!("starting {}", binary(target).display()))?;
+    Ok((child, seeded))
 }
 
 /// Copies the target's seed files into its corpus folder (which libFuzzer grows);

@@ -173,14 +173,24 @@ fn test() -> Result<()> {
         "invariants (formatting, clippy on the core, the page's dependencies)",
         &mut invariants,
     )?;
+    // The fuzz targets build in the background at the lowest priority, on the cycles
+    // the native build leaves idle (its long single-crate stretches), and run after it.
+    let mut fuzz_build = Some(fuzz::Build::start(true)?);
     // One cargo run for every crate, the page's pure modules (document, history, tools,
     // view, ...) included: both cores stay busy while the slow crates compile.
     step("native unit and integration tests", &mut || {
         run(cargo().args(["test", "--workspace", "--all-targets"]))
     })?;
-    step("fuzzing the core's readers (libFuzzer)", &mut || {
-        fuzz::fuzz(&[], fuzz::CI_SECONDS)
-    })?;
+    step(
+        "fuzzing the core's readers (libFuzzer, all four at once)",
+        &mut || {
+            fuzz_build
+                .take()
+                .context("the fuzz build was started once")?
+                .finish()?;
+            fuzz::run_targets(&fuzz::TARGETS.iter().collect::<Vec<_>>(), fuzz::CI_SECONDS)
+        },
+    )?;
     // Every wasm32 build uses the site's profile: tract's debug build runs the policy far
     // too slowly in the browser, and the site build below reuses these artifacts.
     step("sward-core on wasm32 in headless Chromium", &mut || {
