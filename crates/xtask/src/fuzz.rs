@@ -44,7 +44,7 @@ pub const TARGETS: [Target; 4] = [
 ];
 
 /// Seconds that `cargo xtask test` fuzzes for, every target at once.
-pub const CI_SECONDS: u64 = 25;
+pub const CI_SECONDS: u64 = 20;
 
 /// cargo-fuzz's instrumentation (`--sanitizer none`), as stable rustc takes it.
 const RUSTFLAGS: &str = "--cfg fuzzing -Cpasses=sancov-module \

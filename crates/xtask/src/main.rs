@@ -158,39 +158,41 @@ fn invariants() -> Result<()> {
     Ok(())
 }
 
+/// The user and system CPU seconds of this process's children that have been waited
+/// for (`/proc/self/stat`'s `cutime` and `cstime`), where Linux tells them.
+fn children_cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // The fields after the command name, which is in parentheses and may hold spaces.
+    let rest = stat.rsplit_once(')')?.1;
+    let fields: Vec<&str> = rest.split_whitespace().collect();
+    // cutime and cstime are fields 16 and 17 of the whole line, 14 and 15 after it.
+    let ticks = fields.get(13)?.parse::<f64>().ok()? + fields.get(14)?.parse::<f64>().ok()?;
+    // USER_HZ is 100 on every Linux this project runs on.
+    Some(ticks / 100.0)
+}
+
 fn test() -> Result<()> {
     let start = Instant::now();
     install::tools(true)?;
-    let mut steps: Vec<(&str, f64)> = Vec::new();
+    let mut steps: Vec<(&str, f64, Option<f64>)> = Vec::new();
     let mut step = |name: &'static str, f: &mut dyn FnMut() -> Result<()>| -> Result<()> {
         let t = Instant::now();
+        let cpu = children_cpu_seconds();
         eprintln!("xtask: == {name}");
         f()?;
-        steps.push((name, t.elapsed().as_secs_f64()));
+        let used = cpu.zip(children_cpu_seconds()).map(|(a, b)| b - a);
+        steps.push((name, t.elapsed().as_secs_f64(), used));
         Ok(())
     };
     step(
         "invariants (formatting, clippy on the core, the page's dependencies)",
         &mut invariants,
     )?;
-    // The fuzz targets build in the background at the lowest priority, on the cycles
-    // the native build leaves idle (its long single-crate stretches), and run after it.
-    let mut fuzz_build = Some(fuzz::Build::start(true)?);
     // One cargo run for every crate, the page's pure modules (document, history, tools,
     // view, ...) included: both cores stay busy while the slow crates compile.
     step("native unit and integration tests", &mut || {
         run(cargo().args(["test", "--workspace", "--all-targets"]))
     })?;
-    step(
-        "fuzzing the core's readers (libFuzzer, all four at once)",
-        &mut || {
-            fuzz_build
-                .take()
-                .context("the fuzz build was started once")?
-                .finish()?;
-            fuzz::run_targets(&fuzz::TARGETS.iter().collect::<Vec<_>>(), fuzz::CI_SECONDS)
-        },
-    )?;
     // Every wasm32 build uses the site's profile: tract's debug build runs the policy far
     // too slowly in the browser, and the site build below reuses these artifacts.
     step("sward-core on wasm32 in headless Chromium", &mut || {
@@ -203,7 +205,26 @@ fn test() -> Result<()> {
     step("sward-web on wasm32 in headless Chromium", &mut || {
         wasm_test("sward-web", &["--lib"], &["--no-default-features"], "120")
     })?;
-    step("site build (trunk)", &mut build_site)?;
+    // The fuzz targets build in the background at the lowest priority beside the site
+    // build, on the core its single-threaded LTO links leave idle, and run after it.
+    let mut fuzz_build = None;
+    step(
+        "site build (trunk), the fuzz targets' build beside it",
+        &mut || {
+            fuzz_build = Some(fuzz::Build::start(true)?);
+            build_site()
+        },
+    )?;
+    step(
+        "fuzzing the core's readers (libFuzzer, all four at once)",
+        &mut || {
+            fuzz_build
+                .take()
+                .context("the fuzz build was started with the site build")?
+                .finish()?;
+            fuzz::run_targets(&fuzz::TARGETS.iter().collect::<Vec<_>>(), fuzz::CI_SECONDS)
+        },
+    )?;
     step("end-to-end browser test", &mut || {
         run(cargo()
             .args([
@@ -221,8 +242,10 @@ fn test() -> Result<()> {
             .env("CHROMEDRIVER", install::CHROMEDRIVER)
             .env("CHROMIUM", install::CHROMIUM))
     })?;
-    for (name, secs) in &steps {
-        eprintln!("xtask: {secs:>7.1} s  {name}");
+    // CPU time beside wall time: how busy the cores were (2.0 x wall is both, all along).
+    for (name, secs, cpu) in &steps {
+        let cpu = cpu.map_or_else(String::new, |c| format!(" (cpu {c:.0} s)"));
+        eprintln!("xtask: {secs:>7.1} s{cpu}  {name}");
     }
     eprintln!(
         "xtask: every test passed in {:.1} s",
