@@ -66,6 +66,10 @@ struct Args {
     /// flag for each run).
     #[arg(long, value_name = "LABEL=CSV")]
     compare: Vec<String>,
+    /// Instead of training, write the fleet model's ONNX graphs in --out again from the
+    /// run's best checkpoint (after a change of the export, not of the network).
+    #[arg(long)]
+    export_best: bool,
     /// Training device: cpu (burn's flex backend) or cuda (built with `--features cuda`).
     #[arg(long, default_value = "cpu")]
     device: String,
@@ -219,6 +223,22 @@ fn main() -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
+    if args.export_best {
+        return match sward_train::fleet::training::export_best(&out, &device) {
+            Ok(model) => {
+                println!(
+                    "{}: graphs written again from the best checkpoint to {}",
+                    model.name,
+                    out.display()
+                );
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::FAILURE
+            }
+        };
+    }
     if args.model != ModelArg::Bfprl {
         return match train_fleet(&args, &out, &device) {
             Ok(line) => {

@@ -1,8 +1,9 @@
 //! A fleet training run resumes from its checkpoint: the second run continues at the step
 //! after the first run's last, its log keeps every row of the first (the validated step
-//! the checkpoint was written at included), and the steps run on without a gap.
+//! the checkpoint was written at included), and the steps run on without a gap. Its best
+//! checkpoint writes the same graphs again without training (`--export-best`).
 
-use sward_train::fleet::training::{train, FleetTrainConfig};
+use sward_train::fleet::training::{export_best, train, FleetTrainConfig};
 use sward_train::training::{LogRow, Progress};
 
 struct Quiet;
@@ -45,6 +46,21 @@ fn a_fleet_run_resumes_where_it_stopped() {
     assert!(
         all.windows(2).all(|w| w[1] == w[0] + 1),
         "the steps have a gap: {all:?}"
+    );
+
+    // The graphs were written at the best validation; the best checkpoint gives them back.
+    let graphs = ["encoder.onnx", "decoder.onnx"];
+    let read = |name: &str| std::fs::read(out.join(name)).expect("a graph was written");
+    let written: Vec<Vec<u8>> = graphs.iter().map(|g| read(g)).collect();
+    for g in graphs {
+        std::fs::remove_file(out.join(g)).expect("removes");
+    }
+    let model = export_best(&out, &device).expect("exports from the best checkpoint");
+    assert_eq!(model.name, config.model);
+    let again: Vec<Vec<u8>> = graphs.iter().map(|g| read(g)).collect();
+    assert!(
+        again == written,
+        "the best checkpoint's graphs differ from those written"
     );
     let _ = std::fs::remove_dir_all(&out);
 }

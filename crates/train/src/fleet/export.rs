@@ -105,51 +105,97 @@ impl Builder<'_> {
         self.add(&k, &d, out)
     }
 
-    /// `[B, M, N, d] -> [B, M, h, N, d/h]`, or `[B, M, h, d/h, N]` for keys.
-    fn split_agent_heads(&mut self, x: &str, keys: bool, out: &str) -> String {
+    /// `[B, N, d]` keys of the encoder split into heads: `[B, h, N, d/h]`, or
+    /// `[B, h, d/h, N]` for `keys_last`.
+    fn node_heads(&mut self, x: &str, keys_last: bool, out: &str) -> String {
         let Shape { width, heads, .. } = self.w.shape;
         let shape = self.g.ints(
-            "shape.split_agent_heads",
-            &[0, 0, 0, heads as i64, (width / heads) as i64],
+            "shape.node_heads",
+            &[0, 0, heads as i64, (width / heads) as i64],
         );
         let split = self
             .g
             .op("Reshape", &[x, &shape], &format!("{out}/split"), vec![]);
-        let perm: &[i64] = if keys {
-            &[0, 1, 3, 4, 2]
+        let perm: &[i64] = if keys_last {
+            &[0, 2, 3, 1]
         } else {
-            &[0, 1, 3, 2, 4]
+            &[0, 2, 1, 3]
+        };
+        self.transpose(&split, perm, out)
+    }
+
+    /// The dynamic projection `name` (`[F, d]`) split into heads: `[h, d/h, F]`, or
+    /// `[h, F, d/h]` for `features_first`.
+    fn dynamic_heads(&mut self, name: &str, features_first: bool, out: &str) -> String {
+        let Shape { width, heads, .. } = self.w.shape;
+        let w = self.weight(&format!("{name}.weight"));
+        let shape = self.g.ints(
+            "shape.dynamic_heads",
+            &[
+                DYNAMIC_FEATURES as i64,
+                heads as i64,
+                (width / heads) as i64,
+            ],
+        );
+        let split = self
+            .g
+            .op("Reshape", &[&w, &shape], &format!("{out}/split"), vec![]);
+        let perm: &[i64] = if features_first {
+            &[1, 0, 2]
+        } else {
+            &[1, 2, 0]
         };
         self.transpose(&split, perm, out)
     }
 
     /// The shared decoder head over agent queries `q` `[B, M, d]`.
+    ///
+    /// The contract's keys `K = keys + dyn D` are never formed per agent (`[B, M, N, d]`
+    /// each): every product with them is split into the product with the encoder's keys
+    /// (`[B, N, d]`, shared by the agents) plus the product of the dynamic features
+    /// (`[B, M, N, 4]`) with the query projected through `D`, which is the same sum in
+    /// another order, at a small share of the work.
     fn head(&mut self, q: &str) -> (String, String) {
         let Shape { width, heads, .. } = self.w.shape;
         let dh = width / heads;
         let mask = decoder::MASK;
-        let kg = self.per_agent(encoder::GLIMPSE_KEYS, "head.dynamic_gk", "head/kg");
-        let vg = self.per_agent(encoder::GLIMPSE_VALUES, "head.dynamic_gv", "head/vg");
-        let kp = self.per_agent(encoder::POINTER_KEYS, "head.dynamic_pk", "head/kp");
         let an = self.per_agent(encoder::AMOUNT_KEYS, "head.dynamic_a", "head/an");
+        let dynamic_t = self.transpose(decoder::DYNAMIC, &[0, 1, 3, 2], "head/dynamic_t");
 
-        // Glimpse: per agent one query per head, [B, M, h, 1, d/h], over its own keys.
+        // Glimpse queries, one per agent and head: [B, M, h, d/h].
         let gq = self.layer_nobias(q, "head.glimpse_q", "glimpse/q");
-        let q_shape = self.g.ints(
-            "shape.agent_query_heads",
-            &[0, 0, heads as i64, 1, dh as i64],
-        );
-        let gq = self
+        let q_shape = self
+            .g
+            .ints("shape.agent_heads", &[0, 0, heads as i64, dh as i64]);
+        let qh = self
             .g
             .op("Reshape", &[&gq, &q_shape], "glimpse/q_heads", vec![]);
-        let k = self.split_agent_heads(&kg, true, "glimpse/k_heads");
-        let v = self.split_agent_heads(&vg, false, "glimpse/v_heads");
-        let dots = self.g.op("MatMul", &[&gq, &k], "glimpse/dots", vec![]);
+        // Scores against the encoder's keys: [B, h, M, d/h] x [B, h, d/h, N].
+        let q_by_head = self.transpose(&qh, &[0, 2, 1, 3], "glimpse/q_by_head");
+        let keys = self.node_heads(encoder::GLIMPSE_KEYS, true, "glimpse/keys");
+        let dots = self
+            .g
+            .op("MatMul", &[&q_by_head, &keys], "glimpse/dots_keys", vec![]);
+        let dots = self.transpose(&dots, &[0, 2, 1, 3], "glimpse/dots_static");
+        // Scores against the dynamic part: (q_i D_i^T) [B, M, h, 4] x dyn^T [B, M, 4, N].
+        let dk = self.dynamic_heads("head.dynamic_gk", false, "glimpse/dynamic_keys");
+        let q_rows = self.unsqueeze(&qh, &[3], "glimpse/q_rows");
+        let projected = self
+            .g
+            .op("MatMul", &[&q_rows, &dk], "glimpse/q_dynamic_rows", vec![]);
+        let projected = self.squeeze(&projected, &[3], "glimpse/q_dynamic");
+        let dots_dyn = self.g.op(
+            "MatMul",
+            &[&projected, &dynamic_t],
+            "glimpse/dots_dynamic",
+            vec![],
+        );
+        let dots = self.add(&dots, &dots_dyn, "glimpse/dots");
         let scale = self
             .g
             .scalar("inv_sqrt_head_width", 1.0 / (dh as f32).sqrt());
         let scores = self.g.op("Mul", &[&dots, &scale], "glimpse/scores", vec![]);
-        let head_mask = self.unsqueeze(mask, &[2, 3], "glimpse/mask");
+        let head_mask = self.unsqueeze(mask, &[2], "glimpse/mask");
         let scores = self.masked(&head_mask, &scores, "glimpse/masked");
         let attn = self.g.op(
             "Softmax",
@@ -157,7 +203,33 @@ impl Builder<'_> {
             "glimpse/weights",
             vec![int_attribute("axis", -1)],
         );
-        let heads_out = self.g.op("MatMul", &[&attn, &v], "glimpse/heads", vec![]);
+        // Values: the encoder's, [B, h, M, N] x [B, h, N, d/h], plus the dynamic part,
+        // (attn dyn) [B, M, h, 4] through D_i [h, 4, d/h].
+        let attn_by_head = self.transpose(&attn, &[0, 2, 1, 3], "glimpse/weights_by_head");
+        let values = self.node_heads(encoder::GLIMPSE_VALUES, false, "glimpse/values");
+        let read = self.g.op(
+            "MatMul",
+            &[&attn_by_head, &values],
+            "glimpse/read_values",
+            vec![],
+        );
+        let read = self.transpose(&read, &[0, 2, 1, 3], "glimpse/read_static");
+        let pooled = self.g.op(
+            "MatMul",
+            &[&attn, decoder::DYNAMIC],
+            "glimpse/pooled_dynamic",
+            vec![],
+        );
+        let pooled = self.unsqueeze(&pooled, &[3], "glimpse/pooled_rows");
+        let dv = self.dynamic_heads("head.dynamic_gv", true, "glimpse/dynamic_values");
+        let read_dyn = self.g.op(
+            "MatMul",
+            &[&pooled, &dv],
+            "glimpse/read_dynamic_rows",
+            vec![],
+        );
+        let read_dyn = self.squeeze(&read_dyn, &[3], "glimpse/read_dynamic");
+        let heads_out = self.add(&read, &read_dyn, "glimpse/heads");
         let concat_shape = self.g.ints("shape.agent_rows", &[0, 0, width as i64]);
         let concat = self.g.op(
             "Reshape",
@@ -167,13 +239,26 @@ impl Builder<'_> {
         );
         let g = self.layer_nobias(&concat, "head.glimpse_o", "glimpse");
 
-        // Pointer.
+        // Pointer: P K_p^T [B, M, d] x [B, d, N], plus dyn [B, M, N, 4] x (P D^T) [B, M, 4, 1].
         let pq = self.layer_nobias(&g, "head.pointer_q", "pointer/q");
-        let pq = self.unsqueeze(&pq, &[-1], "pointer/q_column");
+        let keys_t = self.transpose(encoder::POINTER_KEYS, &[0, 2, 1], "pointer/keys_t");
         let dots = self
             .g
-            .op("MatMul", &[&kp, &pq], "pointer/dots_column", vec![]);
-        let dots = self.squeeze(&dots, &[-1], "pointer/dots");
+            .op("MatMul", &[&pq, &keys_t], "pointer/dots_static", vec![]);
+        let dpk = self.weight("head.dynamic_pk.weight");
+        let dpk_t = self.transpose(&dpk, &[1, 0], "pointer/dynamic_t");
+        let pd = self
+            .g
+            .op("MatMul", &[&pq, &dpk_t], "pointer/q_dynamic", vec![]);
+        let pd = self.unsqueeze(&pd, &[-1], "pointer/q_dynamic_column");
+        let dots_dyn = self.g.op(
+            "MatMul",
+            &[decoder::DYNAMIC, &pd],
+            "pointer/dots_dynamic_column",
+            vec![],
+        );
+        let dots_dyn = self.squeeze(&dots_dyn, &[-1], "pointer/dots_dynamic");
+        let dots = self.add(&dots, &dots_dyn, "pointer/dots");
         let scale = self.g.scalar("inv_sqrt_width", 1.0 / (width as f32).sqrt());
         let scaled = self.g.op("Mul", &[&dots, &scale], "pointer/scaled", vec![]);
         let squashed = self.g.op("Tanh", &[&scaled], "pointer/tanh", vec![]);

@@ -307,6 +307,34 @@ pub fn train(
     }
 }
 
+/// Writes the ONNX graphs of the run in `out` again from its best checkpoint
+/// (`checkpoint/best-actor.bpk`, of the shape its `config.json` gives), without
+/// training: what a change of the export (not of the network) needs.
+pub fn export_best(out: &Path, device: &Device) -> Result<FleetModel, String> {
+    let dir = RunDir(out.to_path_buf());
+    let config_path = dir.file("config.json");
+    let text = fs::read_to_string(&config_path).map_err(|e| io(e, &config_path))?;
+    let config: FleetTrainConfig = serde_json::from_str(&text).map_err(|e| io(e, &config_path))?;
+    let shape = config.shape();
+    let best = dir.checkpoint("best-actor.bpk");
+    fn write<N: FleetNet>(net: N, best: &Path, out: &Path) -> Result<FleetModel, String> {
+        let net = net
+            .try_load_file(best)
+            .map_err(|e| io(format!("{e:?}"), best))?;
+        export::write(&net.to_weights(), net.model(), out)?;
+        Ok(net.model())
+    }
+    match FleetModel::named(&config.model).map(|m| m.name) {
+        Some("mapdp") => write(MapdpNet::new(&shape, device), &best, out),
+        Some("camp") => write(CampNet::new(&shape, device), &best, out),
+        _ => Err(format!(
+            "{}: unknown fleet model {:?}; known: mapdp, camp",
+            config_path.display(),
+            config.model
+        )),
+    }
+}
+
 /// Trains `net` (made on `autodiff`, the training device; `device` runs the validation).
 fn train_net<N: FleetNet>(
     mut net: N,
