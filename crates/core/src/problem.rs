@@ -43,6 +43,10 @@ pub struct RouteStep {
     pub stop: Option<IndexedStop>,
     /// Seed on board while flying this leg, kg (zero on the leg home).
     pub load_on_leg_kg: f64,
+    /// This leg's length, m.
+    pub leg_m: f64,
+    /// The flight energy per metre at this leg's load, J/m.
+    pub flight_j_per_m: f64,
     /// Seed on board after the stop's drop, kg.
     pub load_after_kg: f64,
     /// Length flown from the depot to `to`, m.
@@ -175,7 +179,8 @@ impl<'a> Problem<'a> {
             any = true;
             let site = &self.sites[s];
             let d = at.distance(site.pos);
-            energy += d * self.flight_j_per_m(on_board);
+            let flight_j_per_m = self.flight_j_per_m(on_board);
+            energy += d * flight_j_per_m;
             length += d;
             let energy_after_flight_j = energy;
             let t = site.task_j * n as f64;
@@ -188,6 +193,8 @@ impl<'a> Problem<'a> {
                 to: site.pos,
                 stop: Some((s, n)),
                 load_on_leg_kg,
+                leg_m: d,
+                flight_j_per_m,
                 load_after_kg: on_board,
                 length_m: length,
                 energy_after_flight_j,
@@ -199,13 +206,16 @@ impl<'a> Problem<'a> {
             return RouteCost::default();
         }
         let d = at.distance(self.landing);
-        energy += d * self.flight_j_per_m(0.0);
+        let flight_j_per_m = self.flight_j_per_m(0.0);
+        energy += d * flight_j_per_m;
         length += d;
         visit(&RouteStep {
             from: at,
             to: self.landing,
             stop: None,
             load_on_leg_kg: 0.0,
+            leg_m: d,
+            flight_j_per_m,
             load_after_kg: 0.0,
             length_m: length,
             energy_after_flight_j: energy,

@@ -363,38 +363,23 @@ impl<'p, 'a> Local<'p, 'a> {
         }
     }
 
-    /// One pass over the route, as [`Problem::route_cost`] computes it (same order of
-    /// operations, so the same energy), filling per stop the load flown into it and the
-    /// prefix sums of `d f'(L)` over the legs up to it. Returns (energy, take-off load).
+    /// One pass over the route through [`Problem::walk_route`] (so the energy is the
+    /// route cost's own), filling per stop the load flown into it and the prefix sums of
+    /// `d f'(L)` over the legs up to it. Returns (energy, take-off load).
     fn pass(&self, route: &[LocalStop], s: &mut Scratch) -> (f64, f64) {
         s.load_in.clear();
         s.slope_sum.clear();
-        if route.is_empty() {
-            return (0.0, 0.0);
-        }
-        let sites = &self.problem.sites;
-        let load: f64 = route
-            .iter()
-            .map(|&(k, c)| sites[self.sites[k]].seed_kg * c as f64)
-            .sum();
-        let mut energy = 0.0;
-        let mut on_board = load;
-        let mut at = self.n;
         let mut slope_sum = 0.0;
-        for &(k, c) in route {
-            let site = &sites[self.sites[k]];
-            let d = self.d(at, k);
-            let f = self.problem.flight_j_per_m(on_board);
-            energy += d * f;
-            slope_sum += d * self.slope(f, on_board);
-            s.load_in.push(on_board);
-            s.slope_sum.push(slope_sum);
-            energy += site.task_j * c as f64;
-            on_board -= site.seed_kg * c as f64;
-            at = k;
-        }
-        energy += self.d(at, self.n + 1) * self.problem.flight_j_per_m(0.0);
-        (energy, load)
+        let stops = route.iter().map(|&(k, c)| (self.sites[k], c));
+        let cost = self.problem.walk_route(stops, |step| {
+            if step.stop.is_some() {
+                let load = step.load_on_leg_kg;
+                slope_sum += step.leg_m * self.slope(step.flight_j_per_m, load);
+                s.load_in.push(load);
+                s.slope_sum.push(slope_sum);
+            }
+        });
+        (cost.energy_j, cost.load_kg)
     }
 
     fn energy(&self, route: &[LocalStop], s: &mut Scratch) -> f64 {
@@ -641,8 +626,8 @@ mod tests {
         );
     }
 
-    /// CHAPBILM's own pass over a route costs it as `Problem::route_cost` does, to the
-    /// last bit (it repeats the order of operations), for random orders and circles.
+    /// CHAPBILM's pass over a route (its local stops through `Problem::walk_route`) costs
+    /// it as `Problem::route_cost` does, to the last bit, for random orders and circles.
     #[test]
     fn its_energy_pass_is_the_route_cost() {
         let inst = instance();
