@@ -4,8 +4,8 @@
 //! to a finite objective. The targets (`fuzz_targets/`) only feed the readers.
 //!
 //! Built and run by `cargo xtask fuzz` (coverage-guided libFuzzer on stable Rust, the
-//! seed corpus and `hostile.dict` from the repository), or `cargo fuzz run -s none NAME`
-//! from `crates/core`.
+//! seed corpus and `hostile.dict` from the repository). The layout is cargo-fuzz's, for
+//! `cargo fuzz run -s none NAME` from `crates/core` (not tried: no cargo-fuzz here).
 
 use sward_core::{evaluate, geojson_export, GeoOrigin, Instance, Plan, Problem};
 
