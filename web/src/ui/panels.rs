@@ -695,6 +695,8 @@ pub fn FleetPanel(wb: Workbench) -> impl IntoView {
     }
 }
 
+/// The fleet-size input's bounds as its attributes take them (a test holds them to
+/// `MIN_FLEET_SIZE` and `MAX_FLEET_SIZE`).
 const MIN_FLEET_SIZE_TEXT: &str = "1";
 const MAX_FLEET_SIZE_TEXT: &str = "32";
 
@@ -850,6 +852,14 @@ pub fn FilesPanel(wb: Workbench, children: Children) -> impl IntoView {
 mod tests {
     use super::*;
     use crate::state::document::tests::small_document;
+    use crate::state::planning::{MAX_FLEET_SIZE, MIN_FLEET_SIZE};
+
+    /// The fleet-size input's `min` and `max` say the planning rule's bounds.
+    #[test]
+    fn the_fleet_input_bounds_are_the_planning_rules() {
+        assert_eq!(MIN_FLEET_SIZE_TEXT, MIN_FLEET_SIZE.to_string());
+        assert_eq!(MAX_FLEET_SIZE_TEXT, MAX_FLEET_SIZE.to_string());
+    }
 
     #[test]
     fn the_region_sentence_says_eligibility_area_and_cells() {
