@@ -272,6 +272,27 @@ fn loss<N: FleetNet>(
     (loss, train_share)
 }
 
+/// Work done on a fleet network whichever model it is.
+trait NetTask {
+    type Output;
+    fn run<N: FleetNet>(self, net: N) -> Result<Self::Output, String>;
+}
+
+/// Runs `task` on a fresh network of `model` with `shape` on `device`: the one place a
+/// model's name picks its network type.
+fn with_net<T: NetTask>(
+    model: &str,
+    shape: &Shape,
+    device: &Device,
+    task: T,
+) -> Result<T::Output, String> {
+    match FleetModel::named(model).map(|m| m.name) {
+        Some("mapdp") => task.run(MapdpNet::new(shape, device)),
+        Some("camp") => task.run(CampNet::new(shape, device)),
+        _ => Err(format!("unknown fleet model {model:?}; known: mapdp, camp")),
+    }
+}
+
 /// Trains the model of `config.model` into `out`; with `resume`, continues from there.
 pub fn train(
     config: &FleetTrainConfig,
@@ -280,59 +301,64 @@ pub fn train(
     device: &Device,
     progress: &mut dyn Progress,
 ) -> Result<Vec<LogRow>, String> {
-    let shape = config.shape();
+    struct Train<'a> {
+        config: &'a FleetTrainConfig,
+        out: &'a Path,
+        resume: bool,
+        devices: (&'a Device, &'a Device),
+        progress: &'a mut dyn Progress,
+    }
+    impl NetTask for Train<'_> {
+        type Output = Vec<LogRow>;
+        fn run<N: FleetNet>(self, net: N) -> Result<Vec<LogRow>, String> {
+            train_net(
+                net,
+                self.config,
+                self.out,
+                self.resume,
+                self.devices,
+                self.progress,
+            )
+        }
+    }
     let autodiff = device.clone().autodiff();
     autodiff.seed(config.seed);
-    match FleetModel::named(&config.model).map(|m| m.name) {
-        Some("mapdp") => train_net(
-            MapdpNet::new(&shape, &autodiff),
-            config,
-            out,
-            resume,
-            (device, &autodiff),
-            progress,
-        ),
-        Some("camp") => train_net(
-            CampNet::new(&shape, &autodiff),
-            config,
-            out,
-            resume,
-            (device, &autodiff),
-            progress,
-        ),
-        _ => Err(format!(
-            "unknown fleet model {:?}; known: mapdp, camp",
-            config.model
-        )),
-    }
+    let task = Train {
+        config,
+        out,
+        resume,
+        devices: (device, &autodiff),
+        progress,
+    };
+    with_net(&config.model, &config.shape(), &autodiff, task)
 }
 
 /// Writes the ONNX graphs of the run in `out` again from its best checkpoint
 /// (`checkpoint/best-actor.bpk`, of the shape its `config.json` gives), without
 /// training: what a change of the export (not of the network) needs.
 pub fn export_best(out: &Path, device: &Device) -> Result<FleetModel, String> {
+    struct ExportBest<'a> {
+        best: &'a Path,
+        out: &'a Path,
+    }
+    impl NetTask for ExportBest<'_> {
+        type Output = FleetModel;
+        fn run<N: FleetNet>(self, net: N) -> Result<FleetModel, String> {
+            let net = net
+                .try_load_file(self.best)
+                .map_err(|e| io(format!("{e:?}"), self.best))?;
+            export::write(&net.to_weights(), net.model(), self.out)?;
+            Ok(net.model())
+        }
+    }
     let dir = RunDir(out.to_path_buf());
     let config_path = dir.file("config.json");
     let text = fs::read_to_string(&config_path).map_err(|e| io(e, &config_path))?;
     let config: FleetTrainConfig = serde_json::from_str(&text).map_err(|e| io(e, &config_path))?;
-    let shape = config.shape();
     let best = dir.checkpoint("best-actor.bpk");
-    fn write<N: FleetNet>(net: N, best: &Path, out: &Path) -> Result<FleetModel, String> {
-        let net = net
-            .try_load_file(best)
-            .map_err(|e| io(format!("{e:?}"), best))?;
-        export::write(&net.to_weights(), net.model(), out)?;
-        Ok(net.model())
-    }
-    match FleetModel::named(&config.model).map(|m| m.name) {
-        Some("mapdp") => write(MapdpNet::new(&shape, device), &best, out),
-        Some("camp") => write(CampNet::new(&shape, device), &best, out),
-        _ => Err(format!(
-            "{}: unknown fleet model {:?}; known: mapdp, camp",
-            config_path.display(),
-            config.model
-        )),
-    }
+    let task = ExportBest { best: &best, out };
+    with_net(&config.model, &config.shape(), device, task)
+        .map_err(|e| format!("{}: {e}", config_path.display()))
 }
 
 /// Trains `net` (made on `autodiff`, the training device; `device` runs the validation).
