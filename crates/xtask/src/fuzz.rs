@@ -81,7 +81,7 @@ pub fn main(args: &[String]) -> Result<()> {
     }
     let chosen = chosen(&names)?;
     Build::start(false)?.finish()?;
-    run_targets(&chosen, seconds)
+    run_targets(&chosen, seconds, false)
 }
 
 /// The targets `names` names, all of them when it is empty.
@@ -168,12 +168,14 @@ impl Drop for Build {
 }
 
 /// Runs every target of `targets` for `seconds`, all at once (each is one process, and
-/// the machine's cores share them), and fails on the first that found a crash.
-pub fn run_targets(targets: &[&Target], seconds: u64) -> Result<()> {
+/// the machine's cores share them), and fails on the first that found a crash. With
+/// `background` they run at the lowest CPU priority, on what another job leaves idle
+/// (`cargo xtask test` runs them beside the end-to-end test, which is mostly waiting).
+pub fn run_targets(targets: &[&Target], seconds: u64, background: bool) -> Result<()> {
     let running: Vec<(&Target, Child, usize)> = targets
         .iter()
         .map(|target| {
-            let (child, seeded) = start_target(target, seconds)?;
+            let (child, seeded) = start_target(target, seconds, background)?;
             Ok((*target, child, seeded))
         })
         .collect::<Result<_>>()?;
@@ -228,9 +230,9 @@ fn binary(target: &Target) -> PathBuf {
         .join(target.name)
 }
 
-/// Starts `target` on its corpus (seeded from the repository) for `seconds`; returns the
-/// process and the number of seeds.
-fn start_target(target: &Target, seconds: u64) -> Result<(Child, usize)> {
+/// Starts `target` on its corpus (seeded from the repository) for `seconds`, at the
+/// lowest priority if `background`; returns the process and the number of seeds.
+fn start_target(target: &Target, seconds: u64, background: bool) -> Result<(Child, usize)> {
     let corpus = out_dir().join("corpus").join(target.name);
     fs::create_dir_all(&corpus).with_context(|| format!("creating {}", corpus.display()))?;
     fs::create_dir_all(artifacts(target))?;
@@ -238,7 +240,14 @@ fn start_target(target: &Target, seconds: u64) -> Result<(Child, usize)> {
     if seeded == 0 {
         bail!("fuzz target {} found no seed files", target.name);
     }
-    let child = Command::new(binary(target))
+    let mut command = if background {
+        let mut nice = Command::new("nice");
+        nice.args(["-n", "19"]).arg(binary(target));
+        nice
+    } else {
+        Command::new(binary(target))
+    };
+    let child = command
         .current_dir(root())
         .arg(format!("-max_total_time={seconds}"))
         .arg("-seed=1")

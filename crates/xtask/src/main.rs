@@ -89,12 +89,14 @@ fn serve() -> Result<()> {
 /// rest once and the site build reuses them.
 pub const WASM_PROFILE: &str = "wasm-release";
 
-/// Runs `package`'s wasm-bindgen tests in headless Chromium: those of `targets` (e.g.
-/// `--test wasm`, or `--lib` for a library's own test modules), with extra cargo `flags`.
-fn wasm_test(package: &str, targets: &[&str], flags: &[&str], timeout_s: &str) -> Result<()> {
-    let mut args = vec!["test", "-p", package, "--profile", WASM_PROFILE];
+/// Runs wasm-bindgen tests in headless Chromium: those of `targets` (e.g. `--test wasm`,
+/// or `--lib` for a library's own test modules) of the `packages` (`-p NAME` each).
+fn wasm_test(packages: &[&str], targets: &[&str], timeout_s: &str) -> Result<()> {
+    let mut args = vec!["test", "--profile", WASM_PROFILE];
+    for package in packages {
+        args.extend(["-p", package]);
+    }
     args.extend(["--target", "wasm32-unknown-unknown"]);
-    args.extend(flags);
     args.extend(targets);
     run(cargo()
         .args(args)
@@ -108,8 +110,7 @@ fn wasm_test(package: &str, targets: &[&str], flags: &[&str], timeout_s: &str) -
 
 /// The architecture invariants that lints and the dependency graph can check: every
 /// file formatted by rustfmt, the core's disallowed clocks, threads, IO and hash maps
-/// (`crates/core/clippy.toml`), and a page built without the worker feature that links
-/// no tract.
+/// (`crates/core/clippy.toml`), and a page that links no tract.
 fn invariants() -> Result<()> {
     run(cargo().args(["fmt", "--all", "--check"]))?;
     // The fuzz targets are a workspace of their own, so `--all` does not reach them.
@@ -131,7 +132,6 @@ fn invariants() -> Result<()> {
             "tree",
             "-p",
             "sward-web",
-            "--no-default-features",
             "--target",
             "wasm32-unknown-unknown",
             "-e",
@@ -149,13 +149,31 @@ fn invariants() -> Result<()> {
     }
     let tree = String::from_utf8_lossy(&out.stdout);
     if let Some(line) = tree.lines().find(|l| l.starts_with("tract")) {
-        bail!("the page (sward-web without `worker`) links tract: {line}");
+        bail!("the page (sward-web) links tract: {line}");
     }
     if !tree.lines().any(|l| l.starts_with("leptos ")) {
         bail!("cargo tree of the page lists no leptos: the check looks at the wrong graph");
     }
     eprintln!("xtask: invariants hold: the core's lints pass and the page links no tract");
     Ok(())
+}
+
+/// The end-to-end WebDriver test against the built site (`dist/`).
+fn end_to_end() -> Result<()> {
+    run(cargo()
+        .args([
+            "test",
+            "--workspace",
+            "--test",
+            "e2e_browser",
+            "--",
+            "--ignored",
+            "--nocapture",
+            "--test-threads=1",
+        ])
+        .env("SWARD_DIST", root().join("dist"))
+        .env("CHROMEDRIVER", install::CHROMEDRIVER)
+        .env("CHROMIUM", install::CHROMIUM))
 }
 
 /// The user and system CPU seconds of this process's children that have been waited
@@ -194,19 +212,22 @@ fn test() -> Result<()> {
         run(cargo().args(["test", "--workspace", "--all-targets"]))
     })?;
     // Every wasm32 build uses the site's profile: tract's debug build runs the policy far
-    // too slowly in the browser, and the site build below reuses these artifacts.
-    step("sward-core on wasm32 in headless Chromium", &mut || {
-        wasm_test("sward-core", &["--test", "wasm"], &[], "120")
-    })?;
-    // The page's state in a real browser (localStorage, undo, splitting, imports), built
-    // as the page is (without the worker, so without tract): the site build reuses its
-    // dependencies. The learned policy in the browser is tested through the shipped
-    // worker itself, in the end-to-end tests below.
-    step("sward-web on wasm32 in headless Chromium", &mut || {
-        wasm_test("sward-web", &["--lib"], &["--no-default-features"], "120")
-    })?;
+    // too slowly in the browser, and the site build below reuses these artifacts. First
+    // the page's state in a real browser (localStorage, undo, splitting, imports), built
+    // as the page is (without tract); then the core's plans against the native ones,
+    // resolved with the page (`-p sward-web`, whose target filter matches nothing there)
+    // so that the core and its dependencies are the page's, not compiled again under the
+    // core's own feature set. The learned models in the browser are tested through the
+    // shipped worker itself, in the end-to-end test below.
+    step(
+        "the page and the core on wasm32 in headless Chromium",
+        &mut || {
+            wasm_test(&["sward-web"], &["--lib"], "120")?;
+            wasm_test(&["sward-core", "sward-web"], &["--test", "wasm"], "120")
+        },
+    )?;
     // The fuzz targets build in the background at the lowest priority beside the site
-    // build, on the core its single-threaded LTO links leave idle, and run after it.
+    // build, on the core its single-threaded LTO links leave idle.
     let mut fuzz_build = None;
     step(
         "site build (trunk), the fuzz targets' build beside it",
@@ -215,33 +236,30 @@ fn test() -> Result<()> {
             build_site()
         },
     )?;
+    // The end-to-end test mostly waits on the browser, so the fuzz targets run beside
+    // it at the lowest priority. It runs the test binary that the native stage built:
+    // `--workspace` resolves the same features, so nothing is compiled again.
     step(
-        "fuzzing the core's readers (libFuzzer, all four at once)",
+        "end-to-end browser test, the core's readers fuzzed beside it (libFuzzer)",
         &mut || {
-            fuzz_build
+            let build = fuzz_build
                 .take()
-                .context("the fuzz build was started with the site build")?
-                .finish()?;
-            fuzz::run_targets(&fuzz::TARGETS.iter().collect::<Vec<_>>(), fuzz::CI_SECONDS)
+                .context("the fuzz build was started with the site build")?;
+            let targets: Vec<_> = fuzz::TARGETS.iter().collect();
+            let (fuzzed, e2e) = std::thread::scope(|scope| {
+                let fuzzing = scope.spawn(|| {
+                    build.finish()?;
+                    fuzz::run_targets(&targets, fuzz::CI_SECONDS, true)
+                });
+                let e2e = end_to_end();
+                let fuzzed = fuzzing
+                    .join()
+                    .unwrap_or_else(|_| Err(anyhow::anyhow!("the fuzzing thread panicked")));
+                (fuzzed, e2e)
+            });
+            e2e.and(fuzzed)
         },
     )?;
-    step("end-to-end browser test", &mut || {
-        run(cargo()
-            .args([
-                "test",
-                "-p",
-                "sward-tests",
-                "--test",
-                "e2e_browser",
-                "--",
-                "--ignored",
-                "--nocapture",
-                "--test-threads=1",
-            ])
-            .env("SWARD_DIST", root().join("dist"))
-            .env("CHROMEDRIVER", install::CHROMEDRIVER)
-            .env("CHROMIUM", install::CHROMIUM))
-    })?;
     // CPU time beside wall time: how busy the cores were (2.0 x wall is both, all along).
     for (name, secs, cpu) in &steps {
         let cpu = cpu.map_or_else(String::new, |c| format!(" (cpu {c:.0} s)"));

@@ -33,8 +33,8 @@ use serde_json::{json, Map, Value};
 use sward_core::shape::CellRule;
 use sward_core::{Fleet, GeoOrigin, Physics, Point};
 
-use crate::browser::describe;
 use crate::state::document::{Document, DocumentRegion, Outline};
+use sward_worker::browser::describe;
 
 /// The `format` tag of the saved form.
 pub const SAVE_FORMAT: &str = "sward-workbench/1";

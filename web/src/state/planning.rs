@@ -1,20 +1,18 @@
-//! Running a planner: the planners on offer (the core's and the learned ones), the
-//! fleet-size input rules, which planner runs for a choice given the state of the learned
-//! policy, one planning run on a copy of the scenario (in the planning worker, or on the
-//! page's thread where the worker could not start), and the file name its GeoJSON export
-//! is saved under. Pure logic, so it is unit-tested natively; the planners, the clock and
-//! the policy's state are passed in.
+//! Planning runs as the page holds them: the planners on offer (the core's and the learned
+//! ones), the fleet-size input rules, a run on the page's thread where the planning worker
+//! could not start (the run itself is `sward_worker::solve`'s, as in the worker), the
+//! finished run with everything shown of it, and the file name its GeoJSON export is saved
+//! under. Pure logic, so it is unit-tested natively; the clock is passed in.
 
-use serde::{Deserialize, Serialize};
 use sward_core::bound::upper_bound;
 use sward_core::eval::evaluate_on;
-use sward_core::planner::{self, kc_ls, PlanContext, PlannerInfo, Registry, Solution};
+use sward_core::planner::{self, PlannerInfo, Solution};
 use sward_core::timeline::{timeline, unserved_reasons, UavTimeline, UnservedReason};
 use sward_core::{Evaluation, Instance, Plan, Problem};
-use sward_policy::planners::{catalog, is_learned, KC_BFPRL};
+use sward_policy::planners::{catalog, KC_BFPRL};
+use sward_worker::solve::{core_planners, solve_instance, PolicyPhase, Solved};
 
 use crate::state::format::{file_name_safe, grouped};
-use crate::state::policy::PolicyPhase;
 
 /// The smallest fleet the page plans for.
 pub const MIN_FLEET_SIZE: usize = 1;
@@ -25,40 +23,10 @@ pub const MAX_FLEET_SIZE: usize = 32;
 /// asked for before its policy has loaded waits for it).
 pub const DEFAULT_PLANNER: &str = KC_BFPRL.name;
 
-/// The planner that runs instead of a learned one when the policy could not be loaded:
-/// the strongest of the core's.
-pub const FALLBACK_PLANNER: &str = kc_ls::INFO.name;
-
 /// Every planner the page offers, from the registry's catalog: the core's first, then the
 /// learned ones (which the worker runs).
 pub fn planner_entries() -> impl Iterator<Item = &'static PlannerInfo> {
     catalog().into_iter()
-}
-
-/// The planner that runs when `requested` is chosen: itself, or [`FALLBACK_PLANNER`] for
-/// a learned one whose policy failed to load. A learned one whose policy is still loading
-/// is refused, with a sentence for the status line.
-pub fn effective_planner(requested: &str, policy: PolicyPhase) -> Result<&str, String> {
-    match policy {
-        _ if !is_learned(requested) => Ok(requested),
-        PolicyPhase::Loaded => Ok(requested),
-        PolicyPhase::Failed => Ok(FALLBACK_PLANNER),
-        PolicyPhase::Loading => Err(format!(
-            "The learned policy is still loading: plan with {requested} once it has loaded, or choose another planner"
-        )),
-    }
-}
-
-/// What one planning run produced: what the planning worker sends back to the page.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Solved {
-    /// The planner that ran.
-    pub planner: String,
-    /// The learned planner that was chosen, where [`FALLBACK_PLANNER`] ran instead.
-    pub fell_back_from: Option<String>,
-    /// One route of (region index, circles) per UAV.
-    pub solution: Solution,
-    pub planning_ms: f64,
 }
 
 /// One finished planning run, with everything the page shows and exports of it, all
@@ -70,7 +38,7 @@ pub struct PlannedRun {
     pub instance: Instance,
     /// The planner that ran.
     pub planner: String,
-    /// The learned planner that was chosen, where [`FALLBACK_PLANNER`] ran instead.
+    /// The learned planner that was chosen, where `sward_worker::solve::FALLBACK_PLANNER` ran instead.
     pub fell_back_from: Option<String>,
     /// One route of (region index, circles) per UAV.
     pub solution: Solution,
@@ -176,43 +144,12 @@ pub fn parse_fleet_size(text: &str) -> Result<usize, String> {
     }
 }
 
-/// The planners of the core, as [`solve_instance`] takes them: what the page's thread
-/// can run without the planning worker.
-pub fn core_planners(name: &str, problem: &Problem) -> Result<Solution, String> {
-    Registry::core()
-        .solve(name, problem, &PlanContext::default())
-        .map_err(|error| error.to_string())
-}
-
 /// `scenario` as it is planned: a copy with `fleet_size` UAVs, checked.
 pub fn fleet_instance(scenario: &Instance, fleet_size: usize) -> Result<Instance, String> {
     let mut instance = scenario.clone();
     instance.fleet.uavs = fleet_size;
     instance.check().map_err(|e| format!("Cannot plan: {e}"))?;
     Ok(instance)
-}
-
-/// Plans `instance` with the `requested` planner (or the one that stands in for it, see
-/// [`effective_planner`]) by `solve` (the planners where this runs), timing it with
-/// `now_ms` (a millisecond clock, e.g. `performance.now()`).
-pub fn solve_instance(
-    instance: &Instance,
-    requested: &str,
-    policy: PolicyPhase,
-    solve: &dyn Fn(&str, &Problem) -> Result<Solution, String>,
-    now_ms: &dyn Fn() -> f64,
-) -> Result<Solved, String> {
-    let planner_name = effective_planner(requested, policy)?;
-    let problem = Problem::new(instance);
-    let started_ms = now_ms();
-    let solution = solve(planner_name, &problem).map_err(|e| format!("Planning failed: {e}"))?;
-    let planning_ms = (now_ms() - started_ms).max(0.0);
-    Ok(Solved {
-        planner: planner_name.to_string(),
-        fell_back_from: (planner_name != requested).then(|| requested.to_string()),
-        solution,
-        planning_ms,
-    })
 }
 
 /// Plans `scenario` with `fleet_size` UAVs on this thread, with the core's planners (a
@@ -238,6 +175,8 @@ pub fn plan_here(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use sward_policy::planners::is_learned;
+    use sward_worker::solve::FALLBACK_PLANNER;
 
     const DEMO: &str = include_str!("../../assets/demo.sward.json");
 
@@ -308,20 +247,7 @@ mod tests {
     }
 
     #[test]
-    fn a_learned_choice_waits_for_the_policy_or_falls_back_without_it() {
-        assert_eq!(effective_planner("kc", PolicyPhase::Loading), Ok("kc"));
-        assert_eq!(effective_planner("kc", PolicyPhase::Failed), Ok("kc"));
-        assert_eq!(
-            effective_planner("kc-bfprl", PolicyPhase::Failed),
-            Ok(FALLBACK_PLANNER)
-        );
-        assert_eq!(
-            effective_planner("kc-bfprl", PolicyPhase::Loaded),
-            Ok("kc-bfprl")
-        );
-        let waiting = effective_planner("bfprl", PolicyPhase::Loading).expect_err("waits");
-        assert!(waiting.contains("still loading"), "{waiting}");
-
+    fn a_learned_choice_without_its_policy_falls_back_and_says_so() {
         let run = plan_here(&demo(), 2, "kc-bfprl", &|| 0.0).expect("falls back");
         assert_eq!(run.planner, FALLBACK_PLANNER);
         assert_eq!(run.fell_back_from.as_deref(), Some("kc-bfprl"));
@@ -344,8 +270,8 @@ mod tests {
             &|| 0.0,
         )
         .expect("plans");
-        let sent = crate::worker::protocol::encode(&solved);
-        let received: Solved = crate::worker::protocol::decode(&sent).expect("decodes");
+        let sent = sward_worker::protocol::encode(&solved);
+        let received: Solved = sward_worker::protocol::decode(&sent).expect("decodes");
         let here = plan_here(&demo(), 2, "kc", &|| 0.0).expect("plans");
         assert_eq!(PlannedRun::new(instance, received), here);
     }

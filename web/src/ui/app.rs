@@ -22,7 +22,7 @@ use crate::state::commands::{
     planner_chosen_message, rename_edit, DEMO_CHOICE, EMPTY_CHOICE, GENERATED_SEED,
 };
 use crate::state::format::{duration, grouped, percent};
-use crate::state::planning::{planner_entries, PlannedRun, DEFAULT_PLANNER, FALLBACK_PLANNER};
+use crate::state::planning::{planner_entries, PlannedRun, DEFAULT_PLANNER};
 use crate::state::policy::{PolicyPhase, PolicyState};
 use crate::ui::download::download_text;
 use crate::ui::map::MapPanel;
@@ -30,6 +30,7 @@ use crate::ui::panels::{BoundInput, FilesPanel, FleetPanel, RegionChooser, Regio
 use crate::ui::results::{MissionResults, PlaybackBar};
 use crate::ui::workbench::{StatusLine, Workbench};
 use crate::ui::worker_client::{wants_replan, PlanWorker};
+use sward_worker::solve::FALLBACK_PLANNER;
 
 /// The whole page.
 #[component]

@@ -12,7 +12,6 @@ use sward_core::{Instance, Point, Region};
 use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, HtmlImageElement};
 
-use crate::browser::describe;
 use crate::state::format::text_colour_on;
 use crate::state::mission::{battery_colour, Marker};
 use crate::state::tools::{edge_midpoints, ToolPreview};
@@ -20,6 +19,7 @@ use crate::state::view::{
     content_bounds, grid_lines, region_disc_radius_m, route_polylines, scale_bar_metres,
     serving_uavs, ScreenRect, View,
 };
+use sward_worker::browser::describe;
 
 /// Width and height of the map, in CSS pixels.
 pub const MAP_SIZE_CSS_PX: f64 = 720.0;

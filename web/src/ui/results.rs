@@ -12,11 +12,11 @@ use leptos::html;
 use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 
-use crate::browser::now_ms;
 use crate::state::mission::{clock_label, markers_at, phase_label, speed_label, Playback, SPEEDS};
 use crate::state::planning::timelines_of;
 use crate::ui::plot_canvas::{draw_energy, draw_payload};
 use crate::ui::workbench::{StatusLine, Workbench};
+use sward_worker::browser::now_ms;
 
 /// The plots' size, in canvas pixels.
 const PLOT_WIDTH: u32 = 560;

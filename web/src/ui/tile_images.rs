@@ -12,7 +12,7 @@ use wasm_bindgen::closure::Closure;
 use wasm_bindgen::JsCast;
 use web_sys::HtmlImageElement;
 
-use crate::browser::describe;
+use sward_worker::browser::describe;
 
 /// The most images kept; beyond it, those the current frame does not draw are dropped.
 const CACHE_LIMIT: usize = 256;

@@ -1,4 +1,4 @@
-//! The page's side of the planning worker ([`crate::worker`]): starts it, sends it plan
+//! The page's side of the planning worker ([`sward_worker`]): starts it, sends it plan
 //! requests, follows their progress, shows what comes back while it still fits the
 //! document, cancels by ending the worker (and starting a fresh one), and re-plans on its
 //! own after an edit when the last plan was quick. Where the worker cannot start, the
@@ -16,12 +16,12 @@ use wasm_bindgen::closure::Closure;
 use wasm_bindgen::JsCast;
 use web_sys::{ErrorEvent, Event, MessageEvent, Worker};
 
-use crate::browser::now_ms;
 use crate::state::planning::{fleet_instance, plan_here, PlannedRun};
 use crate::state::policy::{failure_message, PolicyPhase, PolicyState};
 use crate::ui::results::follow_new_plan;
 use crate::ui::workbench::{plans_alike, StatusLine, Workbench};
-use crate::worker::protocol::{decode, encode, FromWorker, ToWorker};
+use sward_worker::browser::now_ms;
+use sward_worker::protocol::{decode, encode, FromWorker, ToWorker};
 
 /// The worker's script: Trunk's loader for the `sward-worker` binary, beside the page.
 pub const WORKER_URL: &str = "sward-worker_loader.js";
@@ -191,7 +191,7 @@ impl PlanWorker {
         let worker = match Worker::new(WORKER_URL) {
             Ok(worker) => worker,
             Err(error) => {
-                self.failed_to_start(crate::browser::describe(&error));
+                self.failed_to_start(sward_worker::browser::describe(&error));
                 return;
             }
         };

@@ -1,6 +1,6 @@
 //! The planning worker: runs in a Web Worker beside the page, loads the learned policy
 //! (its two ONNX graphs, which Trunk copies into `dist/assets/policy/`), and answers the
-//! page's plan requests ([`crate::worker::protocol`]) with progress on the way. Planning holds
+//! page's plan requests ([`crate::protocol`]) with progress on the way. Planning holds
 //! this thread, not the page's; the page cancels a plan by ending the worker.
 //!
 //! A request for a learned planner that comes while the policy still loads waits for it;
@@ -23,9 +23,8 @@ use wasm_bindgen_futures::{spawn_local, JsFuture};
 use web_sys::{DedicatedWorkerGlobalScope, MessageEvent, Response, WorkerGlobalScope};
 
 use crate::browser::{describe, now_ms};
-use crate::state::planning::{solve_instance, Solved};
-use crate::state::policy::PolicyPhase;
-use crate::worker::protocol::{decode, encode, FromWorker, ToWorker};
+use crate::protocol::{decode, encode, FromWorker, ToWorker};
+use crate::solve::{solve_instance, PolicyPhase, Solved};
 
 /// The encoder graph, relative to the worker's script (the site's root), so the site
 /// works under any path.
@@ -330,11 +329,18 @@ mod shipped;
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::state::planning::{fleet_instance, PlannedRun};
 
     const DEMO: &str = include_str!("../../assets/demo.sward.json");
 
     use super::shipped::shipped;
+
+    /// `scenario` with `uavs` UAVs, as the page sends it.
+    fn with_fleet(scenario: &Instance, uavs: usize) -> Instance {
+        let mut instance = scenario.clone();
+        instance.fleet.uavs = uavs;
+        instance.check().expect("checks");
+        instance
+    }
 
     /// The worker's planning path with the shipped models, natively: each learned
     /// planner plans the demo feasibly, and the progress it reports rises to the end.
@@ -342,7 +348,7 @@ mod tests {
     fn the_shipped_models_plan_feasibly_with_progress() {
         let models = shipped();
         let scenario = Instance::from_json(DEMO).expect("demo loads").instance;
-        let instance = fleet_instance(&scenario, 2).expect("checks");
+        let instance = with_fleet(&scenario, 2);
         for planner in ["bfprl", "mapdp", "camp"] {
             let reports = RefCell::new(Vec::new());
             let report = |done: f64| reports.borrow_mut().push(done);
@@ -366,8 +372,9 @@ mod tests {
             assert!(!reports.is_empty(), "{planner}: no progress reported");
             assert!(reports.windows(2).all(|w| w[0] <= w[1]), "{reports:?}");
             assert_eq!(reports.last(), Some(&1.0));
-            let run = PlannedRun::new(instance.clone(), solved);
-            let evaluation = sward_core::evaluate(&run.instance, &run.plan);
+            let problem = Problem::new(&instance);
+            let plan = sward_core::planner::to_plan(&problem, planner, &solved.solution, 0.0);
+            let evaluation = sward_core::evaluate(&instance, &plan);
             assert!(
                 evaluation.feasible,
                 "{planner}: {:?}",
@@ -400,7 +407,7 @@ mod tests {
     #[test]
     fn a_time_limit_ends_the_search_on_the_callers_clock() {
         let scenario = Instance::from_json(DEMO).expect("demo loads").instance;
-        let instance = fleet_instance(&scenario, 2).expect("checks");
+        let instance = with_fleet(&scenario, 2);
         let problem = Problem::new(&instance);
         let over = || 2.0;
         let cut = solve_with(

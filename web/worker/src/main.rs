@@ -1,6 +1,6 @@
 //! The planning worker of Sward's web workbench, loaded by the page in a Web Worker (see
-//! the library, [`sward_web::worker`]).
+//! the library, [`sward_worker::run`]).
 
 fn main() {
-    sward_web::worker::run();
+    sward_worker::run();
 }

@@ -1,0 +1,158 @@
+//! One planning run, as the worker makes it (and the page's thread where the worker could
+//! not start): which planner runs for a choice given where the learned models stand, the
+//! run timed on the caller's clock, and what comes back. Pure logic, natively tested; the
+//! planners, the clock and the models' state are passed in.
+
+use serde::{Deserialize, Serialize};
+use sward_core::planner::{kc_ls, PlanContext, Registry, Solution};
+use sward_core::{Instance, Problem};
+use sward_policy::planners::is_learned;
+
+/// The planner that runs instead of a learned one when its model could not be loaded:
+/// the strongest of the core's.
+pub const FALLBACK_PLANNER: &str = kc_ls::INFO.name;
+
+/// Where a learned planner's model stands, as the worker reports it and the page shows it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PolicyPhase {
+    Loading,
+    Loaded,
+    Failed,
+}
+
+impl PolicyPhase {
+    /// The value of the page's `data-policy` attribute that tests wait on.
+    pub fn data_value(self) -> &'static str {
+        match self {
+            PolicyPhase::Loading => "loading",
+            PolicyPhase::Loaded => "loaded",
+            PolicyPhase::Failed => "failed",
+        }
+    }
+
+    /// The planner select's label for `name`, with a hint where a learned planner cannot
+    /// run as itself.
+    pub fn planner_label(self, name: &str, learned: bool) -> String {
+        match self {
+            _ if !learned => name.to_string(),
+            PolicyPhase::Loaded => name.to_string(),
+            PolicyPhase::Loading => format!("{name} (loading…)"),
+            // Short, so the select keeps its width; the paragraph under it says more.
+            PolicyPhase::Failed => format!("{name} (unavailable)"),
+        }
+    }
+}
+
+/// The planner that runs when `requested` is chosen: itself, or [`FALLBACK_PLANNER`] for
+/// a learned one whose policy failed to load. A learned one whose policy is still loading
+/// is refused, with a sentence for the status line.
+pub fn effective_planner(requested: &str, policy: PolicyPhase) -> Result<&str, String> {
+    match policy {
+        _ if !is_learned(requested) => Ok(requested),
+        PolicyPhase::Loaded => Ok(requested),
+        PolicyPhase::Failed => Ok(FALLBACK_PLANNER),
+        PolicyPhase::Loading => Err(format!(
+            "The learned policy is still loading: plan with {requested} once it has loaded, or choose another planner"
+        )),
+    }
+}
+
+/// What one planning run produced: what the planning worker sends back to the page.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Solved {
+    /// The planner that ran.
+    pub planner: String,
+    /// The learned planner that was chosen, where [`FALLBACK_PLANNER`] ran instead.
+    pub fell_back_from: Option<String>,
+    /// One route of (region index, circles) per UAV.
+    pub solution: Solution,
+    pub planning_ms: f64,
+}
+
+/// The planners of the core, as [`solve_instance`] takes them: what the page's thread
+/// can run without the planning worker.
+pub fn core_planners(name: &str, problem: &Problem) -> Result<Solution, String> {
+    Registry::core()
+        .solve(name, problem, &PlanContext::default())
+        .map_err(|error| error.to_string())
+}
+
+/// Plans `instance` with the `requested` planner (or the one that stands in for it, see
+/// [`effective_planner`]) by `solve` (the planners where this runs), timing it with
+/// `now_ms` (a millisecond clock, e.g. `performance.now()`).
+pub fn solve_instance(
+    instance: &Instance,
+    requested: &str,
+    policy: PolicyPhase,
+    solve: &dyn Fn(&str, &Problem) -> Result<Solution, String>,
+    now_ms: &dyn Fn() -> f64,
+) -> Result<Solved, String> {
+    let planner_name = effective_planner(requested, policy)?;
+    let problem = Problem::new(instance);
+    let started_ms = now_ms();
+    let solution = solve(planner_name, &problem).map_err(|e| format!("Planning failed: {e}"))?;
+    let planning_ms = (now_ms() - started_ms).max(0.0);
+    Ok(Solved {
+        planner: planner_name.to_string(),
+        fell_back_from: (planner_name != requested).then(|| requested.to_string()),
+        solution,
+        planning_ms,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const DEMO: &str = include_str!("../../assets/demo.sward.json");
+
+    #[test]
+    fn a_learned_choice_waits_for_the_policy_or_falls_back_without_it() {
+        assert_eq!(effective_planner("kc", PolicyPhase::Loading), Ok("kc"));
+        assert_eq!(effective_planner("kc", PolicyPhase::Failed), Ok("kc"));
+        assert_eq!(
+            effective_planner("kc-bfprl", PolicyPhase::Failed),
+            Ok(FALLBACK_PLANNER)
+        );
+        assert_eq!(
+            effective_planner("kc-bfprl", PolicyPhase::Loaded),
+            Ok("kc-bfprl")
+        );
+        let waiting = effective_planner("bfprl", PolicyPhase::Loading).expect_err("waits");
+        assert!(waiting.contains("still loading"), "{waiting}");
+        assert!(!is_learned(FALLBACK_PLANNER));
+    }
+
+    /// A run is timed on the caller's clock and says which planner stood in.
+    #[test]
+    fn a_run_is_timed_on_the_callers_clock_and_names_its_stand_in() {
+        let instance = Instance::from_json(DEMO).expect("demo loads").instance;
+        let ticks = std::cell::Cell::new(10.0);
+        let clock = || {
+            let now = ticks.get();
+            ticks.set(now + 2.5);
+            now
+        };
+        let solved = solve_instance(
+            &instance,
+            "kc-bfprl",
+            PolicyPhase::Failed,
+            &core_planners,
+            &clock,
+        )
+        .expect("falls back");
+        assert_eq!(solved.planner, FALLBACK_PLANNER);
+        assert_eq!(solved.fell_back_from.as_deref(), Some("kc-bfprl"));
+        assert_eq!(solved.planning_ms, 2.5);
+        assert_eq!(solved.solution.len(), instance.fleet.uavs);
+        let unknown = solve_instance(
+            &instance,
+            "nonesuch",
+            PolicyPhase::Loaded,
+            &core_planners,
+            &clock,
+        )
+        .expect_err("refused");
+        assert!(unknown.starts_with("Planning failed: "), "{unknown}");
+    }
+}
