@@ -6,8 +6,9 @@
 //! learned ones. So a quality regression cannot pass unseen, and native and wasm32 are
 //! checked to plan alike.
 //!
-//! After a deliberate change, `SWARD_BLESS=1 cargo test -p sward-core --test pinned` and
-//! `SWARD_BLESS=1 cargo test -p sward-policy --test pinned` rewrite the planners' lines
+//! After a deliberate change, `SWARD_BLESS=1 cargo test -p sward-core --test integration
+//! pinned` and `SWARD_BLESS=1 cargo test -p sward-policy --test learned pinned` rewrite
+//! the planners' lines
 //! (each keeps the other's); say in the commit which plans moved and why.
 //!
 //! Included with `#[path]` by those tests (and by the end-to-end test, which checks the

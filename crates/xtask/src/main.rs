@@ -158,19 +158,44 @@ fn invariants() -> Result<()> {
     Ok(())
 }
 
+/// The targets of the native stage's `cargo test`: every crate, every target.
+const NATIVE_TESTS: &[&str] = &["--workspace", "--all-targets"];
+
+/// The path of the test binary `name` as the native stage built it, asked of cargo with
+/// that stage's own arguments, so nothing is compiled again (a build of that one target
+/// alone would resolve it anew, and compile it again).
+fn native_test_binary(name: &str) -> Result<PathBuf> {
+    let out = cargo()
+        .current_dir(root())
+        .args(["test", "--no-run", "--message-format=json"])
+        .args(NATIVE_TESTS)
+        .stderr(std::process::Stdio::inherit())
+        .output()
+        .context("asking cargo for the test binaries")?;
+    if !out.status.success() {
+        bail!("cargo test --no-run failed ({})", out.status);
+    }
+    for line in String::from_utf8_lossy(&out.stdout).lines() {
+        let Ok(message) = serde_json::from_str::<serde_json::Value>(line) else {
+            continue;
+        };
+        let target = &message["target"];
+        let is_test = target["kind"]
+            .as_array()
+            .is_some_and(|kinds| kinds.iter().any(|k| k == "test"));
+        if message["reason"] == "compiler-artifact" && target["name"] == name && is_test {
+            if let Some(executable) = message["executable"].as_str() {
+                return Ok(PathBuf::from(executable));
+            }
+        }
+    }
+    bail!("cargo built no test binary named {name}")
+}
+
 /// The end-to-end WebDriver test against the built site (`dist/`).
 fn end_to_end() -> Result<()> {
-    run(cargo()
-        .args([
-            "test",
-            "--workspace",
-            "--test",
-            "e2e_browser",
-            "--",
-            "--ignored",
-            "--nocapture",
-            "--test-threads=1",
-        ])
+    run(Command::new(native_test_binary("e2e_browser")?)
+        .args(["--ignored", "--nocapture", "--test-threads=1"])
         .env("SWARD_DIST", root().join("dist"))
         .env("CHROMEDRIVER", install::CHROMEDRIVER)
         .env("CHROMIUM", install::CHROMIUM))
@@ -209,7 +234,7 @@ fn test() -> Result<()> {
     // One cargo run for every crate, the page's pure modules (document, history, tools,
     // view, ...) included: both cores stay busy while the slow crates compile.
     step("native unit and integration tests", &mut || {
-        run(cargo().args(["test", "--workspace", "--all-targets"]))
+        run(cargo().args(["test"]).args(NATIVE_TESTS))
     })?;
     // Every wasm32 build uses the site's profile: tract's debug build runs the policy far
     // too slowly in the browser, and the site build below reuses these artifacts. First
@@ -237,8 +262,7 @@ fn test() -> Result<()> {
         },
     )?;
     // The end-to-end test mostly waits on the browser, so the fuzz targets run beside
-    // it at the lowest priority. It runs the test binary that the native stage built:
-    // `--workspace` resolves the same features, so nothing is compiled again.
+    // it at the lowest priority. It runs the test binary that the native stage built.
     step(
         "end-to-end browser test, the core's readers fuzzed beside it (libFuzzer)",
         &mut || {

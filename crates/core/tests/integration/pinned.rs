@@ -2,8 +2,7 @@
 //! re-pin after a deliberate change).
 #![cfg(not(target_arch = "wasm32"))]
 
-#[path = "../../../tests/pinned.rs"]
-mod pinned;
+use crate::pinned_plans as pinned;
 
 use sward_core::planner::Registry;
 

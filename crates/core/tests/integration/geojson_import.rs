@@ -3,7 +3,7 @@
 //! the export, and inputs that must be refused without a panic.
 #![cfg(not(target_arch = "wasm32"))]
 
-mod common;
+use crate::common;
 
 use proptest::prelude::*;
 use sward_core::geojson_export::export_string;
@@ -14,14 +14,14 @@ use sward_core::plan::{Plan, Route, PLAN_FORMAT};
 use sward_core::shape;
 use sward_core::{GeoOrigin, Instance, Point, Region};
 
-const GOOD: &str = include_str!("data/geojson/good.geojson");
-const NOT_JSON: &str = include_str!("data/geojson/not_json.geojson");
-const MISSING_DEGRADATION: &str = include_str!("data/geojson/missing_degradation.geojson");
-const BOW_TIE: &str = include_str!("data/geojson/bow_tie.geojson");
-const TINY: &str = include_str!("data/geojson/tiny.geojson");
-const LINESTRING: &str = include_str!("data/geojson/linestring.geojson");
-const OUT_OF_RANGE: &str = include_str!("data/geojson/degradation_out_of_range.geojson");
-const MULTIPOLYGON_HOLE: &str = include_str!("data/geojson/multipolygon_hole.geojson");
+const GOOD: &str = include_str!("../data/geojson/good.geojson");
+const NOT_JSON: &str = include_str!("../data/geojson/not_json.geojson");
+const MISSING_DEGRADATION: &str = include_str!("../data/geojson/missing_degradation.geojson");
+const BOW_TIE: &str = include_str!("../data/geojson/bow_tie.geojson");
+const TINY: &str = include_str!("../data/geojson/tiny.geojson");
+const LINESTRING: &str = include_str!("../data/geojson/linestring.geojson");
+const OUT_OF_RANGE: &str = include_str!("../data/geojson/degradation_out_of_range.geojson");
+const MULTIPOLYGON_HOLE: &str = include_str!("../data/geojson/multipolygon_hole.geojson");
 
 const ORIGIN: GeoOrigin = GeoOrigin {
     lon: 103.85,

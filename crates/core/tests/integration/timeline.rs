@@ -1,7 +1,7 @@
 //! The mission clock against the evaluator's metrics and a hand computation, and the
 //! reasons for unserved regions on tiny hand-made instances, one per reason.
 
-mod common;
+use crate::common;
 
 use sward_core::eval::metrics_of;
 use sward_core::planner::{self, PlanContext, Solution};

@@ -1,7 +1,7 @@
 //! The generator's output is pinned by golden files (the browser test checks the same
 //! files on wasm32). Regenerate with `sward generate` only when the generator is meant to change.
 
-mod common;
+use crate::common;
 
 /// U4-R60 workload 20 seed 7 and U6-R100 mixed seed 11 are bit-identical to their files.
 #[test]

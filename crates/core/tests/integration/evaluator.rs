@@ -6,7 +6,7 @@ use sward_core::planner::{self, PlanContext};
 use sward_core::{evaluate, Instance, Plan, Problem, Scenario, Violation};
 
 fn tiny() -> Instance {
-    Instance::from_json(include_str!("data/tiny.sward.json"))
+    Instance::from_json(include_str!("../data/tiny.sward.json"))
         .expect("tiny instance is valid")
         .instance
 }

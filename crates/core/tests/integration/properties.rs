@@ -7,8 +7,7 @@ use proptest::prelude::*;
 use sward_core::planner::{self, PlanContext, Registry};
 use sward_core::{evaluate, Fleet, Instance, Physics, Problem, Region};
 
-#[path = "../../../tests/strategies.rs"]
-mod strategies;
+use crate::strategies;
 use strategies::instance;
 
 proptest! {

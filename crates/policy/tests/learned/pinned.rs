@@ -2,14 +2,12 @@
 //! (`tests/pinned.rs` says why and how to re-pin after a deliberate change).
 #![cfg(not(target_arch = "wasm32"))]
 
-#[path = "../../../tests/pinned.rs"]
-mod pinned;
+use crate::pinned_plans as pinned;
 
 use sward_policy::decode::registry;
 use sward_policy::planners::LEARNED;
 
-#[path = "../../../tests/shipped.rs"]
-mod shipped;
+use crate::shipped;
 use shipped::shipped;
 
 #[test]

@@ -10,8 +10,7 @@ use sward_core::{Problem, Scenario};
 use sward_policy::decode::registry;
 use sward_policy::planners::{fleet_model_of, LEARNED};
 
-#[path = "../../../tests/shipped.rs"]
-mod shipped;
+use crate::shipped;
 use shipped::shipped;
 
 #[test]

@@ -2,7 +2,7 @@
 //! circles on small routes.
 #![cfg(not(target_arch = "wasm32"))]
 
-mod common;
+use crate::common;
 
 use common::instance;
 use proptest::prelude::*;

@@ -2,7 +2,7 @@
 //! two UAVs, every visiting order, the exact area allocation), and against every planner.
 #![cfg(not(target_arch = "wasm32"))]
 
-mod common;
+use crate::common;
 
 use common::instance;
 use proptest::prelude::*;

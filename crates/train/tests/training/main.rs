@@ -1,0 +1,7 @@
+//! The trainer's integration tests, one binary (burn and tract linked once), a module per
+//! concern.
+
+mod export;
+mod fleet_export;
+mod fleet_resume;
+mod parity;
