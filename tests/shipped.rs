@@ -7,8 +7,9 @@ use sward_policy::{FleetPolicy, Models, Policy};
 
 /// Every shipped model; panics (in a test) if one does not load.
 pub fn shipped() -> Models {
-    let fleet = |model, encoder: &[u8], decoder: &[u8]| {
-        FleetPolicy::from_onnx(model, encoder, decoder).expect("the shipped fleet model loads")
+    let fleet = |model, encoder: &[u8], decoder: &[u8], levels: &[u8]| {
+        FleetPolicy::from_onnx(model, encoder, decoder, levels)
+            .expect("the shipped fleet model loads")
     };
     Models {
         policy: Some(
@@ -23,11 +24,13 @@ pub fn shipped() -> Models {
                 MAPDP,
                 include_bytes!("../web/assets/policy/mapdp/encoder.onnx"),
                 include_bytes!("../web/assets/policy/mapdp/decoder.onnx"),
+                include_bytes!("../web/assets/policy/mapdp/levels.onnx"),
             ),
             fleet(
                 CAMP,
                 include_bytes!("../web/assets/policy/camp/encoder.onnx"),
                 include_bytes!("../web/assets/policy/camp/decoder.onnx"),
+                include_bytes!("../web/assets/policy/camp/levels.onnx"),
             ),
         ],
     }

@@ -42,8 +42,10 @@ const POLICY_FILES: &[&str] = &[
     "assets/policy/decoder.onnx",
     "assets/policy/mapdp/encoder.onnx",
     "assets/policy/mapdp/decoder.onnx",
+    "assets/policy/mapdp/levels.onnx",
     "assets/policy/camp/encoder.onnx",
     "assets/policy/camp/decoder.onnx",
+    "assets/policy/camp/levels.onnx",
 ];
 
 /// How the server answers for [`POLICY_FILES`].

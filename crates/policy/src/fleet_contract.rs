@@ -1,7 +1,8 @@
 //! The I/O contract of the fleet-level learned planners, MAPDP and CAMP (`docs/BASELINES.md`):
-//! two ONNX graphs per model, an encoder run once per episode and a decoder step run once
+//! three ONNX graphs per model, an encoder run once per episode, a decoder step run once
 //! per fleet decision, in which every UAV (agent) scores every node at once (parallel
-//! decoding). Names, shapes with the symbolic `B` (batch), `M` (agents) and `N` (nodes),
+//! decoding), and a levels step after the decision, which scores the amount levels at
+//! the node each agent goes to. Names, shapes with the symbolic `B` (batch), `M` (agents) and `N` (nodes),
 //! and the math, written down once for the trainer's network, the exporter and the
 //! runtime.
 //!
@@ -23,8 +24,16 @@
 //!          g = concat_i(Σ_j a_j (V_g)_ij) W_go                               [B, M, d]
 //! pointer: u_j = C tanh((g W_pq) · (K_p)_j / sqrt(d)); masked u_j = MASKED_LOGIT
 //! node_log_probs  = log_softmax_j(u)                                        [B, M, N]
-//! level_log_probs = log_softmax_k(relu(g W_ag + A_n + b_a) W_ao + b_ao)      [B, M, N, K]
+//! amount_query    = g W_ag + b_a                                            [B, M, A]
 //! ```
+//! then, once the decision has picked node `j` for each agent (`chosen`, one-hot
+//! `[B, M, N]`, all zero for an agent that waits, lands or has landed), the levels step:
+//! ```text
+//! level_log_probs = log_softmax_k(relu(amount_query + (A_n)_j) W_ao + b_ao)  [B, M, K]
+//! ```
+//! which is the amount head of the trainer (`[B, M, N, K]`, every node) at the chosen
+//! node only: a step's work no longer grows with `N x A x K` for the levels that are
+//! never read.
 //! The keys are the rl4co attention model's "precomputed" keys: the encoder projects the
 //! node embeddings once (`glimpse_keys = E W_gk`, `glimpse_values = E W_gv`,
 //! `pointer_keys = E W_pk`, `amount_keys = E W_an`), and each step adds the agent's own
@@ -119,6 +128,10 @@ pub fn agent_codes(batch: usize, agents: usize, d: usize) -> Vec<f32> {
     (0..batch).flat_map(|_| one.iter().copied()).collect()
 }
 
+/// The file names of a fleet model's three graphs, in the folder of its name (as
+/// `web/assets/policy/NAME/`): encoder, decoder step, levels step.
+pub const FILES: [&str; 3] = ["encoder.onnx", "decoder.onnx", "levels.onnx"];
+
 /// The encoder graph's names.
 pub mod encoder {
     /// Input `static_features`: f32 `[B, N, STATIC_FEATURES]`.
@@ -160,9 +173,26 @@ pub mod decoder {
     pub const STEP_INPUTS: [&str; 4] = [DYNAMIC, CONTEXT, LAST, MASK];
     /// Output `node_log_probs`: f32 `[B, M, N]`.
     pub const NODE_LOG_PROBS: &str = "node_log_probs";
-    /// Output `level_log_probs`: f32 `[B, M, N, K]`.
+    /// Output `amount_query`: f32 `[B, M, A]`, the levels step's input.
+    pub const AMOUNT_QUERY: &str = "amount_query";
+    pub const OUTPUTS: [&str; 2] = [NODE_LOG_PROBS, AMOUNT_QUERY];
+}
+
+/// The levels-step graph's names: its inputs are the decoder step's `amount_query`, the
+/// encoder's `amount_keys`, the step's `dynamic_features`, then `chosen`.
+pub mod levels {
+    /// Input `chosen`: f32 `[B, M, N]`, one-hot of the node each agent goes to.
+    pub const CHOSEN: &str = "chosen";
+    /// The inputs, in order.
+    pub const INPUTS: [&str; 4] = [
+        super::decoder::AMOUNT_QUERY,
+        super::encoder::AMOUNT_KEYS,
+        super::decoder::DYNAMIC,
+        CHOSEN,
+    ];
+    /// Output `level_log_probs`: f32 `[B, M, K]`, at the chosen node.
     pub const LEVEL_LOG_PROBS: &str = "level_log_probs";
-    pub const OUTPUTS: [&str; 2] = [NODE_LOG_PROBS, LEVEL_LOG_PROBS];
+    pub const OUTPUTS: [&str; 1] = [LEVEL_LOG_PROBS];
 }
 
 impl FleetModel {

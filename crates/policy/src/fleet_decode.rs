@@ -5,7 +5,9 @@
 //! evaluates; MAPDP: one), the best plan kept. Plans are the decoding's as they come:
 //! no local search or allocation finish, as the baselines of the paper.
 
-use sward_core::env::fleet::{decide, stack, AgentDecision, FleetEnv, Move};
+use sward_core::env::fleet::{
+    chosen_one_hot, decide_nodes, pick_levels, stack, AgentDecision, FleetEnv, Move, NodeDecision,
+};
 use sward_core::env::EnvConfig;
 use sward_core::planner::kc_ls::best_of_restarts;
 use sward_core::planner::local_search;
@@ -26,6 +28,39 @@ pub fn plan(
     problem: &Problem,
     progress: Progress<'_>,
 ) -> Result<Solution, PolicyError> {
+    plan_timed(policy, problem, progress, &|| 0.0).map(|(solution, _)| solution)
+}
+
+/// Where a decoding's time went, by the clock [`plan_timed`] was given (milliseconds).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct PhaseTimes {
+    pub encoder_ms: f64,
+    pub observations_ms: f64,
+    pub decoder_steps_ms: f64,
+    pub levels_steps_ms: f64,
+    /// The decisions and the environment's steps.
+    pub environment_ms: f64,
+    pub steps: usize,
+}
+
+/// [`plan`], timing its phases on `now_ms` (a millisecond clock the caller owns: this
+/// crate reads none, as it runs in the browser too).
+pub fn plan_timed(
+    policy: &FleetPolicy,
+    problem: &Problem,
+    progress: Progress<'_>,
+    now_ms: &dyn Fn() -> f64,
+) -> Result<(Solution, PhaseTimes), PolicyError> {
+    let mut times = PhaseTimes::default();
+    let mut lap = {
+        let mut last = now_ms();
+        move || {
+            let now = now_ms();
+            let spent = now - last;
+            last = now;
+            spent
+        }
+    };
     let model = policy.model();
     let config = EnvConfig {
         amount_levels: policy.levels(),
@@ -34,7 +69,7 @@ pub fn plan(
     let m = problem.uavs;
     if m == 0 || problem.sites.is_empty() {
         progress.report(1.0);
-        return Ok(vec![Vec::new(); m]);
+        return Ok((vec![Vec::new(); m], times));
     }
     let mut envs: Vec<FleetEnv> = (0..model.augmentations.max(1))
         .map(|s| {
@@ -49,7 +84,9 @@ pub fn plan(
         &envs.iter().map(FleetEnv::observe).collect::<Vec<_>>(),
     ));
     let static_features = observed.as_ref().map_or(&[][..], |s| &s.static_features);
+    times.observations_ms += lap();
     let encoded = policy.encode(b, m, n, static_features)?;
+    times.encoder_ms += lap();
     let mut session = policy.session()?;
     let levels = policy.levels();
     // Each step at least one agent lands or claims a region (`fleet`'s module doc).
@@ -61,26 +98,52 @@ pub fn plan(
         let s = observed
             .take()
             .unwrap_or_else(|| stack(&envs.iter().map(FleetEnv::observe).collect::<Vec<_>>()));
+        times.observations_ms += lap();
         let out = session.step(&encoded, &s.dynamic, &s.context, &s.last, &s.mask)?;
-        for (e, env) in envs.iter_mut().enumerate() {
+        times.decoder_steps_ms += lap();
+        // The nodes first, every augmentation's; then their levels, in one levels step.
+        let nodes: Vec<Vec<NodeDecision>> = envs
+            .iter()
+            .enumerate()
+            .map(|(e, env)| {
+                if env.is_done() {
+                    return Vec::new();
+                }
+                let rows = e * m * n..(e + 1) * m * n;
+                decide_nodes(
+                    model.conflicts,
+                    &out.node_log_probs[rows.clone()],
+                    &s.mask[rows],
+                    m,
+                    &mut |row, allowed| argmax(row, allowed),
+                )
+            })
+            .collect();
+        let chosen: Vec<f32> = nodes
+            .iter()
+            .flat_map(|agents| match agents.is_empty() {
+                true => vec![0.0; m * n],
+                false => chosen_one_hot(agents, n),
+            })
+            .collect();
+        times.environment_ms += lap();
+        let level_rows = session.levels(&encoded, &out, &chosen)?;
+        times.levels_steps_ms += lap();
+        for (e, (env, agents)) in envs.iter_mut().zip(nodes).enumerate() {
             if env.is_done() {
                 continue;
             }
-            let rows = e * m * n..(e + 1) * m * n;
-            let decisions = decide(
-                model.conflicts,
-                &out.node_log_probs[rows.clone()],
-                &out.level_log_probs[e * m * n * levels..(e + 1) * m * n * levels],
-                &s.mask[rows],
-                m,
-                levels,
-                &mut |row, allowed| argmax(row, allowed),
-            );
+            let rows = &level_rows[e * m * levels..(e + 1) * m * levels];
+            let decisions = pick_levels(agents, rows, levels, &mut |row, allowed| {
+                argmax(row, allowed)
+            });
             let moves: Vec<Move> = decisions.iter().map(AgentDecision::to_move).collect();
             env.step(&moves).map_err(|e| {
                 PolicyError::Run(format!("the fleet environment refused a step: {e:?}"))
             })?;
         }
+        times.environment_ms += lap();
+        times.steps += 1;
         progress.report((step + 1) as f64 / most_steps as f64);
     }
     progress.report(1.0);
@@ -94,7 +157,7 @@ pub fn plan(
         })
         .map(|(_, env)| env.solution())
         .unwrap_or_default();
-    Ok(best)
+    Ok((best, times))
 }
 
 /// A fleet model as a planner.

@@ -1,13 +1,14 @@
-//! Loading a fleet model's two ONNX graphs (`crate::fleet_contract`) with tract and
+//! Loading a fleet model's three ONNX graphs (`crate::fleet_contract`) with tract and
 //! running them: the encoder once per episode batch, the decoder step once per fleet
-//! decision, through a [`FleetSession`] that keeps tract's state between steps. A file
+//! decision and the levels step after it, through a [`FleetSession`] that keeps tract's
+//! states between steps. A file
 //! that breaks the contract or inputs of the wrong length are a one-line
 //! [`PolicyError`], as for the BFPRL policy.
 
 use tract_onnx::prelude::*;
 
 use crate::fleet_contract::{
-    agent_codes, decoder, encoder, FleetModel, DYNAMIC_FEATURES, FLEET_CONTEXT_FEATURES,
+    agent_codes, decoder, encoder, levels, FleetModel, DYNAMIC_FEATURES, FLEET_CONTEXT_FEATURES,
     STATIC_FEATURES,
 };
 use crate::runtime::{input, output, run_error, Dim, Graph, Plan, PolicyError};
@@ -18,6 +19,7 @@ pub struct FleetPolicy {
     model: FleetModel,
     encoder: Plan,
     decoder: Plan,
+    level_step: Plan,
     width: usize,
     amount_hidden: usize,
     levels: usize,
@@ -44,22 +46,25 @@ impl FleetEncoded {
     }
 }
 
-/// One decoder step's outputs, row-major.
-#[derive(Debug, Clone, PartialEq)]
+/// One decoder step's outputs: the node scores row-major, and what the levels step
+/// after it takes (kept as tract's values).
+#[derive(Debug, Clone)]
 pub struct FleetStepOutput {
     /// `[B x M x N]`.
     pub node_log_probs: Vec<f32>,
-    /// `[B x M x N x K]`.
-    pub level_log_probs: Vec<f32>,
+    amount_query: TValue,
+    dynamic: TValue,
 }
 
 impl FleetPolicy {
-    /// Loads `model`'s encoder and decoder step from their ONNX bytes, checked against
-    /// the contract (names and order, element types, feature dims, one width `d`).
+    /// Loads `model`'s encoder, decoder step and levels step from their ONNX bytes,
+    /// checked against the contract (names and order, element types, feature dims, one
+    /// width `d`, one amount width `A`).
     pub fn from_onnx(
         model: FleetModel,
         encoder: &[u8],
         decoder: &[u8],
+        level_step: &[u8],
     ) -> Result<FleetPolicy, PolicyError> {
         use Dim::{Chosen, Fixed, Symbolic};
         let (f32_, bool_) = (f32::datum_type(), bool::datum_type());
@@ -153,17 +158,36 @@ impl FleetPolicy {
             f32_,
             &[Symbolic, Symbolic, Symbolic],
         )?;
-        let levels = dec.check(
+        let a = Fixed(amount_hidden);
+        dec.check(
             true,
             1,
-            decoder::LEVEL_LOG_PROBS,
+            decoder::AMOUNT_QUERY,
             f32_,
-            &[Symbolic, Symbolic, Symbolic, Chosen],
+            &[Symbolic, Symbolic, a],
+        )?;
+        let lev = Graph::load("levels", level_step, &levels::INPUTS, &levels::OUTPUTS)?;
+        let level_inputs: [&[Dim]; 4] = [
+            &[Symbolic, Symbolic, a],
+            &[Symbolic, Symbolic, a],
+            &[Symbolic, Symbolic, Symbolic, Fixed(DYNAMIC_FEATURES)],
+            &[Symbolic, Symbolic, Symbolic],
+        ];
+        for (ix, (name, dims)) in levels::INPUTS.iter().zip(level_inputs).enumerate() {
+            lev.check(false, ix, name, f32_, dims)?;
+        }
+        let levels = lev.check(
+            true,
+            0,
+            levels::LEVEL_LOG_PROBS,
+            f32_,
+            &[Symbolic, Symbolic, Chosen],
         )?[0];
         Ok(FleetPolicy {
             model,
             encoder: enc.into_plan()?,
             decoder: dec.into_plan()?,
+            level_step: lev.into_plan()?,
             width,
             amount_hidden,
             levels,
@@ -228,20 +252,22 @@ impl FleetPolicy {
         })
     }
 
-    /// A session of decoder steps over one encoding's size.
+    /// A session of decoder and levels steps over one encoding's size.
     pub fn session(&self) -> Result<FleetSession<'_>, PolicyError> {
         Ok(FleetSession {
             policy: self,
             state: self.decoder.spawn().map_err(run_error)?,
+            level_state: self.level_step.spawn().map_err(run_error)?,
         })
     }
 }
 
-/// Decoder steps sharing tract's run state.
+/// Decoder and levels steps sharing tract's run states.
 #[derive(Debug)]
 pub struct FleetSession<'p> {
     policy: &'p FleetPolicy,
     state: TypedSimpleState,
+    level_state: TypedSimpleState,
 }
 
 impl FleetSession<'_> {
@@ -262,22 +288,44 @@ impl FleetSession<'_> {
                 self.policy.model.name
             )));
         }
+        let dynamic = input(decoder::DYNAMIC, &[b, m, n, DYNAMIC_FEATURES], dynamic)?;
         let mut inputs: TVec<TValue> = encoded.values.iter().cloned().collect();
         inputs.extend([
-            input(decoder::DYNAMIC, &[b, m, n, DYNAMIC_FEATURES], dynamic)?,
+            dynamic.clone(),
             input(decoder::CONTEXT, &[b, m, FLEET_CONTEXT_FEATURES], context)?,
             input(decoder::LAST, &[b, m, n], last)?,
             input(decoder::MASK, &[b, m, n], mask)?,
         ]);
         let out = self.state.run(inputs).map_err(run_error)?;
+        output(
+            &out,
+            1,
+            decoder::AMOUNT_QUERY,
+            b * m * self.policy.amount_hidden,
+        )?;
         Ok(FleetStepOutput {
             node_log_probs: output(&out, 0, decoder::NODE_LOG_PROBS, b * m * n)?,
-            level_log_probs: output(
-                &out,
-                1,
-                decoder::LEVEL_LOG_PROBS,
-                b * m * n * self.policy.levels,
-            )?,
+            amount_query: out[1].clone(),
+            dynamic,
         })
+    }
+
+    /// The levels step after `step`'s decision: the amount levels' log-probabilities
+    /// `[B x M x K]` at the nodes of `chosen` (one-hot `[B x M x N]`).
+    pub fn levels(
+        &mut self,
+        encoded: &FleetEncoded,
+        step: &FleetStepOutput,
+        chosen: &[f32],
+    ) -> Result<Vec<f32>, PolicyError> {
+        let (b, m, n) = (encoded.batch, encoded.agents, encoded.nodes);
+        let inputs = tvec!(
+            step.amount_query.clone(),
+            encoded.values[4].clone(),
+            step.dynamic.clone(),
+            input(levels::CHOSEN, &[b, m, n], chosen)?,
+        );
+        let out = self.level_state.run(inputs).map_err(run_error)?;
+        output(&out, 0, levels::LEVEL_LOG_PROBS, b * m * self.policy.levels)
     }
 }

@@ -31,17 +31,24 @@ use crate::solve::{solve_instance, PolicyPhase, Solved};
 pub const ENCODER_URL: &str = "assets/policy/encoder.onnx";
 /// The decoder-step graph.
 pub const DECODER_URL: &str = "assets/policy/decoder.onnx";
-/// The fleet models' graphs (encoder, decoder), under `assets/policy/NAME/`.
-const FLEET_URLS: [(FleetModel, &str, &str); 2] = [
+/// The fleet models' graphs (`fleet_contract::FILES`: encoder, decoder, levels), under
+/// `assets/policy/NAME/`.
+const FLEET_URLS: [(FleetModel, [&str; 3]); 2] = [
     (
         MAPDP,
-        "assets/policy/mapdp/encoder.onnx",
-        "assets/policy/mapdp/decoder.onnx",
+        [
+            "assets/policy/mapdp/encoder.onnx",
+            "assets/policy/mapdp/decoder.onnx",
+            "assets/policy/mapdp/levels.onnx",
+        ],
     ),
     (
         CAMP,
-        "assets/policy/camp/encoder.onnx",
-        "assets/policy/camp/decoder.onnx",
+        [
+            "assets/policy/camp/encoder.onnx",
+            "assets/policy/camp/decoder.onnx",
+            "assets/policy/camp/levels.onnx",
+        ],
     ),
 ];
 
@@ -148,7 +155,7 @@ pub fn run() {
         let (encoder, decoder) = (fetch_bytes(ENCODER_URL), fetch_bytes(DECODER_URL));
         let fleet: Vec<_> = FLEET_URLS
             .iter()
-            .map(|&(model, e, d)| (model, fetch_bytes(e), fetch_bytes(d)))
+            .map(|&(model, urls)| (model, urls.map(fetch_bytes)))
             .collect();
         let policy = async {
             let (encoder, decoder) = (encoder.await?, decoder.await?);
@@ -168,10 +175,10 @@ pub fn run() {
             state.policy.policy_done = true;
         }
         take_waiting(&worker);
-        for (model, encoder, decoder) in fleet {
+        for (model, [encoder, decoder, levels]) in fleet {
             let loaded = async {
-                let (encoder, decoder) = (encoder.await?, decoder.await?);
-                FleetPolicy::from_onnx(model, &encoder, &decoder)
+                let (encoder, decoder, levels) = (encoder.await?, decoder.await?, levels.await?);
+                FleetPolicy::from_onnx(model, &encoder, &decoder, &levels)
                     .map_err(|error| format!("the {} model: {error}", model.name))
             }
             .await;

@@ -406,7 +406,8 @@ impl AgentDecision {
 /// each agent with an allowed node proposes one with `pick(log_probs_row, allowed_row)`
 /// (greedy or sampled), the rule resolves the proposals (losers choose again through
 /// `pick` under [`ConflictRule::Rechoose`]), and each agent moving to a region picks its
-/// amount level from `level_log_probs` (`[m x N x K]`).
+/// amount level from `level_log_probs` (`[m x N x K]`, every node's levels; see
+/// [`decide_nodes`] and [`pick_levels`] where the levels are scored after the nodes).
 pub fn decide(
     rule: ConflictRule,
     log_probs: &[f32],
@@ -416,6 +417,43 @@ pub fn decide(
     levels: usize,
     pick: &mut dyn FnMut(&[f32], &[bool]) -> usize,
 ) -> Vec<AgentDecision> {
+    let n = mask.len().checked_div(agents).unwrap_or(0);
+    let nodes = decide_nodes(rule, log_probs, mask, agents, pick);
+    let mut rows = vec![0.0; agents * levels];
+    for (u, node) in nodes.iter().enumerate() {
+        if let Some(j) = node.region() {
+            let at = (u * n + j) * levels;
+            rows[u * levels..(u + 1) * levels].copy_from_slice(&level_log_probs[at..at + levels]);
+        }
+    }
+    pick_levels(nodes, &rows, levels, pick)
+}
+
+/// One agent's node in a fleet decision: what it proposed and what the rule made of it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NodeDecision {
+    /// The node it proposed (`None`: it has landed).
+    pub proposal: Option<usize>,
+    /// What the conflict rule made of it.
+    pub resolved: Resolved,
+}
+
+impl NodeDecision {
+    /// The region node it goes to, if it goes to one (not the landing site, not waiting).
+    pub fn region(&self) -> Option<usize> {
+        self.resolved.node.filter(|&j| j != 0)
+    }
+}
+
+/// The first half of [`decide`]: the proposals, resolved by `rule` (`log_probs` and
+/// `mask` are `[m x N]`).
+pub fn decide_nodes(
+    rule: ConflictRule,
+    log_probs: &[f32],
+    mask: &[bool],
+    agents: usize,
+    pick: &mut dyn FnMut(&[f32], &[bool]) -> usize,
+) -> Vec<NodeDecision> {
     let n = mask.len().checked_div(agents).unwrap_or(0);
     let proposals: Vec<Option<usize>> = (0..agents)
         .map(|u| {
@@ -429,19 +467,45 @@ pub fn decide(
     let resolved = resolve(rule, &proposals, log_probs, mask, &mut |_, row, allowed| {
         pick(row, allowed)
     });
-    let any_level = vec![true; levels];
     proposals
         .into_iter()
         .zip(resolved)
+        .map(|(proposal, resolved)| NodeDecision { proposal, resolved })
+        .collect()
+}
+
+/// The one-hot `[m x N]` of the region node each agent goes to (a zero row for one that
+/// waits, lands or has landed): the levels step's `chosen`.
+pub fn chosen_one_hot(nodes: &[NodeDecision], n: usize) -> Vec<f32> {
+    let mut chosen = vec![0.0; nodes.len() * n];
+    for (u, node) in nodes.iter().enumerate() {
+        if let Some(j) = node.region() {
+            chosen[u * n + j] = 1.0;
+        }
+    }
+    chosen
+}
+
+/// The second half of [`decide`]: each agent going to a region picks its amount level
+/// from its row of `level_rows` (`[m x K]`, the levels at the node it goes to), in agent
+/// order, after every node was picked.
+pub fn pick_levels(
+    nodes: Vec<NodeDecision>,
+    level_rows: &[f32],
+    levels: usize,
+    pick: &mut dyn FnMut(&[f32], &[bool]) -> usize,
+) -> Vec<AgentDecision> {
+    let any_level = vec![true; levels];
+    nodes
+        .into_iter()
         .enumerate()
-        .map(|(u, (proposal, resolved))| {
-            let level = resolved.node.filter(|&j| j != 0).map(|j| {
-                let at = (u * n + j) * levels;
-                pick(&level_log_probs[at..at + levels], &any_level)
-            });
+        .map(|(u, node)| {
+            let level = node
+                .region()
+                .map(|_| pick(&level_rows[u * levels..(u + 1) * levels], &any_level));
             AgentDecision {
-                proposal,
-                resolved,
+                proposal: node.proposal,
+                resolved: node.resolved,
                 level,
             }
         })

@@ -1,4 +1,4 @@
-//! The fleet models' ONNX graphs, the encoder and the decoder step, built from the
+//! The fleet models' ONNX graphs, the encoder, the decoder step and the levels step, built from the
 //! trainer's weights exactly as `sward_policy::fleet_contract` writes them down, with the
 //! BFPRL exporter's builder (`crate::export::policy::Builder`).
 
@@ -6,8 +6,8 @@ use std::fs;
 use std::path::Path;
 
 use sward_policy::fleet_contract::{
-    decoder, encoder, FleetModel, Shape, CLIP, DYNAMIC_FEATURES, FLEET_CONTEXT_FEATURES, RMS_EPS,
-    STATIC_FEATURES,
+    decoder, encoder, levels, FleetModel, Shape, CLIP, DYNAMIC_FEATURES, FILES,
+    FLEET_CONTEXT_FEATURES, RMS_EPS, STATIC_FEATURES,
 };
 use tract_onnx::pb;
 
@@ -15,15 +15,19 @@ use crate::export::onnx::{int_attribute, ints_attribute, model_bytes, value_info
 use crate::export::policy::{Builder, Weights};
 use crate::training::io;
 
-/// The file names of a fleet model's graphs.
-pub const ENCODER_FILE: &str = "encoder.onnx";
-pub const DECODER_FILE: &str = "decoder.onnx";
+/// The file names of a fleet model's graphs (the contract's [`FILES`]).
+pub const ENCODER_FILE: &str = FILES[0];
+pub const DECODER_FILE: &str = FILES[1];
+pub const LEVELS_FILE: &str = FILES[2];
 
-/// Writes the model's two graphs into `dir`.
+/// Writes the model's three graphs into `dir`.
 pub fn write(w: &Weights, model: FleetModel, dir: &Path) -> Result<(), String> {
-    let (enc, dec) = (dir.join(ENCODER_FILE), dir.join(DECODER_FILE));
+    let enc = dir.join(ENCODER_FILE);
     fs::write(&enc, encoder_bytes(w, model)?).map_err(|e| io(e, &enc))?;
-    fs::write(&dec, decoder_bytes(w, model)?).map_err(|e| io(e, &dec))
+    let dec = dir.join(DECODER_FILE);
+    fs::write(&dec, decoder_bytes(w, model)?).map_err(|e| io(e, &dec))?;
+    let lev = dir.join(LEVELS_FILE);
+    fs::write(&lev, levels_bytes(w, model)?).map_err(|e| io(e, &lev))
 }
 
 impl Builder<'_> {
@@ -97,14 +101,6 @@ impl Builder<'_> {
         self.add(x, &f, out)
     }
 
-    /// `[B, N, c]` broadcast over the agents plus `dynamic` projected by `name`:
-    /// `[B, M, N, c]`.
-    fn per_agent(&mut self, keys: &str, name: &str, out: &str) -> String {
-        let d = self.layer_nobias(decoder::DYNAMIC, name, &format!("{out}/dynamic"));
-        let k = self.unsqueeze(keys, &[1], &format!("{out}/broadcast"));
-        self.add(&k, &d, out)
-    }
-
     /// `[B, N, d]` keys of the encoder split into heads: `[B, h, N, d/h]`, or
     /// `[B, h, d/h, N]` for `keys_last`.
     fn node_heads(&mut self, x: &str, keys_last: bool, out: &str) -> String {
@@ -159,7 +155,6 @@ impl Builder<'_> {
         let Shape { width, heads, .. } = self.w.shape;
         let dh = width / heads;
         let mask = decoder::MASK;
-        let an = self.per_agent(encoder::AMOUNT_KEYS, "head.dynamic_a", "head/an");
         let dynamic_t = self.transpose(decoder::DYNAMIC, &[0, 1, 3, 2], "head/dynamic_t");
 
         // Glimpse queries, one per agent and head: [B, M, h, d/h].
@@ -274,19 +269,9 @@ impl Builder<'_> {
             vec![int_attribute("axis", -1)],
         );
 
-        // Amount head.
-        let ag = self.layer(&g, "head.amount_g", "amount/glimpse");
-        let ag = self.unsqueeze(&ag, &[2], "amount/glimpse_row");
-        let pre = self.add(&ag, &an, "amount/pre");
-        let hidden = self.g.op("Relu", &[&pre], "amount/hidden", vec![]);
-        let logits = self.layer(&hidden, "head.amount_o", "amount/logits");
-        let level = self.g.op(
-            "LogSoftmax",
-            &[&logits],
-            decoder::LEVEL_LOG_PROBS,
-            vec![int_attribute("axis", -1)],
-        );
-        (node, level)
+        // The amount head's query; its levels are the levels step's, at the chosen node.
+        let amount = self.layer(&g, "head.amount_g", decoder::AMOUNT_QUERY);
+        (node, amount)
     }
 }
 
@@ -381,7 +366,6 @@ pub fn decoder_bytes(w: &Weights, model: FleetModel) -> Result<Vec<u8>, String> 
     let mut b = Builder::new(w);
     let d = w.shape.width.to_string();
     let a = w.shape.amount_hidden.to_string();
-    let k = w.shape.levels.to_string();
     let mut inputs = vec![
         float(encoder::NODE_EMBEDDINGS, &["B", "N", &d]),
         float(encoder::GLIMPSE_KEYS, &["B", "N", &d]),
@@ -441,10 +425,61 @@ pub fn decoder_bytes(w: &Weights, model: FleetModel) -> Result<Vec<u8>, String> 
     b.head(&q);
     let outputs = vec![
         float(decoder::NODE_LOG_PROBS, &["B", "M", "N"]),
-        float(decoder::LEVEL_LOG_PROBS, &["B", "M", "N", &k]),
+        float(decoder::AMOUNT_QUERY, &["B", "M", &a]),
     ];
     let graph = b.finish(
         &format!("sward-{}-decoder-step", model.name),
+        inputs,
+        outputs,
+    )?;
+    Ok(model_bytes(graph))
+}
+
+/// The levels-step graph's ONNX bytes: the amount head at each agent's chosen node,
+/// `relu(amount_query + (amount_keys + dyn D_a)_j) W_ao + b_ao`, the node's rows read
+/// out by the one-hot `chosen` (`[B, M, N] x [B, N, A]`, and `[B, M, 1, N] x
+/// [B, M, N, 4]` for its dynamic features).
+pub fn levels_bytes(w: &Weights, model: FleetModel) -> Result<Vec<u8>, String> {
+    let mut b = Builder::new(w);
+    let a = w.shape.amount_hidden.to_string();
+    let k = w.shape.levels.to_string();
+    let inputs = vec![
+        float(decoder::AMOUNT_QUERY, &["B", "M", &a]),
+        float(encoder::AMOUNT_KEYS, &["B", "N", &a]),
+        float(
+            decoder::DYNAMIC,
+            &["B", "M", "N", &DYNAMIC_FEATURES.to_string()],
+        ),
+        float(levels::CHOSEN, &["B", "M", "N"]),
+    ];
+    let keys = b.g.op(
+        "MatMul",
+        &[levels::CHOSEN, encoder::AMOUNT_KEYS],
+        "levels/keys_at",
+        vec![],
+    );
+    let chosen_row = b.unsqueeze(levels::CHOSEN, &[2], "levels/chosen_row");
+    let dynamic = b.g.op(
+        "MatMul",
+        &[&chosen_row, decoder::DYNAMIC],
+        "levels/dynamic_at_row",
+        vec![],
+    );
+    let dynamic = b.squeeze(&dynamic, &[2], "levels/dynamic_at");
+    let dynamic = b.layer_nobias(&dynamic, "head.dynamic_a", "levels/dynamic");
+    let pre = b.add(decoder::AMOUNT_QUERY, &keys, "levels/pre_static");
+    let pre = b.add(&pre, &dynamic, "levels/pre");
+    let hidden = b.g.op("Relu", &[&pre], "levels/hidden", vec![]);
+    let logits = b.layer(&hidden, "head.amount_o", "levels/logits");
+    b.g.op(
+        "LogSoftmax",
+        &[&logits],
+        levels::LEVEL_LOG_PROBS,
+        vec![int_attribute("axis", -1)],
+    );
+    let outputs = vec![float(levels::LEVEL_LOG_PROBS, &["B", "M", &k])];
+    let graph = b.finish(
+        &format!("sward-{}-levels-step", model.name),
         inputs,
         outputs,
     )?;

@@ -17,7 +17,7 @@ use sward_policy::fleet_contract::{
 };
 use sward_policy::{FleetPolicy, PolicyError};
 use sward_train::fleet::camp::CampNet;
-use sward_train::fleet::export::{decoder_bytes, encoder_bytes};
+use sward_train::fleet::export::{decoder_bytes, encoder_bytes, levels_bytes};
 use sward_train::fleet::mapdp::MapdpNet;
 use sward_train::fleet::model::FleetNet;
 use sward_train::fleet::rollout::{self, Decode};
@@ -62,6 +62,7 @@ fn loaded<N: FleetNet>(net: &N) -> FleetPolicy {
         model,
         &encoder_bytes(&w, model).expect("encoder exports"),
         &decoder_bytes(&w, model).expect("decoder exports"),
+        &levels_bytes(&w, model).expect("levels export"),
     )
     .expect("loads")
 }
@@ -73,7 +74,8 @@ fn assert_close(what: &str, got: &[f32], want: &[f32]) {
     }
 }
 
-/// Encoder and two decoder steps, burn against tract, at a few sizes.
+/// Encoder, two decoder steps and their levels steps, burn against tract, at a few
+/// sizes.
 fn check_parity<N: FleetNet>(net: N, seed: u64) {
     let net = net.valid();
     let policy = loaded(&net);
@@ -121,11 +123,32 @@ fn check_parity<N: FleetNet>(net: N, seed: u64) {
                     assert!((g - r).abs() < 1e-4, "{at} node[{i}]: tract {g}, burn {r}");
                 }
             }
-            assert_close(
-                &format!("{at} levels"),
-                &got.level_log_probs,
-                &to_vec(want.level_log_probs),
-            );
+            // The levels step at a node chosen for each agent (none for every fourth),
+            // against the network's levels at every node.
+            let k = net.shape().levels;
+            let levels_want = to_vec(want.level_log_probs);
+            let mut chosen = vec![0.0; b * m * n];
+            let picks: Vec<Option<usize>> = (0..b * m)
+                .map(|row| (row % 4 != 3).then(|| (rng.next() * n as f32) as usize % n))
+                .collect();
+            for (row, pick) in picks.iter().enumerate() {
+                if let Some(j) = pick {
+                    chosen[row * n + j] = 1.0;
+                }
+            }
+            let levels = session
+                .levels(&encoded, &got, &chosen)
+                .expect("levels step");
+            for (row, pick) in picks.iter().enumerate() {
+                if let Some(j) = pick {
+                    let at_node = (row * n + j) * k;
+                    assert_close(
+                        &format!("{at} levels of row {row} at node {j}"),
+                        &levels[row * k..(row + 1) * k],
+                        &levels_want[at_node..at_node + k],
+                    );
+                }
+            }
         }
     }
 }
@@ -183,25 +206,30 @@ fn mismatched_files_are_refused() {
     let dev = device();
     let mapdp = MapdpNet::new(&SMALL, &dev).to_weights();
     let camp = CampNet::new(&SMALL, &dev).to_weights();
-    let (me, md) = (
+    let (me, md, ml) = (
         encoder_bytes(&mapdp, MAPDP).expect("exports"),
         decoder_bytes(&mapdp, MAPDP).expect("exports"),
+        levels_bytes(&mapdp, MAPDP).expect("exports"),
     );
-    let (ce, cd) = (
+    let (ce, cd, cl) = (
         encoder_bytes(&camp, CAMP).expect("exports"),
         decoder_bytes(&camp, CAMP).expect("exports"),
+        levels_bytes(&camp, CAMP).expect("exports"),
     );
-    for (model, e, d, why) in [
-        (CAMP, &me, &md, "MAPDP's files as CAMP"),
-        (MAPDP, &ce, &cd, "CAMP's files as MAPDP"),
-        (MAPDP, &md, &me, "swapped"),
-        (MAPDP, &me, &cd, "a decoder of another model"),
+    FleetPolicy::from_onnx(MAPDP, &me, &md, &ml).expect("MAPDP's own files load");
+    FleetPolicy::from_onnx(CAMP, &ce, &cd, &cl).expect("CAMP's own files load");
+    for (model, e, d, l, why) in [
+        (CAMP, &me, &md, &ml, "MAPDP's files as CAMP"),
+        (MAPDP, &ce, &cd, &cl, "CAMP's files as MAPDP"),
+        (MAPDP, &md, &me, &ml, "swapped"),
+        (MAPDP, &me, &cd, &ml, "a decoder of another model"),
+        (MAPDP, &me, &md, &md, "a decoder as the levels step"),
     ] {
-        let err = FleetPolicy::from_onnx(model, e, d).expect_err(why);
+        let err = FleetPolicy::from_onnx(model, e, d, l).expect_err(why);
         assert!(matches!(err, PolicyError::Contract(_)), "{why}: {err}");
         one_line(&err);
     }
-    let err = FleetPolicy::from_onnx(MAPDP, b"garbage", &md).expect_err("garbage");
+    let err = FleetPolicy::from_onnx(MAPDP, b"garbage", &md, &ml).expect_err("garbage");
     assert!(matches!(err, PolicyError::Load(_)), "{err}");
     one_line(&err);
     let mut lacking = mapdp.clone();
@@ -226,6 +254,7 @@ fn the_onnx_checker_accepts_the_graphs() {
         for (graph, bytes) in [
             ("encoder", encoder_bytes(w, *model).expect("exports")),
             ("decoder", decoder_bytes(w, *model).expect("exports")),
+            ("levels", levels_bytes(w, *model).expect("exports")),
         ] {
             let p = dir.join(format!("{}-{graph}.onnx", model.name));
             std::fs::write(&p, bytes).expect("writes");

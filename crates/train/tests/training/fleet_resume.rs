@@ -49,7 +49,7 @@ fn a_fleet_run_resumes_where_it_stopped() {
     );
 
     // The graphs were written at the best validation; the best checkpoint gives them back.
-    let graphs = ["encoder.onnx", "decoder.onnx"];
+    let graphs = sward_policy::fleet_contract::FILES;
     let read = |name: &str| std::fs::read(out.join(name)).expect("a graph was written");
     let written: Vec<Vec<u8>> = graphs.iter().map(|g| read(g)).collect();
     for g in graphs {
