@@ -5,6 +5,7 @@
 
 use std::process::Command;
 
+use crate::common::{Inputs, SMALL};
 use sward_policy::contract::{
     decoder, encoder, weights as names, Shape, CONTEXT_FEATURES, DYNAMIC_FEATURES, STATIC_FEATURES,
 };
@@ -12,56 +13,12 @@ use sward_policy::{Policy, PolicyError};
 use sward_train::export::policy::{decoder_bytes, encoder_bytes, Weights};
 use sward_train::export::reference;
 
-/// A small network, quick to check at many sizes.
-const SMALL: Shape = Shape {
-    width: 16,
-    heads: 4,
-    layers: 2,
-    feed_forward: 32,
-    amount_hidden: 16,
-    levels: 8,
-};
-
 /// A network of another width than [`SMALL`].
 const NARROW: Shape = Shape {
     width: 8,
     heads: 2,
     ..SMALL
 };
-
-/// Deterministic test inputs (an LCG; values in `[0, 1)`).
-struct Inputs(u64);
-
-impl Inputs {
-    fn next(&mut self) -> f32 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (self.0 >> 40) as f32 / (1u64 << 24) as f32
-    }
-
-    fn values(&mut self, len: usize) -> Vec<f32> {
-        (0..len).map(|_| self.next()).collect()
-    }
-
-    /// A mask `[batch x nodes]` with about a third of the nodes masked, node 0 never.
-    fn mask(&mut self, batch: usize, nodes: usize) -> Vec<bool> {
-        (0..batch * nodes)
-            .map(|i| i % nodes == 0 || self.next() > 0.33)
-            .collect()
-    }
-
-    /// A one-hot `[batch x nodes]` per row.
-    fn one_hot(&mut self, batch: usize, nodes: usize) -> Vec<f32> {
-        let mut out = vec![0.0; batch * nodes];
-        for b in 0..batch {
-            let j = ((self.next() * nodes as f32) as usize).min(nodes - 1);
-            out[b * nodes + j] = 1.0;
-        }
-        out
-    }
-}
 
 fn policy(w: &Weights) -> Policy {
     let encoder = encoder_bytes(w).expect("encoder exports");

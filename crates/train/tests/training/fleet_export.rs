@@ -13,7 +13,7 @@ use sward_core::env::EnvConfig;
 use sward_core::planner::Progress;
 use sward_core::{Problem, Scenario};
 use sward_policy::fleet_contract::{
-    FleetModel, Shape, CAMP, DYNAMIC_FEATURES, FLEET_CONTEXT_FEATURES, MAPDP, STATIC_FEATURES,
+    FleetModel, CAMP, DYNAMIC_FEATURES, FLEET_CONTEXT_FEATURES, MAPDP, STATIC_FEATURES,
 };
 use sward_policy::{FleetPolicy, PolicyError};
 use sward_train::fleet::camp::CampNet;
@@ -22,30 +22,7 @@ use sward_train::fleet::mapdp::MapdpNet;
 use sward_train::fleet::model::FleetNet;
 use sward_train::fleet::rollout::{self, Decode};
 
-const SMALL: Shape = Shape {
-    width: 16,
-    heads: 4,
-    layers: 2,
-    feed_forward: 32,
-    amount_hidden: 16,
-    levels: 8,
-};
-
-/// Deterministic inputs (an LCG; values in `[0, 1)`).
-struct Inputs(u64);
-
-impl Inputs {
-    fn next(&mut self) -> f32 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (self.0 >> 40) as f32 / (1u64 << 24) as f32
-    }
-    fn values(&mut self, len: usize) -> Vec<f32> {
-        (0..len).map(|_| self.next()).collect()
-    }
-}
+use crate::common::{Inputs, SMALL};
 
 fn device() -> Device {
     Device::flex()

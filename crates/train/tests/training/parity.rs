@@ -7,7 +7,7 @@
 use burn::module::Module;
 use burn::tensor::{Bool, Device, Tensor, TensorData};
 use sward_core::env::{demonstrate, EnvConfig, SingleUavEnv};
-use sward_policy::contract::{Shape, CONTEXT_FEATURES, DYNAMIC_FEATURES, STATIC_FEATURES};
+use sward_policy::contract::{CONTEXT_FEATURES, DYNAMIC_FEATURES, STATIC_FEATURES};
 use sward_policy::Policy;
 use sward_train::data;
 use sward_train::export::policy::{decoder_bytes, encoder_bytes};
@@ -15,14 +15,7 @@ use sward_train::model::PolicyNet;
 use sward_train::rollout::{self, Decode};
 use sward_train::training;
 
-const SHAPE: Shape = Shape {
-    width: 16,
-    heads: 4,
-    layers: 2,
-    feed_forward: 32,
-    amount_hidden: 16,
-    levels: 8,
-};
+use crate::common::SMALL as SHAPE;
 
 fn values(len: usize, salt: u64) -> Vec<f32> {
     let mut x = salt.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1;
