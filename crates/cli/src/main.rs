@@ -147,7 +147,7 @@ fn parse_origin(s: &str) -> Result<GeoOrigin, String> {
 }
 
 /// The longest time limit taken: a day.
-const MAX_TIME_LIMIT_S: f64 = 86_400.0;
+pub(crate) const MAX_TIME_LIMIT_S: f64 = 86_400.0;
 
 fn parse_time_limit(s: &str) -> Result<f64, String> {
     let t: f64 = s

@@ -5,7 +5,7 @@ use std::time::Instant;
 
 use anyhow::{anyhow, bail, Result};
 use indicatif::ProgressBar;
-use sward_core::planner::{self, Budget, PlanContext};
+use sward_core::planner::{self, Budget, Deadline, PlanContext};
 use sward_core::{evaluate, Instance, Problem};
 use sward_policy::decode::registry;
 use sward_policy::Models;
@@ -25,6 +25,46 @@ impl Config {
             None => format!("U{}-R{}-wmix", self.uavs, self.regions),
         }
     }
+}
+
+/// One column of the report: a planner, at a time limit where one is given (searching
+/// planners only: the others do the same work at any limit).
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Entry {
+    pub(super) planner: String,
+    pub(super) time_limit_s: Option<f64>,
+}
+
+impl Entry {
+    /// The column's name: the planner's, with `@SECONDS s` for a time limit (`kc+ls@1s`).
+    pub(super) fn label(&self) -> String {
+        match self.time_limit_s {
+            Some(t) => format!("{}@{t}s", self.planner),
+            None => self.planner.clone(),
+        }
+    }
+}
+
+/// The report's columns: each planner once, and each searching planner once per time
+/// limit where `limits` are given.
+pub(super) fn entries(planners: &[String], limits: &[f64]) -> Result<Vec<Entry>> {
+    let registry = registry();
+    let mut out = Vec::new();
+    for name in planners {
+        let searches = registry.get(name)?.info().searches;
+        if searches && !limits.is_empty() {
+            out.extend(limits.iter().map(|&t| Entry {
+                planner: name.clone(),
+                time_limit_s: Some(t),
+            }));
+        } else {
+            out.push(Entry {
+                planner: name.clone(),
+                time_limit_s: None,
+            });
+        }
+    }
+    Ok(out)
 }
 
 /// One planner run on one instance.
@@ -83,10 +123,11 @@ pub(super) struct Summary {
     pub(super) wins: usize,
 }
 
-/// Runs every planner on one instance, checks each plan and records its metrics.
+/// Runs every entry's planner on one instance (a time-limited one searching until its
+/// limit, on this thread's clock), checks each plan and records its metrics.
 pub(super) fn run_instance(
     instance: &Instance,
-    planners: &[String],
+    planners: &[Entry],
     seed: u64,
     budget: Budget,
     policy: Option<&Models>,
@@ -103,10 +144,19 @@ pub(super) fn run_instance(
     }
     let registry = registry();
     let mut runs = Vec::with_capacity(planners.len());
-    for name in planners {
+    for entry in planners {
+        let name = &entry.planner;
         let start = Instant::now();
+        // The core reads no clock: the deadline is the share of the limit spent.
+        let spent = |limit: f64| move || start.elapsed().as_secs_f64() / limit;
+        let clock = entry.time_limit_s.map(spent);
+        let mut ctx = options;
+        if let Some(clock) = &clock {
+            ctx.deadline = Deadline::new(clock);
+            ctx.budget.iterations = Budget::UNTIL_DEADLINE;
+        }
         let solution = registry
-            .solve(name, &problem, &options)
+            .solve(name, &problem, &ctx)
             .map_err(|e| anyhow!("planner {name} on instance {}: {e}", instance.name))?;
         let time_ms = start.elapsed().as_secs_f64() * 1e3;
         let plan = planner::to_plan(&problem, name, &solution, time_ms);

@@ -68,6 +68,11 @@ pub struct Args {
     /// Independent starts of the +ls planners, best kept [default: the planners' own, 1].
     #[arg(long)]
     restarts: Option<u32>,
+    /// Time limits in seconds, comma-separated: every searching planner runs once per
+    /// limit, searching until it (columns `NAME@SECONDSs`), the others once as they are.
+    /// Give `--threads 1` for timings that do not share the cores.
+    #[arg(long, value_name = "SECONDS[,SECONDS...]")]
+    time_limit: Option<String>,
     /// Worker threads [default: the available parallelism].
     #[arg(long)]
     threads: Option<usize>,
@@ -105,6 +110,8 @@ pub(super) struct Setup {
     pub(super) instances: u64,
     pub(super) iterations: u32,
     pub(super) restarts: u32,
+    /// The time limits of the searching planners, none without `--time-limit`.
+    pub(super) time_limits: Vec<f64>,
     pub(super) grid: bool,
 }
 
@@ -169,6 +176,25 @@ pub fn run(args: Args) -> Result<()> {
         || args.uavs.is_some()
         || args.regions.is_some()
         || args.workloads.is_some();
+    let time_limits: Vec<f64> = match &args.time_limit {
+        Some(s) => {
+            let list: Vec<f64> = parse_list("--time-limit", s)?;
+            for &t in &list {
+                if !(t > 0.0 && t <= crate::MAX_TIME_LIMIT_S) {
+                    bail!(
+                        "--time-limit: {t} is not a time limit between 0 and {} seconds",
+                        crate::MAX_TIME_LIMIT_S
+                    );
+                }
+            }
+            list
+        }
+        None => Vec::new(),
+    };
+    if args.paper.is_some() && !time_limits.is_empty() {
+        bail!("--paper compares the paper's planners at their own budgets; give it without --time-limit");
+    }
+    let entries = grid::entries(&planners, &time_limits)?;
     let (markdown_out, json_out) = outputs(args.markdown.as_deref(), args.json.as_deref())?;
     if let Some(path) = &args.paper {
         check_output("--paper", &path.to_string_lossy())?;
@@ -210,10 +236,10 @@ pub fn run(args: Args) -> Result<()> {
         restarts,
     };
 
-    let grid_runs = configs.len() as u64 * args.instances * planners.len() as u64;
+    let grid_runs = configs.len() as u64 * args.instances * entries.len() as u64;
     let top_runs = top_files
         .as_ref()
-        .map_or(0, |t| t.files.len() as u64 * planners.len() as u64);
+        .map_or(0, |t| t.files.len() as u64 * entries.len() as u64);
     let progress = ProgressBar::new(grid_runs + top_runs);
     if let Ok(style) =
         ProgressStyle::with_template("bench {elapsed_precise} [{bar:25}] {pos}/{len} runs {msg}")
@@ -243,7 +269,7 @@ pub fn run(args: Args) -> Result<()> {
         };
         let instance = scenario.generate(cfg.workload, seed);
         progress.set_message(instance.name.clone());
-        run_instance(&instance, &planners, seed, budget, policy, &progress).map(|r| (c, r))
+        run_instance(&instance, &entries, seed, budget, policy, &progress).map(|r| (c, r))
     });
     let results = match results {
         Ok(r) => r,
@@ -261,14 +287,14 @@ pub fn run(args: Args) -> Result<()> {
         .zip(per_config)
         .map(|(&config, mut instances)| {
             instances.sort_by_key(|r| r.seed);
-            aggregate(config, instances, planners.len())
+            aggregate(config, instances, entries.len())
         })
         .collect();
-    let summary = summarize(&config_results, planners.len());
+    let summary = summarize(&config_results, entries.len());
 
     let top = match top_files {
         Some(inputs) => {
-            let t = run_top(&inputs, &planners, budget, threads, policy, &progress);
+            let t = run_top(&inputs, &entries, budget, threads, policy, &progress);
             if t.is_err() {
                 progress.finish_and_clear();
             }
@@ -293,7 +319,7 @@ pub fn run(args: Args) -> Result<()> {
         threads,
         available,
         cpu: cpu_model(),
-        planners,
+        planners: entries.iter().map(grid::Entry::label).collect(),
         skipped,
         uavs,
         regions,
@@ -301,6 +327,7 @@ pub fn run(args: Args) -> Result<()> {
         instances: args.instances,
         iterations,
         restarts,
+        time_limits,
         grid,
     };
     if let Some(path) = json_out {

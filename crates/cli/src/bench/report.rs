@@ -105,11 +105,21 @@ pub(super) fn markdown(
             setup.skipped.join(", ")
         );
     }
-    let _ = writeln!(
-        md,
-        "{planners_line}; local-search budget {} iterations, {} start(s) kept best of",
-        setup.iterations, setup.restarts
-    );
+    if setup.time_limits.is_empty() {
+        let _ = writeln!(
+            md,
+            "{planners_line}; local-search budget {} iterations, {} start(s) kept best of",
+            setup.iterations, setup.restarts
+        );
+    } else {
+        let limits: Vec<String> = setup.time_limits.iter().map(|t| format!("{t} s")).collect();
+        let _ = writeln!(
+            md,
+            "{planners_line}; the searching planners at time limits of {} each (`NAME@SECONDSs`: searching until the limit, on each run's own clock), {} start(s) kept best of",
+            limits.join(", "),
+            setup.restarts
+        );
+    }
     if setup.grid {
         let _ = writeln!(
             md,
@@ -381,6 +391,7 @@ pub(super) fn to_json(
             "instances": setup.instances,
             "iterations": setup.iterations,
             "restarts": setup.restarts,
+            "time_limits_s": setup.time_limits,
             "grid": setup.grid,
         },
         "configurations": configurations,

@@ -9,7 +9,7 @@ use indicatif::ProgressBar;
 use sward_core::planner::Budget;
 use sward_policy::Models;
 
-use super::grid::{gap_pct, mean, run_instance};
+use super::grid::{gap_pct, mean, run_instance, Entry};
 use super::parallel;
 use crate::io::read_text;
 
@@ -115,7 +115,7 @@ pub(super) fn parse_bks(text: &str) -> Result<HashMap<String, (Option<usize>, f6
 
 pub(super) fn run_top(
     inputs: &TopInputs,
-    planners: &[String],
+    planners: &[Entry],
     budget: Budget,
     threads: usize,
     policy: Option<&Models>,

@@ -147,6 +147,56 @@ fn tiny_bench_json_has_its_shape_and_sound_gaps() {
     let _ = std::fs::remove_file(&json);
 }
 
+/// With time limits every searching planner is a column per limit that searches until
+/// it, and the others run once: a longer limit never ends on a worse plan (the search's
+/// path is the same, only longer).
+#[test]
+fn time_limits_give_each_searching_planner_a_column_per_limit() {
+    let json = temp("limits.json");
+    let json_path = json.to_string_lossy().into_owned();
+    let out = sward(&[
+        "bench",
+        "--instances",
+        "1",
+        "--regions",
+        "60",
+        "--uavs",
+        "2",
+        "--planners",
+        "greedy,kc+ls",
+        "--time-limit",
+        "0.05,0.2",
+        "--threads",
+        "1",
+        "--json",
+        &json_path,
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_str(&std::fs::read_to_string(&json).expect("json written"))
+        .expect("json parses");
+    let settings = &v["settings"];
+    let labels: Vec<&str> = arr(settings, "planners")
+        .iter()
+        .map(|p| p.as_str().expect("a name"))
+        .collect();
+    assert_eq!(labels, ["greedy", "kc+ls@0.05s", "kc+ls@0.2s"]);
+    assert_eq!(settings["time_limits_s"], serde_json::json!([0.05, 0.2]));
+    let runs = arr(&arr(&arr(&v, "configurations")[0], "instances")[0], "runs");
+    let run = |label: &str| {
+        runs.iter()
+            .find(|r| r["planner"] == label)
+            .unwrap_or_else(|| panic!("no run of {label}"))
+    };
+    // A time-limited search runs until its limit.
+    assert!(num(run("kc+ls@0.05s"), "time_ms") >= 50.0);
+    assert!(num(run("kc+ls@0.2s"), "time_ms") >= 200.0);
+    assert!(num(run("kc+ls@0.2s"), "objective") >= num(run("kc+ls@0.05s"), "objective") - 1e-9);
+}
+
 #[test]
 fn bench_refuses_bad_flags_in_one_line() {
     let missing = temp("no-such-dir");
@@ -157,6 +207,17 @@ fn bench_refuses_bad_flags_in_one_line() {
         (vec!["--uavs", "4,x"], "--uavs"),
         (vec!["--workloads", "12"], "--workloads"),
         (vec!["--top", missing.as_str()], "--top"),
+        (vec!["--time-limit", "0"], "--time-limit"),
+        (vec!["--time-limit", "1,nan"], "--time-limit"),
+        (
+            vec![
+                "--paper",
+                "/tmp/sward-never-written.md",
+                "--time-limit",
+                "1",
+            ],
+            "--paper",
+        ),
     ] {
         let mut all = vec!["bench"];
         all.extend(args.iter().copied());
