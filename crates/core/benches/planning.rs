@@ -1,6 +1,7 @@
 //! Criterion benchmarks of the core's hot paths: the evaluator, the exact area allocation
-//! of one route, the proven upper bound, and every registered planner on a small and the
-//! largest paper scenario. Sample sizes and measurement times are small so that
+//! of one route, the proven upper bound, every registered planner on a small and the
+//! largest paper scenario, and the iterated local search's rounds as the field grows
+//! (160, 640 and 1280 regions). Sample sizes and measurement times are small so that
 //! `cargo bench -p sward-core` stays within a few minutes on a 2-core machine; pass
 //! `-- --quick` for a faster, rougher pass, or a name filter (`-- planner/kc`).
 //!
@@ -12,7 +13,7 @@ use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, SamplingMode};
 use sward_core::planner::allocation::{allocate, Search};
-use sward_core::planner::{self, PlanContext, Solution};
+use sward_core::planner::{self, local_search, Budget, PlanContext, Solution};
 use sward_core::problem::IndexedStop;
 use sward_core::{evaluate, Instance, Problem, Scenario};
 
@@ -123,5 +124,45 @@ fn planners(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, evaluator, allocation, bound, planners);
+/// The local search of `kc+ls` from KC's plan with 0 and with [`ROUNDS`] rounds: the
+/// difference over `ROUNDS` is one round's cost (perturb, repair, score), the rest the
+/// descents and the polish around them, at 160, 640 and 1280 regions (8 UAVs), so the
+/// growth with the field shows (`-- local_search`).
+fn search_rounds(c: &mut Criterion) {
+    const ROUNDS: u32 = 16;
+    let mut group = c.benchmark_group("local_search");
+    group
+        .sampling_mode(SamplingMode::Flat)
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(200))
+        .measurement_time(Duration::from_secs(3));
+    for regions in [160, 640, 1280] {
+        let inst = instance(8, regions);
+        let problem = Problem::new(&inst);
+        let start = solve("kc", &problem);
+        for rounds in [0, ROUNDS] {
+            let ctx = PlanContext {
+                budget: Budget {
+                    iterations: rounds,
+                    restarts: 1,
+                },
+                ..options()
+            };
+            let id = BenchmarkId::new(format!("rounds-{rounds}"), format!("U8-R{regions}"));
+            group.bench_with_input(id, &problem, |b, p| {
+                b.iter(|| local_search::improve(black_box(p), start.clone(), &ctx))
+            });
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    evaluator,
+    allocation,
+    bound,
+    planners,
+    search_rounds
+);
 criterion_main!(benches);
