@@ -136,7 +136,13 @@ fn search_rounds(c: &mut Criterion) {
         .sample_size(10)
         .warm_up_time(Duration::from_millis(200))
         .measurement_time(Duration::from_secs(3));
-    for regions in [160, 640, 1280] {
+    // `cargo test` (no `--bench` argument) only checks that the benchmark runs: the
+    // smallest field; `cargo bench` measures all three.
+    // The harness, not the core: it may read its own arguments.
+    #[allow(clippy::disallowed_methods)]
+    let measuring = std::env::args().any(|a| a == "--bench");
+    let sizes: &[usize] = if measuring { &[160, 640, 1280] } else { &[160] };
+    for &regions in sizes {
         let inst = instance(8, regions);
         let problem = Problem::new(&inst);
         let start = solve("kc", &problem);
