@@ -148,8 +148,8 @@ fn tiny_bench_json_has_its_shape_and_sound_gaps() {
 }
 
 /// With time limits every searching planner is a column per limit that searches until
-/// it, and the others run once: a longer limit never ends on a worse plan (the search's
-/// path is the same, only longer).
+/// it, and the others run once. (A longer limit need not end on a better plan: the
+/// search's acceptance threshold follows the share of its time spent.)
 #[test]
 fn time_limits_give_each_searching_planner_a_column_per_limit() {
     let json = temp("limits.json");
