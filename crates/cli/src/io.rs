@@ -3,6 +3,7 @@
 use std::io::{Read, Write};
 
 use anyhow::{Context, Result};
+use sward_core::bound::Bound;
 use sward_core::{Evaluation, Instance};
 
 /// Reads a whole file, or standard input for `-`.
@@ -88,8 +89,9 @@ pub fn is_broken_pipe(e: &anyhow::Error) -> bool {
     })
 }
 
-/// The terminal report of `sward eval`.
-pub fn describe(instance: &Instance, e: &Evaluation) -> String {
+/// The terminal report of `sward eval`, with what the proven `bound` says of a feasible
+/// plan.
+pub fn describe(instance: &Instance, e: &Evaluation, bound: &Bound) -> String {
     let m = &e.metrics;
     let mut s = String::new();
     s.push_str(&format!(
@@ -109,6 +111,9 @@ pub fn describe(instance: &Instance, e: &Evaluation) -> String {
         m.length_m,
         m.energy_efficiency
     ));
+    if e.feasible {
+        s.push_str(&format!("{}\n", bound.verdict(m.objective)));
+    }
     s.push_str("uav  stops circles   energy_J      left_J   payload_kg  length_m  mission_s\n");
     for (u, um) in m.uavs.iter().enumerate() {
         s.push_str(&format!(

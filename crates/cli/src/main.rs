@@ -335,9 +335,14 @@ fn run(command: Command) -> Result<ExitCode> {
             }
             write_text(&output, &plan.to_json())?;
             let m = &evaluation.metrics;
+            let bound = sward_core::bound::upper_bound(&problem);
             eprintln!(
-                "sward: {name}: objective {:.2}, {} circles in {} regions, {:.1} ms",
-                m.objective, m.circles, m.regions_served, ms
+                "sward: {name}: objective {:.2}, {} circles in {} regions, {:.1} ms; {}",
+                m.objective,
+                m.circles,
+                m.regions_served,
+                ms,
+                bound.verdict(m.objective)
             );
         }
         Command::Eval {
@@ -373,7 +378,8 @@ fn run(command: Command) -> Result<ExitCode> {
                 let text = serde_json::to_string_pretty(&evaluation)?;
                 write_text("-", &text)?;
             } else {
-                write_text("-", &io::describe(&instance, &evaluation))?;
+                let bound = sward_core::bound::upper_bound(&Problem::new(&instance));
+                write_text("-", &io::describe(&instance, &evaluation, &bound))?;
             }
             if !evaluation.feasible {
                 return Ok(ExitCode::from(1));

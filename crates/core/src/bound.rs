@@ -120,6 +120,37 @@ pub struct Bound {
     pub method: &'static str,
 }
 
+/// How far below a bound a plan may score and still meet it: the bound's own upward
+/// rounding (a few units in the last place) and the objective's summation order.
+const MEETS_BOUND_TOLERANCE: f64 = 1e-9;
+
+impl Bound {
+    /// Whether a plan scoring `objective` meets the bound (to rounding), which proves the
+    /// plan optimal.
+    pub fn is_met_by(&self, objective: f64) -> bool {
+        objective >= self.bound - MEETS_BOUND_TOLERANCE * self.bound.abs().max(1.0)
+    }
+
+    /// What the bound says of a plan scoring `objective`, as one clause for the command
+    /// line and the page: "proven optimal: it meets the bound 38.00 (lagrangian-lp)", or
+    /// "7.85 % below the bound 204.05 (lagrangian-lp)".
+    pub fn verdict(&self, objective: f64) -> String {
+        if self.is_met_by(objective) {
+            format!(
+                "proven optimal: it meets the bound {:.2} ({})",
+                self.bound, self.method
+            )
+        } else {
+            format!(
+                "{:.2} % below the bound {:.2} ({})",
+                100.0 * gap(self.bound, objective),
+                self.bound,
+                self.method
+            )
+        }
+    }
+}
+
 /// Per-region coefficients of the relaxation.
 #[derive(Debug, Clone, Copy)]
 struct Item {
@@ -263,6 +294,31 @@ pub fn upper_bound(problem: &Problem) -> Bound {
 mod tests {
     use super::*;
     use crate::rng::SeededRng;
+
+    /// A plan at the bound, or below it by the bound's rounding only, is proven optimal;
+    /// one a real step below is not, and says by how much.
+    #[test]
+    fn a_plan_that_meets_the_bound_is_proven_optimal() {
+        let bound = Bound {
+            bound: 38.000_000_000_000_01,
+            method: "lagrangian-lp",
+        };
+        assert!(bound.is_met_by(38.0));
+        assert_eq!(
+            bound.verdict(38.0),
+            "proven optimal: it meets the bound 38.00 (lagrangian-lp)"
+        );
+        assert!(!bound.is_met_by(37.99));
+        assert_eq!(
+            bound.verdict(36.1),
+            "5.00 % below the bound 38.00 (lagrangian-lp)"
+        );
+        let zero = Bound {
+            bound: 0.0,
+            method: "empty",
+        };
+        assert!(zero.is_met_by(0.0));
+    }
 
     /// The grid's two nearest distances are the pairwise scan's, for clustered, spread,
     /// collinear and coincident points.

@@ -48,6 +48,8 @@ pub struct PlannedRun {
     pub evaluation: Evaluation,
     /// The proven upper bound on the objective of `instance`.
     pub bound: f64,
+    /// Whether the plan meets the bound, which proves it optimal.
+    pub proven_optimal: bool,
     /// Each UAV's mission clock, for the animation and the plots.
     pub timelines: Vec<UavTimeline>,
     /// The regions no route serves, with why.
@@ -72,7 +74,9 @@ impl PlannedRun {
             solved.planning_ms,
         );
         let evaluation = evaluate_on(&problem, &plan);
-        let bound = upper_bound(&problem).bound;
+        let bound = upper_bound(&problem);
+        let proven_optimal = bound.is_met_by(evaluation.metrics.objective);
+        let bound = bound.bound;
         let timelines = timeline(&problem, &solved.solution);
         let unserved = unserved_reasons(&problem, &solved.solution);
         PlannedRun {
@@ -84,6 +88,7 @@ impl PlannedRun {
             planning_ms: solved.planning_ms,
             evaluation,
             bound,
+            proven_optimal,
             timelines,
             unserved,
         }
@@ -274,6 +279,20 @@ mod tests {
         let received: Solved = sward_worker::protocol::decode(&sent).expect("decodes");
         let here = plan_here(&demo(), 2, "kc", &|| 0.0).expect("plans");
         assert_eq!(PlannedRun::new(instance, received), here);
+    }
+
+    /// A plan that meets the proven bound is marked optimal; the demo's is not.
+    #[test]
+    fn a_run_that_meets_the_bound_is_proven_optimal() {
+        let text = r#"{"format":"sward-instance/1","name":"two","fleet":{"uavs":1,"energy_j":1e6,"payload_kg":5},
+            "regions":[{"id":"a","x":30,"y":0,"degradation":0.5,"circles":1},
+                       {"id":"b","x":0,"y":30,"degradation":0.7,"circles":1}]}"#;
+        let small = Instance::from_json(text).expect("loads").instance;
+        let run = plan_here(&small, 1, "greedy", &|| 0.0).expect("plans");
+        assert_eq!(run.plan.routes[0].stops.len(), 2, "both regions are served");
+        assert!(run.proven_optimal, "bound {}", run.bound);
+        let demo_run = plan_here(&demo(), 2, "greedy", &|| 0.0).expect("plans");
+        assert!(!demo_run.proven_optimal);
     }
 
     #[test]

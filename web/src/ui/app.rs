@@ -403,6 +403,8 @@ struct PlanReport {
     bound: f64,
     /// The share of the bound the plan falls short of, as `sward bench` reports it.
     gap: f64,
+    /// Whether the plan meets the bound (proven optimal).
+    proven_optimal: bool,
 }
 
 impl PlanReport {
@@ -424,6 +426,7 @@ impl PlanReport {
                 .count(),
             bound: run.bound,
             gap: run.gap_to_bound(),
+            proven_optimal: run.proven_optimal,
         }
     }
 }
@@ -437,6 +440,7 @@ fn MetricsTable(report: PlanReport) -> impl IntoView {
         restorable_regions,
         bound,
         gap,
+        proven_optimal,
     } = report;
     let metrics = evaluation.metrics;
     let share = |part: f64, whole: f64| {
@@ -546,7 +550,11 @@ fn MetricsTable(report: PlanReport) -> impl IntoView {
                 <tr>
                     <th scope="row" colspan="3">"Gap to bound"</th>
                     <td colspan="5" id="metric-gap-bound" data-value=gap.to_string()>
-                        {percent(gap)}
+                        {if proven_optimal {
+                            format!("{}: proven optimal", percent(gap))
+                        } else {
+                            percent(gap)
+                        }}
                     </td>
                 </tr>
                 {totals

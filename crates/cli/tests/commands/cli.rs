@@ -567,3 +567,48 @@ fn a_failed_output_write_keeps_the_old_file() {
         .expect("read")
         .contains("sward-plan/1"));
 }
+
+/// A plan that meets the proven bound is called optimal by `solve` and `eval`
+/// (`tests/data/reach-all.top.txt`: one vehicle can reach both scoring nodes); one that
+/// falls short says by how much.
+#[test]
+fn a_plan_that_meets_the_bound_is_reported_proven_optimal() {
+    let instance = temp("reach-all.json");
+    let o = sward(
+        &["import-top", &data("reach-all.top.txt"), "-o", &instance],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let plan = temp("reach-all.plan.json");
+    let o = sward(
+        &["solve", &instance, "--planner", "greedy", "-o", &plan],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("objective 12.00") && stderr(&o).contains("proven optimal"),
+        "{}",
+        stderr(&o)
+    );
+    let o = sward(&["eval", &instance, &plan], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains("proven optimal: it meets the bound 12.00"),
+        "{}",
+        stdout(&o)
+    );
+    // An empty plan of the same instance is feasible and scores nothing: 100 % below.
+    let empty = temp("reach-all.empty.json");
+    std::fs::write(
+        &empty,
+        r#"{"format":"sward-plan/1","instance":"reach-all","planner":"none","routes":[{"uav":0,"stops":[]}]}"#,
+    )
+    .expect("write");
+    let o = sward(&["eval", &instance, &empty], None);
+    assert!(o.status.success(), "{} {}", stdout(&o), stderr(&o));
+    assert!(
+        stdout(&o).contains("100.00 % below the bound 12.00"),
+        "{}",
+        stdout(&o)
+    );
+}
