@@ -19,6 +19,23 @@ fn temp(name: &str) -> PathBuf {
     dir.join(name)
 }
 
+/// `sward bench ARGS --json FILE`: the run, and the JSON it wrote (the run must succeed).
+fn bench_json(file: &str, args: &[&str]) -> (Output, Value) {
+    let json = temp(file);
+    let json_path = json.to_string_lossy().into_owned();
+    let mut all = vec!["bench"];
+    all.extend_from_slice(args);
+    all.extend(["--json", json_path.as_str()]);
+    let out = sward(&all);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&json).expect("the JSON is written");
+    (out, serde_json::from_str(&text).expect("valid JSON"))
+}
+
 fn num(v: &Value, key: &str) -> f64 {
     v[key]
         .as_f64()
@@ -33,25 +50,21 @@ fn arr<'a>(v: &'a Value, key: &str) -> &'a Vec<Value> {
 
 #[test]
 fn tiny_bench_json_has_its_shape_and_sound_gaps() {
-    let json = temp("tiny.json");
-    let json_path = json.to_string_lossy().into_owned();
-    let out = sward(&[
-        "bench",
-        "--instances",
-        "1",
-        "--regions",
-        "60",
-        "--uavs",
-        "4",
-        "--planners",
-        "greedy,kc",
-        "--threads",
-        "2",
-        "--json",
-        &json_path,
-    ]);
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "{stderr}");
+    let (out, v) = bench_json(
+        "tiny.json",
+        &[
+            "--instances",
+            "1",
+            "--regions",
+            "60",
+            "--uavs",
+            "4",
+            "--planners",
+            "greedy,kc",
+            "--threads",
+            "2",
+        ],
+    );
     // The Markdown still goes to standard output, with the command line at the top.
     let md = String::from_utf8_lossy(&out.stdout);
     assert!(
@@ -61,8 +74,6 @@ fn tiny_bench_json_has_its_shape_and_sound_gaps() {
     assert!(md.contains("| U4-R60-wmix |"), "{md}");
     assert!(md.contains("**"), "the best objective is marked: {md}");
 
-    let text = std::fs::read_to_string(&json).expect("the JSON is written");
-    let v: Value = serde_json::from_str(&text).expect("valid JSON");
     assert_eq!(v["format"], "sward-bench/1");
     assert!(v["command"]
         .as_str()
@@ -144,7 +155,7 @@ fn tiny_bench_json_has_its_shape_and_sound_gaps() {
         assert!(num(s, "gap_bound_pct") >= -1e-6, "{s}");
     }
     assert!(v["top"].is_null());
-    let _ = std::fs::remove_file(&json);
+    let _ = std::fs::remove_file(temp("tiny.json"));
 }
 
 /// With time limits every searching planner is a column per limit that searches until
@@ -152,32 +163,23 @@ fn tiny_bench_json_has_its_shape_and_sound_gaps() {
 /// search's acceptance threshold follows the share of its time spent.)
 #[test]
 fn time_limits_give_each_searching_planner_a_column_per_limit() {
-    let json = temp("limits.json");
-    let json_path = json.to_string_lossy().into_owned();
-    let out = sward(&[
-        "bench",
-        "--instances",
-        "1",
-        "--regions",
-        "60",
-        "--uavs",
-        "2",
-        "--planners",
-        "greedy,kc+ls",
-        "--time-limit",
-        "0.05,0.2",
-        "--threads",
-        "1",
-        "--json",
-        &json_path,
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let (_, v) = bench_json(
+        "limits.json",
+        &[
+            "--instances",
+            "1",
+            "--regions",
+            "60",
+            "--uavs",
+            "2",
+            "--planners",
+            "greedy,kc+ls",
+            "--time-limit",
+            "0.05,0.2",
+            "--threads",
+            "1",
+        ],
     );
-    let v: Value = serde_json::from_str(&std::fs::read_to_string(&json).expect("json written"))
-        .expect("json parses");
     let settings = &v["settings"];
     let labels: Vec<&str> = arr(settings, "planners")
         .iter()
