@@ -124,11 +124,16 @@ pub struct Bound {
 /// rounding (a few units in the last place) and the objective's summation order.
 const MEETS_BOUND_TOLERANCE: f64 = 1e-9;
 
+/// Whether a plan scoring `objective` meets the proven `bound` (to rounding), which
+/// proves the plan optimal.
+pub fn meets(bound: f64, objective: f64) -> bool {
+    objective >= bound - MEETS_BOUND_TOLERANCE * bound.abs().max(1.0)
+}
+
 impl Bound {
-    /// Whether a plan scoring `objective` meets the bound (to rounding), which proves the
-    /// plan optimal.
+    /// Whether a plan scoring `objective` meets the bound: [`meets`].
     pub fn is_met_by(&self, objective: f64) -> bool {
-        objective >= self.bound - MEETS_BOUND_TOLERANCE * self.bound.abs().max(1.0)
+        meets(self.bound, objective)
     }
 
     /// What the bound says of a plan scoring `objective`, as one clause for the command

@@ -239,7 +239,7 @@ pub(super) fn markdown(
         let _ = writeln!(
             md,
             "\n## Team orienteering (Chao et al.), {}\n\nScore = the planner's objective on the converted instance (its TOP score, seed 1); \
-             Gap = (BKS − Score) / BKS; UB = the proven bound.\n",
+             Gap = (BKS − Score) / BKS; UB = the proven bound; proven optimal = the instances whose score meets UB.\n",
             top.dir
         );
         let mut head = String::from("| Instance | m | BKS | UB |");
@@ -280,6 +280,20 @@ pub(super) fn markdown(
                 " | {} | |",
                 g.map_or_else(|| "—".to_string(), |g| num(g, 2))
             );
+        }
+        let _ = writeln!(md, "{row}");
+        let mut row = String::from("| **Proven optimal** | | | |");
+        for k in 0..p.len() {
+            let proven = top
+                .instances
+                .iter()
+                .filter(|t| {
+                    t.runs
+                        .get(k)
+                        .is_some_and(|r| sward_core::bound::meets(t.bound, r.score))
+                })
+                .count();
+            let _ = write!(row, " {proven} of {} | | |", top.instances.len());
         }
         let _ = writeln!(md, "{row}");
     }

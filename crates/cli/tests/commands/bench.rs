@@ -292,3 +292,37 @@ fn the_paper_comparison_is_written_with_its_box_plot() {
     assert!(!out.status.success() && stderr.contains("--paper compares the paper's algorithms"));
     assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
 }
+
+/// The team-orienteering report ends with the mean gap and how many scores meet the
+/// proven bound (p4.3.b's bound is its best known score, which `kc` reaches).
+#[test]
+fn the_top_report_counts_the_proven_optimal_scores() {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/bench/top");
+    let out = sward(&[
+        "bench",
+        "--top",
+        &dir.to_string_lossy(),
+        "--planners",
+        "greedy,kc",
+        "--threads",
+        "2",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let md = String::from_utf8_lossy(&out.stdout);
+    let row = md
+        .lines()
+        .find(|l| l.starts_with("| **Proven optimal** |"))
+        .unwrap_or_else(|| panic!("no proven-optimal row in {md}"));
+    let counts: Vec<&str> = row
+        .split('|')
+        .map(str::trim)
+        .filter(|c| c.contains(" of "))
+        .collect();
+    assert_eq!(counts.len(), 2, "{row}");
+    assert!(counts.iter().all(|c| c.ends_with(" of 7")), "{row}");
+    assert_ne!(counts[1], "0 of 7", "kc meets p4.3.b's bound: {row}");
+}
