@@ -1,8 +1,9 @@
 //! Installs what the build and the tests need when it is missing, from the registries
 //! this machine reaches: rustup's wasm32 target, clippy and rustfmt, Trunk 0.21.14 (`--locked`: later
 //! versions need a newer rustc), wasm-bindgen-cli at exactly Cargo.lock's wasm-bindgen
-//! version (Trunk and the test runner refuse any other), Debian's Chromium, and PyPI's
-//! `onnx` package (its checker tests the exported policy files).
+//! version (Trunk and the test runner refuse any other), Debian's Chromium, ChromeDriver,
+//! a C++ compiler (libFuzzer) and Python with pip, and PyPI's `onnx` package (its checker
+//! tests the exported policy files).
 
 use std::path::PathBuf;
 use std::process::{Command, Stdio};
@@ -110,11 +111,9 @@ pub fn tools(browser: bool) -> Result<()> {
             "--force",
         ]))?;
     }
-    if browser {
-        python_onnx()?;
-    }
-    // Debian packages: the browser and its driver for the browser tests, and a C++
-    // compiler for libFuzzer (the fuzz stage builds it from source).
+    // Debian packages: the browser and its driver for the browser tests, a C++ compiler
+    // for libFuzzer (the fuzz stage builds it from source), and Python with pip for the
+    // `onnx` checker.
     let mut packages = Vec::new();
     if browser
         && !(std::path::Path::new(CHROMIUM).exists() && std::path::Path::new(CHROMEDRIVER).exists())
@@ -123,6 +122,12 @@ pub fn tools(browser: bool) -> Result<()> {
     }
     if browser && version_of(std::path::Path::new("c++")).is_none() {
         packages.push("g++");
+    }
+    if browser
+        && !python3_runs(&["-c", "import onnx"])
+        && !python3_runs(&["-m", "pip", "--version"])
+    {
+        packages.extend(["python3", "python3-pip"]);
     }
     if !packages.is_empty() {
         let sudo = !is_root();
@@ -143,25 +148,28 @@ pub fn tools(browser: bool) -> Result<()> {
         install.extend(&packages);
         apt(&install)?;
     }
+    if browser {
+        python_onnx()?;
+    }
     Ok(())
 }
 
-/// The `onnx` package from PyPI, for the test that runs its checker on exported files;
-/// nothing to do where there is no Python (that test then skips, saying so).
-fn python_onnx() -> Result<()> {
-    let Some(python) = ["python3", "python"].into_iter().find(|p| {
-        Command::new(p)
-            .arg("--version")
-            .output()
-            .is_ok_and(|o| o.status.success())
-    }) else {
-        return Ok(());
-    };
-    let has_onnx = Command::new(python)
-        .args(["-c", "import onnx"])
+/// Whether `python3 ARGS` runs and succeeds (`-m pip --version`: Debian's `python3`
+/// comes without pip).
+fn python3_runs(args: &[&str]) -> bool {
+    Command::new("python3")
+        .args(args)
+        .stdout(Stdio::null())
         .stderr(Stdio::null())
         .status()
-        .is_ok_and(|s| s.success());
+        .is_ok_and(|s| s.success())
+}
+
+/// The `onnx` package from PyPI, for the tests that run its checker on exported files
+/// (they fail without it), into the `python3` that Debian's packages above provide.
+fn python_onnx() -> Result<()> {
+    let python = "python3";
+    let has_onnx = python3_runs(&["-c", "import onnx"]);
     if !has_onnx {
         let pip = |extra: &[&str]| {
             run(Command::new(python)
