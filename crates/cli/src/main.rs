@@ -11,8 +11,9 @@ use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand};
+use sward_core::eval::evaluate_on;
 use sward_core::planner::{self, Budget, Deadline, PlanContext};
-use sward_core::{evaluate, GeoOrigin, Plan, Point, Problem, Scenario};
+use sward_core::{GeoOrigin, Plan, Point, Problem, Scenario};
 
 use crate::io::{read_instance, read_text, write_text};
 
@@ -147,9 +148,9 @@ fn parse_origin(s: &str) -> Result<GeoOrigin, String> {
 }
 
 /// The longest time limit taken: a day.
-pub(crate) const MAX_TIME_LIMIT_S: f64 = 86_400.0;
+const MAX_TIME_LIMIT_S: f64 = 86_400.0;
 
-fn parse_time_limit(s: &str) -> Result<f64, String> {
+pub(crate) fn parse_time_limit(s: &str) -> Result<f64, String> {
     let t: f64 = s
         .trim()
         .parse()
@@ -323,7 +324,7 @@ fn run(command: Command) -> Result<ExitCode> {
             let solution = planner.solve(&problem, &ctx)?;
             let ms = start.elapsed().as_secs_f64() * 1e3;
             let plan = planner::to_plan(&problem, &name, &solution, ms);
-            let evaluation = evaluate(&instance, &plan);
+            let evaluation = evaluate_on(&problem, &plan);
             if !evaluation.feasible {
                 bail!(
                     "planner {name} produced an infeasible plan ({}); please report this",
@@ -362,7 +363,9 @@ fn run(command: Command) -> Result<ExitCode> {
                     plan.instance, instance.name
                 );
             }
-            let evaluation = evaluate(&instance, &plan);
+            // One indexed problem for the evaluation and the bound.
+            let problem = Problem::new(&instance);
+            let evaluation = evaluate_on(&problem, &plan);
             if let Some(stored) = &plan.metrics {
                 let recomputed = &evaluation.metrics;
                 let rel = (stored.objective - recomputed.objective).abs()
@@ -378,7 +381,7 @@ fn run(command: Command) -> Result<ExitCode> {
                 let text = serde_json::to_string_pretty(&evaluation)?;
                 write_text("-", &text)?;
             } else {
-                let bound = sward_core::bound::upper_bound(&Problem::new(&instance));
+                let bound = sward_core::bound::upper_bound(&problem);
                 write_text("-", &io::describe(&instance, &evaluation, &bound))?;
             }
             if !evaluation.feasible {

@@ -115,15 +115,19 @@ pub fn plan_timed(
                     &out.node_log_probs[rows.clone()],
                     &s.mask[rows],
                     m,
-                    &mut |row, allowed| argmax(row, allowed),
+                    &mut argmax,
                 )
             })
             .collect();
+        // A finished augmentation's rows stay zero: its agents go nowhere.
         let chosen: Vec<f32> = nodes
             .iter()
-            .flat_map(|agents| match agents.is_empty() {
-                true => vec![0.0; m * n],
-                false => chosen_one_hot(agents, n),
+            .flat_map(|agents| {
+                if agents.is_empty() {
+                    vec![0.0; m * n]
+                } else {
+                    chosen_one_hot(agents, n)
+                }
             })
             .collect();
         times.environment_ms += lap();
@@ -134,9 +138,7 @@ pub fn plan_timed(
                 continue;
             }
             let rows = &level_rows[e * m * levels..(e + 1) * m * levels];
-            let decisions = pick_levels(agents, rows, levels, &mut |row, allowed| {
-                argmax(row, allowed)
-            });
+            let decisions = pick_levels(agents, rows, levels, &mut argmax);
             let moves: Vec<Move> = decisions.iter().map(AgentDecision::to_move).collect();
             env.step(&moves).map_err(|e| {
                 PolicyError::Run(format!("the fleet environment refused a step: {e:?}"))

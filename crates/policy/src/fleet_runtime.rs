@@ -11,7 +11,7 @@ use crate::fleet_contract::{
     agent_codes, decoder, encoder, levels, FleetModel, DYNAMIC_FEATURES, FLEET_CONTEXT_FEATURES,
     STATIC_FEATURES,
 };
-use crate::runtime::{input, output, run_error, Dim, Graph, Plan, PolicyError};
+use crate::runtime::{checked_output, input, output, run_error, Dim, Graph, Plan, PolicyError};
 
 /// A fleet model, loaded.
 #[derive(Debug)]
@@ -297,7 +297,8 @@ impl FleetSession<'_> {
             input(decoder::MASK, &[b, m, n], mask)?,
         ]);
         let out = self.state.run(inputs).map_err(run_error)?;
-        output(
+        // Checked in place: the levels step takes it as it is.
+        checked_output(
             &out,
             1,
             decoder::AMOUNT_QUERY,
@@ -319,9 +320,14 @@ impl FleetSession<'_> {
         chosen: &[f32],
     ) -> Result<Vec<f32>, PolicyError> {
         let (b, m, n) = (encoded.batch, encoded.agents, encoded.nodes);
+        let amount_keys = encoder::OUTPUTS
+            .iter()
+            .position(|&name| name == encoder::AMOUNT_KEYS)
+            .and_then(|ix| encoded.values.get(ix))
+            .ok_or_else(|| PolicyError::Run("the encoding has no amount_keys".to_string()))?;
         let inputs = tvec!(
             step.amount_query.clone(),
-            encoded.values[4].clone(),
+            amount_keys.clone(),
             step.dynamic.clone(),
             input(levels::CHOSEN, &[b, m, n], chosen)?,
         );

@@ -257,6 +257,16 @@ pub(crate) fn output(
     name: &str,
     len: usize,
 ) -> Result<Vec<f32>, PolicyError> {
+    checked_output(out, ix, name, len).map(<[f32]>::to_vec)
+}
+
+/// Output `ix` (`name`), refused unless it is `len` f32 values, borrowed in place.
+pub(crate) fn checked_output<'o>(
+    out: &'o TVec<TValue>,
+    ix: usize,
+    name: &str,
+    len: usize,
+) -> Result<&'o [f32], PolicyError> {
     let values = out
         .get(ix)
         .ok_or_else(|| PolicyError::Run(format!("{name} is missing from the outputs")))?;
@@ -267,7 +277,7 @@ pub(crate) fn output(
             data.len()
         )));
     }
-    Ok(data.to_vec())
+    Ok(data)
 }
 
 impl Policy {

@@ -100,6 +100,18 @@ fn chosen(names: &[&str]) -> Result<Vec<&'static Target>> {
         .collect()
 }
 
+/// A command running `program`, through `nice -n 19` where `background`: it then takes
+/// only the cores that other work leaves idle.
+fn at_priority(program: impl AsRef<std::ffi::OsStr>, background: bool) -> Command {
+    if background {
+        let mut nice = Command::new("nice");
+        nice.args(["-n", "19"]).arg(program);
+        nice
+    } else {
+        Command::new(program)
+    }
+}
+
 /// The build of the fuzz targets, running.
 pub struct Build {
     child: Child,
@@ -113,13 +125,7 @@ impl Build {
     pub fn start(background: bool) -> Result<Build> {
         fs::create_dir_all(out_dir())?;
         let log = out_dir().join("build.log");
-        let mut command = if background {
-            let mut nice = Command::new("nice");
-            nice.args(["-n", "19"]).arg(cargo().get_program());
-            nice
-        } else {
-            cargo()
-        };
+        let mut command = at_priority(cargo().get_program(), background);
         command
             .current_dir(root())
             .args(["build", "--release", "--bins", "--target", HOST])
@@ -240,14 +246,7 @@ fn start_target(target: &Target, seconds: u64, background: bool) -> Result<(Chil
     if seeded == 0 {
         bail!("fuzz target {} found no seed files", target.name);
     }
-    let mut command = if background {
-        let mut nice = Command::new("nice");
-        nice.args(["-n", "19"]).arg(binary(target));
-        nice
-    } else {
-        Command::new(binary(target))
-    };
-    let child = command
+    let child = at_priority(binary(target), background)
         .current_dir(root())
         .arg(format!("-max_total_time={seconds}"))
         .arg("-seed=1")

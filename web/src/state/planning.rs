@@ -38,7 +38,8 @@ pub struct PlannedRun {
     pub instance: Instance,
     /// The planner that ran.
     pub planner: String,
-    /// The learned planner that was chosen, where `sward_worker::solve::FALLBACK_PLANNER` ran instead.
+    /// The learned planner that was chosen, where the fallback planner
+    /// (`sward_worker::solve::FALLBACK_PLANNER`) ran instead.
     pub fell_back_from: Option<String>,
     /// One route of (region index, circles) per UAV.
     pub solution: Solution,
@@ -48,8 +49,6 @@ pub struct PlannedRun {
     pub evaluation: Evaluation,
     /// The proven upper bound on the objective of `instance`.
     pub bound: f64,
-    /// Whether the plan meets the bound, which proves it optimal.
-    pub proven_optimal: bool,
     /// Each UAV's mission clock, for the animation and the plots.
     pub timelines: Vec<UavTimeline>,
     /// The regions no route serves, with why.
@@ -74,9 +73,7 @@ impl PlannedRun {
             solved.planning_ms,
         );
         let evaluation = evaluate_on(&problem, &plan);
-        let bound = upper_bound(&problem);
-        let proven_optimal = bound.is_met_by(evaluation.metrics.objective);
-        let bound = bound.bound;
+        let bound = upper_bound(&problem).bound;
         let timelines = timeline(&problem, &solved.solution);
         let unserved = unserved_reasons(&problem, &solved.solution);
         PlannedRun {
@@ -88,10 +85,14 @@ impl PlannedRun {
             planning_ms: solved.planning_ms,
             evaluation,
             bound,
-            proven_optimal,
             timelines,
             unserved,
         }
+    }
+
+    /// Whether the plan meets the bound, which proves it optimal.
+    pub fn proven_optimal(&self) -> bool {
+        sward_core::bound::meets(self.bound, self.evaluation.metrics.objective)
     }
 
     /// The gap between the plan and the bound: the share of the bound it falls short of.
@@ -290,9 +291,9 @@ mod tests {
         let small = Instance::from_json(text).expect("loads").instance;
         let run = plan_here(&small, 1, "greedy", &|| 0.0).expect("plans");
         assert_eq!(run.plan.routes[0].stops.len(), 2, "both regions are served");
-        assert!(run.proven_optimal, "bound {}", run.bound);
+        assert!(run.proven_optimal(), "bound {}", run.bound);
         let demo_run = plan_here(&demo(), 2, "greedy", &|| 0.0).expect("plans");
-        assert!(!demo_run.proven_optimal);
+        assert!(!demo_run.proven_optimal());
     }
 
     #[test]

@@ -426,7 +426,7 @@ impl PlanReport {
                 .count(),
             bound: run.bound,
             gap: run.gap_to_bound(),
-            proven_optimal: run.proven_optimal,
+            proven_optimal: run.proven_optimal(),
         }
     }
 }

@@ -176,21 +176,14 @@ pub fn run(args: Args) -> Result<()> {
         || args.uavs.is_some()
         || args.regions.is_some()
         || args.workloads.is_some();
-    let time_limits: Vec<f64> = match &args.time_limit {
-        Some(s) => {
-            let list: Vec<f64> = parse_list("--time-limit", s)?;
-            for &t in &list {
-                if !(t > 0.0 && t <= crate::MAX_TIME_LIMIT_S) {
-                    bail!(
-                        "--time-limit: {t} is not a time limit between 0 and {} seconds",
-                        crate::MAX_TIME_LIMIT_S
-                    );
-                }
-            }
-            list
+    // Each limit by `sward solve --time-limit`'s own rule; duplicates dropped.
+    let mut time_limits: Vec<f64> = Vec::new();
+    for item in args.time_limit.iter().flat_map(|s| s.split(',')) {
+        let t = crate::parse_time_limit(item).map_err(|e| anyhow!("--time-limit: {e}"))?;
+        if !time_limits.contains(&t) {
+            time_limits.push(t);
         }
-        None => Vec::new(),
-    };
+    }
     if args.paper.is_some() && !time_limits.is_empty() {
         bail!("--paper compares the paper's planners at their own budgets; give it without --time-limit");
     }

@@ -1,5 +1,5 @@
-//! The fleet models' ONNX graphs, the encoder, the decoder step and the levels step, built from the
-//! trainer's weights exactly as `sward_policy::fleet_contract` writes them down, with the
+//! The fleet models' ONNX graphs, the encoder, the decoder step and the levels step, built
+//! from the trainer's weights exactly as `sward_policy::fleet_contract` writes them down, with the
 //! BFPRL exporter's builder (`crate::export::policy::Builder`).
 
 use std::fs;
@@ -15,19 +15,15 @@ use crate::export::onnx::{int_attribute, ints_attribute, model_bytes, value_info
 use crate::export::policy::{Builder, Weights};
 use crate::training::io;
 
-/// The file names of a fleet model's graphs (the contract's [`FILES`]).
-pub const ENCODER_FILE: &str = FILES[0];
-pub const DECODER_FILE: &str = FILES[1];
-pub const LEVELS_FILE: &str = FILES[2];
-
-/// Writes the model's three graphs into `dir`.
+/// Writes the model's three graphs into `dir`, under the contract's [`FILES`].
 pub fn write(w: &Weights, model: FleetModel, dir: &Path) -> Result<(), String> {
-    let enc = dir.join(ENCODER_FILE);
-    fs::write(&enc, encoder_bytes(w, model)?).map_err(|e| io(e, &enc))?;
-    let dec = dir.join(DECODER_FILE);
-    fs::write(&dec, decoder_bytes(w, model)?).map_err(|e| io(e, &dec))?;
-    let lev = dir.join(LEVELS_FILE);
-    fs::write(&lev, levels_bytes(w, model)?).map_err(|e| io(e, &lev))
+    let graphs: [fn(&Weights, FleetModel) -> Result<Vec<u8>, String>; 3] =
+        [encoder_bytes, decoder_bytes, levels_bytes];
+    for (file, bytes) in FILES.into_iter().zip(graphs) {
+        let path = dir.join(file);
+        fs::write(&path, bytes(w, model)?).map_err(|e| io(e, &path))?;
+    }
+    Ok(())
 }
 
 impl Builder<'_> {

@@ -24,7 +24,7 @@ use sward_core::planner::{PlanContext, Registry};
 use sward_core::rng::SeededRng;
 use sward_core::{Instance, Problem};
 use sward_policy::contract::Shape;
-use sward_policy::fleet_contract::FleetModel;
+use sward_policy::fleet_contract::{FleetModel, CAMP, MAPDP, MODELS};
 
 use super::camp::CampNet;
 use super::data;
@@ -286,10 +286,13 @@ fn with_net<T: NetTask>(
     device: &Device,
     task: T,
 ) -> Result<T::Output, String> {
-    match FleetModel::named(model).map(|m| m.name) {
-        Some("mapdp") => task.run(MapdpNet::new(shape, device)),
-        Some("camp") => task.run(CampNet::new(shape, device)),
-        _ => Err(format!("unknown fleet model {model:?}; known: mapdp, camp")),
+    match FleetModel::named(model) {
+        Some(MAPDP) => task.run(MapdpNet::new(shape, device)),
+        Some(CAMP) => task.run(CampNet::new(shape, device)),
+        _ => Err(format!(
+            "unknown fleet model {model:?}; known: {}",
+            MODELS.map(|m| m.name).join(", ")
+        )),
     }
 }
 
