@@ -15,10 +15,12 @@ use crate::export::onnx::{int_attribute, ints_attribute, model_bytes, value_info
 use crate::export::policy::{Builder, Weights};
 use crate::training::io;
 
+/// A graph's exporter: the ONNX bytes of one of a model's graphs.
+type GraphBytes = fn(&Weights, FleetModel) -> Result<Vec<u8>, String>;
+
 /// Writes the model's three graphs into `dir`, under the contract's [`FILES`].
 pub fn write(w: &Weights, model: FleetModel, dir: &Path) -> Result<(), String> {
-    let graphs: [fn(&Weights, FleetModel) -> Result<Vec<u8>, String>; 3] =
-        [encoder_bytes, decoder_bytes, levels_bytes];
+    let graphs: [GraphBytes; 3] = [encoder_bytes, decoder_bytes, levels_bytes];
     for (file, bytes) in FILES.into_iter().zip(graphs) {
         let path = dir.join(file);
         fs::write(&path, bytes(w, model)?).map_err(|e| io(e, &path))?;
