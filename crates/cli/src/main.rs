@@ -61,14 +61,15 @@ enum Command {
         planner: String,
         #[arg(long, default_value_t = 0)]
         seed: u64,
-        /// Local-search rounds of the +ls planners [default: 150].
+        /// Local-search rounds of the +ls planners (sisr and best: 20 ruin-and-recreate
+        /// rounds each) [default: 150].
         #[arg(long)]
         iterations: Option<u32>,
         /// Independent starts of the +ls planners, the best kept [default: 1].
         #[arg(long)]
         restarts: Option<u32>,
-        /// Stop searching after SECONDS of planning (the searching planners: kc+ls,
-        /// kc-bfprl); without --iterations the search runs until then.
+        /// Stop searching after SECONDS of planning (the searching planners: kc+ls, sisr,
+        /// best, kc-bfprl, mapdp+ls); without --iterations the search runs until then.
         #[arg(long, value_name = "SECONDS", value_parser = parse_time_limit, allow_hyphen_values = true)]
         time_limit: Option<f64>,
         /// The learned planners' models: a directory laid out as web/assets/policy

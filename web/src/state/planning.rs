@@ -239,6 +239,8 @@ mod tests {
                 "chapbilm",
                 "kc",
                 "kc+ls",
+                "sisr",
+                "best",
                 "bfprl",
                 "kc-bfprl-raw",
                 "kc-bfprl",

@@ -116,6 +116,24 @@ impl<'a> Deadline<'a> {
         self.spent() >= 1.0
     }
 
+    /// The first `share` (0 to 1) of this span's time, for a phase that must leave the
+    /// rest to the phase after it.
+    pub fn until(&self, share: f64) -> Deadline<'a> {
+        Deadline {
+            to: self.from + (self.to - self.from) * share.clamp(0.0, 1.0),
+            ..*self
+        }
+    }
+
+    /// This span's time after its first `share` (0 to 1), for the phase after one that
+    /// had [`Deadline::until`] the same share.
+    pub fn after(&self, share: f64) -> Deadline<'a> {
+        Deadline {
+            from: self.from + (self.to - self.from) * share.clamp(0.0, 1.0),
+            ..*self
+        }
+    }
+
     /// The `k`-th of `n` equal parts of this span's time (`k < n`), for one of `n`
     /// restarts.
     pub fn part(&self, k: usize, n: usize) -> Deadline<'a> {
@@ -239,6 +257,12 @@ mod tests {
         now.set(0.5);
         assert!(second.is_over());
         assert!(!whole.is_over());
+        let first_half = whole.until(0.5);
+        now.set(0.25);
+        assert!((first_half.spent() - 0.5).abs() < 1e-12);
+        assert_eq!(whole.after(0.5).spent(), 0.0);
+        now.set(0.75);
+        assert!((whole.after(0.5).spent() - 0.5).abs() < 1e-12);
         now.set(f64::NAN);
         assert!(whole.is_over(), "a clock that says NaN ends the search");
     }

@@ -4,9 +4,10 @@
 //! Layers, bottom up: `context` (solution, budget, deadline, errors), `progress`; the
 //! route-level pieces (`insertion`, `allocation`, `route_moves`, `polish`, `route`); the
 //! fleet-wide iterated search (`local_search`); the planners (`greedy`, `kc`,
-//! `chapbilm`, `kc_ls`), each a [`Planner`]; `registry` on top.
+//! `chapbilm`, `kc_ls`, `sisr`, `best`), each a [`Planner`]; `registry` on top.
 
 pub mod allocation;
+pub mod best;
 pub mod chapbilm;
 pub mod context;
 pub mod greedy;
@@ -19,6 +20,7 @@ pub mod progress;
 pub mod registry;
 pub mod route;
 pub mod route_moves;
+pub mod sisr;
 
 use crate::eval::{metrics_of, Metrics};
 use crate::plan::{Plan, Route, Stop, PLAN_FORMAT};

@@ -3,7 +3,7 @@
 //! insertion, and the circles of each stop grow while they fit.
 
 use super::allocation::{allocate, Search};
-use super::context::Solution;
+use super::context::{Deadline, Solution};
 use super::insertion::insert_greedily;
 use super::progress::{part, Progress};
 use super::route_moves::grow;
@@ -24,9 +24,18 @@ pub(crate) fn unserved(problem: &Problem, routes: &[Vec<IndexedStop>]) -> Vec<us
 
 /// Re-divides each route's circles for its order by the area allocation, when that gains;
 /// each route done is an equal part of `progress`.
-fn reallocate(problem: &Problem, routes: &mut [Vec<IndexedStop>], progress: Progress<'_>) {
+/// Once `deadline` is over, the routes left keep their circles.
+fn reallocate(
+    problem: &Problem,
+    routes: &mut [Vec<IndexedStop>],
+    progress: Progress<'_>,
+    deadline: Deadline<'_>,
+) {
     let n = routes.len();
     for (u, r) in routes.iter_mut().enumerate() {
+        if deadline.is_over() {
+            break;
+        }
         let order: Vec<usize> = r.iter().map(|&(s, _)| s).collect();
         let current = problem.route_objective(r);
         // The route's own circles are the incumbent: the bound prunes what cannot beat them.
@@ -43,7 +52,23 @@ fn reallocate(problem: &Problem, routes: &mut [Vec<IndexedStop>], progress: Prog
 /// stop's circles grown while they fit. The area allocation stands for most of `progress`;
 /// the last report is 1.
 pub(crate) fn polish(problem: &Problem, routes: &mut Solution, progress: Progress<'_>) {
-    reallocate(problem, routes, progress.span(0.0, REALLOCATE_SHARE));
+    polish_within(problem, routes, progress, Deadline::NONE);
+}
+
+/// [`polish`] that re-divides the circles of no more routes once `deadline` is over (the
+/// insertion and the growth after it are cheap, and always run).
+pub(crate) fn polish_within(
+    problem: &Problem,
+    routes: &mut Solution,
+    progress: Progress<'_>,
+    deadline: Deadline<'_>,
+) {
+    reallocate(
+        problem,
+        routes,
+        progress.span(0.0, REALLOCATE_SHARE),
+        deadline,
+    );
     let mut open = unserved(problem, routes);
     insert_greedily(problem, routes, &mut open, &|_, _| true);
     for r in routes.iter_mut() {

@@ -47,13 +47,15 @@ impl std::fmt::Debug for Registry {
 }
 
 impl Registry {
-    /// The core's planners: `greedy`, `chapbilm`, `kc`, `kc+ls`.
+    /// The core's planners: `greedy`, `chapbilm`, `kc`, `kc+ls`, `sisr`, `best`.
     pub fn core() -> Self {
         Registry::default()
             .with(&super::greedy::Greedy)
             .with(&super::chapbilm::ChapbilmPlanner)
             .with(&super::kc::Kc)
             .with(&super::kc_ls::KcLs)
+            .with(&super::sisr::Sisr)
+            .with(&super::best::Best)
     }
 
     /// This registry and `planner` after it; a planner of a name already registered
@@ -113,9 +115,9 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_core_registers_its_four_planners_once_each() {
+    fn the_core_registers_its_six_planners_once_each() {
         let names: Vec<_> = Registry::core().names().collect();
-        assert_eq!(names, ["greedy", "chapbilm", "kc", "kc+ls"]);
+        assert_eq!(names, ["greedy", "chapbilm", "kc", "kc+ls", "sisr", "best"]);
         assert!(Registry::core().infos().all(|i| !i.needs_model));
     }
 
@@ -124,14 +126,14 @@ mod tests {
         let err = Registry::core().get("kcls").err().map(|e| e.to_string());
         assert_eq!(
             err.as_deref(),
-            Some("unknown planner \"kcls\"; known: greedy, chapbilm, kc, kc+ls")
+            Some("unknown planner \"kcls\"; known: greedy, chapbilm, kc, kc+ls, sisr, best")
         );
     }
 
     #[test]
     fn registering_a_name_again_replaces_it_in_place() {
         let registry = Registry::core().with(&super::super::greedy::Greedy);
-        assert_eq!(registry.names().count(), 4);
+        assert_eq!(registry.names().count(), 6);
         assert_eq!(registry.names().next(), Some("greedy"));
     }
 }

@@ -4,7 +4,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use proptest::prelude::*;
-use sward_core::planner::{self, PlanContext, Registry};
+use sward_core::planner::{self, Budget, PlanContext, Registry};
 use sward_core::{evaluate, Fleet, Instance, Physics, Problem, Region};
 
 use crate::strategies;
@@ -14,14 +14,16 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
 
     /// Every planner's plan is feasible, its metrics are the evaluator's, and it never
-    /// beats the proven upper bound.
+    /// beats the proven upper bound. The searches get a short budget (the default's
+    /// rounds add time, not other moves): 256 cases of `sisr`'s 3000 rounds took a minute.
     #[test]
     fn every_planner_returns_feasible_plans(inst in instance(), seed in 0u64..1000) {
         let problem = Problem::new(&inst);
         let bound = sward_core::bound::upper_bound(&problem).bound;
         for planner in Registry::core().iter() {
             let name = planner.info().name;
-            let solution = planner.solve(&problem, &PlanContext::seeded(seed)).expect("a core planner never fails");
+            let ctx = PlanContext { budget: Budget { iterations: 10, restarts: 1 }, ..PlanContext::seeded(seed) };
+            let solution = planner.solve(&problem, &ctx).expect("a core planner never fails");
             prop_assert_eq!(solution.len(), inst.fleet.uavs);
             let plan = planner::to_plan(&problem, name, &solution, 0.0);
             let e = evaluate(&inst, &plan);

@@ -1,0 +1,61 @@
+//! `best`: the strongest search the core holds, for a time limit or a budget. It anneals
+//! with [`sisr`](super::sisr) (strongest on team-orienteering instances and on large
+//! fields), then hands the plan to `kc+ls`'s iterated local search (its 2-opt, or-opt and
+//! inter-route swaps and the area allocation are stronger on the paper's fields of up to
+//! 160 regions, where circles are divided among many stops). On fields larger than
+//! [`LOCAL_SEARCH_REGIONS`] the local search's descents cost more than they gain in a
+//! second or two, and the annealing has all the time.
+
+use super::context::{Budget, PlanContext, PlanError, Solution};
+use super::local_search;
+use super::registry::{Planner, PlannerInfo};
+use super::sisr::Sisr;
+use crate::problem::Problem;
+
+/// The `best` planner.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Best;
+
+/// What the planner is, for the registry.
+pub const INFO: PlannerInfo = PlannerInfo {
+    name: "best",
+    description: "the strongest search at the time limit: sisr's annealing, then kc+ls's local search on fields of up to 400 regions",
+    needs_model: false,
+    searches: true,
+};
+
+/// Eligible regions above which the local search phase is left out.
+pub const LOCAL_SEARCH_REGIONS: usize = 400;
+/// The share of the time (or of the budget's rounds) that the annealing has when the
+/// local search follows it; the local search has the rest.
+const ANNEAL_SHARE: f64 = 0.6;
+
+impl Planner for Best {
+    fn info(&self) -> &'static PlannerInfo {
+        &INFO
+    }
+
+    fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
+        let eligible = problem.sites.iter().filter(|s| s.eligible).count();
+        if eligible > LOCAL_SEARCH_REGIONS {
+            return Sisr.solve(problem, ctx);
+        }
+        let annealing = PlanContext {
+            deadline: ctx.deadline.until(ANNEAL_SHARE),
+            progress: ctx.progress.span(0.0, ANNEAL_SHARE),
+            ..*ctx
+        };
+        let start = Sisr.solve(problem, &annealing)?;
+        // The local search has the rest of the time, or the budget's own rounds.
+        let searching = PlanContext {
+            budget: Budget {
+                restarts: 1,
+                ..ctx.budget
+            },
+            deadline: ctx.deadline.after(ANNEAL_SHARE),
+            progress: ctx.progress.span(ANNEAL_SHARE, 1.0),
+            ..*ctx
+        };
+        Ok(local_search::improve(problem, start, &searching))
+    }
+}
