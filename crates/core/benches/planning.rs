@@ -13,7 +13,7 @@ use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, SamplingMode};
 use sward_core::planner::allocation::{allocate, Search};
-use sward_core::planner::{self, local_search, Budget, PlanContext, Solution};
+use sward_core::planner::{self, local_search, sisr, Budget, PlanContext, Solution};
 use sward_core::problem::IndexedStop;
 use sward_core::{evaluate, Instance, Problem, Scenario};
 
@@ -163,12 +163,51 @@ fn search_rounds(c: &mut Criterion) {
     group.finish();
 }
 
+/// `sisr`'s search from KC's plan with 0 and with [`ITERATIONS`] budget iterations (20
+/// ruin-and-recreate rounds each): the difference over the rounds is one round's cost,
+/// the rest the first recreate and the polish, at 160, 640 and 1280 regions (8 UAVs), beside
+/// `local_search` (`-- sisr`).
+fn sisr_rounds(c: &mut Criterion) {
+    const ITERATIONS: u32 = 10;
+    let mut group = c.benchmark_group("sisr");
+    group
+        .sampling_mode(SamplingMode::Flat)
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(200))
+        .measurement_time(Duration::from_secs(3));
+    // As in `search_rounds`: all three sizes under `cargo bench`, the smallest under test.
+    #[allow(clippy::disallowed_methods)]
+    let measuring = std::env::args().any(|a| a == "--bench");
+    let sizes: &[usize] = if measuring { &[160, 640, 1280] } else { &[160] };
+    for &regions in sizes {
+        let inst = instance(8, regions);
+        let problem = Problem::new(&inst);
+        let start = solve("kc", &problem);
+        for iterations in [0, ITERATIONS] {
+            let ctx = PlanContext {
+                budget: Budget {
+                    iterations,
+                    restarts: 1,
+                },
+                ..options()
+            };
+            let rounds = u64::from(iterations) * sisr::ROUNDS_PER_ITERATION;
+            let id = BenchmarkId::new(format!("rounds-{rounds}"), format!("U8-R{regions}"));
+            group.bench_with_input(id, &problem, |b, p| {
+                b.iter(|| sisr::improve(black_box(p), start.clone(), &ctx))
+            });
+        }
+    }
+    group.finish();
+}
+
 criterion_group!(
     benches,
     evaluator,
     allocation,
     bound,
     planners,
-    search_rounds
+    search_rounds,
+    sisr_rounds
 );
 criterion_main!(benches);

@@ -1,14 +1,15 @@
 //! `sisr`: slack induction by string removals (Christiaens and Vanden Berghe, 2020), a
 //! ruin-and-recreate search under simulated annealing, adapted to RAMP.
 //!
-//! Each round removes a few strings of consecutive stops from routes near a random stop
-//! (the ruin), re-inserts the removed regions and the unserved regions near them, each at
-//! its best place with the most circles that fit (the recreate, with SISR's "blinks" that
-//! skip a place now and then), and accepts the result by simulated annealing on the
+//! Each round removes a few strings of consecutive stops from the routes nearest a random
+//! eligible region (the ruin), re-inserts the removed regions and the unserved regions near
+//! them, each at the place where it adds the most circles per joule with the most circles
+//! that fit there (the recreate, with SISR's "blinks" that skip a place now and then), and
+//! accepts the result by simulated annealing on the
 //! objective, energy breaking ties (so that slack, room for more circles, is induced).
 //!
-//! Rounds are cheap and close to independent of the field's size, which is what lets the
-//! search run many of them:
+//! Rounds are cheap, and grow slowly with the field (criterion's `sisr` group measures
+//! them at 160, 640 and 1280 regions), which is what lets the search run many of them:
 //! - **Granular places.** A region is offered only the places beside its nearest regions
 //!   that a route serves, and each route's two ends.
 //! - **Insertion in constant time.** A place's added energy is estimated from per-route
@@ -18,9 +19,9 @@
 //! - **Local candidates.** The recreate offers the removed regions and the unserved ones
 //!   among their nearest, not every unserved region.
 //!
-//! The finish is the polish (`polish.rs`): the area allocation re-divides each route's circles. The core
-//! reads no clock: the rounds come from the [`Budget`](super::Budget), or end at the
-//! caller's [`Deadline`](super::Deadline).
+//! The finish is the polish (`polish.rs`): the area allocation re-divides each route's
+//! circles. The core reads no clock: the rounds come from the [`Budget`](super::Budget),
+//! or end at the caller's [`Deadline`](super::Deadline).
 
 use super::context::{Budget, PlanContext, PlanError, Solution};
 use super::insertion::most_circles_at;
@@ -114,6 +115,9 @@ pub struct Params {
     /// Whether a region goes where it adds the most circles per joule, rather than where
     /// the most circles fit (the least energy among those).
     pub by_ratio: bool,
+    /// Whether each round ends by growing the circles cut short in the routes it ruined
+    /// (a bisection a short stop, so a round's cost grows with the square of the route).
+    pub grow: bool,
 }
 
 impl Default for Params {
@@ -126,6 +130,7 @@ impl Default for Params {
             t_start: 0.3,
             t_end: 0.01,
             by_ratio: true,
+            grow: false,
         }
     }
 }
@@ -637,8 +642,10 @@ fn anneal(problem: &Problem, start: Solution, ctx: &PlanContext<'_>, params: &Pa
             params.by_ratio,
             &mut rng,
         );
-        for r in ruined {
-            candidate.grow(problem, r);
+        if params.grow {
+            for r in ruined {
+                candidate.grow(problem, r);
+            }
         }
         let score = candidate.score(problem);
         let temperature = t_start * libm::pow(t_end / t_start, share.min(1.0));
