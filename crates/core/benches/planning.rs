@@ -124,13 +124,18 @@ fn planners(c: &mut Criterion) {
     group.finish();
 }
 
-/// The local search of `kc+ls` from KC's plan with 0 and with [`ROUNDS`] rounds: the
-/// difference over `ROUNDS` is one round's cost (perturb, repair, score), the rest the
-/// descents and the polish around them, at 160, 640 and 1280 regions (8 UAVs), so the
-/// growth with the field shows (`-- local_search`).
-fn search_rounds(c: &mut Criterion) {
-    const ROUNDS: u32 = 16;
-    let mut group = c.benchmark_group("local_search");
+/// A search from KC's plan with no rounds and with some, at 160, 640 and 1280 regions (8
+/// UAVs): the difference over the rounds is one round's cost, the rest what the search
+/// does around its rounds, so the growth with the field shows. `improve` runs the search
+/// for `iterations` budget iterations, `rounds_per_iteration` rounds each.
+fn rounds_growth(
+    c: &mut Criterion,
+    group: &str,
+    iterations: u32,
+    rounds_per_iteration: u64,
+    improve: fn(&Problem, Solution, &PlanContext<'_>) -> Solution,
+) {
+    let mut group = c.benchmark_group(group);
     group
         .sampling_mode(SamplingMode::Flat)
         .sample_size(10)
@@ -146,44 +151,7 @@ fn search_rounds(c: &mut Criterion) {
         let inst = instance(8, regions);
         let problem = Problem::new(&inst);
         let start = solve("kc", &problem);
-        for rounds in [0, ROUNDS] {
-            let ctx = PlanContext {
-                budget: Budget {
-                    iterations: rounds,
-                    restarts: 1,
-                },
-                ..options()
-            };
-            let id = BenchmarkId::new(format!("rounds-{rounds}"), format!("U8-R{regions}"));
-            group.bench_with_input(id, &problem, |b, p| {
-                b.iter(|| local_search::improve(black_box(p), start.clone(), &ctx))
-            });
-        }
-    }
-    group.finish();
-}
-
-/// `sisr`'s search from KC's plan with 0 and with [`ITERATIONS`] budget iterations (20
-/// ruin-and-recreate rounds each): the difference over the rounds is one round's cost,
-/// the rest the first recreate and the polish, at 160, 640 and 1280 regions (8 UAVs), beside
-/// `local_search` (`-- sisr`).
-fn sisr_rounds(c: &mut Criterion) {
-    const ITERATIONS: u32 = 10;
-    let mut group = c.benchmark_group("sisr");
-    group
-        .sampling_mode(SamplingMode::Flat)
-        .sample_size(10)
-        .warm_up_time(Duration::from_millis(200))
-        .measurement_time(Duration::from_secs(3));
-    // As in `search_rounds`: all three sizes under `cargo bench`, the smallest under test.
-    #[allow(clippy::disallowed_methods)]
-    let measuring = std::env::args().any(|a| a == "--bench");
-    let sizes: &[usize] = if measuring { &[160, 640, 1280] } else { &[160] };
-    for &regions in sizes {
-        let inst = instance(8, regions);
-        let problem = Problem::new(&inst);
-        let start = solve("kc", &problem);
-        for iterations in [0, ITERATIONS] {
+        for iterations in [0, iterations] {
             let ctx = PlanContext {
                 budget: Budget {
                     iterations,
@@ -191,14 +159,26 @@ fn sisr_rounds(c: &mut Criterion) {
                 },
                 ..options()
             };
-            let rounds = u64::from(iterations) * sisr::ROUNDS_PER_ITERATION;
+            let rounds = u64::from(iterations) * rounds_per_iteration;
             let id = BenchmarkId::new(format!("rounds-{rounds}"), format!("U8-R{regions}"));
             group.bench_with_input(id, &problem, |b, p| {
-                b.iter(|| sisr::improve(black_box(p), start.clone(), &ctx))
+                b.iter(|| improve(black_box(p), start.clone(), &ctx))
             });
         }
     }
     group.finish();
+}
+
+/// The local search of `kc+ls` with 0 and 16 rounds (a round: perturb, repair, score;
+/// around them the descents and the polish), `-- local_search`.
+fn search_rounds(c: &mut Criterion) {
+    rounds_growth(c, "local_search", 16, 1, local_search::improve);
+}
+
+/// `sisr`'s search with 0 and 200 ruin-and-recreate rounds (around them the first
+/// recreate and the polish), `-- sisr`.
+fn sisr_rounds(c: &mut Criterion) {
+    rounds_growth(c, "sisr", 10, sisr::ROUNDS_PER_ITERATION, sisr::improve);
 }
 
 criterion_group!(

@@ -7,7 +7,7 @@
 //! `SCENARIOS` is a comma-separated list such as `U8-R160:20:1` (scenario, workload or
 //! `mix`, seed), or `-` for none; a `SET` is `key=value,...` over the fields of
 //! `sward_core::planner::sisr::Params` (`mean_removed`, `max_string`, `blink`, `near`,
-//! `t_start`, `t_end`, `by_ratio` and `grow` 0 or 1) `seeds` (runs a case, seeds 1..=seeds, averaged) and `restarts` (each run the
+//! `t_start`, `t_end`) `seeds` (runs a case, seeds 1..=seeds, averaged) and `restarts` (each run the
 //! best of that many, splitting the time); none runs the defaults.
 
 use std::time::Instant;
@@ -63,8 +63,6 @@ fn main() {
                 "near" => params.near = x as usize,
                 "t_start" => params.t_start = x,
                 "t_end" => params.t_end = x,
-                "by_ratio" => params.by_ratio = x != 0.0,
-                "grow" => params.grow = x != 0.0,
                 "seeds" => seeds = x as u64,
                 "restarts" => restarts = x as u64,
                 _ => panic!("unknown parameter {k}"),

@@ -1,10 +1,11 @@
-//! `best`: the strongest search the core holds, for a time limit or a budget. It anneals
-//! with [`sisr`](super::sisr) (strongest on team-orienteering instances and on large
-//! fields), then hands the plan to `kc+ls`'s iterated local search (its 2-opt, or-opt and
-//! inter-route swaps and the area allocation are stronger on the paper's fields of up to
-//! 160 regions, where circles are divided among many stops). On fields larger than
-//! [`LOCAL_SEARCH_REGIONS`] the local search's descents cost more than they gain in a
-//! second or two, and the annealing has all the time.
+//! `best`: the core's searches combined, for a time limit or a budget. It anneals with
+//! [`sisr`](super::sisr) (the strongest on the team-orienteering instances and on large
+//! fields), then hands the plan to `kc+ls`'s iterated local search, whose 2-opt, or-opt,
+//! inter-route moves and circle growth help on the paper's fields of up to 160 regions
+//! (ahead of both at 0.1 s there; `docs/SEARCH.md` compares the three at equal time). On
+//! fields larger than [`LOCAL_SEARCH_REGIONS`] the local search is left out: its descents
+//! and polish around the rounds take 0.69 s at 1280 regions (criterion's `local_search`
+//! group, rounds-0), a third of a 2 s limit, and the annealing has all the time.
 
 use super::context::{Budget, PlanContext, PlanError, Solution};
 use super::local_search;
@@ -19,7 +20,7 @@ pub struct Best;
 /// What the planner is, for the registry.
 pub const INFO: PlannerInfo = PlannerInfo {
     name: "best",
-    description: "the strongest search at the time limit: sisr's annealing, then kc+ls's local search on fields of up to 400 regions",
+    description: "sisr's annealing, then kc+ls's local search on fields of up to 400 regions (sisr alone above)",
     needs_model: false,
     searches: true,
 };

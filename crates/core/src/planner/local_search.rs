@@ -39,7 +39,9 @@ fn score(problem: &Problem, routes: &[Vec<IndexedStop>]) -> (f64, f64) {
     })
 }
 
-fn better(a: (f64, f64), b: (f64, f64)) -> bool {
+/// Whether score `a` beats `b`: a higher objective (beyond rounding), or the same with
+/// less energy.
+pub(crate) fn better(a: (f64, f64), b: (f64, f64)) -> bool {
     let tol = 1e-9 * b.0.abs().max(1.0);
     a.0 > b.0 + tol || (a.0 >= b.0 - tol && a.1 < b.1 * (1.0 - EPS))
 }
@@ -145,34 +147,44 @@ fn inter_route(problem: &Problem, routes: &mut [Vec<IndexedStop>], near: &Neighb
     improved
 }
 
-/// The nearest eligible regions of each region.
+/// The nearest eligible regions of each region, nearest first (ties to the lower index):
+/// the local search's inter-route moves and `sisr`'s granular places use them.
 pub(crate) struct Neighbours {
     lists: Vec<Vec<usize>>,
 }
 
 impl Neighbours {
+    /// The local search's list length.
     const SIZE: usize = 10;
 
-    pub(crate) fn new(problem: &Problem) -> Self {
+    /// Each region's `size` nearest eligible regions.
+    pub(crate) fn new(problem: &Problem, size: usize) -> Self {
         let eligible: Vec<usize> = (0..problem.sites.len())
             .filter(|&j| problem.sites[j].eligible)
             .collect();
         let lists = (0..problem.sites.len())
             .map(|i| {
                 let p = problem.pos(i);
-                let mut others: Vec<usize> = eligible.iter().copied().filter(|&j| j != i).collect();
-                others.sort_by(|&a, &b| {
-                    p.distance(problem.pos(a))
-                        .total_cmp(&p.distance(problem.pos(b)))
-                });
-                others.truncate(Self::SIZE);
-                others
+                let mut others: Vec<(f64, usize)> = eligible
+                    .iter()
+                    .filter(|&&j| j != i)
+                    .map(|&j| (p.distance(problem.pos(j)), j))
+                    .collect();
+                let nearer =
+                    |a: &(f64, usize), b: &(f64, usize)| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1));
+                // Only the `size` nearest are sorted: the lists are built for every region.
+                if size < others.len() {
+                    others.select_nth_unstable_by(size, nearer);
+                    others.truncate(size);
+                }
+                others.sort_by(nearer);
+                others.into_iter().map(|(_, j)| j).collect()
             })
             .collect();
         Neighbours { lists }
     }
 
-    fn of(&self, site: usize) -> &[usize] {
+    pub(crate) fn of(&self, site: usize) -> &[usize] {
         &self.lists[site]
     }
 }
@@ -275,7 +287,7 @@ pub fn improve(problem: &Problem, solution: Solution, ctx: &PlanContext<'_>) -> 
     let (budget, deadline, progress) = (ctx.budget, ctx.deadline, ctx.progress);
     let iterations = progress.span(DESCENT_SHARE, ITERATIONS_SHARE);
     let mut rng = SeededRng::new(ctx.seed ^ 0x5eed_10ca_15ea_4c11);
-    let near = Neighbours::new(problem);
+    let near = Neighbours::new(problem, Neighbours::SIZE);
     let mut current = solution;
     descend(problem, &mut current, &near);
     iterations.report(0.0);

@@ -26,12 +26,13 @@
 use super::context::{Budget, PlanContext, PlanError, Solution};
 use super::insertion::most_circles_at;
 use super::kc_ls::best_of_restarts;
+use super::local_search::{better, Neighbours};
 use super::polish::polish_within;
 use super::registry::{Planner, PlannerInfo};
-use super::route_moves::grow;
 use crate::model::Point;
 use crate::problem::{IndexedStop, Problem};
 use crate::rng::SeededRng;
+use std::convert::Infallible;
 
 /// The `sisr` planner.
 #[derive(Debug, Clone, Copy, Default)]
@@ -51,31 +52,24 @@ impl Planner for Sisr {
     }
 
     /// Each start of the budget anneals [`runs`] times from nothing, with its own seed
-    /// and an equal part of the rounds and of the time; the best plan is kept.
+    /// and an equal part of the rounds and of the time; the best plan is polished.
     fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
+        let params = Params::default();
+        let near = Neighbours::new(problem, params.near);
         let per_start = runs(problem);
-        let runs = PlanContext {
-            budget: Budget {
-                iterations: ctx.budget.iterations.div_ceil(per_start),
-                restarts: ctx.budget.restarts.max(1).saturating_mul(per_start),
-            },
-            ..*ctx
-        };
-        let rounds = PlanContext {
-            deadline: ctx.deadline.until(ROUNDS_TIME),
-            ..runs.with_progress(ctx.progress.span(0.0, ROUNDS_SHARE))
-        };
-        let mut best = best_of_restarts(problem, &rounds, |ctx| {
-            Ok(anneal(
-                problem,
-                vec![Vec::new(); problem.uavs],
-                ctx,
-                &Params::default(),
-            ))
-        })?;
-        let finish = ctx.progress.span(ROUNDS_SHARE, 1.0);
-        polish_within(problem, &mut best, finish, ctx.deadline);
-        Ok(best)
+        rounds_then_polish(problem, ctx, |rounds| {
+            let runs = PlanContext {
+                budget: Budget {
+                    iterations: rounds.budget.iterations.div_ceil(per_start),
+                    restarts: rounds.budget.restarts.max(1).saturating_mul(per_start),
+                },
+                ..*rounds
+            };
+            best_of_restarts(problem, &runs, |run| {
+                let start = vec![Vec::new(); problem.uavs];
+                Ok(anneal(problem, start, run, &near, &params))
+            })
+        })
     }
 }
 
@@ -93,9 +87,11 @@ pub fn runs(problem: &Problem) -> u32 {
     let eligible = problem.sites.iter().filter(|s| s.eligible).count().max(1);
     (REGIONS_PER_RUN / eligible).clamp(1, RUNS as usize) as u32
 }
-/// Ruin-and-recreate rounds per iteration of the [`Budget`](super::Budget): a round
-/// costs a small part of a round of `kc+ls`'s local search (a fiftieth to a hundredth on
-/// the paper's fields), and the default budget plans U8-R160 in about 0.2 s.
+
+/// Ruin-and-recreate rounds per iteration of the [`Budget`](super::Budget): a round costs
+/// a seventh of a round of `kc+ls`'s local search at 160 regions and a seventieth at 1280
+/// (criterion's `sisr` and `local_search` groups), and the default budget plans the
+/// default bench's grid in 0.19 s on average (`sward bench --planners kc+ls,sisr,best`).
 pub const ROUNDS_PER_ITERATION: u64 = 20;
 /// The search's parameters; [`Params::default`] is what the planner uses.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -112,12 +108,6 @@ pub struct Params {
     /// The starting and final temperatures, in units of the start's mean objective a stop.
     pub t_start: f64,
     pub t_end: f64,
-    /// Whether a region goes where it adds the most circles per joule, rather than where
-    /// the most circles fit (the least energy among those).
-    pub by_ratio: bool,
-    /// Whether each round ends by growing the circles cut short in the routes it ruined
-    /// (a bisection a short stop, so a round's cost grows with the square of the route).
-    pub grow: bool,
 }
 
 impl Default for Params {
@@ -129,15 +119,13 @@ impl Default for Params {
             near: 24,
             t_start: 0.3,
             t_end: 0.01,
-            by_ratio: true,
-            grow: false,
         }
     }
 }
 
 /// Rounds between two looks at the caller's clock and two progress reports.
 const CLOCK_EVERY: u64 = 16;
-/// The share of [`improve`]'s span that the rounds stand for; [`polish`] has the rest.
+/// The share of the progress that the rounds stand for; the polish has the rest.
 const ROUNDS_SHARE: f64 = 0.95;
 /// The share of a time limit that the rounds may take; the polish has the rest (and
 /// re-divides the circles of no more routes once the limit is reached).
@@ -305,15 +293,15 @@ impl State {
         Some(best)
     }
 
-    /// The best place for site `j` among the granular ones: the most circles, then the
-    /// least added energy; each place is skipped with probability `blink`.
+    /// The best place for site `j` among the granular ones: the most circles per joule
+    /// added (with the most circles that fit there); each place is skipped with
+    /// probability `blink`.
     fn best_insertion(
         &self,
         problem: &Problem,
-        near: &[Vec<usize>],
+        near: &Neighbours,
         j: usize,
         blink: f64,
-        by_ratio: bool,
         rng: &mut SeededRng,
     ) -> Option<Insertion> {
         let mut best: Option<Insertion> = None;
@@ -323,11 +311,7 @@ impl State {
             }
             if let Some((circles, added_j)) = self.fit(problem, r, p, j) {
                 let wins = best.is_none_or(|b| {
-                    if by_ratio {
-                        f64::from(circles) * b.added_j > f64::from(b.circles) * added_j
-                    } else {
-                        circles > b.circles || (circles == b.circles && added_j < b.added_j)
-                    }
+                    f64::from(circles) * b.added_j > f64::from(b.circles) * added_j
                 });
                 if wins {
                     best = Some(Insertion {
@@ -353,7 +337,7 @@ impl State {
             consider(r, 0, rng);
             consider(r, n, rng);
         }
-        for &k in &near[j] {
+        for &k in near.of(j) {
             if let Some((r, i)) = self.at[k] {
                 consider(r, i, rng);
                 consider(r, i + 1, rng);
@@ -363,35 +347,33 @@ impl State {
     }
 
     /// Inserts `j` as `ins` says, with the circles lowered to what the exact cost fits
-    /// (the estimate is a lower bound on the energy); `false` when not even one fits.
-    fn insert(&mut self, problem: &Problem, j: usize, ins: Insertion) -> bool {
+    /// (the estimate is a lower bound on the energy); not at all when not even one fits.
+    fn insert(&mut self, problem: &Problem, j: usize, ins: Insertion) {
         let route = &mut self.routes[ins.route];
         route.insert(ins.place, (j, ins.circles));
         if !problem.route_feasible(route)
             && most_circles_at(problem, route, ins.place, ins.circles).is_none()
         {
             route.remove(ins.place);
-            return false;
+            return;
         }
         self.refresh(problem, ins.route);
-        true
     }
 
     /// Offers each site of `candidates`, in order, its best insertion.
     fn recreate(
         &mut self,
         problem: &Problem,
-        near: &[Vec<usize>],
+        near: &Neighbours,
         candidates: &[usize],
         blink: f64,
-        by_ratio: bool,
         rng: &mut SeededRng,
     ) {
         for &j in candidates {
             if self.at[j].is_some() {
                 continue;
             }
-            if let Some(ins) = self.best_insertion(problem, near, j, blink, by_ratio, rng) {
+            if let Some(ins) = self.best_insertion(problem, near, j, blink, rng) {
                 self.insert(problem, j, ins);
             }
         }
@@ -405,7 +387,7 @@ impl State {
         &mut self,
         problem: &Problem,
         eligible: &[usize],
-        near: &[Vec<usize>],
+        near: &Neighbours,
         params: &Params,
         rng: &mut SeededRng,
     ) -> Ruin {
@@ -413,11 +395,7 @@ impl State {
         let seed = eligible[rng.index(eligible.len())];
         let stops = self.stops();
         if stops == 0 {
-            return Ruin {
-                seed,
-                removed,
-                routes: Vec::new(),
-            };
+            return Ruin { seed, removed };
         }
         let flying = self.routes.iter().filter(|r| !r.is_empty()).count().max(1);
         let mean_stops = stops as f64 / flying as f64;
@@ -433,7 +411,7 @@ impl State {
             let first = i.saturating_sub(rng.index(len)).min(n - len);
             state.remove(problem, r, first, first + len, &mut removed);
         };
-        for c in std::iter::once(seed).chain(near[seed].iter().copied()) {
+        for c in std::iter::once(seed).chain(near.of(seed).iter().copied()) {
             if ruined.len() >= strings {
                 break;
             }
@@ -462,26 +440,14 @@ impl State {
             cut(self, r, i, rng);
             ruined.push(r);
         }
-        Ruin {
-            seed,
-            removed,
-            routes: ruined,
-        }
-    }
-
-    /// Grows the circles of the stops of route `r` that were cut short, while they fit.
-    fn grow(&mut self, problem: &Problem, r: usize) {
-        if grow(problem, &mut self.routes[r]) {
-            self.refresh(problem, r);
-        }
+        Ruin { seed, removed }
     }
 }
 
-/// What a ruin did: the region it centred on, the regions it removed and the routes it cut.
+/// What a ruin did: the region it centred on and the regions it removed.
 struct Ruin {
     seed: usize,
     removed: Vec<usize>,
-    routes: Vec<usize>,
 }
 
 /// The points before and after place `p` of `route`.
@@ -495,30 +461,6 @@ fn ends(problem: &Problem, route: &[IndexedStop], p: usize) -> (Point, Point) {
         .get(p)
         .map_or(problem.landing, |&(s, _)| problem.pos(s));
     (prev, next)
-}
-
-/// Each site's `near` nearest eligible sites, nearest first.
-fn nearest(problem: &Problem, near: usize) -> Vec<Vec<usize>> {
-    let eligible: Vec<usize> = (0..problem.sites.len())
-        .filter(|&j| problem.sites[j].eligible)
-        .collect();
-    (0..problem.sites.len())
-        .map(|i| {
-            let p = problem.pos(i);
-            let mut others: Vec<(f64, usize)> = eligible
-                .iter()
-                .filter(|&&j| j != i)
-                .map(|&j| (p.distance(problem.pos(j)), j))
-                .collect();
-            let k = near.min(others.len());
-            if k < others.len() {
-                others.select_nth_unstable_by(k, |a, b| a.0.total_cmp(&b.0));
-                others.truncate(k);
-            }
-            others.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-            others.into_iter().map(|(_, j)| j).collect()
-        })
-        .collect()
 }
 
 /// Orders the recreate's candidates as SISR does: at random, by prize, far from the depot
@@ -538,11 +480,6 @@ fn order(problem: &Problem, candidates: &mut [usize], rng: &mut SeededRng) {
     }
 }
 
-fn better(a: (f64, f64), b: (f64, f64)) -> bool {
-    let tol = 1e-9 * b.0.abs().max(1.0);
-    a.0 > b.0 + tol || (a.0 >= b.0 - tol && a.1 < b.1 * (1.0 - 1e-12))
-}
-
 /// Improves `start` (feasible, one route per UAV; empty routes are a start from nothing)
 /// by ruin and recreate, with `ctx`'s seed, for the budget's rounds or until its deadline,
 /// then [`polish`]es the best; the result is feasible and no worse than `start`.
@@ -557,34 +494,48 @@ pub fn improve_with(
     ctx: &PlanContext<'_>,
     params: &Params,
 ) -> Solution {
-    let rounds = PlanContext {
-        deadline: ctx.deadline.until(ROUNDS_TIME),
-        ..ctx.with_progress(ctx.progress.span(0.0, ROUNDS_SHARE))
-    };
-    let mut best = anneal(problem, start, &rounds, params);
-    let finish = ctx.progress.span(ROUNDS_SHARE, 1.0);
-    polish_within(problem, &mut best, finish, ctx.deadline);
+    let near = Neighbours::new(problem, params.near);
+    let polished = rounds_then_polish(problem, ctx, |rounds| {
+        Ok::<_, Infallible>(anneal(problem, start, rounds, &near, params))
+    });
+    let Ok(best) = polished;
     best
 }
 
+/// Runs `rounds` with the first [`ROUNDS_TIME`] of `ctx`'s time limit and
+/// [`ROUNDS_SHARE`] of its progress, then polishes their plan within the rest of the time.
+fn rounds_then_polish<E>(
+    problem: &Problem,
+    ctx: &PlanContext<'_>,
+    rounds: impl FnOnce(&PlanContext<'_>) -> Result<Solution, E>,
+) -> Result<Solution, E> {
+    let rounds_ctx = PlanContext {
+        deadline: ctx.deadline.until(ROUNDS_TIME),
+        progress: ctx.progress.span(0.0, ROUNDS_SHARE),
+        ..*ctx
+    };
+    let mut best = rounds(&rounds_ctx)?;
+    let finish = ctx.progress.span(ROUNDS_SHARE, 1.0);
+    polish_within(problem, &mut best, finish, ctx.deadline);
+    Ok(best)
+}
+
 /// The rounds of [`improve`] without its polish: the best plan they found.
-fn anneal(problem: &Problem, start: Solution, ctx: &PlanContext<'_>, params: &Params) -> Solution {
+fn anneal(
+    problem: &Problem,
+    start: Solution,
+    ctx: &PlanContext<'_>,
+    near: &Neighbours,
+    params: &Params,
+) -> Solution {
     let (budget, deadline, rounds_span) = (ctx.budget, ctx.deadline, ctx.progress);
     let mut rng = SeededRng::new(ctx.seed ^ 0x5151_2020_c0de_5eed);
-    let near = nearest(problem, params.near);
     let mut current = State::new(problem, start);
     let mut everything: Vec<usize> = (0..problem.sites.len())
         .filter(|&j| problem.sites[j].eligible)
         .collect();
     order(problem, &mut everything, &mut rng);
-    current.recreate(
-        problem,
-        &near,
-        &everything,
-        params.blink,
-        params.by_ratio,
-        &mut rng,
-    );
+    current.recreate(problem, near, &everything, params.blink, &mut rng);
     let mut current_score = current.score(problem);
     let mut best = current.routes.clone();
     let mut best_score = current_score;
@@ -616,16 +567,12 @@ fn anneal(problem: &Problem, start: Solution, ctx: &PlanContext<'_>, params: &Pa
         }
         round += 1;
         let mut candidate = current.clone();
-        let Ruin {
-            seed,
-            removed,
-            routes: ruined,
-        } = candidate.ruin(problem, &everything, &near, params, &mut rng);
+        let Ruin { seed, removed } = candidate.ruin(problem, &everything, near, params, &mut rng);
         let mut offered = removed.clone();
         offered.push(seed);
         for &k in removed.iter().chain([&seed]) {
             offered.extend(
-                near[k]
+                near.of(k)
                     .iter()
                     .copied()
                     .filter(|&j| candidate.at[j].is_none()),
@@ -634,19 +581,7 @@ fn anneal(problem: &Problem, start: Solution, ctx: &PlanContext<'_>, params: &Pa
         offered.sort_unstable();
         offered.dedup();
         order(problem, &mut offered, &mut rng);
-        candidate.recreate(
-            problem,
-            &near,
-            &offered,
-            params.blink,
-            params.by_ratio,
-            &mut rng,
-        );
-        if params.grow {
-            for r in ruined {
-                candidate.grow(problem, r);
-            }
-        }
+        candidate.recreate(problem, near, &offered, params.blink, &mut rng);
         let score = candidate.score(problem);
         let temperature = t_start * libm::pow(t_end / t_start, share.min(1.0));
         // Accepted when better than the current less the annealing's random allowance.
@@ -716,7 +651,7 @@ mod tests {
         assert!(checked > 100);
     }
 
-    /// A seed and a budget give one plan; another seed searches elsewhere.
+    /// A seed and a budget give one feasible plan, the same each time.
     #[test]
     fn a_seed_and_a_budget_give_one_plan() {
         let instance = instance();
