@@ -10,7 +10,7 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
-use clap::{Parser, Subcommand};
+use clap::{Parser, Subcommand, ValueEnum};
 use sward_core::eval::evaluate_on;
 use sward_core::planner::{self, Budget, Deadline, PlanContext};
 use sward_core::{GeoOrigin, Plan, Point, Problem, Scenario};
@@ -26,6 +26,13 @@ use crate::io::{read_instance, read_text, write_text};
 struct Cli {
     #[command(subcommand)]
     command: Command,
+}
+
+/// How `sward bound` proves its bound.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum BoundMethod {
+    Cg,
+    Lagrangian,
 }
 
 #[derive(Subcommand, Debug)]
@@ -90,6 +97,14 @@ enum Command {
     /// A proven upper bound on the objective of any feasible plan.
     Bound {
         instance: String,
+        /// cg: column generation over ng-routes, seeded by a `best` plan, the Lagrangian
+        /// bound where it proves less in the time; lagrangian: the Lagrangian bound of a
+        /// linear relaxation alone (instant).
+        #[arg(long, value_enum, default_value_t = BoundMethod::Cg)]
+        method: BoundMethod,
+        /// Stop the column generation after SECONDS, with the least bound it proved.
+        #[arg(long, value_name = "SECONDS", default_value_t = 30.0, value_parser = parse_time_limit, allow_hyphen_values = true)]
+        time_limit: f64,
         #[arg(long)]
         json: bool,
     },
@@ -389,16 +404,58 @@ fn run(command: Command) -> Result<ExitCode> {
                 return Ok(ExitCode::from(1));
             }
         }
-        Command::Bound { instance, json } => {
+        Command::Bound {
+            instance,
+            method,
+            time_limit,
+            json,
+        } => {
             let instance = read_instance(&instance)?;
-            let b = sward_core::bound::upper_bound(&Problem::new(&instance));
+            let problem = Problem::new(&instance);
+            let start = Instant::now();
+            let (b, outcome) = match method {
+                BoundMethod::Lagrangian => (sward_core::bound::upper_bound(&problem), None),
+                BoundMethod::Cg => {
+                    let seed = planner::Planner::solve(
+                        &planner::best::Best,
+                        &problem,
+                        &PlanContext::seeded(1),
+                    )?;
+                    let clock = move || start.elapsed().as_secs_f64() / time_limit;
+                    let (b, o) = sward_core::bound::column_generation_bound(
+                        &problem,
+                        &[seed],
+                        &sward_core::bound::cg::Options::default(),
+                        &Deadline::new(&clock),
+                    );
+                    (b, Some(o))
+                }
+            };
+            let ms = start.elapsed().as_secs_f64() * 1e3;
             if json {
-                write_text(
-                    "-",
-                    &serde_json::json!({"bound": b.bound, "method": b.method}).to_string(),
-                )?;
+                let mut value = serde_json::json!({"bound": b.bound, "method": b.method, "ms": ms});
+                if let Some(o) = &outcome {
+                    value["column_generation"] = serde_json::json!({
+                        "bound": o.bound,
+                        "master": o.master,
+                        "iterations": o.iterations,
+                        "columns": o.columns,
+                        "converged": o.converged,
+                    });
+                }
+                write_text("-", &value.to_string())?;
             } else {
                 write_text("-", &format!("{:.6} ({})", b.bound, b.method))?;
+                if let Some(o) = &outcome {
+                    eprintln!(
+                        "sward: column generation: {} iterations, {} columns, master {:.4}, {}, {:.0} ms",
+                        o.iterations,
+                        o.columns,
+                        o.master,
+                        if o.converged { "converged (the LP optimum over ng-routes)" } else { "stopped before converging" },
+                        ms
+                    );
+                }
             }
         }
         Command::Export {

@@ -24,6 +24,8 @@
 //! least of those it evaluated (exact minimization over `mu` for each `lambda`, a
 //! ternary search over `lambda`), so it is a bound whatever the search's accuracy.
 
+pub mod cg;
+
 use crate::model::Point;
 use crate::problem::Problem;
 
@@ -166,24 +168,30 @@ struct Item {
     cap: f64,
 }
 
-fn items(problem: &Problem) -> Vec<Item> {
+/// The servable sites: eligible, and reachable with one circle on an otherwise empty
+/// flight. No plan serves any other.
+fn servable(problem: &Problem) -> Vec<usize> {
     let f0 = problem.flight_j_per_m(0.0);
-    let depot = problem.depot;
-    let landing = problem.landing;
-    // Servable: eligible and reachable with one circle on an otherwise empty flight.
-    let servable: Vec<usize> = (0..problem.sites.len())
+    (0..problem.sites.len())
         .filter(|&i| {
             let s = &problem.sites[i];
             s.eligible
                 && s.circles >= 1
                 && problem.payload_fits(s.seed_kg)
                 && problem.energy_fits(
-                    depot.distance(s.pos) * problem.flight_j_per_m(s.seed_kg)
+                    problem.depot.distance(s.pos) * problem.flight_j_per_m(s.seed_kg)
                         + s.task_j
-                        + s.pos.distance(landing) * f0,
+                        + s.pos.distance(problem.landing) * f0,
                 )
         })
-        .collect();
+        .collect()
+}
+
+fn items(problem: &Problem) -> Vec<Item> {
+    let f0 = problem.flight_j_per_m(0.0);
+    let depot = problem.depot;
+    let landing = problem.landing;
+    let servable = servable(problem);
     let positions: Vec<Point> = servable.iter().map(|&i| problem.sites[i].pos).collect();
     let nearest = two_nearest(&positions);
     servable
@@ -292,6 +300,43 @@ pub fn upper_bound(problem: &Problem) -> Bound {
     Bound {
         bound: (best * (1.0 + ROUND_UP)).max(0.0),
         method: "lagrangian-lp",
+    }
+}
+
+/// The tighter of the Lagrangian bound and the column-generation bound seeded with the
+/// routes of `plans` (any feasible plans), with what the column generation did. The column
+/// generation stops at `deadline` (or its iteration cap) with the least bound it proved.
+pub fn column_generation_bound(
+    problem: &Problem,
+    plans: &[Vec<Vec<crate::problem::IndexedStop>>],
+    options: &cg::Options,
+    deadline: &crate::planner::Deadline,
+) -> (Bound, cg::Outcome) {
+    let lagrangian = upper_bound(problem);
+    let outcome = cg::column_generation(problem, plans, options, deadline);
+    let bound = match outcome.bound {
+        Some(b) if b < lagrangian.bound => Bound {
+            bound: integral(problem, b).max(0.0),
+            method: cg::METHOD,
+        },
+        _ => lagrangian,
+    };
+    (bound, outcome)
+}
+
+/// `bound` rounded down to a whole number when every weight is one (as in the TOP files'
+/// scores): every plan's objective is then whole, so none exceeds the rounded bound. The
+/// column generation's last digits (an interior-point solver's tolerance) would otherwise
+/// keep a plan at a whole-number optimum from meeting it.
+fn integral(problem: &Problem, bound: f64) -> f64 {
+    let whole = problem
+        .sites
+        .iter()
+        .all(|s| s.weight.fract() == 0.0 && s.weight.abs() < 1e15);
+    if whole && bound.is_finite() {
+        bound.floor()
+    } else {
+        bound
     }
 }
 

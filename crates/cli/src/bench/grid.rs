@@ -130,11 +130,13 @@ pub(super) fn run_instance(
     planners: &[Entry],
     seed: u64,
     budget: Budget,
+    bound_time_limit: Option<f64>,
     policy: Option<&Models>,
     progress: &ProgressBar,
 ) -> Result<InstanceResult> {
     let problem = Problem::new(instance);
-    let bound = sward_core::bound::upper_bound(&problem);
+    let mut bound = sward_core::bound::upper_bound(&problem);
+    let mut plans = Vec::new();
     let mut options = PlanContext {
         budget,
         ..PlanContext::seeded(seed)
@@ -171,6 +173,7 @@ pub(super) fn run_instance(
                     .map_or_else(String::new, |v| v.to_string())
             );
         }
+        plans.push(solution);
         let m = evaluation.metrics;
         if m.objective > bound.bound * (1.0 + 1e-9) + 1e-9 {
             progress.suspend(|| {
@@ -189,6 +192,28 @@ pub(super) fn run_instance(
             length_m: m.length_m,
         });
         progress.inc(1);
+    }
+    if let Some(limit) = bound_time_limit {
+        // The column generation, seeded with every plan of the run, on this thread's clock.
+        let start = Instant::now();
+        let clock = move || start.elapsed().as_secs_f64() / limit;
+        bound = sward_core::bound::column_generation_bound(
+            &problem,
+            &plans,
+            &sward_core::bound::cg::Options::default(),
+            &Deadline::new(&clock),
+        )
+        .0;
+        for run in &runs {
+            if run.objective > bound.bound * (1.0 + 1e-9) + 1e-9 {
+                bail!(
+                    "a plan on instance {} scores {} over the column-generation bound {}; please report this",
+                    instance.name,
+                    run.objective,
+                    bound.bound
+                );
+            }
+        }
     }
     let circles_on_offer = instance.regions.iter().map(|r| r.circles as u64).sum();
     Ok(InstanceResult {

@@ -93,6 +93,12 @@ pub struct Args {
     /// --regions, --workloads or --full is given.
     #[arg(long, value_name = "DIR")]
     top: Option<String>,
+    /// Prove each instance's bound by column generation for up to SECONDS (`sward bound`'s
+    /// default method, seeded with the plans of the run), where it proves less than the
+    /// Lagrangian bound [default: the Lagrangian bound alone, `sward bound --method
+    /// lagrangian`].
+    #[arg(long, value_name = "SECONDS", value_parser = crate::parse_time_limit)]
+    bound_time_limit: Option<f64>,
 }
 
 /// What the report says about the run itself.
@@ -112,6 +118,8 @@ pub(super) struct Setup {
     pub(super) restarts: u32,
     /// The time limits of the searching planners, none without `--time-limit`.
     pub(super) time_limits: Vec<f64>,
+    /// The column generation's time limit an instance, `None` for the Lagrangian bound.
+    pub(super) bound_time_limit: Option<f64>,
     pub(super) grid: bool,
 }
 
@@ -262,7 +270,16 @@ pub fn run(args: Args) -> Result<()> {
         };
         let instance = scenario.generate(cfg.workload, seed);
         progress.set_message(instance.name.clone());
-        run_instance(&instance, &entries, seed, budget, policy, &progress).map(|r| (c, r))
+        run_instance(
+            &instance,
+            &entries,
+            seed,
+            budget,
+            args.bound_time_limit,
+            policy,
+            &progress,
+        )
+        .map(|r| (c, r))
     });
     let results = match results {
         Ok(r) => r,
@@ -287,7 +304,15 @@ pub fn run(args: Args) -> Result<()> {
 
     let top = match top_files {
         Some(inputs) => {
-            let t = run_top(&inputs, &entries, budget, threads, policy, &progress);
+            let t = run_top(
+                &inputs,
+                &entries,
+                budget,
+                args.bound_time_limit,
+                threads,
+                policy,
+                &progress,
+            );
             if t.is_err() {
                 progress.finish_and_clear();
             }
@@ -321,6 +346,7 @@ pub fn run(args: Args) -> Result<()> {
         iterations,
         restarts,
         time_limits,
+        bound_time_limit: args.bound_time_limit,
         grid,
     };
     if let Some(path) = json_out {

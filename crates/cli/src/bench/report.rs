@@ -142,10 +142,11 @@ pub(super) fn markdown(
         "- Columns: Obj. = objective C (degradation-weighted circles), Areas = restored circles, \
          Time = planning wall time of one run (ms; {} runs share the machine), all means over the instances; \
          Gap = (Obj_best − Obj) / Obj_best on the configuration means (the paper's definition); \
-         Gap UB = mean over instances of (UB − Obj) / UB, UB the proven upper bound of `sward bound`; \
+         Gap UB = mean over instances of (UB − Obj) / UB, UB the proven upper bound ({}); \
          Eff. = energy efficiency (task energy / energy used); Length = total trajectory length (m). \
          **Bold**: the best mean objective of the configuration.",
-        setup.threads
+        setup.threads,
+        bound_text(setup)
     );
     }
 
@@ -239,8 +240,9 @@ pub(super) fn markdown(
         let _ = writeln!(
             md,
             "\n## Team orienteering (Chao et al.), {}\n\nScore = the planner's objective on the converted instance (its TOP score, seed 1); \
-             Gap = (BKS − Score) / BKS; UB = the proven bound; proven optimal = the instances whose score meets UB.\n",
-            top.dir
+             Gap = (BKS − Score) / BKS; UB = the proven bound ({}); proven optimal = the instances whose score meets UB.\n",
+            top.dir,
+            bound_text(setup)
         );
         let mut head = String::from("| Instance | m | BKS | UB |");
         let mut rule = String::from("|---|---:|---:|---:|");
@@ -412,4 +414,14 @@ pub(super) fn to_json(
         "summary": summary,
         "top": top,
     })
+}
+
+/// How the report's bounds were proven, for its notes.
+fn bound_text(setup: &Setup) -> String {
+    match setup.bound_time_limit {
+        None => "the Lagrangian bound, `sward bound --method lagrangian`".to_string(),
+        Some(s) => format!(
+            "column generation for up to {s} s an instance, seeded with the run's plans, where it proves less than the Lagrangian bound: `sward bound --time-limit {s}`"
+        ),
+    }
 }

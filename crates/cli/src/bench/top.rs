@@ -117,6 +117,7 @@ pub(super) fn run_top(
     inputs: &TopInputs,
     planners: &[Entry],
     budget: Budget,
+    bound_time_limit: Option<f64>,
     threads: usize,
     policy: Option<&Models>,
     progress: &ProgressBar,
@@ -130,7 +131,15 @@ pub(super) fn run_top(
         let instance = sward_core::top::import_top(&name, &text)
             .with_context(|| format!("--top: TOP file {}", path.display()))?;
         progress.set_message(name.clone());
-        let result = run_instance(&instance, planners, 1, budget, policy, progress)?;
+        let result = run_instance(
+            &instance,
+            planners,
+            1,
+            budget,
+            bound_time_limit,
+            policy,
+            progress,
+        )?;
         let entry = inputs.bks.get(&name).copied();
         if let Some((Some(v), _)) = entry {
             if v != instance.fleet.uavs {

@@ -612,3 +612,50 @@ fn a_plan_that_meets_the_bound_is_reported_proven_optimal() {
         stdout(&o)
     );
 }
+
+/// `sward bound` proves by column generation by default, and says how it went; the
+/// Lagrangian bound alone is never tighter; a bad method or time limit is one line.
+#[test]
+fn bound_proves_by_column_generation_by_default() {
+    let instance = temp("tiny-top-bound.json");
+    let o = sward(
+        &["import-top", &data("tiny.top.txt"), "-o", &instance],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = sward(&["bound", &instance, "--json"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let cg: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("JSON");
+    assert!(
+        cg["column_generation"]["iterations"].as_u64() >= Some(1),
+        "{cg}"
+    );
+    let o = sward(
+        &["bound", &instance, "--method", "lagrangian", "--json"],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let lagrangian: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("JSON");
+    assert_eq!(lagrangian["method"], "lagrangian-lp");
+    assert!(lagrangian["column_generation"].is_null());
+    let (cg_bound, lagrangian_bound) = (
+        cg["bound"].as_f64().expect("bound"),
+        lagrangian["bound"].as_f64().expect("bound"),
+    );
+    assert!(cg_bound <= lagrangian_bound, "{cg} against {lagrangian}");
+    let o = sward(&["bound", &instance], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("sward: column generation: "),
+        "{}",
+        stderr(&o)
+    );
+    for bad in [
+        vec!["bound", instance.as_str(), "--method", "simplex"],
+        vec!["bound", instance.as_str(), "--time-limit", "-1"],
+    ] {
+        let o = sward(&bad, None);
+        assert!(!o.status.success(), "{bad:?} succeeded");
+        assert!(stdout(&o).is_empty(), "{bad:?} wrote {}", stdout(&o));
+    }
+}

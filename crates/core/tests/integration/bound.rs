@@ -6,8 +6,9 @@ use crate::common;
 
 use common::instance;
 use proptest::prelude::*;
-use sward_core::bound::upper_bound;
+use sward_core::bound::{cg, column_generation_bound, upper_bound};
 use sward_core::planner::allocation::{allocate, Search};
+use sward_core::planner::Deadline;
 use sward_core::{Point, Problem};
 
 /// The best objective of one UAV over the regions of `mask`: every order of every subset
@@ -111,4 +112,146 @@ fn bound_holds_on_eight_regions_and_two_uavs() {
         "8 regions, 2 UAVs: optimum {opt:.4}, bound {b:.4}, gap {:.1} %",
         100.0 * (b - opt) / b
     );
+}
+
+/// The column-generation bound at its default options, with no deadline (so the same on
+/// every run).
+fn cg_bound(problem: &Problem, options: &cg::Options) -> f64 {
+    column_generation_bound(problem, &[], options, &Deadline::NONE)
+        .0
+        .bound
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    /// The column-generation bound is never below the exact optimum either, with either
+    /// pricing (the labelling, exact over ng-routes, and the relaxed programme over the
+    /// load), and never above the Lagrangian bound (up to 5 regions, 1 or 2 UAVs).
+    #[test]
+    fn column_generation_bound_is_at_least_the_exact_optimum(
+        uavs in 1usize..3,
+        regions in prop::collection::vec((0.0..500.0f64, 0.0..500.0f64, 0.0..1.0f64, 1u32..4), 1..6),
+        energy_j in 5.0e4..8.0e5f64,
+        payload_kg in 0.2..4.0f64,
+        landing in prop::option::of((0.0..500.0f64, 0.0..500.0f64)),
+    ) {
+        let inst = instance(uavs, &regions, energy_j, payload_kg, landing.map(|(x, y)| Point::new(x, y)));
+        let problem = Problem::new(&inst);
+        let opt = exact(&problem);
+        for pricing in [cg::PricingChoice::Labelling, cg::PricingChoice::Relaxed] {
+            let b = cg_bound(&problem, &cg::Options { pricing, ..cg::Options::default() });
+            prop_assert!(b >= opt * (1.0 - 1e-9), "{:?}: bound {} below the optimum {}", pricing, b, opt);
+            prop_assert!(b <= upper_bound(&problem).bound);
+        }
+    }
+}
+
+/// The tightness target on tiny instances solved exactly: on average the
+/// column-generation bound is within 5 % of the optimum (the Lagrangian bound is about
+/// 20 % above it on the same instances), and a bound cut short after one iteration still
+/// holds.
+#[test]
+fn column_generation_bound_is_within_five_percent_of_the_optimum_on_average() {
+    let mut rng = sward_core::rng::SeededRng::new(11);
+    let (mut cg_ratio, mut relaxed_ratio, mut lagrangian_ratio, mut count) = (0.0, 0.0, 0.0, 0);
+    for _ in 0..40 {
+        let n = 3 + (rng.unit() * 3.0) as usize;
+        let regions: Vec<(f64, f64, f64, u32)> = (0..n)
+            .map(|_| {
+                (
+                    rng.unit() * 500.0,
+                    rng.unit() * 500.0,
+                    0.3 + 0.5 * rng.unit(),
+                    1 + (rng.unit() * 3.0) as u32,
+                )
+            })
+            .collect();
+        let uavs = 1 + (rng.unit() * 2.0) as usize;
+        let inst = instance(
+            uavs,
+            &regions,
+            1.0e5 + 5.0e5 * rng.unit(),
+            0.5 + 2.0 * rng.unit(),
+            None,
+        );
+        let problem = Problem::new(&inst);
+        let opt = exact(&problem);
+        if opt <= 0.0 {
+            continue;
+        }
+        let b = cg_bound(&problem, &cg::Options::default());
+        let cut_short = cg_bound(
+            &problem,
+            &cg::Options {
+                max_iterations: 1,
+                ..cg::Options::default()
+            },
+        );
+        let relaxed = cg_bound(
+            &problem,
+            &cg::Options {
+                pricing: cg::PricingChoice::Relaxed,
+                ..cg::Options::default()
+            },
+        );
+        assert!(b >= opt * (1.0 - 1e-9) && cut_short >= opt * (1.0 - 1e-9));
+        assert!(
+            relaxed >= opt * (1.0 - 1e-9),
+            "relaxed {relaxed} below {opt}"
+        );
+        relaxed_ratio += relaxed / opt;
+        cg_ratio += b / opt;
+        lagrangian_ratio += upper_bound(&problem).bound / opt;
+        count += 1;
+    }
+    let (cg_mean, lagrangian_mean) = (cg_ratio / count as f64, lagrangian_ratio / count as f64);
+    eprintln!(
+        "{count} tiny instances: column generation {:.2} % above the optimum on average (with the relaxed pricing {:.2} %), the Lagrangian bound {:.2} %",
+        100.0 * (cg_mean - 1.0),
+        100.0 * (relaxed_ratio / count as f64 - 1.0),
+        100.0 * (lagrangian_mean - 1.0)
+    );
+    assert!(count >= 30, "only {count} instances had a positive optimum");
+    assert!(
+        cg_mean <= 1.05,
+        "the bound is {cg_mean} times the optimum on average"
+    );
+}
+
+/// Against every best-known score of Chao's p4.3 (`../shared/bench/top/bks.csv`): the
+/// column-generation bound, cut short after three iterations as a bound may be, is never
+/// below it; on p4.3.c, run to the end, it proves the best-known 193 optimal (the
+/// Lagrangian bound is 252).
+#[test]
+fn column_generation_bound_holds_against_every_best_known_score() {
+    let dir =
+        std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/bench/top");
+    let bks = std::fs::read_to_string(dir.join("bks.csv")).expect("bks.csv");
+    let mut checked = 0;
+    for line in bks.lines().skip(1) {
+        let fields: Vec<&str> = line.split(',').collect();
+        let (name, best_known): (&str, f64) = (fields[0], fields[3].parse().expect("score"));
+        let text = std::fs::read_to_string(dir.join(format!("{name}.txt"))).expect("TOP file");
+        let inst = sward_core::top::import_top(name, &text).expect("TOP import");
+        let problem = Problem::new(&inst);
+        let short = cg::Options {
+            max_iterations: 3,
+            ..cg::Options::default()
+        };
+        let b = cg_bound(&problem, &short);
+        assert!(
+            b >= best_known,
+            "{name}: bound {b} below the best known {best_known}"
+        );
+        if name == "p4.3.c" {
+            let (full, outcome) =
+                column_generation_bound(&problem, &[], &cg::Options::default(), &Deadline::NONE);
+            assert!(outcome.converged, "{name}: {outcome:?}");
+            assert!(full.is_met_by(best_known), "{name}: {full:?}");
+            assert_eq!(full.method, cg::METHOD);
+        }
+        checked += 1;
+    }
+    assert_eq!(checked, 7);
 }

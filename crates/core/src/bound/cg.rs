@@ -1,0 +1,915 @@
+//! The column-generation bound (`sward bound --method cg`): the linear relaxation of a
+//! set-packing model over routes, its columns priced by a backward labelling over energy
+//! and seed load with ng-route memory, and at every iteration the Lagrangian (Farley)
+//! bound, so that the value reported is proven however early the search stops.
+//!
+//! **The model.** A column is a route `r` with `a_ir` visits of region `i` and objective
+//! `c_r`. Any feasible plan is a choice of at most `m` routes visiting every region at most
+//! once, so its objective is at most the optimum of `max sum c_r x_r` subject to
+//! `sum_r a_ir x_r <= 1` for every region, `sum_r x_r <= m`, `x >= 0`, over any set of
+//! routes that holds every feasible route. Ours is the set of ng-routes: routes that meet
+//! the battery and the hopper exactly as MODEL.md costs them, but may visit a region again
+//! once they have left its `ng` nearest regions (elementary routes are among them).
+//!
+//! **The bound.** For any duals `pi >= 0` (one a region) and `pi0 >= 0` (the fleet), let
+//! `delta` be the most any such route earns at those prices, `c_r - sum_i a_ir pi_i - pi0`.
+//! Then every feasible `x` has `sum c_r x_r <= sum_i pi_i + m (pi0 + max(0, delta))`
+//! (add `a_ir pi_i + pi0 + delta` over the chosen routes). The duals come from the master
+//! problem over the columns found so far (solved by Clarabel, a pure-Rust interior-point
+//! solver); the bound holds for whatever values it returns, since they are clamped to
+//! `>= 0` and the sum is recomputed here. `delta` comes from the labelling, which is exact
+//! over ng-routes: it prunes a partial route only by dominance (another reaches the same
+//! region with no more load, energy and memory and no less reduced profit) or by a proven
+//! completion bound, so the value it returns is the true maximum, or more. A pricing that
+//! runs out of labels or time gives no bound; its routes still enter the master.
+//!
+//! **The labelling runs backward** from the landing site, where the load is known exactly
+//! (the UAV flies home empty): a label is a partial route from its first stop to the
+//! landing site, its load the seed its stops dispense, which is what the leg into the
+//! first stop carries.
+
+mod relaxed;
+
+use crate::model::Point;
+use crate::planner::Deadline;
+use crate::problem::{IndexedStop, Problem};
+
+/// The method name the bound reports.
+pub const METHOD: &str = "column-generation";
+
+/// How hard the column generation may work.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Options {
+    /// The size of each region's ng neighbourhood (itself and its nearest regions), at
+    /// most 32: a route may not come back to a region before it has left it.
+    pub ng_size: usize,
+    /// Master iterations at most.
+    pub max_iterations: usize,
+    /// Labels one pricing may create before it gives up (and gives no bound).
+    pub max_labels: usize,
+    /// Columns a pricing adds to the master at most.
+    pub columns_per_iteration: usize,
+    /// Which pricing proves the bound.
+    pub pricing: PricingChoice,
+}
+
+/// Which pricing proves the column generation's bound.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PricingChoice {
+    /// The relaxed programme on fields of many circles a region (more than
+    /// `MANY_CIRCLES` on average), the labelling elsewhere, falling back to the relaxed
+    /// programme when the labelling runs out of labels.
+    #[default]
+    Auto,
+    /// The labelling alone (no bound from a pricing that runs out of labels).
+    Labelling,
+    /// The relaxed programme alone (where a circle weighs something; else the labelling).
+    Relaxed,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            ng_size: 8,
+            max_iterations: 500,
+            max_labels: 500_000,
+            columns_per_iteration: 100,
+            pricing: PricingChoice::Auto,
+        }
+    }
+}
+
+/// What the column generation found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Outcome {
+    /// The least Farley bound over the iterations (raised by the rounding margin);
+    /// `None` when no pricing finished.
+    pub bound: Option<f64>,
+    /// The last master problem's value (the LP relaxation over the columns found: a
+    /// lower estimate of the LP optimum, not a bound).
+    pub master: f64,
+    /// Master iterations run.
+    pub iterations: usize,
+    /// Columns in the master.
+    pub columns: usize,
+    /// Whether a pricing proved that no route improves the master: the bound is then the
+    /// LP optimum over ng-routes.
+    pub converged: bool,
+}
+
+/// One region the labelling may visit.
+#[derive(Debug, Clone)]
+struct Node {
+    site: usize,
+    seed: f64,
+    task: f64,
+    weight: f64,
+    /// Distance from the depot (where every route takes off).
+    from_depot: f64,
+    /// Distance to the landing site.
+    to_landing: f64,
+    /// Half the two shortest legs any visit has (to another region, the depot or the
+    /// landing site): a lower bound on the route length a visit adds.
+    half_legs: f64,
+    /// Circles one visit can hold at most (the region's, and what the hopper takes).
+    most: u32,
+    /// The region and its nearest regions, itself first.
+    ng: Vec<u32>,
+}
+
+/// A partial route from its first stop, `node`, to the landing site.
+#[derive(Debug, Clone, Copy)]
+struct Label {
+    node: u32,
+    /// The label of the rest of the route, `NONE` at the last stop.
+    parent: u32,
+    circles: u32,
+    load: f64,
+    energy: f64,
+    /// Objective less the region duals of its stops.
+    profit: f64,
+    /// Which of `node`'s ng neighbourhood the route may not visit before this stop.
+    memory: u32,
+}
+
+const NONE: u32 = u32::MAX;
+
+/// The `choice`-th (from 1) circle count a visit of at most `most` circles is offered:
+/// fewest first (a count that does not fit ends the list); for a heuristic pricing, most
+/// first (the first that fits is taken).
+fn circle_choice(most: u32, choice: u32, heuristic: bool) -> u32 {
+    if heuristic {
+        most + 1 - choice
+    } else {
+        choice
+    }
+}
+
+/// Labels a region keeps at most in a heuristic pricing.
+const HEURISTIC_LABELS: usize = 64;
+
+/// A fractional knapsack over whole visits, as a piecewise-linear function of capacity:
+/// the most reduced objective visits can add within a capacity of one resource.
+#[derive(Debug, Default)]
+struct Knapsack {
+    /// Value of the visits that take none of the resource.
+    free: f64,
+    /// Cumulative weights and values of the others, best ratio first.
+    weights: Vec<f64>,
+    values: Vec<f64>,
+}
+
+impl Knapsack {
+    fn new(mut items: Vec<(f64, f64)>) -> Self {
+        let mut k = Knapsack::default();
+        items.retain(|&(v, _)| v > 0.0);
+        k.free = items
+            .iter()
+            .filter(|&&(_, w)| w <= 0.0)
+            .map(|&(v, _)| v)
+            .sum();
+        items.retain(|&(_, w)| w > 0.0);
+        items.sort_by(|a, b| (b.0 / b.1).total_cmp(&(a.0 / a.1)));
+        let (mut w, mut v) = (0.0, 0.0);
+        for (value, weight) in items {
+            w += weight;
+            v += value;
+            k.weights.push(w);
+            k.values.push(v);
+        }
+        k
+    }
+
+    /// The most value within `capacity`: a bound, since a visit with fewer circles is worth
+    /// no more than its share of the whole visit (the duals are not negative).
+    fn at(&self, capacity: f64) -> f64 {
+        if capacity <= 0.0 {
+            return self.free;
+        }
+        let k = self.weights.partition_point(|&w| w <= capacity);
+        let (w0, v0) = if k == 0 {
+            (0.0, 0.0)
+        } else {
+            (self.weights[k - 1], self.values[k - 1])
+        };
+        match self.weights.get(k) {
+            None => self.free + v0,
+            Some(&w1) => {
+                let v1 = self.values[k];
+                self.free + v0 + (v1 - v0) * (capacity - w0) / (w1 - w0)
+            }
+        }
+    }
+}
+
+/// A route the pricing found, in flight order, with its objective.
+#[derive(Debug, Clone)]
+struct Column {
+    stops: Vec<IndexedStop>,
+    objective: f64,
+    /// Node indices of the stops.
+    nodes: Vec<u32>,
+}
+
+/// What one pricing found: the most a route earns at the prices (`None`: it gave up),
+/// and the best feasible elementary routes it met.
+#[derive(Debug)]
+struct Pricing {
+    most: Option<f64>,
+    columns: Vec<Column>,
+}
+
+/// The labelling's fixed data.
+#[derive(Debug)]
+struct Pricer<'p, 'a> {
+    problem: &'p Problem<'a>,
+    nodes: Vec<Node>,
+    /// Distances between nodes, row-major.
+    distance: Vec<f64>,
+    energy_cap: f64,
+    flight_empty: f64,
+}
+
+impl<'p, 'a> Pricer<'p, 'a> {
+    fn new(problem: &'p Problem<'a>, ng_size: usize) -> Self {
+        let sites = super::servable(problem);
+        let positions: Vec<Point> = sites.iter().map(|&i| problem.sites[i].pos).collect();
+        let nearest = super::two_nearest(&positions);
+        let n = sites.len();
+        let mut distance = vec![0.0; n * n];
+        for a in 0..n {
+            for b in 0..n {
+                distance[a * n + b] = positions[a].distance(positions[b]);
+            }
+        }
+        // At least three: a region a route comes back to from `k` without `k` remembering it
+        // lies beyond `k`'s two nearest, which the length bound `half_legs` rests on.
+        let ng_size = ng_size.clamp(3, 32).min(n.max(1));
+        let nodes = sites
+            .iter()
+            .enumerate()
+            .map(|(k, &i)| {
+                let s = &problem.sites[i];
+                let (mut e1, mut e2) = nearest[k];
+                for d in [
+                    problem.depot.distance(s.pos),
+                    problem.landing.distance(s.pos),
+                ] {
+                    if d < e1 {
+                        e2 = e1;
+                        e1 = d;
+                    } else if d < e2 {
+                        e2 = d;
+                    }
+                }
+                let mut most = s.circles;
+                if s.seed_kg > 0.0 {
+                    most = most.min((problem.payload_kg / s.seed_kg).floor() as u32);
+                }
+                let mut order: Vec<u32> = (0..n as u32).collect();
+                order.sort_by(|&a, &b| {
+                    distance[k * n + a as usize]
+                        .total_cmp(&distance[k * n + b as usize])
+                        .then(a.cmp(&b))
+                });
+                order.retain(|&j| j as usize != k);
+                let mut ng = vec![k as u32];
+                ng.extend(order.into_iter().take(ng_size - 1));
+                Node {
+                    site: i,
+                    seed: s.seed_kg,
+                    task: s.task_j,
+                    weight: s.weight,
+                    from_depot: problem.depot.distance(s.pos),
+                    to_landing: problem.landing.distance(s.pos),
+                    half_legs: (e1 + e2) / 2.0,
+                    most,
+                    ng,
+                }
+            })
+            .collect();
+        Pricer {
+            problem,
+            nodes,
+            distance,
+            energy_cap: problem.energy_j * (1.0 + crate::problem::ENERGY_RTOL),
+            flight_empty: problem.flight_j_per_m(0.0),
+        }
+    }
+
+    fn d(&self, a: u32, b: u32) -> f64 {
+        self.distance[a as usize * self.nodes.len() + b as usize]
+    }
+
+    /// The column of the single stop `k` with as many circles as fit, if any fit.
+    fn single(&self, k: usize) -> Option<Column> {
+        let node = &self.nodes[k];
+        (1..=node.most).rev().find_map(|circles| {
+            let stops = vec![(node.site, circles)];
+            self.problem.route_feasible(&stops).then(|| Column {
+                objective: self.problem.route_objective(&stops),
+                stops,
+                nodes: vec![k as u32],
+            })
+        })
+    }
+
+    /// The column of a planned route, when every stop is a node.
+    fn column_of(&self, route: &[IndexedStop]) -> Option<Column> {
+        if route.is_empty() || !self.problem.route_feasible(route) {
+            return None;
+        }
+        let nodes = route
+            .iter()
+            .map(|&(site, _)| {
+                self.nodes
+                    .iter()
+                    .position(|n| n.site == site)
+                    .map(|k| k as u32)
+            })
+            .collect::<Option<Vec<u32>>>()?;
+        Some(Column {
+            objective: self.problem.route_objective(route),
+            stops: route.to_vec(),
+            nodes,
+        })
+    }
+
+    /// The labelling at prices `duals` (a region each) and `fleet_dual`.
+    ///
+    /// A `heuristic` pricing offers each visit only the most circles that fit and keeps
+    /// at most `HEURISTIC_LABELS` labels a region: it finds good routes fast but proves
+    /// nothing, so it returns no `most`.
+    fn price(
+        &self,
+        duals: &[f64],
+        fleet_dual: f64,
+        options: &Options,
+        deadline: &Deadline,
+        heuristic: bool,
+    ) -> Pricing {
+        let problem = self.problem;
+        let n = self.nodes.len();
+        let q_cap = problem.payload_kg;
+        let e_cap = self.energy_cap;
+        // Completion bounds: the most the stops before a label can add, by the hopper's
+        // room and by the battery's.
+        let visit_value = |k: usize| {
+            let node = &self.nodes[k];
+            node.weight * node.most as f64 - duals[k]
+        };
+        let by_payload = Knapsack::new(
+            (0..n)
+                .map(|k| {
+                    (
+                        visit_value(k),
+                        self.nodes[k].seed * self.nodes[k].most as f64,
+                    )
+                })
+                .collect(),
+        );
+        let by_energy = Knapsack::new(
+            (0..n)
+                .map(|k| {
+                    let node = &self.nodes[k];
+                    (
+                        visit_value(k),
+                        node.task * node.most as f64 + self.flight_empty * node.half_legs,
+                    )
+                })
+                .collect(),
+        );
+        let tolerance = 1e-9 * (1.0 + duals.iter().sum::<f64>() + fleet_dual);
+        let mut best = 0.0f64;
+        let mut found: Vec<(f64, u32)> = Vec::new();
+        let mut labels: Vec<Label> = Vec::new();
+        let mut alive: Vec<bool> = Vec::new();
+        let mut at_node: Vec<Vec<u32>> = vec![Vec::new(); n];
+        let mut queue = std::collections::BinaryHeap::new();
+
+        // Adds a label unless dominated; drops the ones it dominates. Returns whether kept.
+        let offer = |label: Label,
+                     labels: &mut Vec<Label>,
+                     alive: &mut Vec<bool>,
+                     at_node: &mut Vec<Vec<u32>>,
+                     best: &mut f64,
+                     found: &mut Vec<(f64, u32)>|
+         -> Option<u32> {
+            let bucket = &mut at_node[label.node as usize];
+            if heuristic && bucket.len() >= HEURISTIC_LABELS {
+                return None;
+            }
+            for &j in bucket.iter() {
+                let o = &labels[j as usize];
+                if o.load <= label.load
+                    && o.energy <= label.energy
+                    && o.profit >= label.profit
+                    && o.memory & !label.memory == 0
+                {
+                    return None;
+                }
+            }
+            bucket.retain(|&j| {
+                let o = &labels[j as usize];
+                let dominated = label.load <= o.load
+                    && label.energy <= o.energy
+                    && label.profit >= o.profit
+                    && label.memory & !o.memory == 0;
+                if dominated {
+                    alive[j as usize] = false;
+                }
+                !dominated
+            });
+            let id = labels.len() as u32;
+            labels.push(label);
+            alive.push(true);
+            bucket.push(id);
+            let reduced = label.profit - fleet_dual;
+            if reduced > tolerance {
+                *best = best.max(reduced);
+                found.push((reduced, id));
+            }
+            Some(id)
+        };
+
+        let completion = |load: f64, energy: f64, node: &Node| {
+            let room = e_cap
+                - energy
+                - (problem.flight_j_per_m(load) - self.flight_empty) * node.from_depot;
+            by_payload.at(q_cap - load).min(by_energy.at(room))
+        };
+
+        // The last stops: fly home empty.
+        for (k, node) in self.nodes.iter().enumerate() {
+            let flight = node.to_landing * self.flight_empty;
+            for choice in 1..=node.most {
+                let circles = circle_choice(node.most, choice, heuristic);
+                let load = node.seed * circles as f64;
+                let energy = flight + node.task * circles as f64;
+                if energy + node.from_depot * problem.flight_j_per_m(load) > e_cap {
+                    if heuristic {
+                        continue;
+                    }
+                    break;
+                }
+                let label = Label {
+                    node: k as u32,
+                    parent: NONE,
+                    circles,
+                    load,
+                    energy,
+                    profit: node.weight * circles as f64 - duals[k],
+                    memory: 1,
+                };
+                if label.profit + completion(load, energy, node) - fleet_dual <= best + tolerance {
+                    continue;
+                }
+                if let Some(id) = offer(
+                    label,
+                    &mut labels,
+                    &mut alive,
+                    &mut at_node,
+                    &mut best,
+                    &mut found,
+                ) {
+                    queue.push(std::cmp::Reverse((energy.to_bits(), id)));
+                }
+            }
+        }
+
+        let mut popped = 0usize;
+        while let Some(std::cmp::Reverse((_, id))) = queue.pop() {
+            if !alive[id as usize] {
+                continue;
+            }
+            popped += 1;
+            if labels.len() > options.max_labels || (popped % 256 == 0 && deadline.is_over()) {
+                return Pricing {
+                    most: None,
+                    columns: self.columns(&labels, found, options.columns_per_iteration),
+                };
+            }
+            let from = labels[id as usize];
+            let here = &self.nodes[from.node as usize];
+            let flight_per_m = problem.flight_j_per_m(from.load);
+            // The ng neighbours the route may not visit next: those it remembers.
+            let forbidden: Vec<u32> = here
+                .ng
+                .iter()
+                .enumerate()
+                .filter(|&(b, _)| from.memory & (1 << b) != 0)
+                .map(|(_, &j)| j)
+                .collect();
+            for (k, node) in self.nodes.iter().enumerate() {
+                let k32 = k as u32;
+                if forbidden.contains(&k32) {
+                    continue;
+                }
+                // The new memory: what it remembers that is in `k`'s neighbourhood, and `k`.
+                let mut memory = 1u32;
+                for (b, &j) in node.ng.iter().enumerate().skip(1) {
+                    if forbidden.contains(&j) {
+                        memory |= 1 << b;
+                    }
+                }
+                let base = from.energy + self.d(k32, from.node) * flight_per_m;
+                for choice in 1..=node.most {
+                    let circles = circle_choice(node.most, choice, heuristic);
+                    let load = from.load + node.seed * circles as f64;
+                    let energy = base + node.task * circles as f64;
+                    if load > q_cap
+                        || energy + node.from_depot * problem.flight_j_per_m(load) > e_cap
+                    {
+                        if heuristic {
+                            continue;
+                        }
+                        break;
+                    }
+                    let profit = from.profit + node.weight * circles as f64 - duals[k];
+                    if profit + completion(load, energy, node) - fleet_dual <= best + tolerance {
+                        continue;
+                    }
+                    let label = Label {
+                        node: k32,
+                        parent: id,
+                        circles,
+                        load,
+                        energy,
+                        profit,
+                        memory,
+                    };
+                    if let Some(nid) = offer(
+                        label,
+                        &mut labels,
+                        &mut alive,
+                        &mut at_node,
+                        &mut best,
+                        &mut found,
+                    ) {
+                        queue.push(std::cmp::Reverse((energy.to_bits(), nid)));
+                    }
+                    if heuristic {
+                        break;
+                    }
+                }
+            }
+        }
+        Pricing {
+            most: (!heuristic).then_some(best + tolerance),
+            columns: self.columns(&labels, found, options.columns_per_iteration),
+        }
+    }
+
+    /// The best `want` distinct feasible routes among the labels `found`.
+    fn columns(&self, labels: &[Label], mut found: Vec<(f64, u32)>, want: usize) -> Vec<Column> {
+        found.sort_by(|a, b| b.0.total_cmp(&a.0));
+        let mut out: Vec<Column> = Vec::new();
+        for (_, id) in found {
+            if out.len() >= want {
+                break;
+            }
+            let mut nodes = Vec::new();
+            let mut stops = Vec::new();
+            let mut at = id;
+            while at != NONE {
+                let l = &labels[at as usize];
+                nodes.push(l.node);
+                stops.push((self.nodes[l.node as usize].site, l.circles));
+                at = l.parent;
+            }
+            // An ng-route may visit a region twice; the master counts both visits.
+            if !self.problem.route_feasible(&stops) {
+                continue;
+            }
+            if out.iter().any(|c| c.stops == stops) {
+                continue;
+            }
+            out.push(Column {
+                objective: self.problem.route_objective(&stops),
+                stops,
+                nodes,
+            });
+        }
+        out
+    }
+}
+
+/// The master problem, `max sum c_r x_r` subject to `sum_r a_ir x_r <= 1`, `sum_r x_r
+/// <= m`, `x >= 0`, solved from scratch at each iteration by Clarabel's interior-point
+/// method. Its duals are the centre of the optimal face rather than a vertex, which
+/// steadies the column generation (a vertex simplex cycled on this degenerate problem).
+#[derive(Debug)]
+struct Master {
+    regions: usize,
+    uavs: usize,
+    columns: Vec<(Vec<u32>, f64)>,
+    /// The columns' routes, in the same order.
+    stops: Vec<Vec<IndexedStop>>,
+    known: std::collections::BTreeSet<Vec<IndexedStop>>,
+}
+
+impl Master {
+    fn new(regions: usize, uavs: usize) -> Self {
+        Master {
+            regions,
+            uavs,
+            columns: Vec::new(),
+            stops: Vec::new(),
+            known: std::collections::BTreeSet::new(),
+        }
+    }
+
+    fn has(&self, column: &Column) -> bool {
+        self.known.contains(&column.stops)
+    }
+
+    fn add(&mut self, column: &Column) {
+        if self.known.insert(column.stops.clone()) {
+            self.columns.push((column.nodes.clone(), column.objective));
+            self.stops.push(column.stops.clone());
+        }
+    }
+
+    /// Drops all but the `keep` columns of highest reduced profit at the duals, once there
+    /// are twice as many: the master's solve grows with its columns, and those far below
+    /// zero are not in its solution. A dropped column may come back from a pricing.
+    fn prune(&mut self, duals: &[f64], fleet: f64, keep: usize) {
+        if self.columns.len() <= 2 * keep {
+            return;
+        }
+        let reduced = |(nodes, c): &(Vec<u32>, f64)| {
+            c - nodes.iter().map(|&k| duals[k as usize]).sum::<f64>() - fleet
+        };
+        let mut order: Vec<usize> = (0..self.columns.len()).collect();
+        order.sort_by(|&a, &b| reduced(&self.columns[b]).total_cmp(&reduced(&self.columns[a])));
+        let mut kept = vec![false; self.columns.len()];
+        for &k in order.iter().take(keep) {
+            kept[k] = true;
+        }
+        let mut k = 0;
+        self.columns.retain(|_| {
+            k += 1;
+            kept[k - 1]
+        });
+        let mut k = 0;
+        self.stops.retain(|_| {
+            k += 1;
+            kept[k - 1]
+        });
+        self.known = self.stops.iter().cloned().collect();
+    }
+
+    /// The region duals and the fleet dual (clamped to be non-negative), or `None` when
+    /// the solver fails.
+    fn solve(&self) -> Option<(Vec<f64>, f64)> {
+        use clarabel::algebra::CscMatrix;
+        use clarabel::solver::{
+            DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus,
+        };
+        let (n, r) = (self.regions, self.columns.len());
+        let rows = n + 1 + r;
+        let (mut colptr, mut rowval, mut nzval) = (vec![0usize], Vec::new(), Vec::new());
+        for (k, (nodes, _)) in self.columns.iter().enumerate() {
+            let mut visits: Vec<u32> = nodes.clone();
+            visits.sort_unstable();
+            let mut i = 0;
+            while i < visits.len() {
+                let j = visits[i..].iter().take_while(|&&v| v == visits[i]).count();
+                rowval.push(visits[i] as usize);
+                nzval.push(j as f64);
+                i += j;
+            }
+            rowval.extend([n, n + 1 + k]);
+            nzval.extend([1.0, -1.0]);
+            colptr.push(rowval.len());
+        }
+        let a = CscMatrix::new(rows, r, colptr, rowval, nzval);
+        let p = CscMatrix::<f64>::zeros((r, r));
+        let q: Vec<f64> = self.columns.iter().map(|(_, c)| -c).collect();
+        let mut b = vec![1.0; n];
+        b.push(self.uavs as f64);
+        b.extend(std::iter::repeat_n(0.0, r));
+        let settings = DefaultSettingsBuilder::default()
+            .verbose(false)
+            .max_iter(200)
+            .build()
+            .ok()?;
+        let cones = [NonnegativeConeT(rows)];
+        let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).ok()?;
+        solver.solve();
+        let sol = &solver.solution;
+        if !matches!(
+            sol.status,
+            SolverStatus::Solved | SolverStatus::AlmostSolved
+        ) {
+            return None;
+        }
+        let duals: Vec<f64> = sol.z[..n].iter().map(|&v| v.max(0.0)).collect();
+        let fleet = sol.z[n].max(0.0);
+        let finite = fleet.is_finite() && duals.iter().all(|v| v.is_finite());
+        finite.then_some((duals, fleet))
+    }
+}
+
+/// The column generation from the routes of `plans` (any feasible plans; the better they
+/// are, the sooner the duals are good), until it converges, runs `options.max_iterations`
+/// or the `deadline` is over.
+pub fn column_generation(
+    problem: &Problem,
+    plans: &[Vec<Vec<IndexedStop>>],
+    options: &Options,
+    deadline: &Deadline,
+) -> Outcome {
+    let pricer = Pricer::new(problem, options.ng_size);
+    let n = pricer.nodes.len();
+    let m = problem.uavs as f64;
+    if n == 0 {
+        return Outcome {
+            bound: Some(0.0),
+            master: 0.0,
+            iterations: 0,
+            columns: 0,
+            converged: true,
+        };
+    }
+    let mut master = Master::new(n, problem.uavs);
+    for k in 0..n {
+        if let Some(c) = pricer.single(k) {
+            master.add(&c);
+        }
+    }
+    for route in plans.iter().flatten() {
+        if let Some(c) = pricer.column_of(route) {
+            master.add(&c);
+        }
+    }
+    let mut outcome = Outcome {
+        bound: None,
+        master: 0.0,
+        iterations: 0,
+        columns: master.columns.len(),
+        converged: false,
+    };
+    let load_grid = relaxed::LoadGrid::new(&pricer);
+    // Many circles a region make the exact labelling's labels too many (each visit
+    // offers every count): such fields go to the relaxed programme at once.
+    let circles: usize = pricer.nodes.iter().map(|n| n.most as usize).sum();
+    let mut mode = match (load_grid, options.pricing) {
+        (None, _) | (Some(_), PricingChoice::Labelling) => Mode::Exact { fallback: false },
+        (Some(_), PricingChoice::Relaxed) => Mode::Relaxed,
+        (Some(_), PricingChoice::Auto) if circles > MANY_CIRCLES * n => Mode::Relaxed,
+        (Some(_), PricingChoice::Auto) => Mode::Exact { fallback: true },
+    };
+    let mut theta = None;
+    // The duals of the least bound so far: pricing at a point between them and the
+    // master's duals (Wentges' smoothing) keeps the duals from swinging.
+    let mut centre: Option<(Vec<f64>, f64)> = None;
+    while outcome.iterations < options.max_iterations && !deadline.is_over() {
+        let Some((duals, fleet)) = master.solve() else {
+            break;
+        };
+        outcome.iterations += 1;
+        let value: f64 = duals.iter().sum::<f64>() + m * fleet;
+        outcome.master = value;
+        if outcome
+            .bound
+            .is_some_and(|b| b <= value * (1.0 + 1e-9) + 1e-9)
+        {
+            outcome.converged = true;
+            break;
+        }
+        let mut added = 0;
+        for smoothed in [true, false] {
+            let (at, at_fleet) = match (&centre, smoothed) {
+                (Some((c, c0)), true) => (
+                    c.iter()
+                        .zip(&duals)
+                        .map(|(a, b)| SMOOTHING * a + (1.0 - SMOOTHING) * b)
+                        .collect::<Vec<f64>>(),
+                    SMOOTHING * c0 + (1.0 - SMOOTHING) * fleet,
+                ),
+                (_, true) => continue,
+                (_, false) => (duals.clone(), fleet),
+            };
+            let pricing = price_at(
+                &pricer, &at, at_fleet, options, deadline, &mut mode, load_grid, &mut theta,
+                &master,
+            );
+            if let Some(most) = pricing.most {
+                let at_value: f64 = at.iter().sum::<f64>() + m * at_fleet;
+                let farley = (at_value + m * most.max(0.0)) * (1.0 + super::ROUND_UP);
+                if outcome.bound.is_none_or(|b| farley < b) {
+                    outcome.bound = Some(farley);
+                    centre = Some((at.clone(), at_fleet));
+                }
+                if matches!(mode, Mode::Exact { .. })
+                    && most <= 1e-9 * at_value.max(1.0)
+                    && !smoothed
+                {
+                    outcome.converged = true;
+                }
+            }
+            // The routes that improve the master at its own duals.
+            for c in &pricing.columns {
+                let reduced =
+                    c.objective - c.nodes.iter().map(|&k| duals[k as usize]).sum::<f64>() - fleet;
+                if reduced > 1e-9 * (1.0 + c.objective) && !master.has(c) {
+                    master.add(c);
+                    added += 1;
+                }
+            }
+            if added > 0 || outcome.converged {
+                break;
+            }
+        }
+        master.prune(&duals, fleet, KEPT_COLUMNS);
+        outcome.columns = master.columns.len();
+        if added == 0 {
+            // Converged, or nothing new to price against: the duals would not move.
+            break;
+        }
+    }
+    outcome
+}
+
+/// Circles a region on average above which the relaxed programme proves the bound.
+const MANY_CIRCLES: usize = 4;
+
+/// Columns the master keeps when it prunes (at twice as many).
+const KEPT_COLUMNS: usize = 2000;
+
+/// The share of the centre in the smoothed duals.
+const SMOOTHING: f64 = 0.5;
+
+/// Which pricing proves the bound.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Mode {
+    /// The labelling, exact over ng-routes; with a fallback to the relaxed programme
+    /// when it runs out of labels.
+    Exact { fallback: bool },
+    /// The relaxed programme over the load.
+    Relaxed,
+}
+
+/// One pricing at the duals `duals` and `fleet`: a heuristic labelling, and when it finds
+/// nothing new, the proving one (the labelling, or the relaxed programme once the
+/// labelling has run out of labels).
+#[allow(clippy::too_many_arguments)]
+fn price_at(
+    pricer: &Pricer,
+    duals: &[f64],
+    fleet: f64,
+    options: &Options,
+    deadline: &Deadline,
+    mode: &mut Mode,
+    load_grid: Option<relaxed::LoadGrid>,
+    theta: &mut Option<f64>,
+    master: &Master,
+) -> Pricing {
+    let mut pricing = pricer.price(duals, fleet, options, deadline, true);
+    if *mode == Mode::Relaxed {
+        if let Some(grid) = load_grid {
+            let (most, columns, best_theta) = relaxed::price(
+                pricer,
+                grid,
+                duals,
+                fleet,
+                *theta,
+                options.columns_per_iteration,
+            );
+            *theta = Some(best_theta);
+            pricing.columns.extend(columns);
+            pricing.most = Some(most);
+        }
+        return pricing;
+    }
+    if pricing.columns.iter().any(|c| !master.has(c)) {
+        return pricing;
+    }
+    let exact = pricer.price(duals, fleet, options, deadline, false);
+    if exact.most.is_none() && *mode == (Mode::Exact { fallback: true }) && !deadline.is_over() {
+        *mode = Mode::Relaxed;
+        let mut relaxed = price_at(
+            pricer, duals, fleet, options, deadline, mode, load_grid, theta, master,
+        );
+        relaxed.columns.extend(exact.columns);
+        return relaxed;
+    }
+    exact
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The knapsack's value grows with capacity, counts free visits in full and never
+    /// exceeds the sum of the visits' values.
+    #[test]
+    fn the_completion_knapsack_is_monotone_and_capped() {
+        let k = Knapsack::new(vec![(4.0, 2.0), (3.0, 3.0), (1.0, 0.0), (-2.0, 1.0)]);
+        assert_eq!(k.at(0.0), 1.0);
+        assert_eq!(k.at(2.0), 5.0);
+        assert_eq!(k.at(3.5), 6.5);
+        assert_eq!(k.at(100.0), 8.0);
+    }
+}
