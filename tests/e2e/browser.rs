@@ -442,6 +442,14 @@ impl Browser {
         }
     }
 
+    /// Types `text` into the "think for" field as a user would (a `change` event).
+    fn set_think_for(&self, text: &str) -> Result<()> {
+        self.script(&format!(
+            "const t = document.getElementById('think-for'); t.value = {text:?}; t.dispatchEvent(new Event('change', {{bubbles: true}}));"
+        ))?;
+        Ok(())
+    }
+
     /// The objective the metrics table shows.
     fn objective(&self) -> Result<f64> {
         let objective = self.find("#metric-objective")?;
@@ -661,12 +669,18 @@ fn plan_and_export_in_headless_chromium() -> Result<()> {
     }
     browser.screenshot(&out.join("loaded.png"))?;
     let chosen = browser.script("return document.getElementById('planner').value")?;
+    assert_eq!(chosen, "best", "a fresh page plans with best");
+    // "Think for": a fresh page lets the searching planners think for a second, and the
+    // field is off for a planner that does not search.
+    let think_for = browser.find("#think-for")?;
     assert_eq!(
-        chosen, "kc-bfprl",
-        "a fresh page plans with the learned planner"
+        browser.script("return document.getElementById('think-for').value")?,
+        "1"
     );
+    assert_eq!(browser.attribute(&think_for, "disabled")?, None);
 
     browser.choose_planner("greedy")?;
+    assert!(browser.attribute(&think_for, "disabled")?.is_some());
     browser.click(&plan_button)?;
     let objective = browser.wait_for("#metric-objective", Duration::from_secs(30))?;
     let value: f64 = browser
@@ -738,6 +752,26 @@ fn plan_and_export_in_headless_chromium() -> Result<()> {
         objectives.push((name.clone(), v));
     }
     eprintln!("e2e: objectives in the page: {objectives:?}");
+    // A think-for the page refuses leaves the one in force; one it takes is how long
+    // best plans (its search runs until the limit).
+    browser.choose_planner("best")?;
+    browser.set_think_for("-3")?;
+    let refused = browser.status()?;
+    assert!(
+        refused.starts_with("Think for: \"-3\" is not"),
+        "status: {refused:?}"
+    );
+    assert_eq!(
+        browser.script("return document.getElementById('think-for').value")?,
+        "1"
+    );
+    browser.set_think_for("0.5")?;
+    let status = browser.plan("best", PLAN_TIMEOUT)?;
+    let planning_ms = reported_planning_ms(&status)?;
+    assert!(
+        planning_ms >= 400.0,
+        "best with 0.5 s to think planned in {planning_ms} ms: {status:?}"
+    );
     browser.screenshot(&out.join("learned.png"))?;
     let text = exported;
     let summary =
@@ -852,10 +886,12 @@ fn u8_r160_plans_in_the_worker_and_the_page_stays_responsive() -> Result<()> {
         status.starts_with("Loaded U8-R160-wmix-s1: 160 regions, 8 UAVs"),
         "status: {status:?}"
     );
-    // Edits must not re-plan here: the timing is of the Plan button's plans.
+    // Edits must not re-plan here: the timing is of the Plan button's plans, each with
+    // its planner's own budget ("think for" 0), not a time limit.
     browser.script(
         "const c = document.getElementById('auto-replan'); if (c.checked) { c.click(); }",
     )?;
+    browser.set_think_for("0")?;
     browser.script(
         "window.swardLongest = 0; new PerformanceObserver(list => { for (const e of list.getEntries()) { window.swardLongest = Math.max(window.swardLongest, e.duration); } }).observe({type: 'longtask'});",
     )?;
@@ -1064,7 +1100,8 @@ fn a_whole_campaign_of_five_regions_and_four_drones_survives_a_reload() -> Resul
     );
     browser.set_value("#uav-count", "4")?;
     browser.wait_for_policy("loaded", Duration::from_secs(120))?;
-    let status = browser.plan("kc-bfprl", PLAN_TIMEOUT)?;
+    // The page's default planner, best, thinking for its default second.
+    let status = browser.plan("best", PLAN_TIMEOUT)?;
     eprintln!("e2e: campaign: {status}");
     let routes = browser.routes_drawn()?;
     assert!((1..=4).contains(&routes), "{routes} routes for four drones");
@@ -1091,7 +1128,7 @@ fn a_whole_campaign_of_five_regions_and_four_drones_survives_a_reload() -> Resul
     }
     let status = browser.status()?;
     assert!(
-        status.starts_with("Planned with kc-bfprl in "),
+        status.starts_with("Planned with best in "),
         "status: {status:?}"
     );
     eprintln!("e2e: campaign: re-planned on the edit: {status}");

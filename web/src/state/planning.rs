@@ -9,7 +9,7 @@ use sward_core::eval::evaluate_on;
 use sward_core::planner::{self, PlannerInfo, Solution};
 use sward_core::timeline::{timeline, unserved_reasons, UavTimeline, UnservedReason};
 use sward_core::{Evaluation, Instance, Plan, Problem};
-use sward_policy::planners::{catalog, KC_BFPRL};
+use sward_policy::planners::catalog;
 use sward_worker::solve::{core_planners, solve_instance, PolicyPhase, Solved};
 
 use crate::state::format::{file_name_safe, grouped};
@@ -19,9 +19,63 @@ pub const MIN_FLEET_SIZE: usize = 1;
 /// The largest fleet the page plans for.
 pub const MAX_FLEET_SIZE: usize = 32;
 
-/// The planner a fresh page has chosen: the learned one inside the KC scheduler (a plan
-/// asked for before its policy has loaded waits for it).
-pub const DEFAULT_PLANNER: &str = KC_BFPRL.name;
+/// The planner a fresh page has chosen: `best`, the core's strongest search at a time
+/// limit (the learned planners are a choice away, and wait for their policy).
+pub const DEFAULT_PLANNER: &str = planner::best::INFO.name;
+
+/// How long a fresh page lets the searching planners think when Plan is pressed.
+pub const DEFAULT_THINK_FOR_S: f64 = 1.0;
+
+/// The longest "think for" the page takes.
+pub const MOST_THINK_FOR_S: f64 = 600.0;
+
+/// Reads the "think for" field: seconds from 0 to [`MOST_THINK_FOR_S`], where 0 leaves
+/// the searching planners their own budget.
+pub fn parse_think_for(text: &str) -> Result<f64, String> {
+    let refuse = || {
+        format!(
+            "Think for: {:?} is not a number of seconds from 0 to {MOST_THINK_FOR_S:.0} (0: the planner's own budget)",
+            text.trim()
+        )
+    };
+    let seconds: f64 = text.trim().parse().map_err(|_| refuse())?;
+    if seconds.is_finite() && (0.0..=MOST_THINK_FOR_S).contains(&seconds) {
+        Ok(seconds)
+    } else {
+        Err(refuse())
+    }
+}
+
+/// What the status line says when "think for" is set to `seconds`.
+pub fn think_for_message(seconds: f64) -> String {
+    if seconds > 0.0 {
+        format!("The searching planners now think for {seconds} s when Plan is pressed.")
+    } else {
+        "The searching planners now search for their own budget when Plan is pressed.".to_string()
+    }
+}
+
+/// Whether the planner `name` searches, so that "think for" applies to it.
+pub fn searches(name: &str) -> bool {
+    planner_entries().any(|entry| entry.name == name && entry.searches)
+}
+
+/// The time limit a plan with `planner` runs under: "think for" for a searching planner
+/// (none at 0, its own budget), capped at `AUTO_REPLAN_LIMIT_S` for a re-plan after an
+/// edit, so that those stay quick; none for the planners that do not search.
+pub fn time_limit_for(planner: &str, think_for_s: f64, automatic: bool) -> Option<f64> {
+    if !searches(planner) || think_for_s <= 0.0 {
+        return None;
+    }
+    Some(if automatic {
+        think_for_s.min(AUTO_REPLAN_LIMIT_S)
+    } else {
+        think_for_s
+    })
+}
+
+/// The longest an automatic re-plan of a searching planner thinks, in seconds.
+pub const AUTO_REPLAN_LIMIT_S: f64 = 1.0;
 
 /// Every planner the page offers, from the registry's catalog: the core's first, then the
 /// learned ones (which the worker runs).
@@ -251,7 +305,34 @@ mod tests {
         );
         assert!(entries.iter().all(|e| e.needs_model == is_learned(e.name)));
         assert!(names.contains(&FALLBACK_PLANNER) && !is_learned(FALLBACK_PLANNER));
-        assert!(names.contains(&DEFAULT_PLANNER) && is_learned(DEFAULT_PLANNER));
+        assert!(names.contains(&DEFAULT_PLANNER) && !is_learned(DEFAULT_PLANNER));
+        assert!(searches(DEFAULT_PLANNER) && searches("kc+ls") && !searches("greedy"));
+    }
+
+    /// "Think for" takes seconds from 0 to the most, and refuses the rest in one line.
+    #[test]
+    fn think_for_takes_seconds_and_refuses_the_rest() {
+        assert_eq!(parse_think_for(" 2.5 "), Ok(2.5));
+        assert_eq!(parse_think_for("0"), Ok(0.0));
+        for bad in ["", "abc", "-1", "601", "NaN", "inf"] {
+            let error = parse_think_for(bad).expect_err(bad);
+            assert!(
+                error.starts_with("Think for: ") && !error.contains('\n'),
+                "{error}"
+            );
+        }
+    }
+
+    /// A Plan with a searching planner thinks for the time set; a re-plan after an edit
+    /// for at most a second; a planner that does not search, or "think for" 0, gets no
+    /// limit (its own budget).
+    #[test]
+    fn the_time_limit_follows_think_for_and_the_planner() {
+        assert_eq!(time_limit_for("best", 3.0, false), Some(3.0));
+        assert_eq!(time_limit_for("best", 3.0, true), Some(AUTO_REPLAN_LIMIT_S));
+        assert_eq!(time_limit_for("kc+ls", 0.5, true), Some(0.5));
+        assert_eq!(time_limit_for("best", 0.0, false), None);
+        assert_eq!(time_limit_for("greedy", 3.0, false), None);
     }
 
     #[test]

@@ -22,7 +22,10 @@ use crate::state::commands::{
     planner_chosen_message, rename_edit, DEMO_CHOICE, EMPTY_CHOICE, GENERATED_SEED,
 };
 use crate::state::format::{duration, grouped, percent};
-use crate::state::planning::{planner_entries, PlannedRun, DEFAULT_PLANNER};
+use crate::state::planning::{
+    parse_think_for, planner_entries, searches, think_for_message, PlannedRun, DEFAULT_PLANNER,
+    MOST_THINK_FOR_S,
+};
 use crate::state::policy::{PolicyPhase, PolicyState};
 use crate::ui::download::download_text;
 use crate::ui::map::MapPanel;
@@ -231,6 +234,34 @@ pub fn App() -> impl IntoView {
                                 })
                                 .collect_view()}
                         </select>
+                    </div>
+                    <div class="form">
+                        <label
+                            for="think-for"
+                            title="How long the searching planners search when Plan is pressed (a re-plan after an edit: at most a second); 0: their own budget"
+                        >
+                            "Think for (s)"
+                        </label>
+                        <input
+                            id="think-for"
+                            type="number"
+                            min="0"
+                            max=MOST_THINK_FOR_S
+                            step="0.5"
+                            prop:value=move || planning.think_for_s.get().to_string()
+                            disabled=move || wb.planner.with(|chosen| !searches(chosen))
+                            on:change=move |event| match parse_think_for(&event_target_value(&event)) {
+                                Ok(seconds) => {
+                                    planning.think_for_s.set(seconds);
+                                    wb.say(StatusLine::info(think_for_message(seconds)));
+                                }
+                                Err(error) => {
+                                    // The field shows the value still in force again.
+                                    planning.think_for_s.notify();
+                                    wb.say(StatusLine::error(error));
+                                }
+                            }
+                        />
                     </div>
                     <p class="planner-about">
                         {move || wb.planner.with(|chosen| {

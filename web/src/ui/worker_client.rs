@@ -16,7 +16,9 @@ use wasm_bindgen::closure::Closure;
 use wasm_bindgen::JsCast;
 use web_sys::{ErrorEvent, Event, MessageEvent, Worker};
 
-use crate::state::planning::{fleet_instance, plan_here, PlannedRun};
+use crate::state::planning::{
+    fleet_instance, plan_here, time_limit_for, PlannedRun, AUTO_REPLAN_LIMIT_S, DEFAULT_THINK_FOR_S,
+};
 use crate::state::policy::{failure_message, PolicyPhase, PolicyState};
 use crate::ui::results::follow_new_plan;
 use crate::ui::workbench::{plans_alike, StatusLine, Workbench};
@@ -27,8 +29,9 @@ use sward_worker::protocol::{decode, encode, FromWorker, ToWorker};
 pub const WORKER_URL: &str = "sward-worker_loader.js";
 
 /// An edit re-plans on its own when the last plan took at most this long: the new plan
-/// then follows the edit about as fast as the map redraws it.
-pub const AUTO_REPLAN_LIMIT_MS: f64 = 1000.0;
+/// then follows the edit about as fast as the map redraws it. A searching planner's
+/// re-plan thinks for no longer than this, so it always counts as quick.
+pub const AUTO_REPLAN_LIMIT_MS: f64 = AUTO_REPLAN_LIMIT_S * 1e3;
 
 /// One plan to make: the planner chosen and the instance as planned (fleet included).
 #[derive(Debug, Clone, PartialEq)]
@@ -37,6 +40,8 @@ pub struct Job {
     pub instance: Instance,
     /// Sent by an edit rather than by the Plan button.
     pub automatic: bool,
+    /// How long a searching planner may search ("think for"); `None`: its own budget.
+    pub time_limit_s: Option<f64>,
 }
 
 /// The request the worker is working on.
@@ -61,7 +66,11 @@ impl Requests {
     /// Takes `job`: returns the id to send it under now, or `None` where it waits behind
     /// the request in flight, or is that request or the queued one already.
     pub fn submit(&mut self, job: Job) -> Option<u64> {
-        let same = |other: &Job| other.requested == job.requested && other.instance == job.instance;
+        let same = |other: &Job| {
+            other.requested == job.requested
+                && other.instance == job.instance
+                && other.time_limit_s == job.time_limit_s
+        };
         if self.in_flight.as_ref().is_some_and(|f| same(&f.job))
             || self.queued.as_ref().is_some_and(same)
         {
@@ -159,6 +168,9 @@ pub struct PlanWorker {
     pub auto_replan: RwSignal<bool>,
     /// How long the last plan took, for [`wants_replan`]; cleared with the planner choice.
     pub last_ms: StoredValue<Option<f64>>,
+    /// How long the searching planners think when Plan is pressed, in seconds (0: their
+    /// own budget): the "Think for" field.
+    pub think_for_s: RwSignal<f64>,
     /// A plan on the page's thread is under way (where the worker could not start).
     pub planning_here: RwSignal<bool>,
 }
@@ -174,6 +186,7 @@ impl PlanWorker {
             requests: RwSignal::new(Requests::default()),
             auto_replan: RwSignal::new(true),
             last_ms: StoredValue::new(None),
+            think_for_s: RwSignal::new(DEFAULT_THINK_FOR_S),
             planning_here: RwSignal::new(false),
         };
         planning.spawn();
@@ -335,7 +348,7 @@ impl PlanWorker {
             .as_ref()
             .is_ok_and(|current| plans_alike(current, &job.instance));
         match outcome(&job) {
-            Ok(run) if fits => self.show(run),
+            Ok(run) if fits => self.show(run, job.time_limit_s.is_some()),
             Ok(_) if next.is_some() => {}
             Ok(_) => self.wb.say(StatusLine::info(
                 "The work changed while planning: press Plan for a plan that fits it.",
@@ -350,8 +363,15 @@ impl PlanWorker {
         }
     }
 
-    fn show(self, run: PlannedRun) {
-        self.last_ms.set_value(Some(run.planning_ms));
+    /// Shows `run`; a `timed` one (a searching planner under "think for") counts as
+    /// quick for [`wants_replan`], as its re-plans are capped at [`AUTO_REPLAN_LIMIT_MS`].
+    fn show(self, run: PlannedRun, timed: bool) {
+        let ms = if timed {
+            run.planning_ms.min(AUTO_REPLAN_LIMIT_MS)
+        } else {
+            run.planning_ms
+        };
+        self.last_ms.set_value(Some(ms));
         self.wb.say(StatusLine::info(run.summary()));
         self.wb.show_run(run);
         follow_new_plan(self.wb);
@@ -377,10 +397,12 @@ impl PlanWorker {
                 return;
             }
         };
+        let time_limit_s = time_limit_for(&requested, self.think_for_s.get_untracked(), automatic);
         let job = Job {
             requested,
             instance,
             automatic,
+            time_limit_s,
         };
         if matches!(self.health.get_untracked(), WorkerHealth::Failed(_)) {
             self.plan_here(job);
@@ -400,7 +422,7 @@ impl PlanWorker {
             id,
             instance: job.instance.to_json(),
             planner: job.requested.clone(),
-            time_limit_s: None,
+            time_limit_s: job.time_limit_s,
         });
         let sent = self.live.with_value(|live| {
             live.as_ref()
@@ -426,7 +448,8 @@ impl PlanWorker {
         )));
     }
 
-    /// Plans `job` on the page's thread, after the status line has been painted.
+    /// Plans `job` on the page's thread, after the status line has been painted, with
+    /// the planner's own budget ("think for" needs the worker's clock and progress).
     fn plan_here(self, job: Job) {
         if self.planning_here.get_untracked() {
             return;
@@ -444,7 +467,7 @@ impl PlanWorker {
                     let outcome = plan_here(&job.instance, size, &job.requested, &now_ms);
                     self.planning_here.set(false);
                     match outcome {
-                        Ok(run) => self.show(run),
+                        Ok(run) => self.show(run, false),
                         Err(error) => self.wb.say(StatusLine::error(error)),
                     }
                 },
@@ -471,6 +494,7 @@ mod tests {
             requested: planner.to_string(),
             instance,
             automatic,
+            time_limit_s: None,
         }
     }
 
