@@ -132,6 +132,18 @@ struct Label {
     memory: u32,
 }
 
+impl Label {
+    /// Whether every completion of `other` (a label at the same region) is matched by one
+    /// of this label: no more load and energy, no less reduced profit, and no region
+    /// remembered that `other` does not remember.
+    fn dominates(&self, other: &Label) -> bool {
+        self.load <= other.load
+            && self.energy <= other.energy
+            && self.profit >= other.profit
+            && self.memory & !other.memory == 0
+    }
+}
+
 const NONE: u32 = u32::MAX;
 
 /// The `choice`-th (from 1) circle count a visit of at most `most` circles is offered:
@@ -144,6 +156,10 @@ fn circle_choice(most: u32, choice: u32, heuristic: bool) -> u32 {
         choice
     }
 }
+
+/// The labels still to extend, least energy first (the energy's bits order as the
+/// energy, which is not negative).
+type Queue = std::collections::BinaryHeap<std::cmp::Reverse<(u64, u32)>>;
 
 /// Labels a region keeps at most in a heuristic pricing.
 const HEURISTIC_LABELS: usize = 64;
@@ -385,36 +401,26 @@ impl<'p, 'a> Pricer<'p, 'a> {
         let mut labels: Vec<Label> = Vec::new();
         let mut alive: Vec<bool> = Vec::new();
         let mut at_node: Vec<Vec<u32>> = vec![Vec::new(); n];
-        let mut queue = std::collections::BinaryHeap::new();
+        let mut queue: Queue = std::collections::BinaryHeap::new();
 
-        // Adds a label unless dominated; drops the ones it dominates. Returns whether kept.
+        // Adds a label unless dominated, to its region and the queue (least energy first);
+        // drops the ones it dominates.
         let offer = |label: Label,
                      labels: &mut Vec<Label>,
                      alive: &mut Vec<bool>,
                      at_node: &mut Vec<Vec<u32>>,
                      best: &mut f64,
-                     found: &mut Vec<(f64, u32)>|
-         -> Option<u32> {
+                     found: &mut Vec<(f64, u32)>,
+                     queue: &mut Queue| {
             let bucket = &mut at_node[label.node as usize];
             if heuristic && bucket.len() >= HEURISTIC_LABELS {
-                return None;
+                return;
             }
-            for &j in bucket.iter() {
-                let o = &labels[j as usize];
-                if o.load <= label.load
-                    && o.energy <= label.energy
-                    && o.profit >= label.profit
-                    && o.memory & !label.memory == 0
-                {
-                    return None;
-                }
+            if bucket.iter().any(|&j| labels[j as usize].dominates(&label)) {
+                return;
             }
             bucket.retain(|&j| {
-                let o = &labels[j as usize];
-                let dominated = label.load <= o.load
-                    && label.energy <= o.energy
-                    && label.profit >= o.profit
-                    && label.memory & !o.memory == 0;
+                let dominated = label.dominates(&labels[j as usize]);
                 if dominated {
                     alive[j as usize] = false;
                 }
@@ -429,7 +435,7 @@ impl<'p, 'a> Pricer<'p, 'a> {
                 *best = best.max(reduced);
                 found.push((reduced, id));
             }
-            Some(id)
+            queue.push(std::cmp::Reverse((label.energy.to_bits(), id)));
         };
 
         let completion = |load: f64, energy: f64, node: &Node| {
@@ -464,16 +470,15 @@ impl<'p, 'a> Pricer<'p, 'a> {
                 if label.profit + completion(load, energy, node) - fleet_dual <= best + tolerance {
                     continue;
                 }
-                if let Some(id) = offer(
+                offer(
                     label,
                     &mut labels,
                     &mut alive,
                     &mut at_node,
                     &mut best,
                     &mut found,
-                ) {
-                    queue.push(std::cmp::Reverse((energy.to_bits(), id)));
-                }
+                    &mut queue,
+                );
             }
         }
 
@@ -538,16 +543,15 @@ impl<'p, 'a> Pricer<'p, 'a> {
                         profit,
                         memory,
                     };
-                    if let Some(nid) = offer(
+                    offer(
                         label,
                         &mut labels,
                         &mut alive,
                         &mut at_node,
                         &mut best,
                         &mut found,
-                    ) {
-                        queue.push(std::cmp::Reverse((energy.to_bits(), nid)));
-                    }
+                        &mut queue,
+                    );
                     if heuristic {
                         break;
                     }

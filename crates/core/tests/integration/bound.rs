@@ -68,26 +68,6 @@ fn exact(problem: &Problem) -> f64 {
     }
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
-
-    /// The bound is never below the exact optimum (up to 5 regions, 1 or 2 UAVs).
-    #[test]
-    fn bound_is_at_least_the_exact_optimum(
-        uavs in 1usize..3,
-        regions in prop::collection::vec((0.0..500.0f64, 0.0..500.0f64, 0.0..1.0f64, 1u32..4), 1..6),
-        energy_j in 5.0e4..8.0e5f64,
-        payload_kg in 0.2..4.0f64,
-        landing in prop::option::of((0.0..500.0f64, 0.0..500.0f64)),
-    ) {
-        let inst = instance(uavs, &regions, energy_j, payload_kg, landing.map(|(x, y)| Point::new(x, y)));
-        let problem = Problem::new(&inst);
-        let b = upper_bound(&problem).bound;
-        let opt = exact(&problem);
-        prop_assert!(b >= opt * (1.0 - 1e-9), "bound {} below the optimum {}", b, opt);
-    }
-}
-
 /// Eight regions and two UAVs, the largest case the issue names: bound >= optimum, and the
 /// gap is reported so that a bound grown slack shows.
 #[test]
@@ -125,11 +105,12 @@ fn cg_bound(problem: &Problem, options: &cg::Options) -> f64 {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
 
-    /// The column-generation bound is never below the exact optimum either, with either
-    /// pricing (the labelling, exact over ng-routes, and the relaxed programme over the
-    /// load), and never above the Lagrangian bound (up to 5 regions, 1 or 2 UAVs).
+    /// Neither bound is below the exact optimum (up to 5 regions, 1 or 2 UAVs): the
+    /// Lagrangian one, and the column generation with either pricing (the labelling, exact
+    /// over ng-routes, and the relaxed programme over the load), which is never above the
+    /// Lagrangian one.
     #[test]
-    fn column_generation_bound_is_at_least_the_exact_optimum(
+    fn bound_is_at_least_the_exact_optimum(
         uavs in 1usize..3,
         regions in prop::collection::vec((0.0..500.0f64, 0.0..500.0f64, 0.0..1.0f64, 1u32..4), 1..6),
         energy_j in 5.0e4..8.0e5f64,
@@ -139,10 +120,12 @@ proptest! {
         let inst = instance(uavs, &regions, energy_j, payload_kg, landing.map(|(x, y)| Point::new(x, y)));
         let problem = Problem::new(&inst);
         let opt = exact(&problem);
+        let lagrangian = upper_bound(&problem).bound;
+        prop_assert!(lagrangian >= opt * (1.0 - 1e-9), "bound {} below the optimum {}", lagrangian, opt);
         for pricing in [cg::PricingChoice::Labelling, cg::PricingChoice::Relaxed] {
             let b = cg_bound(&problem, &cg::Options { pricing, ..cg::Options::default() });
             prop_assert!(b >= opt * (1.0 - 1e-9), "{:?}: bound {} below the optimum {}", pricing, b, opt);
-            prop_assert!(b <= upper_bound(&problem).bound);
+            prop_assert!(b <= lagrangian);
         }
     }
 }
