@@ -161,6 +161,10 @@ fn circle_choice(most: u32, choice: u32, heuristic: bool) -> u32 {
 /// energy, which is not negative).
 type Queue = std::collections::BinaryHeap<std::cmp::Reverse<(u64, u32)>>;
 
+/// How much the pricings raise the battery and the hopper: more than the rounding of a
+/// route's sums in another order, so that no route the evaluator accepts is lost to it.
+const SUM_SLACK: f64 = 1e-12;
+
 /// Labels a region keeps at most in a heuristic pricing.
 const HEURISTIC_LABELS: usize = 64;
 
@@ -242,7 +246,10 @@ struct Pricer<'p, 'a> {
     nodes: Vec<Node>,
     /// Distances between nodes, row-major.
     distance: Vec<f64>,
+    /// The battery and the hopper as the pricings hold them: the evaluator's limits, a
+    /// little raised, as the pricings sum a route's legs in another order.
     energy_cap: f64,
+    payload_cap: f64,
     flight_empty: f64,
 }
 
@@ -308,7 +315,8 @@ impl<'p, 'a> Pricer<'p, 'a> {
             problem,
             nodes,
             distance,
-            energy_cap: problem.energy_j * (1.0 + crate::problem::ENERGY_RTOL),
+            energy_cap: problem.energy_j * (1.0 + crate::problem::ENERGY_RTOL) * (1.0 + SUM_SLACK),
+            payload_cap: problem.payload_kg * (1.0 + SUM_SLACK),
             flight_empty: problem.flight_j_per_m(0.0),
         }
     }
@@ -366,7 +374,7 @@ impl<'p, 'a> Pricer<'p, 'a> {
     ) -> Pricing {
         let problem = self.problem;
         let n = self.nodes.len();
-        let q_cap = problem.payload_kg;
+        let q_cap = self.payload_cap;
         let e_cap = self.energy_cap;
         // Completion bounds: the most the stops before a label can add, by the hopper's
         // room and by the battery's.

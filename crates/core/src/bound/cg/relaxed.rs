@@ -186,7 +186,7 @@ fn evaluate(
                 let base = a.value - duals[i];
                 for circles in 1..=node.most {
                     let l = load + node.seed * circles as f64;
-                    if l > problem.payload_kg {
+                    if l > pricer.payload_cap {
                         break;
                     }
                     let nb = ((l / grid.step).floor() as usize).min(steps - 1);
