@@ -157,6 +157,57 @@ fn circle_choice(most: u32, choice: u32, heuristic: bool) -> u32 {
     }
 }
 
+/// A pricing's labels: all made (the parents of live ones stay for the routes), which are
+/// alive (not dominated), each region's live ones, those still to extend, and the best
+/// reduced profit and the labels that have one.
+#[derive(Debug)]
+struct Labelling {
+    labels: Vec<Label>,
+    alive: Vec<bool>,
+    at_node: Vec<Vec<u32>>,
+    queue: Queue,
+    best: f64,
+    found: Vec<(f64, u32)>,
+    heuristic: bool,
+    fleet_dual: f64,
+    tolerance: f64,
+}
+
+impl Labelling {
+    /// Adds `label` unless a label of its region dominates it, to its region and the
+    /// queue (least energy first), and drops the ones it dominates; a heuristic pricing
+    /// keeps at most `HEURISTIC_LABELS` a region.
+    fn offer(&mut self, label: Label) {
+        let bucket = &mut self.at_node[label.node as usize];
+        if self.heuristic && bucket.len() >= HEURISTIC_LABELS {
+            return;
+        }
+        let labels = &self.labels;
+        if bucket.iter().any(|&j| labels[j as usize].dominates(&label)) {
+            return;
+        }
+        let alive = &mut self.alive;
+        bucket.retain(|&j| {
+            let dominated = label.dominates(&labels[j as usize]);
+            if dominated {
+                alive[j as usize] = false;
+            }
+            !dominated
+        });
+        let id = self.labels.len() as u32;
+        self.labels.push(label);
+        self.alive.push(true);
+        bucket.push(id);
+        let reduced = label.profit - self.fleet_dual;
+        if reduced > self.tolerance {
+            self.best = self.best.max(reduced);
+            self.found.push((reduced, id));
+        }
+        self.queue
+            .push(std::cmp::Reverse((label.energy.to_bits(), id)));
+    }
+}
+
 /// The labels still to extend, least energy first (the energy's bits order as the
 /// energy, which is not negative).
 type Queue = std::collections::BinaryHeap<std::cmp::Reverse<(u64, u32)>>;
@@ -404,46 +455,16 @@ impl<'p, 'a> Pricer<'p, 'a> {
                 .collect(),
         );
         let tolerance = 1e-9 * (1.0 + duals.iter().sum::<f64>() + fleet_dual);
-        let mut best = 0.0f64;
-        let mut found: Vec<(f64, u32)> = Vec::new();
-        let mut labels: Vec<Label> = Vec::new();
-        let mut alive: Vec<bool> = Vec::new();
-        let mut at_node: Vec<Vec<u32>> = vec![Vec::new(); n];
-        let mut queue: Queue = std::collections::BinaryHeap::new();
-
-        // Adds a label unless dominated, to its region and the queue (least energy first);
-        // drops the ones it dominates.
-        let offer = |label: Label,
-                     labels: &mut Vec<Label>,
-                     alive: &mut Vec<bool>,
-                     at_node: &mut Vec<Vec<u32>>,
-                     best: &mut f64,
-                     found: &mut Vec<(f64, u32)>,
-                     queue: &mut Queue| {
-            let bucket = &mut at_node[label.node as usize];
-            if heuristic && bucket.len() >= HEURISTIC_LABELS {
-                return;
-            }
-            if bucket.iter().any(|&j| labels[j as usize].dominates(&label)) {
-                return;
-            }
-            bucket.retain(|&j| {
-                let dominated = label.dominates(&labels[j as usize]);
-                if dominated {
-                    alive[j as usize] = false;
-                }
-                !dominated
-            });
-            let id = labels.len() as u32;
-            labels.push(label);
-            alive.push(true);
-            bucket.push(id);
-            let reduced = label.profit - fleet_dual;
-            if reduced > tolerance {
-                *best = best.max(reduced);
-                found.push((reduced, id));
-            }
-            queue.push(std::cmp::Reverse((label.energy.to_bits(), id)));
+        let mut lab = Labelling {
+            labels: Vec::new(),
+            alive: Vec::new(),
+            at_node: vec![Vec::new(); n],
+            queue: std::collections::BinaryHeap::new(),
+            best: 0.0,
+            found: Vec::new(),
+            heuristic,
+            fleet_dual,
+            tolerance,
         };
 
         let completion = |load: f64, energy: f64, node: &Node| {
@@ -475,34 +496,28 @@ impl<'p, 'a> Pricer<'p, 'a> {
                     profit: node.weight * circles as f64 - duals[k],
                     memory: 1,
                 };
-                if label.profit + completion(load, energy, node) - fleet_dual <= best + tolerance {
+                if label.profit + completion(load, energy, node) - fleet_dual
+                    <= lab.best + tolerance
+                {
                     continue;
                 }
-                offer(
-                    label,
-                    &mut labels,
-                    &mut alive,
-                    &mut at_node,
-                    &mut best,
-                    &mut found,
-                    &mut queue,
-                );
+                lab.offer(label);
             }
         }
 
         let mut popped = 0usize;
-        while let Some(std::cmp::Reverse((_, id))) = queue.pop() {
-            if !alive[id as usize] {
+        while let Some(std::cmp::Reverse((_, id))) = lab.queue.pop() {
+            if !lab.alive[id as usize] {
                 continue;
             }
             popped += 1;
-            if labels.len() > options.max_labels || (popped % 256 == 0 && deadline.is_over()) {
+            if lab.labels.len() > options.max_labels || (popped % 256 == 0 && deadline.is_over()) {
                 return Pricing {
                     most: None,
-                    columns: self.columns(&labels, found, options.columns_per_iteration),
+                    columns: self.columns(&lab.labels, lab.found, options.columns_per_iteration),
                 };
             }
-            let from = labels[id as usize];
+            let from = lab.labels[id as usize];
             let here = &self.nodes[from.node as usize];
             let flight_per_m = problem.flight_j_per_m(from.load);
             // The ng neighbours the route may not visit next: those it remembers.
@@ -539,7 +554,8 @@ impl<'p, 'a> Pricer<'p, 'a> {
                         break;
                     }
                     let profit = from.profit + node.weight * circles as f64 - duals[k];
-                    if profit + completion(load, energy, node) - fleet_dual <= best + tolerance {
+                    if profit + completion(load, energy, node) - fleet_dual <= lab.best + tolerance
+                    {
                         continue;
                     }
                     let label = Label {
@@ -551,15 +567,7 @@ impl<'p, 'a> Pricer<'p, 'a> {
                         profit,
                         memory,
                     };
-                    offer(
-                        label,
-                        &mut labels,
-                        &mut alive,
-                        &mut at_node,
-                        &mut best,
-                        &mut found,
-                        &mut queue,
-                    );
+                    lab.offer(label);
                     if heuristic {
                         break;
                     }
@@ -567,8 +575,8 @@ impl<'p, 'a> Pricer<'p, 'a> {
             }
         }
         Pricing {
-            most: (!heuristic).then_some(best + tolerance),
-            columns: self.columns(&labels, found, options.columns_per_iteration),
+            most: (!heuristic).then_some(lab.best + tolerance),
+            columns: self.columns(&lab.labels, lab.found, options.columns_per_iteration),
         }
     }
 
