@@ -59,6 +59,101 @@ def top_gap(data, planner):
     return statistics.mean(gaps)
 
 
+def top_bound_gap(data):
+    """Mean over the TOP instances of (bound - best known) / bound, in %."""
+    return statistics.mean(
+        100.0 * (inst["bound"] - inst["bks"]) / inst["bound"] for inst in data["top"]["instances"]
+    )
+
+
+def ms_of(text):
+    """Criterion's '27.398 µs' (or ns, ms, s) in milliseconds."""
+    value, unit = text.split()
+    return float(value) * {"ns": 1e-6, "µs": 1e-3, "us": 1e-3, "ms": 1.0, "s": 1e3}[unit]
+
+
+def estimate_ms(rows, name):
+    """The middle of criterion's [low, estimate, high] for benchmark `name`, in ms."""
+    parts = dict(rows)[name].split()
+    return ms_of(" ".join(parts[2:4]))
+
+
+SCALE_REGIONS = [160, 320, 640, 1280]
+SCALE_PLANNERS = [("greedy", None), ("kc+ls", None), ("sisr", None), ("best", None), ("best", 2.0)]
+
+
+def scale(tmp):
+    """Plans U8-R{N} (seed 1, mixed workload) with each planner of SCALE_PLANNERS: rows of
+    (regions, planner label, objective, planning ms, Lagrangian bound)."""
+    rows = []
+    for n in SCALE_REGIONS:
+        path = os.path.join(tmp, f"u8r{n}.json")
+        run([SWARD, "generate", "--scenario", f"U8-R{n}", "--seed", "1", "-o", path], ROOT)
+        bound = json.loads(run([SWARD, "bound", path, "--method", "lagrangian", "--json"], ROOT)[0])["bound"]
+        for planner, limit in SCALE_PLANNERS:
+            extra = ["--time-limit", str(limit)] if limit else []
+            plan = json.loads(run([SWARD, "solve", path, "--planner", planner, "--seed", "1", *extra], ROOT)[0])
+            label = f"{planner}@{limit:g}s" if limit else planner
+            rows.append((n, label, plan["metrics"]["objective"], plan["metrics"]["planning_ms"], bound))
+    return rows
+
+
+def svg_scale(rows, rounds):
+    """The scale curve as an SVG: planning time against regions (log-log) for each
+    planner at its default budget, and one search round's time (criterion)."""
+    width, height, pad = 880, 410, 56
+    panel = (width - 3 * pad) / 2
+    # One colour a planner, in both panels.
+    colours = {"greedy": "#1b9e77", "kc+ls": "#d95f02", "sisr": "#7570b3", "best": "#e7298a"}
+    out = [
+        f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
+        f'viewBox="0 0 {width} {height}" font-family="sans-serif" font-size="12">',
+        f'<rect width="{width}" height="{height}" fill="white"/>',
+    ]
+
+    def axes(x0, title, series, ylabel):
+        import math
+
+        xs = [math.log10(n) for n in SCALE_REGIONS]
+        ys = [math.log10(v) for _, pts in series for _, v in pts]
+        lo, hi = math.floor(min(ys)), math.ceil(max(ys))
+        top, bottom = pad, height - pad - 30
+        def px(n):
+            return x0 + (math.log10(n) - xs[0]) / (xs[-1] - xs[0]) * panel
+        def py(v):
+            return bottom - (math.log10(v) - lo) / (hi - lo) * (bottom - top)
+        out.append(f'<text x="{x0 + panel / 2}" y="{top - 24}" text-anchor="middle" font-weight="bold">{title}</text>')
+        out.append(f'<rect x="{x0}" y="{top}" width="{panel}" height="{bottom - top}" fill="none" stroke="#888"/>')
+        for e in range(lo, hi + 1):
+            y = py(10**e)
+            out.append(f'<line x1="{x0}" y1="{y:.1f}" x2="{x0 + panel}" y2="{y:.1f}" stroke="#ddd"/>')
+            label = f"{10**e:g}" if e >= 0 else f"{10**e:.{-e}f}"
+            out.append(f'<text x="{x0 - 6}" y="{y + 4:.1f}" text-anchor="end">{label}</text>')
+        for n in SCALE_REGIONS:
+            out.append(f'<text x="{px(n):.1f}" y="{bottom + 16}" text-anchor="middle">{n}</text>')
+        out.append(f'<text x="{x0 + panel / 2}" y="{bottom + 34}" text-anchor="middle">regions (8 UAVs, log scale)</text>')
+        out.append(f'<text x="{x0 - 44}" y="{(top + bottom) / 2}" text-anchor="middle" '
+                   f'transform="rotate(-90 {x0 - 44} {(top + bottom) / 2})">{ylabel}</text>')
+        for k, (name, pts) in enumerate(series):
+            colour = colours.get(name.split()[0], "#666")
+            path = " ".join(f"{px(n):.1f},{py(v):.1f}" for n, v in pts)
+            out.append(f'<polyline points="{path}" fill="none" stroke="{colour}" stroke-width="2"/>')
+            for n, v in pts:
+                out.append(f'<circle cx="{px(n):.1f}" cy="{py(v):.1f}" r="3" fill="{colour}"/>')
+            legend_x = x0 + k * panel / len(series)
+            out.append(f'<rect x="{legend_x:.1f}" y="{bottom + 48}" width="12" height="12" fill="{colour}"/>')
+            out.append(f'<text x="{legend_x + 16:.1f}" y="{bottom + 58}">{name}</text>')
+
+    defaults = [label for _, label, *_ in rows if "@" not in label]
+    series = []
+    for label in dict.fromkeys(defaults):
+        series.append((label, [(n, ms) for n, l, _, ms, _ in rows if l == label]))
+    axes(pad, "Planning time, default budget", series, "ms (log scale)")
+    axes(2 * pad + panel, "One search round (criterion)", rounds, "ms a round (log scale)")
+    out.append("</svg>")
+    return "\n".join(out) + "\n"
+
+
 def criterion():
     """`cargo bench -p sward-core --bench planning -- --quick`, as (name, times) rows."""
     out, _ = run(["cargo", "bench", "-q", "-p", "sward-core", "--bench", "planning", "--", "--quick"], ROOT)
@@ -90,6 +185,17 @@ def main():
             ["--uavs", "8", "--regions", "160", "--workloads", "10,15,20,25,30,35", "--instances", "3",
              "--planners", "kc+ls,kc-bfprl", "--threads", "1"],
         )
+        searching = "kc+ls,sisr,best"
+        top_timed = bench(
+            tmp, "top_timed",
+            ["--top", TOP, "--planners", searching, "--time-limit", "0.1,1,10", "--bound-time-limit", "30"],
+        )
+        grid_timed = bench(tmp, "grid_timed", ["--planners", searching, "--time-limit", "0.1,1", "--bound-time-limit", "10"])
+        grid_10s = bench(tmp, "grid_10s", ["--planners", searching, "--time-limit", "10", "--instances", "1"])
+        scale_rows = scale(tmp)
+        u8r160 = os.path.join(tmp, "u8r160.json")
+        run([SWARD, "generate", "--scenario", "U8-R160", "--seed", "1", "-o", u8r160], ROOT)
+        u8_bound = json.loads(run([SWARD, "bound", u8r160, "--json"], ROOT)[0])
     crit = criterion()
     ceiling_cmd = "cargo run --release -p sward-core --example route_ceiling"
     ceiling, _ = run(ceiling_cmd.replace("cargo run", "cargo run -q").split(), ROOT)
@@ -133,6 +239,45 @@ def main():
     def pct(a, b):
         return 100.0 * (a - b) / b
 
+    default_ls = summary(default[1], "kc+ls")["objective"]
+    best_1s = summary(grid_timed[1], "best@1s")
+    timed_rows = "".join(
+        f"| {p} | {summary(d[1], p)['objective']:.2f} | {pct(summary(d[1], p)['objective'], default_ls):+.2f} % "
+        f"| {summary(d[1], p)['gap_bound_pct']:.2f} | {summary(d[1], p)['time_ms']:.1f} |\n"
+        for d in (grid_timed, grid_10s)
+        for p in (s["planner"] for s in d[1]["summary"])
+    )
+    top_timed_gaps = {p: top_gap(top_timed[1], p) for p in ("best@1s", "best@10s", "sisr@1s", "sisr@10s", "kc+ls@1s", "kc+ls@10s")}
+    top_ub_gap = top_bound_gap(top_timed[1])
+    top_proven = sum(1 for inst in top_timed[1]["top"]["instances"] if inst["bound"] <= inst["bks"] + 1e-6)
+    rounds = []
+    for group, count in (("local_search", 16), ("sisr", 200)):
+        name = {"local_search": "kc+ls", "sisr": "sisr"}[group]
+        pts = []
+        for n in (160, 640, 1280):
+            try:
+                a = estimate_ms(crit, f"{group}/rounds-0/U8-R{n}")
+                b = estimate_ms(crit, f"{group}/rounds-{count}/U8-R{n}")
+            except KeyError:
+                continue
+            pts.append((n, max(b - a, 1e-6) / count))
+        if pts:
+            rounds.append((f"{name} round", pts))
+    with open(os.path.join(ROOT, "docs", "BENCHMARKS-scale.svg"), "w") as f:
+        f.write(svg_scale(scale_rows, rounds))
+    scale_table = "".join(
+        f"| {n} | `{label}` | {obj:.2f} | {ms:.1f} | {100.0 * (ub - obj) / ub:.2f} % |\n"
+        for n, label, obj, ms, ub in scale_rows
+    )
+    best_1280 = next(obj for n, label, obj, _, _ in scale_rows if n == 1280 and label == "best@2s")
+    best_1280_ms = next(ms for n, label, _, ms, _ in scale_rows if n == 1280 and label == "best@2s")
+    ls_1280 = next(obj for n, label, obj, _, _ in scale_rows if n == 1280 and label == "kc+ls")
+    ls_1280_ms = next(ms for n, label, _, ms, _ in scale_rows if n == 1280 and label == "kc+ls")
+    rounds_table = "".join(
+        f"| {name} | " + " | ".join(f"{v:.3f}" for _, v in pts) + f" | {pts[-1][1] / pts[0][1]:.1f}x |\n"
+        for name, pts in rounds
+    )
+
     page = f"""# Benchmarks
 
 Every figure here was printed by the command named above it, on this project's 2-core
@@ -156,6 +301,14 @@ are deterministic for their seeds, times are not.
 | the policy (best-of-K) as KC's route planner beats the greedy route planner by 3 % mean objective | `kc-bfprl-raw` {pct(means["kc-bfprl-raw"], means["kc"]):+.2f} % over `kc` on the grid mean (per configuration from {min(raw_over_kc):+.2f} % to {max(raw_over_kc):+.2f} %); not met | `{full[3]}` |
 | `kc-bfprl` beats `chapbilm` on every configuration | {beats_chapbilm} of {len(learned_by)} configurations; grid mean {pct(means["kc-bfprl"], means["chapbilm"]):+.1f} % | same |
 | U8-R160 `kc-bfprl` within 300 ms natively | mean {statistics.mean(u8_learned):.0f} ms, worst {max(u8_learned):.0f} ms over {len(u8_learned)} instances on one core | `{u8[3]}` |
+
+| target (issue 14) | measured | command |
+|---|---|---|
+| Chao p4.3: mean gap to the best known ≤ 0.5 % at 1 s an instance, ≤ 0.1 % at 10 s | `best` {top_timed_gaps["best@1s"]:.2f} % at 1 s, {top_timed_gaps["best@10s"]:.2f} % at 10 s (`sisr` {top_timed_gaps["sisr@1s"]:.2f} % and {top_timed_gaps["sisr@10s"]:.2f} %, `kc+ls` {top_timed_gaps["kc+ls@1s"]:.2f} % and {top_timed_gaps["kc+ls@10s"]:.2f} %); no held-out Chao set is available here | `{top_timed[3]}` |
+| paper grid: `best` at 1 s ≥ the default `kc+ls` + 1.5 % mean objective | `best@1s` {best_1s["objective"]:.2f} against `kc+ls` {default_ls:.2f} at its default budget: {pct(best_1s["objective"], default_ls):+.2f} % | `{grid_timed[3]}`; `{default[3]}` |
+| bound: mean gap between the best plan and the bound ≤ 3 % on the paper grid and on p4.3 | grid: `best@1s` {best_1s["gap_bound_pct"]:.2f} % to the bound proved in at most 10 s an instance; p4.3: the best-known scores {top_ub_gap:.2f} % below the bound proved in at most 30 s, {top_proven} of 7 proven optimal | same two commands |
+| U8-R160 bound in ≤ 30 s natively | {u8_bound["bound"]:.2f} ({u8_bound["method"]}) in {u8_bound["ms"] / 1e3:.1f} s | `sward generate --scenario U8-R160 --seed 1 -o u8r160.json`; `sward bound u8r160.json --json` |
+| U8-R1280 planned by `best` in 2 s with at least 25,421 (what `kc+ls` reached in 14 s) | {best_1280:.2f} in {best_1280_ms:.0f} ms; `kc+ls` at its default budget {ls_1280:.2f} in {ls_1280_ms:.0f} ms | the scale section below |
 
 **Why the 3 % target is out of reach: the route planner inside KC has almost no room.**
 A far stronger route planner than the policy gains KC {pct(ceiling_ratio, 1.0):+.2f} %:
@@ -215,6 +368,54 @@ more than longer single runs.
 
 {top16[0]}
 
+## Team orienteering at equal time limits: `{top_timed[3]}`
+
+Every searching planner until the same time limit on its own clock (two runs share the
+machine, one a core). UB is the column-generation bound, proved for at most 30 s an
+instance and seeded with the run's plans (the Lagrangian one where that is tighter).
+`best` runs `sisr` alone on these one-circle fields: there is no circle to re-divide,
+which is what its local search phase adds.
+
+{top_timed[0]}
+
+## The paper grid at equal time limits: `{grid_timed[3]}`
+
+Gap UB is to the bound proved by column generation in at most 10 s an instance, seeded
+with the run's plans.
+
+{grid_timed[0]}
+
+### At 10 s: `{grid_10s[3]}`
+
+{grid_10s[0]}
+
+### Against the default `kc+ls`
+
+| planner | mean objective | over `kc+ls` at its default budget ({default_ls:.2f}, `{default[3]}`) | mean gap UB (%) | mean time (ms) |
+|---|---:|---:|---:|---:|
+{timed_rows}
+The 10 s rows are over one instance a configuration (seed 1), the others over two.
+
+## Scale: U8-R160 to U8-R1280
+
+`sward generate --scenario U8-R{{N}} --seed 1 -o u8r{{N}}.json`, then `sward solve
+u8r{{N}}.json --planner P --seed 1 [--time-limit S]`, one run at a time; the gap is to the
+Lagrangian bound (`sward bound u8r{{N}}.json --method lagrangian`).
+
+| regions | planner | objective | planning time (ms) | gap to the bound |
+|---:|---|---:|---:|---:|
+{scale_table}
+![Planning time and one search round against the field's size](BENCHMARKS-scale.svg)
+
+`docs/BENCHMARKS-scale.svg`, drawn by this script: on the left the planning time of the
+rows above at the planners' default budgets, on the right one search round from
+criterion (`cargo bench -p sward-core --bench planning -- --quick`, the `local_search`
+and `sisr` groups: the search from KC's plan with 0 rounds and with 16 (`kc+ls`) or 200
+(`sisr`), the difference over the rounds):
+
+| one round (ms) | 160 regions | 640 regions | 1280 regions | growth, 160 to 1280 |
+|---|---:|---:|---:|---:|
+{rounds_table}
 ## U8-R160 planning time on one core: `{u8[3]}`
 
 {u8[0]}

@@ -772,6 +772,9 @@ fn plan_and_export_in_headless_chromium() -> Result<()> {
         planning_ms >= 400.0,
         "best with 0.5 s to think planned in {planning_ms} ms: {status:?}"
     );
+    // The demo's plan is some way below its Lagrangian bound: "Prove bound" tightens it.
+    let proved = prove_bound(&browser, browser.objective()?)?;
+    eprintln!("e2e: {proved}");
     browser.screenshot(&out.join("learned.png"))?;
     let text = exported;
     let summary =
@@ -784,6 +787,56 @@ fn plan_and_export_in_headless_chromium() -> Result<()> {
         out.display()
     );
     Ok(())
+}
+
+/// Presses "Prove bound" on the plan shown (scoring `objective`) and waits for the worker's
+/// column generation: the bound it shows is no looser than the Lagrangian one before it
+/// and no lower than the plan, and the metrics table names its method. Returns the
+/// status line.
+fn prove_bound(browser: &Browser, objective: f64) -> Result<String> {
+    let bound_of = |cell: &str| -> Result<(f64, String)> {
+        Ok((
+            browser
+                .attribute(cell, "data-value")?
+                .unwrap_or_default()
+                .parse()?,
+            browser.attribute(cell, "data-method")?.unwrap_or_default(),
+        ))
+    };
+    let (lagrangian, method) = bound_of(&browser.find("#metric-bound")?)?;
+    assert_eq!(method, "lagrangian-lp");
+    assert!(browser.text("#metric-bound")?.ends_with("(Lagrangian)"));
+    let prove = browser.find("#prove-bound-button")?;
+    assert_eq!(
+        browser.attribute(&prove, "disabled")?,
+        None,
+        "Prove bound is off with the gap at {}",
+        browser.text("#metric-gap-bound")?
+    );
+    browser.click(&prove)?;
+    let deadline = Instant::now() + Duration::from_secs(90);
+    let proved = loop {
+        let status = browser.status()?;
+        if status.starts_with("Column generation ") {
+            break status;
+        }
+        if Instant::now() > deadline {
+            bail!("Prove bound did not finish: status {status:?}");
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    let (bound, method) = bound_of(&browser.find("#metric-bound")?)?;
+    assert!(
+        bound <= lagrangian && bound >= objective - 1e-6,
+        "bound {bound} ({method}) against the Lagrangian {lagrangian} and the plan {objective}"
+    );
+    let label = match method.as_str() {
+        "lagrangian-lp" => "(Lagrangian)",
+        "column-generation" => "(column generation)",
+        other => bail!("a bound by {other:?}"),
+    };
+    assert!(browser.text("#metric-bound")?.ends_with(label));
+    Ok(proved)
 }
 
 /// The learned planners, as the page lists them: the registry's catalog.

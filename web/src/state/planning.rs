@@ -10,7 +10,7 @@ use sward_core::planner::{self, PlannerInfo, Solution};
 use sward_core::timeline::{timeline, unserved_reasons, UavTimeline, UnservedReason};
 use sward_core::{Evaluation, Instance, Plan, Problem};
 use sward_policy::planners::catalog;
-use sward_worker::solve::{core_planners, solve_instance, PolicyPhase, Solved};
+use sward_worker::solve::{core_planners, solve_instance, PolicyPhase, Proved, Solved};
 
 use crate::state::format::{file_name_safe, grouped};
 
@@ -74,6 +74,19 @@ pub fn time_limit_for(planner: &str, think_for_s: f64, automatic: bool) -> Optio
     })
 }
 
+/// How long "Prove bound" lets the worker's column generation run, at most, in seconds:
+/// `sward bound`'s default. It ends sooner where it converges.
+pub const PROVE_FOR_S: f64 = 30.0;
+
+/// How the page names a bound's method (`sward_core::bound::Bound::method`).
+pub fn bound_method_label(method: &str) -> &'static str {
+    match method {
+        "lagrangian-lp" => "Lagrangian",
+        sward_core::bound::cg::METHOD => "column generation",
+        _ => "another method",
+    }
+}
+
 /// The longest an automatic re-plan of a searching planner thinks, in seconds.
 pub const AUTO_REPLAN_LIMIT_S: f64 = 1.0;
 
@@ -101,8 +114,11 @@ pub struct PlannedRun {
     pub planning_ms: f64,
     /// The evaluator's verdict on `plan` (the page shows only what the core computes).
     pub evaluation: Evaluation,
-    /// The proven upper bound on the objective of `instance`.
+    /// The proven upper bound on the objective of `instance`: the Lagrangian one, or the
+    /// column generation's once "Prove bound" has run.
     pub bound: f64,
+    /// How `bound` was proved (`sward_core::bound::Bound::method`).
+    pub bound_method: String,
     /// Each UAV's mission clock, for the animation and the plots.
     pub timelines: Vec<UavTimeline>,
     /// The regions no route serves, with why.
@@ -127,7 +143,7 @@ impl PlannedRun {
             solved.planning_ms,
         );
         let evaluation = evaluate_on(&problem, &plan);
-        let bound = upper_bound(&problem).bound;
+        let bound = upper_bound(&problem);
         let timelines = timeline(&problem, &solved.solution);
         let unserved = unserved_reasons(&problem, &solved.solution);
         PlannedRun {
@@ -138,10 +154,39 @@ impl PlannedRun {
             plan,
             planning_ms: solved.planning_ms,
             evaluation,
-            bound,
+            bound: bound.bound,
+            bound_method: bound.method.to_string(),
             timelines,
             unserved,
         }
+    }
+
+    /// This run with the bound `proved` by the worker, where it is tighter than the one
+    /// shown (a bound is kept only if it proves more).
+    pub fn with_proved(mut self, proved: &Proved) -> Self {
+        if proved.bound < self.bound {
+            self.bound = proved.bound;
+            self.bound_method = proved.method.clone();
+        }
+        self
+    }
+
+    /// What the status line says once the bound of this run has been `proved`.
+    pub fn proved_summary(&self, proved: &Proved) -> String {
+        let how = if proved.converged {
+            "converged"
+        } else {
+            "stopped before converging"
+        };
+        let verdict = sward_core::bound::Bound {
+            bound: self.bound,
+            method: bound_method_label(&self.bound_method),
+        }
+        .verdict(self.evaluation.metrics.objective);
+        format!(
+            "Column generation {how} after {} ms: the plan is {verdict}",
+            grouped(proved.ms, 0)
+        )
     }
 
     /// Whether the plan meets the bound, which proves it optimal.
@@ -377,6 +422,44 @@ mod tests {
         assert!(run.proven_optimal(), "bound {}", run.bound);
         let demo_run = plan_here(&demo(), 2, "greedy", &|| 0.0).expect("plans");
         assert!(!demo_run.proven_optimal());
+    }
+
+    /// A bound the worker proved replaces the Lagrangian one only where it proves more,
+    /// and the status line says how it ended and where the plan stands against it.
+    #[test]
+    fn a_proved_bound_is_kept_only_where_it_proves_more() {
+        let run = plan_here(&demo(), 2, "greedy", &|| 0.0).expect("plans");
+        assert_eq!(bound_method_label(&run.bound_method), "Lagrangian");
+        let objective = run.evaluation.metrics.objective;
+        let proved = |bound: f64, converged: bool| Proved {
+            bound,
+            method: sward_core::bound::cg::METHOD.to_string(),
+            converged,
+            ms: 1234.4,
+        };
+        let looser = run.clone().with_proved(&proved(run.bound + 1.0, false));
+        assert_eq!(
+            (looser.bound, looser.bound_method.as_str()),
+            (run.bound, "lagrangian-lp")
+        );
+        let tighter = run.clone().with_proved(&proved(objective * 1.01, false));
+        assert_eq!(tighter.bound, objective * 1.01);
+        assert_eq!(
+            bound_method_label(&tighter.bound_method),
+            "column generation"
+        );
+        assert_eq!(
+            tighter.proved_summary(&proved(objective * 1.01, false)),
+            format!(
+                "Column generation stopped before converging after 1,234 ms: the plan is 0.99 % below the bound {:.2} (column generation)",
+                objective * 1.01
+            )
+        );
+        let met = run.clone().with_proved(&proved(objective, true));
+        assert!(met.proven_optimal());
+        assert!(met
+            .proved_summary(&proved(objective, true))
+            .starts_with("Column generation converged after 1,234 ms: the plan is proven optimal"));
     }
 
     #[test]

@@ -23,8 +23,8 @@ use crate::state::commands::{
 };
 use crate::state::format::{duration, grouped, percent};
 use crate::state::planning::{
-    parse_think_for, planner_entries, searches, think_for_message, PlannedRun, DEFAULT_PLANNER,
-    MOST_THINK_FOR_S,
+    bound_method_label, parse_think_for, planner_entries, searches, think_for_message, PlannedRun,
+    DEFAULT_PLANNER, MOST_THINK_FOR_S, PROVE_FOR_S,
 };
 use crate::state::policy::{PolicyPhase, PolicyState};
 use crate::ui::download::download_text;
@@ -59,6 +59,11 @@ pub fn App() -> impl IntoView {
     let plan_report: Memo<Option<PlanReport>> =
         Memo::new(move |_| wb.last_run.with(|run| run.as_ref().map(PlanReport::of)));
     let has_plan = Memo::new(move |_| wb.last_run.with(Option::is_some));
+    // A plan that meets its bound is proven optimal: there is nothing left to prove.
+    let bound_to_prove = Memo::new(move |_| {
+        wb.last_run
+            .with(|run| run.as_ref().is_some_and(|run| !run.proven_optimal()))
+    });
     let selected_region = Memo::new(move |_| wb.selection.get().map(|s| s.region));
 
     let forget_plan = move || {
@@ -128,6 +133,7 @@ pub fn App() -> impl IntoView {
         planning.plan(wb.planner.get_untracked(), false);
     };
     let on_cancel = move |_: ev::MouseEvent| planning.cancel();
+    let on_prove_bound = move |_: ev::MouseEvent| planning.prove_bound();
     let progress = Memo::new(move |_| {
         planning
             .requests
@@ -295,6 +301,15 @@ pub fn App() -> impl IntoView {
                         >
                             "Cancel"
                         </button>
+                        <button
+                            id="prove-bound-button"
+                            type="button"
+                            title=format!("Prove a tighter bound on the plan shown by column generation, in the planning worker, for up to {PROVE_FOR_S} s (Cancel stops it)")
+                            disabled=move || planning.busy() || !bound_to_prove.get()
+                            on:click=on_prove_bound
+                        >
+                            "Prove bound"
+                        </button>
                         <label class="check" title="After an edit, plan again on its own when the last plan took at most a second">
                             <input
                                 id="auto-replan"
@@ -432,6 +447,8 @@ struct PlanReport {
     restorable_regions: usize,
     /// The proven upper bound on the objective of the planned instance.
     bound: f64,
+    /// How it was proved (`sward_core::bound::Bound::method`).
+    bound_method: String,
     /// The share of the bound the plan falls short of, as `sward bench` reports it.
     gap: f64,
     /// Whether the plan meets the bound (proven optimal).
@@ -456,6 +473,7 @@ impl PlanReport {
                 .filter(|r| r.is_eligible())
                 .count(),
             bound: run.bound,
+            bound_method: run.bound_method.clone(),
             gap: run.gap_to_bound(),
             proven_optimal: run.proven_optimal(),
         }
@@ -470,6 +488,7 @@ fn MetricsTable(report: PlanReport) -> impl IntoView {
         evaluation,
         restorable_regions,
         bound,
+        bound_method,
         gap,
         proven_optimal,
     } = report;
@@ -574,8 +593,13 @@ fn MetricsTable(report: PlanReport) -> impl IntoView {
                 </tr>
                 <tr>
                     <th scope="row" colspan="3">"Upper bound"</th>
-                    <td colspan="5" id="metric-bound" data-value=bound.to_string()>
-                        {format!("{bound:.2}")}
+                    <td
+                        colspan="5"
+                        id="metric-bound"
+                        data-value=bound.to_string()
+                        data-method=bound_method.clone()
+                    >
+                        {format!("{bound:.2} ({})", bound_method_label(&bound_method))}
                     </td>
                 </tr>
                 <tr>

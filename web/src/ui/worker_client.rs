@@ -11,19 +11,22 @@
 use std::time::Duration;
 
 use leptos::prelude::*;
+use sward_core::planner::Solution;
 use sward_core::Instance;
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::JsCast;
 use web_sys::{ErrorEvent, Event, MessageEvent, Worker};
 
 use crate::state::planning::{
-    fleet_instance, plan_here, time_limit_for, PlannedRun, AUTO_REPLAN_LIMIT_S, DEFAULT_THINK_FOR_S,
+    fleet_instance, plan_here, time_limit_for, PlannedRun, AUTO_REPLAN_LIMIT_S,
+    DEFAULT_THINK_FOR_S, PROVE_FOR_S,
 };
 use crate::state::policy::{failure_message, PolicyPhase, PolicyState};
 use crate::ui::results::follow_new_plan;
 use crate::ui::workbench::{plans_alike, StatusLine, Workbench};
 use sward_worker::browser::now_ms;
 use sward_worker::protocol::{decode, encode, FromWorker, ToWorker};
+use sward_worker::solve::Proved;
 
 /// The worker's script: Trunk's loader for the `sward-worker` binary, beside the page.
 pub const WORKER_URL: &str = "sward-worker_loader.js";
@@ -33,15 +36,46 @@ pub const WORKER_URL: &str = "sward-worker_loader.js";
 /// re-plan thinks for no longer than this, so it always counts as quick.
 pub const AUTO_REPLAN_LIMIT_MS: f64 = AUTO_REPLAN_LIMIT_S * 1e3;
 
-/// One plan to make: the planner chosen and the instance as planned (fleet included).
+/// What a request asks of the worker.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Task {
+    /// A plan with the planner requested.
+    Plan,
+    /// The column-generation bound of the plan shown, seeded with its routes ("Prove
+    /// bound").
+    ProveBound(Solution),
+}
+
+/// One request to the worker: the planner chosen (for a bound, the planner of the plan
+/// shown), the instance as planned (fleet included) and the task.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Job {
     pub requested: String,
     pub instance: Instance,
     /// Sent by an edit rather than by the Plan button.
     pub automatic: bool,
-    /// How long a searching planner may search ("think for"); `None`: its own budget.
+    /// How long a searching planner may search ("think for"), or the bound may be
+    /// proved; `None`: the planner's own budget.
     pub time_limit_s: Option<f64>,
+    pub task: Task,
+}
+
+impl Job {
+    /// What the worker does for this job, for the status line: "Planning with best".
+    pub fn doing(&self) -> String {
+        match self.task {
+            Task::Plan => format!("Planning with {}", self.requested),
+            Task::ProveBound(_) => format!("Proving the bound of the {} plan", self.requested),
+        }
+    }
+
+    /// The button that asks for this job again.
+    pub fn button(&self) -> &'static str {
+        match self.task {
+            Task::Plan => "Plan",
+            Task::ProveBound(_) => "Prove bound",
+        }
+    }
 }
 
 /// The request the worker is working on.
@@ -70,6 +104,7 @@ impl Requests {
             other.requested == job.requested
                 && other.instance == job.instance
                 && other.time_limit_s == job.time_limit_s
+                && other.task == job.task
         };
         if self.in_flight.as_ref().is_some_and(|f| same(&f.job))
             || self.queued.as_ref().is_some_and(same)
@@ -251,9 +286,9 @@ impl PlanWorker {
         self.wb.say(StatusLine::error(format!(
             "The planning worker did not start ({reason}): plans are made on this page with the core's planners, and the page may pause while they run"
         )));
-        // A request it had is planned here instead.
+        // A plan it had is made here instead (a bound needs the worker).
         let flight = self.requests.try_update(Requests::cancel).flatten();
-        if let Some(flight) = flight {
+        if let Some(flight) = flight.filter(|flight| flight.job.task == Task::Plan) {
             self.plan_here(flight.job);
         }
     }
@@ -269,8 +304,9 @@ impl PlanWorker {
         leptos::logging::warn!("sward: the planning worker stopped: {reason}");
         if let Some(flight) = flight {
             self.wb.say(StatusLine::error(format!(
-                "Planning with {} failed: the planning worker stopped ({reason}); press Plan to try again",
-                flight.job.requested
+                "{} failed: the planning worker stopped ({reason}); press {} to try again",
+                flight.job.doing(),
+                flight.job.button()
             )));
         }
         self.restart();
@@ -297,10 +333,18 @@ impl PlanWorker {
                     self.say_progress();
                 }
             }
-            FromWorker::Planned { id, solved } => {
-                self.answered(id, |job| Ok(PlannedRun::new(job.instance.clone(), solved)))
+            FromWorker::Planned { id, solved } => self.settle(id, |job, queued| {
+                self.planned(PlannedRun::new(job.instance.clone(), solved), &job, queued)
+            }),
+            FromWorker::Bounded { id, proved } => {
+                self.settle(id, |job, _| self.bounded(&proved, &job))
             }
-            FromWorker::Failed { id, error } => self.answered(id, |_| Err(error)),
+            FromWorker::Failed { id, error } => self.settle(id, |job, _| {
+                if job.task == Task::Plan {
+                    self.last_ms.set_value(None);
+                }
+                self.wb.say(StatusLine::error(error));
+            }),
         }
     }
 
@@ -308,6 +352,13 @@ impl PlanWorker {
     fn say_progress(self) {
         let line = self.requests.with_untracked(|r| {
             r.in_flight().map(|flight| {
+                if let Task::ProveBound(_) = flight.job.task {
+                    return format!(
+                        "{} by column generation… {:.0} % of {PROVE_FOR_S} s",
+                        flight.job.doing(),
+                        flight.done * 100.0
+                    );
+                }
                 let what = if flight.job.automatic {
                     "Re-planning"
                 } else {
@@ -334,32 +385,56 @@ impl PlanWorker {
         }
     }
 
-    /// The worker answered `id` with `outcome`: shown if it still fits the document, then
-    /// the queued request goes out.
-    fn answered(self, id: u64, outcome: impl FnOnce(&Job) -> Result<PlannedRun, String>) {
+    /// The worker answered `id`: `handle` takes the request it answered (unless that was
+    /// cancelled), told whether another one is queued behind it, then the queued request
+    /// goes out.
+    fn settle(self, id: u64, handle: impl FnOnce(Job, bool)) {
         let Some((answered, next)) = self.requests.try_update(|r| r.finish(id)) else {
             return;
         };
-        let Some(job) = answered else {
-            return;
-        };
+        if let Some(job) = answered {
+            handle(job, next.is_some());
+        }
+        if let Some((id, job)) = next {
+            self.post(id, &job);
+        }
+    }
+
+    /// `run`, planned for `job`, is shown if it still fits the document.
+    fn planned(self, run: PlannedRun, job: &Job, queued: bool) {
         let current = self.current_instance();
         let fits = current
             .as_ref()
             .is_ok_and(|current| plans_alike(current, &job.instance));
-        match outcome(&job) {
-            Ok(run) if fits => self.show(run, job.time_limit_s.is_some()),
-            Ok(_) if next.is_some() => {}
-            Ok(_) => self.wb.say(StatusLine::info(
+        if fits {
+            self.show(run, job.time_limit_s.is_some());
+        } else if !queued {
+            self.wb.say(StatusLine::info(
                 "The work changed while planning: press Plan for a plan that fits it.",
-            )),
-            Err(error) => {
-                self.last_ms.set_value(None);
-                self.wb.say(StatusLine::error(error));
-            }
+            ));
         }
-        if let Some((id, job)) = next {
-            self.post(id, &job);
+    }
+
+    /// The bound `proved` for `job` goes into the plan shown, if that is still the plan it
+    /// was proved for.
+    fn bounded(self, proved: &Proved, job: &Job) {
+        let shown = self.wb.last_run.with_untracked(|run| {
+            run.as_ref()
+                .filter(|run| {
+                    run.instance == job.instance
+                        && job.task == Task::ProveBound(run.solution.clone())
+                })
+                .cloned()
+        });
+        match shown {
+            Some(run) => {
+                let run = run.with_proved(proved);
+                self.wb.say(StatusLine::info(run.proved_summary(proved)));
+                self.wb.show_run(run);
+            }
+            None => self.wb.say(StatusLine::info(
+                "The plan changed while its bound was proved: press Prove bound for the plan shown.",
+            )),
         }
     }
 
@@ -403,11 +478,42 @@ impl PlanWorker {
             instance,
             automatic,
             time_limit_s,
+            task: Task::Plan,
         };
         if matches!(self.health.get_untracked(), WorkerHealth::Failed(_)) {
             self.plan_here(job);
             return;
         }
+        self.submit(job);
+    }
+
+    /// Proves the bound of the plan shown by column generation in the worker, for up to
+    /// [`PROVE_FOR_S`] (the "Prove bound" button).
+    pub fn prove_bound(self) {
+        if let WorkerHealth::Failed(reason) = self.health.get_untracked() {
+            self.wb.say(StatusLine::error(format!(
+                "Cannot prove a bound: it needs the planning worker, which did not start ({reason})"
+            )));
+            return;
+        }
+        let job = self.wb.last_run.with_untracked(|run| {
+            run.as_ref().map(|run| Job {
+                requested: run.planner.clone(),
+                instance: run.instance.clone(),
+                automatic: false,
+                time_limit_s: Some(PROVE_FOR_S),
+                task: Task::ProveBound(run.solution.clone()),
+            })
+        });
+        match job {
+            Some(job) => self.submit(job),
+            None => self
+                .wb
+                .say(StatusLine::error("Cannot prove a bound: plan first")),
+        }
+    }
+
+    fn submit(self, job: Job) {
         if let Some(id) = self
             .requests
             .try_update(|r| r.submit(job.clone()))
@@ -418,11 +524,20 @@ impl PlanWorker {
     }
 
     fn post(self, id: u64, job: &Job) {
-        let message = encode(&ToWorker::Plan {
-            id,
-            instance: job.instance.to_json(),
-            planner: job.requested.clone(),
-            time_limit_s: job.time_limit_s,
+        let instance = job.instance.to_json();
+        let message = encode(&match &job.task {
+            Task::Plan => ToWorker::Plan {
+                id,
+                instance,
+                planner: job.requested.clone(),
+                time_limit_s: job.time_limit_s,
+            },
+            Task::ProveBound(solution) => ToWorker::Bound {
+                id,
+                instance,
+                solution: solution.clone(),
+                time_limit_s: job.time_limit_s.unwrap_or(PROVE_FOR_S),
+            },
         });
         let sent = self.live.with_value(|live| {
             live.as_ref()
@@ -443,8 +558,8 @@ impl PlanWorker {
         };
         self.restart();
         self.wb.say(StatusLine::info(format!(
-            "Cancelled planning with {}; the work is unchanged.",
-            flight.job.requested
+            "Cancelled {}; the work is unchanged.",
+            flight.job.doing().to_lowercase()
         )));
     }
 
@@ -495,6 +610,7 @@ mod tests {
             instance,
             automatic,
             time_limit_s: None,
+            task: Task::Plan,
         }
     }
 
@@ -528,6 +644,23 @@ mod tests {
         assert_eq!(requests.submit(job("greedy", 2, false)), Some(id + 1));
         assert_eq!(requests.finish(id), (None, None));
         assert!(requests.in_flight().is_some());
+    }
+
+    /// A bound asked for the plan of a request is a request of its own, not the same one.
+    #[test]
+    fn a_bound_is_a_request_apart_from_the_plan() {
+        let mut requests = Requests::default();
+        let plan = job("best", 2, false);
+        let bound = Job {
+            task: Task::ProveBound(vec![vec![(0, 1)], vec![]]),
+            ..plan.clone()
+        };
+        assert_eq!(requests.submit(plan), Some(1));
+        assert_eq!(requests.submit(bound.clone()), None, "queued");
+        let (_, next) = requests.finish(1);
+        assert_eq!(next, Some((2, bound.clone())));
+        assert_eq!(bound.doing(), "Proving the bound of the best plan");
+        assert_eq!(bound.button(), "Prove bound");
     }
 
     #[test]

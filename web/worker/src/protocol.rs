@@ -5,7 +5,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::solve::Solved;
+use crate::solve::{Proved, Solved};
+use sward_core::planner::Solution;
 
 /// What the page asks of the worker.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -19,6 +20,14 @@ pub enum ToWorker {
         planner: String,
         #[serde(default)]
         time_limit_s: Option<f64>,
+    },
+    /// Prove a bound on `instance` by column generation, seeded with the routes of
+    /// `solution` (the plan shown), for at most `time_limit_s` on the worker's clock.
+    Bound {
+        id: u64,
+        instance: String,
+        solution: Solution,
+        time_limit_s: f64,
     },
 }
 
@@ -35,7 +44,9 @@ pub enum FromWorker {
     Progress { id: u64, done: f64 },
     /// Plan `id` is made.
     Planned { id: u64, solved: Solved },
-    /// Plan `id` could not be made: why, as one line.
+    /// Bound `id` is proved.
+    Bounded { id: u64, proved: Proved },
+    /// Plan or bound `id` could not be made: why, as one line.
     Failed { id: u64, error: String },
 }
 
@@ -63,6 +74,13 @@ mod tests {
             time_limit_s: Some(1.5),
         };
         assert_eq!(decode::<ToWorker>(&encode(&plan)), Ok(plan));
+        let bound = ToWorker::Bound {
+            id: 8,
+            instance: "{\"format\":\"sward-instance/1\"}".to_string(),
+            solution: vec![vec![(2, 5)]],
+            time_limit_s: 30.0,
+        };
+        assert_eq!(decode::<ToWorker>(&encode(&bound)), Ok(bound));
         let replies = [
             FromWorker::Started,
             FromWorker::PolicyLoaded { took_ms: 412.5 },
@@ -77,6 +95,15 @@ mod tests {
                     fell_back_from: Some("kc-bfprl".to_string()),
                     solution: vec![vec![(0, 3), (4, 1)], vec![]],
                     planning_ms: 0.1 + 0.2,
+                },
+            },
+            FromWorker::Bounded {
+                id: 4,
+                proved: Proved {
+                    bound: 1005.5,
+                    method: "column-generation".to_string(),
+                    converged: false,
+                    ms: 30000.25,
                 },
             },
             FromWorker::Failed {

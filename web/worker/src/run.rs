@@ -24,7 +24,7 @@ use web_sys::{DedicatedWorkerGlobalScope, MessageEvent, Response, WorkerGlobalSc
 
 use crate::browser::{describe, now_ms};
 use crate::protocol::{decode, encode, FromWorker, ToWorker};
-use crate::solve::{solve_instance, PolicyPhase, Solved};
+use crate::solve::{prove_bound, solve_instance, PolicyPhase, Solved};
 
 /// The encoder graph, relative to the worker's script (the site's root), so the site
 /// works under any path.
@@ -140,6 +140,12 @@ pub fn run() {
                         time_limit_s,
                     },
                 ),
+                Ok(ToWorker::Bound {
+                    id,
+                    instance,
+                    solution,
+                    time_limit_s,
+                }) => post(&bound(id, &instance, &solution, time_limit_s)),
                 Err(error) => web_sys::console::warn_1(&format!("sward worker: {error}").into()),
             }
         })
@@ -224,20 +230,47 @@ fn take(worker: &Rc<RefCell<Worker>>, request: Request) {
     post(&reply);
 }
 
-/// Plans one request, posting its progress.
-fn answer(request: &Request, policy: &WorkerPolicy) -> Result<Solved, String> {
-    let instance = Instance::from_json(&request.instance)
-        .map_err(|error| format!("Cannot plan: {error}"))?
-        .instance;
-    let id = request.id;
+/// Posts request `id`'s progress (0 to 1), at most every [`PROGRESS_EVERY_MS`].
+fn progress_poster(id: u64) -> impl Fn(f64) {
     let last_posted_ms = std::cell::Cell::new(f64::NEG_INFINITY);
-    let report = move |done: f64| {
+    move |done: f64| {
         let now = now_ms();
         if now - last_posted_ms.get() >= PROGRESS_EVERY_MS {
             last_posted_ms.set(now);
             post(&FromWorker::Progress { id, done });
         }
+    }
+}
+
+/// Proves the bound of request `id` for up to `time_limit_s`, posting the share of the
+/// time spent as its progress.
+fn bound(id: u64, instance: &str, solution: &Solution, time_limit_s: f64) -> FromWorker {
+    let instance = match Instance::from_json(instance) {
+        Ok(loaded) => loaded.instance,
+        Err(error) => {
+            return FromWorker::Failed {
+                id,
+                error: format!("Cannot prove a bound: {error}"),
+            }
+        }
     };
+    let report = progress_poster(id);
+    let started_ms = now_ms();
+    let spent = || {
+        let share = (now_ms() - started_ms) / (time_limit_s.max(0.0) * 1e3);
+        report(share.min(1.0));
+        share
+    };
+    let proved = prove_bound(&instance, solution, &Deadline::new(&spent), &now_ms);
+    FromWorker::Bounded { id, proved }
+}
+
+/// Plans one request, posting its progress.
+fn answer(request: &Request, policy: &WorkerPolicy) -> Result<Solved, String> {
+    let instance = Instance::from_json(&request.instance)
+        .map_err(|error| format!("Cannot plan: {error}"))?
+        .instance;
+    let report = progress_poster(request.id);
     // The time limit runs on this worker's clock from the moment planning starts.
     let started_ms = now_ms();
     let spent = |limit_s: f64| move || (now_ms() - started_ms) / (limit_s * 1e3);

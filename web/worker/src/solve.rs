@@ -1,10 +1,13 @@
 //! One planning run, as the worker makes it (and the page's thread where the worker could
 //! not start): which planner runs for a choice given where the learned models stand, the
-//! run timed on the caller's clock, and what comes back. Pure logic, natively tested; the
-//! planners, the clock and the models' state are passed in.
+//! run timed on the caller's clock, and what comes back; and the column-generation bound
+//! that the page asks of the worker for the plan it shows. Pure logic, natively tested;
+//! the planners, the clock and the models' state are passed in.
 
 use serde::{Deserialize, Serialize};
-use sward_core::planner::{kc_ls, PlanContext, Registry, Solution};
+use sward_core::bound::{cg, column_generation_bound};
+use sward_core::eval::evaluate_on;
+use sward_core::planner::{self, kc_ls, Deadline, PlanContext, Registry, Solution};
 use sward_core::{Instance, Problem};
 use sward_policy::planners::is_learned;
 
@@ -100,6 +103,52 @@ pub fn solve_instance(
     })
 }
 
+/// A bound proved for the page: what the worker sends back for a bound request.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Proved {
+    /// The proven upper bound on the objective of any plan of the instance.
+    pub bound: f64,
+    /// How: `column-generation`, or `lagrangian-lp` where the column generation proved
+    /// no less in its time ([`sward_core::bound::Bound::method`]).
+    pub method: String,
+    /// Whether the column generation converged (its LP optimum over ng-routes).
+    pub converged: bool,
+    pub ms: f64,
+}
+
+/// Proves a bound on `instance` by column generation until `deadline`, seeded with the
+/// routes of `solution` where it is a feasible plan of the instance (an edit can have
+/// outdated it; the bound does not need a seed). Timed with `now_ms`.
+pub fn prove_bound(
+    instance: &Instance,
+    solution: &Solution,
+    deadline: &Deadline<'_>,
+    now_ms: &dyn Fn() -> f64,
+) -> Proved {
+    let started_ms = now_ms();
+    let problem = Problem::new(instance);
+    let fits = solution.len() <= problem.uavs
+        && solution
+            .iter()
+            .flatten()
+            .all(|&(site, _)| site < problem.sites.len());
+    let feasible =
+        fits && evaluate_on(&problem, &planner::to_plan(&problem, "", solution, 0.0)).feasible;
+    let seeds = if feasible {
+        std::slice::from_ref(solution)
+    } else {
+        &[]
+    };
+    let (bound, outcome) =
+        column_generation_bound(&problem, seeds, &cg::Options::default(), deadline);
+    Proved {
+        bound: bound.bound,
+        method: bound.method.to_string(),
+        converged: outcome.converged,
+        ms: (now_ms() - started_ms).max(0.0),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -154,5 +203,32 @@ mod tests {
         )
         .expect_err("refused");
         assert!(unknown.starts_with("Planning failed: "), "{unknown}");
+    }
+
+    /// The worker's bound on the demo, cut short after a few iterations: proven (no less
+    /// than the plan it is seeded with) and never above the Lagrangian bound; a seed that
+    /// no longer fits the instance (an edit outdated it) is dropped, not a panic.
+    #[test]
+    fn a_bound_is_proved_above_the_plan_and_a_stale_seed_is_dropped() {
+        let instance = Instance::from_json(DEMO).expect("demo loads").instance;
+        let solution = core_planners("kc", &Problem::new(&instance)).expect("plans");
+        let problem = Problem::new(&instance);
+        let objective = evaluate_on(&problem, &planner::to_plan(&problem, "kc", &solution, 0.0))
+            .metrics
+            .objective;
+        let lagrangian = sward_core::bound::upper_bound(&problem).bound;
+        // A clock that says the time is up after three pricings' worth of checks.
+        let checks = std::cell::Cell::new(0u32);
+        let spent = || {
+            checks.set(checks.get() + 1);
+            f64::from(checks.get()) / 3.0
+        };
+        let proved = prove_bound(&instance, &solution, &Deadline::new(&spent), &|| 0.0);
+        assert!(proved.bound >= objective, "{proved:?} below {objective}");
+        assert!(proved.bound <= lagrangian, "{proved:?} above {lagrangian}");
+        let stale = vec![vec![(instance.regions.len() + 3, 1)]];
+        checks.set(0);
+        let unseeded = prove_bound(&instance, &stale, &Deadline::new(&spent), &|| 0.0);
+        assert!(unseeded.bound >= objective && unseeded.bound <= lagrangian);
     }
 }

@@ -5,7 +5,10 @@
 //! (ahead of both at 0.1 s there; `docs/SEARCH.md` compares the three at equal time). On
 //! fields larger than [`LOCAL_SEARCH_REGIONS`] the local search is left out: its descents
 //! and polish around the rounds take 0.69 s at 1280 regions (criterion's `local_search`
-//! group, rounds-0), a third of a 2 s limit, and the annealing has all the time.
+//! group, rounds-0), a third of a 2 s limit, and the annealing has all the time. Where no
+//! eligible region holds more than one circle (the team-orienteering case) there is no
+//! circle to grow or re-divide, which is what the local search adds, so the annealing
+//! has all the time there too: `docs/SEARCH.md` measures `sisr` alone ahead on p4.3.
 
 use super::context::{Budget, PlanContext, PlanError, Solution};
 use super::local_search;
@@ -20,7 +23,7 @@ pub struct Best;
 /// What the planner is, for the registry.
 pub const INFO: PlannerInfo = PlannerInfo {
     name: "best",
-    description: "sisr's annealing, then kc+ls's local search on fields of up to 400 regions (sisr alone above)",
+    description: "sisr's annealing, then kc+ls's local search on fields of up to 400 regions with circles to share (sisr alone elsewhere)",
     needs_model: false,
     searches: true,
 };
@@ -31,14 +34,20 @@ pub const LOCAL_SEARCH_REGIONS: usize = 400;
 /// local search follows it; the local search has the rest.
 const ANNEAL_SHARE: f64 = 0.6;
 
+/// Whether the local search phase follows the annealing: on fields of at most
+/// [`LOCAL_SEARCH_REGIONS`] eligible regions, one of which at least holds several circles.
+fn local_search_helps(problem: &Problem) -> bool {
+    let eligible = || problem.sites.iter().filter(|s| s.eligible);
+    eligible().count() <= LOCAL_SEARCH_REGIONS && eligible().any(|s| s.circles > 1)
+}
+
 impl Planner for Best {
     fn info(&self) -> &'static PlannerInfo {
         &INFO
     }
 
     fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
-        let eligible = problem.sites.iter().filter(|s| s.eligible).count();
-        if eligible > LOCAL_SEARCH_REGIONS {
+        if !local_search_helps(problem) {
             return Sisr.solve(problem, ctx);
         }
         let annealing = PlanContext {
