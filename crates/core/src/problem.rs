@@ -244,6 +244,14 @@ impl<'a> Problem<'a> {
         self.payload_fits(c.load_kg) && self.energy_fits(c.energy_j)
     }
 
+    /// Whether some eligible region holds more than one circle, so that a route's circles
+    /// can be divided among its stops in more than one way (not so in the
+    /// team-orienteering files, one circle a region). The searches choose their designs
+    /// by it (`planner::sisr::runs`, `planner::best`).
+    pub fn shares_circles(&self) -> bool {
+        self.sites.iter().any(|s| s.eligible && s.circles > 1)
+    }
+
     /// Objective of a route: `sum w_j sigma_j`.
     pub fn route_objective(&self, stops: &[IndexedStop]) -> f64 {
         stops

@@ -35,10 +35,10 @@ pub const LOCAL_SEARCH_REGIONS: usize = 400;
 const ANNEAL_SHARE: f64 = 0.6;
 
 /// Whether the local search phase follows the annealing: on fields of at most
-/// [`LOCAL_SEARCH_REGIONS`] eligible regions, one of which at least holds several circles.
+/// [`LOCAL_SEARCH_REGIONS`] eligible regions with circles to share among a route's stops.
 fn local_search_helps(problem: &Problem) -> bool {
-    let eligible = || problem.sites.iter().filter(|s| s.eligible);
-    eligible().count() <= LOCAL_SEARCH_REGIONS && eligible().any(|s| s.circles > 1)
+    let eligible = problem.sites.iter().filter(|s| s.eligible).count();
+    eligible <= LOCAL_SEARCH_REGIONS && problem.shares_circles()
 }
 
 impl Planner for Best {

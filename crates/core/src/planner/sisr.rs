@@ -54,36 +54,53 @@ impl Planner for Sisr {
     /// Each start of the budget anneals [`runs`] times from nothing, with its own seed
     /// and an equal part of the rounds and of the time; the best plan is polished.
     fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
-        let params = Params::default();
-        let near = Neighbours::new(problem, params.near);
-        let per_start = runs(problem);
-        rounds_then_polish(problem, ctx, |rounds| {
-            let runs = PlanContext {
-                budget: Budget {
-                    iterations: rounds.budget.iterations.div_ceil(per_start),
-                    restarts: rounds.budget.restarts.max(1).saturating_mul(per_start),
-                },
-                ..*rounds
-            };
-            best_of_restarts(problem, &runs, |run| {
-                let start = vec![Vec::new(); problem.uavs];
-                Ok(anneal(problem, start, run, &near, &params))
-            })
-        })
+        solve_with(problem, ctx, &Params::default())
     }
 }
 
-/// Independent annealing runs of one start, at most: on small tight instances (the
-/// team-orienteering ones) a run can settle in a poor basin, and the best of four short
-/// runs is far more reliable than one long one; on large fields a run needs all the time
-/// it can get. So a start makes one run per [`REGIONS_PER_RUN`] eligible regions' worth,
-/// rounded down, from 1 to `RUNS` (`examples/sisr_tune.rs` measures both).
+/// [`Sisr`]'s plan with other parameters (for tuning).
+pub fn solve_with(
+    problem: &Problem,
+    ctx: &PlanContext<'_>,
+    params: &Params,
+) -> Result<Solution, PlanError> {
+    let near = Neighbours::new(problem, params.near);
+    let per_start = match params.runs {
+        0 => runs(problem),
+        n => n,
+    };
+    rounds_then_polish(problem, ctx, |rounds| {
+        let runs = PlanContext {
+            budget: Budget {
+                iterations: rounds.budget.iterations.div_ceil(per_start),
+                restarts: rounds.budget.restarts.max(1).saturating_mul(per_start),
+            },
+            ..*rounds
+        };
+        best_of_restarts(problem, &runs, |run| {
+            let start = vec![Vec::new(); problem.uavs];
+            Ok(anneal(problem, start, run, &near, params))
+        })
+    })
+}
+
+/// Independent annealing runs of one start, at most, on fields of one circle a region
+/// (the team-orienteering ones): there a run can settle in a poor basin, and the best of
+/// four short runs is far more reliable than one long one; on large fields a run needs
+/// all the time it can get. So a start makes one run per [`REGIONS_PER_RUN`] eligible
+/// regions' worth, rounded down, from 1 to `RUNS` (`examples/sisr_tune.rs` measures
+/// both). Where regions hold several circles a start is one run: on the paper's grid at
+/// 1 s one run planned 0.1 % more than the runs by size, in two measurements
+/// (`examples/best_tune.rs`, `docs/SEARCH.md`).
 pub const RUNS: u32 = 4;
 /// See [`RUNS`].
 pub const REGIONS_PER_RUN: usize = 400;
 
 /// How many independent runs a start of [`Sisr`] makes on `problem`.
 pub fn runs(problem: &Problem) -> u32 {
+    if problem.shares_circles() {
+        return 1;
+    }
     let eligible = problem.sites.iter().filter(|s| s.eligible).count().max(1);
     (REGIONS_PER_RUN / eligible).clamp(1, RUNS as usize) as u32
 }
@@ -108,6 +125,8 @@ pub struct Params {
     /// The starting and final temperatures, in units of the start's mean objective a stop.
     pub t_start: f64,
     pub t_end: f64,
+    /// Independent runs a start (0: [`runs`], by the field).
+    pub runs: u32,
 }
 
 impl Default for Params {
@@ -119,6 +138,7 @@ impl Default for Params {
             near: 24,
             t_start: 0.3,
             t_end: 0.01,
+            runs: 0,
         }
     }
 }
