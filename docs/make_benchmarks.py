@@ -240,11 +240,21 @@ def main():
         return 100.0 * (a - b) / b
 
     default_ls = summary(default[1], "kc+ls")["objective"]
+    # The default kc+ls on seed 1 alone, beside the 10 s runs (one instance each).
+    default_ls_seed1 = statistics.mean(
+        r["objective"]
+        for c in default[1]["configurations"]
+        for i in c["instances"]
+        if i["seed"] == 1
+        for r in i["runs"]
+        if r["planner"] == "kc+ls"
+    )
     best_1s = summary(grid_timed[1], "best@1s")
     timed_rows = "".join(
-        f"| {p} | {summary(d[1], p)['objective']:.2f} | {pct(summary(d[1], p)['objective'], default_ls):+.2f} % "
+        f"| {p} | {'1 and 2' if d is grid_timed else '1'} | {summary(d[1], p)['objective']:.2f} | {ref:.2f} "
+        f"| {pct(summary(d[1], p)['objective'], ref):+.2f} % "
         f"| {summary(d[1], p)['gap_bound_pct']:.2f} | {summary(d[1], p)['time_ms']:.1f} |\n"
-        for d in (grid_timed, grid_10s)
+        for d, ref in ((grid_timed, default_ls), (grid_10s, default_ls_seed1))
         for p in (s["planner"] for s in d[1]["summary"])
     )
     top_timed_gaps = {p: top_gap(top_timed[1], p) for p in ("best@1s", "best@10s", "sisr@1s", "sisr@10s", "kc+ls@1s", "kc+ls@10s")}
@@ -391,10 +401,14 @@ with the run's plans.
 
 ### Against the default `kc+ls`
 
-| planner | mean objective | over `kc+ls` at its default budget ({default_ls:.2f}, `{default[3]}`) | mean gap UB (%) | mean time (ms) |
-|---|---:|---:|---:|---:|
+Each row against `kc+ls` at its default budget (`{default[3]}`) on the same instances
+(seeds 1 and 2 of each configuration, or seed 1 alone for the 10 s runs):
+
+| planner | seeds | mean objective | `kc+ls`, default budget | over it | mean gap UB (%) | mean time (ms) |
+|---|---|---:|---:|---:|---:|---:|
 {timed_rows}
-The 10 s rows are over one instance a configuration (seed 1), the others over two.
+The gap to the bound of the 10 s rows is to the Lagrangian bound (no column generation
+was run with them).
 
 ## Scale: U8-R160 to U8-R1280
 

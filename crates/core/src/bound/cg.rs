@@ -788,6 +788,10 @@ pub fn column_generation(
         let Some((duals, fleet)) = master.solve() else {
             break;
         };
+        // The master's duals prove nothing until priced: past the deadline, stop here.
+        if deadline.is_over() {
+            break;
+        }
         outcome.iterations += 1;
         let value: f64 = duals.iter().sum::<f64>() + m * fleet;
         outcome.master = value;
@@ -888,7 +892,7 @@ fn price_at(
 ) -> Pricing {
     let mut pricing = pricer.price(duals, fleet, options, deadline, true);
     if *mode == Mode::Relaxed {
-        if let Some(grid) = load_grid {
+        if let Some(grid) = load_grid.filter(|_| !deadline.is_over()) {
             let (most, columns, best_theta) = relaxed::price(
                 pricer,
                 grid,
@@ -896,6 +900,7 @@ fn price_at(
                 fleet,
                 *theta,
                 options.columns_per_iteration,
+                deadline,
             );
             *theta = Some(best_theta);
             pricing.columns.extend(columns);

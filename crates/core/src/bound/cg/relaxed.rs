@@ -15,6 +15,7 @@
 //! path, which the search below follows.
 
 use super::{Column, Pricer, NONE};
+use crate::planner::Deadline;
 
 /// The finest grid: at most this many load steps.
 const MOST_STEPS: usize = 2000;
@@ -271,6 +272,7 @@ pub(super) fn price(
     fleet_dual: f64,
     theta: Option<f64>,
     want: usize,
+    deadline: &Deadline,
 ) -> (f64, Vec<Column>, f64) {
     // A first guess: objective per joule of task energy, the scale of the trade.
     let guess = theta.unwrap_or_else(|| {
@@ -313,7 +315,7 @@ pub(super) fn price(
     if slope > 0.0 {
         hi = guess;
         lo = guess / factor;
-        while used < evaluations / 2 && run(lo, &mut columns) > 0.0 {
+        while used < evaluations / 2 && !deadline.is_over() && run(lo, &mut columns) > 0.0 {
             hi = lo;
             lo /= factor;
             used += 1;
@@ -321,13 +323,14 @@ pub(super) fn price(
     } else {
         lo = guess;
         hi = guess * factor;
-        while used < evaluations / 2 && run(hi, &mut columns) <= 0.0 {
+        while used < evaluations / 2 && !deadline.is_over() && run(hi, &mut columns) <= 0.0 {
             lo = hi;
             hi *= factor;
             used += 1;
         }
     }
-    while used < evaluations {
+    // Every multiplier's value is a bound, so the search may stop at the deadline.
+    while used < evaluations && !deadline.is_over() {
         let mid = (lo * hi).sqrt();
         if run(mid, &mut columns) > 0.0 {
             hi = mid;
