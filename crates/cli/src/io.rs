@@ -4,6 +4,8 @@ use std::io::{Read, Write};
 
 use anyhow::{Context, Result};
 use sward_core::bound::Bound;
+use sward_core::campaign::{evaluate_campaign, Campaign};
+use sward_core::units;
 use sward_core::{Evaluation, Instance};
 
 /// Reads a whole file, or standard input for `-`.
@@ -30,6 +32,92 @@ pub fn read_instance(path: &str) -> Result<Instance> {
         );
     }
     Ok(loaded.instance)
+}
+
+/// A plan's figures as people read them (FIELD.md): the area in m² and ha, the seed in
+/// kg and kg/ha, the battery in Wh and as a share, the longest mission in minutes.
+pub fn for_people(instance: &Instance, e: &Evaluation) -> String {
+    let m = &e.metrics;
+    let seed_kg: f64 = m.uavs.iter().map(|u| u.payload_kg).sum();
+    let used_j: f64 = m.uavs.iter().map(|u| u.energy_j).sum();
+    let flying = m.uavs.iter().filter(|u| u.stops > 0).count();
+    let capacity_j = instance.fleet.energy_j * flying as f64;
+    let longest = m.uavs.iter().map(|u| u.mission_s).fold(0.0, f64::max);
+    format!(
+        "restored {}; seed {}; battery {} over {flying} flying UAVs; longest mission {}",
+        units::area(m.area_m2),
+        units::seed(seed_kg, m.area_m2),
+        units::battery(used_j, capacity_j),
+        units::duration(longest)
+    )
+}
+
+/// `sward eval` of a campaign: each sortie against what the sorties before it left, the
+/// totals, and whether every sortie is feasible (exit 1 if not).
+pub fn report_campaign(
+    instance: &Instance,
+    campaign: &Campaign,
+    json: bool,
+) -> Result<std::process::ExitCode> {
+    let checked = evaluate_campaign(instance, campaign);
+    let m = &checked.metrics;
+    if let Some(stored) = &campaign.metrics {
+        let rel = (stored.objective - m.objective).abs() / m.objective.abs().max(1e-12);
+        if rel > 1e-6 || stored.circles != m.circles || stored.sorties != m.sorties {
+            eprintln!(
+                "sward: note: the campaign's stored metrics (objective {}, {} sorties) disagree with the recomputation ({}, {})",
+                stored.objective, stored.sorties, m.objective, m.sorties
+            );
+        }
+    }
+    if json {
+        let value = serde_json::json!({
+            "feasible": checked.feasible,
+            "metrics": m,
+            "sorties": checked.sorties,
+        });
+        write_text("-", &serde_json::to_string_pretty(&value)?)?;
+    } else {
+        let mut s = format!(
+            "campaign of instance {} with {}: {} sorties, {}\n",
+            instance.name,
+            campaign.planner,
+            m.sorties,
+            if checked.feasible {
+                "every sortie feasible"
+            } else {
+                "INFEASIBLE"
+            }
+        );
+        s.push_str(&format!(
+            "objective {:.4}  circles {} of {} eligible ({})  makespan {:.1} s ({})\n",
+            m.objective,
+            m.circles,
+            m.eligible_circles,
+            units::percent(m.circles as f64 / m.eligible_circles.max(1) as f64),
+            m.makespan_s,
+            units::duration(m.makespan_s)
+        ));
+        for (k, e) in checked.sorties.iter().enumerate() {
+            s.push_str(&format!(
+                "sortie {}: {}  objective {:.4}  circles {}  {}\n",
+                k + 1,
+                if e.feasible { "feasible" } else { "INFEASIBLE" },
+                e.metrics.objective,
+                e.metrics.circles,
+                for_people(instance, e)
+            ));
+            for v in &e.violations {
+                s.push_str(&format!("sortie {} violation: {v}\n", k + 1));
+            }
+        }
+        write_text("-", &s)?;
+    }
+    Ok(if checked.feasible {
+        std::process::ExitCode::SUCCESS
+    } else {
+        std::process::ExitCode::from(1)
+    })
 }
 
 /// Writes text (with a final newline) to a file, or standard output for `-`.
@@ -111,6 +199,7 @@ pub fn describe(instance: &Instance, e: &Evaluation, bound: &Bound) -> String {
         m.length_m,
         m.energy_efficiency
     ));
+    s.push_str(&format!("{}\n", for_people(instance, e)));
     if e.feasible {
         s.push_str(&format!("{}\n", bound.verdict(m.objective)));
     }

@@ -3,6 +3,7 @@
 
 mod bench;
 mod calibrate;
+mod export;
 mod io;
 mod policy;
 
@@ -12,6 +13,7 @@ use std::time::Instant;
 use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand, ValueEnum};
 use sward_core::eval::evaluate_on;
+use sward_core::export::{ExportOptions, Flight};
 use sward_core::planner::{self, Budget, Deadline, PlanContext};
 use sward_core::{GeoOrigin, Plan, Point, Problem, Scenario};
 
@@ -64,26 +66,23 @@ enum Command {
     /// Plan an instance and print the sward-plan/1.
     Solve {
         instance: String,
-        #[arg(long, default_value = "greedy")]
-        planner: String,
-        #[arg(long, default_value_t = 0)]
-        seed: u64,
-        /// Local-search rounds of the +ls planners (sisr and best: 20 ruin-and-recreate
-        /// rounds each) [default: 150].
-        #[arg(long)]
-        iterations: Option<u32>,
-        /// Independent starts of the +ls planners, the best kept [default: 1].
-        #[arg(long)]
-        restarts: Option<u32>,
-        /// Stop searching after SECONDS of planning (the searching planners: kc+ls, sisr,
-        /// best, kc-bfprl, mapdp+ls); without --iterations the search runs until then.
-        #[arg(long, value_name = "SECONDS", value_parser = parse_time_limit, allow_hyphen_values = true)]
-        time_limit: Option<f64>,
-        /// The learned planners' models: a directory laid out as web/assets/policy
-        /// (encoder.onnx and decoder.onnx of the BFPRL policy; mapdp/ and camp/ with
-        /// theirs) [default: the shipped models].
-        #[arg(long, value_name = "DIR")]
-        policy: Option<std::path::PathBuf>,
+        #[command(flatten)]
+        planning: PlanArgs,
+        #[arg(short, long, default_value = "-")]
+        output: String,
+    },
+    /// Plan sorties until every eligible circle is restored (FIELD.md's campaign, a
+    /// sward-campaign/1): each sortie plans what earlier ones left, after a turnaround.
+    Campaign {
+        instance: String,
+        #[command(flatten)]
+        planning: PlanArgs,
+        /// Stop after this many sorties, done or not.
+        #[arg(long, default_value_t = sward_core::campaign::DEFAULT_MAX_SORTIES)]
+        max_sorties: usize,
+        /// Seconds between two sorties (batteries swapped, hoppers refilled).
+        #[arg(long, value_name = "SECONDS", default_value_t = sward_core::campaign::DEFAULT_TURNAROUND_S, allow_hyphen_values = true)]
+        turnaround: f64,
         #[arg(short, long, default_value = "-")]
         output: String,
     },
@@ -108,13 +107,64 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Export a plan as GeoJSON (RFC 7946, WGS84).
+    /// Export a plan for the tools that map and fly it: GeoJSON (RFC 7946), KML 2.2, and
+    /// flight missions (QGroundControl plans, MAVLink waypoint files), FIELD.md's items.
     Export {
         instance: String,
         plan: String,
+        /// geojson or kml (one file), qgc or wpl (one mission file per flying UAV, into
+        /// the directory -o names).
+        #[arg(long, default_value = "geojson")]
+        format: String,
         /// The depot's LON,LAT when the instance has no origin (or to override it).
         #[arg(long, value_parser = parse_origin, allow_hyphen_values = true)]
         origin: Option<GeoOrigin>,
+        /// Flight altitude above the take-off point, metres [default: 10].
+        #[arg(long, value_name = "M", allow_hyphen_values = true)]
+        altitude: Option<f64>,
+        /// Added per UAV, so that crossing routes are apart in height (UAV k flies at
+        /// ALTITUDE + k * STEP), metres [default: 2].
+        #[arg(long, value_name = "M", allow_hyphen_values = true)]
+        altitude_step: Option<f64>,
+        /// The seeder's servo output (DO_SET_SERVO) [default: 9].
+        #[arg(long, value_name = "N")]
+        servo_channel: Option<u32>,
+        /// The servo PWM that opens the seeder, microseconds [default: 1900].
+        #[arg(long, value_name = "US")]
+        pwm_open: Option<u32>,
+        /// The servo PWM that closes it, microseconds [default: 1100].
+        #[arg(long, value_name = "US")]
+        pwm_closed: Option<u32>,
+        /// The autopilot a .plan is for: px4 or ardupilot [default: px4].
+        #[arg(long)]
+        firmware: Option<String>,
+        /// With a campaign file for PLAN: the sortie (from 1) to export, on the instance
+        /// of what the sorties before it left.
+        #[arg(long, value_name = "K")]
+        sortie: Option<usize>,
+        /// GeoJSON: only regions (polygons), region-points, routes or stops, one geometry
+        /// type with field names of at most ten characters, as a Shapefile holds them
+        /// (`ogr2ogr -f "ESRI Shapefile" regions.shp FILE`); without it one collection of
+        /// everything (for a GeoPackage: `ogr2ogr -f GPKG plan.gpkg FILE`).
+        #[arg(long)]
+        layer: Option<String>,
+        /// A file (or - for standard output) for the one-file formats; for the mission
+        /// formats a directory, made if missing. An existing directory takes the file
+        /// under its own name.
+        #[arg(short, long, default_value = "-")]
+        output: String,
+    },
+    /// Read regions drawn in a GIS or on a web map (GeoJSON, WGS84) into a
+    /// sward-instance/1, saying what was skipped and why.
+    ImportGeojson {
+        file: String,
+        /// The instance whose fleet, physics, name and origin the regions get [default:
+        /// the page's empty field: 4 UAVs, MODEL.md's physics].
+        #[arg(long, value_name = "INSTANCE")]
+        base: Option<String>,
+        /// Instance name [default: the base's, or the file's stem].
+        #[arg(long)]
+        name: Option<String>,
         #[arg(short, long, default_value = "-")]
         output: String,
     },
@@ -133,6 +183,107 @@ enum Command {
     Calibrate(calibrate::Args),
     /// The paper's tables: planners side by side over the scenario grid (and TOP files).
     Bench(bench::Args),
+}
+
+/// How a plan is made: `sward solve`'s and `sward campaign`'s planner options.
+#[derive(clap::Args, Debug, Clone)]
+struct PlanArgs {
+    #[arg(long, default_value = "greedy")]
+    planner: String,
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Local-search rounds of the +ls planners (sisr and best: 20 ruin-and-recreate
+    /// rounds each) [default: 150].
+    #[arg(long)]
+    iterations: Option<u32>,
+    /// Independent starts of the +ls planners, the best kept [default: 1].
+    #[arg(long)]
+    restarts: Option<u32>,
+    /// Stop searching after SECONDS of planning (the searching planners: kc+ls, sisr,
+    /// best, kc-bfprl, mapdp+ls); without --iterations the search runs until then.
+    #[arg(long, value_name = "SECONDS", value_parser = parse_time_limit, allow_hyphen_values = true)]
+    time_limit: Option<f64>,
+    /// The learned planners' models: a directory laid out as web/assets/policy
+    /// (encoder.onnx and decoder.onnx of the BFPRL policy; mapdp/ and camp/ with
+    /// theirs) [default: the shipped models].
+    #[arg(long, value_name = "DIR")]
+    policy: Option<std::path::PathBuf>,
+}
+
+/// A planner of the registry with its models loaded, ready to plan instances.
+struct Planning {
+    args: PlanArgs,
+    models: Option<sward_policy::Models>,
+}
+
+impl Planning {
+    fn new(args: PlanArgs) -> Result<Self> {
+        let registry = sward_policy::decode::registry();
+        let planner = registry.get(&args.planner)?;
+        let models = if planner.info().needs_model {
+            let (models, errors) = policy::load(args.policy.as_deref(), &[args.planner.as_str()]);
+            if let Some(e) = errors.into_iter().next() {
+                return Err(e);
+            }
+            Some(models)
+        } else {
+            None
+        };
+        if args.time_limit.is_some() && !planner.info().searches {
+            eprintln!(
+                "sward: note: {} does not search, so --time-limit changes nothing",
+                args.planner
+            );
+        }
+        Ok(Planning { args, models })
+    }
+
+    /// Plans `instance`, checked by the evaluator, with its planning time.
+    fn plan(&self, instance: &sward_core::Instance) -> Result<(Plan, sward_core::Evaluation)> {
+        let name = &self.args.planner;
+        let registry = sward_policy::decode::registry();
+        let planner = registry.get(name)?;
+        let problem = Problem::new(instance);
+        let default = Budget::default();
+        let time_limit = self.args.time_limit;
+        let budget = Budget {
+            iterations: self.args.iterations.unwrap_or(if time_limit.is_some() {
+                Budget::UNTIL_DEADLINE
+            } else {
+                default.iterations
+            }),
+            restarts: self.args.restarts.unwrap_or(default.restarts).max(1),
+        };
+        let start = Instant::now();
+        // The core reads no clock: the deadline is the share of the limit spent,
+        // measured here.
+        let spent = |limit: f64| move || start.elapsed().as_secs_f64() / limit;
+        let clock = time_limit.map(spent);
+        let mut ctx = PlanContext {
+            budget,
+            ..PlanContext::seeded(self.args.seed)
+        };
+        if let Some(clock) = &clock {
+            ctx.deadline = Deadline::new(clock);
+        }
+        if let Some(models) = &self.models {
+            ctx = ctx.with_models(models);
+        }
+        let solution = planner.solve(&problem, &ctx)?;
+        let ms = start.elapsed().as_secs_f64() * 1e3;
+        let plan = planner::to_plan(&problem, name, &solution, ms);
+        let evaluation = evaluate_on(&problem, &plan);
+        if !evaluation.feasible {
+            bail!(
+                "planner {name} produced an infeasible plan ({}); please report this",
+                evaluation.violations[0]
+            );
+        }
+        if let Some(field) = plan.metrics.as_ref().and_then(|m| m.non_finite()) {
+            bail!("the plan's {field} is not a finite number, so it is not written; please report this");
+        }
+        Ok((plan, evaluation))
+    }
 }
 
 fn parse_pair(s: &str) -> Result<(f64, f64), String> {
@@ -155,12 +306,11 @@ fn parse_pair(s: &str) -> Result<(f64, f64), String> {
 
 fn parse_origin(s: &str) -> Result<GeoOrigin, String> {
     let (lon, lat) = parse_pair(s)?;
-    if !(-180.0..=180.0).contains(&lon) || !(-89.0..=89.0).contains(&lat) {
-        return Err(format!(
-            "origin {s:?} is not LON,LAT with |lon| <= 180 and |lat| <= 89"
-        ));
+    let origin = GeoOrigin { lon, lat };
+    match origin.problem() {
+        Some(problem) => Err(problem),
+        None => Ok(origin),
     }
-    Ok(GeoOrigin { lon, lat })
 }
 
 /// The longest time limit taken: a day.
@@ -289,78 +439,72 @@ fn run(command: Command) -> Result<ExitCode> {
         }
         Command::Solve {
             instance,
-            planner: name,
-            seed,
-            iterations,
-            restarts,
-            time_limit,
-            policy,
+            planning,
             output,
         } => {
-            let registry = sward_policy::decode::registry();
-            let planner = registry.get(&name)?;
+            let planning = Planning::new(planning)?;
+            let name = planning.args.planner.clone();
             let instance = read_instance(&instance)?;
-            let models = if planner.info().needs_model {
-                let (models, errors) = policy::load(policy.as_deref(), &[name.as_str()]);
-                if let Some(e) = errors.into_iter().next() {
-                    return Err(e);
-                }
-                Some(models)
-            } else {
-                None
-            };
-            if time_limit.is_some() && !planner.info().searches {
-                eprintln!("sward: note: {name} does not search, so --time-limit changes nothing");
-            }
             let problem = Problem::new(&instance);
-            let default = Budget::default();
-            let budget = Budget {
-                iterations: iterations.unwrap_or(if time_limit.is_some() {
-                    Budget::UNTIL_DEADLINE
-                } else {
-                    default.iterations
-                }),
-                restarts: restarts.unwrap_or(default.restarts).max(1),
-            };
-            let start = Instant::now();
-            // The core reads no clock: the deadline is the share of the limit spent,
-            // measured here.
-            let spent = |limit: f64| move || start.elapsed().as_secs_f64() / limit;
-            let clock = time_limit.map(spent);
-            let mut ctx = PlanContext {
-                budget,
-                ..PlanContext::seeded(seed)
-            };
-            if let Some(clock) = &clock {
-                ctx.deadline = Deadline::new(clock);
-            }
-            if let Some(models) = &models {
-                ctx = ctx.with_models(models);
-            }
-            let solution = planner.solve(&problem, &ctx)?;
-            let ms = start.elapsed().as_secs_f64() * 1e3;
-            let plan = planner::to_plan(&problem, &name, &solution, ms);
-            let evaluation = evaluate_on(&problem, &plan);
-            if !evaluation.feasible {
-                bail!(
-                    "planner {name} produced an infeasible plan ({}); please report this",
-                    evaluation.violations[0]
-                );
-            }
-            if let Some(field) = plan.metrics.as_ref().and_then(|m| m.non_finite()) {
-                bail!("the plan's {field} is not a finite number, so it is not written; please report this");
-            }
+            let (plan, evaluation) = planning.plan(&instance)?;
+            let ms = plan.metrics.as_ref().map_or(0.0, |m| m.planning_ms);
             write_text(&output, &plan.to_json())?;
             let m = &evaluation.metrics;
             let bound = sward_core::bound::upper_bound(&problem);
             eprintln!(
-                "sward: {name}: objective {:.2}, {} circles in {} regions, {:.1} ms; {}",
+                "sward: {name}: objective {:.2}, {} circles in {} regions, {}, {:.1} ms; {}",
                 m.objective,
                 m.circles,
                 m.regions_served,
+                sward_core::units::area(m.area_m2),
                 ms,
                 bound.verdict(m.objective)
             );
+        }
+        Command::Campaign {
+            instance,
+            planning,
+            max_sorties,
+            turnaround,
+            output,
+        } => {
+            if !(turnaround.is_finite() && turnaround >= 0.0) {
+                bail!("--turnaround {turnaround} is not a time of 0 s or more");
+            }
+            if max_sorties == 0 {
+                bail!("--max-sorties 0 plans nothing: give at least 1");
+            }
+            let planning = Planning::new(planning)?;
+            let instance = read_instance(&instance)?;
+            let campaign = sward_core::campaign::plan_campaign(
+                &instance,
+                &planning.args.planner,
+                max_sorties,
+                turnaround,
+                |left| planning.plan(left).map(|(plan, _)| plan),
+            )?;
+            write_text(&output, &campaign.to_json())?;
+            if let Some(m) = &campaign.metrics {
+                let done = if m.circles >= m.eligible_circles {
+                    "every eligible circle restored".to_string()
+                } else {
+                    format!(
+                        "{} of {} eligible circles restored ({})",
+                        m.circles,
+                        m.eligible_circles,
+                        sward_core::units::percent(
+                            m.circles as f64 / m.eligible_circles.max(1) as f64
+                        )
+                    )
+                };
+                eprintln!(
+                    "sward: campaign of {} sorties with {}: {done}, objective {:.2}, makespan {}",
+                    m.sorties,
+                    planning.args.planner,
+                    m.objective,
+                    sward_core::units::duration(m.makespan_s)
+                );
+            }
         }
         Command::Eval {
             instance,
@@ -372,6 +516,11 @@ fn run(command: Command) -> Result<ExitCode> {
             }
             let instance = read_instance(&instance)?;
             let plan_text = read_text(&plan)?;
+            if sward_core::campaign::is_campaign(&plan_text) {
+                let campaign = sward_core::campaign::Campaign::from_json(&plan_text)
+                    .with_context(|| format!("campaign {plan}"))?;
+                return io::report_campaign(&instance, &campaign, json);
+            }
             let plan = Plan::from_json(&plan_text).with_context(|| format!("plan {plan}"))?;
             if plan.instance != instance.name {
                 eprintln!(
@@ -461,17 +610,88 @@ fn run(command: Command) -> Result<ExitCode> {
         Command::Export {
             instance,
             plan,
+            format,
             origin,
+            altitude,
+            altitude_step,
+            servo_channel,
+            pwm_open,
+            pwm_closed,
+            firmware,
+            sortie,
+            layer,
             output,
         } => {
             if instance == "-" && plan == "-" {
                 bail!("only one of INSTANCE and PLAN can be read from standard input");
             }
+            let format = sward_core::export::format(&format)?;
+            if layer.is_some() && format.info() != &sward_core::export::geojson::INFO {
+                bail!("--layer picks a layer of the GeoJSON export: use it with --format geojson");
+            }
+            let defaults = ExportOptions::default();
+            let options = ExportOptions {
+                origin,
+                layer: layer.map(|l| l.parse()).transpose()?,
+                altitude_m: altitude.unwrap_or(defaults.altitude_m),
+                altitude_step_m: altitude_step.unwrap_or(defaults.altitude_step_m),
+                servo_channel: servo_channel.unwrap_or(defaults.servo_channel),
+                pwm_open_us: pwm_open.unwrap_or(defaults.pwm_open_us),
+                pwm_closed_us: pwm_closed.unwrap_or(defaults.pwm_closed_us),
+                firmware: match firmware {
+                    Some(name) => name.parse()?,
+                    None => defaults.firmware,
+                },
+            };
             let instance = read_instance(&instance)?;
             let plan_text = read_text(&plan)?;
-            let plan = Plan::from_json(&plan_text).with_context(|| format!("plan {plan}"))?;
-            let text = sward_core::geojson_export::export_string(&instance, &plan, origin)?;
-            write_text(&output, &text)?;
+            let (instance, plan) = if sward_core::campaign::is_campaign(&plan_text) {
+                let campaign = sward_core::campaign::Campaign::from_json(&plan_text)
+                    .with_context(|| format!("campaign {plan}"))?;
+                let n = campaign.sorties.len();
+                let Some(k) = sortie else {
+                    bail!(
+                        "{plan} is a campaign of {n} sorties: pick one with --sortie K (1 to {n})"
+                    );
+                };
+                let (left, sortie) = sward_core::campaign::sortie(&instance, &campaign, k)?;
+                (left, sortie.clone())
+            } else {
+                if sortie.is_some() {
+                    bail!("--sortie picks a sortie of a campaign, and {plan} is a plan");
+                }
+                let plan = Plan::from_json(&plan_text).with_context(|| format!("plan {plan}"))?;
+                (instance, plan)
+            };
+            let flight = Flight::new(&instance, &plan, options)?;
+            let files = format.export(&flight)?;
+            export::write_files(format.info(), &flight, &files, &output)?;
+        }
+        Command::ImportGeojson {
+            file,
+            base,
+            name,
+            output,
+        } => {
+            let text = read_text(&file)?;
+            let mut base = match base {
+                Some(path) => read_instance(&path)?,
+                None => export::empty_field(&file),
+            };
+            if let Some(name) = name {
+                base.name = name;
+            }
+            let imported = sward_core::geojson_import::import(&text, &base)
+                .with_context(|| format!("GeoJSON {file}"))?;
+            imported
+                .instance
+                .check()
+                .with_context(|| format!("the regions of {file} are not usable"))?;
+            eprintln!("sward: {}", imported.report.summary());
+            for note in &imported.report.notes {
+                eprintln!("sward: {note}");
+            }
+            write_text(&output, &imported.instance.to_json())?;
         }
         Command::ImportTop { file, name, output } => {
             let text = read_text(&file)?;

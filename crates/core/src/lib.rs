@@ -10,10 +10,12 @@
 
 pub mod bound;
 pub mod calibration;
+pub mod campaign;
 pub mod energy;
 pub mod env;
 pub mod error;
 pub mod eval;
+pub mod export;
 pub mod geo;
 pub mod geojson_export;
 pub mod geojson_import;
@@ -28,6 +30,7 @@ pub mod shape;
 pub mod style;
 pub mod timeline;
 pub mod top;
+pub mod units;
 
 pub use error::InputError;
 pub use eval::{evaluate, Evaluation, Metrics, Violation};

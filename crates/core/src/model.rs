@@ -44,6 +44,27 @@ pub struct GeoOrigin {
     pub lat: f64,
 }
 
+impl GeoOrigin {
+    /// The farthest latitude an origin may have: the depot's tangent plane is not drawn
+    /// over a pole.
+    pub const MOST_LATITUDE: f64 = 89.0;
+
+    /// What is wrong with this origin, by the one rule of files, flags and exports: a
+    /// longitude from -180 to 180 and a latitude from -89 to 89.
+    pub fn problem(&self) -> Option<String> {
+        let fine = (-180.0..=180.0).contains(&self.lon)
+            && (-Self::MOST_LATITUDE..=Self::MOST_LATITUDE).contains(&self.lat);
+        (!fine).then(|| {
+            format!(
+                "origin ({}, {}) is not a longitude from -180 to 180 and a latitude from -{m} to {m}",
+                self.lon,
+                self.lat,
+                m = Self::MOST_LATITUDE
+            )
+        })
+    }
+}
+
 /// The fleet: `uavs` identical drones with battery `energy_j` and seed hopper `payload_kg`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Fleet {
@@ -51,6 +72,15 @@ pub struct Fleet {
     pub energy_j: f64,
     pub payload_kg: f64,
 }
+
+/// The fleet of a field drawn or imported without one (the page's empty field, `sward
+/// import-geojson` without `--base`): the demo scenario's four UAVs, with the battery and
+/// hopper of its calibrated fleet, rounded.
+pub const DEFAULT_FLEET: Fleet = Fleet {
+    uavs: 4,
+    energy_j: 1.0e7,
+    payload_kg: 60.0,
+};
 
 /// Physical constants of the energy model (MODEL.md, "Parameters and defaults").
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -291,9 +321,8 @@ impl Instance {
                 self.regions.len()
             ));
         }
-        if let Some(o) = self.origin {
-            check_number(&mut out, "origin.lon", o.lon, Rule::Any);
-            check_number(&mut out, "origin.lat", o.lat, Rule::Any);
+        if let Some(problem) = self.origin.and_then(|o| o.problem()) {
+            out.push(problem);
         }
         if let Some(l) = self.landing {
             check_number(&mut out, "landing.x", l.x, Rule::Coordinate);
@@ -522,7 +551,7 @@ fn check_number(out: &mut Vec<String>, name: &str, v: f64, rule: Rule) {
     let ok = v.is_finite()
         && v.abs() <= rule.max()
         && match rule {
-            Rule::Any | Rule::Coordinate | Rule::Exponent => true,
+            Rule::Coordinate | Rule::Exponent => true,
             Rule::NonNegative | Rule::Quantity => v >= 0.0,
             Rule::Positive => v >= limits::MIN_POSITIVE,
             Rule::Unit => (0.0..=1.0).contains(&v),
@@ -538,7 +567,6 @@ fn check_number(out: &mut Vec<String>, name: &str, v: f64, rule: Rule) {
 
 #[derive(Clone, Copy)]
 enum Rule {
-    Any,
     /// A position in metres: finite, within [`limits::MAX_COORDINATE_M`].
     Coordinate,
     NonNegative,
@@ -561,7 +589,6 @@ impl Rule {
 
     fn describe(self) -> &'static str {
         match self {
-            Rule::Any => "a finite number of magnitude at most 1e15",
             Rule::Coordinate => "a finite number of metres, at most 1e7 (10,000 km) from the depot",
             Rule::NonNegative | Rule::Quantity => "a non-negative finite number, at most 1e15",
             Rule::Positive => "a number from 1e-9 to 1e15",

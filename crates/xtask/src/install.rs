@@ -2,8 +2,9 @@
 //! this machine reaches: rustup's wasm32 target, clippy and rustfmt, Trunk 0.21.14 (`--locked`: later
 //! versions need a newer rustc), wasm-bindgen-cli at exactly Cargo.lock's wasm-bindgen
 //! version (Trunk and the test runner refuse any other), Debian's Chromium, ChromeDriver,
-//! a C++ compiler (libFuzzer) and Python with pip, and PyPI's `onnx` package (its checker
-//! tests the exported policy files).
+//! a C++ compiler (libFuzzer), GDAL's command-line tools (`gdal-bin`: `ogrinfo` reads the
+//! KML export) and Python with pip, and PyPI's `onnx` (its checker tests the exported
+//! policy files) and `pymavlink` (it loads the exported missions).
 
 use std::path::PathBuf;
 use std::process::{Command, Stdio};
@@ -58,7 +59,11 @@ pub fn locked_wasm_bindgen() -> Result<String> {
     bail!("Cargo.lock has no wasm-bindgen package")
 }
 
-/// Installs every tool that is missing; `browser` adds Chromium and ChromeDriver.
+/// PyPI packages the tests run, each with the module that shows it is there.
+const PYTHON_PACKAGES: [(&str, &str); 2] = [("onnx", "onnx"), ("pymavlink", "pymavlink.mavwp")];
+
+/// Installs every tool that is missing; `browser` adds the test tools (Chromium and
+/// ChromeDriver, GDAL, the Python packages).
 pub fn tools(browser: bool) -> Result<()> {
     let targets = Command::new("rustup")
         .args(["target", "list", "--installed"])
@@ -123,10 +128,10 @@ pub fn tools(browser: bool) -> Result<()> {
     if browser && version_of(std::path::Path::new("c++")).is_none() {
         packages.push("g++");
     }
-    if browser
-        && !python3_runs(&["-c", "import onnx"])
-        && !python3_runs(&["-m", "pip", "--version"])
-    {
+    if browser && version_of(std::path::Path::new("ogrinfo")).is_none() {
+        packages.push("gdal-bin");
+    }
+    if browser && !python_packages_present() && !python3_runs(&["-m", "pip", "--version"]) {
         packages.extend(["python3", "python3-pip"]);
     }
     if !packages.is_empty() {
@@ -149,7 +154,7 @@ pub fn tools(browser: bool) -> Result<()> {
         apt(&install)?;
     }
     if browser {
-        python_onnx()?;
+        python_packages()?;
     }
     Ok(())
 }
@@ -165,20 +170,28 @@ fn python3_runs(args: &[&str]) -> bool {
         .is_ok_and(|s| s.success())
 }
 
-/// The `onnx` package from PyPI, for the tests that run its checker on exported files
-/// (they fail without it), into the `python3` that Debian's packages above provide.
-fn python_onnx() -> Result<()> {
-    let python = "python3";
-    let has_onnx = python3_runs(&["-c", "import onnx"]);
-    if !has_onnx {
+/// Whether every package of [`PYTHON_PACKAGES`] imports.
+fn python_packages_present() -> bool {
+    PYTHON_PACKAGES
+        .iter()
+        .all(|(_, module)| python3_runs(&["-c", &format!("import {module}")]))
+}
+
+/// The PyPI packages the tests run (they fail without them), into the `python3` that
+/// Debian's packages above provide.
+fn python_packages() -> Result<()> {
+    for (package, module) in PYTHON_PACKAGES {
+        if python3_runs(&["-c", &format!("import {module}")]) {
+            continue;
+        }
         let pip = |extra: &[&str]| {
-            run(Command::new(python)
+            run(Command::new("python3")
                 .args(["-m", "pip", "install", "--quiet"])
                 .args(extra)
-                .arg("onnx"))
+                .arg(package))
         };
         // A distribution's own Python refuses plain installs (PEP 668): then into the
-        // user's site-packages, which the checker test's `python3` also reads.
+        // user's site-packages, which the tests' `python3` also reads.
         pip(&[]).or_else(|_| pip(&["--user", "--break-system-packages"]))?;
     }
     Ok(())

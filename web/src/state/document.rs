@@ -227,13 +227,8 @@ pub struct Document {
     pub regions: Vec<DocumentRegion>,
 }
 
-/// The fleet of an empty document: the demo scenario's four UAVs, with the battery and
-/// hopper of its calibrated fleet, rounded.
-pub const DEFAULT_FLEET: Fleet = Fleet {
-    uavs: 4,
-    energy_j: 1.0e7,
-    payload_kg: 60.0,
-};
+/// The fleet of an empty document (the core's, which `sward import-geojson` uses too).
+pub const DEFAULT_FLEET: Fleet = sward_core::model::DEFAULT_FLEET;
 
 impl Default for Document {
     /// An empty, ungeoreferenced document with the default fleet and physics.

@@ -1,54 +1,8 @@
 //! How the metrics table writes numbers: thousands separators, percentages, durations,
 //! and a readable text colour over a route colour.
 
-/// `value` rounded to `decimals` places with `,` between thousands, e.g. `9,610,000`.
-pub fn grouped(value: f64, decimals: usize) -> String {
-    if !value.is_finite() {
-        return value.to_string();
-    }
-    let text = format!("{:.*}", decimals, value.abs());
-    let (whole, fraction) = match text.split_once('.') {
-        Some((whole, fraction)) => (whole, Some(fraction)),
-        None => (text.as_str(), None),
-    };
-    let mut out = String::with_capacity(text.len() + whole.len() / 3 + 1);
-    let negative = value < 0.0 && text.chars().any(|c| c.is_ascii_digit() && c != '0');
-    if negative {
-        out.push('-');
-    }
-    for (k, digit) in whole.chars().enumerate() {
-        if k > 0 && (whole.len() - k) % 3 == 0 {
-            out.push(',');
-        }
-        out.push(digit);
-    }
-    if let Some(fraction) = fraction {
-        out.push('.');
-        out.push_str(fraction);
-    }
-    out
-}
-
-/// A ratio in `[0, 1]` as a percentage with one decimal, e.g. `83.4 %`.
-pub fn percent(ratio: f64) -> String {
-    format!("{:.1} %", ratio * 100.0)
-}
-
-/// A duration in seconds as `45 s`, `12 min 05 s` or `1 h 02 min`.
-pub fn duration(seconds: f64) -> String {
-    if !seconds.is_finite() || seconds < 0.0 {
-        return "–".to_string();
-    }
-    let total = seconds.round() as u64;
-    let (hours, minutes, secs) = (total / 3600, total / 60 % 60, total % 60);
-    if hours > 0 {
-        format!("{hours} h {minutes:02} min")
-    } else if minutes > 0 {
-        format!("{minutes} min {secs:02} s")
-    } else {
-        format!("{secs} s")
-    }
-}
+/// Numbers for people, shared with the core's text and KML output.
+pub use sward_core::units::{duration, grouped, percent};
 
 /// Black or white, whichever reads better on the `#rrggbb` background `colour`.
 pub fn text_colour_on(colour: &str) -> &'static str {
@@ -66,24 +20,9 @@ pub fn text_colour_on(colour: &str) -> &'static str {
     }
 }
 
-/// Replaces every character that is awkward in a file name by `_`.
-pub fn file_name_safe(text: &str) -> String {
-    let safe: String = text
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.' | '+') {
-                c
-            } else {
-                '_'
-            }
-        })
-        .collect();
-    if safe.is_empty() {
-        "sward".to_string()
-    } else {
-        safe
-    }
-}
+/// Replaces every character that is awkward in a file name by `_` (the core's rule, which
+/// names the exported missions too).
+pub use sward_core::export::file_name_safe;
 
 #[cfg(test)]
 mod tests {

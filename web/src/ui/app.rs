@@ -33,6 +33,7 @@ use crate::ui::panels::{BoundInput, FilesPanel, FleetPanel, RegionChooser, Regio
 use crate::ui::results::{MissionResults, PlaybackBar};
 use crate::ui::workbench::{StatusLine, Workbench};
 use crate::ui::worker_client::{wants_replan, PlanWorker};
+use sward_core::units::{seed, J_PER_WH};
 use sward_worker::solve::FALLBACK_PLANNER;
 
 /// The whole page.
@@ -429,7 +430,7 @@ fn ScenarioFacts(wb: Workbench) -> impl IntoView {
                     <dt>"Circles on offer"</dt>
                     <dd>{grouped(circles as f64, 0)}</dd>
                     <dt>"Battery per UAV"</dt>
-                    <dd>{format!("{} J", grouped(instance.fleet.energy_j, 0))}</dd>
+                    <dd>{format!("{} J ({} Wh)", grouped(instance.fleet.energy_j, 0), grouped(instance.fleet.energy_j / J_PER_WH, 0))}</dd>
                     <dt>"Hopper per UAV"</dt>
                     <dd>{format!("{} kg", grouped(instance.fleet.payload_kg, 1))}</dd>
                 </dl>
@@ -453,6 +454,8 @@ struct PlanReport {
     gap: f64,
     /// Whether the plan meets the bound (proven optimal).
     proven_optimal: bool,
+    /// One UAV's battery, J.
+    battery_j: f64,
 }
 
 impl PlanReport {
@@ -476,6 +479,7 @@ impl PlanReport {
             bound_method: run.bound_method.clone(),
             gap: run.gap_to_bound(),
             proven_optimal: run.proven_optimal(),
+            battery_j: run.instance.fleet.energy_j,
         }
     }
 }
@@ -491,6 +495,7 @@ fn MetricsTable(report: PlanReport) -> impl IntoView {
         bound_method,
         gap,
         proven_optimal,
+        battery_j,
     } = report;
     let metrics = evaluation.metrics;
     let share = |part: f64, whole: f64| {
@@ -523,6 +528,19 @@ fn MetricsTable(report: PlanReport) -> impl IntoView {
                 "{} m² ({:.2} ha)",
                 grouped(metrics.area_m2, 0),
                 metrics.area_m2 / 10_000.0
+            ),
+        ),
+        (
+            "Seed sown",
+            metrics
+                .uavs
+                .iter()
+                .map(|u| u.payload_kg)
+                .sum::<f64>()
+                .to_string(),
+            seed(
+                metrics.uavs.iter().map(|u| u.payload_kg).sum(),
+                metrics.area_m2,
             ),
         ),
         (
@@ -567,8 +585,12 @@ fn MetricsTable(report: PlanReport) -> impl IntoView {
                     </th>
                     <td>{used.stops}</td>
                     <td>{grouped(used.circles as f64, 0)}</td>
-                    <td>{grouped(used.energy_j, 0)}</td>
-                    <td>{grouped(used.energy_left_j, 0)}</td>
+                    <td data-value=used.energy_j.to_string()>
+                        {format!("{} Wh ({})", grouped(used.energy_j / J_PER_WH, 0), share(used.energy_j, battery_j))}
+                    </td>
+                    <td data-value=used.energy_left_j.to_string()>
+                        {grouped(used.energy_left_j / J_PER_WH, 0)}
+                    </td>
                     <td>{format!("{:.2}", used.payload_kg)}</td>
                     <td>{grouped(used.length_m, 0)}</td>
                     <td>{duration(used.mission_s)}</td>
@@ -629,8 +651,8 @@ fn MetricsTable(report: PlanReport) -> impl IntoView {
                     <th scope="col">"UAV"</th>
                     <th scope="col">"Stops"</th>
                     <th scope="col">"Circles"</th>
-                    <th scope="col">"Energy used (J)"</th>
-                    <th scope="col">"Energy left (J)"</th>
+                    <th scope="col">"Energy used (Wh, share of the battery)"</th>
+                    <th scope="col">"Energy left (Wh)"</th>
                     <th scope="col">"Payload (kg)"</th>
                     <th scope="col">"Length (m)"</th>
                     <th scope="col">"Mission time"</th>

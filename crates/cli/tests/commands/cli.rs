@@ -5,7 +5,7 @@ use std::io::Write;
 use std::path::PathBuf;
 use std::process::{Command, Output, Stdio};
 
-fn data(name: &str) -> String {
+pub(crate) fn data(name: &str) -> String {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("tests/data")
         .join(name)
@@ -13,7 +13,7 @@ fn data(name: &str) -> String {
         .into_owned()
 }
 
-fn sward(args: &[&str], stdin: Option<&str>) -> Output {
+pub(crate) fn sward(args: &[&str], stdin: Option<&str>) -> Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_sward"))
         .args(args)
         .stdin(Stdio::piped())
@@ -34,16 +34,16 @@ fn sward(args: &[&str], stdin: Option<&str>) -> Output {
     child.wait_with_output().expect("sward ends")
 }
 
-fn stdout(o: &Output) -> String {
+pub(crate) fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()
 }
 
-fn stderr(o: &Output) -> String {
+pub(crate) fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
 /// Asserts a refusal: exit code 2 and exactly one line on standard error naming `needle`.
-fn assert_refused(o: &Output, needle: &str) {
+pub(crate) fn assert_refused(o: &Output, needle: &str) {
     let err = stderr(o);
     assert_eq!(o.status.code(), Some(2), "stderr: {err}");
     let lines: Vec<&str> = err.lines().collect();
@@ -56,7 +56,7 @@ fn assert_refused(o: &Output, needle: &str) {
     );
 }
 
-fn temp(name: &str) -> String {
+pub(crate) fn temp(name: &str) -> String {
     let dir = std::env::temp_dir().join(format!("sward-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     dir.join(name).to_string_lossy().into_owned()

@@ -1,0 +1,439 @@
+//! `sward export`'s flight and map formats read by the programs that use them: pymavlink
+//! loads the waypoint files (as ground stations do), the QGroundControl plans hold the
+//! same items, and GDAL's `ogrinfo` reads the KML without a warning. The missions fly to
+//! within a metre of the plan's stops and hover for their time to the second. `pymavlink`
+//! (PyPI) and `ogrinfo` (Debian's `gdal-bin`) are test tools that `cargo xtask test`
+//! installs: without them these tests fail.
+
+use std::path::Path;
+use std::process::Command;
+
+use sward_core::geo::LocalFrame;
+use sward_core::{Instance, Plan, Point};
+
+use crate::cli::{assert_refused, data, stderr, sward, temp};
+
+/// Plans `small.sward.json` with `kc+ls` into a file; returns (instance, plan, path).
+fn planned(tag: &str) -> (Instance, Plan, String) {
+    let plan_path = temp(&format!("{tag}.plan.json"));
+    let o = sward(
+        &[
+            "solve",
+            &data("small.sward.json"),
+            "--planner",
+            "kc+ls",
+            "-o",
+            &plan_path,
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let instance =
+        Instance::from_json(&std::fs::read_to_string(data("small.sward.json")).expect("read"))
+            .expect("loads")
+            .instance;
+    let plan =
+        Plan::from_json(&std::fs::read_to_string(&plan_path).expect("read")).expect("a plan");
+    (instance, plan, plan_path)
+}
+
+fn python() -> &'static str {
+    ["python3", "python"]
+        .into_iter()
+        .find(|p| Command::new(p).arg("--version").output().is_ok_and(|o| o.status.success()))
+        .expect("no Python here: install python3 and `pip install pymavlink` (cargo xtask install does)")
+}
+
+/// pymavlink's `MAVWPLoader` on a waypoint file: one `[seq, frame, command, p1..p4, lat,
+/// lon, alt]` row an item.
+fn pymavlink_items(path: &Path) -> Vec<Vec<f64>> {
+    let script = "import sys, json\nfrom pymavlink import mavwp\nw = mavwp.MAVWPLoader()\nw.load(sys.argv[1])\nprint(json.dumps([[m.seq, m.frame, m.command, m.param1, m.param2, m.param3, m.param4, m.x, m.y, m.z] for m in (w.wp(i) for i in range(w.count()))]))";
+    let out = Command::new(python())
+        .args(["-c", script])
+        .arg(path)
+        .output()
+        .expect("python runs");
+    assert!(
+        out.status.success(),
+        "pymavlink could not load {} (or it is missing: `cargo xtask install` installs it): {}",
+        path.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("pymavlink's rows")
+}
+
+/// The waypoint files load in pymavlink item for item: home at the depot, take-off, per
+/// stop a waypoint within a metre of the stop, the seeder on, a loiter for the stop's
+/// hover time and the seeder off, then the landing at the landing site; one file per
+/// flying UAV, each at its own altitude. The `.plan` of each UAV holds the same items.
+#[test]
+fn missions_load_in_pymavlink_and_fly_the_plan() {
+    let (instance, plan, plan_path) = planned("missions");
+    let frame = LocalFrame::new(instance.origin.expect("georeferenced"));
+    let dir = temp("missions");
+    let _ = std::fs::remove_dir_all(&dir);
+    for format in ["wpl", "qgc"] {
+        let o = sward(
+            &[
+                "export",
+                &data("small.sward.json"),
+                &plan_path,
+                "--format",
+                format,
+                "--altitude",
+                "12",
+                "--altitude-step",
+                "3",
+                "-o",
+                &dir,
+            ],
+            None,
+        );
+        assert!(o.status.success(), "{format}: {}", stderr(&o));
+    }
+    let flying: Vec<_> = plan.routes.iter().filter(|r| !r.stops.is_empty()).collect();
+    assert!(!flying.is_empty());
+    for route in flying {
+        let stem = format!("small-uav{}", route.uav);
+        let items = pymavlink_items(&Path::new(&dir).join(format!("{stem}.waypoints")));
+        assert_eq!(items.len(), 1 + 1 + 4 * route.stops.len() + 1, "{stem}");
+        let local = |row: &[f64]| frame.to_local([row[8], row[7]]);
+        let altitude = 12.0 + 3.0 * route.uav as f64;
+        assert!(
+            local(&items[0]).distance(Point::ORIGIN) < 1.0,
+            "home at the depot"
+        );
+        assert_eq!(items[1][2], 22.0, "take-off");
+        assert_eq!(items[1][9], altitude);
+        for (k, stop) in route.stops.iter().enumerate() {
+            let region = instance.region(&stop.region).expect("a region").position();
+            let rows = &items[2 + 4 * k..6 + 4 * k];
+            let commands: Vec<f64> = rows.iter().map(|r| r[2]).collect();
+            assert_eq!(commands, [16.0, 183.0, 19.0, 183.0], "{stem} stop {k}");
+            for row in [&rows[0], &rows[2]] {
+                assert!(
+                    local(row).distance(region) < 1.0,
+                    "{stem} stop {k} is off its region"
+                );
+                assert_eq!(row[9], altitude);
+                assert_eq!(row[1], 3.0, "relative altitude");
+            }
+            assert_eq!(
+                rows[2][3],
+                f64::from(stop.circles) * instance.physics.seconds_per_circle
+            );
+            assert_eq!((rows[1][3], rows[1][4]), (9.0, 1900.0), "seeder on");
+            assert_eq!((rows[3][3], rows[3][4]), (9.0, 1100.0), "seeder off");
+        }
+        let land = items.last().expect("a landing");
+        assert_eq!(land[2], 21.0);
+        assert!(local(land).distance(instance.landing_point()) < 1.0);
+
+        // The QGroundControl plan: the same items, after its home.
+        let text =
+            std::fs::read_to_string(Path::new(&dir).join(format!("{stem}.plan"))).expect("a .plan");
+        let qgc: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+        assert_eq!(qgc["fileType"], "Plan");
+        let simple = qgc["mission"]["items"].as_array().expect("items");
+        assert_eq!(simple.len(), items.len() - 1);
+        for (item, row) in simple.iter().zip(&items[1..]) {
+            assert_eq!(item["command"].as_f64(), Some(row[2]));
+            let params: Vec<f64> = item["params"]
+                .as_array()
+                .expect("params")
+                .iter()
+                .map(|p| p.as_f64().unwrap_or(f64::NAN))
+                .collect();
+            for (got, want) in params.iter().zip(&row[3..]) {
+                assert!(
+                    (got - want).abs() < 1e-6,
+                    "{stem}: .plan {params:?} against {row:?}"
+                );
+            }
+        }
+    }
+    let idle = plan.routes.iter().filter(|r| r.stops.is_empty()).count();
+    let written = std::fs::read_dir(&dir).expect("the directory").count();
+    assert_eq!(
+        written,
+        2 * (plan.routes.len() - idle),
+        "no file for an idle UAV"
+    );
+}
+
+/// GDAL reads the KML without a warning: a layer of regions and one per flying UAV, every
+/// feature named, the figures as fields.
+#[test]
+fn kml_reads_in_gdal_without_warnings() {
+    let (_, plan, plan_path) = planned("kml");
+    let out = temp("small.kml");
+    let o = sward(
+        &[
+            "export",
+            &data("small.sward.json"),
+            &plan_path,
+            "--format",
+            "kml",
+            "-o",
+            &out,
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let info = Command::new("ogrinfo")
+        .args(["-ro", "-al"])
+        .arg(&out)
+        .output()
+        .expect("ogrinfo runs (Debian's gdal-bin: `cargo xtask install` installs it)");
+    let (text, warnings) = (
+        String::from_utf8_lossy(&info.stdout),
+        String::from_utf8_lossy(&info.stderr),
+    );
+    assert!(info.status.success(), "ogrinfo: {warnings}");
+    assert!(warnings.trim().is_empty(), "ogrinfo warned: {warnings}");
+    assert!(text.contains("Layer name: Regions"), "{text}");
+    for route in plan.routes.iter().filter(|r| !r.stops.is_empty()) {
+        assert!(
+            text.contains(&format!("Layer name: UAV {}", route.uav)),
+            "{text}"
+        );
+    }
+    assert!(text.contains("Name (String) = Region north"), "{text}");
+    assert!(
+        text.contains("circles_planned (String) = ")
+            || text.contains("circles_planned (Integer) = "),
+        "{text}"
+    );
+    assert!(
+        !text.contains("Name (String) = \n"),
+        "an unnamed feature: {text}"
+    );
+}
+
+/// Bad input is one line and writes nothing: an unknown format, a mission format to
+/// standard output, bad flight options, a plan of another instance, no origin, an output
+/// that is a file where a directory is needed.
+#[test]
+fn bad_exports_are_refused_in_one_line_and_write_nothing() {
+    let (_, _, plan_path) = planned("bad");
+    let small = data("small.sward.json");
+    let export = |extra: &[&str]| {
+        let mut args = vec!["export", small.as_str(), plan_path.as_str()];
+        args.extend_from_slice(extra);
+        sward(&args, None)
+    };
+    assert_refused(
+        &export(&["--format", "shp"]),
+        "unknown export format \"shp\"",
+    );
+    assert_refused(
+        &export(&["--format", "qgc"]),
+        "give a directory with -o DIR",
+    );
+    let dir = temp("refused");
+    let _ = std::fs::remove_dir_all(&dir);
+    assert_refused(
+        &export(&["--format", "wpl", "--altitude", "0", "-o", &dir]),
+        "altitude 0 m",
+    );
+    assert_refused(
+        &export(&["--format", "wpl", "--servo-channel", "0", "-o", &dir]),
+        "servo channel 0",
+    );
+    assert_refused(
+        &export(&["--format", "qgc", "--firmware", "pixhawk", "-o", &dir]),
+        "unknown firmware",
+    );
+    assert_refused(
+        &export(&["--format", "kml", "--origin", "200,10", "-o", &dir]),
+        "origin",
+    );
+    assert!(!Path::new(&dir).exists(), "a refused export wrote {dir}");
+    let file = temp("a-file");
+    std::fs::write(&file, "keep").expect("write");
+    assert_refused(
+        &export(&["--format", "wpl", "-o", &file]),
+        "is a file, not a directory",
+    );
+    assert_eq!(std::fs::read_to_string(&file).ok().as_deref(), Some("keep"));
+    let o = sward(
+        &[
+            "export",
+            &data("small.sward.json"),
+            &data("unknown-region.plan.json"),
+            "--format",
+            "wpl",
+            "-o",
+            &dir,
+        ],
+        None,
+    );
+    assert_refused(&o, "does not fit the instance");
+    let o = sward(
+        &[
+            "export",
+            &data("budget.sward.json"),
+            &plan_path,
+            "--format",
+            "kml",
+        ],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}
+
+/// A GeoJSON export imports back as the same regions and circles; the import says what it
+/// skipped (the routes and stops) on standard error.
+#[test]
+fn geojson_exports_import_back_as_the_same_regions() {
+    let (instance, _, plan_path) = planned("roundtrip");
+    let geojson = temp("roundtrip.geojson");
+    let o = sward(
+        &[
+            "export",
+            &data("small.sward.json"),
+            &plan_path,
+            "-o",
+            &geojson,
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let back = temp("roundtrip.sward.json");
+    let o = sward(
+        &[
+            "import-geojson",
+            &geojson,
+            "--base",
+            &data("small.sward.json"),
+            "-o",
+            &back,
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).starts_with("sward: imported 4 regions"),
+        "{}",
+        stderr(&o)
+    );
+    let imported = Instance::from_json(&std::fs::read_to_string(&back).expect("read"))
+        .expect("loads")
+        .instance;
+    assert_eq!(imported.regions.len(), instance.regions.len());
+    for (a, b) in instance.regions.iter().zip(&imported.regions) {
+        assert_eq!((&a.id, a.circles), (&b.id, b.circles));
+        assert!(a.position().distance(b.position()) < 0.05, "{} moved", a.id);
+        assert!((a.degradation - b.degradation).abs() < 1e-12);
+    }
+    // Without --base: the page's empty field's fleet, the file's own origin.
+    let o = sward(&["import-geojson", &geojson], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = sward(&["import-geojson", &data("bom.json")], None);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert_eq!(stderr(&o).lines().count(), 1, "{}", stderr(&o));
+}
+
+/// `sward campaign` plans sorties until the field is done; `sward eval` checks it sortie by
+/// sortie; a sortie exports as missions; bad options are one line.
+#[test]
+fn a_campaign_is_planned_checked_and_exported_by_sortie() {
+    let field = temp("campaign-field.json");
+    let o = sward(
+        &[
+            "generate",
+            "--scenario",
+            "U4-R60",
+            "--workload",
+            "35",
+            "--seed",
+            "2",
+            "--origin",
+            "103.85,36.05",
+            "-o",
+            &field,
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let file = temp("campaign.json");
+    let o = sward(
+        &[
+            "campaign",
+            &field,
+            "--planner",
+            "kc+ls",
+            "--turnaround",
+            "300",
+            "-o",
+            &file,
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("every eligible circle restored"),
+        "{}",
+        stderr(&o)
+    );
+    let campaign: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&file).expect("read")).expect("JSON");
+    assert_eq!(campaign["format"], "sward-campaign/1");
+    let sorties = campaign["sorties"].as_array().expect("sorties").len();
+    assert!(sorties >= 2, "{sorties} sorties");
+    assert_eq!(
+        campaign["metrics"]["circles"],
+        campaign["metrics"]["eligible_circles"]
+    );
+    let o = sward(&["eval", &field, &file], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let report = String::from_utf8_lossy(&o.stdout).into_owned();
+    assert!(
+        report.contains("every sortie feasible")
+            && report.contains(&format!("sortie {sorties}: feasible")),
+        "{report}"
+    );
+    assert!(report.contains(" ha)"), "units for people: {report}");
+    let dir = temp("campaign-missions");
+    let _ = std::fs::remove_dir_all(&dir);
+    let o = sward(
+        &[
+            "export", &field, &file, "--format", "wpl", "--sortie", "2", "-o", &dir,
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(std::fs::read_dir(&dir).expect("written").count() >= 1);
+    assert_refused(
+        &sward(
+            &["export", &field, &file, "--format", "wpl", "-o", &dir],
+            None,
+        ),
+        "pick one with --sortie K",
+    );
+    assert_refused(
+        &sward(
+            &[
+                "export", &field, &file, "--format", "wpl", "--sortie", "99", "-o", &dir,
+            ],
+            None,
+        ),
+        "sortie 99",
+    );
+    assert_refused(
+        &sward(&["campaign", &field, "--turnaround", "-5"], None),
+        "--turnaround -5",
+    );
+    assert_refused(
+        &sward(&["campaign", &field, "--max-sorties", "0"], None),
+        "--max-sorties 0",
+    );
+    // A tampered sortie (the first flown twice) is infeasible: exit 1.
+    let mut tampered = campaign.clone();
+    tampered["sorties"][1] = campaign["sorties"][0].clone();
+    let bad = temp("tampered.json");
+    std::fs::write(&bad, tampered.to_string()).expect("write");
+    let o = sward(&["eval", &field, &bad], None);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("sortie 2: INFEASIBLE"));
+}

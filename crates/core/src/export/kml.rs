@@ -1,0 +1,317 @@
+//! OGC KML 2.2 (FIELD.md): one `Document` with a folder of regions (polygons, or points
+//! where no polygon is known) coloured by degradation, a folder per flying UAV with its
+//! route at its altitude and its stops in order, and the depot and landing site; every
+//! placemark named, described in units for people, its figures in `ExtendedData`, its
+//! style inline, so Google Earth and GIS programs show it alike.
+
+use std::fmt::Write;
+
+use super::mission::hover_s;
+use super::{ExportFile, ExportFormat, Flight, FormatInfo};
+use crate::error::InputError;
+use crate::eval::metrics_of;
+use crate::model::Point;
+use crate::shape::counter_clockwise;
+use crate::style::{degradation_colour, uav_colour};
+use crate::units;
+
+/// The `kml` format.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Kml;
+
+/// What the format is, for the registry.
+pub const INFO: FormatInfo = FormatInfo {
+    name: "kml",
+    description:
+        "KML 2.2 for Google Earth and GIS programs: regions, a folder per UAV, styles inline",
+    per_uav: false,
+    flown: false,
+};
+
+impl ExportFormat for Kml {
+    fn info(&self) -> &'static FormatInfo {
+        &INFO
+    }
+
+    fn export(&self, flight: &Flight<'_>) -> Result<Vec<ExportFile>, InputError> {
+        Ok(vec![ExportFile {
+            name: format!(
+                "{}-{}.kml",
+                flight.file_stem(),
+                super::file_name_safe(&flight.plan.planner)
+            ),
+            text: document(flight),
+        }])
+    }
+}
+
+/// `&`, `<`, `>`, `"` and `'` escaped for XML text and attributes.
+pub fn escape(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// A `#rrggbb` colour with `alpha` (0 to 1) as KML's `aabbggrr`.
+pub fn kml_colour(rgb: &str, alpha: f64) -> String {
+    let hex = rgb.trim_start_matches('#');
+    let pair = |k: usize| hex.get(2 * k..2 * k + 2).unwrap_or("00");
+    let a = (alpha.clamp(0.0, 1.0) * 255.0).round() as u8;
+    format!("{a:02x}{}{}{}", pair(2), pair(1), pair(0)).to_ascii_lowercase()
+}
+
+/// `lon,lat,alt` with 7 decimals (about 1 cm).
+fn coordinate(flight: &Flight<'_>, p: Point, altitude_m: f64) -> String {
+    let [lon, lat] = flight.lon_lat(p);
+    format!("{lon:.7},{lat:.7},{altitude_m:.1}")
+}
+
+/// `<ExtendedData>` of `(name, value)` pairs.
+fn extended(data: &[(&str, String)]) -> String {
+    let mut out = String::from("<ExtendedData>");
+    for (name, value) in data {
+        let _ = write!(
+            out,
+            "<Data name=\"{}\"><value>{}</value></Data>",
+            escape(name),
+            escape(value)
+        );
+    }
+    out.push_str("</ExtendedData>");
+    out
+}
+
+/// One placemark, its elements in KML 2.2's order.
+fn placemark(name: &str, description: &str, style: &str, data: &str, geometry: &str) -> String {
+    format!(
+        "<Placemark><name>{}</name><description>{}</description>{style}{data}{geometry}</Placemark>\n",
+        escape(name),
+        escape(description)
+    )
+}
+
+fn point_style(colour: &str) -> String {
+    format!(
+        "<Style><IconStyle><color>{}</color></IconStyle></Style>",
+        kml_colour(colour, 1.0)
+    )
+}
+
+/// The whole document.
+fn document(flight: &Flight<'_>) -> String {
+    let instance = flight.instance;
+    let problem = &flight.problem;
+    let physics = &instance.physics;
+    let metrics = metrics_of(problem, &flight.routes, 0.0);
+    let circle_m2 = std::f64::consts::PI * physics.circle_radius_m * physics.circle_radius_m;
+    let mut served: Vec<Option<(usize, u32)>> = vec![None; instance.regions.len()];
+    for (uav, route) in flight.routes.iter().enumerate() {
+        for &(s, n) in route {
+            served[s].get_or_insert((uav, n));
+        }
+    }
+    let mut kml = String::from(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n",
+    );
+    let _ = writeln!(
+        kml,
+        "<name>{}</name><description>{}</description>",
+        escape(&format!("{} with {}", instance.name, flight.plan.planner)),
+        escape(&format!(
+            "Objective {:.2}; {} circles restored, {}; seed {}; {} UAVs, {} flying",
+            metrics.objective,
+            units::grouped(metrics.circles as f64, 0),
+            units::area(metrics.area_m2),
+            units::seed(
+                flight
+                    .routes
+                    .iter()
+                    .flatten()
+                    .map(|&(s, n)| problem.sites[s].seed_kg * f64::from(n))
+                    .sum(),
+                metrics.area_m2
+            ),
+            instance.fleet.uavs,
+            flight.flying().count(),
+        ))
+    );
+
+    kml.push_str("<Folder><name>Regions</name>\n");
+    for (i, region) in instance.regions.iter().enumerate() {
+        let eligible = region.is_eligible();
+        let fill = degradation_colour(region.degradation, eligible);
+        let (planned, by) = match served[i] {
+            Some((u, n)) => (n, Some(u)),
+            None => (0, None),
+        };
+        let description = format!(
+            "Degradation {:.2}{}; {} circles on offer ({}); {}",
+            region.degradation,
+            if eligible {
+                ""
+            } else {
+                ", outside the restorable band"
+            },
+            region.circles,
+            units::area(f64::from(region.circles) * circle_m2),
+            match by {
+                Some(u) => format!(
+                    "{planned} planned by UAV {u} ({}, {})",
+                    units::area(f64::from(planned) * circle_m2),
+                    units::duration(hover_s(flight, planned))
+                ),
+                None => "not planned".to_string(),
+            }
+        );
+        let data = extended(&[
+            ("id", region.id.clone()),
+            ("degradation", region.degradation.to_string()),
+            ("eligible", eligible.to_string()),
+            ("weight", region.weight().to_string()),
+            ("circles", region.circles.to_string()),
+            ("circles_planned", planned.to_string()),
+            ("uav", by.map_or(String::new(), |u| u.to_string())),
+        ]);
+        let stroke = by.map_or("#666666", uav_colour);
+        let (style, geometry) = match &region.polygon {
+            Some(poly) if poly.len() >= 3 => {
+                let ring = counter_clockwise(poly);
+                let mut coordinates: Vec<String> = ring
+                    .iter()
+                    .map(|&[x, y]| coordinate(flight, Point::new(x, y), 0.0))
+                    .collect();
+                coordinates.push(coordinates[0].clone());
+                (
+                    format!(
+                        "<Style><LineStyle><color>{}</color><width>1.5</width></LineStyle><PolyStyle><color>{}</color></PolyStyle></Style>",
+                        kml_colour(stroke, 1.0),
+                        kml_colour(&fill, 0.55)
+                    ),
+                    format!(
+                        "<Polygon><outerBoundaryIs><LinearRing><coordinates>{}</coordinates></LinearRing></outerBoundaryIs></Polygon>",
+                        coordinates.join(" ")
+                    ),
+                )
+            }
+            _ => (
+                point_style(&fill),
+                format!(
+                    "<Point><coordinates>{}</coordinates></Point>",
+                    coordinate(flight, region.position(), 0.0)
+                ),
+            ),
+        };
+        kml.push_str(&placemark(
+            &format!("Region {}", region.id),
+            &description,
+            &style,
+            &data,
+            &geometry,
+        ));
+    }
+    kml.push_str("</Folder>\n");
+
+    for (uav, route) in flight.flying() {
+        let used = &metrics.uavs[uav];
+        let altitude = flight.options.altitude_of(uav);
+        let colour = uav_colour(uav);
+        let _ = writeln!(kml, "<Folder><name>UAV {uav}</name>");
+        let mut line = vec![coordinate(flight, problem.depot, altitude)];
+        line.extend(
+            route
+                .iter()
+                .map(|&(s, _)| coordinate(flight, problem.pos(s), altitude)),
+        );
+        line.push(coordinate(flight, problem.landing, altitude));
+        let seed_kg = used.payload_kg;
+        let description = format!(
+            "{} stops, {} circles; {} at {altitude} m; {}; energy {}; seed {}",
+            route.len(),
+            units::grouped(used.circles as f64, 0),
+            units::length(used.length_m),
+            units::duration(used.mission_s),
+            units::battery(used.energy_j, problem.energy_j),
+            units::seed(seed_kg, used.circles as f64 * circle_m2),
+        );
+        kml.push_str(&placemark(
+            &format!("UAV {uav} route"),
+            &description,
+            &format!(
+                "<Style><LineStyle><color>{}</color><width>3</width></LineStyle></Style>",
+                kml_colour(colour, 0.9)
+            ),
+            &extended(&[
+                ("uav", uav.to_string()),
+                ("stops", route.len().to_string()),
+                ("circles", used.circles.to_string()),
+                ("length_m", used.length_m.to_string()),
+                ("energy_j", used.energy_j.to_string()),
+                ("payload_kg", used.payload_kg.to_string()),
+                ("mission_s", used.mission_s.to_string()),
+                ("altitude_m", altitude.to_string()),
+            ]),
+            &format!(
+                "<LineString><altitudeMode>relativeToGround</altitudeMode><coordinates>{}</coordinates></LineString>",
+                line.join(" ")
+            ),
+        ));
+        for (k, &(s, n)) in route.iter().enumerate() {
+            let region = &instance.regions[s];
+            kml.push_str(&placemark(
+                &format!("UAV {uav} stop {}: {}", k + 1, region.id),
+                &format!(
+                    "{n} circles ({}), hover {}",
+                    units::area(f64::from(n) * circle_m2),
+                    units::duration(hover_s(flight, n))
+                ),
+                &point_style(colour),
+                &extended(&[
+                    ("uav", uav.to_string()),
+                    ("order", (k + 1).to_string()),
+                    ("region", region.id.clone()),
+                    ("circles", n.to_string()),
+                    ("hover_s", hover_s(flight, n).to_string()),
+                ]),
+                &format!(
+                    "<Point><altitudeMode>relativeToGround</altitudeMode><coordinates>{}</coordinates></Point>",
+                    coordinate(flight, problem.pos(s), altitude)
+                ),
+            ));
+        }
+        kml.push_str("</Folder>\n");
+    }
+
+    kml.push_str(&placemark(
+        "Depot",
+        "Take-off: every UAV starts here",
+        &point_style("#222222"),
+        "",
+        &format!(
+            "<Point><coordinates>{}</coordinates></Point>",
+            coordinate(flight, problem.depot, 0.0)
+        ),
+    ));
+    if instance.landing.is_some() {
+        kml.push_str(&placemark(
+            "Landing site",
+            "Every UAV lands here",
+            &point_style("#555555"),
+            "",
+            &format!(
+                "<Point><coordinates>{}</coordinates></Point>",
+                coordinate(flight, problem.landing, 0.0)
+            ),
+        ));
+    }
+    kml.push_str("</Document>\n</kml>\n");
+    kml
+}

@@ -1,0 +1,89 @@
+//! QGroundControl's plan file (`.plan`, FIELD.md): its documented JSON, one file per flying
+//! UAV, the mission of [`super::mission`] as `SimpleItem`s.
+
+use serde_json::{json, Value};
+
+use super::mission::{items, Item};
+use super::{refuse_infeasible, ExportFile, ExportFormat, Flight, FormatInfo};
+use crate::error::InputError;
+
+/// The `qgc` format.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Qgc;
+
+/// What the format is, for the registry.
+pub const INFO: FormatInfo = FormatInfo {
+    name: "qgc",
+    description: "QGroundControl plans (.plan), one per flying UAV",
+    per_uav: true,
+    flown: true,
+};
+
+/// `MAV_TYPE_HEXAROTOR`: the model's six rotors.
+const VEHICLE_HEXAROTOR: u32 = 13;
+/// QGroundControl's altitude mode "relative to launch".
+const ALTITUDE_RELATIVE: u32 = 1;
+
+impl ExportFormat for Qgc {
+    fn info(&self) -> &'static FormatInfo {
+        &INFO
+    }
+
+    fn export(&self, flight: &Flight<'_>) -> Result<Vec<ExportFile>, InputError> {
+        refuse_infeasible(flight, "QGroundControl")?;
+        Ok(flight
+            .flying()
+            .map(|(uav, route)| ExportFile {
+                name: format!("{}-uav{uav}.plan", flight.file_stem()),
+                text: plan_text(flight, &items(flight, uav, route)),
+            })
+            .collect())
+    }
+}
+
+/// A `.plan` of `mission`.
+fn plan_text(flight: &Flight<'_>, mission: &[Item]) -> String {
+    let [lon, lat] = flight.lon_lat(flight.problem.depot);
+    let speed = flight.instance.physics.speed_mps;
+    let simple: Vec<Value> = mission
+        .iter()
+        .enumerate()
+        .map(|(k, item)| {
+            let altitude = if item.is_navigation() {
+                item.params[6]
+            } else {
+                0.0
+            };
+            json!({
+                "type": "SimpleItem",
+                "autoContinue": true,
+                "command": item.command,
+                "doJumpId": k + 1,
+                "frame": item.frame,
+                "params": item.params,
+                "Altitude": altitude,
+                "AltitudeMode": ALTITUDE_RELATIVE,
+                "AMSLAltAboveTerrain": null,
+            })
+        })
+        .collect();
+    let plan = json!({
+        "fileType": "Plan",
+        "version": 1,
+        "groundStation": concat!("Sward ", env!("CARGO_PKG_VERSION")),
+        "mission": {
+            "version": 2,
+            "firmwareType": flight.options.firmware.mav_autopilot(),
+            "vehicleType": VEHICLE_HEXAROTOR,
+            "cruiseSpeed": speed,
+            "hoverSpeed": speed,
+            "globalPlanAltitudeMode": ALTITUDE_RELATIVE,
+            "plannedHomePosition": [lat, lon, 0.0],
+            "items": simple,
+        },
+        "geoFence": {"version": 2, "circles": [], "polygons": []},
+        "rallyPoints": {"version": 2, "points": []},
+    });
+    // The plan holds only finite numbers and strings: it always serialises.
+    serde_json::to_string_pretty(&plan).unwrap_or_default()
+}

@@ -1,0 +1,382 @@
+//! The export formats on a tiny georeferenced field: the missions item by item, the files
+//! each format writes, and the refusals.
+
+use super::mission::{self, items};
+use super::*;
+use crate::plan::{Route, Stop};
+
+/// Three regions near Hulunbuir (one with a polygon, one outside the restorable band),
+/// two UAVs, a landing site.
+const FIELD: &str = r#"{"format":"sward-instance/1","name":"tiny field","origin":{"lon":119.7,"lat":49.2},
+    "landing":{"x":40,"y":-20},
+    "fleet":{"uavs":2,"energy_j":2e6,"payload_kg":20},
+    "regions":[{"id":"a","x":120,"y":80,"degradation":0.5,"circles":6},
+               {"id":"b&c","x":-90,"y":60,"degradation":0.7,"circles":4,
+                "polygon":[[-100,50],[-80,50],[-80,70],[-100,70]]},
+               {"id":"bare","x":30,"y":200,"degradation":0.9,"circles":3}]}"#;
+
+fn field() -> Instance {
+    Instance::from_json(FIELD)
+        .expect("the field loads")
+        .instance
+}
+
+/// UAV 0 serves `a` with 5 circles then `b&c` with 2; UAV 1 stays home.
+fn plan() -> Plan {
+    Plan {
+        format: "sward-plan/1".to_string(),
+        instance: "tiny field".to_string(),
+        planner: "hand".to_string(),
+        routes: vec![
+            Route {
+                uav: 0,
+                stops: vec![
+                    Stop {
+                        region: "a".to_string(),
+                        circles: 5,
+                    },
+                    Stop {
+                        region: "b&c".to_string(),
+                        circles: 2,
+                    },
+                ],
+            },
+            Route {
+                uav: 1,
+                stops: vec![],
+            },
+        ],
+        metrics: None,
+    }
+}
+
+fn files(name: &str, options: ExportOptions) -> Result<Vec<ExportFile>, InputError> {
+    let (instance, plan) = (field(), plan());
+    let flight = Flight::new(&instance, &plan, options)?;
+    format(name)?.export(&flight)
+}
+
+/// A mission is take-off, four items a stop (waypoint, seeder on, loiter, seeder off) and
+/// a landing, at the UAV's altitude, each stop's point within a metre of the region's and
+/// its loiter the stop's hover time.
+#[test]
+fn a_mission_is_the_items_of_field_md_in_order() {
+    let (instance, plan) = (field(), plan());
+    let options = ExportOptions {
+        altitude_m: 15.0,
+        altitude_step_m: 3.0,
+        ..ExportOptions::default()
+    };
+    let flight = Flight::new(&instance, &plan, options).expect("fits");
+    let route = &flight.routes[0];
+    let mission = items(&flight, 0, route);
+    let commands: Vec<u32> = mission.iter().map(|i| i.command).collect();
+    assert_eq!(
+        commands,
+        [22, 16, 183, 19, 183, 16, 183, 19, 183, 21],
+        "take-off, two stops of four items, land"
+    );
+    let local = |item: &mission::Item| flight.frame.to_local([item.params[5], item.params[4]]);
+    for (k, &(site, circles)) in route.iter().enumerate() {
+        let (waypoint, open, loiter, close) = (
+            &mission[1 + 4 * k],
+            &mission[2 + 4 * k],
+            &mission[3 + 4 * k],
+            &mission[4 + 4 * k],
+        );
+        let region = instance.regions[site].position();
+        for item in [waypoint, loiter] {
+            assert!(
+                local(item).distance(region) < 1.0,
+                "{item:?} is off {region:?}"
+            );
+            assert_eq!(item.params[6], 15.0, "UAV 0 flies at the base altitude");
+            assert_eq!(item.frame, mission::FRAME_GLOBAL_RELATIVE_ALT);
+        }
+        assert_eq!(waypoint.params[1], instance.physics.circle_radius_m);
+        assert_eq!(loiter.params[0], f64::from(circles) * 10.0);
+        assert_eq!((open.params[0], open.params[1]), (9.0, 1900.0));
+        assert_eq!((close.params[0], close.params[1]), (9.0, 1100.0));
+        assert_eq!(open.frame, mission::FRAME_MISSION);
+    }
+    assert!(local(&mission[0]).distance(Point::ORIGIN) < 1.0);
+    let landing = instance.landing.expect("a landing site");
+    assert!(local(&mission[9]).distance(landing) < 1.0);
+    assert_eq!(options.altitude_of(1), 18.0);
+}
+
+/// A waypoint file per flying UAV (none for the idle one): `QGC WPL 110`, the home on
+/// line 0 as the current item, then one line of twelve tab-separated fields an item.
+#[test]
+fn waypoint_files_have_a_home_line_and_twelve_fields_an_item() {
+    let written = files("wpl", ExportOptions::default()).expect("writes");
+    assert_eq!(written.len(), 1, "the idle UAV gets no file");
+    assert_eq!(written[0].name, "tiny_field-uav0.waypoints");
+    let lines: Vec<&str> = written[0].text.lines().collect();
+    assert_eq!(lines[0], "QGC WPL 110");
+    assert_eq!(lines.len(), 1 + 1 + 10);
+    for (k, line) in lines[1..].iter().enumerate() {
+        let fields: Vec<&str> = line.split('\t').collect();
+        assert_eq!(fields.len(), 12, "{line}");
+        assert_eq!(fields[0], k.to_string());
+        assert_eq!(fields[1], if k == 0 { "1" } else { "0" });
+        assert_eq!(fields[11], "1");
+        let lat: f64 = fields[8].parse().expect("a latitude");
+        assert!((lat - 49.2).abs() < 0.01 || fields[3] == "183", "{line}");
+        assert!(fields[8].split('.').nth(1).is_some_and(|d| d.len() >= 7));
+    }
+}
+
+/// A `.plan` is QGroundControl's JSON: its file type and versions, the hexarotor, the
+/// firmware chosen, the home and one `SimpleItem` an item, numbered from 1.
+#[test]
+fn a_qgroundcontrol_plan_is_its_documented_json() {
+    let options = ExportOptions {
+        firmware: "ardupilot".parse().expect("a firmware"),
+        ..ExportOptions::default()
+    };
+    let written = files("qgc", options).expect("writes");
+    assert_eq!(written.len(), 1);
+    assert_eq!(written[0].name, "tiny_field-uav0.plan");
+    let plan: serde_json::Value = serde_json::from_str(&written[0].text).expect("JSON");
+    assert_eq!(plan["fileType"], "Plan");
+    assert_eq!(plan["version"], 1);
+    let mission = &plan["mission"];
+    assert_eq!(mission["firmwareType"], 3);
+    assert_eq!(mission["vehicleType"], 13);
+    assert_eq!(mission["cruiseSpeed"], 10.0);
+    let home = mission["plannedHomePosition"].as_array().expect("home");
+    assert!((home[0].as_f64().unwrap_or(0.0) - 49.2).abs() < 1e-9);
+    let items = mission["items"].as_array().expect("items");
+    assert_eq!(items.len(), 10);
+    for (k, item) in items.iter().enumerate() {
+        assert_eq!(item["type"], "SimpleItem");
+        assert_eq!(item["doJumpId"], k + 1);
+        assert_eq!(item["autoContinue"], true);
+        assert_eq!(item["params"].as_array().map(Vec::len), Some(7));
+    }
+    assert_eq!(items[3]["command"], 19);
+    assert_eq!(items[3]["params"][0], 50.0);
+    assert!(plan["geoFence"].is_object() && plan["rallyPoints"].is_object());
+}
+
+/// KML: a named placemark for every region, route, stop, the depot and the landing site;
+/// names escaped; styles inline in KML's colour order.
+#[test]
+fn kml_names_every_placemark_and_styles_it_inline() {
+    let written = files("kml", ExportOptions::default()).expect("writes");
+    assert_eq!(written.len(), 1);
+    assert_eq!(written[0].name, "tiny_field-hand.kml");
+    let kml = &written[0].text;
+    assert!(kml.starts_with("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\">"));
+    assert_eq!(kml.matches("<Placemark>").count(), 3 + 1 + 2 + 2);
+    assert_eq!(kml.matches("<Placemark><name>").count(), 8);
+    assert!(kml.contains("<name>Region b&amp;c</name>"));
+    assert!(kml.contains("<name>UAV 0 stop 2: b&amp;c</name>"));
+    assert!(kml.contains("<altitudeMode>relativeToGround</altitudeMode>"));
+    assert!(kml.contains("<Folder><name>UAV 0</name>"));
+    assert!(!kml.contains("UAV 1"), "the idle UAV has no folder");
+    assert!(kml.contains(" ha)"), "areas for people");
+    assert_eq!(super::kml::kml_colour("#0072b2", 1.0), "ffb27200");
+    assert_eq!(kml.matches("<Polygon>").count(), 1);
+}
+
+/// Every format is found by its name, and an unknown one is a one-line error naming them.
+#[test]
+fn formats_are_found_by_name() {
+    for f in FORMATS {
+        assert_eq!(
+            format(f.info().name).map(|f| f.info().name).ok(),
+            Some(f.info().name)
+        );
+    }
+    let error = format("shp").err().expect("refused").to_string();
+    assert!(
+        error.contains("unknown export format \"shp\"") && error.contains("geojson, qgc, wpl, kml")
+    );
+    assert!(!error.contains('\n'));
+}
+
+/// No origin, a plan of other regions, an infeasible plan (for the flown formats only) and
+/// options no drone should fly are refused, each in one line.
+#[test]
+fn bad_input_is_refused_in_one_line() {
+    let mut lost = field();
+    lost.origin = None;
+    let plan = plan();
+    let refused = |r: Result<Flight<'_>, InputError>| r.err().expect("refused").to_string();
+    let no_origin = refused(Flight::new(&lost, &plan, ExportOptions::default()));
+    assert!(no_origin.contains("no origin"), "{no_origin}");
+    let instance = field();
+    let mut other = plan.clone();
+    other.routes[0].stops[0].region = "nowhere".to_string();
+    let misfit = refused(Flight::new(&instance, &other, ExportOptions::default()));
+    assert!(
+        misfit.starts_with("the plan does not fit the instance"),
+        "{misfit}"
+    );
+    let mut heavy = plan.clone();
+    heavy.routes[0].stops[0].circles = 6;
+    heavy.routes[0].stops[1].circles = 4;
+    let mut weak = field();
+    weak.fleet.energy_j = 1e5;
+    let flight = Flight::new(&weak, &heavy, ExportOptions::default()).expect("fits");
+    for flown in ["qgc", "wpl"] {
+        let error = format(flown)
+            .and_then(|f| f.export(&flight))
+            .err()
+            .expect("refused");
+        assert!(
+            error.to_string().contains("a drone could not fly it"),
+            "{error}"
+        );
+    }
+    assert!(
+        format("kml").and_then(|f| f.export(&flight)).is_ok(),
+        "KML shows it as it is"
+    );
+    let bad = [
+        ExportOptions {
+            altitude_m: 0.0,
+            ..ExportOptions::default()
+        },
+        ExportOptions {
+            altitude_m: f64::NAN,
+            ..ExportOptions::default()
+        },
+        ExportOptions {
+            altitude_step_m: -1.0,
+            ..ExportOptions::default()
+        },
+        ExportOptions {
+            altitude_m: 499.0,
+            ..ExportOptions::default()
+        },
+        ExportOptions {
+            servo_channel: 0,
+            ..ExportOptions::default()
+        },
+        ExportOptions {
+            pwm_open_us: 3000,
+            ..ExportOptions::default()
+        },
+        ExportOptions {
+            origin: Some(GeoOrigin {
+                lon: 200.0,
+                lat: 10.0,
+            }),
+            ..ExportOptions::default()
+        },
+    ];
+    for options in bad {
+        let error = refused(Flight::new(&instance, &plan, options));
+        assert!(
+            !error.contains('\n') && !error.is_empty(),
+            "{options:?}: {error}"
+        );
+    }
+    assert!("pixhawk".parse::<Firmware>().is_err());
+}
+
+#[test]
+fn file_names_keep_only_safe_characters() {
+    assert_eq!(file_name_safe("field 7/north"), "field_7_north");
+    assert_eq!(file_name_safe(""), "sward");
+    assert_eq!(file_name_safe("greedy+ls"), "greedy+ls");
+}
+
+/// Every GeoJSON feature has a name and a title; a region without a polygon is a point
+/// with `marker-color`; each layer holds one geometry type with names a Shapefile keeps.
+#[test]
+fn geojson_features_are_named_and_layers_hold_one_geometry() {
+    let (instance, plan) = (field(), plan());
+    let all = crate::geojson_export::export(&instance, &plan, None).expect("exports");
+    for f in &all.features {
+        let props = f.properties.as_ref().expect("properties");
+        assert!(
+            props
+                .get("name")
+                .and_then(|n| n.as_str())
+                .is_some_and(|n| !n.is_empty()),
+            "{props:?}"
+        );
+        assert!(props.get("title").is_some(), "{props:?}");
+        let point = matches!(
+            f.geometry.as_ref().map(|g| &g.value),
+            Some(::geojson::GeometryValue::Point { .. })
+        );
+        if point && props["kind"] == "region" {
+            assert!(props.get("marker-color").is_some(), "{props:?}");
+        }
+    }
+    use crate::geojson_export::{export_layer, Layer};
+    for layer in Layer::ALL {
+        let fc = export_layer(&instance, &plan, None, Some(layer)).expect("exports");
+        assert!(!fc.features.is_empty(), "{layer:?}");
+        let types: std::collections::BTreeSet<&str> = fc
+            .features
+            .iter()
+            .filter_map(|f| f.geometry.as_ref().map(|g| g.value.type_name()))
+            .map(|t| t.trim_start_matches("Multi"))
+            .collect();
+        assert_eq!(types.len(), 1, "{layer:?}: {types:?}");
+        for f in &fc.features {
+            for key in f.properties.as_ref().expect("properties").keys() {
+                assert!(key.len() <= 10, "{layer:?}: {key}");
+            }
+        }
+    }
+    assert!("lines".parse::<Layer>().is_err());
+}
+
+/// A field on the antimeridian: its routes and polygons are cut there, into
+/// `MultiLineString`s and `MultiPolygon`s whose longitudes all lie within [-180, 180].
+#[test]
+fn lines_and_polygons_across_the_antimeridian_are_cut() {
+    let mut instance = field();
+    instance.origin = Some(GeoOrigin {
+        lon: 179.999,
+        lat: 49.2,
+    });
+    let fc = crate::geojson_export::export(&instance, &plan(), None).expect("exports");
+    let text = serde_json::to_string(&fc).expect("JSON");
+    let mut cut = 0;
+    for f in &fc.features {
+        let kind = f
+            .geometry
+            .as_ref()
+            .map(|g| g.value.type_name())
+            .unwrap_or("");
+        if kind.starts_with("Multi") {
+            cut += 1;
+        }
+        let value: serde_json::Value =
+            serde_json::to_value(f.geometry.as_ref().expect("geometry")).expect("JSON");
+        let mut lons = Vec::new();
+        fn walk(v: &serde_json::Value, out: &mut Vec<f64>) {
+            match v.as_array() {
+                Some(a) if a.first().is_some_and(|x| x.is_number()) => {
+                    out.push(a[0].as_f64().unwrap_or(0.0))
+                }
+                Some(a) => a.iter().for_each(|x| walk(x, out)),
+                None => {}
+            }
+        }
+        walk(&value["coordinates"], &mut lons);
+        assert!(
+            lons.iter().all(|l| (-180.0..=180.0).contains(l)),
+            "{kind}: {lons:?}"
+        );
+    }
+    assert!(cut >= 1, "nothing was cut: {text}");
+    // The route from the depot east to `a` crosses: two parts meeting at the cut.
+    let route = fc
+        .features
+        .iter()
+        .find(|f| f.properties.as_ref().is_some_and(|p| p["kind"] == "route"))
+        .expect("a route");
+    assert_eq!(
+        route.geometry.as_ref().map(|g| g.value.type_name()),
+        Some("MultiLineString")
+    );
+}

@@ -1,0 +1,78 @@
+//! MAVLink's plain-text waypoint file, `QGC WPL 110` (FIELD.md), one file per flying UAV:
+//! the home (the depot) on line 0, then the mission of [`super::mission`], one
+//! tab-separated line an item.
+
+use std::fmt::Write;
+
+use super::mission::{items, FRAME_GLOBAL, NAV_WAYPOINT};
+use super::{refuse_infeasible, ExportFile, ExportFormat, Flight, FormatInfo};
+use crate::error::InputError;
+
+/// The `wpl` format.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Wpl;
+
+/// What the format is, for the registry.
+pub const INFO: FormatInfo = FormatInfo {
+    name: "wpl",
+    description: "MAVLink waypoint files (QGC WPL 110), one per flying UAV",
+    per_uav: true,
+    flown: true,
+};
+
+impl ExportFormat for Wpl {
+    fn info(&self) -> &'static FormatInfo {
+        &INFO
+    }
+
+    fn export(&self, flight: &Flight<'_>) -> Result<Vec<ExportFile>, InputError> {
+        refuse_infeasible(flight, "waypoint-file")?;
+        Ok(flight
+            .flying()
+            .map(|(uav, route)| {
+                let [lon, lat] = flight.lon_lat(flight.problem.depot);
+                let mut text = String::from("QGC WPL 110\n");
+                // Line 0: home, the current item, at the depot on the ground.
+                line(
+                    &mut text,
+                    0,
+                    true,
+                    FRAME_GLOBAL,
+                    NAV_WAYPOINT,
+                    [0.0, 0.0, 0.0, 0.0, lat, lon, 0.0],
+                );
+                for (k, item) in items(flight, uav, route).iter().enumerate() {
+                    line(
+                        &mut text,
+                        k + 1,
+                        false,
+                        item.frame,
+                        item.command,
+                        item.params,
+                    );
+                }
+                ExportFile {
+                    name: format!("{}-uav{uav}.waypoints", flight.file_stem()),
+                    text,
+                }
+            })
+            .collect())
+    }
+}
+
+/// Appends one item: `index current frame command p1 p2 p3 p4 lat lon alt autocontinue`.
+fn line(text: &mut String, index: usize, current: bool, frame: u32, command: u32, p: [f64; 7]) {
+    // Writing to a String cannot fail.
+    let _ = writeln!(
+        text,
+        "{index}\t{}\t{frame}\t{command}\t{}\t{}\t{}\t{}\t{:.8}\t{:.8}\t{:.3}\t1",
+        u8::from(current),
+        p[0],
+        p[1],
+        p[2],
+        p[3],
+        p[4],
+        p[5],
+        p[6]
+    );
+}
