@@ -499,18 +499,20 @@ fn output_dir(test: &str) -> PathBuf {
     dir
 }
 
-fn wait_for_download(dir: &Path, timeout: Duration) -> Result<PathBuf> {
+/// The first file with `extension` to appear in `dir` (Chromium names a download in
+/// progress `.crdownload`, so one with its own extension has arrived).
+fn wait_for_download(dir: &Path, extension: &str, timeout: Duration) -> Result<PathBuf> {
     let deadline = Instant::now() + timeout;
     loop {
         let found = std::fs::read_dir(dir)?
             .flatten()
             .map(|e| e.path())
-            .find(|p| p.extension().is_some_and(|x| x == "geojson"));
+            .find(|p| p.extension().is_some_and(|x| x == extension));
         if let Some(p) = found {
             return Ok(p);
         }
         if Instant::now() > deadline {
-            bail!("no .geojson file appeared in {}", dir.display());
+            bail!("no .{extension} file appeared in {}", dir.display());
         }
         std::thread::sleep(Duration::from_millis(100));
     }
@@ -701,7 +703,7 @@ fn plan_and_export_in_headless_chromium() -> Result<()> {
 
     let export = browser.find("#export-button")?;
     browser.click(&export)?;
-    let file = wait_for_download(&downloads, Duration::from_secs(20))?;
+    let file = wait_for_download(&downloads, "geojson", Duration::from_secs(20))?;
     // The file may still be flushing: wait until its size matches what the page reports.
     let expected: usize = {
         let deadline = Instant::now() + Duration::from_secs(10);
@@ -724,6 +726,7 @@ fn plan_and_export_in_headless_chromium() -> Result<()> {
     }
     assert_eq!(text.len(), expected, "downloaded bytes");
     let exported = text.clone();
+    check_downloaded_missions(&browser, &downloads, &out)?;
     let loading = Instant::now();
     browser.wait_for_policy("loaded", Duration::from_secs(120))?;
     eprintln!(
@@ -786,6 +789,65 @@ fn plan_and_export_in_headless_chromium() -> Result<()> {
         text.len(),
         out.display()
     );
+    Ok(())
+}
+
+/// "Download missions" with the waypoint format: the zip holds one `QGC WPL 110` file per
+/// route drawn, and pymavlink (as ground stations and upload scripts) loads each.
+fn check_downloaded_missions(browser: &Browser, downloads: &Path, out: &Path) -> Result<()> {
+    browser.script(
+        "const s = document.getElementById('missions-format'); s.value = 'wpl'; s.dispatchEvent(new Event('change', {bubbles: true}));",
+    )?;
+    let button = browser.find("#missions-button")?;
+    browser.click(&button)?;
+    let zip_path = wait_for_download(downloads, "zip", Duration::from_secs(20))?;
+    let expected: usize = {
+        let deadline = Instant::now() + Duration::from_secs(10);
+        loop {
+            if let Some(v) = browser.attribute(&button, "data-missions-bytes")? {
+                break v.parse()?;
+            }
+            if Instant::now() > deadline {
+                bail!(
+                    "#missions-button has no data-missions-bytes: {}",
+                    browser.status()?
+                );
+            }
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    };
+    let deadline = Instant::now() + Duration::from_secs(10);
+    while std::fs::metadata(&zip_path)?.len() as usize != expected && Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let mut archive = zip::ZipArchive::new(std::fs::File::open(&zip_path)?)?;
+    assert_eq!(
+        archive.len(),
+        browser.routes_drawn()?,
+        "one mission per route drawn"
+    );
+    for k in 0..archive.len() {
+        let mut file = archive.by_index(k)?;
+        let name = file.name().to_string();
+        assert!(name.ends_with(".waypoints"), "{name}");
+        let mut text = String::new();
+        file.read_to_string(&mut text)?;
+        assert!(text.starts_with("QGC WPL 110\n"), "{name}: {text}");
+        let path = out.join(&name);
+        std::fs::write(&path, &text)?;
+        let loaded = Command::new("python3")
+            .args(["-c", "import sys\nfrom pymavlink import mavwp\nw = mavwp.MAVWPLoader()\nprint(w.load(sys.argv[1]))"])
+            .arg(&path)
+            .output()
+            .context("python3 runs (with pymavlink: cargo xtask install installs it)")?;
+        let count = String::from_utf8_lossy(&loaded.stdout).trim().to_string();
+        assert!(
+            loaded.status.success() && count == (text.lines().count() - 1).to_string(),
+            "pymavlink on {name}: {count:?} {}",
+            String::from_utf8_lossy(&loaded.stderr)
+        );
+    }
+    eprintln!("e2e: {}", browser.status()?);
     Ok(())
 }
 
@@ -1230,7 +1292,7 @@ fn a_whole_campaign_of_five_regions_and_four_drones_survives_a_reload() -> Resul
     browser.script("window.scrollTo(0, 0)")?;
 
     browser.click(&browser.find("#export-button")?)?;
-    let file = wait_for_download(&downloads, Duration::from_secs(20))?;
+    let file = wait_for_download(&downloads, "geojson", Duration::from_secs(20))?;
     let deadline = Instant::now() + Duration::from_secs(10);
     let text = loop {
         let text = std::fs::read_to_string(&file).unwrap_or_default();

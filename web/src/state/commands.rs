@@ -19,6 +19,15 @@ use crate::state::status::StatusLine;
 /// The scenario the page opens with.
 const DEMO_SCENARIO: &str = include_str!("../../assets/demo.sward.json");
 
+/// The bundled demo as an instance (its file is part of the site, so it always loads):
+/// what the tests plan.
+#[cfg(test)]
+pub(crate) fn demo_instance() -> sward_core::Instance {
+    sward_core::Instance::from_json(DEMO_SCENARIO)
+        .expect("the bundled demo loads")
+        .instance
+}
+
 /// The scenario chooser's value for the bundled demo.
 pub const DEMO_CHOICE: &str = "demo";
 /// The scenario chooser's value for an empty field where the current one lies.

@@ -1,7 +1,8 @@
 //! The page's state as pure data and functions, natively unit-tested, the DOM only at its
 //! edges: what the user edits (`document`) and how (`history`, `tools`, `view`, and what
 //! the map's input and the page's commands ask: `map_input`, `commands`), how it is kept
-//! (`autosave`) and exchanged (`files`), planning runs and their results (`planning`,
+//! (`autosave`) and exchanged (`files`, and `missions`: the flight files of a plan),
+//! planning runs and their results (`planning`,
 //! `mission`, `plots`) and what the map shows of them (`scene`), the learned policy's
 //! state (`policy`), the tile background's arithmetic (`tiles`), and the shared
 //! formatting and messages (`fields`, `format`, `status`).
@@ -15,6 +16,7 @@ pub mod format;
 pub mod history;
 pub mod map_input;
 pub mod mission;
+pub mod missions;
 pub mod planning;
 pub mod plots;
 pub mod policy;
@@ -40,6 +42,7 @@ mod tests {
             ("history", include_str!("history.rs")),
             ("map_input", include_str!("map_input.rs")),
             ("mission", include_str!("mission.rs")),
+            ("missions", include_str!("missions.rs")),
             ("planning", include_str!("planning.rs")),
             ("plots", include_str!("plots.rs")),
             ("policy", include_str!("policy.rs")),

@@ -283,13 +283,7 @@ mod tests {
     use sward_policy::planners::is_learned;
     use sward_worker::solve::FALLBACK_PLANNER;
 
-    const DEMO: &str = include_str!("../../assets/demo.sward.json");
-
-    fn demo() -> Instance {
-        Instance::from_json(DEMO)
-            .expect("the demo scenario loads")
-            .instance
-    }
+    use crate::state::commands::demo_instance as demo;
 
     #[test]
     fn fleet_size_accepts_the_range_and_refuses_the_rest() {

@@ -22,12 +22,15 @@ use crate::state::commands::{
     planner_chosen_message, rename_edit, DEMO_CHOICE, EMPTY_CHOICE, GENERATED_SEED,
 };
 use crate::state::format::{duration, grouped, percent};
+use crate::state::missions::{
+    mission_formats, missions_zip, DEFAULT_MISSION_FORMAT, ZIP_MEDIA_TYPE,
+};
 use crate::state::planning::{
     bound_method_label, parse_think_for, planner_entries, searches, think_for_message, PlannedRun,
     DEFAULT_PLANNER, MOST_THINK_FOR_S, PROVE_FOR_S,
 };
 use crate::state::policy::{PolicyPhase, PolicyState};
-use crate::ui::download::download_text;
+use crate::ui::download::{download_bytes, download_text};
 use crate::ui::map::MapPanel;
 use crate::ui::panels::{BoundInput, FilesPanel, FleetPanel, RegionChooser, RegionPanel};
 use crate::ui::results::{MissionResults, PlaybackBar};
@@ -155,6 +158,28 @@ pub fn App() -> impl IntoView {
             Ok(export) => {
                 wb.exported_bytes.set(Some(export.file.text.len()));
                 wb.say(StatusLine::info(export.saved_message()));
+            }
+            Err(error) => wb.say(StatusLine::error(error)),
+        }
+    };
+
+    // "Download missions": the chosen flown format, and the size of the last zip saved.
+    let missions_format = RwSignal::new(DEFAULT_MISSION_FORMAT.to_string());
+    let missions_bytes = RwSignal::new(None::<usize>);
+    let on_missions = move |_: ev::MouseEvent| {
+        let origin = wb.doc.with_untracked(|doc| doc.origin);
+        let format = missions_format.get_untracked();
+        let outcome = wb
+            .last_run
+            .with_untracked(|run| missions_zip(run.as_ref(), origin, &format))
+            .and_then(|zipped| {
+                download_bytes(&zipped.file_name, &zipped.bytes, ZIP_MEDIA_TYPE)?;
+                Ok(zipped)
+            });
+        match outcome {
+            Ok(zipped) => {
+                missions_bytes.set(Some(zipped.bytes.len()));
+                wb.say(StatusLine::info(zipped.saved_message()));
             }
             Err(error) => wb.say(StatusLine::error(error)),
         }
@@ -358,6 +383,38 @@ pub fn App() -> impl IntoView {
                         on:click=on_export
                     >
                         "Export plan GeoJSON"
+                    </button>
+                    <div class="missions">
+                        <label for="missions-format">"Missions"</label>
+                        <select
+                            id="missions-format"
+                            title="The ground stations' files: one per flying UAV (docs/MISSIONS.md)"
+                            on:change=move |event| missions_format.set(event_target_value(&event))
+                        >
+                            {mission_formats()
+                                .map(|info| {
+                                    view! {
+                                        <option
+                                            value=info.name
+                                            title=info.description
+                                            selected=info.name == DEFAULT_MISSION_FORMAT
+                                        >
+                                            {info.description}
+                                        </option>
+                                    }
+                                })
+                                .collect_view()}
+                        </select>
+                    </div>
+                    <button
+                        id="missions-button"
+                        type="button"
+                        title="Every flying UAV's mission in the chosen format, in one zip"
+                        disabled=move || !has_plan.get()
+                        data-missions-bytes=move || missions_bytes.get().map(|bytes| bytes.to_string())
+                        on:click=on_missions
+                    >
+                        "Download missions"
                     </button>
                 </FilesPanel>
             </aside>

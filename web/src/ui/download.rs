@@ -1,5 +1,6 @@
-//! Saving text as a file from the browser: a `Blob`, an object URL and a temporary
-//! `<a download>` that is clicked and removed, and whose URL is revoked a moment later.
+//! Saving text or bytes as a file from the browser: a `Blob`, an object URL and a
+//! temporary `<a download>` that is clicked and removed, and whose URL is revoked a
+//! moment later.
 
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::{JsCast, JsValue};
@@ -7,6 +8,11 @@ use web_sys::{Blob, BlobPropertyBag, HtmlAnchorElement, Url};
 
 /// Offers `text` to the user as a download named `file_name`.
 pub fn download_text(file_name: &str, text: &str, media_type: &str) -> Result<(), String> {
+    download_bytes(file_name, text.as_bytes(), media_type)
+}
+
+/// Offers `bytes` to the user as a download named `file_name`.
+pub fn download_bytes(file_name: &str, bytes: &[u8], media_type: &str) -> Result<(), String> {
     let failed = |what: &'static str| {
         move |error: JsValue| match error.as_string() {
             Some(detail) => format!("Download failed: {what}: {detail}"),
@@ -19,10 +25,10 @@ pub fn download_text(file_name: &str, text: &str, media_type: &str) -> Result<()
         .body()
         .ok_or("Download failed: the page has no body")?;
 
-    let parts = js_sys::Array::of1(&JsValue::from_str(text));
+    let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
     let options = BlobPropertyBag::new();
     options.set_type(media_type);
-    let blob = Blob::new_with_str_sequence_and_options(&parts, &options)
+    let blob = Blob::new_with_u8_array_sequence_and_options(&parts, &options)
         .map_err(failed("cannot make a blob"))?;
     let url = Url::create_object_url_with_blob(&blob).map_err(failed("cannot make a URL"))?;
 

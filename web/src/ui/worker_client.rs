@@ -596,11 +596,7 @@ impl PlanWorker {
 mod tests {
     use super::*;
 
-    fn demo() -> Instance {
-        Instance::from_json(include_str!("../../assets/demo.sward.json"))
-            .expect("the demo loads")
-            .instance
-    }
+    use crate::state::commands::demo_instance as demo;
 
     fn job(planner: &str, uavs: usize, automatic: bool) -> Job {
         let mut instance = demo();
