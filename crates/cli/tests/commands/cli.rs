@@ -484,6 +484,12 @@ fn hostile_instances_are_refused_in_one_line() {
         ),
         ("far-polygon.json", "lies far from the polygon"),
         ("three-value-vertex.json", "[x, y] vertex"),
+        // An origin of longitude 200 was once wrapped silently, while --origin 200 was
+        // refused: one rule refuses both now.
+        (
+            "origin-lon-200.json",
+            "origin (200, 36.05) is not a longitude from -180 to 180",
+        ),
     ] {
         let o = sward(&["solve", &data(file)], None);
         assert_refused(&o, needle);
