@@ -38,17 +38,15 @@ pub fn read_instance(path: &str) -> Result<Instance> {
 /// kg and kg/ha, the battery in Wh and as a share, the longest mission in minutes.
 pub fn for_people(instance: &Instance, e: &Evaluation) -> String {
     let m = &e.metrics;
-    let seed_kg: f64 = m.uavs.iter().map(|u| u.payload_kg).sum();
     let used_j: f64 = m.uavs.iter().map(|u| u.energy_j).sum();
     let flying = m.uavs.iter().filter(|u| u.stops > 0).count();
     let capacity_j = instance.fleet.energy_j * flying as f64;
-    let longest = m.uavs.iter().map(|u| u.mission_s).fold(0.0, f64::max);
     format!(
         "restored {}; seed {}; battery {} over {flying} flying UAVs; longest mission {}",
         units::area(m.area_m2),
-        units::seed(seed_kg, m.area_m2),
+        units::seed(m.seed_kg(), m.area_m2),
         units::battery(used_j, capacity_j),
-        units::duration(longest)
+        units::duration(m.longest_mission_s())
     )
 }
 

@@ -213,13 +213,13 @@ struct PlanArgs {
 /// A planner of the registry with its models loaded, ready to plan instances.
 struct Planning {
     args: PlanArgs,
+    planner: &'static dyn planner::Planner,
     models: Option<sward_policy::Models>,
 }
 
 impl Planning {
     fn new(args: PlanArgs) -> Result<Self> {
-        let registry = sward_policy::decode::registry();
-        let planner = registry.get(&args.planner)?;
+        let planner = sward_policy::decode::registry().get(&args.planner)?;
         let models = if planner.info().needs_model {
             let (models, errors) = policy::load(args.policy.as_deref(), &[args.planner.as_str()]);
             if let Some(e) = errors.into_iter().next() {
@@ -235,14 +235,16 @@ impl Planning {
                 args.planner
             );
         }
-        Ok(Planning { args, models })
+        Ok(Planning {
+            args,
+            planner,
+            models,
+        })
     }
 
     /// Plans `instance`, checked by the evaluator, with its planning time.
     fn plan(&self, instance: &sward_core::Instance) -> Result<(Plan, sward_core::Evaluation)> {
         let name = &self.args.planner;
-        let registry = sward_policy::decode::registry();
-        let planner = registry.get(name)?;
         let problem = Problem::new(instance);
         let default = Budget::default();
         let time_limit = self.args.time_limit;
@@ -269,7 +271,7 @@ impl Planning {
         if let Some(models) = &self.models {
             ctx = ctx.with_models(models);
         }
-        let solution = planner.solve(&problem, &ctx)?;
+        let solution = self.planner.solve(&problem, &ctx)?;
         let ms = start.elapsed().as_secs_f64() * 1e3;
         let plan = planner::to_plan(&problem, name, &solution, ms);
         let evaluation = evaluate_on(&problem, &plan);

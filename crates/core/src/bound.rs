@@ -115,6 +115,9 @@ pub fn gap(reference: f64, objective: f64) -> f64 {
     }
 }
 
+/// The method of the Lagrangian bound ([`upper_bound`]), as a [`Bound`] names it.
+pub const LAGRANGIAN_METHOD: &str = "lagrangian-lp";
+
 /// A proven upper bound and how it was obtained.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Bound {
@@ -299,7 +302,7 @@ pub fn upper_bound(problem: &Problem) -> Bound {
     }
     Bound {
         bound: (best * (1.0 + ROUND_UP)).max(0.0),
-        method: "lagrangian-lp",
+        method: LAGRANGIAN_METHOD,
     }
 }
 
@@ -351,7 +354,7 @@ mod tests {
     fn a_plan_that_meets_the_bound_is_proven_optimal() {
         let bound = Bound {
             bound: 38.000_000_000_000_01,
-            method: "lagrangian-lp",
+            method: LAGRANGIAN_METHOD,
         };
         assert!(bound.is_met_by(38.0));
         assert_eq!(

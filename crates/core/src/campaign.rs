@@ -44,16 +44,17 @@ pub struct Campaign {
 }
 
 /// Whether `text` is a campaign file (by its `format`), for readers that take plans and
-/// campaigns alike (`sward eval`).
+/// campaigns alike (`sward eval`, `sward export`).
 pub fn is_campaign(text: &str) -> bool {
-    serde_json::from_str::<serde_json::Value>(text.strip_prefix('\u{feff}').unwrap_or(text))
+    /// Only the tag: the rest of the document is read by whichever reader it names.
+    #[derive(Deserialize)]
+    struct Tag {
+        format: Option<String>,
+    }
+    parse_json::<Tag>(text)
         .ok()
-        .and_then(|v| {
-            v.get("format")
-                .and_then(|f| f.as_str())
-                .map(|f| f.starts_with("sward-campaign/"))
-        })
-        .unwrap_or(false)
+        .and_then(|tag| tag.format)
+        .is_some_and(|f| f.starts_with("sward-campaign/"))
 }
 
 impl Campaign {
@@ -81,15 +82,16 @@ impl Campaign {
     }
 }
 
-/// The circles of each region (by index) that a plan restores; stops of unknown regions
-/// count nothing (the evaluator reports them).
-fn restored_by(instance: &Instance, plan: &Plan) -> Vec<u32> {
+/// Adds to `restored` (circles by region index) what `plan` restores; stops of unknown
+/// regions count nothing (the evaluator reports them). Returns the circles it added.
+fn add_restored(restored: &mut [u32], instance: &Instance, plan: &Plan) -> u64 {
     let (routes, _) = index_plan(instance, plan);
-    let mut restored = vec![0u32; instance.regions.len()];
+    let mut added = 0;
     for &(site, circles) in routes.iter().flatten() {
         restored[site] = restored[site].saturating_add(circles);
+        added += u64::from(circles);
     }
-    restored
+    added
 }
 
 /// `instance` with `restored[i]` circles taken from region `i` (region ids kept); the
@@ -132,21 +134,13 @@ pub fn plan_campaign<E>(
 ) -> Result<Campaign, E> {
     let mut restored = vec![0u32; instance.regions.len()];
     let mut sorties = Vec::new();
-    let index_of = |id: &str| instance.regions.iter().position(|r| r.id == id);
     while sorties.len() < max_sorties {
         let left = remaining(instance, &restored);
         if eligible_circles(&left) == 0 {
             break;
         }
         let plan = plan_sortie(&left)?;
-        let mut gained = 0u64;
-        for stop in plan.routes.iter().flat_map(|r| &r.stops) {
-            if let Some(i) = index_of(&stop.region) {
-                restored[i] = restored[i].saturating_add(stop.circles);
-                gained += u64::from(stop.circles);
-            }
-        }
-        if gained == 0 {
+        if add_restored(&mut restored, instance, &plan) == 0 {
             break;
         }
         sorties.push(plan);
@@ -178,9 +172,7 @@ pub fn sortie<'c>(
     }
     let mut restored = vec![0u32; instance.regions.len()];
     for earlier in &campaign.sorties[..k - 1] {
-        for (r, done) in restored.iter_mut().zip(restored_by(instance, earlier)) {
-            *r = r.saturating_add(done);
-        }
+        add_restored(&mut restored, instance, earlier);
     }
     Ok((remaining(instance, &restored), &campaign.sorties[k - 1]))
 }
@@ -205,16 +197,9 @@ pub fn evaluate_campaign(instance: &Instance, campaign: &Campaign) -> CampaignEv
         let evaluation = evaluate(&left, sortie);
         objective += evaluation.metrics.objective;
         circles += evaluation.metrics.circles;
-        let longest = evaluation
-            .metrics
-            .uavs
-            .iter()
-            .map(|u| u.mission_s)
-            .fold(0.0, f64::max);
-        makespan_s += longest + if k > 0 { campaign.turnaround_s } else { 0.0 };
-        for (r, done) in restored.iter_mut().zip(restored_by(instance, sortie)) {
-            *r = r.saturating_add(done);
-        }
+        let turnaround = if k > 0 { campaign.turnaround_s } else { 0.0 };
+        makespan_s += evaluation.metrics.longest_mission_s() + turnaround;
+        add_restored(&mut restored, instance, sortie);
         sorties.push(evaluation);
     }
     CampaignEvaluation {

@@ -68,6 +68,16 @@ impl Metrics {
             .find(|(_, v)| !v.is_finite())
             .map(|(name, _)| name)
     }
+
+    /// The seed the plan sows, kg: every UAV's take-off load.
+    pub fn seed_kg(&self) -> f64 {
+        self.uavs.iter().map(|u| u.payload_kg).sum()
+    }
+
+    /// The longest UAV mission, seconds: how long the plan takes to fly.
+    pub fn longest_mission_s(&self) -> f64 {
+        self.uavs.iter().map(|u| u.mission_s).fold(0.0, f64::max)
+    }
 }
 
 /// One violated constraint of a plan.
@@ -232,10 +242,20 @@ pub fn evaluate(instance: &Instance, plan: &Plan) -> Evaluation {
 /// [`evaluate`] on an instance already indexed, for a caller that needs the problem
 /// for more than the evaluation (the page's planning result).
 pub fn evaluate_on(problem: &Problem, plan: &Plan) -> Evaluation {
-    let instance = problem.instance;
-    let (routes, mut violations) = index_plan(instance, plan);
+    let (routes, violations) = index_plan(problem.instance, plan);
     let planning_ms = plan.metrics.as_ref().map_or(0.0, |m| m.planning_ms);
-    let metrics = metrics_of(problem, &routes, planning_ms);
+    evaluate_indexed(problem, &routes, violations, planning_ms)
+}
+
+/// [`evaluate_on`] of a plan already indexed ([`index_plan`]'s routes and violations),
+/// for a caller that needs the routes too (the exports).
+pub fn evaluate_indexed(
+    problem: &Problem,
+    routes: &[Vec<IndexedStop>],
+    mut violations: Vec<Violation>,
+    planning_ms: f64,
+) -> Evaluation {
+    let metrics = metrics_of(problem, routes, planning_ms);
     for (uav, (route, um)) in routes.iter().zip(&metrics.uavs).enumerate() {
         if route.is_empty() {
             continue;

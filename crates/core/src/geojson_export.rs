@@ -337,12 +337,7 @@ pub fn export_layer(
         }
     }
 
-    let mut served: Vec<Option<(usize, u32)>> = vec![None; instance.regions.len()];
-    for (uav, route) in routes.iter().enumerate() {
-        for &(s, n) in route {
-            served[s].get_or_insert((uav, n));
-        }
-    }
+    let served = crate::export::served_by(instance.regions.len(), &routes);
     for (i, r) in instance.regions.iter().enumerate() {
         let fill = degradation_colour(r.degradation, r.is_eligible());
         let (uav, planned) = match served[i] {

@@ -212,8 +212,9 @@ fn one_line(text: &str) -> String {
     text.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
+/// Whether `o` may be an origin: the one rule of files, flags and exports.
 fn valid_origin(o: GeoOrigin) -> bool {
-    o.lon.is_finite() && o.lat.is_finite() && o.lon.abs() <= 180.0 && o.lat.abs() < 90.0
+    o.problem().is_none()
 }
 
 /// A feature's role in the file, from its geometry and properties.

@@ -1,7 +1,8 @@
 //! `cargo xtask`: the two entry points of the README. `serve` builds the workbench and
 //! serves it on http://127.0.0.1:8080; `test` runs every test. Both first install what is
 //! missing: the wasm32 target, Trunk, wasm-bindgen-cli at Cargo.lock's version, and (for
-//! tests) Debian's Chromium and ChromeDriver.
+//! tests) Debian's Chromium, ChromeDriver and GDAL, and PyPI's `onnx` and `pymavlink`
+//! (`install.rs`).
 
 mod fuzz;
 mod install;

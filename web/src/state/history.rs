@@ -429,14 +429,12 @@ fn check_priority(priority: Option<f64>) -> Result<(), EditError> {
     }
 }
 
+/// The core's one origin rule ([`GeoOrigin::problem`]), which instance files, flags and
+/// exports follow too: the page cannot hold an origin that its exports would refuse.
 fn check_origin(origin: GeoOrigin) -> Result<(), EditError> {
-    let GeoOrigin { lon, lat } = origin;
-    if lon.is_finite() && lat.is_finite() && lon.abs() <= 180.0 && lat.abs() < 90.0 {
-        Ok(())
-    } else {
-        refuse(format!(
-            "({lon}, {lat}) is not a longitude in [-180, 180] and a latitude in (-90, 90)"
-        ))
+    match origin.problem() {
+        Some(problem) => refuse(problem),
+        None => Ok(()),
     }
 }
 

@@ -81,7 +81,7 @@ pub const PROVE_FOR_S: f64 = 30.0;
 /// How the page names a bound's method (`sward_core::bound::Bound::method`).
 pub fn bound_method_label(method: &str) -> &'static str {
     match method {
-        "lagrangian-lp" => "Lagrangian",
+        sward_core::bound::LAGRANGIAN_METHOD => "Lagrangian",
         sward_core::bound::cg::METHOD => "column generation",
         _ => "another method",
     }

@@ -36,7 +36,7 @@ use crate::ui::panels::{BoundInput, FilesPanel, FleetPanel, RegionChooser, Regio
 use crate::ui::results::{MissionResults, PlaybackBar};
 use crate::ui::workbench::{StatusLine, Workbench};
 use crate::ui::worker_client::{wants_replan, PlanWorker};
-use sward_core::units::{seed, J_PER_WH};
+use sward_core::units::{area, seed, J_PER_WH};
 use sward_worker::solve::FALLBACK_PLANNER;
 
 /// The whole page.
@@ -581,24 +581,12 @@ fn MetricsTable(report: PlanReport) -> impl IntoView {
         (
             "Restored area",
             metrics.area_m2.to_string(),
-            format!(
-                "{} m² ({:.2} ha)",
-                grouped(metrics.area_m2, 0),
-                metrics.area_m2 / 10_000.0
-            ),
+            area(metrics.area_m2),
         ),
         (
             "Seed sown",
-            metrics
-                .uavs
-                .iter()
-                .map(|u| u.payload_kg)
-                .sum::<f64>()
-                .to_string(),
-            seed(
-                metrics.uavs.iter().map(|u| u.payload_kg).sum(),
-                metrics.area_m2,
-            ),
+            metrics.seed_kg().to_string(),
+            seed(metrics.seed_kg(), metrics.area_m2),
         ),
         (
             "Regions served",

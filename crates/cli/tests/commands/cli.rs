@@ -34,6 +34,18 @@ pub(crate) fn sward(args: &[&str], stdin: Option<&str>) -> Output {
     child.wait_with_output().expect("sward ends")
 }
 
+/// `sward ARGS` (no standard input), asserted to succeed; its output.
+pub(crate) fn sward_ok(args: &[&str]) -> Output {
+    let o = sward(args, None);
+    assert!(
+        o.status.success(),
+        "sward {}: {}",
+        args.join(" "),
+        stderr(&o)
+    );
+    o
+}
+
 pub(crate) fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()
 }

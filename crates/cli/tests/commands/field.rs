@@ -11,23 +11,19 @@ use std::process::Command;
 use sward_core::geo::LocalFrame;
 use sward_core::{Instance, Plan, Point};
 
-use crate::cli::{assert_refused, data, stderr, sward, temp};
+use crate::cli::{assert_refused, data, stderr, sward, sward_ok, temp};
 
 /// Plans `small.sward.json` with `kc+ls` into a file; returns (instance, plan, path).
 fn planned(tag: &str) -> (Instance, Plan, String) {
     let plan_path = temp(&format!("{tag}.plan.json"));
-    let o = sward(
-        &[
-            "solve",
-            &data("small.sward.json"),
-            "--planner",
-            "kc+ls",
-            "-o",
-            &plan_path,
-        ],
-        None,
-    );
-    assert!(o.status.success(), "{}", stderr(&o));
+    sward_ok(&[
+        "solve",
+        &data("small.sward.json"),
+        "--planner",
+        "kc+ls",
+        "-o",
+        &plan_path,
+    ]);
     let instance =
         Instance::from_json(&std::fs::read_to_string(data("small.sward.json")).expect("read"))
             .expect("loads")
@@ -167,19 +163,15 @@ fn missions_load_in_pymavlink_and_fly_the_plan() {
 fn kml_reads_in_gdal_without_warnings() {
     let (_, plan, plan_path) = planned("kml");
     let out = temp("small.kml");
-    let o = sward(
-        &[
-            "export",
-            &data("small.sward.json"),
-            &plan_path,
-            "--format",
-            "kml",
-            "-o",
-            &out,
-        ],
-        None,
-    );
-    assert!(o.status.success(), "{}", stderr(&o));
+    sward_ok(&[
+        "export",
+        &data("small.sward.json"),
+        &plan_path,
+        "--format",
+        "kml",
+        "-o",
+        &out,
+    ]);
     let info = Command::new("ogrinfo")
         .args(["-ro", "-al"])
         .arg(&out)
@@ -204,9 +196,20 @@ fn kml_reads_in_gdal_without_warnings() {
             || text.contains("circles_planned (Integer) = "),
         "{text}"
     );
+    // Every feature GDAL reads has a name (an unnamed one shows no Name line, or an empty
+    // or null one).
+    let features = text
+        .lines()
+        .filter(|l| l.starts_with("OGRFeature("))
+        .count();
+    let named = text
+        .lines()
+        .filter_map(|l| l.strip_prefix("  Name (String) = "))
+        .filter(|name| !name.trim().is_empty() && *name != "(null)")
+        .count();
     assert!(
-        !text.contains("Name (String) = \n"),
-        "an unnamed feature: {text}"
+        features > 0 && named == features,
+        "{named} of {features} features named: {text}"
     );
 }
 
@@ -288,30 +291,22 @@ fn bad_exports_are_refused_in_one_line_and_write_nothing() {
 fn geojson_exports_import_back_as_the_same_regions() {
     let (instance, _, plan_path) = planned("roundtrip");
     let geojson = temp("roundtrip.geojson");
-    let o = sward(
-        &[
-            "export",
-            &data("small.sward.json"),
-            &plan_path,
-            "-o",
-            &geojson,
-        ],
-        None,
-    );
-    assert!(o.status.success(), "{}", stderr(&o));
+    sward_ok(&[
+        "export",
+        &data("small.sward.json"),
+        &plan_path,
+        "-o",
+        &geojson,
+    ]);
     let back = temp("roundtrip.sward.json");
-    let o = sward(
-        &[
-            "import-geojson",
-            &geojson,
-            "--base",
-            &data("small.sward.json"),
-            "-o",
-            &back,
-        ],
-        None,
-    );
-    assert!(o.status.success(), "{}", stderr(&o));
+    let o = sward_ok(&[
+        "import-geojson",
+        &geojson,
+        "--base",
+        &data("small.sward.json"),
+        "-o",
+        &back,
+    ]);
     assert!(
         stderr(&o).starts_with("sward: imported 4 regions"),
         "{}",
@@ -327,8 +322,7 @@ fn geojson_exports_import_back_as_the_same_regions() {
         assert!((a.degradation - b.degradation).abs() < 1e-12);
     }
     // Without --base: the page's empty field's fleet, the file's own origin.
-    let o = sward(&["import-geojson", &geojson], None);
-    assert!(o.status.success(), "{}", stderr(&o));
+    sward_ok(&["import-geojson", &geojson]);
     let o = sward(&["import-geojson", &data("bom.json")], None);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert_eq!(stderr(&o).lines().count(), 1, "{}", stderr(&o));
@@ -339,38 +333,30 @@ fn geojson_exports_import_back_as_the_same_regions() {
 #[test]
 fn a_campaign_is_planned_checked_and_exported_by_sortie() {
     let field = temp("campaign-field.json");
-    let o = sward(
-        &[
-            "generate",
-            "--scenario",
-            "U4-R60",
-            "--workload",
-            "35",
-            "--seed",
-            "2",
-            "--origin",
-            "103.85,36.05",
-            "-o",
-            &field,
-        ],
-        None,
-    );
-    assert!(o.status.success(), "{}", stderr(&o));
+    sward_ok(&[
+        "generate",
+        "--scenario",
+        "U4-R60",
+        "--workload",
+        "35",
+        "--seed",
+        "2",
+        "--origin",
+        "103.85,36.05",
+        "-o",
+        &field,
+    ]);
     let file = temp("campaign.json");
-    let o = sward(
-        &[
-            "campaign",
-            &field,
-            "--planner",
-            "kc+ls",
-            "--turnaround",
-            "300",
-            "-o",
-            &file,
-        ],
-        None,
-    );
-    assert!(o.status.success(), "{}", stderr(&o));
+    let o = sward_ok(&[
+        "campaign",
+        &field,
+        "--planner",
+        "kc+ls",
+        "--turnaround",
+        "300",
+        "-o",
+        &file,
+    ]);
     assert!(
         stderr(&o).contains("every eligible circle restored"),
         "{}",
@@ -385,8 +371,7 @@ fn a_campaign_is_planned_checked_and_exported_by_sortie() {
         campaign["metrics"]["circles"],
         campaign["metrics"]["eligible_circles"]
     );
-    let o = sward(&["eval", &field, &file], None);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let o = sward_ok(&["eval", &field, &file]);
     let report = String::from_utf8_lossy(&o.stdout).into_owned();
     assert!(
         report.contains("every sortie feasible")
@@ -396,13 +381,9 @@ fn a_campaign_is_planned_checked_and_exported_by_sortie() {
     assert!(report.contains(" ha)"), "units for people: {report}");
     let dir = temp("campaign-missions");
     let _ = std::fs::remove_dir_all(&dir);
-    let o = sward(
-        &[
-            "export", &field, &file, "--format", "wpl", "--sortie", "2", "-o", &dir,
-        ],
-        None,
-    );
-    assert!(o.status.success(), "{}", stderr(&o));
+    sward_ok(&[
+        "export", &field, &file, "--format", "wpl", "--sortie", "2", "-o", &dir,
+    ]);
     assert!(std::fs::read_dir(&dir).expect("written").count() >= 1);
     assert_refused(
         &sward(

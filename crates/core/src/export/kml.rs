@@ -9,9 +9,8 @@ use std::fmt::Write;
 use super::mission::hover_s;
 use super::{ExportFile, ExportFormat, Flight, FormatInfo};
 use crate::error::InputError;
-use crate::eval::metrics_of;
 use crate::model::Point;
-use crate::shape::counter_clockwise;
+use crate::shape::{circle_area_m2, counter_clockwise};
 use crate::style::{degradation_colour, uav_colour};
 use crate::units;
 
@@ -111,14 +110,9 @@ fn document(flight: &Flight<'_>) -> String {
     let instance = flight.instance;
     let problem = &flight.problem;
     let physics = &instance.physics;
-    let metrics = metrics_of(problem, &flight.routes, 0.0);
-    let circle_m2 = std::f64::consts::PI * physics.circle_radius_m * physics.circle_radius_m;
-    let mut served: Vec<Option<(usize, u32)>> = vec![None; instance.regions.len()];
-    for (uav, route) in flight.routes.iter().enumerate() {
-        for &(s, n) in route {
-            served[s].get_or_insert((uav, n));
-        }
-    }
+    let metrics = &flight.evaluation.metrics;
+    let circle_m2 = circle_area_m2(physics.circle_radius_m);
+    let served = flight.served();
     let mut kml = String::from(
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n",
     );
@@ -131,15 +125,7 @@ fn document(flight: &Flight<'_>) -> String {
             metrics.objective,
             units::grouped(metrics.circles as f64, 0),
             units::area(metrics.area_m2),
-            units::seed(
-                flight
-                    .routes
-                    .iter()
-                    .flatten()
-                    .map(|&(s, n)| problem.sites[s].seed_kg * f64::from(n))
-                    .sum(),
-                metrics.area_m2
-            ),
+            units::seed(metrics.seed_kg(), metrics.area_m2),
             instance.fleet.uavs,
             flight.flying().count(),
         ))

@@ -11,7 +11,7 @@ pub mod qgc;
 pub mod wpl;
 
 use crate::error::InputError;
-use crate::eval::{evaluate_on, index_plan};
+use crate::eval::{evaluate_indexed, index_plan, Evaluation};
 use crate::geo::LocalFrame;
 use crate::model::{GeoOrigin, Instance, Point};
 use crate::plan::Plan;
@@ -203,8 +203,9 @@ pub struct Flight<'a> {
     pub problem: Problem<'a>,
     /// One route of (region index, circles) per UAV.
     pub routes: Vec<Vec<IndexedStop>>,
-    /// What the evaluator refuses in the plan (a flown format refuses the plan then).
-    pub violations: Vec<Violation>,
+    /// The evaluator's verdict on the plan: its metrics, and what it refuses (a flown
+    /// format refuses the plan then).
+    pub evaluation: Evaluation,
     pub origin: GeoOrigin,
     pub frame: LocalFrame,
     pub options: ExportOptions,
@@ -227,9 +228,9 @@ impl<'a> Flight<'a> {
         check_origin(origin)?;
         options.check(instance.fleet.uavs)?;
         let problem = Problem::new(instance);
-        let (routes, _) = index_plan(instance, plan);
-        let violations = evaluate_on(&problem, plan).violations;
-        let misfit = violations.iter().find(|v| {
+        let (routes, violations) = index_plan(instance, plan);
+        let evaluation = evaluate_indexed(&problem, &routes, violations, 0.0);
+        let misfit = evaluation.violations.iter().find(|v| {
             matches!(
                 v,
                 Violation::UnknownRegion { .. }
@@ -248,7 +249,7 @@ impl<'a> Flight<'a> {
             plan,
             problem,
             routes,
-            violations,
+            evaluation,
             origin,
             frame: LocalFrame::new(origin),
             options,
@@ -273,6 +274,23 @@ impl<'a> Flight<'a> {
     pub fn file_stem(&self) -> String {
         file_name_safe(&self.instance.name)
     }
+
+    /// The UAV (the first) and circles that serve each region, `None` where none does.
+    pub fn served(&self) -> Vec<Option<(usize, u32)>> {
+        served_by(self.instance.regions.len(), &self.routes)
+    }
+}
+
+/// The UAV (the first) and circles that serve each of `regions` regions in `routes`, `None`
+/// where none does: what the map exports colour and describe each region by.
+pub fn served_by(regions: usize, routes: &[Vec<IndexedStop>]) -> Vec<Option<(usize, u32)>> {
+    let mut served = vec![None; regions];
+    for (uav, route) in routes.iter().enumerate() {
+        for &(s, n) in route {
+            served[s].get_or_insert((uav, n));
+        }
+    }
+    served
 }
 
 /// Refuses an origin that is not a longitude and latitude ([`GeoOrigin::problem`]: the
@@ -306,7 +324,7 @@ pub fn file_name_safe(text: &str) -> String {
 
 /// Refuses a plan that the evaluator does not accept, for a flown format.
 pub(crate) fn refuse_infeasible(flight: &Flight<'_>, format: &str) -> Result<(), InputError> {
-    match flight.violations.first() {
+    match flight.evaluation.violations.first() {
         None => Ok(()),
         Some(v) => Err(InputError::Other(format!(
             "cannot write {format} missions for a plan the evaluator refuses ({v}): a drone could not fly it"

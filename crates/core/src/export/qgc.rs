@@ -3,8 +3,8 @@
 
 use serde_json::{json, Value};
 
-use super::mission::{items, Item};
-use super::{refuse_infeasible, ExportFile, ExportFormat, Flight, FormatInfo};
+use super::mission::{per_uav_files, Item};
+use super::{ExportFile, ExportFormat, Flight, FormatInfo};
 use crate::error::InputError;
 
 /// The `qgc` format.
@@ -30,14 +30,9 @@ impl ExportFormat for Qgc {
     }
 
     fn export(&self, flight: &Flight<'_>) -> Result<Vec<ExportFile>, InputError> {
-        refuse_infeasible(flight, "QGroundControl")?;
-        Ok(flight
-            .flying()
-            .map(|(uav, route)| ExportFile {
-                name: format!("{}-uav{uav}.plan", flight.file_stem()),
-                text: plan_text(flight, &items(flight, uav, route)),
-            })
-            .collect())
+        per_uav_files(flight, "QGroundControl", "plan", |mission| {
+            plan_text(flight, mission)
+        })
     }
 }
 

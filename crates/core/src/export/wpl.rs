@@ -4,8 +4,8 @@
 
 use std::fmt::Write;
 
-use super::mission::{items, FRAME_GLOBAL, NAV_WAYPOINT};
-use super::{refuse_infeasible, ExportFile, ExportFormat, Flight, FormatInfo};
+use super::mission::{per_uav_files, FRAME_GLOBAL, NAV_WAYPOINT};
+use super::{ExportFile, ExportFormat, Flight, FormatInfo};
 use crate::error::InputError;
 
 /// The `wpl` format.
@@ -26,37 +26,24 @@ impl ExportFormat for Wpl {
     }
 
     fn export(&self, flight: &Flight<'_>) -> Result<Vec<ExportFile>, InputError> {
-        refuse_infeasible(flight, "waypoint-file")?;
-        Ok(flight
-            .flying()
-            .map(|(uav, route)| {
-                let [lon, lat] = flight.lon_lat(flight.problem.depot);
-                let mut text = String::from("QGC WPL 110\n");
-                // Line 0: home, the current item, at the depot on the ground.
+        let [lon, lat] = flight.lon_lat(flight.problem.depot);
+        per_uav_files(flight, "waypoint-file", "waypoints", |mission| {
+            let mut text = String::from("QGC WPL 110\n");
+            // Line 0: home, the current item, at the depot on the ground.
+            let home = [0.0, 0.0, 0.0, 0.0, lat, lon, 0.0];
+            line(&mut text, 0, true, FRAME_GLOBAL, NAV_WAYPOINT, home);
+            for (k, item) in mission.iter().enumerate() {
                 line(
                     &mut text,
-                    0,
-                    true,
-                    FRAME_GLOBAL,
-                    NAV_WAYPOINT,
-                    [0.0, 0.0, 0.0, 0.0, lat, lon, 0.0],
+                    k + 1,
+                    false,
+                    item.frame,
+                    item.command,
+                    item.params,
                 );
-                for (k, item) in items(flight, uav, route).iter().enumerate() {
-                    line(
-                        &mut text,
-                        k + 1,
-                        false,
-                        item.frame,
-                        item.command,
-                        item.params,
-                    );
-                }
-                ExportFile {
-                    name: format!("{}-uav{uav}.waypoints", flight.file_stem()),
-                    text,
-                }
-            })
-            .collect())
+            }
+            text
+        })
     }
 }
 
