@@ -20,6 +20,7 @@ pub mod geo;
 pub mod geojson_export;
 pub mod geojson_import;
 pub mod kmeans;
+pub mod makespan;
 pub mod model;
 pub mod plan;
 pub mod planner;

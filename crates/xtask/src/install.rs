@@ -4,7 +4,8 @@
 //! version (Trunk and the test runner refuse any other), Debian's Chromium, ChromeDriver,
 //! a C++ compiler (libFuzzer), GDAL's command-line tools (`gdal-bin`: `ogrinfo` reads the
 //! KML export) and Python with pip, and PyPI's `onnx` (its checker tests the exported
-//! policy files) and `pymavlink` (it loads the exported missions).
+//! policy files), `pymavlink` (it loads the exported missions) and `mavsdk` (it imports the
+//! QGroundControl plans).
 
 use std::path::PathBuf;
 use std::process::{Command, Stdio};
@@ -60,7 +61,11 @@ pub fn locked_wasm_bindgen() -> Result<String> {
 }
 
 /// PyPI packages the tests run, each with the module that shows it is there.
-const PYTHON_PACKAGES: [(&str, &str); 2] = [("onnx", "onnx"), ("pymavlink", "pymavlink.mavwp")];
+const PYTHON_PACKAGES: [(&str, &str); 3] = [
+    ("onnx", "onnx"),
+    ("pymavlink", "pymavlink.mavwp"),
+    ("mavsdk", "mavsdk.plugins.mission_raw"),
+];
 
 /// Installs every tool that is missing; `browser` adds the test tools (Chromium and
 /// ChromeDriver, GDAL, the Python packages).

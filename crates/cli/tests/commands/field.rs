@@ -58,6 +58,47 @@ fn pymavlink_items(path: &Path) -> Vec<Vec<f64>> {
     serde_json::from_slice(&out.stdout).expect("pymavlink's rows")
 }
 
+/// MAVSDK's own QGroundControl import (`MissionRaw.import_qgroundcontrol_mission`, the
+/// call a MAVSDK ground program makes before uploading) on a `.plan`: one `[command,
+/// frame, p1..p4, lat, lon, alt]` row an item, coordinates in degrees. MAVSDK wants a
+/// vehicle before it opens a plugin, so the script feeds it one PX4 heartbeat made by
+/// pymavlink through a `raw://` connection: no network, no simulator.
+fn mavsdk_items(path: &Path) -> Vec<Vec<f64>> {
+    let script = r#"
+import sys, json, time
+from mavsdk import Mavsdk, Configuration, ComponentType
+from mavsdk.plugins.mission_raw import MissionRaw
+from pymavlink.dialects.v20 import common as mavlink2
+
+class Nowhere:
+    def write(self, _): pass
+
+sdk = Mavsdk(Configuration.create_with_component_type(ComponentType.GROUND_STATION))
+sdk.add_any_connection("raw://")
+vehicle = mavlink2.MAVLink(Nowhere(), srcSystem=1, srcComponent=1)
+heartbeat = vehicle.heartbeat_encode(mavlink2.MAV_TYPE_QUADROTOR, mavlink2.MAV_AUTOPILOT_PX4, 0, 0, 0).pack(vehicle)
+for _ in range(100):
+    sdk.pass_received_raw_bytes(heartbeat)
+    if sdk.get_systems():
+        break
+    time.sleep(0.05)
+data = MissionRaw(sdk.get_systems()[0]).import_qgroundcontrol_mission(sys.argv[1])
+print(json.dumps([[m.command, m.frame, m.param1, m.param2, m.param3, m.param4, m.x / 1e7, m.y / 1e7, m.z] for m in data.mission_items]))
+"#;
+    let out = Command::new(python())
+        .args(["-c", script])
+        .arg(path)
+        .output()
+        .expect("python runs");
+    assert!(
+        out.status.success(),
+        "MAVSDK could not import {} (or it is missing: `cargo xtask install` installs it): {}",
+        path.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("MAVSDK's rows")
+}
+
 /// The waypoint files load in pymavlink item for item: home at the depot, take-off, per
 /// stop a waypoint within a metre of the stop, the seeder on, a loiter for the stop's
 /// hover time and the seeder off, then the landing at the landing site; one file per
@@ -146,6 +187,26 @@ fn missions_load_in_pymavlink_and_fly_the_plan() {
                     "{stem}: .plan {params:?} against {row:?}"
                 );
             }
+        }
+
+        // MAVSDK imports the same `.plan` as the same items: commands, frames and
+        // parameters as the waypoint file's, positions within a metre (its integer
+        // 1e-7 degrees), hover times to the second.
+        let imported = mavsdk_items(&Path::new(&dir).join(format!("{stem}.plan")));
+        assert_eq!(imported.len(), items.len() - 1, "{stem}: MAVSDK's items");
+        for (got, want) in imported.iter().zip(&items[1..]) {
+            assert_eq!(got[..2], [want[2], want[1]], "{stem}: command and frame");
+            for (g, w) in got[2..6].iter().zip(&want[3..7]) {
+                assert!(
+                    (g - w).abs() < 0.5,
+                    "{stem}: MAVSDK {got:?} against {want:?}"
+                );
+            }
+            if want[7] != 0.0 || want[8] != 0.0 {
+                let at = frame.to_local([got[7], got[6]]);
+                assert!(at.distance(frame.to_local([want[8], want[7]])) < 1.0);
+            }
+            assert_eq!(got[8], want[9], "{stem}: altitude");
         }
     }
     let idle = plan.routes.iter().filter(|r| r.stops.is_empty()).count();
