@@ -83,6 +83,11 @@ enum Command {
         /// Seconds between two sorties (batteries swapped, hoppers refilled).
         #[arg(long, value_name = "SECONDS", default_value_t = sward_core::campaign::DEFAULT_TURNAROUND_S, allow_hyphen_values = true)]
         turnaround: f64,
+        /// What each sortie maximises while it cannot finish the field: objective (the
+        /// ecological weights), circles, seed, or all (each tried as a whole campaign, the
+        /// one with the fewest sorties, then the shortest makespan, kept).
+        #[arg(long, default_value = "all")]
+        goal: String,
         #[arg(short, long, default_value = "-")]
         output: String,
     },
@@ -468,25 +473,55 @@ fn run(command: Command) -> Result<ExitCode> {
             planning,
             max_sorties,
             turnaround,
+            goal,
             output,
         } => {
+            use sward_core::campaign::{
+                fewest_sorties_bound, makespan_bound_s, plan_campaign, CampaignOptions, SortieGoal,
+            };
+            use sward_core::units;
             if !(turnaround.is_finite() && turnaround >= 0.0) {
                 bail!("--turnaround {turnaround} is not a time of 0 s or more");
             }
             if max_sorties == 0 {
                 bail!("--max-sorties 0 plans nothing: give at least 1");
             }
+            let goals = match goal.as_str() {
+                "all" => SortieGoal::ALL.to_vec(),
+                one => vec![SortieGoal::from_name(one).map_err(|_| {
+                    anyhow::anyhow!(
+                        "--goal {one:?} is not a goal: choose objective, circles, seed or all"
+                    )
+                })?],
+            };
             let planning = Planning::new(planning)?;
             let instance = read_instance(&instance)?;
-            let campaign = sward_core::campaign::plan_campaign(
-                &instance,
-                &planning.args.planner,
+            let options = CampaignOptions {
                 max_sorties,
-                turnaround,
-                |left| planning.plan(left).map(|(plan, _)| plan),
-            )?;
-            write_text(&output, &campaign.to_json())?;
-            if let Some(m) = &campaign.metrics {
+                turnaround_s: turnaround,
+                goals,
+                ..CampaignOptions::default()
+            };
+            let planned = plan_campaign(&instance, &planning.args.planner, &options, |left, _| {
+                planning.plan(left).map(|(plan, _)| plan)
+            })?;
+            write_text(&output, &planned.campaign.to_json())?;
+            for (tried, m) in planned.tried.iter().filter(|_| planned.tried.len() > 1) {
+                eprintln!(
+                    "sward: goal {}: {} sorties, {} of {} circles, makespan {}{}",
+                    tried.name(),
+                    m.sorties,
+                    units::grouped(m.circles as f64, 0),
+                    units::grouped(m.eligible_circles as f64, 0),
+                    units::duration(m.makespan_s),
+                    if *tried == planned.goal {
+                        " (kept)"
+                    } else {
+                        ""
+                    }
+                );
+            }
+            if let Some(m) = &planned.campaign.metrics {
                 let done = if m.circles >= m.eligible_circles {
                     "every eligible circle restored".to_string()
                 } else {
@@ -494,9 +529,7 @@ fn run(command: Command) -> Result<ExitCode> {
                         "{} of {} eligible circles restored ({})",
                         m.circles,
                         m.eligible_circles,
-                        sward_core::units::percent(
-                            m.circles as f64 / m.eligible_circles.max(1) as f64
-                        )
+                        units::percent(m.circles as f64 / m.eligible_circles.max(1) as f64)
                     )
                 };
                 eprintln!(
@@ -504,8 +537,15 @@ fn run(command: Command) -> Result<ExitCode> {
                     m.sorties,
                     planning.args.planner,
                     m.objective,
-                    sward_core::units::duration(m.makespan_s)
+                    units::duration(m.makespan_s)
                 );
+                let fewest = fewest_sorties_bound(&instance);
+                if fewest < usize::MAX {
+                    eprintln!(
+                        "sward: no campaign takes fewer than {fewest} sorties (payload and batteries) or less than {} (hover shared by the fleet)",
+                        units::duration(makespan_bound_s(&instance, turnaround))
+                    );
+                }
             }
         }
         Command::Eval {

@@ -11,6 +11,7 @@ use crate::error::{parse_json, InputError};
 use crate::eval::{evaluate, index_plan, Evaluation};
 use crate::model::Instance;
 use crate::plan::Plan;
+use crate::problem::Problem;
 
 /// The `format` tag of a campaign file.
 pub const CAMPAIGN_FORMAT: &str = "sward-campaign/1";
@@ -122,39 +123,262 @@ pub fn eligible_circles(instance: &Instance) -> u64 {
         .sum()
 }
 
-/// Plans a campaign: `plan_sortie` plans each sortie on the instance of what is left,
-/// until every eligible circle is restored, a sortie restores nothing more, or
-/// `max_sorties` sorties. A sortie's error ends the planning with it.
+/// What a sortie maximises where it cannot restore all that is left. Every eligible
+/// circle is restored in the end, so the weights only decide the order; which order ends
+/// in the fewest sorties depends on the field, so a campaign tries several
+/// ([`CampaignOptions::goals`]) and keeps the best.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SortieGoal {
+    /// The instance's own objective: the most valuable regions first.
+    Objective,
+    /// Every circle alike: the most grassland each sortie.
+    Circles,
+    /// Seed sown: the fullest hoppers, since a sortie carries at most the fleet's payload.
+    Seed,
+}
+
+impl SortieGoal {
+    /// Every goal, in the order a campaign tries them.
+    pub const ALL: [SortieGoal; 3] = [SortieGoal::Objective, SortieGoal::Circles, SortieGoal::Seed];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            SortieGoal::Objective => "objective",
+            SortieGoal::Circles => "circles",
+            SortieGoal::Seed => "seed",
+        }
+    }
+
+    /// The goal called `name`, or a one-line refusal that lists them.
+    pub fn from_name(name: &str) -> Result<SortieGoal, InputError> {
+        SortieGoal::ALL
+            .into_iter()
+            .find(|goal| goal.name() == name)
+            .ok_or_else(|| {
+                InputError::Other(format!(
+                    "unknown sortie goal {name:?}: choose objective, circles or seed"
+                ))
+            })
+    }
+
+    /// `left` with this goal as its objective: each region's weight replaced (the ids, the
+    /// circles and everything else kept, so a plan of one is a plan of the other).
+    pub fn weighted(self, left: &Instance) -> Instance {
+        let mut weighted = left.clone();
+        let physics = &left.physics;
+        // Seed relative to the least degraded eligible region's, so weights stay near 1.
+        let least_kg = physics.seed_kg_per_circle_at(crate::model::ELIGIBLE_MIN);
+        for region in &mut weighted.regions {
+            region.priority = match self {
+                SortieGoal::Objective => region.priority,
+                SortieGoal::Circles => Some(1.0),
+                SortieGoal::Seed => {
+                    Some(physics.seed_kg_per_circle_at(region.degradation) / least_kg)
+                }
+            };
+        }
+        weighted
+    }
+}
+
+/// How a campaign is planned.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CampaignOptions {
+    pub max_sorties: usize,
+    pub turnaround_s: f64,
+    /// The goals tried, each a whole campaign; the one with the fewest sorties, then the
+    /// shortest makespan, is kept (the first of equals).
+    pub goals: Vec<SortieGoal>,
+    /// Whether each sortie's stops are spread over the fleet for the shortest longest
+    /// mission ([`crate::makespan::balance`]); on by default, off to measure what it
+    /// brings.
+    pub balance: bool,
+}
+
+impl Default for CampaignOptions {
+    fn default() -> Self {
+        CampaignOptions {
+            max_sorties: DEFAULT_MAX_SORTIES,
+            turnaround_s: DEFAULT_TURNAROUND_S,
+            goals: SortieGoal::ALL.to_vec(),
+            balance: true,
+        }
+    }
+}
+
+/// A planned campaign, with the goal it was planned for and what every goal tried came to.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlannedCampaign {
+    pub campaign: Campaign,
+    pub goal: SortieGoal,
+    pub tried: Vec<(SortieGoal, CampaignMetrics)>,
+}
+
+/// The fewest sorties any campaign of `instance` can take. A sortie carries at most the
+/// fleet's payload of seed. And each UAV's battery pays, in any route (`f` convex:
+/// `f(L) >= f(0) + f'(0) L`), for its flight empty over the route's length, at least the
+/// shortest depot-region-landing tour, plus per circle served its task and its seed
+/// carried from the depot ([`Problem::min_energy_per_circle`]): what is left of a battery
+/// after that tour bounds the circles' energy a UAV serves in a sortie.
+pub fn fewest_sorties_bound(instance: &Instance) -> usize {
+    let problem = Problem::new(instance);
+    let (mut seed_kg, mut circles_j, mut shortest_tour_m) = (0.0, 0.0, f64::INFINITY);
+    for (site, region) in instance.regions.iter().enumerate() {
+        if !region.is_eligible() {
+            continue;
+        }
+        let circles = f64::from(region.circles);
+        seed_kg += circles * problem.sites[site].seed_kg;
+        circles_j += circles * problem.min_energy_per_circle(site);
+        let at = problem.pos(site);
+        shortest_tour_m =
+            shortest_tour_m.min(problem.depot.distance(at) + at.distance(problem.landing));
+    }
+    if circles_j == 0.0 {
+        return 0;
+    }
+    let uavs = instance.fleet.uavs as f64;
+    let battery_j = instance.fleet.energy_j - problem.flight_j_per_m(0.0) * shortest_tour_m;
+    let by = |need: f64, each: f64| {
+        if each > 0.0 {
+            // A share within rounding of a whole number of sorties needs no more.
+            (need / (uavs * each) - 1e-9).ceil().max(1.0) as usize
+        } else {
+            usize::MAX
+        }
+    };
+    by(seed_kg, instance.fleet.payload_kg).max(by(circles_j, battery_j))
+}
+
+/// The shortest makespan any campaign of `instance` can have: the hover of every eligible
+/// circle shared evenly by the fleet, plus a turnaround between each two of the fewest
+/// sorties ([`fewest_sorties_bound`]). A sortie lasts its longest mission, which is at
+/// least the fleet's mean, and the hover alone is fixed by the circles.
+pub fn makespan_bound_s(instance: &Instance, turnaround_s: f64) -> f64 {
+    let hover_s = eligible_circles(instance) as f64 * instance.physics.seconds_per_circle;
+    let sorties = fewest_sorties_bound(instance);
+    hover_s / instance.fleet.uavs.max(1) as f64 + turnaround_s * sorties.saturating_sub(1) as f64
+}
+
+/// Plans a campaign once for each of `options.goals` and keeps the best (fewest
+/// sorties, then shortest makespan; a campaign that restores more beats both): each
+/// goal's sorties are planned by `plan_sortie` on the instance of what is left, weighted
+/// by the goal ([`SortieGoal::weighted`]), until every eligible circle is restored, a
+/// sortie restores nothing more, or `options.max_sorties`. `plan_sortie` is also told
+/// how far the whole planning is, 0 to 1. Each sortie's stops are then spread over the
+/// fleet for the shortest longest mission ([`crate::makespan::balance`]). A sortie's
+/// error ends the planning with it.
 pub fn plan_campaign<E>(
     instance: &Instance,
     planner: &str,
-    max_sorties: usize,
-    turnaround_s: f64,
-    mut plan_sortie: impl FnMut(&Instance) -> Result<Plan, E>,
-) -> Result<Campaign, E> {
+    options: &CampaignOptions,
+    mut plan_sortie: impl FnMut(&Instance, f64) -> Result<Plan, E>,
+) -> Result<PlannedCampaign, E> {
+    let (first, others) = match options.goals.split_first() {
+        Some((first, others)) => (*first, others),
+        None => (SortieGoal::Objective, &[][..]),
+    };
+    let goals = 1 + others.len();
+    let mut plan_for = |g: usize, goal: SortieGoal| {
+        plan_goal(instance, planner, options, goal, |left, done| {
+            plan_sortie(left, (g as f64 + done) / goals as f64)
+        })
+    };
+    let (mut campaign, mut kept_metrics) = plan_for(0, first)?;
+    let mut kept_goal = first;
+    let mut tried = vec![(first, kept_metrics.clone())];
+    for (g, &goal) in others.iter().enumerate() {
+        let (other, metrics) = plan_for(g + 1, goal)?;
+        tried.push((goal, metrics.clone()));
+        if campaign_key(&metrics) < campaign_key(&kept_metrics) {
+            (campaign, kept_metrics, kept_goal) = (other, metrics, goal);
+        }
+    }
+    Ok(PlannedCampaign {
+        campaign,
+        goal: kept_goal,
+        tried,
+    })
+}
+
+/// One goal's campaign, with its metrics (also stored in it): `plan_sortie` is told how
+/// far this goal is.
+fn plan_goal<E>(
+    instance: &Instance,
+    planner: &str,
+    options: &CampaignOptions,
+    goal: SortieGoal,
+    mut plan_sortie: impl FnMut(&Instance, f64) -> Result<Plan, E>,
+) -> Result<(Campaign, CampaignMetrics), E> {
+    let eligible = eligible_circles(instance).max(1) as f64;
     let mut restored = vec![0u32; instance.regions.len()];
+    let mut done_circles = 0u64;
     let mut sorties = Vec::new();
-    while sorties.len() < max_sorties {
+    while sorties.len() < options.max_sorties {
         let left = remaining(instance, &restored);
         if eligible_circles(&left) == 0 {
             break;
         }
-        let plan = plan_sortie(&left)?;
-        if add_restored(&mut restored, instance, &plan) == 0 {
+        let planned = plan_sortie(&goal.weighted(&left), done_circles as f64 / eligible)?;
+        let plan = sortie_of(&left, planner, planned, options.balance);
+        let added = add_restored(&mut restored, instance, &plan);
+        if added == 0 {
             break;
         }
+        done_circles += added;
         sorties.push(plan);
     }
     let mut campaign = Campaign {
         format: CAMPAIGN_FORMAT.to_string(),
         instance: instance.name.clone(),
         planner: planner.to_string(),
-        turnaround_s,
+        turnaround_s: options.turnaround_s,
         sorties,
         metrics: None,
     };
-    campaign.metrics = Some(evaluate_campaign(instance, &campaign).metrics);
-    Ok(campaign)
+    let metrics = evaluate_campaign(instance, &campaign).metrics;
+    campaign.metrics = Some(metrics.clone());
+    Ok((campaign, metrics))
+}
+
+/// What ranks campaigns, least first: circles left unrestored, sorties, makespan.
+fn campaign_key(m: &CampaignMetrics) -> (u64, usize, f64) {
+    (
+        m.eligible_circles.saturating_sub(m.circles),
+        m.sorties,
+        m.makespan_s,
+    )
+}
+
+/// `planned` (a plan of the weighted `left`) as a plan of `left` itself, with the metrics
+/// of `left` and, with `balance`, its stops spread for the shortest longest mission. A
+/// plan the evaluator cannot index is kept as it is, for the check to report.
+fn sortie_of(left: &Instance, planner: &str, planned: Plan, balance: bool) -> Plan {
+    let (mut solution, violations) = index_plan(left, &planned);
+    if !violations.is_empty() {
+        return planned;
+    }
+    let problem = Problem::new(left);
+    if balance {
+        crate::makespan::balance(&problem, &mut solution);
+    }
+    let planning_ms = planned.metrics.as_ref().map_or(0.0, |m| m.planning_ms);
+    crate::planner::to_plan(&problem, planner, &solution, planning_ms)
+}
+
+/// The instance each sortie of `campaign` plans, in order: what the sorties before it
+/// left of `instance`.
+pub fn sortie_instances(instance: &Instance, campaign: &Campaign) -> Vec<Instance> {
+    let mut restored = vec![0u32; instance.regions.len()];
+    campaign
+        .sorties
+        .iter()
+        .map(|sortie| {
+            let left = remaining(instance, &restored);
+            add_restored(&mut restored, instance, sortie);
+            left
+        })
+        .collect()
 }
 
 /// Sortie `k` (from 1) of `campaign` with the instance it plans: what the sorties before
@@ -170,11 +394,8 @@ pub fn sortie<'c>(
             "sortie {k} is not one of the campaign's 1 to {n}"
         )));
     }
-    let mut restored = vec![0u32; instance.regions.len()];
-    for earlier in &campaign.sorties[..k - 1] {
-        add_restored(&mut restored, instance, earlier);
-    }
-    Ok((remaining(instance, &restored), &campaign.sorties[k - 1]))
+    let left = sortie_instances(instance, campaign).swap_remove(k - 1);
+    Ok((left, &campaign.sorties[k - 1]))
 }
 
 /// What checking a campaign found: each sortie's evaluation against its reduced instance,
@@ -189,19 +410,19 @@ pub struct CampaignEvaluation {
 /// Checks a campaign sortie by sortie: sortie `k` against the instance of what sorties
 /// before it left, and totals the campaign.
 pub fn evaluate_campaign(instance: &Instance, campaign: &Campaign) -> CampaignEvaluation {
-    let mut restored = vec![0u32; instance.regions.len()];
-    let mut sorties = Vec::with_capacity(campaign.sorties.len());
-    let (mut objective, mut circles, mut makespan_s) = (0.0, 0u64, 0.0);
-    for (k, sortie) in campaign.sorties.iter().enumerate() {
-        let left = remaining(instance, &restored);
-        let evaluation = evaluate(&left, sortie);
-        objective += evaluation.metrics.objective;
-        circles += evaluation.metrics.circles;
-        let turnaround = if k > 0 { campaign.turnaround_s } else { 0.0 };
-        makespan_s += evaluation.metrics.longest_mission_s() + turnaround;
-        add_restored(&mut restored, instance, sortie);
-        sorties.push(evaluation);
-    }
+    let sorties: Vec<Evaluation> = sortie_instances(instance, campaign)
+        .iter()
+        .zip(&campaign.sorties)
+        .map(|(left, sortie)| evaluate(left, sortie))
+        .collect();
+    let objective = sorties.iter().map(|e| e.metrics.objective).sum();
+    let circles = sorties.iter().map(|e| e.metrics.circles).sum();
+    let turnarounds = campaign.turnaround_s * sorties.len().saturating_sub(1) as f64;
+    let makespan_s = sorties
+        .iter()
+        .map(|e| e.metrics.longest_mission_s())
+        .sum::<f64>()
+        + turnarounds;
     CampaignEvaluation {
         feasible: sorties.iter().all(|e| e.feasible),
         metrics: CampaignMetrics {
@@ -219,7 +440,6 @@ pub fn evaluate_campaign(instance: &Instance, campaign: &Campaign) -> CampaignEv
 mod tests {
     use super::*;
     use crate::planner::{self, PlanContext, Registry};
-    use crate::problem::Problem;
     use crate::scenario::Scenario;
 
     /// A paper scenario that one sortie cannot finish: U4-R60 with 35 circles a region.
@@ -231,7 +451,16 @@ mod tests {
         .generate(Some(35), 1)
     }
 
-    fn greedy(left: &Instance) -> Result<Plan, crate::planner::PlanError> {
+    fn options(max_sorties: usize, turnaround_s: f64, goals: &[SortieGoal]) -> CampaignOptions {
+        CampaignOptions {
+            max_sorties,
+            turnaround_s,
+            goals: goals.to_vec(),
+            balance: true,
+        }
+    }
+
+    fn greedy(left: &Instance, _done: f64) -> Result<Plan, crate::planner::PlanError> {
         let problem = Problem::new(left);
         let solution = Registry::core().solve("greedy", &problem, &PlanContext::seeded(1))?;
         Ok(planner::to_plan(&problem, "greedy", &solution, 0.0))
@@ -242,8 +471,18 @@ mod tests {
     #[test]
     fn a_campaign_restores_every_eligible_circle() {
         let instance = big();
-        let campaign = plan_campaign(&instance, "greedy", 50, 600.0, greedy).expect("plans");
+        let planned = plan_campaign(
+            &instance,
+            "greedy",
+            &options(50, 600.0, &[SortieGoal::Objective]),
+            greedy,
+        )
+        .expect("plans");
+        let campaign = planned.campaign;
         let m = campaign.metrics.clone().expect("metrics");
+        assert_eq!(planned.tried, [(SortieGoal::Objective, m.clone())]);
+        assert!(m.sorties >= fewest_sorties_bound(&instance), "{m:?}");
+        assert!(m.makespan_s >= makespan_bound_s(&instance, 600.0), "{m:?}");
         assert!(m.sorties >= 2, "one sortie finished it: {m:?}");
         assert_eq!(m.circles, m.eligible_circles, "{m:?}");
         let checked = evaluate_campaign(&instance, &campaign);
@@ -287,12 +526,106 @@ mod tests {
     #[test]
     fn a_sortie_that_restores_too_much_is_infeasible() {
         let instance = big();
-        let mut campaign = plan_campaign(&instance, "greedy", 2, 0.0, greedy).expect("plans");
+        let mut campaign = plan_campaign(
+            &instance,
+            "greedy",
+            &options(2, 0.0, &[SortieGoal::Seed]),
+            greedy,
+        )
+        .expect("plans")
+        .campaign;
         let first = campaign.sorties[0].clone();
         campaign.sorties[1] = first;
         let checked = evaluate_campaign(&instance, &campaign);
         assert!(checked.sorties[0].feasible && !checked.sorties[1].feasible);
         assert!(!checked.feasible);
+    }
+
+    /// Every goal is tried and the campaign kept is the best of them: no other restores
+    /// more, or as much in fewer sorties, or in as many in a shorter makespan. Its
+    /// sorties are planned on weighted instances but stored and checked on the real ones.
+    #[test]
+    fn the_best_goal_is_kept_and_every_goal_is_reported() {
+        let instance = big();
+        let mut progress = Vec::new();
+        let planned = plan_campaign(
+            &instance,
+            "greedy",
+            &CampaignOptions::default(),
+            |left, done| {
+                progress.push(done);
+                greedy(left, done)
+            },
+        )
+        .expect("plans");
+        let goals: Vec<SortieGoal> = planned.tried.iter().map(|(g, _)| *g).collect();
+        assert_eq!(goals, SortieGoal::ALL);
+        let kept = planned.campaign.metrics.clone().expect("metrics");
+        assert!(planned.tried.contains(&(planned.goal, kept.clone())));
+        for (goal, m) in &planned.tried {
+            assert!(
+                campaign_key(&kept) <= campaign_key(m),
+                "{goal:?}: {m:?} beats {kept:?}"
+            );
+        }
+        assert!(progress.windows(2).all(|w| w[0] <= w[1]) && progress[0] == 0.0);
+        assert!(
+            progress.iter().all(|&d| (0.0..1.0).contains(&d)),
+            "{progress:?}"
+        );
+        let checked = evaluate_campaign(&instance, &planned.campaign);
+        assert!(checked.feasible);
+        assert_eq!(checked.metrics, kept);
+    }
+
+    /// The weighted instances change the weights only, and as each goal says.
+    #[test]
+    fn goals_reweigh_the_regions_and_nothing_else() {
+        let instance = big();
+        assert_eq!(SortieGoal::Objective.weighted(&instance), instance);
+        let circles = SortieGoal::Circles.weighted(&instance);
+        assert!(circles.regions.iter().all(|r| r.weight() == 1.0));
+        let seed = SortieGoal::Seed.weighted(&instance);
+        let (a, b) = (&seed.regions[0], &seed.regions[1]);
+        let kg = |r: &crate::model::Region| instance.physics.seed_kg_per_circle_at(r.degradation);
+        assert!((a.weight() / b.weight() - kg(a) / kg(b)).abs() < 1e-12);
+        for weighted in [circles, seed] {
+            let mut same = weighted.clone();
+            for (r, original) in same.regions.iter_mut().zip(&instance.regions) {
+                r.priority = original.priority;
+            }
+            assert_eq!(same, instance);
+        }
+        for goal in SortieGoal::ALL {
+            assert_eq!(SortieGoal::from_name(goal.name()).expect("known"), goal);
+        }
+        assert!(SortieGoal::from_name("speed").is_err());
+    }
+
+    /// The fewest-sorties bound: the fleet's payload and batteries against the seed and
+    /// the task energy of every eligible circle; 0 for a field with nothing to restore.
+    #[test]
+    fn the_fewest_sorties_bound_counts_payload_and_energy() {
+        let mut instance = big();
+        let seed_kg: f64 = instance
+            .regions
+            .iter()
+            .filter(|r| r.is_eligible())
+            .map(|r| f64::from(r.circles) * instance.physics.seed_kg_per_circle_at(r.degradation))
+            .sum();
+        let by_payload =
+            (seed_kg / (instance.fleet.uavs as f64 * instance.fleet.payload_kg)).ceil();
+        assert!(fewest_sorties_bound(&instance) >= by_payload as usize);
+        instance.fleet.payload_kg = seed_kg;
+        instance.fleet.uavs = 1;
+        assert!(fewest_sorties_bound(&instance) >= 1);
+        instance.fleet.energy_j = 1e30;
+        assert_eq!(fewest_sorties_bound(&instance), 1);
+        // A battery that the shortest tour empties serves nothing, in any number of sorties.
+        instance.fleet.energy_j = 1.0;
+        assert_eq!(fewest_sorties_bound(&instance), usize::MAX);
+        instance.regions.clear();
+        assert_eq!(fewest_sorties_bound(&instance), 0);
     }
 
     #[test]

@@ -165,7 +165,8 @@ mod tests {
         assert!(balance(&problem, &mut balanced));
         let after = evaluate_on(&problem, &to_plan(&problem, "t", &balanced, 0.0));
         assert!(after.feasible, "{:?}", after.violations);
-        assert_eq!(after.metrics.objective, before.metrics.objective);
+        // The same stops, summed in another order.
+        assert!((after.metrics.objective - before.metrics.objective).abs() < 1e-9);
         assert_eq!(after.metrics.circles, before.metrics.circles);
         assert!(
             makespan_s(&problem, &balanced) < 0.6 * makespan_s(&problem, &lopsided),

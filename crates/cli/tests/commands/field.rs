@@ -423,6 +423,20 @@ fn a_campaign_is_planned_checked_and_exported_by_sortie() {
         "{}",
         stderr(&o)
     );
+    // Every goal was tried and one kept; the bounds are said.
+    for goal in ["objective", "circles", "seed"] {
+        assert!(
+            stderr(&o).contains(&format!("sward: goal {goal}: ")),
+            "{}",
+            stderr(&o)
+        );
+    }
+    assert_eq!(stderr(&o).matches("(kept)").count(), 1, "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("no campaign takes fewer than 2 sorties"),
+        "{}",
+        stderr(&o)
+    );
     let campaign: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&file).expect("read")).expect("JSON");
     assert_eq!(campaign["format"], "sward-campaign/1");
@@ -470,6 +484,20 @@ fn a_campaign_is_planned_checked_and_exported_by_sortie() {
         &sward(&["campaign", &field, "--max-sorties", "0"], None),
         "--max-sorties 0",
     );
+    assert_refused(
+        &sward(&["campaign", &field, "--goal", "speed"], None),
+        "--goal \"speed\" is not a goal",
+    );
+    // One goal alone: no list of goals tried.
+    let o = sward_ok(&[
+        "campaign",
+        &field,
+        "--goal",
+        "seed",
+        "-o",
+        &temp("seed.json"),
+    ]);
+    assert!(!stderr(&o).contains("sward: goal "), "{}", stderr(&o));
     // A tampered sortie (the first flown twice) is infeasible: exit 1.
     let mut tampered = campaign.clone();
     tampered["sorties"][1] = campaign["sorties"][0].clone();
