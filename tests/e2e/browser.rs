@@ -8,7 +8,8 @@
 //! time and checks that the page's thread stays free meanwhile, then cancels a plan. A
 //! fourth is a whole field campaign (five regions drawn, four drones, watch, export,
 //! reload); a fifth the optional tile background, served by the test's own server; a
-//! sixth imports a GeoJSON survey and a broken file through the file input.
+//! sixth imports a GeoJSON survey and a broken file through the file input; a seventh
+//! plans a campaign of sorties in the worker and flies, downloads and checks each sortie.
 //! Run by `cargo xtask test`, which builds the site first.
 
 use std::io::{BufRead, BufReader, Read, Write};
@@ -848,6 +849,178 @@ fn check_downloaded_missions(browser: &Browser, downloads: &Path, out: &Path) ->
         );
     }
     eprintln!("e2e: {}", browser.status()?);
+    Ok(())
+}
+
+/// Waits until the download `path` has `expected` bytes (Chromium may still be writing
+/// it), and returns them.
+fn downloaded_bytes(path: &Path, expected: usize) -> Result<Vec<u8>> {
+    let deadline = Instant::now() + Duration::from_secs(10);
+    loop {
+        let bytes = std::fs::read(path)?;
+        if bytes.len() == expected {
+            return Ok(bytes);
+        }
+        if Instant::now() > deadline {
+            bail!(
+                "{} has {} bytes, not {expected}",
+                path.display(),
+                bytes.len()
+            );
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+/// Waits for `element`'s whole-number attribute `name` to be set, and returns it.
+fn wait_for_attribute(browser: &Browser, element: &str, name: &str) -> Result<usize> {
+    let deadline = Instant::now() + Duration::from_secs(10);
+    loop {
+        if let Some(v) = browser.number_attribute(element, name)? {
+            return Ok(v);
+        }
+        if Instant::now() > deadline {
+            bail!("no {name}: status {:?}", browser.status()?);
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+}
+
+/// "Plan campaign" on the demo, in the planning worker, with `kc+ls` thinking 0.3 s a
+/// sortie and 5 minutes between sorties: it plans sorties until every eligible circle is
+/// restored, and the campaign panel shows one tab per sortie. Each tab puts its sortie on
+/// the map and in the metrics (the objective its tab says). Sortie 2's missions download
+/// as a zip named after it, and pymavlink loads each file. The campaign's own file,
+/// checked by the core's evaluator against the demo with the page's fleet, is feasible
+/// sortie by sortie, with the totals the page shows. An edit then drops the campaign.
+#[test]
+#[ignore = "needs the Trunk-built site and Chromium: run by `cargo xtask test`"]
+fn a_campaign_is_planned_in_the_worker_and_flown_sortie_by_sortie() -> Result<()> {
+    let Page { out, browser, .. } = open_page("campaign-sorties", PolicyFiles::Missing)?;
+    let downloads = out.join("downloads");
+    // The policy's failure says so on the status line: let it, before the checks of it.
+    browser.wait_for_policy("failed", Duration::from_secs(60))?;
+    browser.choose_planner("kc+ls")?;
+    browser.set_think_for("0.3")?;
+    browser.set_value("#turnaround", "5")?;
+    assert_eq!(
+        browser.status()?,
+        "Campaigns now take 5 min 00 s between sorties."
+    );
+    browser.set_value("#turnaround", "-2")?;
+    assert!(
+        browser.status()?.starts_with("Turnaround: \"-2\" is not"),
+        "{}",
+        browser.status()?
+    );
+    browser.click(&browser.find("#campaign-button")?)?;
+    let deadline = Instant::now() + Duration::from_secs(120);
+    let summary = loop {
+        let status = browser.status()?;
+        if status.starts_with("Campaign of ") {
+            break status;
+        }
+        if Instant::now() > deadline {
+            bail!("the campaign did not finish: status {status:?}");
+        }
+        std::thread::sleep(Duration::from_millis(200));
+    };
+    eprintln!("e2e: {summary}");
+    assert!(
+        summary.contains("every eligible circle restored"),
+        "{summary}"
+    );
+    let panel = browser.find("#campaign")?;
+    let sorties = wait_for_attribute(&browser, &panel, "data-sorties")?;
+    assert!(sorties >= 2, "{sorties} sorties");
+    let circles = browser.number_attribute(&panel, "data-circles")?;
+    assert_eq!(circles, browser.number_attribute(&panel, "data-eligible")?);
+    assert_eq!(
+        browser.attribute(&panel, "data-feasible")?.as_deref(),
+        Some("true")
+    );
+    let makespan_s: f64 = browser
+        .attribute(&panel, "data-makespan-s")?
+        .unwrap_or_default()
+        .parse()?;
+    let mut shown_circles = 0;
+    for k in (1..=sorties).rev() {
+        browser.click(&browser.find(&format!("#sortie-{k}"))?)?;
+        // The tabs are drawn again with the new selection.
+        let tab = browser.find(&format!("#sortie-{k}"))?;
+        let status = browser.status()?;
+        assert!(
+            status.starts_with(&format!("Sortie {k} of {sorties}, planned with kc+ls in ")),
+            "{status}"
+        );
+        assert_eq!(
+            browser.attribute(&tab, "aria-selected")?.as_deref(),
+            Some("true")
+        );
+        let want: f64 = browser
+            .attribute(&tab, "data-objective")?
+            .unwrap_or_default()
+            .parse()?;
+        let got = browser.objective()?;
+        assert!(
+            (got - want).abs() <= 1e-6 * want.max(1.0),
+            "sortie {k}: {got} against {want}"
+        );
+        assert!(browser.routes_drawn()? >= 1, "sortie {k}: no route drawn");
+        shown_circles += browser.number_attribute(&tab, "data-circles")?.unwrap_or(0);
+        if k == 2 {
+            browser.screenshot(&out.join("sortie2.png"))?;
+        }
+    }
+    assert_eq!(Some(shown_circles), circles);
+    // The tabs went from the last to the first: show sortie 2 and fly it.
+    browser.click(&browser.find("#sortie-2")?)?;
+    check_downloaded_missions(&browser, &downloads, &out)?;
+    let zip = wait_for_download(&downloads, "zip", Duration::from_secs(5))?;
+    let zip_name = zip
+        .file_name()
+        .unwrap_or_default()
+        .to_string_lossy()
+        .into_owned();
+    assert!(zip_name.contains("-sortie2-"), "{zip_name}");
+
+    let export = browser.find("#campaign-export")?;
+    browser.click(&export)?;
+    let file = wait_for_download(&downloads, "json", Duration::from_secs(20))?;
+    let bytes = downloaded_bytes(
+        &file,
+        wait_for_attribute(&browser, &export, "data-campaign-bytes")?,
+    )?;
+    let campaign = sward_core::campaign::Campaign::from_json(std::str::from_utf8(&bytes)?)?;
+    assert_eq!(
+        (campaign.sorties.len(), campaign.turnaround_s),
+        (sorties, 300.0)
+    );
+    let mut demo =
+        sward_core::Instance::from_json(include_str!("../../web/assets/demo.sward.json"))?.instance;
+    demo.fleet.uavs = campaign.sorties[0].routes.len();
+    let checked = sward_core::campaign::evaluate_campaign(&demo, &campaign);
+    assert!(checked.feasible, "the downloaded campaign fails the check");
+    assert_eq!(Some(checked.metrics.circles as usize), circles);
+    assert!(
+        (checked.metrics.makespan_s - makespan_s).abs() < 1e-2,
+        "makespan"
+    );
+
+    // An edit (one UAV fewer) leaves the campaign behind: it goes.
+    let fleet = browser.script("return document.getElementById('uav-count').value")?;
+    let fewer = fleet.as_str().unwrap_or("4").parse::<usize>()? - 1;
+    browser.set_value("#uav-count", &fewer.to_string())?;
+    let deadline = Instant::now() + Duration::from_secs(10);
+    while browser.script("return document.getElementById('campaign') !== null")? == json!(true) {
+        if Instant::now() > deadline {
+            bail!(
+                "the campaign stayed after an edit: status {:?}",
+                browser.status()?
+            );
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
     Ok(())
 }
 

@@ -522,20 +522,11 @@ fn run(command: Command) -> Result<ExitCode> {
                 );
             }
             if let Some(m) = &planned.campaign.metrics {
-                let done = if m.circles >= m.eligible_circles {
-                    "every eligible circle restored".to_string()
-                } else {
-                    format!(
-                        "{} of {} eligible circles restored ({})",
-                        m.circles,
-                        m.eligible_circles,
-                        units::percent(m.circles as f64 / m.eligible_circles.max(1) as f64)
-                    )
-                };
                 eprintln!(
-                    "sward: campaign of {} sorties with {}: {done}, objective {:.2}, makespan {}",
+                    "sward: campaign of {} sorties with {}: {}, objective {:.2}, makespan {}",
                     m.sorties,
                     planning.args.planner,
+                    m.restored(),
                     m.objective,
                     units::duration(m.makespan_s)
                 );

@@ -32,6 +32,22 @@ pub struct CampaignMetrics {
     pub makespan_s: f64,
 }
 
+impl CampaignMetrics {
+    /// How much of the field the campaign restores, for people: "every eligible circle
+    /// restored", or "1,200 of 2,100 eligible circles restored (57.1 %)".
+    pub fn restored(&self) -> String {
+        if self.circles >= self.eligible_circles {
+            return "every eligible circle restored".to_string();
+        }
+        format!(
+            "{} of {} eligible circles restored ({})",
+            crate::units::grouped(self.circles as f64, 0),
+            crate::units::grouped(self.eligible_circles as f64, 0),
+            crate::units::percent(self.circles as f64 / self.eligible_circles.max(1) as f64)
+        )
+    }
+}
+
 /// A `sward-campaign/1` document.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Campaign {
@@ -496,6 +512,16 @@ mod tests {
                 .collect::<Vec<_>>()
         );
         assert_eq!(checked.metrics, m);
+        assert_eq!(m.restored(), "every eligible circle restored");
+        let partial = CampaignMetrics {
+            circles: 1200,
+            eligible_circles: 2100,
+            ..m.clone()
+        };
+        assert_eq!(
+            partial.restored(),
+            "1,200 of 2,100 eligible circles restored (57.1 %)"
+        );
         let longest: f64 = checked
             .sorties
             .iter()

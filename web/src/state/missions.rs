@@ -9,7 +9,6 @@ use sward_core::GeoOrigin;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
 
-use crate::state::format::file_name_safe;
 use crate::state::planning::PlannedRun;
 
 /// The media type of a zip archive.
@@ -80,12 +79,7 @@ pub fn missions_zip(
     }
     let bytes = zip.finish().map_err(|e| failed(&e))?.into_inner();
     Ok(MissionsZip {
-        file_name: format!(
-            "{}-{}-{}-missions.zip",
-            file_name_safe(&run.instance.name),
-            file_name_safe(&run.planner),
-            exporter.info().name
-        ),
+        file_name: format!("{}-{}-missions.zip", run.file_stem(), exporter.info().name),
         bytes,
         files: files.into_iter().map(|f| f.name).collect(),
     })

@@ -5,12 +5,20 @@
 //! under. Pure logic, so it is unit-tested natively; the clock is passed in.
 
 use sward_core::bound::upper_bound;
+use sward_core::campaign::{
+    evaluate_campaign, fewest_sorties_bound, makespan_bound_s, sortie_instances, Campaign,
+    CampaignMetrics,
+};
 use sward_core::eval::evaluate_on;
+use sward_core::eval::index_plan;
 use sward_core::planner::{self, PlannerInfo, Solution};
 use sward_core::timeline::{timeline, unserved_reasons, UavTimeline, UnservedReason};
+use sward_core::units;
 use sward_core::{Evaluation, Instance, Plan, Problem};
 use sward_policy::planners::catalog;
-use sward_worker::solve::{core_planners, solve_instance, PolicyPhase, Proved, Solved};
+use sward_worker::solve::{
+    core_planners, solve_campaign, solve_instance, CampaignSolved, PolicyPhase, Proved, Solved,
+};
 
 use crate::state::format::{file_name_safe, grouped};
 
@@ -123,6 +131,29 @@ pub struct PlannedRun {
     pub timelines: Vec<UavTimeline>,
     /// The regions no route serves, with why.
     pub unserved: Vec<(usize, UnservedReason)>,
+    /// Where this run is a sortie of a campaign: which, of how many (its `instance` is
+    /// then what the sorties before it left).
+    pub sortie: Option<Sortie>,
+}
+
+/// A sortie as the campaign panel's tab shows it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SortieTab {
+    /// From 0.
+    pub index: usize,
+    pub label: String,
+    /// Its circles and longest mission, for people.
+    pub detail: String,
+    pub objective: f64,
+    pub circles: u64,
+    pub selected: bool,
+}
+
+/// A sortie's place in its campaign: `k` (from 1) of `of`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Sortie {
+    pub k: usize,
+    pub of: usize,
 }
 
 /// The mission timelines of the plan shown, none without one: what the animation and
@@ -158,6 +189,7 @@ impl PlannedRun {
             bound_method: bound.method.to_string(),
             timelines,
             unserved,
+            sortie: None,
         }
     }
 
@@ -202,11 +234,18 @@ impl PlannedRun {
     /// The status-line sentence for this run, e.g. "Planned with greedy in 3.2 ms", saying
     /// so where a fallback planner ran.
     pub fn summary(&self) -> String {
-        let done = format!(
-            "Planned with {} in {} ms",
-            self.planner,
-            grouped(self.planning_ms, 1)
-        );
+        let done = match self.sortie {
+            Some(Sortie { k, of }) => format!(
+                "Sortie {k} of {of}, planned with {} in {} ms",
+                self.planner,
+                grouped(self.planning_ms, 1)
+            ),
+            None => format!(
+                "Planned with {} in {} ms",
+                self.planner,
+                grouped(self.planning_ms, 1)
+            ),
+        };
         match &self.fell_back_from {
             None => done,
             Some(chosen) => {
@@ -215,13 +254,50 @@ impl PlannedRun {
         }
     }
 
-    /// The file name of this run's GeoJSON export: `<instance name>-<planner>.geojson`.
-    pub fn export_file_name(&self) -> String {
-        format!(
-            "{}-{}.geojson",
+    /// What this run's files are named after: `<instance name>-<planner>`, and
+    /// `-sortie<k>` for a sortie of a campaign.
+    pub fn file_stem(&self) -> String {
+        let stem = format!(
+            "{}-{}",
             file_name_safe(&self.instance.name),
             file_name_safe(&self.planner)
-        )
+        );
+        match self.sortie {
+            Some(sortie) => format!("{stem}-sortie{}", sortie.k),
+            None => stem,
+        }
+    }
+
+    /// The file name of this run's GeoJSON export: `<file stem>.geojson`.
+    pub fn export_file_name(&self) -> String {
+        format!("{}.geojson", self.file_stem())
+    }
+
+    /// The routes with each stop's region as an index of `built` (the document's
+    /// instance): the same as [`PlannedRun::solution`] for a plan of it, found by id for a
+    /// later sortie of a campaign, whose instance lacks the regions finished before.
+    pub fn solution_in(&self, built: &Instance) -> Solution {
+        if self.instance.regions == built.regions {
+            return self.solution.clone();
+        }
+        let index: std::collections::BTreeMap<&str, usize> = built
+            .regions
+            .iter()
+            .enumerate()
+            .map(|(i, r)| (r.id.as_str(), i))
+            .collect();
+        self.solution
+            .iter()
+            .map(|route| {
+                route
+                    .iter()
+                    .filter_map(|&(site, circles)| {
+                        let id = self.instance.regions.get(site)?.id.as_str();
+                        Some((*index.get(id)?, circles))
+                    })
+                    .collect()
+            })
+            .collect()
     }
 
     /// How many UAVs fly (have at least one stop).
@@ -230,6 +306,143 @@ impl PlannedRun {
             .iter()
             .filter(|route| !route.is_empty())
             .count()
+    }
+}
+
+/// A campaign as the page holds it: the instance planned (the document's, with the
+/// fleet), the `sward-campaign/1` the worker planned, and each sortie as a run of its own
+/// on what the sorties before it left, so that the map, the animation, the plots, the
+/// metrics and the exports show the sortie chosen as they show a plan. Built once, when
+/// the campaign arrives.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CampaignRun {
+    pub instance: Instance,
+    pub campaign: Campaign,
+    /// The totals, as the check recomputed them.
+    pub metrics: CampaignMetrics,
+    /// Whether every sortie passed the check.
+    pub feasible: bool,
+    /// The sortie goal kept (`campaign::SortieGoal::name`).
+    pub goal: String,
+    pub planning_ms: f64,
+    pub sorties: Vec<PlannedRun>,
+    /// The sortie shown, from 0.
+    pub selected: usize,
+    /// No campaign of `instance` takes fewer sorties, or less time.
+    pub fewest_sorties: usize,
+    pub makespan_bound_s: f64,
+}
+
+impl CampaignRun {
+    /// The campaign `solved` of `instance` (the copy that was planned), its sorties
+    /// rebuilt as runs and checked; the first is selected.
+    pub fn new(instance: Instance, solved: CampaignSolved) -> Self {
+        let checked = evaluate_campaign(&instance, &solved.campaign);
+        let of = solved.campaign.sorties.len();
+        let sorties = sortie_instances(&instance, &solved.campaign)
+            .into_iter()
+            .zip(&solved.campaign.sorties)
+            .enumerate()
+            .map(|(k, (left, plan))| {
+                let (solution, _) = index_plan(&left, plan);
+                let planning_ms = plan.metrics.as_ref().map_or(0.0, |m| m.planning_ms);
+                let run = PlannedRun::new(
+                    left,
+                    Solved {
+                        planner: solved.campaign.planner.clone(),
+                        fell_back_from: solved.fell_back_from.clone(),
+                        solution,
+                        planning_ms,
+                    },
+                );
+                PlannedRun {
+                    sortie: Some(Sortie { k: k + 1, of }),
+                    ..run
+                }
+            })
+            .collect();
+        CampaignRun {
+            fewest_sorties: fewest_sorties_bound(&instance),
+            makespan_bound_s: makespan_bound_s(&instance, solved.campaign.turnaround_s),
+            metrics: checked.metrics,
+            feasible: checked.feasible,
+            goal: solved.goal,
+            planning_ms: solved.planning_ms,
+            sorties,
+            selected: 0,
+            campaign: solved.campaign,
+            instance,
+        }
+    }
+
+    /// The sortie shown.
+    pub fn shown(&self) -> Option<&PlannedRun> {
+        self.sorties.get(self.selected)
+    }
+
+    /// The status-line sentence once the campaign is planned.
+    pub fn summary(&self) -> String {
+        let m = &self.metrics;
+        let done = m.restored();
+        let fell_back = match self.sorties.first().and_then(|s| s.fell_back_from.as_ref()) {
+            Some(chosen) => {
+                format!(", instead of {chosen}: the learned policy could not be loaded")
+            }
+            None => String::new(),
+        };
+        format!(
+            "Campaign of {} sorties with {} in {} ms: {done}, makespan {}{fell_back}",
+            m.sorties,
+            self.campaign.planner,
+            grouped(self.planning_ms, 0),
+            units::duration(m.makespan_s)
+        )
+    }
+
+    /// What the campaign panel says of the bounds: how near the fewest sorties and the
+    /// shortest makespan it is.
+    pub fn bounds_line(&self) -> String {
+        let sorties = match self.fewest_sorties {
+            usize::MAX => "No sortie can restore anything".to_string(),
+            n if n == self.metrics.sorties => format!("The fewest sorties possible ({n})"),
+            n => format!("No campaign takes fewer than {n} sorties"),
+        };
+        format!(
+            "{sorties}; none takes less than {} (the fleet's share of the hover, with the turnarounds).",
+            units::duration(self.makespan_bound_s)
+        )
+    }
+
+    /// One tab per sortie, as the campaign panel lists them.
+    pub fn tabs(&self) -> Vec<SortieTab> {
+        self.sorties
+            .iter()
+            .enumerate()
+            .map(|(index, run)| {
+                let m = &run.evaluation.metrics;
+                SortieTab {
+                    index,
+                    label: format!("Sortie {}", index + 1),
+                    detail: format!(
+                        "{} circles, longest mission {}",
+                        grouped(m.circles as f64, 0),
+                        units::duration(m.longest_mission_s())
+                    ),
+                    objective: m.objective,
+                    circles: m.circles,
+                    selected: index == self.selected,
+                }
+            })
+            .collect()
+    }
+
+    /// The file name of the campaign's `sward-campaign/1` export.
+    pub fn file_name(&self) -> String {
+        format!(
+            "{}-{}.campaign.json",
+            file_name_safe(&self.instance.name),
+            file_name_safe(&self.campaign.planner)
+        )
     }
 }
 
@@ -277,6 +490,54 @@ pub fn plan_here(
     Ok(PlannedRun::new(instance, solved))
 }
 
+/// Plans a campaign of `scenario` with `fleet_size` UAVs on this thread, with the core's
+/// planners at their own budgets: where the planning worker could not start.
+pub fn plan_campaign_here(
+    scenario: &Instance,
+    fleet_size: usize,
+    requested: &str,
+    turnaround_s: f64,
+    now_ms: &dyn Fn() -> f64,
+) -> Result<CampaignRun, String> {
+    let instance = fleet_instance(scenario, fleet_size)?;
+    let solved = solve_campaign(
+        &instance,
+        requested,
+        PolicyPhase::Failed,
+        turnaround_s,
+        &core_planners,
+        now_ms,
+        &|_| {},
+    )?;
+    Ok(CampaignRun::new(instance, solved))
+}
+
+/// The longest turnaround the page takes between two sorties, in minutes.
+pub const MOST_TURNAROUND_MIN: f64 = 24.0 * 60.0;
+
+/// Reads the "Turnaround (min)" field: minutes from 0 to [`MOST_TURNAROUND_MIN`], as
+/// seconds.
+pub fn parse_turnaround_min(text: &str) -> Result<f64, String> {
+    let minutes: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| ())
+        .and_then(|m: f64| {
+            if m.is_finite() && (0.0..=MOST_TURNAROUND_MIN).contains(&m) {
+                Ok(m)
+            } else {
+                Err(())
+            }
+        })
+        .map_err(|_| {
+            format!(
+                "Turnaround: {:?} is not a number of minutes from 0 to {MOST_TURNAROUND_MIN:.0}",
+                text.trim()
+            )
+        })?;
+    Ok(minutes * 60.0)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -284,6 +545,89 @@ mod tests {
     use sward_worker::solve::FALLBACK_PLANNER;
 
     use crate::state::commands::demo_instance as demo;
+
+    /// A campaign of the demo arrives as one run per sortie, each a feasible plan of what
+    /// the sorties before it left; the first is shown, and the sentences and file names
+    /// say which sortie a run is.
+    #[test]
+    fn a_campaign_arrives_as_a_run_per_sortie() {
+        let campaign = plan_campaign_here(&demo(), 4, "greedy", 600.0, &|| 0.0).expect("plans");
+        assert!(campaign.feasible);
+        let n = campaign.sorties.len();
+        assert!(n >= 2 && n == campaign.metrics.sorties, "{n} sorties");
+        for (k, run) in campaign.sorties.iter().enumerate() {
+            assert_eq!(run.sortie, Some(Sortie { k: k + 1, of: n }));
+            assert!(run.evaluation.feasible, "sortie {}", k + 1);
+            assert!(sward_core::evaluate(&run.instance, &run.plan).feasible);
+        }
+        assert_eq!(campaign.sorties[0].instance, campaign.instance);
+        let first_regions = campaign.instance.regions.len();
+        assert!(campaign.sorties[n - 1].instance.regions.len() < first_regions);
+        let circles: u64 = campaign
+            .sorties
+            .iter()
+            .map(|run| run.evaluation.metrics.circles)
+            .sum();
+        assert_eq!(circles, campaign.metrics.circles);
+        assert_eq!(campaign.metrics.circles, campaign.metrics.eligible_circles);
+        assert_eq!(campaign.shown(), campaign.sorties.first());
+        assert!(
+            campaign
+                .summary()
+                .starts_with(&format!("Campaign of {n} sorties with greedy in 0 ms: every eligible circle restored, makespan ")),
+            "{}",
+            campaign.summary()
+        );
+        assert!(campaign.sorties[1]
+            .summary()
+            .starts_with(&format!("Sortie 2 of {n}, planned with greedy in ")));
+        assert_eq!(
+            campaign.sorties[1].export_file_name(),
+            "U4-R60-wmix-s7-greedy-sortie2.geojson"
+        );
+        assert_eq!(campaign.file_name(), "U4-R60-wmix-s7-greedy.campaign.json");
+        assert!(campaign.metrics.makespan_s >= campaign.makespan_bound_s);
+        assert!(campaign.metrics.sorties >= campaign.fewest_sorties);
+        assert!(campaign.bounds_line().contains("none takes less than "));
+        let last = &campaign.sorties[n - 1];
+        let in_built = last.solution_in(&campaign.instance);
+        for (route, built_route) in last.solution.iter().zip(&in_built) {
+            for (&(site, circles), &(built_site, built_circles)) in route.iter().zip(built_route) {
+                assert_eq!(
+                    last.instance.regions[site].id,
+                    campaign.instance.regions[built_site].id
+                );
+                assert_eq!(circles, built_circles);
+            }
+        }
+        assert_eq!(
+            campaign.sorties[0].solution_in(&campaign.instance),
+            campaign.sorties[0].solution
+        );
+        let tabs = campaign.tabs();
+        assert_eq!(tabs.len(), n);
+        assert_eq!(
+            (tabs[0].label.as_str(), tabs[0].selected),
+            ("Sortie 1", true)
+        );
+        assert!(!tabs[1].selected && tabs[1].detail.contains(" circles, longest mission "));
+        assert_eq!(tabs.iter().map(|t| t.circles).sum::<u64>(), circles);
+    }
+
+    /// "Turnaround (min)" takes minutes from 0 to a day, as seconds, and refuses the rest
+    /// in one line.
+    #[test]
+    fn turnaround_takes_minutes_and_refuses_the_rest() {
+        assert_eq!(parse_turnaround_min(" 10 "), Ok(600.0));
+        assert_eq!(parse_turnaround_min("0"), Ok(0.0));
+        for bad in ["", "x", "-1", "1441", "NaN"] {
+            let error = parse_turnaround_min(bad).expect_err(bad);
+            assert!(
+                error.starts_with("Turnaround: ") && !error.contains('\n'),
+                "{error}"
+            );
+        }
+    }
 
     #[test]
     fn fleet_size_accepts_the_range_and_refuses_the_rest() {

@@ -48,22 +48,39 @@ pub fn map_layers<'a>(
     selection: Option<Selection>,
     t_s: f64,
 ) -> MapLayers<'a> {
+    let instance = run.map_or(&built.instance, |run| &run.instance);
     let selection = selection.and_then(|selection| {
         let region = doc.regions.get(selection.region)?;
         Some(SelectedRegion {
             region: selection.region,
             vertex: selection.vertex,
             ring: region.outline.polygon(),
-            cells: built.cells_of(selection.region),
+            cells: drawn_cells(built, instance, built.cells_of(selection.region)),
         })
     });
     MapLayers {
-        instance: run.map_or(&built.instance, |run| &run.instance),
+        instance,
         solution: run.map(|run| &run.solution),
         split_outlines: built.split_outlines(doc),
         selection,
         markers: run.map_or_else(Vec::new, |run| markers_at(&run.timelines, t_s)),
     }
+}
+
+/// The built instance's `cells` as regions of the `drawn` one: the same where it is the
+/// built instance, found by id where it is a later sortie of a campaign (what the earlier
+/// sorties left, without the regions they finished).
+fn drawn_cells(built: &BuiltInstance, drawn: &Instance, cells: Vec<usize>) -> Vec<usize> {
+    if std::ptr::eq(drawn, &built.instance) || drawn.regions == built.instance.regions {
+        return cells;
+    }
+    cells
+        .into_iter()
+        .filter_map(|cell| {
+            let id = &built.instance.regions.get(cell)?.id;
+            drawn.regions.iter().position(|region| &region.id == id)
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -140,5 +157,35 @@ mod tests {
         assert!(map_layers(&doc, &built, None, Some(stale), 0.0)
             .selection
             .is_none());
+    }
+
+    /// A later sortie of a campaign draws what the earlier ones left: the selected
+    /// region's cells are found there by id, not by their place in the document's.
+    #[test]
+    fn a_later_sortie_draws_the_selected_cells_by_id() {
+        let doc = split_document();
+        let built = doc.build();
+        let mut restored = vec![0; built.instance.regions.len()];
+        restored[0] = built.instance.regions[0].circles;
+        let left = sward_core::campaign::remaining(&built.instance, &restored);
+        let run = plan_here(&left, 2, "greedy", &|| 0.0).expect("plans");
+        let selected = Selection {
+            region: 1,
+            vertex: None,
+        };
+        let layers = map_layers(&doc, &built, Some(&run), Some(selected), 0.0);
+        let cells = layers.selection.expect("selected").cells;
+        let ids = |instance: &Instance, cells: &[usize]| -> Vec<String> {
+            cells
+                .iter()
+                .map(|&c| instance.regions[c].id.clone())
+                .collect()
+        };
+        assert_eq!(cells.len(), built.cells_of(1).len());
+        assert_eq!(
+            ids(&run.instance, &cells),
+            ids(&built.instance, &built.cells_of(1))
+        );
+        assert_ne!(cells, built.cells_of(1), "the places moved");
     }
 }

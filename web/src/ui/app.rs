@@ -26,10 +26,12 @@ use crate::state::missions::{
     mission_formats, missions_zip, DEFAULT_MISSION_FORMAT, ZIP_MEDIA_TYPE,
 };
 use crate::state::planning::{
-    bound_method_label, parse_think_for, planner_entries, searches, think_for_message, PlannedRun,
-    DEFAULT_PLANNER, MOST_THINK_FOR_S, PROVE_FOR_S,
+    bound_method_label, parse_think_for, parse_turnaround_min, planner_entries, searches,
+    think_for_message, PlannedRun, DEFAULT_PLANNER, MOST_THINK_FOR_S, MOST_TURNAROUND_MIN,
+    PROVE_FOR_S,
 };
 use crate::state::policy::{PolicyPhase, PolicyState};
+use crate::ui::campaign::CampaignPanel;
 use crate::ui::download::{download_bytes, download_text};
 use crate::ui::map::MapPanel;
 use crate::ui::panels::{BoundInput, FilesPanel, FleetPanel, RegionChooser, RegionPanel};
@@ -83,8 +85,7 @@ pub fn App() -> impl IntoView {
     Effect::new(move |_| {
         let on = planning.auto_replan.get();
         let wanted = wb.built.with(|built| {
-            wb.last_run.with_untracked(|run| {
-                let planned = run.as_ref().map(|run| &run.instance);
+            wb.planned_instance(|planned| {
                 wants_replan(on, planning.last_ms.get_value(), &built.instance, planned)
             })
         });
@@ -136,6 +137,18 @@ pub fn App() -> impl IntoView {
         }
         planning.plan(wb.planner.get_untracked(), false);
     };
+    let on_campaign = move |_: ev::MouseEvent| {
+        if planning.busy() {
+            return;
+        }
+        wb.end_gesture();
+        if let Some(refusal) = wb.refused_fields.with_untracked(|fields| fields.first()) {
+            wb.say(StatusLine::error(refusal));
+            return;
+        }
+        planning.plan_campaign(wb.planner.get_untracked());
+    };
+    let has_campaign = Memo::new(move |_| wb.campaign.with(Option::is_some));
     let on_cancel = move |_: ev::MouseEvent| planning.cancel();
     let on_prove_bound = move |_: ev::MouseEvent| planning.prove_bound();
     let progress = Memo::new(move |_| {
@@ -295,6 +308,35 @@ pub fn App() -> impl IntoView {
                             }
                         />
                     </div>
+                    <div class="form">
+                        <label
+                            for="turnaround"
+                            title="A campaign's time between two sorties: batteries swapped, hoppers refilled"
+                        >
+                            "Turnaround (min)"
+                        </label>
+                        <input
+                            id="turnaround"
+                            type="number"
+                            min="0"
+                            max=MOST_TURNAROUND_MIN
+                            step="1"
+                            prop:value=move || (planning.turnaround_s.get() / 60.0).to_string()
+                            on:change=move |event| match parse_turnaround_min(&event_target_value(&event)) {
+                                Ok(seconds) => {
+                                    planning.turnaround_s.set(seconds);
+                                    wb.say(StatusLine::info(format!(
+                                        "Campaigns now take {} between sorties.",
+                                        sward_core::units::duration(seconds)
+                                    )));
+                                }
+                                Err(error) => {
+                                    planning.turnaround_s.notify();
+                                    wb.say(StatusLine::error(error));
+                                }
+                            }
+                        />
+                    </div>
                     <p class="planner-about">
                         {move || wb.planner.with(|chosen| {
                             let entry = planner_entries().find(|entry| entry.name == chosen)?;
@@ -317,6 +359,15 @@ pub fn App() -> impl IntoView {
                             on:click=on_plan
                         >
                             "Plan"
+                        </button>
+                        <button
+                            id="campaign-button"
+                            type="button"
+                            title="Plan sorties until every eligible circle is restored (fewest sorties, then the shortest makespan): each sortie thinks as long as a plan"
+                            disabled=move || planning.busy()
+                            on:click=on_campaign
+                        >
+                            "Plan campaign"
                         </button>
                         <button
                             id="cancel-button"
@@ -440,6 +491,9 @@ pub fn App() -> impl IntoView {
             {move || match plan_report.get() {
                 Some(report) => {
                     view! {
+                        <Show when=move || has_campaign.get()>
+                            <CampaignPanel wb=wb />
+                        </Show>
                         <MetricsTable report=report />
                         <MissionResults wb=wb />
                     }

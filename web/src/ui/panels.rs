@@ -355,9 +355,9 @@ pub fn RegionPanel(wb: Workbench, index: usize) -> impl IntoView {
             .unwrap_or_default();
         wb.last_run.with(|run| {
             if let Some(run) = run {
-                let served = wb
-                    .built
-                    .with(|built| served_summary(&run.solution, &built.source, index));
+                let served = wb.built.with(|built| {
+                    served_summary(&run.solution_in(&built.instance), &built.source, index)
+                });
                 text.push(' ');
                 text.push_str(&served);
             }

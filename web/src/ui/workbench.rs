@@ -18,7 +18,7 @@ use crate::state::document::{BuiltInstance, Document, Outline, RegionInfo};
 use crate::state::fields::{capitalized, RefusedFields};
 use crate::state::history::{Edit, History};
 use crate::state::mission::Playback;
-use crate::state::planning::PlannedRun;
+use crate::state::planning::{CampaignRun, PlannedRun};
 pub use crate::state::status::StatusLine;
 use crate::state::tools::{Selection, Tool, ToolPreview, ToolState};
 use crate::state::view::View;
@@ -94,6 +94,10 @@ pub struct Workbench {
     /// are its one writer.
     pub last_run: ReadSignal<Option<PlannedRun>>,
     set_last_run: WriteSignal<Option<PlannedRun>>,
+    /// The campaign shown, whose selected sortie is `last_run`: read-only, written with
+    /// it by [`Workbench::show_campaign`], [`Workbench::select_sortie`] and the rest.
+    pub campaign: ReadSignal<Option<CampaignRun>>,
+    set_campaign: WriteSignal<Option<CampaignRun>>,
     pub exported_bytes: RwSignal<Option<usize>>,
     /// The fields whose text the document refused (Plan waits until none is left).
     pub refused_fields: RwSignal<RefusedFields>,
@@ -123,6 +127,7 @@ impl Workbench {
         let built = Memo::new(move |_| doc.with(Document::build));
         let view = RwSignal::new(built.with_untracked(|b| fitted_view(&b.instance)));
         let (last_run, set_last_run) = RwSignal::new(None).split();
+        let (campaign, set_campaign) = RwSignal::new(None).split();
         Workbench {
             doc,
             set_doc,
@@ -133,6 +138,8 @@ impl Workbench {
             planner: RwSignal::new(planner),
             last_run,
             set_last_run,
+            campaign,
+            set_campaign,
             exported_bytes: RwSignal::new(None),
             refused_fields: RwSignal::new(RefusedFields::default()),
             playback: RwSignal::new(Playback::default()),
@@ -147,14 +154,66 @@ impl Workbench {
         }
     }
 
-    /// Shows `run` as the plan (its export not yet made).
+    /// Shows `run` as the plan (its export not yet made), in place of any campaign.
     pub fn show_run(&self, run: PlannedRun) {
+        self.set_campaign.set(None);
         self.exported_bytes.set(None);
         self.set_last_run.set(Some(run));
     }
 
-    /// Drops the plan shown, and its export.
+    /// Shows `campaign`, its selected sortie as the plan.
+    pub fn show_campaign(&self, campaign: CampaignRun) {
+        self.exported_bytes.set(None);
+        self.set_last_run.set(campaign.shown().cloned());
+        self.set_campaign.set(Some(campaign));
+    }
+
+    /// Shows sortie `index` (from 0) of the campaign shown, if it has one.
+    pub fn select_sortie(&self, index: usize) {
+        let Some(run) = self.campaign.with_untracked(|campaign| {
+            campaign
+                .as_ref()
+                .and_then(|campaign| campaign.sorties.get(index).cloned())
+        }) else {
+            return;
+        };
+        self.set_campaign.update(|campaign| {
+            if let Some(campaign) = campaign {
+                campaign.selected = index;
+            }
+        });
+        self.exported_bytes.set(None);
+        self.set_last_run.set(Some(run));
+    }
+
+    /// Puts `run`, a new version of the plan shown (its bound proved), in its place: in
+    /// the campaign too, where it is the sortie shown.
+    pub fn update_shown(&self, run: PlannedRun) {
+        self.set_campaign.update(|campaign| {
+            if let Some(campaign) = campaign {
+                let selected = campaign.selected;
+                if let Some(sortie) = campaign.sorties.get_mut(selected) {
+                    *sortie = run.clone();
+                }
+            }
+        });
+        self.set_last_run.set(Some(run));
+    }
+
+    /// The instance the plan shown was planned for: the campaign's where a campaign is
+    /// shown (a later sortie's own is what the earlier ones left), else the plan's.
+    pub fn planned_instance<T>(&self, read: impl FnOnce(Option<&Instance>) -> T) -> T {
+        self.campaign.with_untracked(|campaign| match campaign {
+            Some(campaign) => read(Some(&campaign.instance)),
+            None => self
+                .last_run
+                .with_untracked(|run| read(run.as_ref().map(|run| &run.instance))),
+        })
+    }
+
+    /// Drops the plan shown, and its export (and the campaign it was a sortie of).
     pub fn forget_run(&self) {
+        self.set_campaign.set(None);
         self.set_last_run.set(None);
         self.exported_bytes.set(None);
     }
@@ -272,10 +331,10 @@ impl Workbench {
     fn after_change(&self, label: &'static str) {
         self.gate.update_value(SaveGate::note_edit);
         self.unsaved.set_value(true);
-        let stale = self.last_run.with_untracked(|run| {
-            run.as_ref().is_some_and(|run| {
+        let stale = self.planned_instance(|planned| {
+            planned.is_some_and(|planned| {
                 self.built
-                    .with_untracked(|built| !plans_alike(&built.instance, &run.instance))
+                    .with_untracked(|built| !plans_alike(&built.instance, planned))
             })
         });
         if stale {

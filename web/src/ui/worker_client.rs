@@ -18,8 +18,8 @@ use wasm_bindgen::JsCast;
 use web_sys::{ErrorEvent, Event, MessageEvent, Worker};
 
 use crate::state::planning::{
-    fleet_instance, plan_here, time_limit_for, PlannedRun, AUTO_REPLAN_LIMIT_S,
-    DEFAULT_THINK_FOR_S, PROVE_FOR_S,
+    fleet_instance, plan_campaign_here, plan_here, time_limit_for, CampaignRun, PlannedRun,
+    AUTO_REPLAN_LIMIT_S, DEFAULT_THINK_FOR_S, PROVE_FOR_S,
 };
 use crate::state::policy::{failure_message, PolicyPhase, PolicyState};
 use crate::ui::results::follow_new_plan;
@@ -41,6 +41,9 @@ pub const AUTO_REPLAN_LIMIT_MS: f64 = AUTO_REPLAN_LIMIT_S * 1e3;
 pub enum Task {
     /// A plan with the planner requested.
     Plan,
+    /// A campaign of sorties with the planner requested, `turnaround_s` apart ("Plan
+    /// campaign").
+    Campaign { turnaround_s: f64 },
     /// The column-generation bound of the plan shown, seeded with its routes ("Prove
     /// bound").
     ProveBound(Solution),
@@ -65,6 +68,7 @@ impl Job {
     pub fn doing(&self) -> String {
         match self.task {
             Task::Plan => format!("Planning with {}", self.requested),
+            Task::Campaign { .. } => format!("Planning a campaign with {}", self.requested),
             Task::ProveBound(_) => format!("Proving the bound of the {} plan", self.requested),
         }
     }
@@ -73,6 +77,7 @@ impl Job {
     pub fn button(&self) -> &'static str {
         match self.task {
             Task::Plan => "Plan",
+            Task::Campaign { .. } => "Plan campaign",
             Task::ProveBound(_) => "Prove bound",
         }
     }
@@ -208,6 +213,8 @@ pub struct PlanWorker {
     pub think_for_s: RwSignal<f64>,
     /// A plan on the page's thread is under way (where the worker could not start).
     pub planning_here: RwSignal<bool>,
+    /// The time between two sorties of a campaign, in seconds: the "Turnaround" field.
+    pub turnaround_s: RwSignal<f64>,
 }
 
 impl PlanWorker {
@@ -223,6 +230,7 @@ impl PlanWorker {
             last_ms: StoredValue::new(None),
             think_for_s: RwSignal::new(DEFAULT_THINK_FOR_S),
             planning_here: RwSignal::new(false),
+            turnaround_s: RwSignal::new(sward_core::campaign::DEFAULT_TURNAROUND_S),
         };
         planning.spawn();
         planning
@@ -286,9 +294,10 @@ impl PlanWorker {
         self.wb.say(StatusLine::error(format!(
             "The planning worker did not start ({reason}): plans are made on this page with the core's planners, and the page may pause while they run"
         )));
-        // A plan it had is made here instead (a bound needs the worker).
+        // A plan or campaign it had is made here instead (a bound needs the worker).
         let flight = self.requests.try_update(Requests::cancel).flatten();
-        if let Some(flight) = flight.filter(|flight| flight.job.task == Task::Plan) {
+        let here = |flight: &InFlight| !matches!(flight.job.task, Task::ProveBound(_));
+        if let Some(flight) = flight.filter(here) {
             self.plan_here(flight.job);
         }
     }
@@ -336,6 +345,9 @@ impl PlanWorker {
             FromWorker::Planned { id, solved } => self.settle(id, |job, queued| {
                 self.planned(PlannedRun::new(job.instance.clone(), solved), &job, queued)
             }),
+            FromWorker::Campaigned { id, solved } => self.settle(id, |job, queued| {
+                self.campaigned(CampaignRun::new(job.instance.clone(), solved), &job, queued)
+            }),
             FromWorker::Bounded { id, proved } => {
                 self.settle(id, |job, _| self.bounded(&proved, &job))
             }
@@ -359,10 +371,10 @@ impl PlanWorker {
                         flight.done * 100.0
                     );
                 }
-                let what = if flight.job.automatic {
-                    "Re-planning"
-                } else {
-                    "Planning"
+                let what = match (&flight.job.task, flight.job.automatic) {
+                    (Task::Campaign { .. }, _) => "Planning a campaign",
+                    (_, true) => "Re-planning",
+                    (_, false) => "Planning",
                 };
                 let waiting = self.policy.with_untracked(PolicyState::phase)
                     == PolicyPhase::Loading
@@ -415,6 +427,25 @@ impl PlanWorker {
         }
     }
 
+    /// `campaign`, planned for `job`, is shown if it still fits the document. Edits do not
+    /// re-plan a campaign on their own: it takes many plans.
+    fn campaigned(self, campaign: CampaignRun, job: &Job, queued: bool) {
+        let current = self.current_instance();
+        let fits = current
+            .as_ref()
+            .is_ok_and(|current| plans_alike(current, &job.instance));
+        if fits {
+            self.last_ms.set_value(None);
+            self.wb.say(StatusLine::info(campaign.summary()));
+            self.wb.show_campaign(campaign);
+            follow_new_plan(self.wb);
+        } else if !queued {
+            self.wb.say(StatusLine::info(
+                "The work changed while planning: press Plan campaign for a campaign that fits it.",
+            ));
+        }
+    }
+
     /// The bound `proved` for `job` goes into the plan shown, if that is still the plan it
     /// was proved for.
     fn bounded(self, proved: &Proved, job: &Job) {
@@ -430,7 +461,7 @@ impl PlanWorker {
             Some(run) => {
                 let run = run.with_proved(proved);
                 self.wb.say(StatusLine::info(run.proved_summary(proved)));
-                self.wb.show_run(run);
+                self.wb.update_shown(run);
             }
             None => self.wb.say(StatusLine::info(
                 "The plan changed while its bound was proved: press Prove bound for the plan shown.",
@@ -487,6 +518,32 @@ impl PlanWorker {
         self.submit(job);
     }
 
+    /// Plans a campaign of the document with `requested` (the "Plan campaign" button):
+    /// each sortie thinks for as long as a plan does.
+    pub fn plan_campaign(self, requested: String) {
+        let instance = match self.current_instance() {
+            Ok(instance) => instance,
+            Err(error) => {
+                self.wb.say(StatusLine::error(error));
+                return;
+            }
+        };
+        let job = Job {
+            time_limit_s: time_limit_for(&requested, self.think_for_s.get_untracked(), false),
+            requested,
+            instance,
+            automatic: false,
+            task: Task::Campaign {
+                turnaround_s: self.turnaround_s.get_untracked(),
+            },
+        };
+        if matches!(self.health.get_untracked(), WorkerHealth::Failed(_)) {
+            self.plan_here(job);
+            return;
+        }
+        self.submit(job);
+    }
+
     /// Proves the bound of the plan shown by column generation in the worker, for up to
     /// [`PROVE_FOR_S`] (the "Prove bound" button).
     pub fn prove_bound(self) {
@@ -532,6 +589,13 @@ impl PlanWorker {
                 planner: job.requested.clone(),
                 time_limit_s: job.time_limit_s,
             },
+            Task::Campaign { turnaround_s } => ToWorker::Campaign {
+                id,
+                instance,
+                planner: job.requested.clone(),
+                time_limit_s: job.time_limit_s,
+                turnaround_s: *turnaround_s,
+            },
             Task::ProveBound(solution) => ToWorker::Bound {
                 id,
                 instance,
@@ -570,20 +634,28 @@ impl PlanWorker {
             return;
         }
         self.planning_here.set(true);
-        self.wb.say(StatusLine::info(format!(
-            "Planning with {} on this page…",
-            job.requested
-        )));
+        self.wb
+            .say(StatusLine::info(format!("{} on this page…", job.doing())));
         // The frame callback runs before the paint, the timeout after it.
         request_animation_frame(move || {
             set_timeout(
                 move || {
                     let size = job.instance.fleet.uavs;
-                    let outcome = plan_here(&job.instance, size, &job.requested, &now_ms);
+                    let outcome = match job.task {
+                        Task::Campaign { turnaround_s } => plan_campaign_here(
+                            &job.instance,
+                            size,
+                            &job.requested,
+                            turnaround_s,
+                            &now_ms,
+                        )
+                        .map(|campaign| self.campaigned(campaign, &job, false)),
+                        _ => plan_here(&job.instance, size, &job.requested, &now_ms)
+                            .map(|run| self.show(run, false)),
+                    };
                     self.planning_here.set(false);
-                    match outcome {
-                        Ok(run) => self.show(run, false),
-                        Err(error) => self.wb.say(StatusLine::error(error)),
+                    if let Err(error) = outcome {
+                        self.wb.say(StatusLine::error(error));
                     }
                 },
                 Duration::ZERO,
@@ -657,6 +729,19 @@ mod tests {
         assert_eq!(next, Some((2, bound.clone())));
         assert_eq!(bound.doing(), "Proving the bound of the best plan");
         assert_eq!(bound.button(), "Prove bound");
+        let campaign = Job {
+            task: Task::Campaign {
+                turnaround_s: 600.0,
+            },
+            ..job("best", 2, false)
+        };
+        assert_eq!(
+            requests.submit(campaign.clone()),
+            None,
+            "queued behind the bound"
+        );
+        assert_eq!(campaign.doing(), "Planning a campaign with best");
+        assert_eq!(campaign.button(), "Plan campaign");
     }
 
     #[test]

@@ -5,7 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::solve::{Proved, Solved};
+use crate::solve::{CampaignSolved, Proved, Solved};
 use sward_core::planner::Solution;
 
 /// What the page asks of the worker.
@@ -20,6 +20,17 @@ pub enum ToWorker {
         planner: String,
         #[serde(default)]
         time_limit_s: Option<f64>,
+    },
+    /// Plan a campaign of `instance` (fleet included) with the `planner` chosen: sorties
+    /// until every eligible circle is restored, `turnaround_s` apart; `time_limit_s` is
+    /// each sortie's, as for a plan.
+    Campaign {
+        id: u64,
+        instance: String,
+        planner: String,
+        #[serde(default)]
+        time_limit_s: Option<f64>,
+        turnaround_s: f64,
     },
     /// Prove a bound on `instance` by column generation, seeded with the routes of
     /// `solution` (the plan shown), for at most `time_limit_s` on the worker's clock.
@@ -44,9 +55,11 @@ pub enum FromWorker {
     Progress { id: u64, done: f64 },
     /// Plan `id` is made.
     Planned { id: u64, solved: Solved },
+    /// Campaign `id` is planned.
+    Campaigned { id: u64, solved: CampaignSolved },
     /// Bound `id` is proved.
     Bounded { id: u64, proved: Proved },
-    /// Plan or bound `id` could not be made: why, as one line.
+    /// Plan, campaign or bound `id` could not be made: why, as one line.
     Failed { id: u64, error: String },
 }
 
@@ -81,6 +94,14 @@ mod tests {
             time_limit_s: 30.0,
         };
         assert_eq!(decode::<ToWorker>(&encode(&bound)), Ok(bound));
+        let campaign = ToWorker::Campaign {
+            id: 9,
+            instance: "{\"format\":\"sward-instance/1\"}".to_string(),
+            planner: "best".to_string(),
+            time_limit_s: Some(1.0),
+            turnaround_s: 600.0,
+        };
+        assert_eq!(decode::<ToWorker>(&encode(&campaign)), Ok(campaign));
         let replies = [
             FromWorker::Started,
             FromWorker::PolicyLoaded { took_ms: 412.5 },
@@ -104,6 +125,22 @@ mod tests {
                     method: "column-generation".to_string(),
                     converged: false,
                     ms: 30000.25,
+                },
+            },
+            FromWorker::Campaigned {
+                id: 5,
+                solved: CampaignSolved {
+                    campaign: sward_core::campaign::Campaign {
+                        format: sward_core::campaign::CAMPAIGN_FORMAT.to_string(),
+                        instance: "demo".to_string(),
+                        planner: "greedy".to_string(),
+                        turnaround_s: 600.0,
+                        sorties: Vec::new(),
+                        metrics: None,
+                    },
+                    goal: "seed".to_string(),
+                    fell_back_from: None,
+                    planning_ms: 12.5,
                 },
             },
             FromWorker::Failed {

@@ -24,7 +24,9 @@ use web_sys::{DedicatedWorkerGlobalScope, MessageEvent, Response, WorkerGlobalSc
 
 use crate::browser::{describe, now_ms};
 use crate::protocol::{decode, encode, FromWorker, ToWorker};
-use crate::solve::{prove_bound, solve_instance, PolicyPhase, Solved};
+use crate::solve::{
+    prove_bound, solve_campaign, solve_instance, CampaignSolved, PolicyPhase, Solved,
+};
 
 /// The encoder graph, relative to the worker's script (the site's root), so the site
 /// works under any path.
@@ -99,13 +101,16 @@ impl WorkerPolicy {
     }
 }
 
-/// A plan request as the worker keeps it.
+/// A plan or campaign request as the worker keeps it.
 #[derive(Debug)]
 struct Request {
     id: u64,
     instance: String,
     planner: String,
+    /// Each plan's, a campaign's sorties each.
     time_limit_s: Option<f64>,
+    /// A campaign's turnaround between sorties; `None` for one plan.
+    campaign_turnaround_s: Option<f64>,
 }
 
 /// The worker's state: its policy and the requests that wait for it.
@@ -138,6 +143,23 @@ pub fn run() {
                         instance,
                         planner,
                         time_limit_s,
+                        campaign_turnaround_s: None,
+                    },
+                ),
+                Ok(ToWorker::Campaign {
+                    id,
+                    instance,
+                    planner,
+                    time_limit_s,
+                    turnaround_s,
+                }) => take(
+                    &worker,
+                    Request {
+                        id,
+                        instance,
+                        planner,
+                        time_limit_s,
+                        campaign_turnaround_s: Some(turnaround_s),
                     },
                 ),
                 Ok(ToWorker::Bound {
@@ -218,7 +240,11 @@ fn take(worker: &Rc<RefCell<Worker>>, request: Request) {
         return;
     }
     let reply = match answer(&request, &state.policy) {
-        Ok(solved) => FromWorker::Planned {
+        Ok(Answer::Plan(solved)) => FromWorker::Planned {
+            id: request.id,
+            solved,
+        },
+        Ok(Answer::Campaign(solved)) => FromWorker::Campaigned {
             id: request.id,
             solved,
         },
@@ -265,37 +291,61 @@ fn bound(id: u64, instance: &str, solution: &Solution, time_limit_s: f64) -> Fro
     FromWorker::Bounded { id, proved }
 }
 
-/// Plans one request, posting its progress.
-fn answer(request: &Request, policy: &WorkerPolicy) -> Result<Solved, String> {
+/// What a request is answered with.
+enum Answer {
+    Plan(Solved),
+    Campaign(CampaignSolved),
+}
+
+/// Plans one request (a plan, or a campaign of them), posting its progress.
+fn answer(request: &Request, policy: &WorkerPolicy) -> Result<Answer, String> {
     let instance = Instance::from_json(&request.instance)
         .map_err(|error| format!("Cannot plan: {error}"))?
         .instance;
     let report = progress_poster(request.id);
-    // The time limit runs on this worker's clock from the moment planning starts.
-    let started_ms = now_ms();
-    let spent = |limit_s: f64| move || (now_ms() - started_ms) / (limit_s * 1e3);
+    // The time limit runs on this worker's clock from the moment each plan starts.
+    let started_ms = std::cell::Cell::new(now_ms());
+    let spent = |limit_s: f64| {
+        let started_ms = &started_ms;
+        move || (now_ms() - started_ms.get()) / (limit_s * 1e3)
+    };
     let clock = request
         .time_limit_s
         .filter(|s| s.is_finite() && *s > 0.0)
         .map(spent);
     let deadline = clock.as_ref().map_or(Deadline::NONE, |c| Deadline::new(c));
-    let solve = |name: &str, problem: &Problem| {
-        solve_with(
-            name,
-            problem,
-            policy.loaded(),
-            Progress::new(&report),
-            deadline,
-        )
-        .map_err(|e| e.to_string())
+    let phase = policy.phase_for(&request.planner);
+    let Some(turnaround_s) = request.campaign_turnaround_s else {
+        let solve = |name: &str, problem: &Problem| {
+            solve_with(
+                name,
+                problem,
+                policy.loaded(),
+                Progress::new(&report),
+                deadline,
+            )
+            .map_err(|e| e.to_string())
+        };
+        return solve_instance(&instance, &request.planner, phase, &solve, &now_ms)
+            .map(Answer::Plan);
     };
-    solve_instance(
+    // A campaign: each sortie has the whole time limit, and the progress is the
+    // campaign's (the sorties' own would run from 0 to 1 again and again).
+    let solve = |name: &str, problem: &Problem| {
+        started_ms.set(now_ms());
+        solve_with(name, problem, policy.loaded(), Progress::NONE, deadline)
+            .map_err(|e| e.to_string())
+    };
+    solve_campaign(
         &instance,
         &request.planner,
-        policy.phase_for(&request.planner),
+        phase,
+        turnaround_s,
         &solve,
         &now_ms,
+        &report,
     )
+    .map(Answer::Campaign)
 }
 
 /// Runs the planner `name` of the registry, with the policy where it has loaded, until

@@ -1,11 +1,13 @@
 //! One planning run, as the worker makes it (and the page's thread where the worker could
 //! not start): which planner runs for a choice given where the learned models stand, the
-//! run timed on the caller's clock, and what comes back; and the column-generation bound
-//! that the page asks of the worker for the plan it shows. Pure logic, natively tested;
+//! run timed on the caller's clock, and what comes back; a campaign of sorties planned
+//! the same way (`sward campaign`'s planning); and the column-generation bound that the
+//! page asks of the worker for the plan it shows. Pure logic, natively tested;
 //! the planners, the clock and the models' state are passed in.
 
 use serde::{Deserialize, Serialize};
 use sward_core::bound::{cg, column_generation_bound};
+use sward_core::campaign::{plan_campaign, Campaign, CampaignOptions};
 use sward_core::eval::evaluate_on;
 use sward_core::planner::{self, kc_ls, Deadline, PlanContext, Registry, Solution};
 use sward_core::{Instance, Problem};
@@ -100,6 +102,60 @@ pub fn solve_instance(
         fell_back_from: (planner_name != requested).then(|| requested.to_string()),
         solution,
         planning_ms,
+    })
+}
+
+/// A campaign planned for the page: what the worker sends back for a campaign request.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CampaignSolved {
+    /// The campaign (`sward-campaign/1`), its planner the one that ran.
+    pub campaign: Campaign,
+    /// The sortie goal of the campaign kept (`campaign::SortieGoal::name`).
+    pub goal: String,
+    /// The learned planner that was chosen, where [`FALLBACK_PLANNER`] ran instead.
+    pub fell_back_from: Option<String>,
+    /// The whole planning, every goal's campaign included.
+    pub planning_ms: f64,
+}
+
+/// Plans a campaign of `instance` (fleet included) with the `requested` planner, or the
+/// one that stands in for it ([`effective_planner`]), sortie after sortie by `solve`,
+/// with `turnaround_s` between sorties and every goal tried, as `sward campaign` does.
+/// `progress` is told how far the whole planning is, 0 to 1, before each sortie; the
+/// sorties are timed with `now_ms`.
+pub fn solve_campaign(
+    instance: &Instance,
+    requested: &str,
+    policy: PolicyPhase,
+    turnaround_s: f64,
+    solve: &dyn Fn(&str, &Problem) -> Result<Solution, String>,
+    now_ms: &dyn Fn() -> f64,
+    progress: &dyn Fn(f64),
+) -> Result<CampaignSolved, String> {
+    let planner_name = effective_planner(requested, policy)?;
+    let options = CampaignOptions {
+        turnaround_s,
+        ..CampaignOptions::default()
+    };
+    let started_ms = now_ms();
+    let planned = plan_campaign(instance, planner_name, &options, |left, done| {
+        progress(done);
+        let problem = Problem::new(left);
+        let sortie_ms = now_ms();
+        let solution =
+            solve(planner_name, &problem).map_err(|e| format!("Planning a sortie failed: {e}"))?;
+        Ok::<_, String>(planner::to_plan(
+            &problem,
+            planner_name,
+            &solution,
+            (now_ms() - sortie_ms).max(0.0),
+        ))
+    })?;
+    Ok(CampaignSolved {
+        campaign: planned.campaign,
+        goal: planned.goal.name().to_string(),
+        fell_back_from: (planner_name != requested).then(|| requested.to_string()),
+        planning_ms: (now_ms() - started_ms).max(0.0),
     })
 }
 
@@ -203,6 +259,47 @@ mod tests {
         )
         .expect_err("refused");
         assert!(unknown.starts_with("Planning failed: "), "{unknown}");
+    }
+
+    /// A campaign of the demo restores every eligible circle in sorties that each pass
+    /// the check on what the earlier ones left; progress rises from 0 and stays below 1;
+    /// a learned choice without its policy falls back and says so.
+    #[test]
+    fn a_campaign_is_planned_sortie_by_sortie_and_checks() {
+        let instance = Instance::from_json(DEMO).expect("demo loads").instance;
+        let progress = std::cell::RefCell::new(Vec::new());
+        let solved = solve_campaign(
+            &instance,
+            "kc-bfprl",
+            PolicyPhase::Failed,
+            300.0,
+            &core_planners,
+            &|| 0.0,
+            &|done| progress.borrow_mut().push(done),
+        )
+        .expect("plans");
+        assert_eq!(solved.fell_back_from.as_deref(), Some("kc-bfprl"));
+        assert_eq!(solved.campaign.planner, FALLBACK_PLANNER);
+        let checked = sward_core::campaign::evaluate_campaign(&instance, &solved.campaign);
+        assert!(checked.feasible);
+        assert!(checked.metrics.sorties >= 2, "{:?}", checked.metrics);
+        assert_eq!(checked.metrics.circles, checked.metrics.eligible_circles);
+        assert_eq!(solved.campaign.turnaround_s, 300.0);
+        let progress = progress.into_inner();
+        assert_eq!(progress.first(), Some(&0.0));
+        assert!(progress.windows(2).all(|w| w[0] <= w[1]) && progress.iter().all(|&d| d < 1.0));
+        assert!(["objective", "circles", "seed"].contains(&solved.goal.as_str()));
+        let waiting = solve_campaign(
+            &instance,
+            "bfprl",
+            PolicyPhase::Loading,
+            0.0,
+            &core_planners,
+            &|| 0.0,
+            &|_| {},
+        )
+        .expect_err("waits");
+        assert!(waiting.contains("still loading"), "{waiting}");
     }
 
     /// The worker's bound on the demo, cut short after a few iterations: proven (no less
