@@ -124,29 +124,31 @@ pub fn App() -> impl IntoView {
         }
     };
 
-    let on_plan = move |_: ev::MouseEvent| {
+    // Whether a Plan or Plan campaign press may go ahead: not while planning; a field
+    // being typed in is done once it is pressed; one whose text was refused holds the
+    // plan back, saying why.
+    let ready_to_plan = move || {
         if planning.busy() {
-            return;
+            return false;
         }
-        // A field being typed in is done once Plan is pressed; one whose text was refused
-        // holds the plan back, saying why.
         wb.end_gesture();
-        if let Some(refusal) = wb.refused_fields.with_untracked(|fields| fields.first()) {
-            wb.say(StatusLine::error(refusal));
-            return;
+        match wb.refused_fields.with_untracked(|fields| fields.first()) {
+            Some(refusal) => {
+                wb.say(StatusLine::error(refusal));
+                false
+            }
+            None => true,
         }
-        planning.plan(wb.planner.get_untracked(), false);
+    };
+    let on_plan = move |_: ev::MouseEvent| {
+        if ready_to_plan() {
+            planning.plan(wb.planner.get_untracked(), false);
+        }
     };
     let on_campaign = move |_: ev::MouseEvent| {
-        if planning.busy() {
-            return;
+        if ready_to_plan() {
+            planning.plan_campaign(wb.planner.get_untracked());
         }
-        wb.end_gesture();
-        if let Some(refusal) = wb.refused_fields.with_untracked(|fields| fields.first()) {
-            wb.say(StatusLine::error(refusal));
-            return;
-        }
-        planning.plan_campaign(wb.planner.get_untracked());
     };
     let has_campaign = Memo::new(move |_| wb.campaign.with(Option::is_some));
     let on_cancel = move |_: ev::MouseEvent| planning.cancel();

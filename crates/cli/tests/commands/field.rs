@@ -44,6 +44,12 @@ fn python() -> &'static str {
 /// lon, alt]` row an item.
 fn pymavlink_items(path: &Path) -> Vec<Vec<f64>> {
     let script = "import sys, json\nfrom pymavlink import mavwp\nw = mavwp.MAVWPLoader()\nw.load(sys.argv[1])\nprint(json.dumps([[m.seq, m.frame, m.command, m.param1, m.param2, m.param3, m.param4, m.x, m.y, m.z] for m in (w.wp(i) for i in range(w.count()))]))";
+    python_rows("pymavlink", script, path)
+}
+
+/// The rows that the Python `script`, run on `path`, prints as JSON; `client` names the
+/// package it runs, for the failure.
+fn python_rows(client: &str, script: &str, path: &Path) -> Vec<Vec<f64>> {
     let out = Command::new(python())
         .args(["-c", script])
         .arg(path)
@@ -51,11 +57,11 @@ fn pymavlink_items(path: &Path) -> Vec<Vec<f64>> {
         .expect("python runs");
     assert!(
         out.status.success(),
-        "pymavlink could not load {} (or it is missing: `cargo xtask install` installs it): {}",
+        "{client} could not read {} (or it is missing: `cargo xtask install` installs it): {}",
         path.display(),
         String::from_utf8_lossy(&out.stderr)
     );
-    serde_json::from_slice(&out.stdout).expect("pymavlink's rows")
+    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| panic!("{client}'s rows: {e}"))
 }
 
 /// MAVSDK's own QGroundControl import (`MissionRaw.import_qgroundcontrol_mission`, the
@@ -85,18 +91,7 @@ for _ in range(100):
 data = MissionRaw(sdk.get_systems()[0]).import_qgroundcontrol_mission(sys.argv[1])
 print(json.dumps([[m.command, m.frame, m.param1, m.param2, m.param3, m.param4, m.x / 1e7, m.y / 1e7, m.z] for m in data.mission_items]))
 "#;
-    let out = Command::new(python())
-        .args(["-c", script])
-        .arg(path)
-        .output()
-        .expect("python runs");
-    assert!(
-        out.status.success(),
-        "MAVSDK could not import {} (or it is missing: `cargo xtask install` installs it): {}",
-        path.display(),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("MAVSDK's rows")
+    python_rows("MAVSDK", script, path)
 }
 
 /// The waypoint files load in pymavlink item for item: home at the depot, take-off, per
