@@ -892,7 +892,8 @@ fn wait_for_attribute(browser: &Browser, element: &str, name: &str) -> Result<us
 /// the map and in the metrics (the objective its tab says). Sortie 2's missions download
 /// as a zip named after it, and pymavlink loads each file. The campaign's own file,
 /// checked by the core's evaluator against the demo with the page's fleet, is feasible
-/// sortie by sortie, with the totals the page shows. An edit then drops the campaign.
+/// sortie by sortie, with the totals the page shows, and every sortie's missions come in
+/// one zip, a folder a sortie. An edit then drops the campaign.
 #[test]
 #[ignore = "needs the Trunk-built site and Chromium: run by `cargo xtask test`"]
 fn a_campaign_is_planned_in_the_worker_and_flown_sortie_by_sortie() -> Result<()> {

@@ -1,6 +1,7 @@
 //! The page's "Download missions": every flying UAV's file of a flown export format
 //! (`sward_core::export`, FIELD.md's missions), gathered into one zip, stored without
-//! compression. The same files as `sward export --format F -o DIR` writes.
+//! compression. The same files as `sward export --format F -o DIR` writes; for a
+//! campaign, every sortie's in a folder of its own.
 
 use std::io::Write;
 
@@ -9,7 +10,8 @@ use sward_core::GeoOrigin;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
 
-use crate::state::planning::PlannedRun;
+use crate::state::format::file_name_safe;
+use crate::state::planning::{CampaignRun, PlannedRun};
 
 /// The media type of a zip archive.
 pub const ZIP_MEDIA_TYPE: &str = "application/zip";
@@ -52,6 +54,54 @@ pub fn missions_zip(
     format: &str,
 ) -> Result<MissionsZip, String> {
     let run = run.ok_or("Plan first: there are no missions to download yet")?;
+    let (files, format) = mission_files(run, origin, format)?;
+    let entries: Vec<(String, &str)> = files
+        .iter()
+        .map(|f| (f.name.clone(), f.text.as_str()))
+        .collect();
+    Ok(MissionsZip {
+        file_name: format!("{}-{format}-missions.zip", run.file_stem()),
+        bytes: zipped(&entries)?,
+        files: files.into_iter().map(|f| f.name).collect(),
+    })
+}
+
+/// Every sortie's missions of `campaign` in `format`, zipped, a folder a sortie
+/// (`sortie1/`, `sortie2/`, …), as [`missions_zip`] writes each.
+pub fn campaign_missions_zip(
+    campaign: &CampaignRun,
+    origin: Option<GeoOrigin>,
+    format: &str,
+) -> Result<MissionsZip, String> {
+    let mut named = Vec::new();
+    let mut format_name = format;
+    for (k, run) in campaign.sorties.iter().enumerate() {
+        let (files, name) = mission_files(run, origin, format)?;
+        format_name = name;
+        named.extend(
+            files
+                .into_iter()
+                .map(|f| (format!("sortie{}/{}", k + 1, f.name), f.text)),
+        );
+    }
+    let entries: Vec<(String, &str)> = named.iter().map(|(n, t)| (n.clone(), t.as_str())).collect();
+    Ok(MissionsZip {
+        file_name: format!(
+            "{}-{}-campaign-{format_name}-missions.zip",
+            file_name_safe(&campaign.instance.name),
+            file_name_safe(&campaign.campaign.planner)
+        ),
+        bytes: zipped(&entries)?,
+        files: named.into_iter().map(|(n, _)| n).collect(),
+    })
+}
+
+/// The mission files of `run` in `format`, with the format's name.
+fn mission_files(
+    run: &PlannedRun,
+    origin: Option<GeoOrigin>,
+    format: &str,
+) -> Result<(Vec<export::ExportFile>, &'static str), String> {
     let origin = origin.or(run.instance.origin).ok_or(
         "Missions fly on the Earth: enter the depot's longitude and latitude under Fleet, then download again",
     )?;
@@ -68,21 +118,20 @@ pub fn missions_zip(
     if files.is_empty() {
         return Err("No UAV flies in this plan: there is no mission to download".to_string());
     }
+    Ok((files, exporter.info().name))
+}
+
+/// `entries` (path, text) as a zip, stored without compression.
+fn zipped(entries: &[(String, &str)]) -> Result<Vec<u8>, String> {
     let mut zip = ZipWriter::new(std::io::Cursor::new(Vec::new()));
     let stored = SimpleFileOptions::default().compression_method(CompressionMethod::Stored);
     let failed = |e: &dyn std::fmt::Display| format!("Cannot zip the missions: {e}");
-    for file in &files {
-        zip.start_file(file.name.as_str(), stored)
+    for (name, text) in entries {
+        zip.start_file(name.as_str(), stored)
             .map_err(|e| failed(&e))?;
-        zip.write_all(file.text.as_bytes())
-            .map_err(|e| failed(&e))?;
+        zip.write_all(text.as_bytes()).map_err(|e| failed(&e))?;
     }
-    let bytes = zip.finish().map_err(|e| failed(&e))?.into_inner();
-    Ok(MissionsZip {
-        file_name: format!("{}-{}-missions.zip", run.file_stem(), exporter.info().name),
-        bytes,
-        files: files.into_iter().map(|f| f.name).collect(),
-    })
+    Ok(zip.finish().map_err(|e| failed(&e))?.into_inner())
 }
 
 #[cfg(test)]
@@ -115,6 +164,34 @@ mod tests {
             mission_formats().map(|f| f.name).collect::<Vec<_>>(),
             ["qgc", "wpl"]
         );
+    }
+
+    /// A campaign's zip holds a folder per sortie, each with that sortie's missions as
+    /// its own download has them.
+    #[test]
+    fn a_campaign_zip_holds_a_folder_per_sortie() {
+        let campaign =
+            crate::state::planning::plan_campaign_here(&demo(), 4, "greedy", 600.0, &|| 0.0)
+                .expect("plans");
+        let zipped = campaign_missions_zip(&campaign, None, "qgc").expect("zips");
+        assert_eq!(
+            zipped.file_name,
+            "U4-R60-wmix-s7-greedy-campaign-qgc-missions.zip"
+        );
+        let flying: usize = campaign.sorties.iter().map(PlannedRun::flying_uavs).sum();
+        assert_eq!(zipped.files.len(), flying);
+        for (k, run) in campaign.sorties.iter().enumerate() {
+            let own = missions_zip(Some(run), None, "qgc").expect("zips");
+            for name in &own.files {
+                assert!(
+                    zipped.files.contains(&format!("sortie{}/{name}", k + 1)),
+                    "{name}"
+                );
+            }
+        }
+        let archive =
+            zip::ZipArchive::new(std::io::Cursor::new(zipped.bytes.clone())).expect("a zip");
+        assert_eq!(archive.len(), flying);
     }
 
     /// Without a plan, without an origin, or with an unknown format: a one-line refusal.

@@ -494,7 +494,7 @@ pub fn App() -> impl IntoView {
                 Some(report) => {
                     view! {
                         <Show when=move || has_campaign.get()>
-                            <CampaignPanel wb=wb />
+                            <CampaignPanel wb=wb missions_format=missions_format />
                         </Show>
                         <MetricsTable report=report />
                         <MissionResults wb=wb />

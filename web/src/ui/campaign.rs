@@ -1,19 +1,22 @@
 //! The campaign panel: what a campaign came to (sorties, circles, makespan, and how near
 //! the bounds it is), one tab per sortie that shows it on the map, in the animation, the
-//! plots, the metrics and the exports, and the campaign's `sward-campaign/1` download.
+//! plots, the metrics and the exports, the campaign's `sward-campaign/1` download, and
+//! every sortie's missions in one zip.
 
 use leptos::ev;
 use leptos::prelude::*;
 
 use crate::state::files::INSTANCE_MEDIA_TYPE as JSON_MEDIA_TYPE;
+use crate::state::missions::{campaign_missions_zip, ZIP_MEDIA_TYPE};
 use crate::state::planning::CampaignRun;
-use crate::ui::download::download_text;
+use crate::ui::download::{download_bytes, download_text};
 use crate::ui::results::follow_new_plan;
 use crate::ui::workbench::{StatusLine, Workbench};
 
-/// The campaign shown: its summary, its bounds, a tab per sortie and its export.
+/// The campaign shown: its summary, its bounds, a tab per sortie and its exports; the
+/// missions come in `missions_format`, the format chosen under Files.
 #[component]
-pub fn CampaignPanel(wb: Workbench) -> impl IntoView {
+pub fn CampaignPanel(wb: Workbench, missions_format: RwSignal<String>) -> impl IntoView {
     let summary = Memo::new(move |_| {
         wb.campaign
             .with(|c| c.as_ref().map(|c| (c.summary(), c.bounds_line())))
@@ -50,6 +53,29 @@ pub fn CampaignPanel(wb: Workbench) -> impl IntoView {
                     "Saved {name} ({} bytes): the campaign, sortie by sortie (sward-campaign/1; `sward eval` checks it)",
                     text.len()
                 )));
+            }
+            Err(error) => wb.say(StatusLine::error(error)),
+        }
+    };
+    let missions_bytes = RwSignal::new(None::<usize>);
+    let on_missions = move |_: ev::MouseEvent| {
+        let origin = wb.doc.with_untracked(|doc| doc.origin);
+        let format = missions_format.get_untracked();
+        let outcome = wb
+            .campaign
+            .with_untracked(|c| {
+                c.as_ref()
+                    .ok_or_else(|| "Plan a campaign first".to_string())
+                    .and_then(|c| campaign_missions_zip(c, origin, &format))
+            })
+            .and_then(|zipped| {
+                download_bytes(&zipped.file_name, &zipped.bytes, ZIP_MEDIA_TYPE)?;
+                Ok(zipped)
+            });
+        match outcome {
+            Ok(zipped) => {
+                missions_bytes.set(Some(zipped.bytes.len()));
+                wb.say(StatusLine::info(zipped.saved_message()));
             }
             Err(error) => wb.say(StatusLine::error(error)),
         }
@@ -111,6 +137,16 @@ pub fn CampaignPanel(wb: Workbench) -> impl IntoView {
                 on:click=on_export
             >
                 "Export campaign"
+            </button>
+            " "
+            <button
+                id="campaign-missions"
+                type="button"
+                title="Every sortie's missions in the format chosen under Files, a folder a sortie, in one zip"
+                data-missions-bytes=move || missions_bytes.get().map(|b| b.to_string())
+                on:click=on_missions
+            >
+                "Download every sortie's missions"
             </button>
         </section>
     }
