@@ -73,6 +73,8 @@ enum Command {
     },
     /// Plan sorties until every eligible circle is restored (FIELD.md's campaign, a
     /// sward-campaign/1): each sortie plans what earlier ones left, after a turnaround.
+    /// The planner options are each sortie's (--time-limit included), and every --goal
+    /// tried plans a whole campaign.
     Campaign {
         instance: String,
         #[command(flatten)]
