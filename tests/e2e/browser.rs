@@ -901,6 +901,11 @@ fn a_campaign_is_planned_in_the_worker_and_flown_sortie_by_sortie() -> Result<()
     let downloads = out.join("downloads");
     // The policy's failure says so on the status line: let it, before the checks of it.
     browser.wait_for_policy("failed", Duration::from_secs(60))?;
+    let fleet: usize = browser
+        .script("return document.getElementById('uav-count').value")?
+        .as_str()
+        .unwrap_or_default()
+        .parse()?;
     browser.choose_planner("kc+ls")?;
     browser.set_think_for("0.3")?;
     browser.set_value("#turnaround", "5")?;
@@ -999,7 +1004,7 @@ fn a_campaign_is_planned_in_the_worker_and_flown_sortie_by_sortie() -> Result<()
     );
     let mut demo =
         sward_core::Instance::from_json(include_str!("../../web/assets/demo.sward.json"))?.instance;
-    demo.fleet.uavs = campaign.sorties[0].routes.len();
+    demo.fleet.uavs = fleet;
     let checked = sward_core::campaign::evaluate_campaign(&demo, &campaign);
     assert!(checked.feasible, "the downloaded campaign fails the check");
     assert_eq!(Some(checked.metrics.circles as usize), circles);
@@ -1009,9 +1014,7 @@ fn a_campaign_is_planned_in_the_worker_and_flown_sortie_by_sortie() -> Result<()
     );
 
     // An edit (one UAV fewer) leaves the campaign behind: it goes.
-    let fleet = browser.script("return document.getElementById('uav-count').value")?;
-    let fewer = fleet.as_str().unwrap_or("4").parse::<usize>()? - 1;
-    browser.set_value("#uav-count", &fewer.to_string())?;
+    browser.set_value("#uav-count", &(fleet - 1).to_string())?;
     let deadline = Instant::now() + Duration::from_secs(10);
     while browser.script("return document.getElementById('campaign') !== null")? == json!(true) {
         if Instant::now() > deadline {

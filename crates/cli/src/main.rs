@@ -533,7 +533,7 @@ fn run(command: Command) -> Result<ExitCode> {
                     units::duration(m.makespan_s)
                 );
                 let fewest = fewest_sorties_bound(&instance);
-                if fewest < usize::MAX {
+                if (1..usize::MAX).contains(&fewest) {
                     eprintln!(
                         "sward: no campaign takes fewer than {fewest} sorties (payload and batteries) or less than {} (hover shared by the fleet)",
                         units::duration(makespan_bound_s(&instance, turnaround))

@@ -182,15 +182,16 @@ impl SortieGoal {
     pub fn weighted(self, left: &Instance) -> Instance {
         let mut weighted = left.clone();
         let physics = &left.physics;
-        // Seed relative to the least degraded eligible region's, so weights stay near 1.
-        let least_kg = physics.seed_kg_per_circle_at(crate::model::ELIGIBLE_MIN);
         for region in &mut weighted.regions {
             region.priority = match self {
                 SortieGoal::Objective => region.priority,
                 SortieGoal::Circles => Some(1.0),
-                SortieGoal::Seed => {
-                    Some(physics.seed_kg_per_circle_at(region.degradation) / least_kg)
-                }
+                // Seed relative to the least degraded eligible region's, so that weights
+                // stay near 1; without the seed constant, which may be 0.
+                SortieGoal::Seed => Some(libm::pow(
+                    (1.0 + region.degradation) / (1.0 + crate::model::ELIGIBLE_MIN),
+                    physics.gamma,
+                )),
             };
         }
         weighted
@@ -250,11 +251,13 @@ pub fn fewest_sorties_bound(instance: &Instance) -> usize {
         shortest_tour_m =
             shortest_tour_m.min(problem.depot.distance(at) + at.distance(problem.landing));
     }
-    if circles_j == 0.0 {
+    if eligible_circles(instance) == 0 {
         return 0;
     }
     let uavs = instance.fleet.uavs as f64;
-    let battery_j = instance.fleet.energy_j - problem.flight_j_per_m(0.0) * shortest_tour_m;
+    // The battery as the evaluator takes it, with MODEL.md's rounding slack.
+    let energy_j = instance.fleet.energy_j * (1.0 + crate::problem::ENERGY_RTOL);
+    let battery_j = energy_j - problem.flight_j_per_m(0.0) * shortest_tour_m;
     let by = |need: f64, each: f64| {
         if each > 0.0 {
             // A share within rounding of a whole number of sorties needs no more.
@@ -266,13 +269,17 @@ pub fn fewest_sorties_bound(instance: &Instance) -> usize {
     by(seed_kg, instance.fleet.payload_kg).max(by(circles_j, battery_j))
 }
 
-/// The shortest makespan any campaign of `instance` can have: the hover of every eligible
-/// circle shared evenly by the fleet, plus a turnaround between each two of the fewest
-/// sorties ([`fewest_sorties_bound`]). A sortie lasts its longest mission, which is at
-/// least the fleet's mean, and the hover alone is fixed by the circles.
+/// The shortest makespan any campaign of `instance` that restores every eligible circle
+/// can have: their hover shared evenly by the fleet, plus a turnaround between each two of
+/// the fewest sorties ([`fewest_sorties_bound`]). A sortie lasts its longest mission,
+/// which is at least the fleet's mean, and the hover alone is fixed by the circles.
+/// Infinite where no sortie can restore anything.
 pub fn makespan_bound_s(instance: &Instance, turnaround_s: f64) -> f64 {
     let hover_s = eligible_circles(instance) as f64 * instance.physics.seconds_per_circle;
     let sorties = fewest_sorties_bound(instance);
+    if sorties == usize::MAX {
+        return f64::INFINITY;
+    }
     hover_s / instance.fleet.uavs.max(1) as f64 + turnaround_s * sorties.saturating_sub(1) as f64
 }
 
@@ -626,6 +633,14 @@ mod tests {
             assert_eq!(SortieGoal::from_name(goal.name()).expect("known"), goal);
         }
         assert!(SortieGoal::from_name("speed").is_err());
+        // Without a seed constant the seed goal still weighs by degradation.
+        let mut seedless = instance.clone();
+        seedless.physics.seed_kg_per_circle = 0.0;
+        let weighted = SortieGoal::Seed.weighted(&seedless);
+        assert!(weighted
+            .regions
+            .iter()
+            .all(|r| r.weight().is_finite() && r.weight() >= 1.0));
     }
 
     /// The fewest-sorties bound: the fleet's payload and batteries against the seed and
@@ -650,6 +665,7 @@ mod tests {
         // A battery that the shortest tour empties serves nothing, in any number of sorties.
         instance.fleet.energy_j = 1.0;
         assert_eq!(fewest_sorties_bound(&instance), usize::MAX);
+        assert_eq!(makespan_bound_s(&instance, 600.0), f64::INFINITY);
         instance.regions.clear();
         assert_eq!(fewest_sorties_bound(&instance), 0);
     }

@@ -196,5 +196,11 @@ mod tests {
         assert_eq!(makespan_s(&problem, &idle), 0.0);
         let mut none: Solution = Vec::new();
         assert!(!balance(&problem, &mut none));
+        // One UAV flies, alone: there is no other route to move a stop to.
+        let planned = Registry::core()
+            .solve("greedy", &problem, &PlanContext::seeded(1))
+            .expect("plans");
+        let mut alone: Solution = vec![planned[0].clone()];
+        assert!(!alone[0].is_empty() && !balance(&problem, &mut alone));
     }
 }

@@ -73,6 +73,9 @@ pub fn campaign_missions_zip(
     origin: Option<GeoOrigin>,
     format: &str,
 ) -> Result<MissionsZip, String> {
+    if campaign.sorties.is_empty() {
+        return Err("The campaign has no sortie: there is no mission to download".to_string());
+    }
     let mut named = Vec::new();
     let mut format_name = format;
     for (k, run) in campaign.sorties.iter().enumerate() {

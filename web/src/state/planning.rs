@@ -402,9 +402,15 @@ impl CampaignRun {
     /// What the campaign panel says of the bounds: how near the fewest sorties and the
     /// shortest makespan it is.
     pub fn bounds_line(&self) -> String {
+        let complete = self.metrics.circles >= self.metrics.eligible_circles;
         let sorties = match self.fewest_sorties {
-            usize::MAX => "No sortie can restore anything".to_string(),
-            n if n == self.metrics.sorties => format!("The fewest sorties possible ({n})"),
+            usize::MAX => {
+                return "No sortie can restore anything with this fleet's battery and payload."
+                    .to_string()
+            }
+            n if n == self.metrics.sorties && complete => {
+                format!("The fewest sorties possible ({n})")
+            }
             n => format!("No campaign takes fewer than {n} sorties"),
         };
         format!(
@@ -592,6 +598,7 @@ mod tests {
         let last = &campaign.sorties[n - 1];
         let in_built = last.solution_in(&campaign.instance);
         for (route, built_route) in last.solution.iter().zip(&in_built) {
+            assert_eq!(route.len(), built_route.len(), "no stop is lost");
             for (&(site, circles), &(built_site, built_circles)) in route.iter().zip(built_route) {
                 assert_eq!(
                     last.instance.regions[site].id,

@@ -490,12 +490,13 @@ pub fn App() -> impl IntoView {
             </section>
         </main>
         <section class="results" aria-label="Plan metrics">
+            // Outside the plan's view: a tab's click changes the plan, not the panel.
+            <Show when=move || has_campaign.get()>
+                <CampaignPanel wb=wb missions_format=missions_format />
+            </Show>
             {move || match plan_report.get() {
                 Some(report) => {
                     view! {
-                        <Show when=move || has_campaign.get()>
-                            <CampaignPanel wb=wb missions_format=missions_format />
-                        </Show>
                         <MetricsTable report=report />
                         <MissionResults wb=wb />
                     }

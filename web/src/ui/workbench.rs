@@ -197,6 +197,7 @@ impl Workbench {
                 }
             }
         });
+        self.exported_bytes.set(None);
         self.set_last_run.set(Some(run));
     }
 

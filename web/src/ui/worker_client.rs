@@ -434,8 +434,12 @@ impl PlanWorker {
         let fits = current
             .as_ref()
             .is_ok_and(|current| plans_alike(current, &job.instance));
-        if fits {
-            self.last_ms.set_value(None);
+        if fits && campaign.sorties.is_empty() {
+            self.wb.say(StatusLine::error(format!(
+                "Cannot plan a campaign: {}",
+                campaign.bounds_line()
+            )));
+        } else if fits {
             self.wb.say(StatusLine::info(campaign.summary()));
             self.wb.show_campaign(campaign);
             follow_new_plan(self.wb);
@@ -528,6 +532,9 @@ impl PlanWorker {
                 return;
             }
         };
+        // Edits while it runs (and after) wait for Plan: an automatic re-plan would replace
+        // the campaign.
+        self.last_ms.set_value(None);
         let job = Job {
             time_limit_s: time_limit_for(&requested, self.think_for_s.get_untracked(), false),
             requested,
