@@ -22,9 +22,7 @@ use crate::state::commands::{
     planner_chosen_message, rename_edit, DEMO_CHOICE, EMPTY_CHOICE, GENERATED_SEED,
 };
 use crate::state::format::{duration, grouped, percent};
-use crate::state::missions::{
-    mission_formats, missions_zip, DEFAULT_MISSION_FORMAT, ZIP_MEDIA_TYPE,
-};
+use crate::state::missions::{mission_formats, missions_zip, DEFAULT_MISSION_FORMAT};
 use crate::state::planning::{
     bound_method_label, parse_think_for, parse_turnaround_min, planner_entries, searches,
     think_for_message, PlannedRun, DEFAULT_PLANNER, MOST_THINK_FOR_S, MOST_TURNAROUND_MIN,
@@ -32,7 +30,7 @@ use crate::state::planning::{
 };
 use crate::state::policy::{PolicyPhase, PolicyState};
 use crate::ui::campaign::CampaignPanel;
-use crate::ui::download::{download_bytes, download_text};
+use crate::ui::download::{download_text, save_missions};
 use crate::ui::map::MapPanel;
 use crate::ui::panels::{BoundInput, FilesPanel, FleetPanel, RegionChooser, RegionPanel};
 use crate::ui::results::{MissionResults, PlaybackBar};
@@ -184,20 +182,10 @@ pub fn App() -> impl IntoView {
     let on_missions = move |_: ev::MouseEvent| {
         let origin = wb.doc.with_untracked(|doc| doc.origin);
         let format = missions_format.get_untracked();
-        let outcome = wb
+        let zipped = wb
             .last_run
-            .with_untracked(|run| missions_zip(run.as_ref(), origin, &format))
-            .and_then(|zipped| {
-                download_bytes(&zipped.file_name, &zipped.bytes, ZIP_MEDIA_TYPE)?;
-                Ok(zipped)
-            });
-        match outcome {
-            Ok(zipped) => {
-                missions_bytes.set(Some(zipped.bytes.len()));
-                wb.say(StatusLine::info(zipped.saved_message()));
-            }
-            Err(error) => wb.say(StatusLine::error(error)),
-        }
+            .with_untracked(|run| missions_zip(run.as_ref(), origin, &format));
+        save_missions(wb, zipped, missions_bytes);
     };
 
     let rename_scenario = Callback::new(rename_edit);

@@ -7,9 +7,9 @@ use leptos::ev;
 use leptos::prelude::*;
 
 use crate::state::files::INSTANCE_MEDIA_TYPE as JSON_MEDIA_TYPE;
-use crate::state::missions::{campaign_missions_zip, ZIP_MEDIA_TYPE};
+use crate::state::missions::campaign_missions_zip;
 use crate::state::planning::CampaignRun;
-use crate::ui::download::{download_bytes, download_text};
+use crate::ui::download::{download_text, save_missions};
 use crate::ui::results::follow_new_plan;
 use crate::ui::workbench::{StatusLine, Workbench};
 
@@ -61,24 +61,12 @@ pub fn CampaignPanel(wb: Workbench, missions_format: RwSignal<String>) -> impl I
     let on_missions = move |_: ev::MouseEvent| {
         let origin = wb.doc.with_untracked(|doc| doc.origin);
         let format = missions_format.get_untracked();
-        let outcome = wb
-            .campaign
-            .with_untracked(|c| {
-                c.as_ref()
-                    .ok_or_else(|| "Plan a campaign first".to_string())
-                    .and_then(|c| campaign_missions_zip(c, origin, &format))
-            })
-            .and_then(|zipped| {
-                download_bytes(&zipped.file_name, &zipped.bytes, ZIP_MEDIA_TYPE)?;
-                Ok(zipped)
-            });
-        match outcome {
-            Ok(zipped) => {
-                missions_bytes.set(Some(zipped.bytes.len()));
-                wb.say(StatusLine::info(zipped.saved_message()));
-            }
-            Err(error) => wb.say(StatusLine::error(error)),
-        }
+        let zipped = wb.campaign.with_untracked(|c| {
+            c.as_ref()
+                .ok_or_else(|| "Plan a campaign first".to_string())
+                .and_then(|c| campaign_missions_zip(c, origin, &format))
+        });
+        save_missions(wb, zipped, missions_bytes);
     };
     view! {
         <section

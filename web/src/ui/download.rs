@@ -1,10 +1,14 @@
 //! Saving text or bytes as a file from the browser: a `Blob`, an object URL and a
 //! temporary `<a download>` that is clicked and removed, and whose URL is revoked a
-//! moment later.
+//! moment later; and the missions' zips saved so, with the page's word on it.
 
+use leptos::prelude::*;
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{Blob, BlobPropertyBag, HtmlAnchorElement, Url};
+
+use crate::state::missions::{MissionsZip, ZIP_MEDIA_TYPE};
+use crate::ui::workbench::{StatusLine, Workbench};
 
 /// Offers `text` to the user as a download named `file_name`.
 pub fn download_text(file_name: &str, text: &str, media_type: &str) -> Result<(), String> {
@@ -71,5 +75,25 @@ fn release_later(window: &web_sys::Window, url: String) {
     );
     if scheduled.is_err() {
         let _ = Url::revoke_object_url(&url);
+    }
+}
+
+/// Saves the missions `zipped` (or says why there are none), noting the bytes saved in
+/// `saved_bytes` for the page's button, and says so on the status line.
+pub fn save_missions(
+    wb: Workbench,
+    zipped: Result<MissionsZip, String>,
+    saved_bytes: RwSignal<Option<usize>>,
+) {
+    let outcome = zipped.and_then(|zipped| {
+        download_bytes(&zipped.file_name, &zipped.bytes, ZIP_MEDIA_TYPE)?;
+        Ok(zipped)
+    });
+    match outcome {
+        Ok(zipped) => {
+            saved_bytes.set(Some(zipped.bytes.len()));
+            wb.say(StatusLine::info(zipped.saved_message()));
+        }
+        Err(error) => wb.say(StatusLine::error(error)),
     }
 }
