@@ -7,6 +7,7 @@ Usage: python3 docs/show_mission.py FILE.waypoints   (needs `pip install pymavli
 """
 
 import sys
+from importlib.metadata import version
 
 from pymavlink import mavutil, mavwp
 
@@ -22,7 +23,7 @@ NAMES = {
 def main():
     loader = mavwp.MAVWPLoader()
     count = loader.load(sys.argv[1])
-    print(f"pymavlink {mavutil.mavlink.WIRE_PROTOCOL_VERSION} loaded {count} items from {sys.argv[1]}")
+    print(f"pymavlink {version('pymavlink')} loaded {count} items from {sys.argv[1]}")
     print("| seq | command | frame | param1 | param2 | lat | lon | alt (m) |")
     print("|---:|---|---:|---:|---:|---:|---:|---:|")
     for i in range(loader.count()):

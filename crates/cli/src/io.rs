@@ -38,7 +38,7 @@ pub fn read_instance(path: &str) -> Result<Instance> {
 /// kg and kg/ha, the battery in Wh and as a share, the longest mission in minutes.
 pub fn for_people(instance: &Instance, e: &Evaluation) -> String {
     let m = &e.metrics;
-    let used_j: f64 = m.uavs.iter().map(|u| u.energy_j).sum();
+    let used_j = m.total_energy_j;
     let flying = m.uavs.iter().filter(|u| u.stops > 0).count();
     let capacity_j = instance.fleet.energy_j * flying as f64;
     format!(

@@ -716,12 +716,9 @@ fn run(command: Command) -> Result<ExitCode> {
             if let Some(name) = name {
                 base.name = name;
             }
+            // The import checks the instance it makes.
             let imported = sward_core::geojson_import::import(&text, &base)
                 .with_context(|| format!("GeoJSON {file}"))?;
-            imported
-                .instance
-                .check()
-                .with_context(|| format!("the regions of {file} are not usable"))?;
             eprintln!("sward: {}", imported.report.summary());
             for note in &imported.report.notes {
                 eprintln!("sward: {note}");

@@ -438,24 +438,34 @@ pub fn evaluate_campaign(instance: &Instance, campaign: &Campaign) -> CampaignEv
         .zip(&campaign.sorties)
         .map(|(left, sortie)| evaluate(left, sortie))
         .collect();
-    let objective = sorties.iter().map(|e| e.metrics.objective).sum();
-    let circles = sorties.iter().map(|e| e.metrics.circles).sum();
-    let turnarounds = campaign.turnaround_s * sorties.len().saturating_sub(1) as f64;
-    let makespan_s = sorties
-        .iter()
-        .map(|e| e.metrics.longest_mission_s())
-        .sum::<f64>()
-        + turnarounds;
     CampaignEvaluation {
         feasible: sorties.iter().all(|e| e.feasible),
-        metrics: CampaignMetrics {
-            sorties: sorties.len(),
-            objective,
-            circles,
-            eligible_circles: eligible_circles(instance),
-            makespan_s,
-        },
+        metrics: campaign_metrics(instance, campaign.turnaround_s, &sorties),
         sorties,
+    }
+}
+
+/// The totals of a campaign of `instance` from its sorties' evaluations, in order, with
+/// `turnaround_s` between each two.
+pub fn campaign_metrics<'e>(
+    instance: &Instance,
+    turnaround_s: f64,
+    sorties: impl IntoIterator<Item = &'e Evaluation>,
+) -> CampaignMetrics {
+    let (mut count, mut objective, mut circles, mut longest_s) = (0usize, 0.0, 0u64, 0.0);
+    for e in sorties {
+        count += 1;
+        objective += e.metrics.objective;
+        circles += e.metrics.circles;
+        longest_s += e.metrics.longest_mission_s();
+    }
+    let turnarounds = turnaround_s * count.saturating_sub(1) as f64;
+    CampaignMetrics {
+        sorties: count,
+        objective,
+        circles,
+        eligible_circles: eligible_circles(instance),
+        makespan_s: longest_s + turnarounds,
     }
 }
 

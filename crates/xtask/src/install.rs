@@ -123,7 +123,7 @@ pub fn tools(browser: bool) -> Result<()> {
     }
     // Debian packages: the browser and its driver for the browser tests, a C++ compiler
     // for libFuzzer (the fuzz stage builds it from source), and Python with pip for the
-    // `onnx` checker.
+    // Python packages of the tests (`PYTHON_PACKAGES`).
     let mut packages = Vec::new();
     if browser
         && !(std::path::Path::new(CHROMIUM).exists() && std::path::Path::new(CHROMEDRIVER).exists())

@@ -23,9 +23,7 @@ const DEMO_SCENARIO: &str = include_str!("../../assets/demo.sward.json");
 /// what the tests plan.
 #[cfg(test)]
 pub(crate) fn demo_instance() -> sward_core::Instance {
-    sward_core::Instance::from_json(DEMO_SCENARIO)
-        .expect("the bundled demo loads")
-        .instance
+    scenario_named(DEMO_CHOICE).expect("the bundled demo loads")
 }
 
 /// The scenario chooser's value for the bundled demo.

@@ -6,7 +6,7 @@
 
 use sward_core::bound::upper_bound;
 use sward_core::campaign::{
-    evaluate_campaign, fewest_sorties_bound, makespan_bound_s, sortie_instances, Campaign,
+    campaign_metrics, fewest_sorties_bound, makespan_bound_s, sortie_instances, Campaign,
     CampaignMetrics,
 };
 use sward_core::eval::evaluate_on;
@@ -318,9 +318,9 @@ impl PlannedRun {
 pub struct CampaignRun {
     pub instance: Instance,
     pub campaign: Campaign,
-    /// The totals, as the check recomputed them.
+    /// The totals, from the sorties' evaluations.
     pub metrics: CampaignMetrics,
-    /// Whether every sortie passed the check.
+    /// Whether every sortie passed the evaluator.
     pub feasible: bool,
     /// The sortie goal kept (`campaign::SortieGoal::name`).
     pub goal: String,
@@ -337,7 +337,6 @@ impl CampaignRun {
     /// The campaign `solved` of `instance` (the copy that was planned), its sorties
     /// rebuilt as runs and checked; the first is selected.
     pub fn new(instance: Instance, solved: CampaignSolved) -> Self {
-        let checked = evaluate_campaign(&instance, &solved.campaign);
         let of = solved.campaign.sorties.len();
         let sorties = sortie_instances(&instance, &solved.campaign)
             .into_iter()
@@ -360,12 +359,14 @@ impl CampaignRun {
                     ..run
                 }
             })
-            .collect();
+            .collect::<Vec<PlannedRun>>();
+        // The totals from the sorties' own evaluations: each is checked once.
+        let evaluations = sorties.iter().map(|run| &run.evaluation);
         CampaignRun {
             fewest_sorties: fewest_sorties_bound(&instance),
             makespan_bound_s: makespan_bound_s(&instance, solved.campaign.turnaround_s),
-            metrics: checked.metrics,
-            feasible: checked.feasible,
+            metrics: campaign_metrics(&instance, solved.campaign.turnaround_s, evaluations),
+            feasible: sorties.iter().all(|run| run.evaluation.feasible),
             goal: solved.goal,
             planning_ms: solved.planning_ms,
             sorties,

@@ -414,11 +414,7 @@ impl PlanWorker {
 
     /// `run`, planned for `job`, is shown if it still fits the document.
     fn planned(self, run: PlannedRun, job: &Job, queued: bool) {
-        let current = self.current_instance();
-        let fits = current
-            .as_ref()
-            .is_ok_and(|current| plans_alike(current, &job.instance));
-        if fits {
+        if self.fits_document(job) {
             self.show(run, job.time_limit_s.is_some());
         } else if !queued {
             self.wb.say(StatusLine::info(
@@ -430,10 +426,7 @@ impl PlanWorker {
     /// `campaign`, planned for `job`, is shown if it still fits the document. Edits do not
     /// re-plan a campaign on their own: it takes many plans.
     fn campaigned(self, campaign: CampaignRun, job: &Job, queued: bool) {
-        let current = self.current_instance();
-        let fits = current
-            .as_ref()
-            .is_ok_and(|current| plans_alike(current, &job.instance));
+        let fits = self.fits_document(job);
         if fits && campaign.sorties.is_empty() {
             self.wb.say(StatusLine::error(format!(
                 "Cannot plan a campaign: {}",
@@ -487,6 +480,12 @@ impl PlanWorker {
         follow_new_plan(self.wb);
     }
 
+    /// Whether `job` was planned for the document as it is now.
+    fn fits_document(self, job: &Job) -> bool {
+        self.current_instance()
+            .is_ok_and(|current| plans_alike(&current, &job.instance))
+    }
+
     /// The document's instance as it is planned now.
     fn current_instance(self) -> Result<Instance, String> {
         let size = self.wb.doc.with_untracked(|doc| doc.fleet.uavs);
@@ -515,11 +514,17 @@ impl PlanWorker {
             time_limit_s,
             task: Task::Plan,
         };
+        self.dispatch(job);
+    }
+
+    /// Sends a plan or campaign `job` to the worker, or plans it on this page where the
+    /// worker could not start.
+    fn dispatch(self, job: Job) {
         if matches!(self.health.get_untracked(), WorkerHealth::Failed(_)) {
             self.plan_here(job);
-            return;
+        } else {
+            self.submit(job);
         }
-        self.submit(job);
     }
 
     /// Plans a campaign of the document with `requested` (the "Plan campaign" button):
@@ -544,11 +549,7 @@ impl PlanWorker {
                 turnaround_s: self.turnaround_s.get_untracked(),
             },
         };
-        if matches!(self.health.get_untracked(), WorkerHealth::Failed(_)) {
-            self.plan_here(job);
-            return;
-        }
-        self.submit(job);
+        self.dispatch(job);
     }
 
     /// Proves the bound of the plan shown by column generation in the worker, for up to

@@ -79,13 +79,6 @@ impl Firmware {
             Firmware::ArduPilot => 3,
         }
     }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Firmware::Px4 => "px4",
-            Firmware::ArduPilot => "ardupilot",
-        }
-    }
 }
 
 impl std::str::FromStr for Firmware {
@@ -149,7 +142,7 @@ pub const SERVO_CHANNELS: std::ops::RangeInclusive<u32> = 1..=16;
 impl ExportOptions {
     /// Refuses options no drone should fly, in one line.
     pub fn check(&self, uavs: usize) -> Result<(), InputError> {
-        let highest = self.altitude_m + self.altitude_step_m * uavs.saturating_sub(1) as f64;
+        let highest = self.altitude_of(uavs.saturating_sub(1));
         let refuse = |what: String| Err(InputError::Other(what));
         if !(self.altitude_m.is_finite() && self.altitude_m > 0.0) {
             return refuse(format!(
