@@ -529,6 +529,20 @@ mod tests {
                 .collect::<Vec<_>>()
         );
         assert_eq!(checked.metrics, m);
+        // The totals, summed here from each sortie's own evaluation and the instance.
+        let eligible: u64 = instance
+            .regions
+            .iter()
+            .filter(|r| r.is_eligible())
+            .map(|r| u64::from(r.circles))
+            .sum();
+        let sorties_circles: u64 = checked.sorties.iter().map(|e| e.metrics.circles).sum();
+        let sorties_objective: f64 = checked.sorties.iter().map(|e| e.metrics.objective).sum();
+        assert_eq!(
+            (m.sorties, m.circles, m.eligible_circles),
+            (campaign.sorties.len(), sorties_circles, eligible)
+        );
+        assert!((m.objective - sorties_objective).abs() <= 1e-9 * sorties_objective);
         assert_eq!(m.restored(), "every eligible circle restored");
         let partial = CampaignMetrics {
             circles: 1200,
@@ -669,7 +683,21 @@ mod tests {
         assert!(fewest_sorties_bound(&instance) >= by_payload as usize);
         instance.fleet.payload_kg = seed_kg;
         instance.fleet.uavs = 1;
-        assert!(fewest_sorties_bound(&instance) >= 1);
+        // The payload alone now allows one sortie; a battery of a third of the circles'
+        // task energy (MODEL.md's `eta q + e_ap` each) needs at least three.
+        let task_j: f64 = instance
+            .regions
+            .iter()
+            .filter(|r| r.is_eligible())
+            .map(|r| {
+                let q = instance.physics.seed_kg_per_circle_at(r.degradation);
+                f64::from(r.circles)
+                    * (instance.physics.seeding_j_per_kg * q + instance.physics.photo_j_per_circle)
+            })
+            .sum();
+        instance.fleet.energy_j = task_j / 3.0;
+        let bound = fewest_sorties_bound(&instance);
+        assert!((3..usize::MAX).contains(&bound), "{bound}");
         instance.fleet.energy_j = 1e30;
         assert_eq!(fewest_sorties_bound(&instance), 1);
         // A battery that the shortest tour empties serves nothing, in any number of sorties.

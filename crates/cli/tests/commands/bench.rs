@@ -198,8 +198,14 @@ fn time_limits_give_each_searching_planner_a_column_per_limit() {
     assert!(num(run("kc+ls@0.2s"), "time_ms") >= 200.0);
     // Each limited search ends on a plan the bound admits, whatever its clock did.
     for label in ["kc+ls@0.05s", "kc+ls@0.2s"] {
-        assert!(num(run(label), "objective") > 0.0, "{label} restores something");
-        assert!(num(run(label), "gap_bound_pct") >= -1e-6, "{label} within the bound");
+        assert!(
+            num(run(label), "objective") > 0.0,
+            "{label} restores something"
+        );
+        assert!(
+            num(run(label), "gap_bound_pct") >= -1e-6,
+            "{label} within the bound"
+        );
     }
 }
 

@@ -668,12 +668,18 @@ fn bound_proves_by_column_generation_by_default() {
         "{}",
         stderr(&o)
     );
-    for bad in [
-        vec!["bound", instance.as_str(), "--method", "simplex"],
-        vec!["bound", instance.as_str(), "--time-limit", "-1"],
+    for (bad, needle) in [
+        (
+            vec!["bound", instance.as_str(), "--method", "simplex"],
+            "simplex",
+        ),
+        (
+            vec!["bound", instance.as_str(), "--time-limit", "-1"],
+            "--time-limit",
+        ),
     ] {
         let o = sward(&bad, None);
-        assert!(!o.status.success(), "{bad:?} succeeded");
+        assert_refused(&o, needle);
         assert!(stdout(&o).is_empty(), "{bad:?} wrote {}", stdout(&o));
     }
 }

@@ -356,7 +356,7 @@ fn lines_and_polygons_across_the_antimeridian_are_cut() {
         fn walk(v: &serde_json::Value, out: &mut Vec<f64>) {
             match v.as_array() {
                 Some(a) if a.first().is_some_and(|x| x.is_number()) => {
-                    out.push(a[0].as_f64().unwrap_or(0.0))
+                    out.push(a[0].as_f64().unwrap_or(f64::NAN))
                 }
                 Some(a) => a.iter().for_each(|x| walk(x, out)),
                 None => {}
@@ -364,7 +364,7 @@ fn lines_and_polygons_across_the_antimeridian_are_cut() {
         }
         walk(&value["coordinates"], &mut lons);
         assert!(
-            lons.iter().all(|l| (-180.0..=180.0).contains(l)),
+            !lons.is_empty() && lons.iter().all(|l| (-180.0..=180.0).contains(l)),
             "{kind}: {lons:?}"
         );
     }
