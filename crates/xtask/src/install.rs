@@ -60,11 +60,14 @@ pub fn locked_wasm_bindgen() -> Result<String> {
     bail!("Cargo.lock has no wasm-bindgen package")
 }
 
-/// PyPI packages the tests run, each with the module that shows it is there.
+/// PyPI packages the tests run, each with the module that shows it is there. Each is held
+/// to the major version the tests were written against (onnx 1.23, pymavlink 2.4.50 and
+/// mavsdk 4.1.0 here), so that a new major version's changed calls cannot fail a fresh
+/// machine's run.
 const PYTHON_PACKAGES: [(&str, &str); 3] = [
-    ("onnx", "onnx"),
-    ("pymavlink", "pymavlink.mavwp"),
-    ("mavsdk", "mavsdk.plugins.mission_raw"),
+    ("onnx>=1.16,<2", "onnx"),
+    ("pymavlink>=2.4.40,<3", "pymavlink.mavwp"),
+    ("mavsdk>=4.1,<5", "mavsdk.plugins.mission_raw"),
 ];
 
 /// Installs every tool that is missing; `browser` adds the test tools (Chromium and
