@@ -51,6 +51,13 @@ pub struct Options {
     pub columns_per_iteration: usize,
     /// Which pricing proves the bound.
     pub pricing: PricingChoice,
+    /// Whether routes may share a region's circles, as a campaign's sorties do (one
+    /// restores what another left): each region's row then bounds the circles the routes
+    /// take there, `sum_r a_ir x_r <= c_i` with `a_ir` circles, instead of its visits.
+    pub shared_regions: bool,
+    /// A value the caller needs the bound to fall below, and no more: the column
+    /// generation stops as soon as it does.
+    pub stop_below: Option<f64>,
 }
 
 /// Which pricing proves the column generation's bound.
@@ -75,6 +82,8 @@ impl Default for Options {
             max_labels: 500_000,
             columns_per_iteration: 100,
             pricing: PricingChoice::Auto,
+            shared_regions: false,
+            stop_below: None,
         }
     }
 }
@@ -302,10 +311,12 @@ struct Pricer<'p, 'a> {
     energy_cap: f64,
     payload_cap: f64,
     flight_empty: f64,
+    /// [`Options::shared_regions`]: a region's dual is a price per circle, not per visit.
+    shared: bool,
 }
 
 impl<'p, 'a> Pricer<'p, 'a> {
-    fn new(problem: &'p Problem<'a>, ng_size: usize) -> Self {
+    fn new(problem: &'p Problem<'a>, ng_size: usize, shared: bool) -> Self {
         let sites = super::servable(problem);
         let positions: Vec<Point> = sites.iter().map(|&i| problem.sites[i].pos).collect();
         let nearest = super::two_nearest(&positions);
@@ -369,7 +380,44 @@ impl<'p, 'a> Pricer<'p, 'a> {
             energy_cap: problem.energy_j * (1.0 + crate::problem::ENERGY_RTOL) * (1.0 + SUM_SLACK),
             payload_cap: problem.payload_kg * (1.0 + SUM_SLACK),
             flight_empty: problem.flight_j_per_m(0.0),
+            shared,
         }
+    }
+
+    /// What a visit of `circles` circles to node `k` pays at the duals: the region's dual,
+    /// or with shared regions its dual per circle.
+    fn visit_dual(&self, k: usize, circles: u32, duals: &[f64]) -> f64 {
+        if self.shared {
+            duals[k] * circles as f64
+        } else {
+            duals[k]
+        }
+    }
+
+    /// A column's objective less what its visits and the fleet pay at the duals.
+    fn reduced(&self, column: &Column, duals: &[f64], fleet: f64) -> f64 {
+        let paid: f64 = column
+            .nodes
+            .iter()
+            .zip(&column.stops)
+            .map(|(&k, &(_, circles))| self.visit_dual(k as usize, circles, duals))
+            .sum();
+        column.objective - paid - fleet
+    }
+
+    /// Each region's row limit in the master: one visit, or with shared regions its
+    /// circles.
+    fn row_limits(&self) -> Vec<f64> {
+        self.nodes
+            .iter()
+            .map(|node| {
+                if self.shared {
+                    self.problem.sites[node.site].circles as f64
+                } else {
+                    1.0
+                }
+            })
+            .collect()
     }
 
     fn d(&self, a: u32, b: u32) -> f64 {
@@ -431,7 +479,7 @@ impl<'p, 'a> Pricer<'p, 'a> {
         // room and by the battery's.
         let visit_value = |k: usize| {
             let node = &self.nodes[k];
-            node.weight * node.most as f64 - duals[k]
+            node.weight * node.most as f64 - self.visit_dual(k, node.most, duals)
         };
         let by_payload = Knapsack::new(
             (0..n)
@@ -493,7 +541,7 @@ impl<'p, 'a> Pricer<'p, 'a> {
                     circles,
                     load,
                     energy,
-                    profit: node.weight * circles as f64 - duals[k],
+                    profit: node.weight * circles as f64 - self.visit_dual(k, circles, duals),
                     memory: 1,
                 };
                 if label.profit + completion(load, energy, node) - fleet_dual
@@ -553,7 +601,8 @@ impl<'p, 'a> Pricer<'p, 'a> {
                         }
                         break;
                     }
-                    let profit = from.profit + node.weight * circles as f64 - duals[k];
+                    let profit = from.profit + node.weight * circles as f64
+                        - self.visit_dual(k, circles, duals);
                     if profit + completion(load, energy, node) - fleet_dual <= lab.best + tolerance
                     {
                         continue;
@@ -622,6 +671,11 @@ impl<'p, 'a> Pricer<'p, 'a> {
 struct Master {
     regions: usize,
     uavs: usize,
+    /// Each region's row limit ([`Pricer::row_limits`]).
+    limits: Vec<f64>,
+    /// Whether a column's coefficient in a region's row is its circles there (shared
+    /// regions) or its visits.
+    shared: bool,
     columns: Vec<(Vec<u32>, f64)>,
     /// The columns' routes, in the same order.
     stops: Vec<Vec<IndexedStop>>,
@@ -629,10 +683,12 @@ struct Master {
 }
 
 impl Master {
-    fn new(regions: usize, uavs: usize) -> Self {
+    fn new(limits: Vec<f64>, uavs: usize, shared: bool) -> Self {
         Master {
-            regions,
+            regions: limits.len(),
             uavs,
+            limits,
+            shared,
             columns: Vec::new(),
             stops: Vec::new(),
             known: std::collections::BTreeSet::new(),
@@ -650,6 +706,39 @@ impl Master {
         }
     }
 
+    /// Column `k`'s coefficients, by region row: its visits there, or its circles there
+    /// with shared regions (an ng-route may stop at a region twice: both count).
+    fn coefficients(&self, k: usize) -> Vec<(usize, f64)> {
+        let mut rows: Vec<(usize, f64)> = self.columns[k]
+            .0
+            .iter()
+            .zip(&self.stops[k])
+            .map(|(&node, &(_, circles))| {
+                let a = if self.shared { circles as f64 } else { 1.0 };
+                (node as usize, a)
+            })
+            .collect();
+        rows.sort_by_key(|&(row, _)| row);
+        let mut merged: Vec<(usize, f64)> = Vec::with_capacity(rows.len());
+        for (row, a) in rows {
+            match merged.last_mut() {
+                Some((last, sum)) if *last == row => *sum += a,
+                _ => merged.push((row, a)),
+            }
+        }
+        merged
+    }
+
+    /// The master's dual objective at `duals` and `fleet`: `sum_i b_i pi_i + m pi0`.
+    fn dual_value(&self, duals: &[f64], fleet: f64) -> f64 {
+        self.limits
+            .iter()
+            .zip(duals)
+            .map(|(b, pi)| b * pi)
+            .sum::<f64>()
+            + self.uavs as f64 * fleet
+    }
+
     /// Drops all but the `keep` columns of highest reduced profit at the duals, once there
     /// are twice as many: the master's solve grows with its columns, and those far below
     /// zero are not in its solution. A dropped column may come back from a pricing.
@@ -657,11 +746,18 @@ impl Master {
         if self.columns.len() <= 2 * keep {
             return;
         }
-        let reduced = |(nodes, c): &(Vec<u32>, f64)| {
-            c - nodes.iter().map(|&k| duals[k as usize]).sum::<f64>() - fleet
+        let reduced = |k: usize| {
+            self.columns[k].1
+                - self
+                    .coefficients(k)
+                    .iter()
+                    .map(|&(row, a)| a * duals[row])
+                    .sum::<f64>()
+                - fleet
         };
+        let reduced: Vec<f64> = (0..self.columns.len()).map(reduced).collect();
         let mut order: Vec<usize> = (0..self.columns.len()).collect();
-        order.sort_by(|&a, &b| reduced(&self.columns[b]).total_cmp(&reduced(&self.columns[a])));
+        order.sort_by(|&a, &b| reduced[b].total_cmp(&reduced[a]));
         let mut kept = vec![false; self.columns.len()];
         for &k in order.iter().take(keep) {
             kept[k] = true;
@@ -689,15 +785,10 @@ impl Master {
         let (n, r) = (self.regions, self.columns.len());
         let rows = n + 1 + r;
         let (mut colptr, mut rowval, mut nzval) = (vec![0usize], Vec::new(), Vec::new());
-        for (k, (nodes, _)) in self.columns.iter().enumerate() {
-            let mut visits: Vec<u32> = nodes.clone();
-            visits.sort_unstable();
-            let mut i = 0;
-            while i < visits.len() {
-                let j = visits[i..].iter().take_while(|&&v| v == visits[i]).count();
-                rowval.push(visits[i] as usize);
-                nzval.push(j as f64);
-                i += j;
+        for k in 0..r {
+            for (row, a) in self.coefficients(k) {
+                rowval.push(row);
+                nzval.push(a);
             }
             rowval.extend([n, n + 1 + k]);
             nzval.extend([1.0, -1.0]);
@@ -706,7 +797,7 @@ impl Master {
         let a = CscMatrix::new(rows, r, colptr, rowval, nzval);
         let p = CscMatrix::<f64>::zeros((r, r));
         let q: Vec<f64> = self.columns.iter().map(|(_, c)| -c).collect();
-        let mut b = vec![1.0; n];
+        let mut b = self.limits.clone();
         b.push(self.uavs as f64);
         b.extend(std::iter::repeat_n(0.0, r));
         let settings = DefaultSettingsBuilder::default()
@@ -740,7 +831,7 @@ pub fn column_generation(
     options: &Options,
     deadline: &Deadline,
 ) -> Outcome {
-    let pricer = Pricer::new(problem, options.ng_size);
+    let pricer = Pricer::new(problem, options.ng_size, options.shared_regions);
     let n = pricer.nodes.len();
     let m = problem.uavs as f64;
     if n == 0 {
@@ -752,7 +843,7 @@ pub fn column_generation(
             converged: true,
         };
     }
-    let mut master = Master::new(n, problem.uavs);
+    let mut master = Master::new(pricer.row_limits(), problem.uavs, options.shared_regions);
     for k in 0..n {
         if let Some(c) = pricer.single(k) {
             master.add(&c);
@@ -793,7 +884,7 @@ pub fn column_generation(
             break;
         }
         outcome.iterations += 1;
-        let value: f64 = duals.iter().sum::<f64>() + m * fleet;
+        let value: f64 = master.dual_value(&duals, fleet);
         outcome.master = value;
         if outcome
             .bound
@@ -820,11 +911,15 @@ pub fn column_generation(
                 &master,
             );
             if let Some(most) = pricing.most {
-                let at_value: f64 = at.iter().sum::<f64>() + m * at_fleet;
+                let at_value: f64 = master.dual_value(&at, at_fleet);
                 let farley = (at_value + m * most.max(0.0)) * (1.0 + super::ROUND_UP);
                 if outcome.bound.is_none_or(|b| farley < b) {
                     outcome.bound = Some(farley);
                     centre = Some((at.clone(), at_fleet));
+                }
+                if options.stop_below.is_some_and(|enough| farley < enough) {
+                    outcome.columns = master.columns.len();
+                    return outcome;
                 }
                 if matches!(mode, Mode::Exact { .. })
                     && most <= 1e-9 * at_value.max(1.0)
@@ -835,8 +930,7 @@ pub fn column_generation(
             }
             // The routes that improve the master at its own duals.
             for c in &pricing.columns {
-                let reduced =
-                    c.objective - c.nodes.iter().map(|&k| duals[k as usize]).sum::<f64>() - fleet;
+                let reduced = pricer.reduced(c, &duals, fleet);
                 if reduced > 1e-9 * (1.0 + c.objective) && !master.has(c) {
                     master.add(c);
                     added += 1;

@@ -238,3 +238,38 @@ fn column_generation_bound_holds_against_every_best_known_score() {
     }
     assert_eq!(checked, 7);
 }
+
+/// One region whose circles no single route can carry, on a field of one UAV. With shared
+/// regions (a campaign's sorties split a region's circles) two routes restore twice what
+/// one does, and the column generation's bound says so; the bound over visits, where each
+/// region is flown once, stays at one route's.
+#[test]
+fn shared_regions_let_routes_split_a_region() {
+    let mut inst = instance(2, &[(600.0, 200.0, 0.6, 10)], 4.0e5, 1.0, None);
+    let q = inst.physics.seed_kg_per_circle_at(0.6);
+    inst.fleet.payload_kg = 4.5 * q;
+    inst.regions[0].priority = Some(1.0);
+    let problem = Problem::new(&inst);
+    let one_route = (1..=10)
+        .rev()
+        .find(|&n| problem.route_feasible(&[(0, n)]))
+        .expect("a circle fits");
+    assert_eq!(one_route, 4, "the hopper holds four circles");
+    let bound = |shared_regions| {
+        cg::column_generation(
+            &problem,
+            &[],
+            &cg::Options {
+                shared_regions,
+                ..cg::Options::default()
+            },
+            &Deadline::NONE,
+        )
+        .bound
+        .expect("a bound")
+    };
+    let visits = bound(false);
+    assert!((4.0..4.0 + 1e-6).contains(&visits), "{visits}");
+    let shared = bound(true);
+    assert!((8.0..8.0 + 1e-6).contains(&shared), "{shared}");
+}

@@ -179,12 +179,18 @@ fn evaluate(
             }
         }
         for (i, node) in nodes.iter().enumerate() {
-            let gain = node.weight - theta * node.task;
+            // A region's dual is paid per visit, or per circle with shared regions.
+            let (per_visit, per_circle) = if pricer.shared {
+                (0.0, duals[i])
+            } else {
+                (duals[i], 0.0)
+            };
+            let gain = node.weight - per_circle - theta * node.task;
             for (via, a) in arrive[at(i, b)].into_iter().enumerate() {
                 if a.value == f64::NEG_INFINITY {
                     continue;
                 }
-                let base = a.value - duals[i];
+                let base = a.value - per_visit;
                 for circles in 1..=node.most {
                     let l = load + node.seed * circles as f64;
                     if l > pricer.payload_cap {
@@ -241,17 +247,16 @@ fn evaluate(
             energy = relaxed_energy;
         }
         if columns.len() < want && problem.route_feasible(&stops) {
-            let objective = problem.route_objective(&stops);
-            let reduced =
-                objective - path.iter().map(|&k| duals[k as usize]).sum::<f64>() - fleet_dual;
-            if reduced > 1e-9 * (1.0 + objective)
-                && !columns.iter().any(|c: &Column| c.stops == stops)
+            let column = Column {
+                objective: problem.route_objective(&stops),
+                stops,
+                nodes: path,
+            };
+            let reduced = pricer.reduced(&column, duals, fleet_dual);
+            if reduced > 1e-9 * (1.0 + column.objective)
+                && !columns.iter().any(|c: &Column| c.stops == column.stops)
             {
-                columns.push(Column {
-                    stops,
-                    objective,
-                    nodes: path,
-                });
+                columns.push(column);
             }
         }
     }
