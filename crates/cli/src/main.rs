@@ -90,6 +90,11 @@ enum Command {
         /// one with the fewest sorties, then the shortest makespan, kept).
         #[arg(long, default_value = "all")]
         goal: String,
+        /// Where the payload and batteries allow fewer sorties than the campaign takes,
+        /// prove for at most SECONDS by column generation over the sorties' routes how
+        /// many no campaign can do without.
+        #[arg(long, value_name = "SECONDS", default_value_t = 30.0, value_parser = parse_time_limit, allow_hyphen_values = true)]
+        bound_time_limit: f64,
         #[arg(short, long, default_value = "-")]
         output: String,
     },
@@ -476,10 +481,12 @@ fn run(command: Command) -> Result<ExitCode> {
             max_sorties,
             turnaround,
             goal,
+            bound_time_limit,
             output,
         } => {
             use sward_core::campaign::{
-                fewest_sorties_bound, makespan_bound_s, plan_campaign, CampaignOptions, SortieGoal,
+                fewest_sorties_bound, fewest_sorties_proven, makespan_bound_given_s, plan_campaign,
+                CampaignOptions, SortieGoal,
             };
             use sward_core::units;
             if !(turnaround.is_finite() && turnaround >= 0.0) {
@@ -532,11 +539,33 @@ fn run(command: Command) -> Result<ExitCode> {
                     m.objective,
                     units::duration(m.makespan_s)
                 );
-                let fewest = fewest_sorties_bound(&instance);
-                if (1..usize::MAX).contains(&fewest) {
+                let simple = fewest_sorties_bound(&instance);
+                if (1..usize::MAX).contains(&simple) {
+                    let start = Instant::now();
+                    let clock = move || start.elapsed().as_secs_f64() / bound_time_limit;
+                    let proven = fewest_sorties_proven(
+                        &instance,
+                        &planned.campaign,
+                        &sward_core::bound::cg::Options::default(),
+                        &Deadline::new(&clock),
+                    );
+                    let fewest = proven.at_least;
+                    let how = if fewest > simple {
+                        format!(
+                            "column generation over the sorties' routes, {:.1} s",
+                            start.elapsed().as_secs_f64()
+                        )
+                    } else {
+                        "payload and batteries".to_string()
+                    };
+                    let verdict = if fewest == m.sorties {
+                        ": this campaign takes the fewest"
+                    } else {
+                        ""
+                    };
                     eprintln!(
-                        "sward: no campaign takes fewer than {fewest} sorties (payload and batteries) or less than {} (hover shared by the fleet)",
-                        units::duration(makespan_bound_s(&instance, turnaround))
+                        "sward: no campaign takes fewer than {fewest} sorties ({how}) or less than {} (hover shared by the fleet){verdict}",
+                        units::duration(makespan_bound_given_s(&instance, turnaround, fewest))
                     );
                 }
             }

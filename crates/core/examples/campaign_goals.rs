@@ -1,6 +1,8 @@
 //! Measures the campaign planner's designs on paper scenarios that one sortie cannot
-//! finish, with their fleets and with a quarter of them: for each sortie goal alone, with and without the makespan balancing, and for
-//! the default (every goal, the best kept), the mean sorties and makespan, how often the
+//! finish, with their fleets and with a quarter of them: for each sortie goal alone, with
+//! and without the makespan balancing, for every goal (the best kept), and for the
+//! default, which also folds the last sortie into the others where they hold it, the
+//! mean sorties and makespan, how often the
 //! campaign meets the fewest-sorties bound, the mean gap of the makespan to its bound
 //! (`campaign::makespan_bound_s`), and the planning time, over all instances and then
 //! per fleet. Then, on a few quarter fleets, what tells the planner's share of a missing
@@ -8,16 +10,20 @@
 //! sorties times the fleet, and the payload, range and hopper figures of the bound.
 //! Sorties are planned by `kc+ls` at its default budget (deterministic, seed 1).
 //!
-//! `cargo run --release -p sward-core --example campaign_goals`
+//! `cargo run --release -p sward-core --example campaign_goals` (`-- why`: that look alone)
 
 use std::time::Instant;
 
+use sward_core::bound::cg;
 use sward_core::campaign::{
-    eligible_circles, evaluate_campaign, fewest_sorties_bound, makespan_bound_s, plan_campaign,
-    CampaignOptions, SortieGoal,
+    eligible_circles, evaluate_campaign, fewest_sorties_bound, fewest_sorties_proven,
+    makespan_bound_s, plan_campaign, CampaignOptions, SortieGoal,
 };
-use sward_core::planner::{self, PlanContext, PlanError, Registry};
+use sward_core::planner::{self, Deadline, PlanContext, PlanError, Registry};
 use sward_core::{Instance, Plan, Problem, Scenario};
+
+/// The time the column generation may take to prove a campaign's fewest sorties, s.
+const PROOF_S: f64 = 120.0;
 
 fn kc_ls(left: &Instance, _done: f64) -> Result<Plan, PlanError> {
     let problem = Problem::new(left);
@@ -26,6 +32,11 @@ fn kc_ls(left: &Instance, _done: f64) -> Result<Plan, PlanError> {
 }
 
 fn main() {
+    // `-- why`: only the closing look at the quarter fleets' missing sortie.
+    if std::env::args().nth(1).as_deref() == Some("why") {
+        why_one_more();
+        return;
+    }
     let mut cases = Vec::new();
     for (uavs, regions) in [(4, 60), (6, 100), (8, 160)] {
         for workload in [20, 35, 60, 100] {
@@ -47,13 +58,21 @@ fn main() {
                 CampaignOptions {
                     goals: vec![goal],
                     balance,
+                    fold: false,
                     ..CampaignOptions::default()
                 },
             ));
         }
     }
     designs.push((
-        "all goals+balance (default)".to_string(),
+        "all goals+balance".to_string(),
+        CampaignOptions {
+            fold: false,
+            ..CampaignOptions::default()
+        },
+    ));
+    designs.push((
+        "all goals+balance+fold (default)".to_string(),
         CampaignOptions::default(),
     ));
     let bounds: Vec<usize> = cases.iter().map(fewest_sorties_bound).collect();
@@ -147,6 +166,29 @@ fn why_one_more() {
             bound + 1,
             restored_share(bound + 1)
         );
+        let planned =
+            plan_campaign(&instance, "kc+ls", &CampaignOptions::default(), kc_ls).expect("plans");
+        let start = Instant::now();
+        let spent = || start.elapsed().as_secs_f64() / PROOF_S;
+        let proven = fewest_sorties_proven(
+            &instance,
+            &planned.campaign,
+            &cg::Options::default(),
+            &Deadline::new(&spent),
+        );
+        let short = proven.most_circles.map_or(String::new(), |most| {
+            format!(
+                " ({} sorties restore at most {most:.1} of the {} circles, it proved)",
+                proven.at_least,
+                eligible_circles(&instance)
+            )
+        });
+        println!(
+            "  flown in {} sorties; the column generation proves at least {} in {:.1} s{short}",
+            planned.campaign.sorties.len(),
+            proven.at_least,
+            start.elapsed().as_secs_f64()
+        );
         if workload > 35 {
             continue;
         }
@@ -159,8 +201,6 @@ fn why_one_more() {
             .filter(|(_, r)| r.is_eligible())
             .map(|(i, r)| f64::from(r.circles) * problem.sites[i].seed_kg)
             .sum();
-        let planned =
-            plan_campaign(&instance, "kc+ls", &CampaignOptions::default(), kc_ls).expect("plans");
         let checked = evaluate_campaign(&instance, &planned.campaign);
         let hoppers: Vec<String> = checked
             .sorties

@@ -13,6 +13,8 @@ use crate::model::Instance;
 use crate::plan::Plan;
 use crate::problem::Problem;
 
+mod fold;
+
 /// The `format` tag of a campaign file.
 pub const CAMPAIGN_FORMAT: &str = "sward-campaign/1";
 /// The time between two sorties that FIELD.md takes by default, seconds.
@@ -210,6 +212,10 @@ pub struct CampaignOptions {
     /// mission ([`crate::makespan::balance`]); on by default, off to measure what it
     /// brings.
     pub balance: bool,
+    /// Whether the last sortie's circles are served by the sorties before it where their
+    /// hoppers and batteries hold them all, for one sortie fewer (again while it folds);
+    /// on by default, off to measure what it brings.
+    pub fold: bool,
 }
 
 impl Default for CampaignOptions {
@@ -219,6 +225,7 @@ impl Default for CampaignOptions {
             turnaround_s: DEFAULT_TURNAROUND_S,
             goals: SortieGoal::ALL.to_vec(),
             balance: true,
+            fold: true,
         }
     }
 }
@@ -269,14 +276,103 @@ pub fn fewest_sorties_bound(instance: &Instance) -> usize {
     by(seed_kg, instance.fleet.payload_kg).max(by(circles_j, battery_j))
 }
 
+/// The fewest sorties any campaign of `instance` can take, proven by column generation,
+/// and at most `campaign`'s (one of its campaigns). The sorties of a campaign of `k`
+/// sorties are `k` times the fleet's routes, which share the regions' circles (a sortie
+/// restores what the ones before it left): where the column generation's bound on what
+/// that many such routes restore, every circle weighing one, falls short of the eligible
+/// circles, no campaign of `k` sorties restores them all. Unlike [`fewest_sorties_bound`]
+/// it prices the load on every leg. It counts up from that bound, while `deadline`
+/// lasts; the campaign's routes seed the column generation.
+pub fn fewest_sorties_proven(
+    instance: &Instance,
+    campaign: &Campaign,
+    options: &crate::bound::cg::Options,
+    deadline: &crate::planner::Deadline,
+) -> ProvenSorties {
+    let flown = campaign.sorties.len();
+    let eligible = eligible_circles(instance);
+    let mut proven = ProvenSorties {
+        at_least: fewest_sorties_bound(instance).min(flown),
+        most_circles: None,
+    };
+    if proven.at_least >= flown || eligible == 0 {
+        return proven;
+    }
+    let mut joint = SortieGoal::Circles.weighted(instance);
+    let routes: Vec<Vec<crate::problem::IndexedStop>> = sortie_instances(instance, campaign)
+        .iter()
+        .zip(&campaign.sorties)
+        .flat_map(|(left, sortie)| {
+            // Each sortie's routes, indexed on the whole field by region id.
+            let (routes, _) = index_plan(left, sortie);
+            routes
+                .into_iter()
+                .map(|route| {
+                    route
+                        .into_iter()
+                        .filter_map(|(site, circles)| {
+                            let id = &left.regions[site].id;
+                            let whole = instance.regions.iter().position(|r| &r.id == id)?;
+                            Some((whole, circles))
+                        })
+                        .collect()
+                })
+                .collect::<Vec<_>>()
+        })
+        .filter(|route: &Vec<_>| !route.is_empty())
+        .collect();
+    let options = crate::bound::cg::Options {
+        shared_regions: true,
+        stop_below: Some(eligible as f64),
+        ..*options
+    };
+    while proven.at_least < flown && !deadline.is_over() {
+        joint.fleet.uavs = instance.fleet.uavs * proven.at_least;
+        let problem = Problem::new(&joint);
+        let outcome = crate::bound::cg::column_generation(
+            &problem,
+            std::slice::from_ref(&routes),
+            &options,
+            deadline,
+        );
+        proven.most_circles = outcome.bound;
+        match outcome.bound {
+            // Circles are whole: a bound below the eligible ones proves the count too few.
+            Some(most) if most < eligible as f64 => proven.at_least += 1,
+            _ => break,
+        }
+    }
+    if proven.at_least == flown {
+        proven.most_circles = None;
+    }
+    proven
+}
+
+/// What [`fewest_sorties_proven`] proved.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ProvenSorties {
+    /// No campaign takes fewer sorties.
+    pub at_least: usize,
+    /// Below the campaign's sorties: the most circles the column generation proved that
+    /// `at_least` sorties restore (at least the eligible ones, or it would have proved
+    /// more sorties), `None` where it proved nothing for that count.
+    pub most_circles: Option<f64>,
+}
+
 /// The shortest makespan any campaign of `instance` that restores every eligible circle
 /// can have: their hover shared evenly by the fleet, plus a turnaround between each two of
 /// the fewest sorties ([`fewest_sorties_bound`]). A sortie lasts its longest mission,
 /// which is at least the fleet's mean, and the hover alone is fixed by the circles.
 /// Infinite where no sortie can restore anything.
 pub fn makespan_bound_s(instance: &Instance, turnaround_s: f64) -> f64 {
+    makespan_bound_given_s(instance, turnaround_s, fewest_sorties_bound(instance))
+}
+
+/// [`makespan_bound_s`] where no campaign takes fewer than `sorties` sorties (a count
+/// proven otherwise, such as by [`fewest_sorties_proven`]).
+pub fn makespan_bound_given_s(instance: &Instance, turnaround_s: f64, sorties: usize) -> f64 {
     let hover_s = eligible_circles(instance) as f64 * instance.physics.seconds_per_circle;
-    let sorties = fewest_sorties_bound(instance);
     if sorties == usize::MAX {
         return f64::INFINITY;
     }
@@ -351,6 +447,11 @@ fn plan_goal<E>(
         done_circles += added;
         sorties.push(plan);
     }
+    if options.fold {
+        if let Some(folded) = fold::fold_sorties(instance, &sorties) {
+            sorties = replan_folded(instance, planner, &sorties, &folded, options.balance);
+        }
+    }
     let mut campaign = Campaign {
         format: CAMPAIGN_FORMAT.to_string(),
         instance: instance.name.clone(),
@@ -387,6 +488,32 @@ fn sortie_of(left: &Instance, planner: &str, planned: Plan, balance: bool) -> Pl
     }
     let planning_ms = planned.metrics.as_ref().map_or(0.0, |m| m.planning_ms);
     crate::planner::to_plan(&problem, planner, &solution, planning_ms)
+}
+
+/// The `folded` sorties (indexed on `instance`, fewer than `sorties`, whose planning
+/// times they keep) as plans, each of what the sorties before it leave, balanced again
+/// with `balance` since their missions grew.
+fn replan_folded(
+    instance: &Instance,
+    planner: &str,
+    sorties: &[Plan],
+    folded: &[crate::planner::Solution],
+    balance: bool,
+) -> Vec<Plan> {
+    let whole = Problem::new(instance);
+    let mut restored = vec![0u32; instance.regions.len()];
+    folded
+        .iter()
+        .zip(sorties)
+        .map(|(solution, before)| {
+            let left = remaining(instance, &restored);
+            let planning_ms = before.metrics.as_ref().map_or(0.0, |m| m.planning_ms);
+            let plan = crate::planner::to_plan(&whole, planner, solution, planning_ms);
+            let plan = sortie_of(&left, planner, plan, balance);
+            add_restored(&mut restored, instance, &plan);
+            plan
+        })
+        .collect()
 }
 
 /// The instance each sortie of `campaign` plans, in order: what the sorties before it
@@ -490,6 +617,7 @@ mod tests {
             turnaround_s,
             goals: goals.to_vec(),
             balance: true,
+            fold: true,
         }
     }
 
@@ -706,6 +834,144 @@ mod tests {
         assert_eq!(makespan_bound_s(&instance, 600.0), f64::INFINITY);
         instance.regions.clear();
         assert_eq!(fewest_sorties_bound(&instance), 0);
+    }
+
+    /// A last sortie that the first's hopper and battery hold is folded into it, into the
+    /// stop they share and as new stops: the campaign restores the same circles in one
+    /// sortie, feasibly. With a hopper short of them all, nothing folds.
+    #[test]
+    fn a_last_sortie_that_fits_is_folded_into_the_one_before() {
+        let mut instance = big();
+        instance.fleet.uavs = 1;
+        instance.fleet.energy_j *= 10.0;
+        let four: Vec<crate::model::Region> = instance
+            .regions
+            .iter()
+            .filter(|r| r.is_eligible() && r.circles > 2)
+            .take(4)
+            .cloned()
+            .collect();
+        let stop = |r: &crate::model::Region, circles| crate::plan::Stop {
+            region: r.id.clone(),
+            circles,
+        };
+        let sortie = |stops| Plan {
+            format: crate::plan::PLAN_FORMAT.to_string(),
+            instance: instance.name.clone(),
+            planner: "t".to_string(),
+            routes: vec![crate::plan::Route { uav: 0, stops }],
+            metrics: None,
+        };
+        let (a, b, c, d) = (&four[0], &four[1], &four[2], &four[3]);
+        let campaign = Campaign {
+            format: CAMPAIGN_FORMAT.to_string(),
+            instance: instance.name.clone(),
+            planner: "t".to_string(),
+            turnaround_s: 600.0,
+            sorties: vec![
+                sortie(vec![stop(a, a.circles), stop(b, b.circles), stop(c, 2)]),
+                sortie(vec![stop(c, c.circles - 2), stop(d, d.circles)]),
+            ],
+            metrics: None,
+        };
+        let seed_kg: f64 = four
+            .iter()
+            .map(|r| f64::from(r.circles) * instance.physics.seed_kg_per_circle_at(r.degradation))
+            .sum();
+        instance.fleet.payload_kg = seed_kg;
+        let before = evaluate_campaign(&instance, &campaign);
+        assert!(before.feasible && before.metrics.sorties == 2);
+        let folded = fold::fold_sorties(&instance, &campaign.sorties).expect("folds");
+        let sorties = replan_folded(&instance, "t", &campaign.sorties, &folded, true);
+        let after = evaluate_campaign(
+            &instance,
+            &Campaign {
+                sorties,
+                ..campaign.clone()
+            },
+        );
+        assert!(after.feasible, "{:?}", after.sorties[0].violations);
+        assert_eq!(after.metrics.sorties, 1);
+        assert_eq!(after.metrics.circles, before.metrics.circles);
+        assert!((after.metrics.objective - before.metrics.objective).abs() < 1e-9);
+        // Four stops, c's with all its circles.
+        let at = |r: &crate::model::Region| {
+            instance
+                .regions
+                .iter()
+                .position(|x| x.id == r.id)
+                .expect("a region")
+        };
+        assert_eq!(folded.len(), 1);
+        assert_eq!(folded[0][0].len(), 4, "{:?}", folded[0][0]);
+        assert!(
+            folded[0][0].contains(&(at(c), c.circles)),
+            "{:?}",
+            folded[0][0]
+        );
+        instance.fleet.payload_kg =
+            seed_kg - 0.5 * instance.physics.seed_kg_per_circle_at(d.degradation);
+        assert!(evaluate_campaign(&instance, &campaign).feasible);
+        assert!(fold::fold_sorties(&instance, &campaign.sorties).is_none());
+    }
+
+    /// A far region that one battery flies only three circles of at a time, with seed for
+    /// every circle in one hopper: the fewest-sorties bound, which prices a circle's seed
+    /// at the empty UAV's slope, allows fewer sorties than the flights take, and the column
+    /// generation proves them all. It proves no more than a campaign flew.
+    #[test]
+    fn the_column_generation_proves_the_sorties_a_far_region_takes() {
+        let mut instance = big();
+        instance.regions.truncate(1);
+        let region = &mut instance.regions[0];
+        (region.x, region.y, region.degradation, region.circles) = (9000.0, 0.0, 0.8, 100);
+        instance.landing = None;
+        instance.fleet.uavs = 1;
+        instance.fleet.payload_kg = 1e6;
+        let problem = Problem::new(&instance);
+        instance.fleet.energy_j = problem.route_cost(&[(0, 3)]).energy_j;
+        let problem = Problem::new(&instance);
+        assert!(!problem.route_feasible(&[(0, 4)]));
+        let simple = fewest_sorties_bound(&instance);
+        let campaign = plan_campaign(
+            &instance,
+            "greedy",
+            &options(50, 0.0, &[SortieGoal::Circles]),
+            greedy,
+        )
+        .expect("plans")
+        .campaign;
+        assert_eq!(campaign.sorties.len(), 34, "100 circles, three a sortie");
+        assert!(
+            simple < 34,
+            "the simple bound is {simple}: nothing to prove"
+        );
+        let proven = fewest_sorties_proven(
+            &instance,
+            &campaign,
+            &crate::bound::cg::Options::default(),
+            &crate::planner::Deadline::NONE,
+        );
+        assert_eq!(
+            proven,
+            ProvenSorties {
+                at_least: 34,
+                most_circles: None
+            }
+        );
+        // Given a campaign of fewer sorties than it can prove, it proves that many only.
+        let mut short = campaign.clone();
+        short.sorties.truncate(simple);
+        assert_eq!(
+            fewest_sorties_proven(
+                &instance,
+                &short,
+                &crate::bound::cg::Options::default(),
+                &crate::planner::Deadline::NONE
+            )
+            .at_least,
+            simple
+        );
     }
 
     #[test]

@@ -6,18 +6,18 @@
 
 use sward_core::bound::upper_bound;
 use sward_core::campaign::{
-    campaign_metrics, fewest_sorties_bound, makespan_bound_s, sortie_instances, Campaign,
-    CampaignMetrics,
+    campaign_metrics, makespan_bound_given_s, sortie_instances, Campaign, CampaignMetrics,
 };
 use sward_core::eval::evaluate_on;
 use sward_core::eval::index_plan;
-use sward_core::planner::{self, PlannerInfo, Solution};
+use sward_core::planner::{self, Deadline, PlannerInfo, Solution};
 use sward_core::timeline::{timeline, unserved_reasons, UavTimeline, UnservedReason};
 use sward_core::units;
 use sward_core::{Evaluation, Instance, Plan, Problem};
 use sward_policy::planners::catalog;
 use sward_worker::solve::{
-    core_planners, solve_campaign, solve_instance, CampaignSolved, PolicyPhase, Proved, Solved,
+    clock_from_first_reading, core_planners, solve_campaign, solve_instance, CampaignSolved,
+    PolicyPhase, Proved, Solved,
 };
 
 use crate::state::format::{file_name_safe, grouped};
@@ -363,8 +363,12 @@ impl CampaignRun {
         // The totals from the sorties' own evaluations: each is checked once.
         let evaluations = sorties.iter().map(|run| &run.evaluation);
         CampaignRun {
-            fewest_sorties: fewest_sorties_bound(&instance),
-            makespan_bound_s: makespan_bound_s(&instance, solved.campaign.turnaround_s),
+            fewest_sorties: solved.fewest_sorties,
+            makespan_bound_s: makespan_bound_given_s(
+                &instance,
+                solved.campaign.turnaround_s,
+                solved.fewest_sorties,
+            ),
             metrics: campaign_metrics(&instance, solved.campaign.turnaround_s, evaluations),
             feasible: sorties.iter().all(|run| run.evaluation.feasible),
             goal: solved.goal,
@@ -507,6 +511,8 @@ pub fn plan_campaign_here(
     now_ms: &dyn Fn() -> f64,
 ) -> Result<CampaignRun, String> {
     let instance = fleet_instance(scenario, fleet_size)?;
+    // The proof of the fewest sorties for a second: this thread is the page's.
+    let proof_spent = clock_from_first_reading(now_ms, 1.0);
     let solved = solve_campaign(
         &instance,
         requested,
@@ -515,6 +521,7 @@ pub fn plan_campaign_here(
         &core_planners,
         now_ms,
         &|_| {},
+        &Deadline::new(&proof_spent),
     )?;
     Ok(CampaignRun::new(instance, solved))
 }

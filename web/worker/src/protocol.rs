@@ -141,6 +141,7 @@ mod tests {
                     goal: "seed".to_string(),
                     fell_back_from: None,
                     planning_ms: 12.5,
+                    fewest_sorties: 3,
                 },
             },
             FromWorker::Failed {

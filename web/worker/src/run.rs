@@ -25,7 +25,8 @@ use web_sys::{DedicatedWorkerGlobalScope, MessageEvent, Response, WorkerGlobalSc
 use crate::browser::{describe, now_ms};
 use crate::protocol::{decode, encode, FromWorker, ToWorker};
 use crate::solve::{
-    prove_bound, solve_campaign, solve_instance, CampaignSolved, PolicyPhase, Solved,
+    clock_from_first_reading, prove_bound, solve_campaign, solve_instance, CampaignSolved,
+    PolicyPhase, Solved,
 };
 
 /// The encoder graph, relative to the worker's script (the site's root), so the site
@@ -291,6 +292,9 @@ fn bound(id: u64, instance: &str, solution: &Solution, time_limit_s: f64) -> Fro
     FromWorker::Bounded { id, proved }
 }
 
+/// How long a campaign without a time limit proves its fewest sorties, s.
+const PROOF_S: f64 = 1.0;
+
 /// What a request is answered with.
 enum Answer {
     Plan(Solved),
@@ -336,6 +340,9 @@ fn answer(request: &Request, policy: &WorkerPolicy) -> Result<Answer, String> {
         solve_with(name, problem, policy.loaded(), Progress::NONE, deadline)
             .map_err(|e| e.to_string())
     };
+    // The proof of the fewest sorties then has what one sortie had.
+    let proof_limit_s = request.time_limit_s.filter(|s| s.is_finite() && *s > 0.0);
+    let proof_spent = clock_from_first_reading(&now_ms, proof_limit_s.unwrap_or(PROOF_S));
     solve_campaign(
         &instance,
         &request.planner,
@@ -344,6 +351,7 @@ fn answer(request: &Request, policy: &WorkerPolicy) -> Result<Answer, String> {
         &solve,
         &now_ms,
         &report,
+        &Deadline::new(&proof_spent),
     )
     .map(Answer::Campaign)
 }

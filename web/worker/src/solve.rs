@@ -116,13 +116,19 @@ pub struct CampaignSolved {
     pub fell_back_from: Option<String>,
     /// The whole planning, every goal's campaign included.
     pub planning_ms: f64,
+    /// No campaign of the instance takes fewer sorties: the payload and batteries' count,
+    /// raised by column generation where it proved more in its time
+    /// ([`sward_core::campaign::fewest_sorties_proven`]).
+    pub fewest_sorties: usize,
 }
 
 /// Plans a campaign of `instance` (fleet included) with the `requested` planner, or the
 /// one that stands in for it ([`effective_planner`]), sortie after sortie by `solve`,
 /// with `turnaround_s` between sorties and every goal tried, as `sward campaign` does.
 /// `progress` is told how far the whole planning is, 0 to 1, before each sortie; the
-/// sorties are timed with `now_ms`.
+/// sorties are timed with `now_ms`. Then the fewest sorties any campaign takes is proven
+/// until `proof`.
+#[allow(clippy::too_many_arguments)]
 pub fn solve_campaign(
     instance: &Instance,
     requested: &str,
@@ -131,6 +137,7 @@ pub fn solve_campaign(
     solve: &dyn Fn(&str, &Problem) -> Result<Solution, String>,
     now_ms: &dyn Fn() -> f64,
     progress: &dyn Fn(f64),
+    proof: &Deadline<'_>,
 ) -> Result<CampaignSolved, String> {
     let planner_name = effective_planner(requested, policy)?;
     let options = CampaignOptions {
@@ -151,12 +158,35 @@ pub fn solve_campaign(
             (now_ms() - sortie_ms).max(0.0),
         ))
     })?;
+    let fewest_sorties = sward_core::campaign::fewest_sorties_proven(
+        instance,
+        &planned.campaign,
+        &sward_core::bound::cg::Options::default(),
+        proof,
+    )
+    .at_least;
     Ok(CampaignSolved {
+        fewest_sorties,
         campaign: planned.campaign,
         goal: planned.goal.name().to_string(),
         fell_back_from: (planner_name != requested).then(|| requested.to_string()),
         planning_ms: (now_ms() - started_ms).max(0.0),
     })
+}
+
+/// The share of `limit_s` spent since the clock's first reading, on `now_ms`: the clock
+/// of a phase that starts when it first asks (a campaign's proof, after its sorties).
+pub fn clock_from_first_reading<'a>(
+    now_ms: &'a dyn Fn() -> f64,
+    limit_s: f64,
+) -> impl Fn() -> f64 + 'a {
+    let started_ms = std::cell::Cell::new(f64::NAN);
+    move || {
+        if started_ms.get().is_nan() {
+            started_ms.set(now_ms());
+        }
+        (now_ms() - started_ms.get()) / (limit_s * 1e3)
+    }
 }
 
 /// A bound proved for the page: what the worker sends back for a bound request.
@@ -276,6 +306,7 @@ mod tests {
             &core_planners,
             &|| 0.0,
             &|done| progress.borrow_mut().push(done),
+            &Deadline::NONE,
         )
         .expect("plans");
         assert_eq!(solved.fell_back_from.as_deref(), Some("kc-bfprl"));
@@ -283,6 +314,8 @@ mod tests {
         let checked = sward_core::campaign::evaluate_campaign(&instance, &solved.campaign);
         assert!(checked.feasible);
         assert!(checked.metrics.sorties >= 2, "{:?}", checked.metrics);
+        let simple = sward_core::campaign::fewest_sorties_bound(&instance);
+        assert!((simple..=checked.metrics.sorties).contains(&solved.fewest_sorties));
         assert_eq!(checked.metrics.circles, checked.metrics.eligible_circles);
         assert_eq!(solved.campaign.turnaround_s, 300.0);
         let progress = progress.into_inner();
@@ -297,6 +330,7 @@ mod tests {
             &core_planners,
             &|| 0.0,
             &|_| {},
+            &Deadline::NONE,
         )
         .expect_err("waits");
         assert!(waiting.contains("still loading"), "{waiting}");

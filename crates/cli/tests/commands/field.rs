@@ -33,6 +33,49 @@ fn planned(tag: &str) -> (Instance, Plan, String) {
     (instance, plan, plan_path)
 }
 
+/// A far region that one battery flies three of its ten circles at a time: its payload
+/// and batteries allow fewer sorties than the four it takes, and `sward campaign` proves
+/// by column generation that no campaign takes fewer.
+#[test]
+fn a_campaign_of_the_fewest_sorties_is_proven_so() {
+    let text = std::fs::read_to_string(data("small.sward.json")).expect("read");
+    let mut instance = Instance::from_json(&text).expect("an instance").instance;
+    instance.regions.truncate(1);
+    let region = &mut instance.regions[0];
+    (region.x, region.y, region.degradation, region.circles) = (9000.0, 0.0, 0.8, 10);
+    region.polygon = None;
+    instance.landing = None;
+    instance.fleet.uavs = 1;
+    instance.fleet.payload_kg = 1e3;
+    let energy_j = sward_core::Problem::new(&instance)
+        .route_cost(&[(0, 3)])
+        .energy_j;
+    instance.fleet.energy_j = energy_j;
+    let field = temp("far-region.json");
+    std::fs::write(&field, instance.to_json()).expect("write");
+    assert!(sward_core::campaign::fewest_sorties_bound(&instance) < 4);
+    let o = sward_ok(&[
+        "campaign",
+        &field,
+        "--planner",
+        "greedy",
+        "-o",
+        &temp("far-region.campaign.json"),
+    ]);
+    let last = stderr(&o).lines().last().unwrap_or_default().to_string();
+    assert!(
+        last.starts_with(
+            "sward: no campaign takes fewer than 4 sorties (column generation over the sorties' routes, "
+        ) && last.ends_with(": this campaign takes the fewest"),
+        "{}",
+        stderr(&o)
+    );
+    assert_refused(
+        &sward(&["campaign", &field, "--bound-time-limit", "0"], None),
+        "--bound-time-limit",
+    );
+}
+
 fn python() -> &'static str {
     ["python3", "python"]
         .into_iter()
