@@ -1,14 +1,13 @@
 //! Measures the campaign planner's designs on paper scenarios that one sortie cannot
 //! finish, with their fleets and with a quarter of them: for each sortie goal alone, with
-//! and without the makespan balancing, and for the default (every goal, the best
-//! kept), the mean sorties and makespan, how often the
+//! and without the makespan balancing, for every goal (the best kept), and for the
+//! default, which also folds the last sortie into the others where they hold it, the
+//! mean sorties and makespan, how often the
 //! campaign meets the fewest-sorties bound, the mean gap of the makespan to its bound
 //! (`campaign::makespan_bound_s`), and the planning time, over all instances and then
 //! per fleet. Then, on a few quarter fleets, what tells the planner's share of a missing
 //! sortie from the bound's: the whole campaign planned as one plan with the bound's
-//! sorties times the fleet, the fewest sorties that the column generation proves
-//! (`campaign::fewest_sorties_proven`, two minutes a field at most), and the payload,
-//! range and hopper figures of the bound.
+//! sorties times the fleet, and the payload, range and hopper figures of the bound.
 //! Sorties are planned by `kc+ls` at its default budget (deterministic, seed 1).
 //!
 //! `cargo run --release -p sward-core --example campaign_goals` (`-- why`: that look alone)
@@ -59,13 +58,21 @@ fn main() {
                 CampaignOptions {
                     goals: vec![goal],
                     balance,
+                    fold: false,
                     ..CampaignOptions::default()
                 },
             ));
         }
     }
     designs.push((
-        "all goals+balance (default)".to_string(),
+        "all goals+balance".to_string(),
+        CampaignOptions {
+            fold: false,
+            ..CampaignOptions::default()
+        },
+    ));
+    designs.push((
+        "all goals+balance+fold (default)".to_string(),
         CampaignOptions::default(),
     ));
     let bounds: Vec<usize> = cases.iter().map(fewest_sorties_bound).collect();
@@ -134,8 +141,8 @@ fn main() {
 
 /// On four quarter fleets: the whole campaign as one plan with the bound's sorties times
 /// the fleet (a UAV per UAV and sortie, each region flown once), and with one sortie
-/// more, and what each restores; the default campaign's sorties and the fewest that the
-/// column generation proves in `PROOF_S`; then, on two of them, the bound's payload share, how far a battery flies empty, and how full
+/// more, and what each restores; then,
+/// on two of them, the bound's payload share, how far a battery flies empty, and how full
 /// each sortie's hoppers leave the depot.
 fn why_one_more() {
     for (uavs, regions, workload) in [(4, 60, 20), (8, 160, 35), (4, 60, 100), (6, 100, 60)] {

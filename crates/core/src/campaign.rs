@@ -13,6 +13,8 @@ use crate::model::Instance;
 use crate::plan::Plan;
 use crate::problem::Problem;
 
+mod fold;
+
 /// The `format` tag of a campaign file.
 pub const CAMPAIGN_FORMAT: &str = "sward-campaign/1";
 /// The time between two sorties that FIELD.md takes by default, seconds.
@@ -210,6 +212,10 @@ pub struct CampaignOptions {
     /// mission ([`crate::makespan::balance`]); on by default, off to measure what it
     /// brings.
     pub balance: bool,
+    /// Whether the last sortie's circles are served by the sorties before it where their
+    /// hoppers and batteries hold them all, for one sortie fewer (again while it folds);
+    /// on by default, off to measure what it brings.
+    pub fold: bool,
 }
 
 impl Default for CampaignOptions {
@@ -219,6 +225,7 @@ impl Default for CampaignOptions {
             turnaround_s: DEFAULT_TURNAROUND_S,
             goals: SortieGoal::ALL.to_vec(),
             balance: true,
+            fold: true,
         }
     }
 }
@@ -440,6 +447,11 @@ fn plan_goal<E>(
         done_circles += added;
         sorties.push(plan);
     }
+    if options.fold {
+        if let Some(folded) = fold::fold_sorties(instance, &sorties) {
+            sorties = replan_folded(instance, planner, &sorties, &folded, options.balance);
+        }
+    }
     let mut campaign = Campaign {
         format: CAMPAIGN_FORMAT.to_string(),
         instance: instance.name.clone(),
@@ -476,6 +488,32 @@ fn sortie_of(left: &Instance, planner: &str, planned: Plan, balance: bool) -> Pl
     }
     let planning_ms = planned.metrics.as_ref().map_or(0.0, |m| m.planning_ms);
     crate::planner::to_plan(&problem, planner, &solution, planning_ms)
+}
+
+/// The `folded` sorties (indexed on `instance`, fewer than `sorties`, whose planning
+/// times they keep) as plans, each of what the sorties before it leave, balanced again
+/// with `balance` since their missions grew.
+fn replan_folded(
+    instance: &Instance,
+    planner: &str,
+    sorties: &[Plan],
+    folded: &[crate::planner::Solution],
+    balance: bool,
+) -> Vec<Plan> {
+    let whole = Problem::new(instance);
+    let mut restored = vec![0u32; instance.regions.len()];
+    folded
+        .iter()
+        .zip(sorties)
+        .map(|(solution, before)| {
+            let left = remaining(instance, &restored);
+            let planning_ms = before.metrics.as_ref().map_or(0.0, |m| m.planning_ms);
+            let plan = crate::planner::to_plan(&whole, planner, solution, planning_ms);
+            let plan = sortie_of(&left, planner, plan, balance);
+            add_restored(&mut restored, instance, &plan);
+            plan
+        })
+        .collect()
 }
 
 /// The instance each sortie of `campaign` plans, in order: what the sorties before it
@@ -579,6 +617,7 @@ mod tests {
             turnaround_s,
             goals: goals.to_vec(),
             balance: true,
+            fold: true,
         }
     }
 
@@ -795,6 +834,85 @@ mod tests {
         assert_eq!(makespan_bound_s(&instance, 600.0), f64::INFINITY);
         instance.regions.clear();
         assert_eq!(fewest_sorties_bound(&instance), 0);
+    }
+
+    /// A last sortie that the first's hopper and battery hold is folded into it, into the
+    /// stop they share and as new stops: the campaign restores the same circles in one
+    /// sortie, feasibly. With a hopper short of them all, nothing folds.
+    #[test]
+    fn a_last_sortie_that_fits_is_folded_into_the_one_before() {
+        let mut instance = big();
+        instance.fleet.uavs = 1;
+        instance.fleet.energy_j *= 10.0;
+        let four: Vec<crate::model::Region> = instance
+            .regions
+            .iter()
+            .filter(|r| r.is_eligible() && r.circles > 2)
+            .take(4)
+            .cloned()
+            .collect();
+        let stop = |r: &crate::model::Region, circles| crate::plan::Stop {
+            region: r.id.clone(),
+            circles,
+        };
+        let sortie = |stops| Plan {
+            format: crate::plan::PLAN_FORMAT.to_string(),
+            instance: instance.name.clone(),
+            planner: "t".to_string(),
+            routes: vec![crate::plan::Route { uav: 0, stops }],
+            metrics: None,
+        };
+        let (a, b, c, d) = (&four[0], &four[1], &four[2], &four[3]);
+        let campaign = Campaign {
+            format: CAMPAIGN_FORMAT.to_string(),
+            instance: instance.name.clone(),
+            planner: "t".to_string(),
+            turnaround_s: 600.0,
+            sorties: vec![
+                sortie(vec![stop(a, a.circles), stop(b, b.circles), stop(c, 2)]),
+                sortie(vec![stop(c, c.circles - 2), stop(d, d.circles)]),
+            ],
+            metrics: None,
+        };
+        let seed_kg: f64 = four
+            .iter()
+            .map(|r| f64::from(r.circles) * instance.physics.seed_kg_per_circle_at(r.degradation))
+            .sum();
+        instance.fleet.payload_kg = seed_kg;
+        let before = evaluate_campaign(&instance, &campaign);
+        assert!(before.feasible && before.metrics.sorties == 2);
+        let folded = fold::fold_sorties(&instance, &campaign.sorties).expect("folds");
+        let sorties = replan_folded(&instance, "t", &campaign.sorties, &folded, true);
+        let after = evaluate_campaign(
+            &instance,
+            &Campaign {
+                sorties,
+                ..campaign.clone()
+            },
+        );
+        assert!(after.feasible, "{:?}", after.sorties[0].violations);
+        assert_eq!(after.metrics.sorties, 1);
+        assert_eq!(after.metrics.circles, before.metrics.circles);
+        assert!((after.metrics.objective - before.metrics.objective).abs() < 1e-9);
+        // Four stops, c's with all its circles.
+        let at = |r: &crate::model::Region| {
+            instance
+                .regions
+                .iter()
+                .position(|x| x.id == r.id)
+                .expect("a region")
+        };
+        assert_eq!(folded.len(), 1);
+        assert_eq!(folded[0][0].len(), 4, "{:?}", folded[0][0]);
+        assert!(
+            folded[0][0].contains(&(at(c), c.circles)),
+            "{:?}",
+            folded[0][0]
+        );
+        instance.fleet.payload_kg =
+            seed_kg - 0.5 * instance.physics.seed_kg_per_circle_at(d.degradation);
+        assert!(evaluate_campaign(&instance, &campaign).feasible);
+        assert!(fold::fold_sorties(&instance, &campaign.sorties).is_none());
     }
 
     /// A far region that one battery flies only three circles of at a time, with seed for
