@@ -550,15 +550,16 @@ fn run(command: Command) -> Result<ExitCode> {
                         &Deadline::new(&clock),
                     );
                     let fewest = proven.at_least;
+                    let seconds = start.elapsed().as_secs_f64();
+                    let complete = m.circles >= m.eligible_circles;
                     let how = if fewest > simple {
-                        format!(
-                            "column generation over the sorties' routes, {:.1} s",
-                            start.elapsed().as_secs_f64()
-                        )
+                        format!("column generation over the sorties' routes, {seconds:.1} s")
+                    } else if fewest < m.sorties || !complete {
+                        format!("payload and batteries; column generation proved no more in {seconds:.1} s")
                     } else {
                         "payload and batteries".to_string()
                     };
-                    let verdict = if fewest == m.sorties {
+                    let verdict = if fewest == m.sorties && complete {
                         ": this campaign takes the fewest"
                     } else {
                         ""

@@ -277,7 +277,8 @@ pub fn fewest_sorties_bound(instance: &Instance) -> usize {
 }
 
 /// The fewest sorties any campaign of `instance` can take, proven by column generation,
-/// and at most `campaign`'s (one of its campaigns). The sorties of a campaign of `k`
+/// and at most `campaign`'s where it is feasible and restores every eligible circle (one
+/// of its campaigns, planned: nothing to prove beyond it). The sorties of a campaign of `k`
 /// sorties are `k` times the fleet's routes, which share the regions' circles (a sortie
 /// restores what the ones before it left): where the column generation's bound on what
 /// that many such routes restore, every circle weighing one, falls short of the eligible
@@ -290,8 +291,14 @@ pub fn fewest_sorties_proven(
     options: &crate::bound::cg::Options,
     deadline: &crate::planner::Deadline,
 ) -> ProvenSorties {
-    let flown = campaign.sorties.len();
     let eligible = eligible_circles(instance);
+    let checked = evaluate_campaign(instance, campaign);
+    // A campaign that does not finish the field, or fails its check, caps nothing.
+    let flown = if checked.feasible && checked.metrics.circles >= eligible {
+        campaign.sorties.len()
+    } else {
+        usize::MAX
+    };
     let mut proven = ProvenSorties {
         at_least: fewest_sorties_bound(instance).min(flown),
         most_circles: None,
@@ -322,9 +329,19 @@ pub fn fewest_sorties_proven(
         })
         .filter(|route: &Vec<_>| !route.is_empty())
         .collect();
+    // The circles some route can reach: where k sorties cannot restore those, they
+    // cannot restore every eligible one; and enough sorties can, so the count stops.
+    let whole = Problem::new(instance);
+    let reachable: u64 = instance
+        .regions
+        .iter()
+        .enumerate()
+        .filter(|(i, r)| r.is_eligible() && whole.route_feasible(&[(*i, 1)]))
+        .map(|(_, r)| u64::from(r.circles))
+        .sum();
     let options = crate::bound::cg::Options {
         shared_regions: true,
-        stop_below: Some(eligible as f64),
+        stop_below: Some(reachable as f64),
         ..*options
     };
     while proven.at_least < flown && !deadline.is_over() {
@@ -336,15 +353,17 @@ pub fn fewest_sorties_proven(
             &options,
             deadline,
         );
-        proven.most_circles = outcome.bound;
         match outcome.bound {
-            // Circles are whole: a bound below the eligible ones proves the count too few.
-            Some(most) if most < eligible as f64 => proven.at_least += 1,
-            _ => break,
+            // Circles are whole: a bound below the reachable ones proves the count too few.
+            Some(most) if most < reachable as f64 => {
+                proven.at_least += 1;
+                proven.most_circles = None;
+            }
+            most => {
+                proven.most_circles = most;
+                break;
+            }
         }
-    }
-    if proven.at_least == flown {
-        proven.most_circles = None;
     }
     proven
 }
@@ -354,9 +373,9 @@ pub fn fewest_sorties_proven(
 pub struct ProvenSorties {
     /// No campaign takes fewer sorties.
     pub at_least: usize,
-    /// Below the campaign's sorties: the most circles the column generation proved that
-    /// `at_least` sorties restore (at least the eligible ones, or it would have proved
-    /// more sorties), `None` where it proved nothing for that count.
+    /// Where the column generation stopped short of the campaign's sorties: the most
+    /// circles it proved that `at_least` sorties restore (at least the reachable ones, or
+    /// it would have proved more sorties); `None` where it proved nothing for that count.
     pub most_circles: Option<f64>,
 }
 
@@ -918,7 +937,7 @@ mod tests {
     /// A far region that one battery flies only three circles of at a time, with seed for
     /// every circle in one hopper: the fewest-sorties bound, which prices a circle's seed
     /// at the empty UAV's slope, allows fewer sorties than the flights take, and the column
-    /// generation proves them all. It proves no more than a campaign flew.
+    /// generation proves them all, with or without a complete campaign to stop at.
     #[test]
     fn the_column_generation_proves_the_sorties_a_far_region_takes() {
         let mut instance = big();
@@ -959,7 +978,8 @@ mod tests {
                 most_circles: None
             }
         );
-        // Given a campaign of fewer sorties than it can prove, it proves that many only.
+        // A campaign cut short (it no longer restores every circle) caps nothing: the
+        // proof still reaches 34.
         let mut short = campaign.clone();
         short.sorties.truncate(simple);
         assert_eq!(
@@ -970,7 +990,7 @@ mod tests {
                 &crate::planner::Deadline::NONE
             )
             .at_least,
-            simple
+            34
         );
     }
 

@@ -74,6 +74,25 @@ fn a_campaign_of_the_fewest_sorties_is_proven_so() {
         &sward(&["campaign", &field, "--bound-time-limit", "0"], None),
         "--bound-time-limit",
     );
+    // Cut short at two sorties, the campaign is not called the fewest, and the proof
+    // still says four.
+    let o = sward_ok(&[
+        "campaign",
+        &field,
+        "--planner",
+        "greedy",
+        "--max-sorties",
+        "2",
+        "-o",
+        &temp("far-region-short.json"),
+    ]);
+    let last = stderr(&o).lines().last().unwrap_or_default().to_string();
+    assert!(
+        last.starts_with("sward: no campaign takes fewer than 4 sorties (column generation")
+            && !last.contains("takes the fewest"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 fn python() -> &'static str {

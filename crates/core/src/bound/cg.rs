@@ -10,10 +10,13 @@
 //! routes that holds every feasible route. Ours is the set of ng-routes: routes that meet
 //! the battery and the hopper exactly as MODEL.md costs them, but may visit a region again
 //! once they have left its `ng` nearest regions (elementary routes are among them).
+//! With shared regions ([`Options::shared_regions`], a campaign's sorties) `a_ir` is the
+//! circles route `r` restores at region `i` and the row reads `<= c_i`, its circles:
+//! below, `b_i` is that right-hand side, 1 or `c_i`.
 //!
 //! **The bound.** For any duals `pi >= 0` (one a region) and `pi0 >= 0` (the fleet), let
 //! `delta` be the most any such route earns at those prices, `c_r - sum_i a_ir pi_i - pi0`.
-//! Then every feasible `x` has `sum c_r x_r <= sum_i pi_i + m (pi0 + max(0, delta))`
+//! Then every feasible `x` has `sum c_r x_r <= sum_i b_i pi_i + m (pi0 + max(0, delta))`
 //! (add `a_ir pi_i + pi0 + delta` over the chosen routes). The duals come from the master
 //! problem over the columns found so far (solved by Clarabel, a pure-Rust interior-point
 //! solver); the bound holds for whatever values it returns, since they are clamped to
@@ -663,7 +666,7 @@ impl<'p, 'a> Pricer<'p, 'a> {
     }
 }
 
-/// The master problem, `max sum c_r x_r` subject to `sum_r a_ir x_r <= 1`, `sum_r x_r
+/// The master problem, `max sum c_r x_r` subject to `sum_r a_ir x_r <= b_i`, `sum_r x_r
 /// <= m`, `x >= 0`, solved from scratch at each iteration by Clarabel's interior-point
 /// method. Its duals are the centre of the optimal face rather than a vertex, which
 /// steadies the column generation (a vertex simplex cycled on this degenerate problem).
@@ -746,14 +749,18 @@ impl Master {
         if self.columns.len() <= 2 * keep {
             return;
         }
+        // Summed in route order, as the pricings sum a column's duals.
         let reduced = |k: usize| {
-            self.columns[k].1
-                - self
-                    .coefficients(k)
-                    .iter()
-                    .map(|&(row, a)| a * duals[row])
-                    .sum::<f64>()
-                - fleet
+            let (nodes, objective) = &self.columns[k];
+            let paid: f64 = nodes
+                .iter()
+                .zip(&self.stops[k])
+                .map(|(&node, &(_, circles))| {
+                    let a = if self.shared { circles as f64 } else { 1.0 };
+                    a * duals[node as usize]
+                })
+                .sum();
+            objective - paid - fleet
         };
         let reduced: Vec<f64> = (0..self.columns.len()).map(reduced).collect();
         let mut order: Vec<usize> = (0..self.columns.len()).collect();

@@ -239,10 +239,11 @@ fn column_generation_bound_holds_against_every_best_known_score() {
     assert_eq!(checked, 7);
 }
 
-/// One region whose circles no single route can carry, on a field of one UAV. With shared
-/// regions (a campaign's sorties split a region's circles) two routes restore twice what
-/// one does, and the column generation's bound says so; the bound over visits, where each
-/// region is flown once, stays at one route's.
+/// One region whose circles no single route can carry, and two UAVs. With shared regions
+/// (a campaign's sorties split a region's circles) two routes restore twice what one
+/// does, and the column generation's bound says so, by the labelling and by the relaxed
+/// programme; the bound over visits, where each region is flown once, stays at one
+/// route's.
 #[test]
 fn shared_regions_let_routes_split_a_region() {
     let mut inst = instance(2, &[(600.0, 200.0, 0.6, 10)], 4.0e5, 1.0, None);
@@ -255,12 +256,13 @@ fn shared_regions_let_routes_split_a_region() {
         .find(|&n| problem.route_feasible(&[(0, n)]))
         .expect("a circle fits");
     assert_eq!(one_route, 4, "the hopper holds four circles");
-    let bound = |shared_regions| {
+    let bound = |shared_regions, pricing| {
         cg::column_generation(
             &problem,
             &[],
             &cg::Options {
                 shared_regions,
+                pricing,
                 ..cg::Options::default()
             },
             &Deadline::NONE,
@@ -268,8 +270,16 @@ fn shared_regions_let_routes_split_a_region() {
         .bound
         .expect("a bound")
     };
-    let visits = bound(false);
+    // The labelling is exact: one route's four circles, two routes' eight.
+    let visits = bound(false, cg::PricingChoice::Labelling);
     assert!((4.0..4.0 + 1e-6).contains(&visits), "{visits}");
-    let shared = bound(true);
+    let shared = bound(true, cg::PricingChoice::Labelling);
     assert!((8.0..8.0 + 1e-6).contains(&shared), "{shared}");
+    // The relaxed programme prices the battery by a multiplier, so it may bound higher,
+    // but never below what the routes restore, and the visits' bound stays short of two
+    // routes'.
+    let visits = bound(false, cg::PricingChoice::Relaxed);
+    assert!((4.0..8.0).contains(&visits), "{visits}");
+    let shared = bound(true, cg::PricingChoice::Relaxed);
+    assert!(shared >= 8.0, "{shared}");
 }
