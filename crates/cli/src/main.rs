@@ -320,11 +320,7 @@ fn parse_pair(s: &str) -> Result<(f64, f64), String> {
 
 fn parse_origin(s: &str) -> Result<GeoOrigin, String> {
     let (lon, lat) = parse_pair(s)?;
-    let origin = GeoOrigin { lon, lat };
-    match origin.problem() {
-        Some(problem) => Err(problem),
-        None => Ok(origin),
-    }
+    GeoOrigin { lon, lat }.check()
 }
 
 /// The longest time limit taken: a day.

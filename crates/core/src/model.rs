@@ -63,6 +63,15 @@ impl GeoOrigin {
             )
         })
     }
+
+    /// This origin, or what is wrong with it ([`GeoOrigin::problem`]) as a one-line error
+    /// that each reader wraps in its own error type.
+    pub fn check(self) -> Result<GeoOrigin, String> {
+        match self.problem() {
+            Some(problem) => Err(problem),
+            None => Ok(self),
+        }
+    }
 }
 
 /// The fleet: `uavs` identical drones with battery `energy_j` and seed hopper `payload_kg`.

@@ -432,10 +432,7 @@ fn check_priority(priority: Option<f64>) -> Result<(), EditError> {
 /// The core's one origin rule ([`GeoOrigin::problem`]), which instance files, flags and
 /// exports follow too: the page cannot hold an origin that its exports would refuse.
 fn check_origin(origin: GeoOrigin) -> Result<(), EditError> {
-    match origin.problem() {
-        Some(problem) => refuse(problem),
-        None => Ok(()),
-    }
+    origin.check().map_or_else(refuse, |_| Ok(()))
 }
 
 /// How many undo steps a history keeps by default: far more than anyone undoes, and at

@@ -289,10 +289,7 @@ pub fn served_by(regions: usize, routes: &[Vec<IndexedStop>]) -> Vec<Option<(usi
 /// Refuses an origin that is not a longitude and latitude ([`GeoOrigin::problem`]: the
 /// same rule for files and flags).
 pub fn check_origin(origin: GeoOrigin) -> Result<(), InputError> {
-    match origin.problem() {
-        Some(problem) => Err(InputError::Other(problem)),
-        None => Ok(()),
-    }
+    origin.check().map(|_| ()).map_err(InputError::Other)
 }
 
 /// `text` as a file name on every system: ASCII letters, digits and `-_.+` kept, every
