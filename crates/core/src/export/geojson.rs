@@ -22,7 +22,7 @@ impl ExportFormat for GeoJson {
         &INFO
     }
 
-    fn export(&self, flight: &Flight<'_>) -> Result<Vec<ExportFile>, InputError> {
+    fn files(&self, flight: &Flight<'_>) -> Result<Vec<ExportFile>, InputError> {
         let layer = flight.options.layer;
         let suffix = layer.map_or(String::new(), |l| format!("-{}", l.name()));
         Ok(vec![ExportFile {

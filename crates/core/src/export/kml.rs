@@ -32,7 +32,7 @@ impl ExportFormat for Kml {
         &INFO
     }
 
-    fn export(&self, flight: &Flight<'_>) -> Result<Vec<ExportFile>, InputError> {
+    fn files(&self, flight: &Flight<'_>) -> Result<Vec<ExportFile>, InputError> {
         Ok(vec![ExportFile {
             name: format!(
                 "{}-{}.kml",

@@ -3,8 +3,7 @@
 //! on, a loiter for the stop's hover time, the seeder off, and a landing at the landing
 //! site. The QGroundControl plan and the waypoint file write these same items.
 
-use super::{refuse_infeasible, ExportFile, Flight};
-use crate::error::InputError;
+use super::{ExportFile, Flight};
 use crate::problem::IndexedStop;
 
 /// `MAV_CMD_NAV_WAYPOINT`.
@@ -107,22 +106,19 @@ pub fn items(flight: &Flight<'_>, uav: usize, route: &[IndexedStop]) -> Vec<Item
 }
 
 /// One mission file per flying UAV, `<instance>-uav<k>.<extension>`, each the text that
-/// `write` makes of that UAV's [`items`]; a plan the evaluator refuses is refused (`what`
-/// names the files in the message).
+/// `write` makes of that UAV's [`items`].
 pub fn per_uav_files(
     flight: &Flight<'_>,
-    what: &str,
     extension: &str,
     write: impl Fn(&[Item]) -> String,
-) -> Result<Vec<ExportFile>, InputError> {
-    refuse_infeasible(flight, what)?;
-    Ok(flight
+) -> Vec<ExportFile> {
+    flight
         .flying()
         .map(|(uav, route)| ExportFile {
             name: format!("{}-uav{uav}.{extension}", flight.file_stem()),
             text: write(&items(flight, uav, route)),
         })
-        .collect())
+        .collect()
 }
 
 /// The hover time at a stop of `circles` circles, seconds: what the model charges.

@@ -41,8 +41,17 @@ pub struct ExportFile {
 /// An export format.
 pub trait ExportFormat: Sync {
     fn info(&self) -> &'static FormatInfo;
-    /// The files of `flight`, or why there are none (one line).
-    fn export(&self, flight: &Flight<'_>) -> Result<Vec<ExportFile>, InputError>;
+    /// The format's own files of `flight`, or why there are none (one line); callers go
+    /// through [`ExportFormat::export`].
+    fn files(&self, flight: &Flight<'_>) -> Result<Vec<ExportFile>, InputError>;
+    /// The files of `flight`; for a flown format ([`FormatInfo::flown`]) a plan the
+    /// evaluator refuses is refused first.
+    fn export(&self, flight: &Flight<'_>) -> Result<Vec<ExportFile>, InputError> {
+        if self.info().flown {
+            refuse_infeasible(flight, self.info().name)?;
+        }
+        self.files(flight)
+    }
 }
 
 /// Every export format: adding one is a file of this folder and a line here.
@@ -313,7 +322,7 @@ pub fn file_name_safe(text: &str) -> String {
 }
 
 /// Refuses a plan that the evaluator does not accept, for a flown format.
-pub(crate) fn refuse_infeasible(flight: &Flight<'_>, format: &str) -> Result<(), InputError> {
+fn refuse_infeasible(flight: &Flight<'_>, format: &str) -> Result<(), InputError> {
     match flight.evaluation.violations.first() {
         None => Ok(()),
         Some(v) => Err(InputError::Other(format!(

@@ -29,10 +29,10 @@ impl ExportFormat for Qgc {
         &INFO
     }
 
-    fn export(&self, flight: &Flight<'_>) -> Result<Vec<ExportFile>, InputError> {
-        per_uav_files(flight, "QGroundControl", "plan", |mission| {
+    fn files(&self, flight: &Flight<'_>) -> Result<Vec<ExportFile>, InputError> {
+        Ok(per_uav_files(flight, "plan", |mission| {
             plan_text(flight, mission)
-        })
+        }))
     }
 }
 

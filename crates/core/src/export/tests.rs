@@ -221,20 +221,24 @@ fn bad_input_is_refused_in_one_line() {
     let mut weak = field();
     weak.fleet.energy_j = 1e5;
     let flight = Flight::new(&weak, &heavy, ExportOptions::default()).expect("fits");
-    for flown in ["qgc", "wpl"] {
-        let error = format(flown)
-            .and_then(|f| f.export(&flight))
-            .err()
-            .expect("refused");
-        assert!(
-            error.to_string().contains("a drone could not fly it"),
-            "{error}"
-        );
+    // Every flown format refuses it (qgc and wpl among them); the maps show it as it is.
+    let flown: Vec<&str> = FORMATS
+        .iter()
+        .filter(|f| f.info().flown)
+        .map(|f| f.info().name)
+        .collect();
+    assert_eq!(flown, ["qgc", "wpl"]);
+    for f in FORMATS {
+        let name = f.info().name;
+        match f.export(&flight) {
+            Err(error) if f.info().flown => assert!(
+                error.to_string().contains("a drone could not fly it"),
+                "{name}: {error}"
+            ),
+            Ok(files) if !f.info().flown => assert!(!files.is_empty(), "{name}"),
+            other => panic!("{name}: {other:?}"),
+        }
     }
-    assert!(
-        format("kml").and_then(|f| f.export(&flight)).is_ok(),
-        "KML shows it as it is"
-    );
     let bad = [
         ExportOptions {
             altitude_m: 0.0,

@@ -25,9 +25,9 @@ impl ExportFormat for Wpl {
         &INFO
     }
 
-    fn export(&self, flight: &Flight<'_>) -> Result<Vec<ExportFile>, InputError> {
+    fn files(&self, flight: &Flight<'_>) -> Result<Vec<ExportFile>, InputError> {
         let [lon, lat] = flight.lon_lat(flight.problem.depot);
-        per_uav_files(flight, "waypoint-file", "waypoints", |mission| {
+        Ok(per_uav_files(flight, "waypoints", |mission| {
             let mut text = String::from("QGC WPL 110\n");
             // Line 0: home, the current item, at the depot on the ground.
             let home = [0.0, 0.0, 0.0, 0.0, lat, lon, 0.0];
@@ -43,7 +43,7 @@ impl ExportFormat for Wpl {
                 );
             }
             text
-        })
+        }))
     }
 }
 
