@@ -173,8 +173,14 @@ mod tests {
     /// its own download has them.
     #[test]
     fn a_campaign_zip_holds_a_folder_per_sortie() {
+        // A clock a millisecond on at each reading: the proof's second ends.
+        let ms = std::cell::Cell::new(0.0);
+        let now_ms = || {
+            ms.set(ms.get() + 1.0);
+            ms.get()
+        };
         let campaign =
-            crate::state::planning::plan_campaign_here(&demo(), 4, "greedy", 600.0, &|| 0.0)
+            crate::state::planning::plan_campaign_here(&demo(), 4, "greedy", 600.0, &now_ms)
                 .expect("plans");
         let zipped = campaign_missions_zip(&campaign, None, "qgc").expect("zips");
         assert_eq!(

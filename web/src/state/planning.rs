@@ -565,7 +565,13 @@ mod tests {
     /// say which sortie a run is.
     #[test]
     fn a_campaign_arrives_as_a_run_per_sortie() {
-        let campaign = plan_campaign_here(&demo(), 4, "greedy", 600.0, &|| 0.0).expect("plans");
+        // A clock a millisecond on at each reading: the proof's second ends.
+        let ms = std::cell::Cell::new(0.0);
+        let now_ms = || {
+            ms.set(ms.get() + 1.0);
+            ms.get()
+        };
+        let campaign = plan_campaign_here(&demo(), 4, "greedy", 600.0, &now_ms).expect("plans");
         assert!(campaign.feasible);
         let n = campaign.sorties.len();
         assert!(n >= 2 && n == campaign.metrics.sorties, "{n} sorties");
@@ -585,12 +591,11 @@ mod tests {
         assert_eq!(circles, campaign.metrics.circles);
         assert_eq!(campaign.metrics.circles, campaign.metrics.eligible_circles);
         assert_eq!(campaign.shown(), campaign.sorties.first());
+        let summary = campaign.summary();
         assert!(
-            campaign
-                .summary()
-                .starts_with(&format!("Campaign of {n} sorties with greedy in 0 ms: every eligible circle restored, makespan ")),
-            "{}",
-            campaign.summary()
+            summary.starts_with(&format!("Campaign of {n} sorties with greedy in "))
+                && summary.contains(" ms: every eligible circle restored, makespan "),
+            "{summary}"
         );
         assert!(campaign.sorties[1]
             .summary()

@@ -298,6 +298,12 @@ mod tests {
     fn a_campaign_is_planned_sortie_by_sortie_and_checks() {
         let instance = Instance::from_json(DEMO).expect("demo loads").instance;
         let progress = std::cell::RefCell::new(Vec::new());
+        // The proof's time ends after a thousand readings, whatever the machine.
+        let readings = std::cell::Cell::new(0.0);
+        let proof_spent = || {
+            readings.set(readings.get() + 1.0);
+            readings.get() / 1000.0
+        };
         let solved = solve_campaign(
             &instance,
             "kc-bfprl",
@@ -306,7 +312,7 @@ mod tests {
             &core_planners,
             &|| 0.0,
             &|done| progress.borrow_mut().push(done),
-            &Deadline::NONE,
+            &Deadline::new(&proof_spent),
         )
         .expect("plans");
         assert_eq!(solved.fell_back_from.as_deref(), Some("kc-bfprl"));
