@@ -537,6 +537,11 @@ fn run(command: Command) -> Result<ExitCode> {
                 );
                 let simple = fewest_sorties_bound(&instance);
                 if (1..usize::MAX).contains(&simple) {
+                    if simple < m.sorties || m.circles < m.eligible_circles {
+                        eprintln!(
+                            "sward: proving how few sorties any campaign takes, by column generation for up to {bound_time_limit} s (--bound-time-limit)"
+                        );
+                    }
                     let start = Instant::now();
                     let clock = move || start.elapsed().as_secs_f64() / bound_time_limit;
                     let proven = fewest_sorties_proven(
