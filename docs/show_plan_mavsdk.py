@@ -5,8 +5,11 @@ MAVSDK opens its plugins only once it sees a vehicle: this feeds it one PX4 hear
 made by pymavlink, through a `raw://` connection (no simulator, no network).
 
 Usage: python3 docs/show_plan_mavsdk.py FILE.plan   (needs `pip install mavsdk pymavlink`)
+       python3 docs/show_plan_mavsdk.py --json FILE.plan   (the rows as JSON,
+       `[command, frame, param1..param4, lat, lon, alt]` each: what the tests compare)
 """
 
+import json
 import sys
 import time
 from importlib.metadata import version
@@ -23,7 +26,8 @@ class Nowhere:
         pass
 
 
-def main():
+def imported(path):
+    """MAVSDK's mission items of the `.plan` at `path`."""
     sdk = Mavsdk(Configuration.create_with_component_type(ComponentType.GROUND_STATION))
     sdk.add_any_connection("raw://")
     vehicle = mavlink2.MAVLink(Nowhere(), srcSystem=1, srcComponent=1)
@@ -35,8 +39,18 @@ def main():
         if sdk.get_systems():
             break
         time.sleep(0.05)
-    data = MissionRaw(sdk.get_systems()[0]).import_qgroundcontrol_mission(sys.argv[1])
-    items = data.mission_items
+    return MissionRaw(sdk.get_systems()[0]).import_qgroundcontrol_mission(path).mission_items
+
+
+def main():
+    if sys.argv[1] == "--json":
+        rows = [
+            [m.command, m.frame, m.param1, m.param2, m.param3, m.param4, m.x / 1e7, m.y / 1e7, m.z]
+            for m in imported(sys.argv[2])
+        ]
+        print(json.dumps(rows))
+        return
+    items = imported(sys.argv[1])
     print(f"MAVSDK {version('mavsdk')} imported {len(items)} items from {sys.argv[1]}")
     print("| seq | command | frame | param1 | param2 | lat | lon | alt (m) |")
     print("|---:|---|---:|---:|---:|---:|---:|---:|")

@@ -7,7 +7,9 @@
 //! (`campaign::makespan_bound_s`), and the planning time, over all instances and then
 //! per fleet. Then, on a few quarter fleets, what tells the planner's share of a missing
 //! sortie from the bound's: the whole campaign planned as one plan with the bound's
-//! sorties times the fleet, and the payload, range and hopper figures of the bound.
+//! sorties times the fleet, the fewest sorties that the column generation proves
+//! (`campaign::fewest_sorties_proven`, `PROOF_S` a field at most), and the payload,
+//! range and hopper figures of the bound.
 //! Sorties are planned by `kc+ls` at its default budget (deterministic, seed 1).
 //!
 //! `cargo run --release -p sward-core --example campaign_goals` (`-- why`: that look alone)
@@ -141,8 +143,8 @@ fn main() {
 
 /// On four quarter fleets: the whole campaign as one plan with the bound's sorties times
 /// the fleet (a UAV per UAV and sortie, each region flown once), and with one sortie
-/// more, and what each restores; then,
-/// on two of them, the bound's payload share, how far a battery flies empty, and how full
+/// more, and what each restores; the default campaign's sorties and the fewest that the
+/// column generation proves in `PROOF_S`; then, on two of them, the bound's payload share, how far a battery flies empty, and how full
 /// each sortie's hoppers leave the depot.
 fn why_one_more() {
     for (uavs, regions, workload) in [(4, 60, 20), (8, 160, 35), (4, 60, 100), (6, 100, 60)] {

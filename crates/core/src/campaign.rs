@@ -307,27 +307,12 @@ pub fn fewest_sorties_proven(
         return proven;
     }
     let mut joint = SortieGoal::Circles.weighted(instance);
-    let routes: Vec<Vec<crate::problem::IndexedStop>> = sortie_instances(instance, campaign)
+    // Each sortie's routes, indexed on the whole field (a plan names regions by id).
+    let routes: Vec<Vec<crate::problem::IndexedStop>> = campaign
+        .sorties
         .iter()
-        .zip(&campaign.sorties)
-        .flat_map(|(left, sortie)| {
-            // Each sortie's routes, indexed on the whole field by region id.
-            let (routes, _) = index_plan(left, sortie);
-            routes
-                .into_iter()
-                .map(|route| {
-                    route
-                        .into_iter()
-                        .filter_map(|(site, circles)| {
-                            let id = &left.regions[site].id;
-                            let whole = instance.regions.iter().position(|r| &r.id == id)?;
-                            Some((whole, circles))
-                        })
-                        .collect()
-                })
-                .collect::<Vec<_>>()
-        })
-        .filter(|route: &Vec<_>| !route.is_empty())
+        .flat_map(|sortie| index_plan(instance, sortie).0)
+        .filter(|route| !route.is_empty())
         .collect();
     // The circles some route can reach: where k sorties cannot restore those, they
     // cannot restore every eligible one; and enough sorties can, so the count stops.

@@ -173,15 +173,9 @@ mod tests {
     /// its own download has them.
     #[test]
     fn a_campaign_zip_holds_a_folder_per_sortie() {
-        // A clock a millisecond on at each reading: the proof's second ends.
-        let ms = std::cell::Cell::new(0.0);
-        let now_ms = || {
-            ms.set(ms.get() + 1.0);
-            ms.get()
-        };
+        use crate::state::planning::{plan_campaign_here, ticking_ms};
         let campaign =
-            crate::state::planning::plan_campaign_here(&demo(), 4, "greedy", 600.0, &now_ms)
-                .expect("plans");
+            plan_campaign_here(&demo(), 4, "greedy", 600.0, &ticking_ms()).expect("plans");
         let zipped = campaign_missions_zip(&campaign, None, "qgc").expect("zips");
         assert_eq!(
             zipped.file_name,

@@ -17,7 +17,7 @@ use sward_core::{Evaluation, Instance, Plan, Problem};
 use sward_policy::planners::catalog;
 use sward_worker::solve::{
     clock_from_first_reading, core_planners, solve_campaign, solve_instance, CampaignSolved,
-    PolicyPhase, Proved, Solved,
+    PolicyPhase, Proved, Solved, CAMPAIGN_PROOF_S,
 };
 
 use crate::state::format::{file_name_safe, grouped};
@@ -511,8 +511,8 @@ pub fn plan_campaign_here(
     now_ms: &dyn Fn() -> f64,
 ) -> Result<CampaignRun, String> {
     let instance = fleet_instance(scenario, fleet_size)?;
-    // The proof of the fewest sorties for a second: this thread is the page's.
-    let proof_spent = clock_from_first_reading(now_ms, 1.0);
+    // The proof of the fewest sorties kept short: this thread is the page's.
+    let proof_spent = clock_from_first_reading(now_ms, CAMPAIGN_PROOF_S);
     let solved = solve_campaign(
         &instance,
         requested,
@@ -524,6 +524,17 @@ pub fn plan_campaign_here(
         &Deadline::new(&proof_spent),
     )?;
     Ok(CampaignRun::new(instance, solved))
+}
+
+/// A test clock a millisecond on at each reading, so that the campaign proof's time ends
+/// whatever the machine.
+#[cfg(test)]
+pub(crate) fn ticking_ms() -> impl Fn() -> f64 {
+    let ms = std::cell::Cell::new(0.0);
+    move || {
+        ms.set(ms.get() + 1.0);
+        ms.get()
+    }
 }
 
 /// The longest turnaround the page takes between two sorties, in minutes.
@@ -565,13 +576,8 @@ mod tests {
     /// say which sortie a run is.
     #[test]
     fn a_campaign_arrives_as_a_run_per_sortie() {
-        // A clock a millisecond on at each reading: the proof's second ends.
-        let ms = std::cell::Cell::new(0.0);
-        let now_ms = || {
-            ms.set(ms.get() + 1.0);
-            ms.get()
-        };
-        let campaign = plan_campaign_here(&demo(), 4, "greedy", 600.0, &now_ms).expect("plans");
+        let campaign =
+            plan_campaign_here(&demo(), 4, "greedy", 600.0, &ticking_ms()).expect("plans");
         assert!(campaign.feasible);
         let n = campaign.sorties.len();
         assert!(n >= 2 && n == campaign.metrics.sorties, "{n} sorties");

@@ -26,7 +26,7 @@ use crate::browser::{describe, now_ms};
 use crate::protocol::{decode, encode, FromWorker, ToWorker};
 use crate::solve::{
     clock_from_first_reading, prove_bound, solve_campaign, solve_instance, CampaignSolved,
-    PolicyPhase, Solved,
+    PolicyPhase, Solved, CAMPAIGN_PROOF_S,
 };
 
 /// The encoder graph, relative to the worker's script (the site's root), so the site
@@ -292,9 +292,6 @@ fn bound(id: u64, instance: &str, solution: &Solution, time_limit_s: f64) -> Fro
     FromWorker::Bounded { id, proved }
 }
 
-/// How long a campaign without a time limit proves its fewest sorties, s.
-const PROOF_S: f64 = 1.0;
-
 /// What a request is answered with.
 enum Answer {
     Plan(Solved),
@@ -342,7 +339,7 @@ fn answer(request: &Request, policy: &WorkerPolicy) -> Result<Answer, String> {
     };
     // The proof of the fewest sorties then has what one sortie had.
     let proof_limit_s = request.time_limit_s.filter(|s| s.is_finite() && *s > 0.0);
-    let proof_spent = clock_from_first_reading(&now_ms, proof_limit_s.unwrap_or(PROOF_S));
+    let proof_spent = clock_from_first_reading(&now_ms, proof_limit_s.unwrap_or(CAMPAIGN_PROOF_S));
     solve_campaign(
         &instance,
         &request.planner,

@@ -174,6 +174,10 @@ pub fn solve_campaign(
     })
 }
 
+/// How long a campaign proves its fewest sorties where no time limit says, s: the page's
+/// own thread, and a worker's campaign without one.
+pub const CAMPAIGN_PROOF_S: f64 = 1.0;
+
 /// The share of `limit_s` spent since the clock's first reading, on `now_ms`: the clock
 /// of a phase that starts when it first asks (a campaign's proof, after its sorties).
 pub fn clock_from_first_reading<'a>(

@@ -106,14 +106,14 @@ fn python() -> &'static str {
 /// lon, alt]` row an item.
 fn pymavlink_items(path: &Path) -> Vec<Vec<f64>> {
     let script = "import sys, json\nfrom pymavlink import mavwp\nw = mavwp.MAVWPLoader()\nw.load(sys.argv[1])\nprint(json.dumps([[m.seq, m.frame, m.command, m.param1, m.param2, m.param3, m.param4, m.x, m.y, m.z] for m in (w.wp(i) for i in range(w.count()))]))";
-    python_rows("pymavlink", script, path)
+    python_rows("pymavlink", &["-c".as_ref(), script.as_ref()], path)
 }
 
-/// The rows that the Python `script`, run on `path`, prints as JSON; `client` names the
-/// package it runs, for the failure.
-fn python_rows(client: &str, script: &str, path: &Path) -> Vec<Vec<f64>> {
+/// The rows that Python, run with `args` (a script) on `path`, prints as JSON; `client`
+/// names the package it runs, for the failure.
+fn python_rows(client: &str, args: &[&std::ffi::OsStr], path: &Path) -> Vec<Vec<f64>> {
     let out = Command::new(python())
-        .args(["-c", script])
+        .args(args)
         .arg(path)
         .output()
         .expect("python runs");
@@ -128,32 +128,13 @@ fn python_rows(client: &str, script: &str, path: &Path) -> Vec<Vec<f64>> {
 
 /// MAVSDK's own QGroundControl import (`MissionRaw.import_qgroundcontrol_mission`, the
 /// call a MAVSDK ground program makes before uploading) on a `.plan`: one `[command,
-/// frame, p1..p4, lat, lon, alt]` row an item, coordinates in degrees. MAVSDK wants a
-/// vehicle before it opens a plugin, so the script feeds it one PX4 heartbeat made by
-/// pymavlink through a `raw://` connection: no network, no simulator.
+/// frame, p1..p4, lat, lon, alt]` row an item, coordinates in degrees. It runs
+/// `docs/show_plan_mavsdk.py --json`, the import that the docs' printout shows: MAVSDK
+/// wants a vehicle before it opens a plugin, so the script feeds it one PX4 heartbeat made
+/// by pymavlink through a `raw://` connection (no network, no simulator).
 fn mavsdk_items(path: &Path) -> Vec<Vec<f64>> {
-    let script = r#"
-import sys, json, time
-from mavsdk import Mavsdk, Configuration, ComponentType
-from mavsdk.plugins.mission_raw import MissionRaw
-from pymavlink.dialects.v20 import common as mavlink2
-
-class Nowhere:
-    def write(self, _): pass
-
-sdk = Mavsdk(Configuration.create_with_component_type(ComponentType.GROUND_STATION))
-sdk.add_any_connection("raw://")
-vehicle = mavlink2.MAVLink(Nowhere(), srcSystem=1, srcComponent=1)
-heartbeat = vehicle.heartbeat_encode(mavlink2.MAV_TYPE_QUADROTOR, mavlink2.MAV_AUTOPILOT_PX4, 0, 0, 0).pack(vehicle)
-for _ in range(100):
-    sdk.pass_received_raw_bytes(heartbeat)
-    if sdk.get_systems():
-        break
-    time.sleep(0.05)
-data = MissionRaw(sdk.get_systems()[0]).import_qgroundcontrol_mission(sys.argv[1])
-print(json.dumps([[m.command, m.frame, m.param1, m.param2, m.param3, m.param4, m.x / 1e7, m.y / 1e7, m.z] for m in data.mission_items]))
-"#;
-    python_rows("MAVSDK", script, path)
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/show_plan_mavsdk.py");
+    python_rows("MAVSDK", &[script.as_os_str(), "--json".as_ref()], path)
 }
 
 /// The waypoint files load in pymavlink item for item: home at the depot, take-off, per

@@ -390,11 +390,7 @@ impl<'p, 'a> Pricer<'p, 'a> {
     /// What a visit of `circles` circles to node `k` pays at the duals: the region's dual,
     /// or with shared regions its dual per circle.
     fn visit_dual(&self, k: usize, circles: u32, duals: &[f64]) -> f64 {
-        if self.shared {
-            duals[k] * circles as f64
-        } else {
-            duals[k]
-        }
+        duals[k] * row_coefficient(self.shared, circles)
     }
 
     /// A column's objective less what its visits and the fleet pay at the duals.
@@ -716,10 +712,7 @@ impl Master {
             .0
             .iter()
             .zip(&self.stops[k])
-            .map(|(&node, &(_, circles))| {
-                let a = if self.shared { circles as f64 } else { 1.0 };
-                (node as usize, a)
-            })
+            .map(|(&node, &(_, circles))| (node as usize, row_coefficient(self.shared, circles)))
             .collect();
         rows.sort_by_key(|&(row, _)| row);
         let mut merged: Vec<(usize, f64)> = Vec::with_capacity(rows.len());
@@ -756,8 +749,7 @@ impl Master {
                 .iter()
                 .zip(&self.stops[k])
                 .map(|(&node, &(_, circles))| {
-                    let a = if self.shared { circles as f64 } else { 1.0 };
-                    a * duals[node as usize]
+                    row_coefficient(self.shared, circles) * duals[node as usize]
                 })
                 .sum();
             objective - paid - fleet
@@ -955,6 +947,16 @@ pub fn column_generation(
         }
     }
     outcome
+}
+
+/// A visit's coefficient in its region's master row: one visit, or with shared regions
+/// its circles.
+fn row_coefficient(shared: bool, circles: u32) -> f64 {
+    if shared {
+        circles as f64
+    } else {
+        1.0
+    }
 }
 
 /// Circles a region on average above which the relaxed programme proves the bound.

@@ -6,6 +6,7 @@
 use crate::eval::index_plan;
 use crate::model::Instance;
 use crate::plan::Plan;
+use crate::planner::insertion::{most_circles, most_circles_at};
 use crate::planner::Solution;
 use crate::problem::{IndexedStop, Problem};
 
@@ -67,15 +68,14 @@ fn serve(problem: &Problem, sorties: &mut [Solution], site: usize, mut circles: 
             break;
         }
         if let Some(k) = route.iter().position(|&(s, _)| s == site) {
+            // The stop's own circles fit already: the answer is at least those.
             let before = route[k].1;
-            let added = most_that_fit(circles, |n| {
-                route[k].1 = before + n;
-                problem.route_feasible(route)
-            });
-            route[k].1 = before + added;
-            circles -= added;
+            let most = most_circles_at(problem, route, k, before + circles).map_or(before, |m| m.0);
+            route[k].1 = most;
+            circles -= most - before;
         }
     }
+    let mut scratch = Vec::new();
     while circles > 0 {
         // The insertion that serves the most circles, the least energy added among those.
         let mut best: Option<(u32, f64, usize, usize, usize)> = None;
@@ -85,23 +85,17 @@ fn serve(problem: &Problem, sorties: &mut [Solution], site: usize, mut circles: 
             }
             for (u, route) in sortie.iter().enumerate() {
                 let base_j = problem.route_cost(route).energy_j;
-                let mut trial = route.clone();
                 for p in 0..=route.len() {
-                    trial.insert(p, (site, 1));
-                    let fits = most_that_fit(circles, |n| {
-                        trial[p].1 = n;
-                        problem.route_feasible(&trial)
-                    });
-                    if fits > 0 {
-                        trial[p].1 = fits;
-                        let added_j = problem.route_cost(&trial).energy_j - base_j;
+                    if let Some((fits, energy_j)) =
+                        most_circles(problem, route, p, site, circles, &mut scratch)
+                    {
+                        let added_j = energy_j - base_j;
                         let better =
                             best.is_none_or(|(n, e, ..)| fits > n || (fits == n && added_j < e));
                         if better {
                             best = Some((fits, added_j, j, u, p));
                         }
                     }
-                    trial.remove(p);
                 }
             }
         }
@@ -112,19 +106,4 @@ fn serve(problem: &Problem, sorties: &mut [Solution], site: usize, mut circles: 
         circles -= fits;
     }
     true
-}
-
-/// The most circles, up to `most`, for which `fits` holds, where it holds for every count
-/// below one that it holds for (more circles only add load and energy): a binary search.
-fn most_that_fit(most: u32, mut fits: impl FnMut(u32) -> bool) -> u32 {
-    let (mut lo, mut hi) = (0, most);
-    while lo < hi {
-        let mid = lo + (hi - lo).div_ceil(2);
-        if fits(mid) {
-            lo = mid;
-        } else {
-            hi = mid - 1;
-        }
-    }
-    lo
 }
