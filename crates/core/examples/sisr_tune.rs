@@ -22,7 +22,7 @@ fn main() {
     let dir = args
         .get(1)
         .cloned()
-        .unwrap_or_else(|| "../shared/bench/top".into());
+        .unwrap_or_else(|| concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/data/top").into());
     let scenarios = args.get(2).cloned().unwrap_or_else(|| "-".into());
     let sets: Vec<String> = if args.len() > 3 {
         args[3..].to_vec()

@@ -1,5 +1,5 @@
 //! Chao, Golden and Wasil's team-orienteering files (`n`, `m`, `tmax`, then `x y score`
-//! lines) as RAMP instances, per `shared/bench/top/README.md`: one circle per node,
+//! lines) as RAMP instances, per `tests/data/top/README.md`: one circle per node,
 //! priority = score, no seed or task energy, battery = `tmax f(0)`.
 
 use crate::error::{quote, InputError};

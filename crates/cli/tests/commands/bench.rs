@@ -307,7 +307,7 @@ fn the_paper_comparison_is_written_with_its_box_plot() {
 /// proven bound (p4.3.b's bound is its best known score, which `kc` reaches).
 #[test]
 fn the_top_report_counts_the_proven_optimal_scores() {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/bench/top");
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/data/top");
     let out = sward(&[
         "bench",
         "--top",

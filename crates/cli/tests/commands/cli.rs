@@ -290,17 +290,12 @@ fn import_top_converts_and_refuses_bad_lines() {
     );
 }
 
-/// The shipped Chao p4.3 files all import. `../shared` lies beside every checkout and CI
-/// clone: without it this fails, saying so.
+/// The Chao p4.3 files the repository carries (`tests/data/top`) all import.
 #[test]
-fn shared_top_benchmarks_import() {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/bench/top");
-    let entries = std::fs::read_dir(&dir).unwrap_or_else(|e| {
-        panic!(
-            "{}: {e}: the benchmark files of ../shared must lie beside the checkout",
-            dir.display()
-        )
-    });
+fn top_benchmarks_import() {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/data/top");
+    let entries = std::fs::read_dir(&dir)
+        .unwrap_or_else(|e| panic!("{}: {e}: the repository's TOP files", dir.display()));
     let mut n = 0;
     for e in entries.flatten() {
         let p = e.path();

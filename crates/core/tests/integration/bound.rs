@@ -202,14 +202,13 @@ fn column_generation_bound_is_within_five_percent_of_the_optimum_on_average() {
     );
 }
 
-/// Against every best-known score of Chao's p4.3 (`../shared/bench/top/bks.csv`): the
+/// Against every best-known score of Chao's p4.3 (`tests/data/top/bks.csv`): the
 /// column-generation bound, cut short after three iterations as a bound may be, is never
 /// below it; on p4.3.c, run to the end, it proves the best-known 193 optimal (the
 /// Lagrangian bound is 252).
 #[test]
 fn column_generation_bound_holds_against_every_best_known_score() {
-    let dir =
-        std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/bench/top");
+    let dir = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/data/top");
     let bks = std::fs::read_to_string(dir.join("bks.csv")).expect("bks.csv");
     let mut checked = 0;
     for line in bks.lines().skip(1) {
