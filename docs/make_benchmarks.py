@@ -17,7 +17,7 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SWARD = os.path.join(ROOT, "target", "release", "sward")
-TOP = "../shared/bench/top"
+TOP = "tests/data/top"
 
 
 def run(args, cwd):
