@@ -1,4 +1,4 @@
-//! `sward calibrate`: measures MODEL.md's calibration criteria (share of circles restored,
+//! `sward calibrate`: measures docs/MODEL.md's calibration criteria (share of circles restored,
 //! UAVs on which energy or payload binds, energy efficiency) over the paper grid, for the
 //! calibrated constants or for trial ones given as flags.
 

@@ -77,7 +77,7 @@ pub fn write_files(
     Ok(())
 }
 
-/// The base of an import without `--base`: the page's empty field (its fleet, MODEL.md's
+/// The base of an import without `--base`: the page's empty field (its fleet, docs/MODEL.md's
 /// physics, no origin), named after the file's stem.
 pub fn empty_field(file: &str) -> Instance {
     let stem = Path::new(file)

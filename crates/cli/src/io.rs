@@ -27,14 +27,14 @@ pub fn read_instance(path: &str) -> Result<Instance> {
     let loaded = Instance::from_json(&text).with_context(|| format!("instance {path}"))?;
     if !loaded.defaulted_physics.is_empty() {
         eprintln!(
-            "sward: note: instance {path} lacks physics fields {}; filled from MODEL.md's defaults",
+            "sward: note: instance {path} lacks physics fields {}; filled from docs/MODEL.md's defaults",
             loaded.defaulted_physics.join(", ")
         );
     }
     Ok(loaded.instance)
 }
 
-/// A plan's figures as people read them (FIELD.md): the area in m² and ha, the seed in
+/// A plan's figures as people read them (docs/FIELD.md): the area in m² and ha, the seed in
 /// kg and kg/ha, the battery in Wh and as a share, the longest mission in minutes.
 pub fn for_people(instance: &Instance, e: &Evaluation) -> String {
     let m = &e.metrics;

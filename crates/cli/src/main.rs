@@ -1,4 +1,4 @@
-//! `sward`: the command line of FORMATS.md. Every failure ends in one line on standard
+//! `sward`: the command line of docs/FORMATS.md. Every failure ends in one line on standard
 //! error and a non-zero exit, never a panic or a backtrace.
 
 mod bench;
@@ -71,7 +71,7 @@ enum Command {
         #[arg(short, long, default_value = "-")]
         output: String,
     },
-    /// Plan sorties until every eligible circle is restored (FIELD.md's campaign, a
+    /// Plan sorties until every eligible circle is restored (docs/FIELD.md's campaign, a
     /// sward-campaign/1): each sortie plans what earlier ones left, after a turnaround.
     /// The planner options are each sortie's (--time-limit included), and every --goal
     /// tried plans a whole campaign.
@@ -120,7 +120,7 @@ enum Command {
         json: bool,
     },
     /// Export a plan for the tools that map and fly it: GeoJSON (RFC 7946), KML 2.2, and
-    /// flight missions (QGroundControl plans, MAVLink waypoint files), FIELD.md's items.
+    /// flight missions (QGroundControl plans, MAVLink waypoint files), docs/FIELD.md's items.
     Export {
         instance: String,
         plan: String,
@@ -171,7 +171,7 @@ enum Command {
     ImportGeojson {
         file: String,
         /// The instance whose fleet, physics, name and origin the regions get [default:
-        /// the page's empty field: 4 UAVs, MODEL.md's physics].
+        /// the page's empty field: 4 UAVs, docs/MODEL.md's physics].
         #[arg(long, value_name = "INSTANCE")]
         base: Option<String>,
         /// Instance name [default: the base's, or the file's stem].
@@ -191,7 +191,7 @@ enum Command {
     },
     /// List the planners.
     Planners,
-    /// Measure the calibration criteria of MODEL.md over the paper grid.
+    /// Measure the calibration criteria of docs/MODEL.md over the paper grid.
     Calibrate(calibrate::Args),
     /// The paper's tables: planners side by side over the scenario grid (and TOP files).
     Bench(bench::Args),

@@ -1,4 +1,4 @@
-//! The calibrated constants that MODEL.md leaves to us: seed mass per circle `kappa`, and
+//! The calibrated constants that docs/MODEL.md leaves to us: seed mass per circle `kappa`, and
 //! the rule that sizes each UAV's battery `E_max` and hopper `Q` for a scenario.
 //! The measurement behind the numbers is `sward calibrate` (see docs/CALIBRATION.md).
 

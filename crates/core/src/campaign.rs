@@ -1,4 +1,4 @@
-//! Campaigns (FIELD.md, `sward-campaign/1`): a field that one sortie of the fleet cannot
+//! Campaigns (docs/FIELD.md, `sward-campaign/1`): a field that one sortie of the fleet cannot
 //! restore is flown in several. Each sortie is a RAMP plan on the instance whose regions
 //! keep only the circles that earlier sorties left unrestored; between two sorties every
 //! UAV is back, its battery swapped and its hopper refilled, in `turnaround_s`. Planning
@@ -17,7 +17,7 @@ mod fold;
 
 /// The `format` tag of a campaign file.
 pub const CAMPAIGN_FORMAT: &str = "sward-campaign/1";
-/// The time between two sorties that FIELD.md takes by default, seconds.
+/// The time between two sorties that docs/FIELD.md takes by default, seconds.
 pub const DEFAULT_TURNAROUND_S: f64 = 600.0;
 /// The most sorties a campaign is planned for by default.
 pub const DEFAULT_MAX_SORTIES: usize = 20;
@@ -262,7 +262,7 @@ pub fn fewest_sorties_bound(instance: &Instance) -> usize {
         return 0;
     }
     let uavs = instance.fleet.uavs as f64;
-    // The battery as the evaluator takes it, with MODEL.md's rounding slack.
+    // The battery as the evaluator takes it, with docs/MODEL.md's rounding slack.
     let energy_j = instance.fleet.energy_j * (1.0 + crate::problem::ENERGY_RTOL);
     let battery_j = energy_j - problem.flight_j_per_m(0.0) * shortest_tour_m;
     let by = |need: f64, each: f64| {
@@ -816,7 +816,7 @@ mod tests {
         instance.fleet.payload_kg = seed_kg;
         instance.fleet.uavs = 1;
         // The payload alone now allows one sortie; a battery of a third of the circles'
-        // task energy (MODEL.md's `eta q + e_ap` each) needs at least three.
+        // task energy (docs/MODEL.md's `eta q + e_ap` each) needs at least three.
         let task_j: f64 = instance
             .regions
             .iter()

@@ -1,4 +1,4 @@
-//! The energy model of MODEL.md: seed mass and task energy per circle, and the
+//! The energy model of docs/MODEL.md: seed mass and task energy per circle, and the
 //! load-dependent flight energy per metre of Dorling et al. (the paper's Eq. 4-5).
 
 use crate::model::Physics;

@@ -1,4 +1,4 @@
-//! The evaluator and validator: every metric of MODEL.md for a plan, and every violated
+//! The evaluator and validator: every metric of docs/MODEL.md for a plan, and every violated
 //! constraint (not only the first), computed with [`Problem::route_cost`].
 
 use std::collections::BTreeMap;
@@ -28,7 +28,7 @@ pub struct UavMetrics {
     pub stops: usize,
 }
 
-/// The metrics of a plan (FORMATS.md's `metrics`, plus a few more fields).
+/// The metrics of a plan (docs/FORMATS.md's `metrics`, plus a few more fields).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Metrics {
     pub objective: f64,
@@ -51,7 +51,7 @@ pub struct Metrics {
 }
 
 impl Metrics {
-    /// The first metric that is not a finite number, by name: FORMATS.md's numbers are
+    /// The first metric that is not a finite number, by name: docs/FORMATS.md's numbers are
     /// never NaN or infinite, so a writer refuses such metrics rather than write `null`.
     pub fn non_finite(&self) -> Option<&'static str> {
         let fields = [

@@ -1,8 +1,8 @@
-//! The GeoJSON export of FORMATS.md (RFC 7946): depot, landing site, regions, one
+//! The GeoJSON export of docs/FORMATS.md (RFC 7946): depot, landing site, regions, one
 //! `LineString` per flying UAV and one `Point` per stop, in WGS84 `[lon, lat]` with at
 //! most 7 decimals, exterior rings closed and counter-clockwise, simplestyle properties.
 //!
-//! For GIS tools (FIELD.md's issue: GDAL, shapely, QGIS): every feature has a `name` and
+//! For GIS tools (docs/FIELD.md's issue: GDAL, shapely, QGIS): every feature has a `name` and
 //! a `title`; regions without polygons carry `marker-color` as points do; lines and
 //! polygons that cross the antimeridian are cut there (RFC 7946 3.1.9) into
 //! `MultiLineString`s and `MultiPolygon`s; and [`Layer`] picks one kind of feature with
@@ -21,7 +21,7 @@ use crate::problem::Problem;
 use crate::shape::counter_clockwise;
 use crate::style::{degradation_colour, uav_colour};
 
-/// Rounds a coordinate to 7 decimals (about 1 cm), as FORMATS.md asks.
+/// Rounds a coordinate to 7 decimals (about 1 cm), as docs/FORMATS.md asks.
 fn round7(v: f64) -> f64 {
     (v * 1e7).round() / 1e7
 }

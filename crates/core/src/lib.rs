@@ -1,4 +1,4 @@
-//! `sward-core`: the restoration planning model (RAMP) of `MODEL.md`, its evaluator,
+//! `sward-core`: the restoration planning model (RAMP) of `docs/MODEL.md`, its evaluator,
 //! the paper's scenario generator, the GeoJSON export, and the planners.
 //!
 //! The core does no IO, spawns no threads, reads no clock and draws no entropy: files

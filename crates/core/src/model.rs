@@ -1,4 +1,4 @@
-//! The problem model of `MODEL.md`: instance, fleet, physics and region types, the
+//! The problem model of `docs/MODEL.md`: instance, fleet, physics and region types, the
 //! `sward-instance/1` file format, and the checks that reject a malformed instance.
 
 use serde::{Deserialize, Serialize};
@@ -28,7 +28,7 @@ impl Point {
         Point { x, y }
     }
 
-    /// Euclidean distance in metres, in `f64` as MODEL.md fixes: `sqrt(dx^2 + dy^2)`,
+    /// Euclidean distance in metres, in `f64` as docs/MODEL.md fixes: `sqrt(dx^2 + dy^2)`,
     /// correctly rounded on every target (unlike `hypot`, which differs between libms).
     #[inline]
     pub fn distance(self, other: Point) -> f64 {
@@ -91,7 +91,7 @@ pub const DEFAULT_FLEET: Fleet = Fleet {
     payload_kg: 60.0,
 };
 
-/// Physical constants of the energy model (MODEL.md, "Parameters and defaults").
+/// Physical constants of the energy model (docs/MODEL.md, "Parameters and defaults").
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Physics {
     pub tare_kg: f64,

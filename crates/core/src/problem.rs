@@ -72,7 +72,7 @@ pub struct Problem<'a> {
     flight_factor: f64,
 }
 
-/// Relative slack on the energy comparison that MODEL.md allows for rounding.
+/// Relative slack on the energy comparison that docs/MODEL.md allows for rounding.
 pub const ENERGY_RTOL: f64 = 1e-9;
 
 impl<'a> Problem<'a> {
@@ -118,7 +118,7 @@ impl<'a> Problem<'a> {
         1.5 * (self.tare_kg + load_kg).sqrt() * self.flight_factor
     }
 
-    /// Whether a route's energy fits the battery (with MODEL.md's rounding slack).
+    /// Whether a route's energy fits the battery (with docs/MODEL.md's rounding slack).
     #[inline]
     pub fn energy_fits(&self, energy_j: f64) -> bool {
         energy_j <= self.energy_j * (1.0 + ENERGY_RTOL)
@@ -136,7 +136,7 @@ impl<'a> Problem<'a> {
         self.sites[site].pos
     }
 
-    /// The exact cost of a route per MODEL.md: take off with the seeds the route
+    /// The exact cost of a route per docs/MODEL.md: take off with the seeds the route
     /// dispenses, drop `sigma q` at each stop, fly home empty. An empty route costs nothing.
     pub fn route_cost(&self, stops: &[IndexedStop]) -> RouteCost {
         self.cost_of(stops.iter().copied())

@@ -95,7 +95,7 @@ pub fn circle_area_m2(circle_radius_m: f64) -> f64 {
 
 /// The number of unit circles `c_i` that a region of `area_m2` offers.
 ///
-/// MODEL.md says only that "a drawn polygon's `c_i` comes from its area"; the rule chosen
+/// docs/MODEL.md says only that "a drawn polygon's `c_i` comes from its area"; the rule chosen
 /// here is `floor(area / (π r²))`, at least 1: the number of circles whose total area fits
 /// in the region, since seeding cells are laid side by side without overlap, and never 0,
 /// since the model requires `c_i >= 1`. A negative or non-finite area, or a radius that is

@@ -3,7 +3,7 @@
 //! [`Problem::walk_route`], so the clock and the evaluator's metrics are one computation)
 //! and why each region that no route serves was left unserved.
 //!
-//! Time follows MODEL.md: a leg takes `d / v`, a stop hovers `σ t_c`, so a UAV's clock
+//! Time follows docs/MODEL.md: a leg takes `d / v`, a stop hovers `σ t_c`, so a UAV's clock
 //! ends at the evaluator's `mission_s` (flight plus hover). Energy is spent along a leg in
 //! proportion to its length (the load is constant on a leg) and during a hover in
 //! proportion to the circles seeded, which is exactly how the route's energy adds up;
@@ -13,7 +13,7 @@ use crate::model::{Physics, Point};
 use crate::problem::{IndexedStop, Problem, RouteStep};
 
 /// A UAV's mission time for a route of `length_m` metres and `circles` circles seeded:
-/// flight `d / v` plus `σ t_c` hover (MODEL.md's metric; the evaluator uses this too).
+/// flight `d / v` plus `σ t_c` hover (docs/MODEL.md's metric; the evaluator uses this too).
 pub fn mission_seconds(physics: &Physics, length_m: f64, circles: u64) -> f64 {
     length_m / physics.speed_mps + circles as f64 * physics.seconds_per_circle
 }

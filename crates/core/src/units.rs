@@ -1,4 +1,4 @@
-//! Figures for people (FIELD.md, "Units for people"): thousands separators, percentages,
+//! Figures for people (docs/FIELD.md, "Units for people"): thousands separators, percentages,
 //! durations in minutes, areas in m² and hectares, seed in kg and kg/ha, battery energy in
 //! Wh and as a share of the battery. Files keep SI units; these are for what a person
 //! reads: the page, the command line's text, KML descriptions.

@@ -10,7 +10,7 @@
 //!   "document": { "name": "...", "origin": { "lon": 103.85, "lat": 36.05 },
 //!                 "landing": { "x": 520.0, "y": 260.0 },
 //!                 "fleet": { "uavs": 4, "energy_j": 1.0e7, "payload_kg": 60.0 },
-//!                 "physics": { every field of MODEL.md },
+//!                 "physics": { every field of docs/MODEL.md },
 //!                 "cell_rule": { "max_circles_per_cell": 35 },
 //!                 "regions": [ { "id": "r1", "name": "north slope", "degradation": 0.55,
 //!                                "polygon": [[x, y], ...] or "point": [x, y],

@@ -2,7 +2,7 @@
 //! landing site, fleet, physics, georeference, the cell rule), the instance it stands for,
 //! and what the region panel shows about each region. Pure logic, unit-tested natively.
 //!
-//! **The depot is always the local origin.** MODEL.md, the instance file, the import, the
+//! **The depot is always the local origin.** docs/MODEL.md, the instance file, the import, the
 //! export and the canvas all put the depot at `(0, 0)`, so the document does too and needs
 //! no second frame: [`Document::to_instance`] copies coordinates as they are, and
 //! [`Document::origin`] is the depot's longitude and latitude (the georeference field of
@@ -98,7 +98,7 @@ pub struct DocumentRegion {
     /// The circles on offer when the user overrode the count from the area. A point
     /// region always has one (a point has no area to count from).
     pub circles: Option<u32>,
-    /// The weight override of MODEL.md (else `1 + (l - 0.3)`).
+    /// The weight override of docs/MODEL.md (else `1 + (l - 0.3)`).
     pub priority: Option<f64>,
 }
 
@@ -145,7 +145,7 @@ impl DocumentRegion {
         }
     }
 
-    /// The weight `w_i` of MODEL.md: the priority, else `1 + (l - 0.3)`.
+    /// The weight `w_i` of docs/MODEL.md: the priority, else `1 + (l - 0.3)`.
     pub fn weight(&self) -> f64 {
         self.priority
             .unwrap_or(1.0 + (self.degradation - ELIGIBLE_MIN))
@@ -289,7 +289,7 @@ fn apportion(total: u32, weights: &[f64]) -> Vec<u32> {
     for &k in order.iter().take(total.saturating_sub(given) as usize) {
         shares[k] += 1;
     }
-    // Every cell must offer a circle (MODEL.md's `c_i >= 1`): take them from the largest.
+    // Every cell must offer a circle (docs/MODEL.md's `c_i >= 1`): take them from the largest.
     for k in 0..n {
         if shares[k] == 0 {
             if let Some(largest) = (0..n).filter(|&j| shares[j] > 1).max_by_key(|&j| shares[j]) {
@@ -330,7 +330,7 @@ impl Document {
 
     /// A document standing for `instance`: each region is one document region, named by
     /// its id. A polygon region keeps its circles as an override only where they differ
-    /// from its area's count; its position becomes the polygon's centroid (MODEL.md's
+    /// from its area's count; its position becomes the polygon's centroid (docs/MODEL.md's
     /// position of a drawn polygon). The cell rule is the default.
     pub fn from_instance(instance: &Instance) -> Document {
         let radius = instance.physics.circle_radius_m;
@@ -382,7 +382,7 @@ impl Document {
     /// becomes equal-area cells `id-1`, `id-2`, ..., each with its polygon, its centroid as
     /// position, and a share of the region's circles in proportion to its area (so the
     /// cells' circles sum to the region's, override or not); the degradation and priority
-    /// are the region's. Ineligible regions are kept (MODEL.md: shown, never planned).
+    /// are the region's. Ineligible regions are kept (docs/MODEL.md: shown, never planned).
     pub fn build(&self) -> BuiltInstance {
         let radius = self.physics.circle_radius_m;
         let pieces: Vec<Vec<Piece>> = self

@@ -1,6 +1,6 @@
 //! What the workbench's input fields show and accept, free of the DOM: numbers as short
 //! text and back, the optional overrides (empty means "computed"), and the table of
-//! MODEL.md's physics fields that the physics panel is built from, and the fields whose
+//! docs/MODEL.md's physics fields that the physics panel is built from, and the fields whose
 //! text was refused. Unit-tested natively.
 
 use std::collections::BTreeMap;
@@ -119,7 +119,7 @@ pub fn capitalized(text: &str) -> String {
     }
 }
 
-/// One physics parameter of MODEL.md, as the physics panel shows it: its name in the
+/// One physics parameter of docs/MODEL.md, as the physics panel shows it: its name in the
 /// files (the input is `#physics-<name>`), its symbol, a label and unit, and how to read
 /// and write it on a [`Physics`].
 #[derive(Debug, Clone, Copy)]
@@ -153,7 +153,7 @@ impl PhysicsField {
     }
 }
 
-/// Every field of MODEL.md's `physics`, in the table's order.
+/// Every field of docs/MODEL.md's `physics`, in the table's order.
 pub const PHYSICS_FIELDS: [PhysicsField; 12] = [
     PhysicsField {
         name: "tare_kg",
@@ -293,7 +293,7 @@ mod tests {
         assert_eq!(capitalized(""), "");
     }
 
-    /// The table names exactly the physics fields of the files, in MODEL.md's order, and
+    /// The table names exactly the physics fields of the files, in docs/MODEL.md's order, and
     /// each reads back what it writes.
     #[test]
     fn the_physics_table_covers_every_field_of_the_model() {

@@ -90,7 +90,7 @@ pub enum Edit {
     },
     SetFleet(Fleet),
     SetPhysics(Physics),
-    /// Every physics field back to MODEL.md's default.
+    /// Every physics field back to docs/MODEL.md's default.
     ResetPhysics,
     SetCellRule(CellRule),
     RenameScenario(String),

@@ -1,5 +1,5 @@
 //! The page's "Download missions": every flying UAV's file of a flown export format
-//! (`sward_core::export`, FIELD.md's missions), gathered into one zip, stored without
+//! (`sward_core::export`, docs/FIELD.md's missions), gathered into one zip, stored without
 //! compression. The same files as `sward export --format F -o DIR` writes; for a
 //! campaign, every sortie's in a folder of its own.
 
@@ -47,7 +47,7 @@ impl MissionsZip {
 }
 
 /// The missions of `run`'s plan in `format`, zipped: the depot placed at `origin` (the
-/// document's) or the instance's own, FIELD.md's default altitudes and seeder settings.
+/// document's) or the instance's own, docs/FIELD.md's default altitudes and seeder settings.
 pub fn missions_zip(
     run: Option<&PlannedRun>,
     origin: Option<GeoOrigin>,

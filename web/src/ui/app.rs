@@ -418,7 +418,7 @@ pub fn App() -> impl IntoView {
                     <button
                         id="export-button"
                         type="button"
-                        title="The plan as GeoJSON (FORMATS.md)"
+                        title="The plan as GeoJSON (docs/FORMATS.md)"
                         disabled=move || !has_plan.get()
                         data-exported-bytes=move || wb.exported_bytes.get().map(|bytes| bytes.to_string())
                         on:click=on_export

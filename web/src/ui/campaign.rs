@@ -120,7 +120,7 @@ pub fn CampaignPanel(wb: Workbench, missions_format: RwSignal<String>) -> impl I
             <button
                 id="campaign-export"
                 type="button"
-                title="The whole campaign as a sward-campaign/1 file (FIELD.md)"
+                title="The whole campaign as a sward-campaign/1 file (docs/FIELD.md)"
                 data-campaign-bytes=move || exported_bytes.get().map(|b| b.to_string())
                 on:click=on_export
             >

@@ -571,7 +571,7 @@ pub fn FleetPanel(wb: Workbench) -> impl IntoView {
     let on_reset = move |_| {
         if wb.edit(Edit::ResetPhysics) {
             wb.say(StatusLine::info(
-                "Physics back to MODEL.md's defaults. Ctrl+Z undoes.",
+                "Physics back to docs/MODEL.md's defaults. Ctrl+Z undoes.",
             ));
         }
     };
@@ -683,7 +683,7 @@ pub fn FleetPanel(wb: Workbench) -> impl IntoView {
                 <p id="cell-rule" class="hint span">{rule_text}</p>
             </div>
             <details id="physics" class="physics">
-                <summary>"Physics (MODEL.md)"</summary>
+                <summary>"Physics (docs/MODEL.md)"</summary>
                 <div class="form">{physics_rows}</div>
                 <div class="buttons">
                     <button id="physics-reset" type="button" on:click=on_reset>

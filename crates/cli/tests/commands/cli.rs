@@ -311,7 +311,7 @@ fn top_benchmarks_import() {
     assert!(n >= 1, "no TOP file in {}", dir.display());
 }
 
-/// An instance without physics is planned with MODEL.md's defaults, and the reader says so.
+/// An instance without physics is planned with docs/MODEL.md's defaults, and the reader says so.
 #[test]
 fn missing_physics_is_filled_and_noted() {
     let text = r#"{"format":"sward-instance/1","name":"bare","fleet":{"uavs":1,"energy_j":1e6,"payload_kg":5},
@@ -319,7 +319,7 @@ fn missing_physics_is_filled_and_noted() {
     let o = sward(&["solve", "-"], Some(text));
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(
-        stderr(&o).contains("filled from MODEL.md's defaults"),
+        stderr(&o).contains("filled from docs/MODEL.md's defaults"),
         "{}",
         stderr(&o)
     );

@@ -8,7 +8,7 @@
 //! once, so its objective is at most the optimum of `max sum c_r x_r` subject to
 //! `sum_r a_ir x_r <= 1` for every region, `sum_r x_r <= m`, `x >= 0`, over any set of
 //! routes that holds every feasible route. Ours is the set of ng-routes: routes that meet
-//! the battery and the hopper exactly as MODEL.md costs them, but may visit a region again
+//! the battery and the hopper exactly as docs/MODEL.md costs them, but may visit a region again
 //! once they have left its `ng` nearest regions (elementary routes are among them).
 //! With shared regions ([`Options::shared_regions`], a campaign's sorties) `a_ir` is the
 //! circles route `r` restores at region `i` and the row reads `<= c_i`, its circles:

@@ -6,7 +6,7 @@
 //! **State.** One [`SingleUavEnv`] per UAV over every region of the instance (ineligible
 //! ones are masked), all with the same observation scale. A region one UAV seeds is
 //! *excluded* from the others' environments (each region appears in at most one stop of
-//! the plan, `MODEL.md`), so every agent's mask is exact: energy with a safe return to the
+//! the plan, `docs/MODEL.md`), so every agent's mask is exact: energy with a safe return to the
 //! landing site, payload and eligibility come from the single-UAV environment, and a
 //! finished episode is a plan the evaluator accepts.
 //!

@@ -1,4 +1,4 @@
-//! The GeoJSON export of FORMATS.md ([`crate::geojson_export`]) as an export format: one
+//! The GeoJSON export of docs/FORMATS.md ([`crate::geojson_export`]) as an export format: one
 //! `FeatureCollection` of the plan, for GIS tools and web maps.
 
 use super::{ExportFile, ExportFormat, Flight, FormatInfo};

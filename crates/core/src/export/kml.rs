@@ -1,4 +1,4 @@
-//! OGC KML 2.2 (FIELD.md): one `Document` with a folder of regions (polygons, or points
+//! OGC KML 2.2 (docs/FIELD.md): one `Document` with a folder of regions (polygons, or points
 //! where no polygon is known) coloured by degradation, a folder per flying UAV with its
 //! route at its altitude and its stops in order, and the depot and landing site; every
 //! placemark named, described in units for people, its figures in `ExtendedData`, its

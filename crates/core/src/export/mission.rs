@@ -1,4 +1,4 @@
-//! A UAV's mission as FIELD.md fixes it, item by item, in MAVLink's common commands: take
+//! A UAV's mission as docs/FIELD.md fixes it, item by item, in MAVLink's common commands: take
 //! off above the depot, then for each stop a waypoint at the region's point, the seeder
 //! on, a loiter for the stop's hover time, the seeder off, and a landing at the landing
 //! site. The QGroundControl plan and the waypoint file write these same items.

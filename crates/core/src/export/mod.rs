@@ -1,5 +1,5 @@
-//! Plans as files for the tools that fly and map them: the formats of FORMATS.md and
-//! FIELD.md (GeoJSON, QGroundControl plans, MAVLink waypoint files, KML), each one file
+//! Plans as files for the tools that fly and map them: the formats of docs/FORMATS.md and
+//! docs/FIELD.md (GeoJSON, QGroundControl plans, MAVLink waypoint files, KML), each one file
 //! of this folder and one entry of [`FORMATS`]. A format turns a checked [`Flight`] (the
 //! instance, its plan indexed against it, the local frame on the Earth and the flight
 //! options) into named text files; the caller writes them.
@@ -104,7 +104,7 @@ impl std::str::FromStr for Firmware {
     }
 }
 
-/// Where the files lie on the Earth and how the missions fly (FIELD.md's options, with
+/// Where the files lie on the Earth and how the missions fly (docs/FIELD.md's options, with
 /// its defaults).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ExportOptions {

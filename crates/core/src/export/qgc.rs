@@ -1,4 +1,4 @@
-//! QGroundControl's plan file (`.plan`, FIELD.md): its documented JSON, one file per flying
+//! QGroundControl's plan file (`.plan`, docs/FIELD.md): its documented JSON, one file per flying
 //! UAV, the mission of [`super::mission`] as `SimpleItem`s.
 
 use serde_json::{json, Value};

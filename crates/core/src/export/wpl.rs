@@ -1,4 +1,4 @@
-//! MAVLink's plain-text waypoint file, `QGC WPL 110` (FIELD.md), one file per flying UAV:
+//! MAVLink's plain-text waypoint file, `QGC WPL 110` (docs/FIELD.md), one file per flying UAV:
 //! the home (the depot) on line 0, then the mission of [`super::mission`], one
 //! tab-separated line an item.
 

@@ -1,5 +1,5 @@
 //! The evaluator against hand computations and against an independent recomputation of
-//! MODEL.md written here from the raw JSON, as an outside checker would.
+//! docs/MODEL.md written here from the raw JSON, as an outside checker would.
 
 use serde_json::Value;
 use sward_core::planner::{self, PlanContext};
@@ -23,7 +23,7 @@ fn plan_of(routes: &[&[(&str, u32)]]) -> Plan {
 }
 
 /// Recomputes objective, circles, length and per-UAV energy and load straight from
-/// MODEL.md: loads as suffix sums, `pow(., 1.5)`, no code shared with the core.
+/// docs/MODEL.md: loads as suffix sums, `pow(., 1.5)`, no code shared with the core.
 fn reference(instance: &Value, plan: &Value) -> (f64, u64, f64, Vec<(f64, f64)>) {
     let ph = &instance["physics"];
     let g = |k: &str| ph[k].as_f64().expect("physics field");
@@ -102,7 +102,7 @@ fn close(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-6 * a.abs().max(b.abs()).max(1e-12)
 }
 
-/// A one-stop route's energy and objective equal the hand computation of MODEL.md.
+/// A one-stop route's energy and objective equal the hand computation of docs/MODEL.md.
 #[test]
 fn one_stop_route_matches_hand_computation() {
     let inst = tiny();

@@ -68,7 +68,7 @@ fn final_state_equals_the_evaluators_per_uav_metrics() {
             assert_eq!(clock.state_at(f64::INFINITY).payload_kg, 0.0);
             assert_eq!(clock.state_at(0.0).payload_kg, um.payload_kg);
 
-            // mission_s is flight d / v plus sigma t_c hover (MODEL.md), and so are the
+            // mission_s is flight d / v plus sigma t_c hover (docs/MODEL.md), and so are the
             // segments' durations: the legs add up to the length, the hovers to the circles.
             let physics = &instance.physics;
             let (mut flying, mut hovering, mut total) = (0.0, 0.0, 0.0);
@@ -171,7 +171,7 @@ fn state_at_never_gains_energy_or_seed_and_clamps_at_both_ends() {
 }
 
 /// One UAV, one stop of two circles 100 m east of the depot, default physics: a 10 s leg
-/// out, a 20 s hover, a 10 s leg home, with the energies of MODEL.md written out.
+/// out, a 20 s hover, a 10 s leg home, with the energies of docs/MODEL.md written out.
 #[test]
 fn a_single_stop_matches_a_hand_computation() {
     let instance = common::instance(1, &[(100.0, 0.0, 0.5, 5)], 1.0e7, 10.0, None);
