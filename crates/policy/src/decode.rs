@@ -24,12 +24,8 @@ use crate::runtime::{Policy, PolicyError};
 /// its own (`bfprl`).
 pub const DEFAULT_SAMPLES: usize = 7;
 /// Sampled episodes per route inside KC, which replans each UAV several times while it
-/// reallocates regions: fewer samples keep `kc-bfprl` within its time target. On U8-R160
-/// (18 instances, one thread) 1 sample against 2 took 246 to 250 ms against 278 ms on
-/// average, at most 297 to 304 ms against 370 ms, for 0.05 % less objective (0.03 % on
-/// the full grid); 0 samples lose more (0.11 % on the grid) and were no faster at worst.
-/// (Measured before or-opt costed its moves incrementally, which took about 45 ms off the
-/// mean: `docs/BENCHMARKS.md` has today's times.)
+/// reallocates regions: fewer samples keep `kc-bfprl` within its time target (the
+/// measured trade: docs/TRAINING.md, "Samples inside KC").
 pub const KC_SAMPLES: usize = 1;
 
 /// The learned single-UAV planner.

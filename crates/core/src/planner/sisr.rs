@@ -85,13 +85,9 @@ pub fn solve_with(
 }
 
 /// Independent annealing runs of one start, at most, on fields of one circle a region
-/// (the team-orienteering ones): there a run can settle in a poor basin, and the best of
-/// four short runs is far more reliable than one long one; on large fields a run needs
-/// all the time it can get. So a start makes one run per [`REGIONS_PER_RUN`] eligible
-/// regions' worth, rounded down, from 1 to `RUNS` (`examples/sisr_tune.rs` measures
-/// both). Where regions hold several circles a start is one run: on the paper's grid at
-/// 1 s one run planned 0.1 % more than the runs by size, in two measurements
-/// (`examples/best_tune.rs`, `docs/SEARCH.md`).
+/// (the team-orienteering ones): one run per [`REGIONS_PER_RUN`] eligible regions' worth,
+/// rounded down, from 1 to `RUNS`; one run where regions hold several circles (why, as
+/// measured: docs/SEARCH.md, "The constants of sisr").
 pub const RUNS: u32 = 4;
 /// See [`RUNS`].
 pub const REGIONS_PER_RUN: usize = 400;
@@ -105,10 +101,8 @@ pub fn runs(problem: &Problem) -> u32 {
     (REGIONS_PER_RUN / eligible).clamp(1, RUNS as usize) as u32
 }
 
-/// Ruin-and-recreate rounds per iteration of the [`Budget`](super::Budget): a round costs
-/// a seventh of a round of `kc+ls`'s local search at 160 regions and a seventieth at 1280
-/// (criterion's `sisr` and `local_search` groups), and the default budget plans the
-/// default bench's grid in 0.19 s on average (`sward bench --planners kc+ls,sisr,best`).
+/// Ruin-and-recreate rounds per iteration of the [`Budget`](super::Budget) (why 20, as
+/// measured: docs/SEARCH.md, "The constants of sisr").
 pub const ROUNDS_PER_ITERATION: u64 = 20;
 /// The search's parameters; [`Params::default`] is what the planner uses.
 #[derive(Debug, Clone, Copy, PartialEq)]
