@@ -1,15 +1,119 @@
-//! `sward export`'s files on disk, and `sward import-geojson`'s base instance: what the
-//! core's export formats write goes to standard output, a file or a directory, and nothing
-//! is written where the output cannot take it all.
+//! `sward export`: a plan (or a campaign's sortie) as the files of one export format,
+//! written to standard output, a file or a directory; nothing is written where the output
+//! cannot take it all.
 
 use std::path::Path;
 
 use anyhow::{bail, Context, Result};
-use sward_core::export::{ExportFile, Flight, FormatInfo};
-use sward_core::model::{DEFAULT_FLEET, INSTANCE_FORMAT};
-use sward_core::{Instance, Physics};
+use sward_core::export::{ExportFile, ExportOptions, Flight, FormatInfo};
+use sward_core::{campaign, GeoOrigin, Instance, Plan};
 
-use crate::io::write_text;
+use crate::args::parse_origin;
+use crate::io::{read_instance, read_text, write_text};
+
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    instance: String,
+    plan: String,
+    /// geojson or kml (one file), qgc or wpl (one mission file per flying UAV, into
+    /// the directory -o names).
+    #[arg(long, default_value = "geojson")]
+    format: String,
+    /// The depot's LON,LAT when the instance has no origin (or to override it).
+    #[arg(long, value_parser = parse_origin, allow_hyphen_values = true)]
+    origin: Option<GeoOrigin>,
+    /// Flight altitude above the take-off point, metres [default: 10].
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
+    altitude: Option<f64>,
+    /// Added per UAV, so that crossing routes are apart in height (UAV k flies at
+    /// ALTITUDE + k * STEP), metres [default: 2].
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
+    altitude_step: Option<f64>,
+    /// The seeder's servo output (DO_SET_SERVO) [default: 9].
+    #[arg(long, value_name = "N")]
+    servo_channel: Option<u32>,
+    /// The servo PWM that opens the seeder, microseconds [default: 1900].
+    #[arg(long, value_name = "US")]
+    pwm_open: Option<u32>,
+    /// The servo PWM that closes it, microseconds [default: 1100].
+    #[arg(long, value_name = "US")]
+    pwm_closed: Option<u32>,
+    /// The autopilot a .plan is for: px4 or ardupilot [default: px4].
+    #[arg(long)]
+    firmware: Option<String>,
+    /// With a campaign file for PLAN: the sortie (from 1) to export, on the instance
+    /// of what the sorties before it left.
+    #[arg(long, value_name = "K")]
+    sortie: Option<usize>,
+    /// GeoJSON: only regions (polygons), region-points, routes or stops, one geometry
+    /// type with field names of at most ten characters, as a Shapefile holds them
+    /// (`ogr2ogr -f "ESRI Shapefile" regions.shp FILE`); without it one collection of
+    /// everything (for a GeoPackage: `ogr2ogr -f GPKG plan.gpkg FILE`).
+    #[arg(long)]
+    layer: Option<String>,
+    /// A file (or - for standard output) for the one-file formats; for the mission
+    /// formats a directory, made if missing. An existing directory takes the file
+    /// under its own name.
+    #[arg(short, long, default_value = "-")]
+    output: String,
+}
+
+pub fn run(args: Args) -> Result<()> {
+    if args.instance == "-" && args.plan == "-" {
+        bail!("only one of INSTANCE and PLAN can be read from standard input");
+    }
+    let format = sward_core::export::format(&args.format)?;
+    if args.layer.is_some() && format.info() != &sward_core::export::geojson::INFO {
+        bail!("--layer picks a layer of the GeoJSON export: use it with --format geojson");
+    }
+    let options = options(&args)?;
+    let (instance, plan) = flown(&args)?;
+    let flight = Flight::new(&instance, &plan, options)?;
+    let files = format.export(&flight)?;
+    write_files(format.info(), &flight, &files, &args.output)
+}
+
+/// The export options the flags ask for, the defaults elsewhere.
+fn options(args: &Args) -> Result<ExportOptions> {
+    let defaults = ExportOptions::default();
+    Ok(ExportOptions {
+        origin: args.origin,
+        layer: args.layer.as_deref().map(str::parse).transpose()?,
+        altitude_m: args.altitude.unwrap_or(defaults.altitude_m),
+        altitude_step_m: args.altitude_step.unwrap_or(defaults.altitude_step_m),
+        servo_channel: args.servo_channel.unwrap_or(defaults.servo_channel),
+        pwm_open_us: args.pwm_open.unwrap_or(defaults.pwm_open_us),
+        pwm_closed_us: args.pwm_closed.unwrap_or(defaults.pwm_closed_us),
+        firmware: match &args.firmware {
+            Some(name) => name.parse()?,
+            None => defaults.firmware,
+        },
+    })
+}
+
+/// The instance and plan flown: the plan file's, or a campaign's `--sortie` on what the
+/// sorties before it left.
+fn flown(args: &Args) -> Result<(Instance, Plan)> {
+    let instance = read_instance(&args.instance)?;
+    let path = &args.plan;
+    let plan_text = read_text(path)?;
+    if campaign::is_campaign(&plan_text) {
+        let campaign = campaign::Campaign::from_json(&plan_text)
+            .with_context(|| format!("campaign {path}"))?;
+        let n = campaign.sorties.len();
+        let Some(k) = args.sortie else {
+            bail!("{path} is a campaign of {n} sorties: pick one with --sortie K (1 to {n})");
+        };
+        let (left, sortie) = campaign::sortie(&instance, &campaign, k)?;
+        Ok((left, sortie.clone()))
+    } else {
+        if args.sortie.is_some() {
+            bail!("--sortie picks a sortie of a campaign, and {path} is a plan");
+        }
+        let plan = Plan::from_json(&plan_text).with_context(|| format!("plan {path}"))?;
+        Ok((instance, plan))
+    }
+}
 
 /// Writes `files` of `format` to `output`: standard output (`-`) or a file for a one-file
 /// format, a directory (made if missing) for a per-UAV one, or into an existing
@@ -75,24 +179,4 @@ pub fn write_files(
         eprintln!("sward: no mission for UAV {} (no stops)", idle.join(", "));
     }
     Ok(())
-}
-
-/// The base of an import without `--base`: the page's empty field (its fleet, MODEL.md's
-/// physics, no origin), named after the file's stem.
-pub fn empty_field(file: &str) -> Instance {
-    let stem = Path::new(file)
-        .file_stem()
-        .and_then(|s| s.to_str())
-        .map(|s| s.trim_end_matches(".geojson").to_string())
-        .filter(|s| !s.is_empty() && file != "-")
-        .unwrap_or_else(|| "imported".to_string());
-    Instance {
-        format: INSTANCE_FORMAT.to_string(),
-        name: stem,
-        origin: None,
-        landing: None,
-        fleet: DEFAULT_FLEET,
-        physics: Physics::default(),
-        regions: Vec::new(),
-    }
 }

@@ -4,7 +4,6 @@ use std::io::{Read, Write};
 
 use anyhow::{Context, Result};
 use sward_core::bound::Bound;
-use sward_core::campaign::{evaluate_campaign, Campaign};
 use sward_core::units;
 use sward_core::{Evaluation, Instance};
 
@@ -48,74 +47,6 @@ pub fn for_people(instance: &Instance, e: &Evaluation) -> String {
         units::battery(used_j, capacity_j),
         units::duration(m.longest_mission_s())
     )
-}
-
-/// `sward eval` of a campaign: each sortie against what the sorties before it left, the
-/// totals, and whether every sortie is feasible (exit 1 if not).
-pub fn report_campaign(
-    instance: &Instance,
-    campaign: &Campaign,
-    json: bool,
-) -> Result<std::process::ExitCode> {
-    let checked = evaluate_campaign(instance, campaign);
-    let m = &checked.metrics;
-    if let Some(stored) = &campaign.metrics {
-        let rel = (stored.objective - m.objective).abs() / m.objective.abs().max(1e-12);
-        if rel > 1e-6 || stored.circles != m.circles || stored.sorties != m.sorties {
-            eprintln!(
-                "sward: note: the campaign's stored metrics (objective {}, {} sorties) disagree with the recomputation ({}, {})",
-                stored.objective, stored.sorties, m.objective, m.sorties
-            );
-        }
-    }
-    if json {
-        let value = serde_json::json!({
-            "feasible": checked.feasible,
-            "metrics": m,
-            "sorties": checked.sorties,
-        });
-        write_text("-", &serde_json::to_string_pretty(&value)?)?;
-    } else {
-        let mut s = format!(
-            "campaign of instance {} with {}: {} sorties, {}\n",
-            instance.name,
-            campaign.planner,
-            m.sorties,
-            if checked.feasible {
-                "every sortie feasible"
-            } else {
-                "INFEASIBLE"
-            }
-        );
-        s.push_str(&format!(
-            "objective {:.4}  circles {} of {} eligible ({})  makespan {:.1} s ({})\n",
-            m.objective,
-            m.circles,
-            m.eligible_circles,
-            units::percent(m.circles as f64 / m.eligible_circles.max(1) as f64),
-            m.makespan_s,
-            units::duration(m.makespan_s)
-        ));
-        for (k, e) in checked.sorties.iter().enumerate() {
-            s.push_str(&format!(
-                "sortie {}: {}  objective {:.4}  circles {}  {}\n",
-                k + 1,
-                if e.feasible { "feasible" } else { "INFEASIBLE" },
-                e.metrics.objective,
-                e.metrics.circles,
-                for_people(instance, e)
-            ));
-            for v in &e.violations {
-                s.push_str(&format!("sortie {} violation: {v}\n", k + 1));
-            }
-        }
-        write_text("-", &s)?;
-    }
-    Ok(if checked.feasible {
-        std::process::ExitCode::SUCCESS
-    } else {
-        std::process::ExitCode::from(1)
-    })
 }
 
 /// Writes text (with a final newline) to a file, or standard output for `-`.

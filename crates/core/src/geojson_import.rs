@@ -584,29 +584,7 @@ pub fn import(text: &str, base: &Instance) -> Result<Imported, ImportError> {
     let first_depot = entries
         .iter()
         .position(|e| matches!(e.role, Role::Depot(_)));
-    let depot_origin = first_depot.and_then(|k| match &entries[k].role {
-        Role::Depot(p) => lon_lat(p).ok().map(|[lon, lat]| GeoOrigin { lon, lat }),
-        _ => None,
-    });
-    let chosen = if let Some(o) = base.origin {
-        if !valid_origin(o) {
-            return Err(ImportError::BadOrigin {
-                lon: o.lon,
-                lat: o.lat,
-            });
-        }
-        Some((o, Georeference::Base))
-    } else if let Some(o) = recorded_origin {
-        Some((o, Georeference::SwardExport))
-    } else if let Some(o) = depot_origin.filter(|&o| valid_origin(o)) {
-        Some((o, Georeference::DepotPoint))
-    } else {
-        entries
-            .iter()
-            .find_map(centroid_origin)
-            .map(|o| (o, Georeference::FirstRegion))
-    };
-
+    let chosen = choose_origin(base, recorded_origin, &entries, first_depot)?;
     let mut report = ImportReport {
         features: entries.len(),
         regions: 0,
@@ -626,165 +604,25 @@ pub fn import(text: &str, base: &Instance) -> Result<Imported, ImportError> {
         }
         return Err(ImportError::NoRegions(Box::new(report)));
     };
-    let frame = LocalFrame::new(origin);
-    let radius = base.physics.circle_radius_m;
-    let mut ids = Ids(BTreeSet::new());
-    let mut regions: Vec<Region> = Vec::new();
-    let mut landing: Option<Point> = None;
-
+    let mut placing = Placing {
+        frame: LocalFrame::new(origin),
+        radius: base.physics.circle_radius_m,
+        first_depot,
+        georeference,
+        ids: Ids(BTreeSet::new()),
+        regions: Vec::new(),
+        landing: None,
+        report,
+    };
     for entry in &entries {
-        match &entry.role {
-            Role::Skip(reason) => report.skip(entry, None, reason.clone()),
-            Role::Depot(position) => {
-                if Some(entry.index) != first_depot {
-                    report.skip(
-                        entry,
-                        None,
-                        "a second depot point; the first is the depot".to_string(),
-                    );
-                    continue;
-                }
-                if georeference == Georeference::DepotPoint {
-                    continue;
-                }
-                match local(&frame, position) {
-                    Ok(p) if p.distance(Point::ORIGIN) <= SAME_PLACE_M => {}
-                    Ok(p) => report.skip(
-                        entry,
-                        None,
-                        format!(
-                            "the depot point lies {:.0} m from {georeference}, which stays the depot",
-                            p.distance(Point::ORIGIN)
-                        ),
-                    ),
-                    Err(reason) => report.skip(entry, None, format!("depot point: {reason}")),
-                }
-            }
-            Role::Landing(position) => {
-                if landing.is_some() {
-                    report.skip(
-                        entry,
-                        None,
-                        "a second landing point; the first is the landing site".to_string(),
-                    );
-                    continue;
-                }
-                match local(&frame, position) {
-                    Ok(p) => landing = Some(p),
-                    Err(reason) => report.skip(entry, None, format!("landing point: {reason}")),
-                }
-            }
-            Role::PointRegion(position) => {
-                let mut adjustments = Vec::new();
-                let attrs = match attributes(entry, &mut adjustments) {
-                    Ok(a) => a,
-                    Err(reason) => {
-                        report.skip(entry, None, reason);
-                        continue;
-                    }
-                };
-                let Some(circles) = attrs.circles else {
-                    report.skip(
-                        entry,
-                        None,
-                        "a Point region needs circles (a point has no area to count them from)"
-                            .to_string(),
-                    );
-                    continue;
-                };
-                let p = match local(&frame, position) {
-                    Ok(p) => p,
-                    Err(reason) => {
-                        report.skip(entry, None, reason);
-                        continue;
-                    }
-                };
-                let wanted = entry.wanted_id();
-                let (id, renamed) = ids.claim(wanted.clone());
-                if renamed {
-                    adjustments.push(format!("id {wanted} is used twice; renamed {id}"));
-                }
-                report.adjust(entry, Some(&id), &adjustments);
-                regions.push(Region {
-                    id,
-                    x: p.x,
-                    y: p.y,
-                    degradation: attrs.degradation,
-                    circles,
-                    priority: attrs.priority,
-                    polygon: None,
-                });
-            }
-            Role::Polygons(parts, multi) => {
-                let mut shared = Vec::new();
-                let attrs = match attributes(entry, &mut shared) {
-                    Ok(a) => a,
-                    Err(reason) => {
-                        report.skip(entry, None, reason);
-                        continue;
-                    }
-                };
-                let base_id = entry.wanted_id();
-                let suffixed = *multi && parts.len() > 1;
-                if parts.is_empty() {
-                    report.skip(entry, None, "a MultiPolygon without polygons".to_string());
-                }
-                for (k, rings) in parts.iter().enumerate() {
-                    let wanted = if suffixed {
-                        format!("{base_id}-{}", k + 1)
-                    } else {
-                        base_id.clone()
-                    };
-                    let part = suffixed.then_some(wanted.as_str());
-                    let Some(outer) = rings.first() else {
-                        report.skip(entry, part, "a polygon without coordinates".to_string());
-                        continue;
-                    };
-                    let ring = match local_ring(&frame, outer) {
-                        Ok(r) => r,
-                        Err(reason) => {
-                            report.skip(entry, part, reason);
-                            continue;
-                        }
-                    };
-                    if let Err(e) = shape::validate(&ring, radius) {
-                        report.skip(entry, part, e.to_string());
-                        continue;
-                    }
-                    let polygon = shape::counter_clockwise(&shape::dedup_ring(&ring));
-                    let [x, y] = shape::centroid(&polygon);
-                    let circles = attrs.circles.unwrap_or_else(|| {
-                        shape::circles_for_area(shape::area_m2(&polygon), radius)
-                    });
-                    let mut adjustments = shared.clone();
-                    if rings.len() > 1 {
-                        adjustments.push(format!(
-                            "{} ignored: the region is its outer ring",
-                            if rings.len() == 2 {
-                                "1 hole".to_string()
-                            } else {
-                                format!("{} holes", rings.len() - 1)
-                            }
-                        ));
-                    }
-                    let (id, renamed) = ids.claim(wanted.clone());
-                    if renamed {
-                        adjustments.push(format!("id {wanted} is used twice; renamed {id}"));
-                    }
-                    report.adjust(entry, Some(&id), &adjustments);
-                    regions.push(Region {
-                        id,
-                        x,
-                        y,
-                        degradation: attrs.degradation,
-                        circles,
-                        priority: attrs.priority,
-                        polygon: Some(polygon),
-                    });
-                }
-            }
-        }
+        placing.place(entry);
     }
+    let Placing {
+        regions,
+        landing,
+        mut report,
+        ..
+    } = placing;
 
     report.regions = regions.len();
     if regions.is_empty() {
@@ -802,6 +640,218 @@ pub fn import(text: &str, base: &Instance) -> Result<Imported, ImportError> {
         .check()
         .map_err(|e| ImportError::Invalid(e.to_string()))?;
     Ok(Imported { instance, report })
+}
+
+/// Where the depot lies, and what said so: the base's origin, then the one a Sward export
+/// recorded, then the first depot point, then the first region's centroid.
+fn choose_origin(
+    base: &Instance,
+    recorded_origin: Option<GeoOrigin>,
+    entries: &[Entry],
+    first_depot: Option<usize>,
+) -> Result<Option<(GeoOrigin, Georeference)>, ImportError> {
+    let depot_origin = first_depot.and_then(|k| match &entries[k].role {
+        Role::Depot(p) => lon_lat(p).ok().map(|[lon, lat]| GeoOrigin { lon, lat }),
+        _ => None,
+    });
+    Ok(if let Some(o) = base.origin {
+        if !valid_origin(o) {
+            return Err(ImportError::BadOrigin {
+                lon: o.lon,
+                lat: o.lat,
+            });
+        }
+        Some((o, Georeference::Base))
+    } else if let Some(o) = recorded_origin {
+        Some((o, Georeference::SwardExport))
+    } else if let Some(o) = depot_origin.filter(|&o| valid_origin(o)) {
+        Some((o, Georeference::DepotPoint))
+    } else {
+        entries
+            .iter()
+            .find_map(centroid_origin)
+            .map(|o| (o, Georeference::FirstRegion))
+    })
+}
+
+/// The features placed in the local frame one by one: the regions and the landing site
+/// found so far, the ids taken, and the report of what was skipped or adjusted.
+struct Placing {
+    frame: LocalFrame,
+    radius: f64,
+    first_depot: Option<usize>,
+    georeference: Georeference,
+    ids: Ids,
+    regions: Vec<Region>,
+    landing: Option<Point>,
+    report: ImportReport,
+}
+
+impl Placing {
+    fn place(&mut self, entry: &Entry) {
+        match &entry.role {
+            Role::Skip(reason) => self.report.skip(entry, None, reason.clone()),
+            Role::Depot(position) => self.depot(entry, position),
+            Role::Landing(position) => self.landing(entry, position),
+            Role::PointRegion(position) => self.point_region(entry, position),
+            Role::Polygons(parts, multi) => self.polygons(entry, parts, *multi),
+        }
+    }
+
+    /// A depot point: the first one is the depot (where it placed the frame, or where the
+    /// frame's origin already lies); any other is skipped, saying why.
+    fn depot(&mut self, entry: &Entry, position: &Position) {
+        let georeference = self.georeference;
+        if Some(entry.index) != self.first_depot {
+            self.report.skip(
+                entry,
+                None,
+                "a second depot point; the first is the depot".to_string(),
+            );
+            return;
+        }
+        if georeference == Georeference::DepotPoint {
+            return;
+        }
+        match local(&self.frame, position) {
+            Ok(p) if p.distance(Point::ORIGIN) <= SAME_PLACE_M => {}
+            Ok(p) => self.report.skip(
+                entry,
+                None,
+                format!(
+                    "the depot point lies {:.0} m from {georeference}, which stays the depot",
+                    p.distance(Point::ORIGIN)
+                ),
+            ),
+            Err(reason) => self
+                .report
+                .skip(entry, None, format!("depot point: {reason}")),
+        }
+    }
+
+    fn landing(&mut self, entry: &Entry, position: &Position) {
+        if self.landing.is_some() {
+            self.report.skip(
+                entry,
+                None,
+                "a second landing point; the first is the landing site".to_string(),
+            );
+            return;
+        }
+        match local(&self.frame, position) {
+            Ok(p) => self.landing = Some(p),
+            Err(reason) => self
+                .report
+                .skip(entry, None, format!("landing point: {reason}")),
+        }
+    }
+
+    fn point_region(&mut self, entry: &Entry, position: &Position) {
+        let mut adjustments = Vec::new();
+        let attrs = match attributes(entry, &mut adjustments) {
+            Ok(a) => a,
+            Err(reason) => return self.report.skip(entry, None, reason),
+        };
+        let Some(circles) = attrs.circles else {
+            return self.report.skip(
+                entry,
+                None,
+                "a Point region needs circles (a point has no area to count them from)".to_string(),
+            );
+        };
+        let p = match local(&self.frame, position) {
+            Ok(p) => p,
+            Err(reason) => return self.report.skip(entry, None, reason),
+        };
+        let id = self.claim(entry.wanted_id(), &mut adjustments);
+        self.report.adjust(entry, Some(&id), &adjustments);
+        self.regions.push(Region {
+            id,
+            x: p.x,
+            y: p.y,
+            degradation: attrs.degradation,
+            circles,
+            priority: attrs.priority,
+            polygon: None,
+        });
+    }
+
+    /// A Polygon, or each part of a MultiPolygon (ids suffixed `-1`, `-2`, ...), as a
+    /// region of its outer ring.
+    fn polygons(&mut self, entry: &Entry, parts: &[Vec<Vec<Position>>], multi: bool) {
+        let mut shared = Vec::new();
+        let attrs = match attributes(entry, &mut shared) {
+            Ok(a) => a,
+            Err(reason) => return self.report.skip(entry, None, reason),
+        };
+        let base_id = entry.wanted_id();
+        let suffixed = multi && parts.len() > 1;
+        if parts.is_empty() {
+            self.report
+                .skip(entry, None, "a MultiPolygon without polygons".to_string());
+        }
+        for (k, rings) in parts.iter().enumerate() {
+            let wanted = if suffixed {
+                format!("{base_id}-{}", k + 1)
+            } else {
+                base_id.clone()
+            };
+            let part = suffixed.then_some(wanted.as_str());
+            let polygon = match self.outer_ring(rings) {
+                Ok(polygon) => polygon,
+                Err(reason) => {
+                    self.report.skip(entry, part, reason);
+                    continue;
+                }
+            };
+            let [x, y] = shape::centroid(&polygon);
+            let circles = attrs
+                .circles
+                .unwrap_or_else(|| shape::circles_for_area(shape::area_m2(&polygon), self.radius));
+            let mut adjustments = shared.clone();
+            if rings.len() > 1 {
+                adjustments.push(format!(
+                    "{} ignored: the region is its outer ring",
+                    if rings.len() == 2 {
+                        "1 hole".to_string()
+                    } else {
+                        format!("{} holes", rings.len() - 1)
+                    }
+                ));
+            }
+            let id = self.claim(wanted, &mut adjustments);
+            self.report.adjust(entry, Some(&id), &adjustments);
+            self.regions.push(Region {
+                id,
+                x,
+                y,
+                degradation: attrs.degradation,
+                circles,
+                priority: attrs.priority,
+                polygon: Some(polygon),
+            });
+        }
+    }
+
+    /// A polygon's outer ring in the local frame, validated, counter-clockwise and without
+    /// repeated vertices; or why it is skipped.
+    fn outer_ring(&self, rings: &[Vec<Position>]) -> Result<Vec<[f64; 2]>, String> {
+        let outer = rings
+            .first()
+            .ok_or_else(|| "a polygon without coordinates".to_string())?;
+        let ring = local_ring(&self.frame, outer)?;
+        shape::validate(&ring, self.radius).map_err(|e| e.to_string())?;
+        Ok(shape::counter_clockwise(&shape::dedup_ring(&ring)))
+    }
+
+    /// `wanted` as the region's id, or a free one beside it (noted in `adjustments`).
+    fn claim(&mut self, wanted: String, adjustments: &mut Vec<String>) -> String {
+        let (id, renamed) = self.ids.claim(wanted.clone());
+        if renamed {
+            adjustments.push(format!("id {wanted} is used twice; renamed {id}"));
+        }
+        id
+    }
 }
 
 impl ImportReport {

@@ -316,6 +316,24 @@ impl Instance {
     /// are bounded so that a planner's memory and time stay within reach.
     pub fn problems(&self) -> Vec<String> {
         let mut out = Vec::new();
+        self.size_problems(&mut out);
+        self.physics_problems(&mut out);
+        for (k, r) in self.regions.iter().enumerate() {
+            region_number_problems(&mut out, k, r);
+        }
+        if self.physics.rotors == 0 {
+            out.push("physics.rotors must be at least 1".to_string());
+        }
+        if self.fleet.uavs == 0 {
+            out.push("fleet.uavs must be at least 1".to_string());
+        }
+        self.region_problems(&mut out);
+        out
+    }
+
+    /// The fleet's and the field's sizes, the origin, the landing site, the battery and
+    /// the payload.
+    fn size_problems(&self, out: &mut Vec<String>) {
         if self.fleet.uavs > limits::MAX_UAVS {
             out.push(format!(
                 "fleet.uavs must be at most {}, got {}",
@@ -334,43 +352,36 @@ impl Instance {
             out.push(problem);
         }
         if let Some(l) = self.landing {
-            check_number(&mut out, "landing.x", l.x, Rule::Coordinate);
-            check_number(&mut out, "landing.y", l.y, Rule::Coordinate);
+            check_number(out, "landing.x", l.x, Rule::Coordinate);
+            check_number(out, "landing.y", l.y, Rule::Coordinate);
         }
+        check_number(out, "fleet.energy_j", self.fleet.energy_j, Rule::Quantity);
         check_number(
-            &mut out,
-            "fleet.energy_j",
-            self.fleet.energy_j,
-            Rule::Quantity,
-        );
-        check_number(
-            &mut out,
+            out,
             "fleet.payload_kg",
             self.fleet.payload_kg,
             Rule::Quantity,
         );
+    }
+
+    /// Every physics field against its rule, in the order of the format.
+    fn physics_problems(&self, out: &mut Vec<String>) {
         let p = &self.physics;
-        check_number(&mut out, "physics.tare_kg", p.tare_kg, Rule::Positive);
-        check_number(&mut out, "physics.gravity", p.gravity, Rule::Positive);
-        check_number(
-            &mut out,
-            "physics.air_density",
-            p.air_density,
-            Rule::Positive,
-        );
-        check_number(
-            &mut out,
-            "physics.rotor_area_m2",
-            p.rotor_area_m2,
-            Rule::Positive,
-        );
-        check_number(
-            &mut out,
-            "physics.seeding_j_per_kg",
-            p.seeding_j_per_kg,
-            Rule::NonNegative,
-        );
-        check_number(&mut out, "physics.gamma", p.gamma, Rule::Exponent);
+        let before_rotors = [
+            ("physics.tare_kg", p.tare_kg, Rule::Positive),
+            ("physics.gravity", p.gravity, Rule::Positive),
+            ("physics.air_density", p.air_density, Rule::Positive),
+            ("physics.rotor_area_m2", p.rotor_area_m2, Rule::Positive),
+            (
+                "physics.seeding_j_per_kg",
+                p.seeding_j_per_kg,
+                Rule::NonNegative,
+            ),
+            ("physics.gamma", p.gamma, Rule::Exponent),
+        ];
+        for (name, value, rule) in before_rotors {
+            check_number(out, name, value, rule);
+        }
         if p.rotors > limits::MAX_ROTORS {
             out.push(format!(
                 "physics.rotors must be at most {}, got {}",
@@ -378,82 +389,33 @@ impl Instance {
                 p.rotors
             ));
         }
-        check_number(
-            &mut out,
-            "physics.photo_j_per_circle",
-            p.photo_j_per_circle,
-            Rule::NonNegative,
-        );
-        check_number(
-            &mut out,
-            "physics.seed_kg_per_circle",
-            p.seed_kg_per_circle,
-            Rule::NonNegative,
-        );
-        check_number(&mut out, "physics.speed_mps", p.speed_mps, Rule::Positive);
-        check_number(
-            &mut out,
-            "physics.circle_radius_m",
-            p.circle_radius_m,
-            Rule::Positive,
-        );
-        check_number(
-            &mut out,
-            "physics.seconds_per_circle",
-            p.seconds_per_circle,
-            Rule::NonNegative,
-        );
+        let after_rotors = [
+            (
+                "physics.photo_j_per_circle",
+                p.photo_j_per_circle,
+                Rule::NonNegative,
+            ),
+            (
+                "physics.seed_kg_per_circle",
+                p.seed_kg_per_circle,
+                Rule::NonNegative,
+            ),
+            ("physics.speed_mps", p.speed_mps, Rule::Positive),
+            ("physics.circle_radius_m", p.circle_radius_m, Rule::Positive),
+            (
+                "physics.seconds_per_circle",
+                p.seconds_per_circle,
+                Rule::NonNegative,
+            ),
+        ];
+        for (name, value, rule) in after_rotors {
+            check_number(out, name, value, rule);
+        }
+    }
+
+    /// Ids, circles and polygons of every region, and the vertices of all polygons.
+    fn region_problems(&self, out: &mut Vec<String>) {
         let mut ids = std::collections::BTreeSet::new();
-        for (k, r) in self.regions.iter().enumerate() {
-            let at = format!("regions[{k}] ({})", r.id);
-            check_number(&mut out, &format!("{at}.x"), r.x, Rule::Coordinate);
-            check_number(&mut out, &format!("{at}.y"), r.y, Rule::Coordinate);
-            check_number(
-                &mut out,
-                &format!("{at}.degradation"),
-                r.degradation,
-                Rule::Unit,
-            );
-            if let Some(w) = r.priority {
-                check_number(&mut out, &format!("{at}.priority"), w, Rule::Quantity);
-            }
-            if r.circles > limits::MAX_CIRCLES_PER_REGION {
-                out.push(format!(
-                    "{at}: circles must be at most {}, got {}",
-                    limits::MAX_CIRCLES_PER_REGION,
-                    r.circles
-                ));
-            }
-            if let Some(poly) = &r.polygon {
-                if poly.len() > limits::MAX_POLYGON_VERTICES {
-                    out.push(format!(
-                        "{at}: a polygon has at most {} vertices, this one {}",
-                        limits::MAX_POLYGON_VERTICES,
-                        poly.len()
-                    ));
-                }
-                for (v, [x, y]) in poly.iter().enumerate().take(limits::MAX_POLYGON_VERTICES) {
-                    check_number(
-                        &mut out,
-                        &format!("{at}.polygon[{v}].x"),
-                        *x,
-                        Rule::Coordinate,
-                    );
-                    check_number(
-                        &mut out,
-                        &format!("{at}.polygon[{v}].y"),
-                        *y,
-                        Rule::Coordinate,
-                    );
-                }
-            }
-        }
-        if p.rotors == 0 {
-            out.push("physics.rotors must be at least 1".to_string());
-        }
-        if self.fleet.uavs == 0 {
-            out.push("fleet.uavs must be at least 1".to_string());
-        }
         for (k, r) in self.regions.iter().enumerate() {
             if r.id.is_empty() {
                 out.push(format!("regions[{k}] has an empty id"));
@@ -492,7 +454,37 @@ impl Instance {
                 limits::MAX_TOTAL_VERTICES
             ));
         }
-        out
+    }
+}
+
+/// Region `k`'s numbers: position, degradation, priority, circles, polygon vertices.
+fn region_number_problems(out: &mut Vec<String>, k: usize, r: &Region) {
+    let at = format!("regions[{k}] ({})", r.id);
+    check_number(out, &format!("{at}.x"), r.x, Rule::Coordinate);
+    check_number(out, &format!("{at}.y"), r.y, Rule::Coordinate);
+    check_number(out, &format!("{at}.degradation"), r.degradation, Rule::Unit);
+    if let Some(w) = r.priority {
+        check_number(out, &format!("{at}.priority"), w, Rule::Quantity);
+    }
+    if r.circles > limits::MAX_CIRCLES_PER_REGION {
+        out.push(format!(
+            "{at}: circles must be at most {}, got {}",
+            limits::MAX_CIRCLES_PER_REGION,
+            r.circles
+        ));
+    }
+    if let Some(poly) = &r.polygon {
+        if poly.len() > limits::MAX_POLYGON_VERTICES {
+            out.push(format!(
+                "{at}: a polygon has at most {} vertices, this one {}",
+                limits::MAX_POLYGON_VERTICES,
+                poly.len()
+            ));
+        }
+        for (v, [x, y]) in poly.iter().enumerate().take(limits::MAX_POLYGON_VERTICES) {
+            check_number(out, &format!("{at}.polygon[{v}].x"), *x, Rule::Coordinate);
+            check_number(out, &format!("{at}.polygon[{v}].y"), *y, Rule::Coordinate);
+        }
     }
 }
 

@@ -97,7 +97,7 @@ pub struct Args {
     /// default method, seeded with the plans of the run), where it proves less than the
     /// Lagrangian bound [default: the Lagrangian bound alone, `sward bound --method
     /// lagrangian`].
-    #[arg(long, value_name = "SECONDS", value_parser = crate::parse_time_limit)]
+    #[arg(long, value_name = "SECONDS", value_parser = crate::args::parse_time_limit)]
     bound_time_limit: Option<f64>,
 }
 
@@ -124,25 +124,7 @@ pub(super) struct Setup {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    // Models take a while to optimize: only those of planners that may run.
-    let default_list = args
-        .paper
-        .is_some()
-        .then(|| paper::PAPER_PLANNERS.join(","));
-    let list = args.planners.clone().or(default_list);
-    let asked: Vec<String> = match list.as_deref() {
-        Some(list) => list.split(',').map(|n| n.trim().to_string()).collect(),
-        None => registry().names().map(str::to_string).collect(),
-    };
-    let asked: Vec<&str> = asked.iter().map(String::as_str).collect();
-    let (models, errors) = crate::policy::load(args.policy.as_deref(), &asked);
-    let (planners, skipped) = choose_planners(list.as_deref(), &models)?;
-    if let Some(e) = errors.into_iter().next() {
-        if planners.iter().any(|p| is_learned(p) && !models.serves(p)) {
-            bail!("{e:#}");
-        }
-    }
-    let policy = Some(&models);
+    let chosen = Chosen::load(&args)?;
     if args.full && args.workloads.is_some() {
         bail!("--full already runs every workload level; give either --full or --workloads");
     }
@@ -154,176 +136,69 @@ pub fn run(args: Args) -> Result<()> {
     if threads == 0 {
         bail!("--threads must be at least 1");
     }
-    let uavs: Vec<usize> = match &args.uavs {
-        Some(s) => parse_list("--uavs", s)?,
-        None => PAPER_UAVS.to_vec(),
-    };
-    let regions: Vec<usize> = match &args.regions {
-        Some(s) => parse_list("--regions", s)?,
-        None => PAPER_REGIONS.to_vec(),
-    };
-    for &m in &uavs {
-        check_scenario("--uavs", m, PAPER_REGIONS[0])?;
-    }
-    for &n in &regions {
-        check_scenario("--regions", PAPER_UAVS[0], n)?;
-    }
-    let workloads: Option<Vec<u32>> = match (&args.workloads, args.full) {
-        (Some(s), _) => {
-            let list: Vec<u32> = parse_list("--workloads", s)?;
-            for &w in &list {
-                check_workload(w).map_err(|e| anyhow!("--workloads: {e}"))?;
-            }
-            Some(list)
-        }
-        (None, true) => Some(WORKLOADS.to_vec()),
-        (None, false) => None,
-    };
-    let grid = args.top.is_none()
-        || args.full
-        || args.uavs.is_some()
-        || args.regions.is_some()
-        || args.workloads.is_some();
-    // Each limit by `sward solve --time-limit`'s own rule; duplicates dropped.
-    let mut time_limits: Vec<f64> = Vec::new();
-    for item in args.time_limit.iter().flat_map(|s| s.split(',')) {
-        let t = crate::parse_time_limit(item).map_err(|e| anyhow!("--time-limit: {e}"))?;
-        if !time_limits.contains(&t) {
-            time_limits.push(t);
-        }
-    }
+    let scales = Scales::from_args(&args)?;
+    let time_limits = time_limits(args.time_limit.as_deref())?;
     if args.paper.is_some() && !time_limits.is_empty() {
         bail!("--paper compares the paper's planners at their own budgets; give it without --time-limit");
     }
-    let entries = grid::entries(&planners, &time_limits)?;
+    let entries = grid::entries(&chosen.planners, &time_limits)?;
     let (markdown_out, json_out) = outputs(args.markdown.as_deref(), args.json.as_deref())?;
     if let Some(path) = &args.paper {
         check_output("--paper", &path.to_string_lossy())?;
         // Before any work: the paper's report needs its four algorithms.
-        paper::columns(&planners)?;
+        paper::columns(&chosen.planners)?;
     }
     let top_files = match &args.top {
         Some(dir) => Some(top_inputs(dir)?),
         None => None,
     };
     // Every input is checked: say what is skipped, then run.
-    for name in &skipped {
+    for name in &chosen.skipped {
         eprintln!("sward: note: bench: default planner {name} is not registered; skipped");
     }
 
-    let mut configs = Vec::new();
-    if grid {
-        for &m in &uavs {
-            for &n in &regions {
-                match &workloads {
-                    Some(ws) => configs.extend(ws.iter().map(|&w| Config {
-                        uavs: m,
-                        regions: n,
-                        workload: Some(w),
-                    })),
-                    None => configs.push(Config {
-                        uavs: m,
-                        regions: n,
-                        workload: None,
-                    }),
-                }
-            }
-        }
-    }
+    let configs = scales.configs();
     let iterations = args.iterations.unwrap_or(Budget::default().iterations);
     let restarts = args.restarts.unwrap_or(Budget::default().restarts).max(1);
     let budget = Budget {
         iterations,
         restarts,
     };
-
+    let run = Run {
+        entries: &entries,
+        budget,
+        bound_time_limit: args.bound_time_limit,
+        policy: Some(&chosen.models),
+        threads,
+    };
     let grid_runs = configs.len() as u64 * args.instances * entries.len() as u64;
     let top_runs = top_files
         .as_ref()
         .map_or(0, |t| t.files.len() as u64 * entries.len() as u64);
-    let progress = ProgressBar::new(grid_runs + top_runs);
-    if let Ok(style) =
-        ProgressStyle::with_template("bench {elapsed_precise} [{bar:25}] {pos}/{len} runs {msg}")
-    {
-        progress.set_style(style.progress_chars("=> "));
-    }
+    let progress = progress_bar(grid_runs + top_runs);
     let started = Instant::now();
-
-    // Jobs: one per instance, the largest first so that the threads finish together.
-    let mut jobs: Vec<(usize, u64)> = (0..configs.len())
-        .flat_map(|c| (1..=args.instances).map(move |s| (c, s)))
-        .collect();
-    jobs.sort_by_key(|&(c, s)| {
-        let cfg = configs[c];
-        (
-            std::cmp::Reverse(cfg.regions),
-            std::cmp::Reverse(cfg.uavs),
-            c,
-            s,
-        )
-    });
-    let results = parallel(&jobs, threads, |&(c, seed)| {
-        let cfg = configs[c];
-        let scenario = Scenario {
-            uavs: cfg.uavs,
-            regions: cfg.regions,
-        };
-        let instance = scenario.generate(cfg.workload, seed);
-        progress.set_message(instance.name.clone());
-        run_instance(
-            &instance,
-            &entries,
-            seed,
-            budget,
-            args.bound_time_limit,
-            policy,
-            &progress,
-        )
-        .map(|r| (c, r))
-    });
-    let results = match results {
-        Ok(r) => r,
-        Err(e) => {
-            progress.finish_and_clear();
-            return Err(e);
-        }
-    };
-    let mut per_config: Vec<Vec<InstanceResult>> = vec![Vec::new(); configs.len()];
-    for (c, r) in results {
-        per_config[c].push(r);
-    }
-    let config_results: Vec<ConfigResult> = configs
-        .iter()
-        .zip(per_config)
-        .map(|(&config, mut instances)| {
-            instances.sort_by_key(|r| r.seed);
-            aggregate(config, instances, entries.len())
-        })
-        .collect();
-    let summary = summarize(&config_results, entries.len());
-
-    let top = match top_files {
-        Some(inputs) => {
-            let t = run_top(
-                &inputs,
-                &entries,
-                budget,
-                args.bound_time_limit,
+    let outcome = run_grid(&run, &configs, args.instances, &progress).and_then(|grid| {
+        let top = match &top_files {
+            Some(inputs) => Some(run_top(
+                inputs,
+                run.entries,
+                run.budget,
+                run.bound_time_limit,
                 threads,
-                policy,
+                run.policy,
                 &progress,
-            );
-            if t.is_err() {
-                progress.finish_and_clear();
-            }
-            Some(t?)
-        }
-        None => None,
-    };
+            )?),
+            None => None,
+        };
+        Ok((grid, top))
+    });
     progress.finish_and_clear();
+    let (config_results, top) = outcome?;
+    let summary = summarize(&config_results, entries.len());
     let plural = |n: u64| if n == 1 { "" } else { "s" };
     let runs = grid_runs + top_runs;
-    let instances = (jobs.len() + top.as_ref().map_or(0, |t| t.instances.len())) as u64;
+    let instances = configs.len() as u64 * args.instances
+        + top.as_ref().map_or(0, |t| t.instances.len()) as u64;
     eprintln!(
         "sward: bench: {runs} planner run{} on {instances} instance{} in {:.1} s with {threads} thread{}",
         plural(runs),
@@ -338,33 +213,23 @@ pub fn run(args: Args) -> Result<()> {
         available,
         cpu: cpu_model(),
         planners: entries.iter().map(grid::Entry::label).collect(),
-        skipped,
-        uavs,
-        regions,
-        workloads,
+        skipped: chosen.skipped,
+        uavs: scales.uavs,
+        regions: scales.regions,
+        workloads: scales.workloads,
         instances: args.instances,
         iterations,
         restarts,
         time_limits,
         bound_time_limit: args.bound_time_limit,
-        grid,
+        grid: scales.grid,
     };
     if let Some(path) = json_out {
         let value = to_json(&setup, &config_results, &summary, top.as_ref());
         write_text(&path, &serde_json::to_string_pretty(&value)?)?;
     }
     if let Some(path) = &args.paper {
-        let svg_path = path.with_file_name(format!(
-            "{}-boxplot.svg",
-            path.file_stem()
-                .map_or("paper".into(), |s| s.to_string_lossy())
-        ));
-        let svg_name = svg_path
-            .file_name()
-            .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-        let (md, svg) = paper::report(&setup.planners, &config_results, args.instances, &svg_name)?;
-        write_text(&path.to_string_lossy(), &md)?;
-        write_text(&svg_path.to_string_lossy(), &svg)?;
+        write_paper(path, &setup, &config_results, args.instances)?;
     }
     if let Some(path) = markdown_out {
         write_text(
@@ -373,6 +238,222 @@ pub fn run(args: Args) -> Result<()> {
         )?;
     }
     Ok(())
+}
+
+/// The planners to run, with the models of the learned ones among them loaded, and the
+/// default ones skipped.
+struct Chosen {
+    models: Models,
+    planners: Vec<String>,
+    skipped: Vec<String>,
+}
+
+impl Chosen {
+    fn load(args: &Args) -> Result<Chosen> {
+        // Models take a while to optimize: only those of planners that may run.
+        let default_list = args
+            .paper
+            .is_some()
+            .then(|| paper::PAPER_PLANNERS.join(","));
+        let list = args.planners.clone().or(default_list);
+        let asked: Vec<String> = match list.as_deref() {
+            Some(list) => list.split(',').map(|n| n.trim().to_string()).collect(),
+            None => registry().names().map(str::to_string).collect(),
+        };
+        let asked: Vec<&str> = asked.iter().map(String::as_str).collect();
+        let (models, errors) = crate::policy::load(args.policy.as_deref(), &asked);
+        let (planners, skipped) = choose_planners(list.as_deref(), &models)?;
+        if let Some(e) = errors.into_iter().next() {
+            if planners.iter().any(|p| is_learned(p) && !models.serves(p)) {
+                bail!("{e:#}");
+            }
+        }
+        Ok(Chosen {
+            models,
+            planners,
+            skipped,
+        })
+    }
+}
+
+/// The fleets, scales and workloads of the scenario grid, and whether it runs at all.
+struct Scales {
+    uavs: Vec<usize>,
+    regions: Vec<usize>,
+    workloads: Option<Vec<u32>>,
+    grid: bool,
+}
+
+impl Scales {
+    fn from_args(args: &Args) -> Result<Scales> {
+        let uavs: Vec<usize> = match &args.uavs {
+            Some(s) => parse_list("--uavs", s)?,
+            None => PAPER_UAVS.to_vec(),
+        };
+        let regions: Vec<usize> = match &args.regions {
+            Some(s) => parse_list("--regions", s)?,
+            None => PAPER_REGIONS.to_vec(),
+        };
+        for &m in &uavs {
+            check_scenario("--uavs", m, PAPER_REGIONS[0])?;
+        }
+        for &n in &regions {
+            check_scenario("--regions", PAPER_UAVS[0], n)?;
+        }
+        let workloads: Option<Vec<u32>> = match (&args.workloads, args.full) {
+            (Some(s), _) => {
+                let list: Vec<u32> = parse_list("--workloads", s)?;
+                for &w in &list {
+                    check_workload(w).map_err(|e| anyhow!("--workloads: {e}"))?;
+                }
+                Some(list)
+            }
+            (None, true) => Some(WORKLOADS.to_vec()),
+            (None, false) => None,
+        };
+        let grid = args.top.is_none()
+            || args.full
+            || args.uavs.is_some()
+            || args.regions.is_some()
+            || args.workloads.is_some();
+        Ok(Scales {
+            uavs,
+            regions,
+            workloads,
+            grid,
+        })
+    }
+
+    /// Every configuration of the grid, none where it does not run.
+    fn configs(&self) -> Vec<Config> {
+        let mut configs = Vec::new();
+        if !self.grid {
+            return configs;
+        }
+        for &m in &self.uavs {
+            for &n in &self.regions {
+                match &self.workloads {
+                    Some(ws) => configs.extend(ws.iter().map(|&w| Config {
+                        uavs: m,
+                        regions: n,
+                        workload: Some(w),
+                    })),
+                    None => configs.push(Config {
+                        uavs: m,
+                        regions: n,
+                        workload: None,
+                    }),
+                }
+            }
+        }
+        configs
+    }
+}
+
+/// `--time-limit`'s list, each limit by `sward solve --time-limit`'s own rule,
+/// duplicates dropped.
+fn time_limits(list: Option<&str>) -> Result<Vec<f64>> {
+    let mut time_limits: Vec<f64> = Vec::new();
+    for item in list.iter().flat_map(|s| s.split(',')) {
+        let t = crate::args::parse_time_limit(item).map_err(|e| anyhow!("--time-limit: {e}"))?;
+        if !time_limits.contains(&t) {
+            time_limits.push(t);
+        }
+    }
+    Ok(time_limits)
+}
+
+/// What every instance of the run is planned with.
+struct Run<'a> {
+    entries: &'a [grid::Entry],
+    budget: Budget,
+    bound_time_limit: Option<f64>,
+    policy: Option<&'a Models>,
+    threads: usize,
+}
+
+fn progress_bar(runs: u64) -> ProgressBar {
+    let progress = ProgressBar::new(runs);
+    if let Ok(style) =
+        ProgressStyle::with_template("bench {elapsed_precise} [{bar:25}] {pos}/{len} runs {msg}")
+    {
+        progress.set_style(style.progress_chars("=> "));
+    }
+    progress
+}
+
+/// Every configuration's `instances` seeds planned by every entry, on the run's threads,
+/// aggregated per configuration.
+fn run_grid(
+    run: &Run<'_>,
+    configs: &[Config],
+    instances: u64,
+    progress: &ProgressBar,
+) -> Result<Vec<ConfigResult>> {
+    // Jobs: one per instance, the largest first so that the threads finish together.
+    let mut jobs: Vec<(usize, u64)> = (0..configs.len())
+        .flat_map(|c| (1..=instances).map(move |s| (c, s)))
+        .collect();
+    jobs.sort_by_key(|&(c, s)| {
+        let cfg = configs[c];
+        (
+            std::cmp::Reverse(cfg.regions),
+            std::cmp::Reverse(cfg.uavs),
+            c,
+            s,
+        )
+    });
+    let results = parallel(&jobs, run.threads, |&(c, seed)| {
+        let cfg = configs[c];
+        let scenario = Scenario {
+            uavs: cfg.uavs,
+            regions: cfg.regions,
+        };
+        let instance = scenario.generate(cfg.workload, seed);
+        progress.set_message(instance.name.clone());
+        run_instance(
+            &instance,
+            run.entries,
+            seed,
+            run.budget,
+            run.bound_time_limit,
+            run.policy,
+            progress,
+        )
+        .map(|r| (c, r))
+    })?;
+    let mut per_config: Vec<Vec<InstanceResult>> = vec![Vec::new(); configs.len()];
+    for (c, r) in results {
+        per_config[c].push(r);
+    }
+    Ok(configs
+        .iter()
+        .zip(per_config)
+        .map(|(&config, mut instances)| {
+            instances.sort_by_key(|r| r.seed);
+            aggregate(config, instances, run.entries.len())
+        })
+        .collect())
+}
+
+/// `--paper`: the paper's comparison at `path`, its box plot beside it.
+fn write_paper(
+    path: &Path,
+    setup: &Setup,
+    config_results: &[ConfigResult],
+    instances: u64,
+) -> Result<()> {
+    let svg_path = path.with_file_name(format!(
+        "{}-boxplot.svg",
+        path.file_stem()
+            .map_or("paper".into(), |s| s.to_string_lossy())
+    ));
+    let svg_name = svg_path
+        .file_name()
+        .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+    let (md, svg) = paper::report(&setup.planners, config_results, instances, &svg_name)?;
+    write_text(&path.to_string_lossy(), &md)?;
+    write_text(&svg_path.to_string_lossy(), &svg)
 }
 
 /// The planners to run and the default ones skipped because they are not registered (or

@@ -106,6 +106,10 @@ pub(super) fn columns(planners: &[String]) -> Result<[usize; 4]> {
     Ok(out)
 }
 
+/// One sample statistic of the average table: the metric's paper name, the algorithm
+/// (index into `PAPER_NAMES`) and its seven statistics.
+type MetricStats = (&'static str, usize, [f64; 7]);
+
 /// The report's Markdown, and the box plot's SVG.
 pub(super) fn report(
     planners: &[String],
@@ -131,6 +135,24 @@ pub(super) fn report(
         command_line(),
         cpu_model().map_or(String::new(), |c| format!(" on {c}"))
     );
+    fleet_tables(&mut md, results, &cols);
+    let all_stats = average_table(&mut md, results, &cols);
+    let _ = writeln!(
+        md,
+        "\n![Box plots of the four metrics]({svg_name})\n\n`{svg_name}`: the box plots of the four \
+         metrics over every run (the paper's figure \"Comparative performance of the four \
+         algorithms on four key metrics\"): box from the first to the third quartile, the \
+         median inside, whiskers to the minimum and the maximum.\n"
+    );
+    let _ = writeln!(md, "## The paper's claims, checked here\n");
+    for c in claims(results, &cols, &all_stats) {
+        let _ = writeln!(md, "- {c}");
+    }
+    Ok((md, boxplot(&all_stats)))
+}
+
+/// One table per fleet: each scenario's four metrics, ours beside the paper's.
+fn fleet_tables(md: &mut String, results: &[ConfigResult], cols: &[usize; 4]) {
     let fleets: Vec<usize> = {
         let mut f: Vec<usize> = results.iter().map(|r| r.config.uavs).collect();
         f.dedup();
@@ -193,8 +215,10 @@ pub(super) fn report(
         }
         md.push('\n');
     }
+}
 
-    // The average-performance table over every run of the grid.
+/// The average-performance table over every run of the grid; returns its statistics.
+fn average_table(md: &mut String, results: &[ConfigResult], cols: &[usize; 4]) -> Vec<MetricStats> {
     let samples = |p: usize, f: fn(&super::grid::Run) -> f64| -> Vec<f64> {
         results
             .iter()
@@ -235,15 +259,11 @@ pub(super) fn report(
             );
         }
     }
-    let _ = writeln!(
-        md,
-        "\n![Box plots of the four metrics]({svg_name})\n\n`{svg_name}`: the box plots of the four \
-         metrics over every run (the paper's figure \"Comparative performance of the four \
-         algorithms on four key metrics\"): box from the first to the third quartile, the \
-         median inside, whiskers to the minimum and the maximum.\n"
-    );
+    all_stats
+}
 
-    // The claims, checked.
+/// The paper's claims, each checked on this run's figures.
+fn claims(results: &[ConfigResult], cols: &[usize; 4], all_stats: &[MetricStats]) -> Vec<String> {
     let mean_of = |key: &str, i: usize| {
         all_stats
             .iter()
@@ -308,11 +328,7 @@ pub(super) fn report(
         "**KC-BFPRL best in 16 of the paper's 18 scenarios** (MAPDP in U4-R100 and U4-R160): here KC-BFPRL is best in {wins} of {}.",
         results.len()
     ));
-    let _ = writeln!(md, "## The paper's claims, checked here\n");
-    for c in claims {
-        let _ = writeln!(md, "- {c}");
-    }
-    Ok((md, boxplot(&all_stats)))
+    claims
 }
 
 /// The box plots: one panel per metric, one box per algorithm.

@@ -69,6 +69,8 @@ pub(super) fn bold_if(s: String, bold: bool) -> String {
     }
 }
 
+/// The whole Markdown report: what ran, then the grid's tables and the TOP table where
+/// they ran.
 pub(super) fn markdown(
     setup: &Setup,
     results: &[ConfigResult],
@@ -151,155 +153,174 @@ pub(super) fn markdown(
     }
 
     if setup.grid {
-        let _ = writeln!(
-            md,
-            "\n## Objective, areas, time and gap to the best planner\n"
-        );
-        let mut head = String::from("| Config |");
-        let mut rule = String::from("|---|");
-        for name in p {
-            let _ = write!(
-                head,
-                " {name} Obj. | {name} Areas | {name} Time (ms) | {name} Gap (%) |"
-            );
-            rule.push_str("---:|---:|---:|---:|");
-        }
-        let _ = writeln!(md, "{head}\n{rule}");
-        for r in results {
-            let mut row = format!("| {} |", r.config.name());
-            for a in &r.aggs {
-                let _ = write!(
-                    row,
-                    " {} | {} | {} | {} |",
-                    bold_if(num(a.objective, 2), a.best),
-                    num(a.circles, 1),
-                    time(a.time_ms),
-                    num(a.gap_best_pct, 2)
-                );
-            }
-            let _ = writeln!(md, "{row}");
-        }
-
-        let _ = writeln!(
-            md,
-            "\n## Gap to the proven bound, energy efficiency and trajectory length\n"
-        );
-        let mut head = String::from("| Config | UB |");
-        let mut rule = String::from("|---|---:|");
-        for name in p {
-            let _ = write!(
-                head,
-                " {name} Gap UB (%) | {name} Eff. | {name} Length (m) |"
-            );
-            rule.push_str("---:|---:|---:|");
-        }
-        let _ = writeln!(md, "{head}\n{rule}");
-        for r in results {
-            let mut row = format!("| {} | {} |", r.config.name(), num(r.bound, 2));
-            for a in &r.aggs {
-                let _ = write!(
-                    row,
-                    " {} | {} | {} |",
-                    num(a.gap_bound_pct, 2),
-                    num(a.energy_efficiency, 3),
-                    num(a.length_m, 0)
-                );
-            }
-            let _ = writeln!(md, "{row}");
-        }
-
-        let _ = writeln!(
-            md,
-            "\n## Summary over the {} configurations\n",
-            results.len()
-        );
-        let _ = writeln!(
-            md,
-            "| Planner | Mean Obj. | Mean Gap (%) | Mean Gap UB (%) | Mean Time (ms) | Best in |"
-        );
-        let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|");
-        let best_obj = summary
-            .iter()
-            .map(|s| s.objective)
-            .fold(f64::NEG_INFINITY, f64::max);
-        for (name, s) in p.iter().zip(summary) {
-            let _ = writeln!(
-                md,
-                "| {name} | {} | {} | {} | {} | {} of {} |",
-                bold_if(num(s.objective, 2), is_best(s.objective, best_obj)),
-                num(s.gap_best_pct, 2),
-                num(s.gap_bound_pct, 2),
-                time(s.time_ms),
-                s.wins,
-                results.len()
-            );
-        }
+        objective_table(&mut md, &setup.planners, results);
+        bound_table(&mut md, &setup.planners, results);
+        summary_table(&mut md, &setup.planners, results, summary);
     }
-
     if let Some(top) = top {
-        let _ = writeln!(
-            md,
-            "\n## Team orienteering (Chao et al.), {}\n\nScore = the planner's objective on the converted instance (its TOP score, seed 1); \
-             Gap = (BKS − Score) / BKS; UB = the proven bound ({}); proven optimal = the instances whose score meets UB.\n",
-            top.dir,
-            bound_text(setup)
-        );
-        let mut head = String::from("| Instance | m | BKS | UB |");
-        let mut rule = String::from("|---|---:|---:|---:|");
-        for name in p {
-            let _ = write!(head, " {name} Score | {name} Gap (%) | {name} Time (ms) |");
-            rule.push_str("---:|---:|---:|");
-        }
-        let _ = writeln!(md, "{head}\n{rule}");
-        for t in &top.instances {
-            let best = t
-                .runs
-                .iter()
-                .map(|r| r.score)
-                .fold(f64::NEG_INFINITY, f64::max);
-            let mut row = format!(
-                "| {} | {} | {} | {} |",
-                t.name,
-                t.vehicles,
-                t.bks.map_or_else(|| "—".to_string(), score),
-                num(t.bound, 2)
-            );
-            for r in &t.runs {
-                let _ = write!(
-                    row,
-                    " {} | {} | {} |",
-                    bold_if(score(r.score), p.len() > 1 && is_best(r.score, best)),
-                    r.gap_bks_pct.map_or_else(|| "—".to_string(), |g| num(g, 2)),
-                    time(r.time_ms)
-                );
-            }
-            let _ = writeln!(md, "{row}");
-        }
-        let mut row = String::from("| **Mean gap** | | | |");
-        for g in &top.mean_gap_pct {
-            let _ = write!(
-                row,
-                " | {} | |",
-                g.map_or_else(|| "—".to_string(), |g| num(g, 2))
-            );
-        }
-        let _ = writeln!(md, "{row}");
-        let mut row = String::from("| **Proven optimal** | | | |");
-        for k in 0..p.len() {
-            let proven = top
-                .instances
-                .iter()
-                .filter(|t| {
-                    t.runs
-                        .get(k)
-                        .is_some_and(|r| sward_core::bound::meets(t.bound, r.score))
-                })
-                .count();
-            let _ = write!(row, " {proven} of {} | | |", top.instances.len());
-        }
-        let _ = writeln!(md, "{row}");
+        top_table(&mut md, setup, top);
     }
     md
+}
+
+/// Per configuration: each planner's objective, areas, time and gap to the best.
+fn objective_table(md: &mut String, p: &[String], results: &[ConfigResult]) {
+    let _ = writeln!(
+        md,
+        "\n## Objective, areas, time and gap to the best planner\n"
+    );
+    let mut head = String::from("| Config |");
+    let mut rule = String::from("|---|");
+    for name in p {
+        let _ = write!(
+            head,
+            " {name} Obj. | {name} Areas | {name} Time (ms) | {name} Gap (%) |"
+        );
+        rule.push_str("---:|---:|---:|---:|");
+    }
+    let _ = writeln!(md, "{head}\n{rule}");
+    for r in results {
+        let mut row = format!("| {} |", r.config.name());
+        for a in &r.aggs {
+            let _ = write!(
+                row,
+                " {} | {} | {} | {} |",
+                bold_if(num(a.objective, 2), a.best),
+                num(a.circles, 1),
+                time(a.time_ms),
+                num(a.gap_best_pct, 2)
+            );
+        }
+        let _ = writeln!(md, "{row}");
+    }
+}
+
+/// Per configuration: the bound, and each planner's gap to it, efficiency and length.
+fn bound_table(md: &mut String, p: &[String], results: &[ConfigResult]) {
+    let _ = writeln!(
+        md,
+        "\n## Gap to the proven bound, energy efficiency and trajectory length\n"
+    );
+    let mut head = String::from("| Config | UB |");
+    let mut rule = String::from("|---|---:|");
+    for name in p {
+        let _ = write!(
+            head,
+            " {name} Gap UB (%) | {name} Eff. | {name} Length (m) |"
+        );
+        rule.push_str("---:|---:|---:|");
+    }
+    let _ = writeln!(md, "{head}\n{rule}");
+    for r in results {
+        let mut row = format!("| {} | {} |", r.config.name(), num(r.bound, 2));
+        for a in &r.aggs {
+            let _ = write!(
+                row,
+                " {} | {} | {} |",
+                num(a.gap_bound_pct, 2),
+                num(a.energy_efficiency, 3),
+                num(a.length_m, 0)
+            );
+        }
+        let _ = writeln!(md, "{row}");
+    }
+}
+
+/// Per planner over the grid: the means and the configurations it is best in.
+fn summary_table(md: &mut String, p: &[String], results: &[ConfigResult], summary: &[Summary]) {
+    let _ = writeln!(
+        md,
+        "\n## Summary over the {} configurations\n",
+        results.len()
+    );
+    let _ = writeln!(
+        md,
+        "| Planner | Mean Obj. | Mean Gap (%) | Mean Gap UB (%) | Mean Time (ms) | Best in |"
+    );
+    let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|");
+    let best_obj = summary
+        .iter()
+        .map(|s| s.objective)
+        .fold(f64::NEG_INFINITY, f64::max);
+    for (name, s) in p.iter().zip(summary) {
+        let _ = writeln!(
+            md,
+            "| {name} | {} | {} | {} | {} | {} of {} |",
+            bold_if(num(s.objective, 2), is_best(s.objective, best_obj)),
+            num(s.gap_best_pct, 2),
+            num(s.gap_bound_pct, 2),
+            time(s.time_ms),
+            s.wins,
+            results.len()
+        );
+    }
+}
+
+/// The team-orienteering files: each planner's score against the best known and the
+/// bound, the mean gap and the instances proven optimal.
+fn top_table(md: &mut String, setup: &Setup, top: &TopReport) {
+    let p = &setup.planners;
+    let _ = writeln!(
+        md,
+        "\n## Team orienteering (Chao et al.), {}\n\nScore = the planner's objective on the converted instance (its TOP score, seed 1); \
+         Gap = (BKS − Score) / BKS; UB = the proven bound ({}); proven optimal = the instances whose score meets UB.\n",
+        top.dir,
+        bound_text(setup)
+    );
+    let mut head = String::from("| Instance | m | BKS | UB |");
+    let mut rule = String::from("|---|---:|---:|---:|");
+    for name in p {
+        let _ = write!(head, " {name} Score | {name} Gap (%) | {name} Time (ms) |");
+        rule.push_str("---:|---:|---:|");
+    }
+    let _ = writeln!(md, "{head}\n{rule}");
+    for t in &top.instances {
+        let best = t
+            .runs
+            .iter()
+            .map(|r| r.score)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let mut row = format!(
+            "| {} | {} | {} | {} |",
+            t.name,
+            t.vehicles,
+            t.bks.map_or_else(|| "—".to_string(), score),
+            num(t.bound, 2)
+        );
+        for r in &t.runs {
+            let _ = write!(
+                row,
+                " {} | {} | {} |",
+                bold_if(score(r.score), p.len() > 1 && is_best(r.score, best)),
+                r.gap_bks_pct.map_or_else(|| "—".to_string(), |g| num(g, 2)),
+                time(r.time_ms)
+            );
+        }
+        let _ = writeln!(md, "{row}");
+    }
+    let mut row = String::from("| **Mean gap** | | | |");
+    for g in &top.mean_gap_pct {
+        let _ = write!(
+            row,
+            " | {} | |",
+            g.map_or_else(|| "—".to_string(), |g| num(g, 2))
+        );
+    }
+    let _ = writeln!(md, "{row}");
+    let mut row = String::from("| **Proven optimal** | | | |");
+    for k in 0..p.len() {
+        let proven = top
+            .instances
+            .iter()
+            .filter(|t| {
+                t.runs
+                    .get(k)
+                    .is_some_and(|r| sward_core::bound::meets(t.bound, r.score))
+            })
+            .count();
+        let _ = write!(row, " {proven} of {} | | |", top.instances.len());
+    }
+    let _ = writeln!(md, "{row}");
 }
 
 pub(super) fn to_json(

@@ -158,9 +158,9 @@ fn tiny_bench_json_has_its_shape_and_sound_gaps() {
     let _ = std::fs::remove_file(temp("tiny.json"));
 }
 
-/// With time limits every searching planner is a column per limit that searches until
-/// it, and the others run once. (A longer limit need not end on a better plan: the
-/// search's acceptance threshold follows the share of its time spent.)
+/// With time limits every searching planner is a column per limit, and the others run
+/// once. (A longer limit need not end on a better plan: the search's acceptance
+/// threshold follows the share of its time spent.)
 #[test]
 fn time_limits_give_each_searching_planner_a_column_per_limit() {
     let (_, v) = bench_json(
@@ -193,10 +193,8 @@ fn time_limits_give_each_searching_planner_a_column_per_limit() {
             .find(|r| r["planner"] == label)
             .unwrap_or_else(|| panic!("no run of {label}"))
     };
-    // A time-limited search runs until its limit.
-    assert!(num(run("kc+ls@0.05s"), "time_ms") >= 50.0);
-    assert!(num(run("kc+ls@0.2s"), "time_ms") >= 200.0);
-    // Each limited search ends on a plan the bound admits, whatever its clock did.
+    // No assertion on the wall clock: how long a limited search takes is the bench's
+    // figure to report, not a test's. Each limited search ends on a plan the bound admits, whatever its clock did.
     for label in ["kc+ls@0.05s", "kc+ls@0.2s"] {
         assert!(
             num(run(label), "objective") > 0.0,

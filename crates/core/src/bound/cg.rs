@@ -470,18 +470,49 @@ impl<'p, 'a> Pricer<'p, 'a> {
         deadline: &Deadline,
         heuristic: bool,
     ) -> Pricing {
-        let problem = self.problem;
-        let n = self.nodes.len();
-        let q_cap = self.payload_cap;
-        let e_cap = self.energy_cap;
-        // Completion bounds: the most the stops before a label can add, by the hopper's
-        // room and by the battery's.
+        let bounds = self.completion_bounds(duals);
+        let tolerance = 1e-9 * (1.0 + duals.iter().sum::<f64>() + fleet_dual);
+        let mut lab = Labelling {
+            labels: Vec::new(),
+            alive: Vec::new(),
+            at_node: vec![Vec::new(); self.nodes.len()],
+            queue: std::collections::BinaryHeap::new(),
+            best: 0.0,
+            found: Vec::new(),
+            heuristic,
+            fleet_dual,
+            tolerance,
+        };
+        self.offer_last_stops(&mut lab, &bounds, duals);
+        let mut popped = 0usize;
+        while let Some(std::cmp::Reverse((_, id))) = lab.queue.pop() {
+            if !lab.alive[id as usize] {
+                continue;
+            }
+            popped += 1;
+            if lab.labels.len() > options.max_labels || (popped % 256 == 0 && deadline.is_over()) {
+                return Pricing {
+                    most: None,
+                    columns: self.columns(&lab.labels, lab.found, options.columns_per_iteration),
+                };
+            }
+            self.extend(&mut lab, id, &bounds, duals);
+        }
+        Pricing {
+            most: (!heuristic).then_some(lab.best + tolerance),
+            columns: self.columns(&lab.labels, lab.found, options.columns_per_iteration),
+        }
+    }
+
+    /// The completion bounds' knapsacks: the most the stops before a label can add, by
+    /// the hopper's room and by the battery's.
+    fn completion_bounds(&self, duals: &[f64]) -> [Knapsack; 2] {
         let visit_value = |k: usize| {
             let node = &self.nodes[k];
             node.weight * node.most as f64 - self.visit_dual(k, node.most, duals)
         };
         let by_payload = Knapsack::new(
-            (0..n)
+            (0..self.nodes.len())
                 .map(|k| {
                     (
                         visit_value(k),
@@ -491,7 +522,7 @@ impl<'p, 'a> Pricer<'p, 'a> {
                 .collect(),
         );
         let by_energy = Knapsack::new(
-            (0..n)
+            (0..self.nodes.len())
                 .map(|k| {
                     let node = &self.nodes[k];
                     (
@@ -501,34 +532,29 @@ impl<'p, 'a> Pricer<'p, 'a> {
                 })
                 .collect(),
         );
-        let tolerance = 1e-9 * (1.0 + duals.iter().sum::<f64>() + fleet_dual);
-        let mut lab = Labelling {
-            labels: Vec::new(),
-            alive: Vec::new(),
-            at_node: vec![Vec::new(); n],
-            queue: std::collections::BinaryHeap::new(),
-            best: 0.0,
-            found: Vec::new(),
-            heuristic,
-            fleet_dual,
-            tolerance,
-        };
+        [by_payload, by_energy]
+    }
 
-        let completion = |load: f64, energy: f64, node: &Node| {
-            let room = e_cap
-                - energy
-                - (problem.flight_j_per_m(load) - self.flight_empty) * node.from_depot;
-            by_payload.at(q_cap - load).min(by_energy.at(room))
-        };
+    /// The most the stops before a label at `node` with `load` and `energy` can add.
+    fn completion(&self, bounds: &[Knapsack; 2], load: f64, energy: f64, node: &Node) -> f64 {
+        let room = self.energy_cap
+            - energy
+            - (self.problem.flight_j_per_m(load) - self.flight_empty) * node.from_depot;
+        bounds[0]
+            .at(self.payload_cap - load)
+            .min(bounds[1].at(room))
+    }
 
-        // The last stops: fly home empty.
+    /// The first labels: each region as the last stop, flying home empty.
+    fn offer_last_stops(&self, lab: &mut Labelling, bounds: &[Knapsack; 2], duals: &[f64]) {
+        let heuristic = lab.heuristic;
         for (k, node) in self.nodes.iter().enumerate() {
             let flight = node.to_landing * self.flight_empty;
             for choice in 1..=node.most {
                 let circles = circle_choice(node.most, choice, heuristic);
                 let load = node.seed * circles as f64;
                 let energy = flight + node.task * circles as f64;
-                if energy + node.from_depot * problem.flight_j_per_m(load) > e_cap {
+                if energy + node.from_depot * self.problem.flight_j_per_m(load) > self.energy_cap {
                     if heuristic {
                         continue;
                     }
@@ -543,88 +569,77 @@ impl<'p, 'a> Pricer<'p, 'a> {
                     profit: node.weight * circles as f64 - self.visit_dual(k, circles, duals),
                     memory: 1,
                 };
-                if label.profit + completion(load, energy, node) - fleet_dual
-                    <= lab.best + tolerance
+                if label.profit + self.completion(bounds, load, energy, node) - lab.fleet_dual
+                    <= lab.best + lab.tolerance
                 {
                     continue;
                 }
                 lab.offer(label);
             }
         }
+    }
 
-        let mut popped = 0usize;
-        while let Some(std::cmp::Reverse((_, id))) = lab.queue.pop() {
-            if !lab.alive[id as usize] {
+    /// Label `id` extended by one stop before it, at every region its ng-memory allows.
+    fn extend(&self, lab: &mut Labelling, id: u32, bounds: &[Knapsack; 2], duals: &[f64]) {
+        let heuristic = lab.heuristic;
+        let from = lab.labels[id as usize];
+        let here = &self.nodes[from.node as usize];
+        let flight_per_m = self.problem.flight_j_per_m(from.load);
+        // The ng neighbours the route may not visit next: those it remembers.
+        let forbidden: Vec<u32> = here
+            .ng
+            .iter()
+            .enumerate()
+            .filter(|&(b, _)| from.memory & (1 << b) != 0)
+            .map(|(_, &j)| j)
+            .collect();
+        for (k, node) in self.nodes.iter().enumerate() {
+            let k32 = k as u32;
+            if forbidden.contains(&k32) {
                 continue;
             }
-            popped += 1;
-            if lab.labels.len() > options.max_labels || (popped % 256 == 0 && deadline.is_over()) {
-                return Pricing {
-                    most: None,
-                    columns: self.columns(&lab.labels, lab.found, options.columns_per_iteration),
-                };
+            // The new memory: what it remembers that is in `k`'s neighbourhood, and `k`.
+            let mut memory = 1u32;
+            for (b, &j) in node.ng.iter().enumerate().skip(1) {
+                if forbidden.contains(&j) {
+                    memory |= 1 << b;
+                }
             }
-            let from = lab.labels[id as usize];
-            let here = &self.nodes[from.node as usize];
-            let flight_per_m = problem.flight_j_per_m(from.load);
-            // The ng neighbours the route may not visit next: those it remembers.
-            let forbidden: Vec<u32> = here
-                .ng
-                .iter()
-                .enumerate()
-                .filter(|&(b, _)| from.memory & (1 << b) != 0)
-                .map(|(_, &j)| j)
-                .collect();
-            for (k, node) in self.nodes.iter().enumerate() {
-                let k32 = k as u32;
-                if forbidden.contains(&k32) {
-                    continue;
-                }
-                // The new memory: what it remembers that is in `k`'s neighbourhood, and `k`.
-                let mut memory = 1u32;
-                for (b, &j) in node.ng.iter().enumerate().skip(1) {
-                    if forbidden.contains(&j) {
-                        memory |= 1 << b;
-                    }
-                }
-                let base = from.energy + self.d(k32, from.node) * flight_per_m;
-                for choice in 1..=node.most {
-                    let circles = circle_choice(node.most, choice, heuristic);
-                    let load = from.load + node.seed * circles as f64;
-                    let energy = base + node.task * circles as f64;
-                    if load > q_cap
-                        || energy + node.from_depot * problem.flight_j_per_m(load) > e_cap
-                    {
-                        if heuristic {
-                            continue;
-                        }
-                        break;
-                    }
-                    let profit = from.profit + node.weight * circles as f64
-                        - self.visit_dual(k, circles, duals);
-                    if profit + completion(load, energy, node) - fleet_dual <= lab.best + tolerance
-                    {
+            let base = from.energy + self.d(k32, from.node) * flight_per_m;
+            for choice in 1..=node.most {
+                let circles = circle_choice(node.most, choice, heuristic);
+                let load = from.load + node.seed * circles as f64;
+                let energy = base + node.task * circles as f64;
+                if load > self.payload_cap
+                    || energy + node.from_depot * self.problem.flight_j_per_m(load)
+                        > self.energy_cap
+                {
+                    if heuristic {
                         continue;
                     }
-                    let label = Label {
-                        node: k32,
-                        parent: id,
-                        circles,
-                        load,
-                        energy,
-                        profit,
-                        memory,
-                    };
-                    lab.offer(label);
-                    if heuristic {
-                        break;
-                    }
+                    break;
+                }
+                let profit =
+                    from.profit + node.weight * circles as f64 - self.visit_dual(k, circles, duals);
+                if profit + self.completion(bounds, load, energy, node) - lab.fleet_dual
+                    <= lab.best + lab.tolerance
+                {
+                    continue;
+                }
+                let label = Label {
+                    node: k32,
+                    parent: id,
+                    circles,
+                    load,
+                    energy,
+                    profit,
+                    memory,
+                };
+                lab.offer(label);
+                if heuristic {
+                    break;
                 }
             }
-        }
-        Pricing {
-            most: (!heuristic).then_some(lab.best + tolerance),
-            columns: self.columns(&lab.labels, lab.found, options.columns_per_iteration),
         }
     }
 

@@ -16,6 +16,7 @@
 
 use super::{Column, Pricer, NONE};
 use crate::planner::Deadline;
+use crate::problem::IndexedStop;
 
 /// The finest grid: at most this many load steps.
 const MOST_STEPS: usize = 2000;
@@ -122,127 +123,13 @@ fn evaluate(
     want: usize,
 ) -> Evaluation {
     let problem = pricer.problem;
-    let nodes = &pricer.nodes;
-    let n = nodes.len();
-    let steps = grid.steps;
-    let at = |node: usize, step: usize| node * steps + step;
-    // `value`: the best two partial routes (with different next stops, so that no path
-    // turns straight back: i, j, i) from a stop at `node` (circles counted) with load
-    // `step`; `arrive`: the same before the stop's circles and its dual.
-    let mut value = vec![[Entry::EMPTY; 2]; n * steps];
-    let mut arrive = vec![[Entry::EMPTY; 2]; n * steps];
-    let f0 = pricer.flight_empty;
-    for (i, node) in nodes.iter().enumerate() {
-        arrive[at(i, 0)][0] = Entry {
-            value: -theta * f0 * node.to_landing,
-            next: NONE,
-            ..Entry::EMPTY
-        };
-    }
-    let mut ends: Vec<(f64, u32, u32)> = Vec::new();
-    for b in 0..steps {
-        let load = b as f64 * grid.step;
-        let per_m = theta * problem.flight_j_per_m(load);
-        if b > 0 {
-            for j in 0..n {
-                let here = value[at(j, b)];
-                if here[0].value == f64::NEG_INFINITY {
-                    continue;
-                }
-                // The whole route: take off from the depot into `j`.
-                ends.push((
-                    here[0].value - per_m * nodes[j].from_depot,
-                    j as u32,
-                    b as u32,
-                ));
-                let row = &pricer.distance[j * n..(j + 1) * n];
-                for (i, &d) in row.iter().enumerate() {
-                    if i == j {
-                        continue;
-                    }
-                    // Not back to `i` straight after `j`.
-                    let via = usize::from(here[0].next == i as u32);
-                    let v = here[via].value;
-                    if v == f64::NEG_INFINITY {
-                        continue;
-                    }
-                    offer(
-                        &mut arrive[at(i, b)],
-                        Entry {
-                            value: v - per_m * d,
-                            next: j as u32,
-                            via: via as u32,
-                            ..Entry::EMPTY
-                        },
-                    );
-                }
-            }
-        }
-        for (i, node) in nodes.iter().enumerate() {
-            // A region's dual is paid per visit, or per circle with shared regions.
-            let (per_visit, per_circle) = if pricer.shared {
-                (0.0, duals[i])
-            } else {
-                (duals[i], 0.0)
-            };
-            let gain = node.weight - per_circle - theta * node.task;
-            for (via, a) in arrive[at(i, b)].into_iter().enumerate() {
-                if a.value == f64::NEG_INFINITY {
-                    continue;
-                }
-                let base = a.value - per_visit;
-                for circles in 1..=node.most {
-                    let l = load + node.seed * circles as f64;
-                    if l > pricer.payload_cap {
-                        break;
-                    }
-                    let nb = ((l / grid.step).floor() as usize).min(steps - 1);
-                    offer(
-                        &mut value[at(i, nb)],
-                        Entry {
-                            value: base + gain * circles as f64,
-                            next: a.next,
-                            via: via as u32,
-                            from_step: b as u32,
-                            circles,
-                        },
-                    );
-                }
-            }
-        }
-    }
+    let (tables, mut ends) = Tables::fill(pricer, grid, duals, theta);
     ends.sort_by(|a, b| b.0.total_cmp(&a.0));
     let best = ends.first().map_or(0.0, |e| e.0);
     let mut columns = Vec::new();
     let mut energy = 0.0;
     for (rank, &(_, j, b)) in ends.iter().take(want.max(1) * 4).enumerate() {
-        // Backtrack: the best stop at `j` with load step `b`, then where it flew next.
-        let (mut node, mut step, mut entry) = (j as usize, b as usize, 0usize);
-        let mut stops = Vec::new();
-        let mut path = Vec::new();
-        let mut relaxed_energy = 0.0;
-        let mut first = true;
-        loop {
-            let v = value[at(node, step)][entry];
-            stops.push((nodes[node].site, v.circles));
-            path.push(node as u32);
-            let load = step as f64 * grid.step;
-            if first {
-                relaxed_energy += nodes[node].from_depot * problem.flight_j_per_m(load);
-                first = false;
-            }
-            relaxed_energy += nodes[node].task * v.circles as f64;
-            let a = arrive[at(node, v.from_step as usize)][v.via as usize];
-            let from_load = v.from_step as f64 * grid.step;
-            if a.next == NONE {
-                relaxed_energy += f0 * nodes[node].to_landing;
-                break;
-            }
-            relaxed_energy += pricer.d(node as u32, a.next) * problem.flight_j_per_m(from_load);
-            node = a.next as usize;
-            step = v.from_step as usize;
-            entry = a.via as usize;
-        }
+        let (stops, path, relaxed_energy) = tables.backtrack(pricer, j as usize, b as usize);
         if rank == 0 {
             energy = relaxed_energy;
         }
@@ -264,6 +151,170 @@ fn evaluate(
         bound: best + theta * pricer.energy_cap - fleet_dual,
         energy,
         columns,
+    }
+}
+
+/// The programme's states, a region and a load step each: `value`, the best two partial
+/// routes (with different next stops, so that no path turns straight back: i, j, i) from
+/// a stop at the region (circles counted) with that load; `arrive`, the same before the
+/// stop's circles and its dual.
+struct Tables {
+    grid: LoadGrid,
+    value: Vec<[Entry; 2]>,
+    arrive: Vec<[Entry; 2]>,
+}
+
+impl Tables {
+    fn at(&self, node: usize, step: usize) -> usize {
+        node * self.grid.steps + step
+    }
+
+    /// The programme at `theta`, load step by load step; with every whole route (taking
+    /// off from the depot into a stop) as (value, stop, step).
+    fn fill(
+        pricer: &Pricer,
+        grid: LoadGrid,
+        duals: &[f64],
+        theta: f64,
+    ) -> (Tables, Vec<(f64, u32, u32)>) {
+        let nodes = &pricer.nodes;
+        let n = nodes.len();
+        let mut tables = Tables {
+            grid,
+            value: vec![[Entry::EMPTY; 2]; n * grid.steps],
+            arrive: vec![[Entry::EMPTY; 2]; n * grid.steps],
+        };
+        let f0 = pricer.flight_empty;
+        for (i, node) in nodes.iter().enumerate() {
+            let k = tables.at(i, 0);
+            tables.arrive[k][0] = Entry {
+                value: -theta * f0 * node.to_landing,
+                next: NONE,
+                ..Entry::EMPTY
+            };
+        }
+        let mut ends: Vec<(f64, u32, u32)> = Vec::new();
+        for b in 0..grid.steps {
+            let load = b as f64 * grid.step;
+            if b > 0 {
+                let per_m = theta * pricer.problem.flight_j_per_m(load);
+                tables.fly_legs(pricer, b, per_m, &mut ends);
+            }
+            tables.make_stops(pricer, duals, theta, b, load);
+        }
+        (tables, ends)
+    }
+
+    /// At load step `b`: every stop's best partial routes flown back along each leg into
+    /// the stop before it, and taken off from the depot as whole routes.
+    fn fly_legs(&mut self, pricer: &Pricer, b: usize, per_m: f64, ends: &mut Vec<(f64, u32, u32)>) {
+        let n = pricer.nodes.len();
+        for j in 0..n {
+            let here = self.value[self.at(j, b)];
+            if here[0].value == f64::NEG_INFINITY {
+                continue;
+            }
+            // The whole route: take off from the depot into `j`.
+            ends.push((
+                here[0].value - per_m * pricer.nodes[j].from_depot,
+                j as u32,
+                b as u32,
+            ));
+            let row = &pricer.distance[j * n..(j + 1) * n];
+            for (i, &d) in row.iter().enumerate() {
+                if i == j {
+                    continue;
+                }
+                // Not back to `i` straight after `j`.
+                let via = usize::from(here[0].next == i as u32);
+                let v = here[via].value;
+                if v == f64::NEG_INFINITY {
+                    continue;
+                }
+                let k = self.at(i, b);
+                offer(
+                    &mut self.arrive[k],
+                    Entry {
+                        value: v - per_m * d,
+                        next: j as u32,
+                        via: via as u32,
+                        ..Entry::EMPTY
+                    },
+                );
+            }
+        }
+    }
+
+    /// At load step `b`: every arrival's stop made with each number of circles that fits,
+    /// up the grid to the load it leaves with.
+    fn make_stops(&mut self, pricer: &Pricer, duals: &[f64], theta: f64, b: usize, load: f64) {
+        let grid = self.grid;
+        for (i, node) in pricer.nodes.iter().enumerate() {
+            // A region's dual is paid per visit, or per circle with shared regions.
+            let (per_visit, per_circle) = if pricer.shared {
+                (0.0, duals[i])
+            } else {
+                (duals[i], 0.0)
+            };
+            let gain = node.weight - per_circle - theta * node.task;
+            for (via, a) in self.arrive[self.at(i, b)].into_iter().enumerate() {
+                if a.value == f64::NEG_INFINITY {
+                    continue;
+                }
+                let base = a.value - per_visit;
+                for circles in 1..=node.most {
+                    let l = load + node.seed * circles as f64;
+                    if l > pricer.payload_cap {
+                        break;
+                    }
+                    let nb = ((l / grid.step).floor() as usize).min(grid.steps - 1);
+                    let k = self.at(i, nb);
+                    offer(
+                        &mut self.value[k],
+                        Entry {
+                            value: base + gain * circles as f64,
+                            next: a.next,
+                            via: via as u32,
+                            from_step: b as u32,
+                            circles,
+                        },
+                    );
+                }
+            }
+        }
+    }
+
+    /// The route of the best state at stop `j` with load step `b`, followed to the
+    /// landing site: its stops, its regions, and its energy at the grid's loads.
+    fn backtrack(&self, pricer: &Pricer, j: usize, b: usize) -> (Vec<IndexedStop>, Vec<u32>, f64) {
+        let (problem, nodes, step_kg) = (pricer.problem, &pricer.nodes, self.grid.step);
+        let (mut node, mut step, mut entry) = (j, b, 0usize);
+        let mut stops = Vec::new();
+        let mut path = Vec::new();
+        let mut relaxed_energy = 0.0;
+        let mut first = true;
+        loop {
+            let v = self.value[self.at(node, step)][entry];
+            stops.push((nodes[node].site, v.circles));
+            path.push(node as u32);
+            let load = step as f64 * step_kg;
+            if first {
+                relaxed_energy += nodes[node].from_depot * problem.flight_j_per_m(load);
+                first = false;
+            }
+            relaxed_energy += nodes[node].task * v.circles as f64;
+            let a = self.arrive[self.at(node, v.from_step as usize)][v.via as usize];
+            let from_load = v.from_step as f64 * step_kg;
+            if a.next == NONE {
+                relaxed_energy += pricer.flight_empty * nodes[node].to_landing;
+                break;
+            }
+            relaxed_energy += pricer.d(node as u32, a.next) * problem.flight_j_per_m(from_load);
+            node = a.next as usize;
+            step = v.from_step as usize;
+            entry = a.via as usize;
+        }
+        (stops, path, relaxed_energy)
     }
 }
 

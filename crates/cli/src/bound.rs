@@ -1,0 +1,96 @@
+//! `sward bound`: a proven upper bound on the objective of any feasible plan, by column
+//! generation (seeded by a `best` plan, within `--time-limit`) or the instant Lagrangian
+//! bound alone.
+
+use std::time::Instant;
+
+use anyhow::Result;
+use clap::ValueEnum;
+use sward_core::bound::cg::Outcome;
+use sward_core::bound::{column_generation_bound, upper_bound, Bound};
+use sward_core::planner::{self, Deadline, PlanContext};
+use sward_core::Problem;
+
+use crate::args::parse_time_limit;
+use crate::io::{read_instance, write_text};
+
+/// How `sward bound` proves its bound.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum BoundMethod {
+    Cg,
+    Lagrangian,
+}
+
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    instance: String,
+    /// cg: column generation over ng-routes, seeded by a `best` plan, the Lagrangian
+    /// bound where it proves less in the time; lagrangian: the Lagrangian bound of a
+    /// linear relaxation alone (instant).
+    #[arg(long, value_enum, default_value_t = BoundMethod::Cg)]
+    method: BoundMethod,
+    /// Stop the column generation after SECONDS, with the least bound it proved.
+    #[arg(long, value_name = "SECONDS", default_value_t = 30.0, value_parser = parse_time_limit, allow_hyphen_values = true)]
+    time_limit: f64,
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn run(args: Args) -> Result<()> {
+    let instance = read_instance(&args.instance)?;
+    let problem = Problem::new(&instance);
+    let start = Instant::now();
+    let (b, outcome) = match args.method {
+        BoundMethod::Lagrangian => (upper_bound(&problem), None),
+        BoundMethod::Cg => {
+            let seed =
+                planner::Planner::solve(&planner::best::Best, &problem, &PlanContext::seeded(1))?;
+            let time_limit = args.time_limit;
+            let clock = move || start.elapsed().as_secs_f64() / time_limit;
+            let (b, o) = column_generation_bound(
+                &problem,
+                &[seed],
+                &sward_core::bound::cg::Options::default(),
+                &Deadline::new(&clock),
+            );
+            (b, Some(o))
+        }
+    };
+    let ms = start.elapsed().as_secs_f64() * 1e3;
+    if args.json {
+        write_text("-", &as_json(&b, outcome.as_ref(), ms).to_string())
+    } else {
+        write_text("-", &format!("{:.6} ({})", b.bound, b.method))?;
+        if let Some(o) = &outcome {
+            eprintln!(
+                "sward: column generation: {} iterations, {} columns, master {:.4}, {}, {:.0} ms",
+                o.iterations,
+                o.columns,
+                o.master,
+                if o.converged {
+                    "converged (the LP optimum over ng-routes)"
+                } else {
+                    "stopped before converging"
+                },
+                ms
+            );
+        }
+        Ok(())
+    }
+}
+
+/// `sward bound --json`: the bound, its method and time, and the column generation's
+/// figures where it ran.
+fn as_json(b: &Bound, outcome: Option<&Outcome>, ms: f64) -> serde_json::Value {
+    let mut value = serde_json::json!({"bound": b.bound, "method": b.method, "ms": ms});
+    if let Some(o) = outcome {
+        value["column_generation"] = serde_json::json!({
+            "bound": o.bound,
+            "master": o.master,
+            "iterations": o.iterations,
+            "columns": o.columns,
+            "converged": o.converged,
+        });
+    }
+    value
+}
