@@ -2,10 +2,10 @@
 //! the rule that sizes each UAV's battery `E_max` and hopper `Q` for a scenario.
 //! The measurement behind the numbers is `sward calibrate` (see docs/CALIBRATION.md).
 
+/// `kappa`, calibrated here and defined beside [`Physics`], whose default it is (so the
+/// model does not name this module, which names the model).
+pub use crate::model::SEED_KG_PER_CIRCLE;
 use crate::model::{Fleet, Physics};
-
-/// `kappa`: seed mass per unit circle at degradation 0, kg (a 5 m circle is 78.5 m^2).
-pub const SEED_KG_PER_CIRCLE: f64 = 0.15;
 
 /// The rule that sizes a UAV for its share of a scenario: each of the `m` UAVs is offered
 /// `W = circles on offer / m` circles over a field of side `S`. Its hopper and battery are

@@ -21,6 +21,7 @@ pub mod geojson_export;
 pub mod geojson_import;
 pub mod kmeans;
 pub mod makespan;
+pub mod metrics;
 pub mod model;
 pub mod plan;
 pub mod planner;

@@ -3,7 +3,6 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::calibration;
 use crate::error::InputError;
 
 /// The `format` tag of an instance file.
@@ -13,6 +12,11 @@ pub const INSTANCE_FORMAT: &str = "sward-instance/1";
 pub const ELIGIBLE_MIN: f64 = 0.3;
 /// Highest degradation level that UAV seeding restores (above, seeding is not effective).
 pub const ELIGIBLE_MAX: f64 = 0.8;
+
+/// `kappa`: seed mass per unit circle at degradation 0, kg (a 5 m circle is 78.5 m^2),
+/// the default of [`Physics::seed_kg_per_circle`]; calibrated by `sward calibrate`
+/// (docs/CALIBRATION.md) and re-exported by `calibration`.
+pub const SEED_KG_PER_CIRCLE: f64 = 0.15;
 
 /// A point of the depot's local metric frame (x east, y north, metres).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -119,7 +123,7 @@ impl Default for Physics {
             seeding_j_per_kg: 5.0e4,
             gamma: 1.5,
             photo_j_per_circle: 2.0e4,
-            seed_kg_per_circle: calibration::SEED_KG_PER_CIRCLE,
+            seed_kg_per_circle: SEED_KG_PER_CIRCLE,
             speed_mps: 10.0,
             circle_radius_m: 5.0,
             seconds_per_circle: 10.0,

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::InputError;
-use crate::eval::Metrics;
+use crate::metrics::Metrics;
 
 /// The `format` tag of a plan file.
 pub const PLAN_FORMAT: &str = "sward-plan/1";

@@ -6,8 +6,8 @@
 
 use std::fmt::Write;
 
+use super::flight::{file_name_safe, ExportFile, ExportFormat, Flight, FormatInfo};
 use super::mission::hover_s;
-use super::{ExportFile, ExportFormat, Flight, FormatInfo};
 use crate::error::InputError;
 use crate::model::Point;
 use crate::shape::{circle_area_m2, counter_clockwise};
@@ -37,7 +37,7 @@ impl ExportFormat for Kml {
             name: format!(
                 "{}-{}.kml",
                 flight.file_stem(),
-                super::file_name_safe(&flight.plan.planner)
+                file_name_safe(&flight.plan.planner)
             ),
             text: document(flight),
         }])

@@ -3,7 +3,7 @@
 //! on, a loiter for the stop's hover time, the seeder off, and a landing at the landing
 //! site. The QGroundControl plan and the waypoint file write these same items.
 
-use super::{ExportFile, Flight};
+use super::flight::{ExportFile, Flight};
 use crate::problem::IndexedStop;
 
 /// `MAV_CMD_NAV_WAYPOINT`.

@@ -3,8 +3,8 @@
 
 use serde_json::{json, Value};
 
+use super::flight::{ExportFile, ExportFormat, Flight, FormatInfo};
 use super::mission::{per_uav_files, Item};
-use super::{ExportFile, ExportFormat, Flight, FormatInfo};
 use crate::error::InputError;
 
 /// The `qgc` format.

@@ -3,7 +3,8 @@
 
 use super::mission::{self, items};
 use super::*;
-use crate::plan::{Route, Stop};
+use crate::model::{GeoOrigin, Instance, Point};
+use crate::plan::{Plan, Route, Stop};
 
 /// Three regions near Hulunbuir (one with a polygon, one outside the restorable band),
 /// two UAVs, a landing site.

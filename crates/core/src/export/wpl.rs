@@ -4,8 +4,8 @@
 
 use std::fmt::Write;
 
+use super::flight::{ExportFile, ExportFormat, Flight, FormatInfo};
 use super::mission::{per_uav_files, FRAME_GLOBAL, NAV_WAYPOINT};
-use super::{ExportFile, ExportFormat, Flight, FormatInfo};
 use crate::error::InputError;
 
 /// The `wpl` format.

@@ -10,9 +10,9 @@
 //! circle to grow or re-divide, which is what the local search adds, so the annealing
 //! has all the time there too: `docs/SEARCH.md` measures `sisr` alone ahead on p4.3.
 
+use super::api::{Planner, PlannerInfo};
 use super::context::{Budget, PlanContext, PlanError, Solution};
 use super::local_search;
-use super::registry::{Planner, PlannerInfo};
 use super::sisr::Sisr;
 use crate::problem::Problem;
 

@@ -49,10 +49,10 @@
 //!
 //! Deterministic for the seed ([`SeededRng`]), no clock, no threads.
 
+use super::api::{Planner, PlannerInfo};
 use super::context::{PlanContext, PlanError, Solution};
 use super::kc::{self, KcParams};
 use super::progress::Progress;
-use super::registry::{Planner, PlannerInfo};
 use super::route::RoutePlanner;
 use crate::problem::{IndexedStop, Problem};
 use crate::rng::SeededRng;

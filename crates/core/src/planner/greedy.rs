@@ -8,10 +8,10 @@
 //! then the earlier region, so the plan is a function of the instance alone. The orders
 //! found, each route's circles are re-divided by the area allocation ([`polish`]).
 
+use super::api::{Planner, PlannerInfo};
 use super::context::{PlanContext, PlanError, Solution};
 use super::insertion::insert_greedily;
 use super::polish::polish;
-use super::registry::{Planner, PlannerInfo};
 use crate::problem::Problem;
 
 /// The `greedy` planner: the fleet-wide insertion, then [`polish`].

@@ -24,11 +24,11 @@
 
 use nalgebra::Vector2;
 
+use super::api::{Planner, PlannerInfo};
 use super::context::{PlanContext, PlanError, Solution};
 use super::insertion::most_circles_at;
 use super::polish::polish;
 use super::progress::{part, Progress};
-use super::registry::{Planner, PlannerInfo};
 use super::route::{GreedyRoute, RoutePlanner};
 use crate::kmeans::kmeans;
 use crate::model::Point;

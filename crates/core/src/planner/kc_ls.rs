@@ -1,10 +1,10 @@
 //! `kc+ls`: the KC schedule with the greedy route planner (or the fleet-wide greedy plan
 //! where that is better), then the iterated local search, best of the budget's restarts.
 
+use super::api::{Planner, PlannerInfo};
 use super::context::{PlanContext, PlanError, Solution};
 use super::kc::{self, KcParams};
 use super::progress::{self, Progress};
-use super::registry::{Planner, PlannerInfo};
 use super::route::GreedyRoute;
 use super::{greedy, local_search};
 use crate::problem::Problem;

@@ -1,12 +1,14 @@
 //! Planners: each turns a [`Problem`] into one indexed route per UAV. [`Registry`] lists
 //! them by name; [`context`] holds what they are given and give back.
 //!
-//! Layers, bottom up: `context` (solution, budget, deadline, errors), `progress`; the
-//! route-level pieces (`insertion`, `allocation`, `route_moves`, `polish`, `route`); the
-//! fleet-wide iterated search (`local_search`); the planners (`greedy`, `kc`,
-//! `chapbilm`, `kc_ls`, `sisr`, `best`), each a [`Planner`]; `registry` on top.
+//! Layers, bottom up: `context` (solution, budget, deadline, errors), `progress`, `api`
+//! (the [`Planner`] trait and its [`PlannerInfo`]); the route-level pieces (`insertion`,
+//! `allocation`, `route_moves`, `polish`, `route`); the fleet-wide iterated search
+//! (`local_search`); the planners (`greedy`, `kc`, `chapbilm`, `kc_ls`, `sisr`, `best`),
+//! each a [`Planner`]; `registry` on top, the list of them. No module names one above it.
 
 pub mod allocation;
+pub mod api;
 pub mod best;
 pub mod chapbilm;
 pub mod context;
@@ -25,9 +27,10 @@ pub mod sisr;
 use crate::eval::{metrics_of, Metrics};
 use crate::plan::{Plan, Route, Stop, PLAN_FORMAT};
 use crate::problem::Problem;
+pub use api::{Planner, PlannerInfo};
 pub use context::{Budget, Deadline, PlanContext, PlanError, Solution};
 pub use progress::Progress;
-pub use registry::{Planner, PlannerInfo, Registry};
+pub use registry::Registry;
 
 /// Turns a solution into a `sward-plan/1` with its metrics.
 pub fn to_plan(problem: &Problem, planner: &str, solution: &Solution, planning_ms: f64) -> Plan {

@@ -1,38 +1,13 @@
-//! The planner registry: every planner is a [`Planner`], one value that says what it is
-//! ([`PlannerInfo`]) and plans; a [`Registry`] lists them by name. The core registers its
-//! own ([`Registry::core`]); `sward-policy` adds the learned ones. The command line, the
-//! benchmark, the page and its worker list and run planners only through a registry, so
-//! adding a planner is one file and one registration.
+//! The planner registry: every planner is a [`Planner`] (defined in `api`, below the
+//! planners and this list), one value that says what it is ([`PlannerInfo`]) and plans;
+//! a [`Registry`] lists them by name. The core registers its own ([`Registry::core`]);
+//! `sward-policy` adds the learned ones. The command line, the benchmark, the page and its
+//! worker list and run planners only through a registry, so adding a planner is one file
+//! and one registration.
 
+use super::api::{Planner, PlannerInfo};
 use super::context::{PlanContext, PlanError, Solution};
 use crate::problem::Problem;
-
-/// What a planner is, known without running it (a page lists planners it cannot run
-/// itself).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct PlannerInfo {
-    /// The name of `sward solve --planner`, of the plan's `planner` field and of the
-    /// page's menu.
-    pub name: &'static str,
-    /// One line for `sward planners` and the page.
-    pub description: &'static str,
-    /// Whether it needs a learned model ([`PlanContext::model`]).
-    pub needs_model: bool,
-    /// Whether it searches: its result improves with the [`Budget`](super::Budget) or
-    /// the time given.
-    pub searches: bool,
-}
-
-/// A multi-UAV planner.
-pub trait Planner {
-    /// Its name, line and needs.
-    fn info(&self) -> &'static PlannerInfo;
-
-    /// One feasible route per UAV for `problem`, within `ctx`'s budget and deadline,
-    /// reporting to `ctx.progress` (the last report of a run is 1; an error reports
-    /// nothing more). Progress and an absent deadline change nothing in the plan.
-    fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError>;
-}
 
 /// The planners a program knows, in the order it lists them.
 #[derive(Clone, Default)]

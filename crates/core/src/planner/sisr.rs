@@ -23,12 +23,12 @@
 //! circles. The core reads no clock: the rounds come from the [`Budget`](super::Budget),
 //! or end at the caller's [`Deadline`](super::Deadline).
 
+use super::api::{Planner, PlannerInfo};
 use super::context::{Budget, PlanContext, PlanError, Solution};
 use super::insertion::most_circles_at;
 use super::kc_ls::best_of_restarts;
 use super::local_search::{better, Neighbours};
 use super::polish::polish_within;
-use super::registry::{Planner, PlannerInfo};
 use crate::model::Point;
 use crate::problem::{IndexedStop, Problem};
 use crate::rng::SeededRng;

@@ -1,0 +1,177 @@
+//! The options of an export (FIELD.md's, with its defaults): where the files lie on the
+//! Earth, how the missions fly, the firmware a QGroundControl plan is for and the one
+//! GeoJSON layer a Shapefile holds; and the limits a drone's options must keep to.
+
+use crate::error::InputError;
+use crate::model::GeoOrigin;
+
+/// The autopilot firmware a QGroundControl plan is for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Firmware {
+    #[default]
+    Px4,
+    ArduPilot,
+}
+
+impl Firmware {
+    /// MAVLink's `MAV_AUTOPILOT` number, as `.plan` files carry it.
+    pub fn mav_autopilot(self) -> u32 {
+        match self {
+            Firmware::Px4 => 12,
+            Firmware::ArduPilot => 3,
+        }
+    }
+}
+
+impl std::str::FromStr for Firmware {
+    type Err = InputError;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.to_ascii_lowercase().as_str() {
+            "px4" => Ok(Firmware::Px4),
+            "ardupilot" | "apm" => Ok(Firmware::ArduPilot),
+            _ => Err(InputError::Other(format!(
+                "unknown firmware {s:?}: px4 or ardupilot"
+            ))),
+        }
+    }
+}
+
+/// One kind of feature alone, for formats that hold one geometry type a layer and short
+/// field names (a Shapefile: ten characters).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Layer {
+    /// The regions that have polygons, as (Multi)Polygons.
+    Regions,
+    /// Every region as a Point at its centre.
+    RegionPoints,
+    /// The routes, as (Multi)LineStrings.
+    Routes,
+    /// The stops, the depot and the landing site, as Points.
+    Stops,
+}
+
+impl Layer {
+    pub const ALL: [Layer; 4] = [
+        Layer::Regions,
+        Layer::RegionPoints,
+        Layer::Routes,
+        Layer::Stops,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Layer::Regions => "regions",
+            Layer::RegionPoints => "region-points",
+            Layer::Routes => "routes",
+            Layer::Stops => "stops",
+        }
+    }
+}
+
+impl std::str::FromStr for Layer {
+    type Err = InputError;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Layer::ALL
+            .into_iter()
+            .find(|l| l.name() == s)
+            .ok_or_else(|| {
+                InputError::Other(format!(
+                    "unknown layer {s:?}: one of regions, region-points, routes, stops"
+                ))
+            })
+    }
+}
+
+/// Where the files lie on the Earth and how the missions fly (FIELD.md's options, with
+/// its defaults).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExportOptions {
+    /// The depot's longitude and latitude, over the instance's own origin.
+    pub origin: Option<GeoOrigin>,
+    /// GeoJSON: one layer alone (a Shapefile's one geometry type and short names).
+    pub layer: Option<Layer>,
+    /// Flight altitude above the take-off point, metres.
+    pub altitude_m: f64,
+    /// Added per UAV (UAV `k` flies `altitude_m + k * altitude_step_m`), metres.
+    pub altitude_step_m: f64,
+    /// The seeder's servo output.
+    pub servo_channel: u32,
+    /// The servo's PWM that opens the seeder, microseconds.
+    pub pwm_open_us: u32,
+    /// The servo's PWM that closes it.
+    pub pwm_closed_us: u32,
+    pub firmware: Firmware,
+}
+
+impl Default for ExportOptions {
+    fn default() -> Self {
+        ExportOptions {
+            origin: None,
+            layer: None,
+            altitude_m: 10.0,
+            altitude_step_m: 2.0,
+            servo_channel: 9,
+            pwm_open_us: 1900,
+            pwm_closed_us: 1100,
+            firmware: Firmware::Px4,
+        }
+    }
+}
+
+/// The highest altitude a mission may fly at, metres: drones of this kind fly low, and a
+/// larger number is a typing slip (a mission to 10 km would be flown as written).
+pub const MOST_ALTITUDE_M: f64 = 500.0;
+/// Servo PWM values a mission may carry, microseconds.
+pub const PWM_RANGE_US: std::ops::RangeInclusive<u32> = 500..=2500;
+/// Servo outputs a mission may name (MAVLink's `DO_SET_SERVO` instance).
+pub const SERVO_CHANNELS: std::ops::RangeInclusive<u32> = 1..=16;
+
+impl ExportOptions {
+    /// Refuses options no drone should fly, in one line.
+    pub fn check(&self, uavs: usize) -> Result<(), InputError> {
+        let highest = self.altitude_of(uavs.saturating_sub(1));
+        let refuse = |what: String| Err(InputError::Other(what));
+        if !(self.altitude_m.is_finite() && self.altitude_m > 0.0) {
+            return refuse(format!(
+                "altitude {} m is not above the ground",
+                self.altitude_m
+            ));
+        }
+        if !(self.altitude_step_m.is_finite() && self.altitude_step_m >= 0.0) {
+            return refuse(format!(
+                "altitude step {} m is not a height of 0 or more",
+                self.altitude_step_m
+            ));
+        }
+        if highest > MOST_ALTITUDE_M {
+            return refuse(format!(
+                "the highest UAV would fly at {highest} m, above the {MOST_ALTITUDE_M} m this export allows"
+            ));
+        }
+        if !SERVO_CHANNELS.contains(&self.servo_channel) {
+            return refuse(format!(
+                "servo channel {} is not one of {} to {}",
+                self.servo_channel,
+                SERVO_CHANNELS.start(),
+                SERVO_CHANNELS.end()
+            ));
+        }
+        for (what, pwm) in [("open", self.pwm_open_us), ("closed", self.pwm_closed_us)] {
+            if !PWM_RANGE_US.contains(&pwm) {
+                return refuse(format!(
+                    "seeder {what} PWM {pwm} us is not from {} to {} us",
+                    PWM_RANGE_US.start(),
+                    PWM_RANGE_US.end()
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The altitude UAV `uav` flies at.
+    pub fn altitude_of(&self, uav: usize) -> f64 {
+        self.altitude_m + self.altitude_step_m * uav as f64
+    }
+}
