@@ -4,6 +4,3 @@
 
 pub use crate::export::geojson::{export, export_layer, export_layer_string, export_string};
 pub use crate::export::options::Layer;
-/// Twice the signed area of a ring, kept here for the callers that know it by this path;
-/// the one implementation lives in [`crate::shape`].
-pub use crate::shape::signed_area2;

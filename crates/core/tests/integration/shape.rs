@@ -51,14 +51,55 @@ fn area_far_from_the_depot_is_precise() {
     assert!(close(area_m2(&far), 0.125, 1e-12), "{}", area_m2(&far));
 }
 
-/// The export's `signed_area2` is this module's (one implementation).
+/// A region drawn clockwise leaves the GeoJSON export counter-clockwise and closed (RFC
+/// 7946 3.1.6): its exterior ring's orientation by a shoelace sum over longitude and
+/// latitude computed here, not by `shape`'s own.
 #[test]
-fn export_uses_the_same_signed_area() {
-    let poly = ell();
-    assert_eq!(
-        sward_core::geojson_export::signed_area2(&poly),
-        signed_area2(&poly)
-    );
+fn the_export_turns_a_clockwise_ring_counter_clockwise() {
+    let mut clockwise = ell();
+    clockwise.reverse();
+    let field = serde_json::json!({
+        "format": "sward-instance/1", "name": "one L", "origin": {"lon": 119.7, "lat": 49.2},
+        "fleet": {"uavs": 1, "energy_j": 2e6, "payload_kg": 20},
+        "regions": [{"id": "L", "x": 30, "y": 30, "degradation": 0.5, "circles": 6,
+                     "polygon": clockwise}],
+    });
+    let instance = sward_core::Instance::from_json(&field.to_string())
+        .expect("the field loads")
+        .instance;
+    let plan = sward_core::Plan {
+        format: sward_core::plan::PLAN_FORMAT.to_string(),
+        instance: instance.name.clone(),
+        planner: "none".to_string(),
+        routes: vec![sward_core::Route {
+            uav: 0,
+            stops: vec![],
+        }],
+        metrics: None,
+    };
+    let text = sward_core::geojson_export::export_string(&instance, &plan, None).expect("exports");
+    let collection: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+    let features = collection["features"].as_array().expect("features");
+    let region = features
+        .iter()
+        .find(|f| f["properties"]["kind"] == "region")
+        .expect("the region");
+    assert_eq!(region["geometry"]["type"], "Polygon");
+    let ring: Vec<[f64; 2]> = region["geometry"]["coordinates"][0]
+        .as_array()
+        .expect("an exterior ring")
+        .iter()
+        .map(|p| [p[0].as_f64().expect("lon"), p[1].as_f64().expect("lat")])
+        .collect();
+    assert_eq!(ring.len(), clockwise.len() + 1, "every vertex, and closed");
+    assert_eq!(ring.first(), ring.last(), "closed");
+    // About the first vertex, so that the products stay small beside the degrees.
+    let [x0, y0] = ring[0];
+    let twice_area: f64 = ring
+        .windows(2)
+        .map(|w| (w[0][0] - x0) * (w[1][1] - y0) - (w[1][0] - x0) * (w[0][1] - y0))
+        .sum();
+    assert!(twice_area > 0.0, "counter-clockwise: {twice_area}");
 }
 
 /// Orientation: counter-clockwise is positive, and `counter_clockwise` reverses only a
