@@ -276,254 +276,317 @@ fn background_tiles(
         .unwrap_or_default()
 }
 
+/// The map's background: its settings (a view preference, kept in the browser), what
+/// they allow for the document's georeference, the images, and a count bumped by each
+/// image that loads or fails, which redraws the map and recounts the failures.
+#[derive(Clone, Copy)]
+struct Background {
+    settings: RwSignal<TileSettings>,
+    layer: Memo<TileLayer>,
+    images: StoredValue<TileImages, LocalStorage>,
+    events: RwSignal<u64>,
+    /// The line under the background's fields (`#tiles-note`).
+    note: Memo<String>,
+}
+
+impl Background {
+    /// The background of `wb`'s document, with the settings the browser kept.
+    fn new(wb: Workbench) -> Self {
+        let settings = RwSignal::new(TileSettings::from_stored(load(TILES_KEY)));
+        let layer = Memo::new(move |_| {
+            settings.with(|settings| wb.doc.with(|doc| tile_layer(settings, doc.origin)))
+        });
+        let images = StoredValue::new_local(TileImages::default());
+        let events = RwSignal::new(0_u64);
+        let failed = Memo::new(move |_| {
+            events.track();
+            layer.with(|layer| match layer {
+                TileLayer::Ready { template, .. } => {
+                    images.with_value(|images| images.failed(template.as_str()))
+                }
+                _ => 0,
+            })
+        });
+        let note = Memo::new(move |_| layer.with(|layer| tile_note(layer, failed.get())));
+        Background {
+            settings,
+            layer,
+            images,
+            events,
+            note,
+        }
+    }
+
+    /// Whether the note warns: the background is on and has something to say.
+    fn note_warns(self) -> bool {
+        self.layer.with(|layer| !matches!(layer, TileLayer::Off))
+            && self.note.with(|note| !note.is_empty())
+    }
+
+    /// Changes the settings and keeps them for the next visit.
+    fn change(self, change: impl FnOnce(&mut TileSettings)) {
+        self.settings.update(change);
+        store_tile_settings(self.settings);
+    }
+}
+
+/// Draws the map on `canvas` as the page's signals stand (read tracked, so the effect
+/// that calls it draws again when one changes), and marks on the canvas what it drew.
+fn draw_map(wb: Workbench, canvas: &web_sys::HtmlCanvasElement, ratio: f64, bg: Background) {
+    let view = wb.view.get();
+    let selection = wb.selection.get();
+    bg.events.track();
+    let tiles = bg
+        .layer
+        .with(|layer| background_tiles(layer, view, bg.images, bg.events));
+    let attribution = bg.settings.with(|settings| settings.attribution.clone());
+    let background = bg
+        .layer
+        .with(|layer| matches!(layer, TileLayer::Ready { .. }))
+        .then_some(MapBackground {
+            tiles: &tiles,
+            attribution: &attribution,
+        });
+    let t_s = wb.playback.with(|playback| playback.t_s);
+    let drawn = wb.preview.with(|preview| {
+        wb.built.with(|built| {
+            wb.last_run.with(|run| {
+                wb.doc.with(|doc| {
+                    let layers = map_layers(doc, built, run.as_ref(), selection, t_s);
+                    let selection = layers.selection.as_ref().map(|selected| MapSelection {
+                        region: selected.region,
+                        vertex: selected.vertex,
+                        ring: selected.ring,
+                        cells: &selected.cells,
+                    });
+                    draw_map_with(
+                        canvas,
+                        MapScene {
+                            instance: layers.instance,
+                            solution: layers.solution,
+                        },
+                        MapOverlay {
+                            view: Some(view),
+                            grid: true,
+                            split_outlines: &layers.split_outlines,
+                            selection,
+                            preview: preview.as_ref(),
+                            markers: &layers.markers,
+                            background,
+                        },
+                        ratio,
+                    )
+                })
+            })
+        })
+    });
+    let drawn = match drawn {
+        Ok(drawn) => drawn,
+        Err(error) => {
+            // Report the failure; the canvas stays as it is.
+            wb.say(StatusLine::error(format!("Cannot draw the map: {error}")));
+            MapDrawn::default()
+        }
+    };
+    // Setting an attribute on a live element does not fail.
+    let _ = canvas.set_attribute("data-routes-drawn", &drawn.routes.to_string());
+    let _ = canvas.set_attribute("data-tiles-drawn", &drawn.tiles.to_string());
+}
+
+/// The world point under a pointer event on the map.
+fn world_at(wb: Workbench, canvas_ref: NodeRef<html::Canvas>, event: &MouseEvent) -> Point {
+    let (left, top) = canvas_position(event, canvas_ref.get_untracked().as_ref());
+    wb.view.get_untracked().to_world(left, top)
+}
+
+fn on_pointer_down(wb: Workbench, canvas_ref: NodeRef<html::Canvas>, event: &PointerEvent) {
+    if event.button() != 0 {
+        return;
+    }
+    // A field being edited is done once the map is used.
+    wb.end_gesture();
+    // The press focuses the canvas by itself (it has a tab index), without scrolling;
+    // an explicit `focus()` could scroll the page between press and release.
+    if let Some(canvas) = canvas_ref.get_untracked() {
+        let _ = canvas.set_pointer_capture(event.pointer_id());
+    }
+    let at = world_at(wb, canvas_ref, event);
+    dispatch(
+        wb,
+        ToolEvent::PointerDown {
+            at,
+            shift: event.shift_key(),
+        },
+    );
+}
+
+fn on_pointer_move(wb: Workbench, canvas_ref: NodeRef<html::Canvas>, event: &PointerEvent) {
+    let at = world_at(wb, canvas_ref, event);
+    dispatch(wb, ToolEvent::PointerMove { at });
+    if let Some(canvas) = canvas_ref.get_untracked() {
+        let style = web_sys::HtmlElement::style(&canvas);
+        let _ = style.set_property("cursor", cursor_at(wb, at));
+    }
+}
+
+fn on_pointer_up(wb: Workbench, canvas_ref: NodeRef<html::Canvas>, event: &PointerEvent) {
+    if event.button() != 0 {
+        return;
+    }
+    let at = world_at(wb, canvas_ref, event);
+    dispatch(wb, ToolEvent::PointerUp { at });
+}
+
+/// The wheel zooms around the pointer.
+fn on_wheel(wb: Workbench, canvas_ref: NodeRef<html::Canvas>, event: &WheelEvent) {
+    event.prevent_default();
+    let delta = wheel_pixels(
+        event.delta_y(),
+        WheelMode::from_dom(event.delta_mode()),
+        MAP_AREA.height,
+    );
+    let (left, top) = canvas_position(event, canvas_ref.get_untracked().as_ref());
+    let factor = wheel_zoom_factor(delta);
+    wb.view
+        .update(|view| *view = view.zoomed_around(factor, left, top));
+}
+
+/// Arrow keys pan while the map has the focus.
+fn on_canvas_key(wb: Workbench, event: &KeyboardEvent) {
+    if event.ctrl_key() || event.meta_key() || event.alt_key() {
+        return;
+    }
+    let Some(by) = arrow_pan(&event.key()) else {
+        return;
+    };
+    event.prevent_default();
+    wb.view.update(|view| *view = view.panned(by[0], by[1]));
+}
+
+/// Opens the shortcut dialog, or closes it when open.
+fn toggle_help(dialog_ref: NodeRef<html::Dialog>, help_open: RwSignal<bool>) {
+    let Some(dialog) = dialog_ref.get_untracked() else {
+        return;
+    };
+    if dialog.open() {
+        dialog.close();
+    } else if dialog.show_modal().is_err() {
+        dialog.set_open(true);
+    }
+    help_open.set(dialog.open());
+}
+
+/// Carries out the shortcut a key pressed on the page asks for (none while typing in a
+/// field), keeping the key from the browser when it did something.
+fn on_window_key(
+    wb: Workbench,
+    dialog_ref: NodeRef<html::Dialog>,
+    help_open: RwSignal<bool>,
+    event: &KeyboardEvent,
+) {
+    if event.default_prevented() || event.is_composing() {
+        return;
+    }
+    let target = event
+        .target()
+        .and_then(|target| target.dyn_into::<web_sys::Element>().ok());
+    if typing_into(target.as_ref()) {
+        return;
+    }
+    let key = event.key();
+    // Enter on a button presses the button, not the polygon.
+    let on_control = target.as_ref().is_some_and(|element| {
+        matches!(
+            element.tag_name().to_ascii_lowercase().as_str(),
+            "button" | "a" | "summary"
+        )
+    });
+    let press = KeyPress {
+        key: &key,
+        ctrl: event.ctrl_key(),
+        meta: event.meta_key(),
+        alt: event.alt_key(),
+        shift: event.shift_key(),
+        on_control,
+        help_open: dialog_ref
+            .get_untracked()
+            .is_some_and(|dialog| dialog.open()),
+    };
+    let Some(shortcut) = shortcut(press) else {
+        return;
+    };
+    match shortcut {
+        Shortcut::Undo => wb.undo(),
+        Shortcut::Redo => wb.redo(),
+        Shortcut::ToggleHelp => toggle_help(dialog_ref, help_open),
+        // A tool key the tools ignore stays the browser's (Backspace in no shape).
+        Shortcut::Tool(tool_key) => {
+            if !dispatch(wb, ToolEvent::Key(tool_key)) {
+                return;
+            }
+        }
+        Shortcut::Choose(tool) => wb.choose_tool(tool),
+        Shortcut::ZoomIn => zoom_centre(wb, ZOOM_STEP),
+        Shortcut::ZoomOut => zoom_centre(wb, 1.0 / ZOOM_STEP),
+        Shortcut::Fit => wb.fit_view(),
+    }
+    event.prevent_default();
+}
+
 /// The toolbar, the canvas with the status line (`children`) over its top edge, the
 /// background control and the shortcut dialog.
 #[component]
 pub fn MapPanel(wb: Workbench, children: Children) -> impl IntoView {
-    let canvas_ref = NodeRef::<html::Canvas>::new();
     let dialog_ref = NodeRef::<html::Dialog>::new();
-    let pixel_ratio = RwSignal::new(device_pixel_ratio());
-    // Zooming the page and moving between screens change the pixel ratio and fire `resize`.
-    let resize_listener =
-        window_event_listener(ev::resize, move |_| pixel_ratio.set(device_pixel_ratio()));
-    on_cleanup(move || resize_listener.remove());
-
-    // The background: its settings (a view preference, kept in the browser), what they
-    // allow for the document's georeference, the images, and a count bumped by each image
-    // that loads or fails, which redraws the map and recounts the failures.
-    let tile_settings = RwSignal::new(TileSettings::from_stored(load(TILES_KEY)));
-    let layer = Memo::new(move |_| {
-        tile_settings.with(|settings| wb.doc.with(|doc| tile_layer(settings, doc.origin)))
-    });
-    let tile_images = StoredValue::new_local(TileImages::default());
-    let tile_events = RwSignal::new(0_u64);
-    let tiles_failed = Memo::new(move |_| {
-        tile_events.track();
-        layer.with(|layer| match layer {
-            TileLayer::Ready { template, .. } => {
-                tile_images.with_value(|images| images.failed(template.as_str()))
-            }
-            _ => 0,
-        })
-    });
-    let note = Memo::new(move |_| layer.with(|layer| tile_note(layer, tiles_failed.get())));
-    let note_warns = move || {
-        layer.with(|layer| !matches!(layer, TileLayer::Off)) && note.with(|note| !note.is_empty())
-    };
-
-    Effect::new(move |_| {
-        let Some(canvas) = canvas_ref.get() else {
-            return;
-        };
-        let ratio = pixel_ratio.get();
-        let view = wb.view.get();
-        let selection = wb.selection.get();
-        tile_events.track();
-        let tiles = layer.with(|layer| background_tiles(layer, view, tile_images, tile_events));
-        let attribution = tile_settings.with(|settings| settings.attribution.clone());
-        let background = layer
-            .with(|layer| matches!(layer, TileLayer::Ready { .. }))
-            .then_some(MapBackground {
-                tiles: &tiles,
-                attribution: &attribution,
-            });
-        let t_s = wb.playback.with(|playback| playback.t_s);
-        let drawn = wb.preview.with(|preview| {
-            wb.built.with(|built| {
-                wb.last_run.with(|run| {
-                    wb.doc.with(|doc| {
-                        let layers = map_layers(doc, built, run.as_ref(), selection, t_s);
-                        let selection = layers.selection.as_ref().map(|selected| MapSelection {
-                            region: selected.region,
-                            vertex: selected.vertex,
-                            ring: selected.ring,
-                            cells: &selected.cells,
-                        });
-                        draw_map_with(
-                            &canvas,
-                            MapScene {
-                                instance: layers.instance,
-                                solution: layers.solution,
-                            },
-                            MapOverlay {
-                                view: Some(view),
-                                grid: true,
-                                split_outlines: &layers.split_outlines,
-                                selection,
-                                preview: preview.as_ref(),
-                                markers: &layers.markers,
-                                background,
-                            },
-                            ratio,
-                        )
-                    })
-                })
-            })
-        });
-        let drawn = match drawn {
-            Ok(drawn) => drawn,
-            Err(error) => {
-                // Report the failure; the canvas stays as it is.
-                wb.say(StatusLine::error(format!("Cannot draw the map: {error}")));
-                MapDrawn::default()
-            }
-        };
-        // Setting an attribute on a live element does not fail.
-        let _ = canvas.set_attribute("data-routes-drawn", &drawn.routes.to_string());
-        let _ = canvas.set_attribute("data-tiles-drawn", &drawn.tiles.to_string());
-    });
-
-    let world_at = move |event: &MouseEvent| {
-        let (left, top) = canvas_position(event, canvas_ref.get_untracked().as_ref());
-        wb.view.get_untracked().to_world(left, top)
-    };
-
-    let on_pointer_down = move |event: PointerEvent| {
-        if event.button() != 0 {
-            return;
-        }
-        // A field being edited is done once the map is used.
-        wb.end_gesture();
-        // The press focuses the canvas by itself (it has a tab index), without scrolling;
-        // an explicit `focus()` could scroll the page between press and release.
-        if let Some(canvas) = canvas_ref.get_untracked() {
-            let _ = canvas.set_pointer_capture(event.pointer_id());
-        }
-        let at = world_at(&event);
-        dispatch(
-            wb,
-            ToolEvent::PointerDown {
-                at,
-                shift: event.shift_key(),
-            },
-        );
-    };
-    let on_pointer_move = move |event: PointerEvent| {
-        let at = world_at(&event);
-        dispatch(wb, ToolEvent::PointerMove { at });
-        if let Some(canvas) = canvas_ref.get_untracked() {
-            let style = web_sys::HtmlElement::style(&canvas);
-            let _ = style.set_property("cursor", cursor_at(wb, at));
-        }
-    };
-    let on_pointer_up = move |event: PointerEvent| {
-        if event.button() != 0 {
-            return;
-        }
-        let at = world_at(&event);
-        dispatch(wb, ToolEvent::PointerUp { at });
-    };
-    let on_pointer_cancel = move |_: PointerEvent| {
-        dispatch(wb, ToolEvent::Key(Key::Escape));
-    };
-    let on_double_click = move |event: MouseEvent| {
-        event.prevent_default();
-        let at = world_at(&event);
-        dispatch(wb, ToolEvent::DoubleClick { at });
-    };
-    let on_wheel = move |event: WheelEvent| {
-        event.prevent_default();
-        let delta = wheel_pixels(
-            event.delta_y(),
-            WheelMode::from_dom(event.delta_mode()),
-            MAP_AREA.height,
-        );
-        let (left, top) = canvas_position(&event, canvas_ref.get_untracked().as_ref());
-        let factor = wheel_zoom_factor(delta);
-        wb.view
-            .update(|view| *view = view.zoomed_around(factor, left, top));
-    };
-    // Arrow keys pan while the map has the focus.
-    let on_canvas_key = move |event: KeyboardEvent| {
-        if event.ctrl_key() || event.meta_key() || event.alt_key() {
-            return;
-        }
-        let Some(by) = arrow_pan(&event.key()) else {
-            return;
-        };
-        event.prevent_default();
-        wb.view.update(|view| *view = view.panned(by[0], by[1]));
-    };
-
     let help_open = RwSignal::new(false);
-    let toggle_help = move || {
-        let Some(dialog) = dialog_ref.get_untracked() else {
-            return;
-        };
-        if dialog.open() {
-            dialog.close();
-        } else if dialog.show_modal().is_err() {
-            dialog.set_open(true);
-        }
-        help_open.set(dialog.open());
-    };
-
+    let background = Background::new(wb);
     let keys = window_event_listener(ev::keydown, move |event: KeyboardEvent| {
-        if event.default_prevented() || event.is_composing() {
-            return;
-        }
-        let target = event
-            .target()
-            .and_then(|target| target.dyn_into::<web_sys::Element>().ok());
-        if typing_into(target.as_ref()) {
-            return;
-        }
-        let key = event.key();
-        // Enter on a button presses the button, not the polygon.
-        let on_control = target.as_ref().is_some_and(|element| {
-            matches!(
-                element.tag_name().to_ascii_lowercase().as_str(),
-                "button" | "a" | "summary"
-            )
-        });
-        let press = KeyPress {
-            key: &key,
-            ctrl: event.ctrl_key(),
-            meta: event.meta_key(),
-            alt: event.alt_key(),
-            shift: event.shift_key(),
-            on_control,
-            help_open: dialog_ref
-                .get_untracked()
-                .is_some_and(|dialog| dialog.open()),
-        };
-        let Some(shortcut) = shortcut(press) else {
-            return;
-        };
-        match shortcut {
-            Shortcut::Undo => wb.undo(),
-            Shortcut::Redo => wb.redo(),
-            Shortcut::ToggleHelp => toggle_help(),
-            // A tool key the tools ignore stays the browser's (Backspace in no shape).
-            Shortcut::Tool(tool_key) => {
-                if !dispatch(wb, ToolEvent::Key(tool_key)) {
-                    return;
-                }
-            }
-            Shortcut::Choose(tool) => wb.choose_tool(tool),
-            Shortcut::ZoomIn => zoom_centre(wb, ZOOM_STEP),
-            Shortcut::ZoomOut => zoom_centre(wb, 1.0 / ZOOM_STEP),
-            Shortcut::Fit => wb.fit_view(),
-        }
-        event.prevent_default();
+        on_window_key(wb, dialog_ref, help_open, &event);
     });
     on_cleanup(move || keys.remove());
+    view! {
+        <Toolbar wb=wb dialog_ref=dialog_ref help_open=help_open />
+        <div class="map-frame">
+        {children()}
+        <MapCanvas wb=wb background=background />
+        </div>
+        <TilesControl background=background />
+        <ShortcutsDialog dialog_ref=dialog_ref help_open=help_open />
+    }
+}
 
-    let can_undo = Memo::new(move |_| wb.history.with(|history| history.can_undo()));
-    let can_redo = Memo::new(move |_| wb.history.with(|history| history.can_redo()));
-    let undo_title = move || {
-        wb.history.with(|history| match history.undo_label() {
-            Some(label) => format!("Undo {label} (Ctrl+Z)"),
-            None => "Nothing to undo".to_string(),
-        })
-    };
-    let redo_title = move || {
-        wb.history.with(|history| match history.redo_label() {
-            Some(label) => format!("Redo {label} (Ctrl+Shift+Z)"),
-            None => "Nothing to redo".to_string(),
-        })
-    };
+/// The toolbar: the tools, zoom, undo and redo, and the help button.
+#[component]
+fn Toolbar(
+    wb: Workbench,
+    dialog_ref: NodeRef<html::Dialog>,
+    help_open: RwSignal<bool>,
+) -> impl IntoView {
+    view! {
+        <div class="toolbar" role="toolbar" aria-label="Map tools" aria-orientation="vertical">
+            <ToolButtons wb=wb />
+            <ZoomButtons wb=wb />
+            <HistoryButtons wb=wb />
+            <button
+                id="help-button"
+                type="button"
+                class="help"
+                title="Keyboard shortcuts (?)"
+                aria-haspopup="dialog"
+                aria-expanded=move || help_open.get().to_string()
+                aria-keyshortcuts="?"
+                on:click=move |_| toggle_help(dialog_ref, help_open)
+            >
+                <span aria-hidden="true">"?"</span>
+                <span class="label">"Keyboard shortcuts"</span>
+            </button>
+        </div>
+    }
+}
 
+/// One button per tool of [`TOOLS`], pressed while its tool is chosen.
+#[component]
+fn ToolButtons(wb: Workbench) -> impl IntoView {
     let tool_buttons = TOOLS
         .iter()
         .map(|&(tool, id, label, key, about, path)| {
@@ -544,100 +607,111 @@ pub fn MapPanel(wb: Workbench, children: Children) -> impl IntoView {
             }
         })
         .collect_view();
-
-    let on_tiles_on = move |event: ev::Event| {
-        let on = event_target_checked(&event);
-        tile_settings.update(|settings| settings.on = on);
-        store_tile_settings(tile_settings);
-    };
-    // The template is taken when the field is left or Enter is pressed, so a URL half
-    // typed is never requested.
-    let on_tiles_url = move |event: ev::Event| {
-        let url = event_target_value(&event);
-        tile_settings.update(|settings| settings.url = url);
-        store_tile_settings(tile_settings);
-    };
-    let on_tiles_attribution = move |event: ev::Event| {
-        let attribution = event_target_value(&event);
-        tile_settings.update(|settings| settings.attribution = attribution);
-        store_tile_settings(tile_settings);
-    };
-
-    let css_width = format!("width: {MAP_SIZE_CSS_PX}px;");
     view! {
-        <div class="toolbar" role="toolbar" aria-label="Map tools" aria-orientation="vertical">
-            <div class="tool-group" role="group" aria-label="Tools">
-                {tool_buttons}
-            </div>
-            <div class="tool-group" role="group" aria-label="Zoom">
-                <button
-                    id="zoom-in"
-                    type="button"
-                    title="Zoom in (+)"
-                    on:click=move |_| zoom_centre(wb, ZOOM_STEP)
-                >
-                    {icon("M12 5v14M5 12h14")}
-                    <span class="label">"Zoom in"</span>
-                </button>
-                <button
-                    id="zoom-out"
-                    type="button"
-                    title="Zoom out (−)"
-                    on:click=move |_| zoom_centre(wb, 1.0 / ZOOM_STEP)
-                >
-                    {icon("M5 12h14")}
-                    <span class="label">"Zoom out"</span>
-                </button>
-                <button
-                    id="zoom-fit"
-                    type="button"
-                    title="Fit everything in the map (F)"
-                    on:click=move |_| wb.fit_view()
-                >
-                    {icon("M4 9V4h5M15 4h5v5M20 15v5h-5M9 20H4v-5")}
-                    <span class="label">"Fit"</span>
-                </button>
-            </div>
-            <div class="tool-group" role="group" aria-label="History">
-                <button
-                    id="undo-button"
-                    type="button"
-                    title=undo_title
-                    aria-keyshortcuts="Control+Z"
-                    disabled=move || !can_undo.get()
-                    on:click=move |_| wb.undo()
-                >
-                    {icon("M9 14L4 9l5-5M4 9h10.5a5.5 5.5 0 0 1 0 11H11")}
-                    <span class="label">"Undo"</span>
-                </button>
-                <button
-                    id="redo-button"
-                    type="button"
-                    title=redo_title
-                    aria-keyshortcuts="Control+Shift+Z"
-                    disabled=move || !can_redo.get()
-                    on:click=move |_| wb.redo()
-                >
-                    {icon("M15 14l5-5-5-5M20 9H9.5a5.5 5.5 0 0 0 0 11H13")}
-                    <span class="label">"Redo"</span>
-                </button>
-            </div>
+        <div class="tool-group" role="group" aria-label="Tools">
+            {tool_buttons}
+        </div>
+    }
+}
+
+/// Zoom in, zoom out and fit.
+#[component]
+fn ZoomButtons(wb: Workbench) -> impl IntoView {
+    view! {
+        <div class="tool-group" role="group" aria-label="Zoom">
             <button
-                id="help-button"
+                id="zoom-in"
                 type="button"
-                class="help"
-                title="Keyboard shortcuts (?)"
-                aria-haspopup="dialog"
-                aria-expanded=move || help_open.get().to_string()
-                aria-keyshortcuts="?"
-                on:click=move |_| toggle_help()
+                title="Zoom in (+)"
+                on:click=move |_| zoom_centre(wb, ZOOM_STEP)
             >
-                <span aria-hidden="true">"?"</span>
-                <span class="label">"Keyboard shortcuts"</span>
+                {icon("M12 5v14M5 12h14")}
+                <span class="label">"Zoom in"</span>
+            </button>
+            <button
+                id="zoom-out"
+                type="button"
+                title="Zoom out (−)"
+                on:click=move |_| zoom_centre(wb, 1.0 / ZOOM_STEP)
+            >
+                {icon("M5 12h14")}
+                <span class="label">"Zoom out"</span>
+            </button>
+            <button
+                id="zoom-fit"
+                type="button"
+                title="Fit everything in the map (F)"
+                on:click=move |_| wb.fit_view()
+            >
+                {icon("M4 9V4h5M15 4h5v5M20 15v5h-5M9 20H4v-5")}
+                <span class="label">"Fit"</span>
             </button>
         </div>
-        <div class="map-frame">
-        {children()}
+    }
+}
+
+/// Undo and redo, titled with what they would undo or redo.
+#[component]
+fn HistoryButtons(wb: Workbench) -> impl IntoView {
+    let can_undo = Memo::new(move |_| wb.history.with(|history| history.can_undo()));
+    let can_redo = Memo::new(move |_| wb.history.with(|history| history.can_redo()));
+    let undo_title = move || {
+        wb.history.with(|history| match history.undo_label() {
+            Some(label) => format!("Undo {label} (Ctrl+Z)"),
+            None => "Nothing to undo".to_string(),
+        })
+    };
+    let redo_title = move || {
+        wb.history.with(|history| match history.redo_label() {
+            Some(label) => format!("Redo {label} (Ctrl+Shift+Z)"),
+            None => "Nothing to redo".to_string(),
+        })
+    };
+    view! {
+        <div class="tool-group" role="group" aria-label="History">
+            <button
+                id="undo-button"
+                type="button"
+                title=undo_title
+                aria-keyshortcuts="Control+Z"
+                disabled=move || !can_undo.get()
+                on:click=move |_| wb.undo()
+            >
+                {icon("M9 14L4 9l5-5M4 9h10.5a5.5 5.5 0 0 1 0 11H11")}
+                <span class="label">"Undo"</span>
+            </button>
+            <button
+                id="redo-button"
+                type="button"
+                title=redo_title
+                aria-keyshortcuts="Control+Shift+Z"
+                disabled=move || !can_redo.get()
+                on:click=move |_| wb.redo()
+            >
+                {icon("M15 14l5-5-5-5M20 9H9.5a5.5 5.5 0 0 0 0 11H13")}
+                <span class="label">"Redo"</span>
+            </button>
+        </div>
+    }
+}
+
+/// The map's canvas (`#map`): its one effect draws the map, its pointer, wheel and key
+/// events go to the tools and the view, and its data attributes tell tests what it shows.
+#[component]
+fn MapCanvas(wb: Workbench, background: Background) -> impl IntoView {
+    let canvas_ref = NodeRef::<html::Canvas>::new();
+    let pixel_ratio = RwSignal::new(device_pixel_ratio());
+    // Zooming the page and moving between screens change the pixel ratio and fire `resize`.
+    let resize_listener =
+        window_event_listener(ev::resize, move |_| pixel_ratio.set(device_pixel_ratio()));
+    on_cleanup(move || resize_listener.remove());
+    Effect::new(move |_| {
+        if let Some(canvas) = canvas_ref.get() {
+            draw_map(wb, &canvas, pixel_ratio.get(), background);
+        }
+    });
+    let css_width = format!("width: {MAP_SIZE_CSS_PX}px;");
+    view! {
         <canvas
             id="map"
             node_ref=canvas_ref
@@ -662,26 +736,45 @@ pub fn MapPanel(wb: Workbench, children: Children) -> impl IntoView {
             role="application"
             aria-roledescription="map"
             aria-label="Map of the regions, the depot, the landing site and the planned routes; draw with the toolbar's tools, press ? for the keyboard shortcuts"
-            on:pointerdown=on_pointer_down
-            on:pointermove=on_pointer_move
-            on:pointerup=on_pointer_up
-            on:pointercancel=on_pointer_cancel
-            on:dblclick=on_double_click
-            on:wheel=on_wheel
-            on:keydown=on_canvas_key
+            on:pointerdown=move |event| on_pointer_down(wb, canvas_ref, &event)
+            on:pointermove=move |event| on_pointer_move(wb, canvas_ref, &event)
+            on:pointerup=move |event| on_pointer_up(wb, canvas_ref, &event)
+            on:pointercancel=move |_| {
+                dispatch(wb, ToolEvent::Key(Key::Escape));
+            }
+            on:dblclick=move |event: MouseEvent| {
+                event.prevent_default();
+                let at = world_at(wb, canvas_ref, &event);
+                dispatch(wb, ToolEvent::DoubleClick { at });
+            }
+            on:wheel=move |event| on_wheel(wb, canvas_ref, &event)
+            on:keydown=move |event| on_canvas_key(wb, &event)
         ></canvas>
-        </div>
+    }
+}
+
+/// The background control (`#tiles-control`): on or off, the tile URL template, the
+/// attribution, and the note on what shows.
+#[component]
+fn TilesControl(background: Background) -> impl IntoView {
+    let settings = background.settings;
+    view! {
         <fieldset id="tiles-control" class="tiles-control">
             <legend>"Background"</legend>
             <label class="tiles-toggle" title="Map tiles under the regions, from the server you name; off, the map needs no network">
                 <input
                     id="tiles-on"
                     type="checkbox"
-                    prop:checked=move || tile_settings.with(|settings| settings.on)
-                    on:change=on_tiles_on
+                    prop:checked=move || settings.with(|settings| settings.on)
+                    on:change=move |event| {
+                        let on = event_target_checked(&event);
+                        background.change(|settings| settings.on = on);
+                    }
                 />
                 "Map tiles"
             </label>
+            // The template is taken when the field is left or Enter is pressed, so a URL
+            // half typed is never requested.
             <input
                 id="tiles-url"
                 type="text"
@@ -691,8 +784,11 @@ pub fn MapPanel(wb: Workbench, children: Children) -> impl IntoView {
                 placeholder=EXAMPLE_URL
                 aria-label="Tile URL template, with {z}, {x} and {y}"
                 title="An XYZ tile URL with {z}, {x} and {y}, and optionally {s} for the subdomains a, b and c; respect the server's usage policy"
-                prop:value=move || tile_settings.with(|settings| settings.url.clone())
-                on:change=on_tiles_url
+                prop:value=move || settings.with(|settings| settings.url.clone())
+                on:change=move |event| {
+                    let url = event_target_value(&event);
+                    background.change(|settings| settings.url = url);
+                }
             />
             <input
                 id="tiles-attribution"
@@ -701,19 +797,29 @@ pub fn MapPanel(wb: Workbench, children: Children) -> impl IntoView {
                 autocomplete="off"
                 placeholder="Attribution, such as © OpenStreetMap contributors"
                 aria-label="Attribution drawn in the map's corner"
-                prop:value=move || tile_settings.with(|settings| settings.attribution.clone())
-                on:input=on_tiles_attribution
+                prop:value=move || settings.with(|settings| settings.attribution.clone())
+                on:input=move |event| {
+                    let attribution = event_target_value(&event);
+                    background.change(|settings| settings.attribution = attribution);
+                }
             />
             <p
                 id="tiles-note"
                 class="tiles-note"
-                class:warn=note_warns
+                class:warn=move || background.note_warns()
                 role="status"
                 aria-live="polite"
             >
-                {move || note.get()}
+                {move || background.note.get()}
             </p>
         </fieldset>
+    }
+}
+
+/// The keyboard-shortcut dialog (`#shortcuts`), listing [`SHORTCUTS`].
+#[component]
+fn ShortcutsDialog(dialog_ref: NodeRef<html::Dialog>, help_open: RwSignal<bool>) -> impl IntoView {
+    view! {
         <dialog
             id="shortcuts"
             node_ref=dialog_ref
