@@ -13,8 +13,9 @@
 
 use leptos::ev;
 use leptos::prelude::*;
+use sward_core::eval::UavMetrics;
 use sward_core::style::uav_colour;
-use sward_core::Evaluation;
+use sward_core::{Evaluation, Violation};
 
 use crate::state::autosave::{self, SaveGate, Startup, AUTOSAVE_KEY};
 use crate::state::commands::{
@@ -36,6 +37,7 @@ use crate::ui::panels::{BoundInput, FilesPanel, FleetPanel, RegionChooser, Regio
 use crate::ui::results::{MissionResults, PlaybackBar};
 use crate::ui::workbench::{StatusLine, Workbench};
 use crate::ui::worker_client::{wants_replan, PlanWorker};
+use sward_core::campaign::eligible_circles;
 use sward_core::units::{area, seed, J_PER_WH};
 use sward_worker::solve::FALLBACK_PLANNER;
 
@@ -58,137 +60,9 @@ pub fn App() -> impl IntoView {
     on_cleanup(move || leaving.remove());
 
     let policy_phase = Memo::new(move |_| policy.with(PolicyState::phase));
-    let policy_failure =
-        Memo::new(move |_| policy.with(|state| state.failure().map(str::to_string)));
-    let plan_report: Memo<Option<PlanReport>> =
-        Memo::new(move |_| wb.last_run.with(|run| run.as_ref().map(PlanReport::of)));
-    let has_plan = Memo::new(move |_| wb.last_run.with(Option::is_some));
-    // A plan that meets its bound is proven optimal: there is nothing left to prove.
-    let bound_to_prove = Memo::new(move |_| {
-        wb.last_run
-            .with(|run| run.as_ref().is_some_and(|run| !run.proven_optimal()))
-    });
-    let selected_region = Memo::new(move |_| wb.selection.get().map(|s| s.region));
-
-    let forget_plan = move || {
-        wb.forget_run();
-        // Another planner, another scenario: edits wait for Plan before re-planning.
-        planning.last_ms.set_value(None);
-    };
-
-    // Instant re-planning: an edit that leaves the last (quick) plan behind sends the
-    // document to the worker again. The worker is the outside world this synchronizes.
-    // The built instance carries the document's fleet, so it is compared as it is: no
-    // copy is made until a request is sent.
-    Effect::new(move |_| {
-        let on = planning.auto_replan.get();
-        let wanted = wb.built.with(|built| {
-            wb.planned_instance(|planned| {
-                wants_replan(on, planning.last_ms.get_value(), &built.instance, planned)
-            })
-        });
-        if wanted {
-            planning.plan(wb.planner.get_untracked(), true);
-        }
-    });
-
-    let on_planner_change = move |event: ev::Event| {
-        let chosen = event_target_value(&event);
-        wb.say(StatusLine::info(planner_chosen_message(&chosen)));
-        wb.planner.set(chosen);
-        forget_plan();
-        wb.save();
-    };
-
-    // Another scenario (the bundled demo, or one of the paper's generated grid) replaces
-    // the document as one undoable edit.
-    let on_scenario_change = move |event: ev::Event| {
-        let chosen = event_target_value(&event);
-        let outcome = wb
-            .doc
-            .with_untracked(|current| chosen_document(&chosen, current))
-            .and_then(|document| {
-                let message = loaded_message(&document);
-                wb.replace_document(document)
-                    .map(|_| message)
-                    .map_err(|error| format!("Cannot load {chosen}: {error}"))
-            });
-        match outcome {
-            Ok(message) => {
-                forget_plan();
-                wb.say(StatusLine::info(message));
-            }
-            Err(error) => wb.say(StatusLine::error(error)),
-        }
-    };
-
-    // Whether a Plan or Plan campaign press may go ahead: not while planning; a field
-    // being typed in is done once it is pressed; one whose text was refused holds the
-    // plan back, saying why.
-    let ready_to_plan = move || {
-        if planning.busy() {
-            return false;
-        }
-        wb.end_gesture();
-        match wb.refused_fields.with_untracked(|fields| fields.first()) {
-            Some(refusal) => {
-                wb.say(StatusLine::error(refusal));
-                false
-            }
-            None => true,
-        }
-    };
-    let on_plan = move |_: ev::MouseEvent| {
-        if ready_to_plan() {
-            planning.plan(wb.planner.get_untracked(), false);
-        }
-    };
-    let on_campaign = move |_: ev::MouseEvent| {
-        if ready_to_plan() {
-            planning.plan_campaign(wb.planner.get_untracked());
-        }
-    };
-    let has_campaign = Memo::new(move |_| wb.campaign.with(Option::is_some));
-    let on_cancel = move |_: ev::MouseEvent| planning.cancel();
-    let on_prove_bound = move |_: ev::MouseEvent| planning.prove_bound();
-    let progress = Memo::new(move |_| {
-        planning
-            .requests
-            .with(|requests| requests.in_flight().map(|flight| flight.done))
-    });
-
-    let on_export = move |_: ev::MouseEvent| {
-        let origin = wb.doc.with_untracked(|doc| doc.origin);
-        let outcome = wb
-            .last_run
-            .with_untracked(|run| geojson_export(run.as_ref(), origin))
-            .and_then(|export| {
-                let file = &export.file;
-                download_text(&file.file_name, &file.text, file.media_type)?;
-                Ok(export)
-            });
-        match outcome {
-            Ok(export) => {
-                wb.exported_bytes.set(Some(export.file.text.len()));
-                wb.say(StatusLine::info(export.saved_message()));
-            }
-            Err(error) => wb.say(StatusLine::error(error)),
-        }
-    };
-
-    // "Download missions": the chosen flown format, and the size of the last zip saved.
+    replan_after_edits(wb, planning);
+    // "Download missions"' format, which the campaign's panel downloads in too.
     let missions_format = RwSignal::new(DEFAULT_MISSION_FORMAT.to_string());
-    let missions_bytes = RwSignal::new(None::<usize>);
-    let on_missions = move |_: ev::MouseEvent| {
-        let origin = wb.doc.with_untracked(|doc| doc.origin);
-        let format = missions_format.get_untracked();
-        let zipped = wb
-            .last_run
-            .with_untracked(|run| missions_zip(run.as_ref(), origin, &format));
-        save_missions(wb, zipped, missions_bytes);
-    };
-
-    let rename_scenario = Callback::new(rename_edit);
 
     view! {
         <header class="app-header">
@@ -200,283 +74,519 @@ pub fn App() -> impl IntoView {
         <main class="workspace">
             <aside class="panel">
                 <section class="controls" aria-label="Scenario and planning">
-                    <h2>"Scenario"</h2>
-                    <div class="form">
-                        <label for="scenario">"Load"</label>
-                        <select id="scenario" on:change=on_scenario_change>
-                            {restored
-                                .then(|| {
-                                    view! {
-                                        <option value="" disabled=true selected=true>
-                                            "Your saved work (choose one to replace it)"
-                                        </option>
-                                    }
-                                })}
-                            <option value=DEMO_CHOICE selected=!restored>
-                                "Demo field (bundled)"
-                            </option>
-                            <option value=EMPTY_CHOICE>
-                                "Empty field at this depot (draw your own)"
-                            </option>
-                            {paper_scenarios()
-                                .map(|name| {
-                                    view! {
-                                        <option value=name.clone()>
-                                            {format!("{name}, paper generator, seed {GENERATED_SEED}")}
-                                        </option>
-                                    }
-                                })
-                                .collect_view()}
-                        </select>
-                        <label for="scenario-name">"Name"</label>
-                        <BoundInput
-                            wb=wb
-                            id="scenario-name"
-                            kind="text"
-                            label="scenario name"
-                            value=Signal::derive(move || wb.doc.with(|doc| doc.name.clone()))
-                            to_edit=rename_scenario
-                        />
-                    </div>
-                    <ScenarioFacts wb=wb />
-                    <h2 class="subhead">"Plan"</h2>
-                    <div class="form">
-                        <label for="planner">"Planner"</label>
-                        <select id="planner" on:change=on_planner_change>
-                            {planner_entries()
-                                .map(|entry| {
-                                    let name = entry.name;
-                                    let selected = wb.planner.with_untracked(|chosen| chosen == name);
-                                    // A learned planner cannot be chosen until its policy is in.
-                                    let waiting = move || {
-                                        entry.needs_model && policy_phase.get() == PolicyPhase::Loading
-                                    };
-                                    let label = move || {
-                                        policy_phase.get().planner_label(name, entry.needs_model)
-                                    };
-                                    view! {
-                                        <option
-                                            id=format!("planner-{name}")
-                                            value=name
-                                            title=entry.description
-                                            selected=selected
-                                            disabled=waiting
-                                            data-learned=entry.needs_model.to_string()
-                                        >
-                                            {label}
-                                        </option>
-                                    }
-                                })
-                                .collect_view()}
-                        </select>
-                    </div>
-                    <div class="form">
-                        <label
-                            for="think-for"
-                            title="How long the searching planners search when Plan is pressed (a re-plan after an edit: at most a second); 0: their own budget"
-                        >
-                            "Think for (s)"
-                        </label>
-                        <input
-                            id="think-for"
-                            type="number"
-                            min="0"
-                            max=MOST_THINK_FOR_S
-                            step="0.5"
-                            prop:value=move || planning.think_for_s.get().to_string()
-                            disabled=move || wb.planner.with(|chosen| !searches(chosen))
-                            on:change=move |event| match parse_think_for(&event_target_value(&event)) {
-                                Ok(seconds) => {
-                                    planning.think_for_s.set(seconds);
-                                    wb.say(StatusLine::info(think_for_message(seconds)));
-                                }
-                                Err(error) => {
-                                    // The field shows the value still in force again.
-                                    planning.think_for_s.notify();
-                                    wb.say(StatusLine::error(error));
-                                }
-                            }
-                        />
-                    </div>
-                    <div class="form">
-                        <label
-                            for="turnaround"
-                            title="A campaign's time between two sorties: batteries swapped, hoppers refilled"
-                        >
-                            "Turnaround (min)"
-                        </label>
-                        <input
-                            id="turnaround"
-                            type="number"
-                            min="0"
-                            max=MOST_TURNAROUND_MIN
-                            step="1"
-                            prop:value=move || (planning.turnaround_s.get() / 60.0).to_string()
-                            on:change=move |event| match parse_turnaround_min(&event_target_value(&event)) {
-                                Ok(seconds) => {
-                                    planning.turnaround_s.set(seconds);
-                                    wb.say(StatusLine::info(format!(
-                                        "Campaigns now take {} between sorties.",
-                                        sward_core::units::duration(seconds)
-                                    )));
-                                }
-                                Err(error) => {
-                                    planning.turnaround_s.notify();
-                                    wb.say(StatusLine::error(error));
-                                }
-                            }
-                        />
-                    </div>
-                    <p class="planner-about">
-                        {move || wb.planner.with(|chosen| {
-                            let entry = planner_entries().find(|entry| entry.name == chosen)?;
-                            let failure = policy_failure.get().filter(|_| entry.needs_model);
-                            Some(match failure {
-                                Some(reason) => format!(
-                                    "{} — unavailable here ({reason}): {FALLBACK_PLANNER} plans instead",
-                                    entry.description
-                                ),
-                                None => entry.description.to_string(),
-                            })
-                        })}
-                    </p>
-                    <div class="buttons">
-                        <button
-                            id="plan-button"
-                            class="primary"
-                            type="button"
-                            disabled=move || planning.busy()
-                            on:click=on_plan
-                        >
-                            "Plan"
-                        </button>
-                        <button
-                            id="campaign-button"
-                            type="button"
-                            title="Plan sorties until every eligible circle is restored (fewest sorties, then the shortest makespan): each sortie thinks as long as a plan"
-                            disabled=move || planning.busy()
-                            on:click=on_campaign
-                        >
-                            "Plan campaign"
-                        </button>
-                        <button
-                            id="cancel-button"
-                            type="button"
-                            title="Stop the plan under way; the work stays as it is"
-                            disabled=move || progress.get().is_none()
-                            on:click=on_cancel
-                        >
-                            "Cancel"
-                        </button>
-                        <button
-                            id="prove-bound-button"
-                            type="button"
-                            title=format!("Prove a tighter bound on the plan shown by column generation, in the planning worker, for up to {PROVE_FOR_S} s (Cancel stops it)")
-                            disabled=move || planning.busy() || !bound_to_prove.get()
-                            on:click=on_prove_bound
-                        >
-                            "Prove bound"
-                        </button>
-                        <label class="check" title="After an edit, plan again on its own when the last plan took at most a second">
-                            <input
-                                id="auto-replan"
-                                type="checkbox"
-                                prop:checked=move || planning.auto_replan.get()
-                                on:change=move |event| planning.auto_replan.set(event_target_checked(&event))
-                            />
-                            "Re-plan on edit"
-                        </label>
-                    </div>
-                    <progress
-                        id="plan-progress"
-                        max="1"
-                        hidden=move || progress.get().is_none()
-                        prop:value=move || progress.get().unwrap_or(0.0)
-                        data-done=move || progress.get().map(|done| format!("{done:.3}"))
-                    ></progress>
+                    <ScenarioControls wb=wb planning=planning restored=restored />
+                    <PlanControls wb=wb planning=planning policy_phase=policy_phase />
                 </section>
-                {move || match selected_region.get() {
-                    Some(index) => view! { <RegionPanel wb=wb index=index /> }.into_any(),
-                    None => {
-                        view! {
-                            <section class="region-hint" aria-label="Region">
-                                <h2>"Region"</h2>
-                                <p class="hint">
-                                    "Select a region on the map to edit it, or draw one with the Polygon, Rectangle or Circle tool."
-                                </p>
-                                <div class="form chooser">
-                                    <label for="region-choice">"Show"</label>
-                                    <RegionChooser wb=wb />
-                                </div>
-                            </section>
-                        }
-                            .into_any()
-                    }
-                }}
+                <RegionSection wb=wb />
                 <FleetPanel wb=wb />
                 <FilesPanel wb=wb>
-                    <button
-                        id="export-button"
-                        type="button"
-                        title="The plan as GeoJSON (FORMATS.md)"
-                        disabled=move || !has_plan.get()
-                        data-exported-bytes=move || wb.exported_bytes.get().map(|bytes| bytes.to_string())
-                        on:click=on_export
-                    >
-                        "Export plan GeoJSON"
-                    </button>
-                    <div class="missions">
-                        <label for="missions-format">"Missions"</label>
-                        <select
-                            id="missions-format"
-                            title="The ground stations' files: one per flying UAV (docs/MISSIONS.md)"
-                            on:change=move |event| missions_format.set(event_target_value(&event))
-                        >
-                            {mission_formats()
-                                .map(|info| {
-                                    view! {
-                                        <option
-                                            value=info.name
-                                            title=info.description
-                                            selected=info.name == DEFAULT_MISSION_FORMAT
-                                        >
-                                            {info.description}
-                                        </option>
-                                    }
-                                })
-                                .collect_view()}
-                        </select>
-                    </div>
-                    <button
-                        id="missions-button"
-                        type="button"
-                        title="Every flying UAV's mission in the chosen format, in one zip"
-                        disabled=move || !has_plan.get()
-                        data-missions-bytes=move || missions_bytes.get().map(|bytes| bytes.to_string())
-                        on:click=on_missions
-                    >
-                        "Download missions"
-                    </button>
+                    <PlanExports wb=wb missions_format=missions_format />
                 </FilesPanel>
             </aside>
             <section class="map-panel" aria-label="Map">
                 <MapPanel wb=wb>
-            <p
-                id="status"
-                class="status"
-                class:error=move || wb.status.with(|line| line.is_error)
-                role="status"
-                aria-live="polite"
-                data-policy=move || policy_phase.get().data_value()
-                data-planning=move || planning.busy().to_string()
-                title=move || wb.status.with(|line| line.text.clone())
-            >
-                {move || wb.status.with(|line| line.text.clone())}
-            </p>
+                    <PageStatus wb=wb planning=planning policy_phase=policy_phase />
                 </MapPanel>
                 <PlaybackBar wb=wb />
             </section>
         </main>
+        <Results wb=wb missions_format=missions_format />
+    }
+}
+
+/// Instant re-planning: an edit that leaves the last (quick) plan behind sends the
+/// document to the worker again. The worker is the outside world this synchronizes.
+/// The built instance carries the document's fleet, so it is compared as it is: no
+/// copy is made until a request is sent.
+fn replan_after_edits(wb: Workbench, planning: PlanWorker) {
+    Effect::new(move |_| {
+        let on = planning.auto_replan.get();
+        let wanted = wb.built.with(|built| {
+            wb.planned_instance(|planned| {
+                wants_replan(on, planning.last_ms.get_value(), &built.instance, planned)
+            })
+        });
+        if wanted {
+            planning.plan(wb.planner.get_untracked(), true);
+        }
+    });
+}
+
+/// Drops the plan shown. Another planner, another scenario: edits wait for Plan before
+/// re-planning.
+fn forget_plan(wb: Workbench, planning: PlanWorker) {
+    wb.forget_run();
+    planning.last_ms.set_value(None);
+}
+
+/// Another scenario (the bundled demo, or one of the paper's generated grid) replaces
+/// the document as one undoable edit.
+fn load_scenario(wb: Workbench, planning: PlanWorker, chosen: &str) {
+    let outcome = wb
+        .doc
+        .with_untracked(|current| chosen_document(chosen, current))
+        .and_then(|document| {
+            let message = loaded_message(&document);
+            wb.replace_document(document)
+                .map(|_| message)
+                .map_err(|error| format!("Cannot load {chosen}: {error}"))
+        });
+    match outcome {
+        Ok(message) => {
+            forget_plan(wb, planning);
+            wb.say(StatusLine::info(message));
+        }
+        Err(error) => wb.say(StatusLine::error(error)),
+    }
+}
+
+/// Whether a Plan or Plan campaign press may go ahead: not while planning; a field
+/// being typed in is done once it is pressed; one whose text was refused holds the plan
+/// back, saying why.
+fn ready_to_plan(wb: Workbench, planning: PlanWorker) -> bool {
+    if planning.busy() {
+        return false;
+    }
+    wb.end_gesture();
+    match wb.refused_fields.with_untracked(|fields| fields.first()) {
+        Some(refusal) => {
+            wb.say(StatusLine::error(refusal));
+            false
+        }
+        None => true,
+    }
+}
+
+/// Saves the plan as GeoJSON, saying what was saved or why not.
+fn export_plan(wb: Workbench) {
+    let origin = wb.doc.with_untracked(|doc| doc.origin);
+    let outcome = wb
+        .last_run
+        .with_untracked(|run| geojson_export(run.as_ref(), origin))
+        .and_then(|export| {
+            let file = &export.file;
+            download_text(&file.file_name, &file.text, file.media_type)?;
+            Ok(export)
+        });
+    match outcome {
+        Ok(export) => {
+            wb.exported_bytes.set(Some(export.file.text.len()));
+            wb.say(StatusLine::info(export.saved_message()));
+        }
+        Err(error) => wb.say(StatusLine::error(error)),
+    }
+}
+
+/// The scenario: the chooser, the name, and the facts of what is loaded.
+#[component]
+fn ScenarioControls(wb: Workbench, planning: PlanWorker, restored: bool) -> impl IntoView {
+    let rename_scenario = Callback::new(rename_edit);
+    view! {
+        <h2>"Scenario"</h2>
+        <div class="form">
+            <label for="scenario">"Load"</label>
+            <select
+                id="scenario"
+                on:change=move |event| load_scenario(wb, planning, &event_target_value(&event))
+            >
+                {restored
+                    .then(|| {
+                        view! {
+                            <option value="" disabled=true selected=true>
+                                "Your saved work (choose one to replace it)"
+                            </option>
+                        }
+                    })}
+                <option value=DEMO_CHOICE selected=!restored>
+                    "Demo field (bundled)"
+                </option>
+                <option value=EMPTY_CHOICE>
+                    "Empty field at this depot (draw your own)"
+                </option>
+                {paper_scenarios()
+                    .map(|name| {
+                        view! {
+                            <option value=name.clone()>
+                                {format!("{name}, paper generator, seed {GENERATED_SEED}")}
+                            </option>
+                        }
+                    })
+                    .collect_view()}
+            </select>
+            <label for="scenario-name">"Name"</label>
+            <BoundInput
+                wb=wb
+                id="scenario-name"
+                kind="text"
+                label="scenario name"
+                value=Signal::derive(move || wb.doc.with(|doc| doc.name.clone()))
+                to_edit=rename_scenario
+            />
+        </div>
+        <ScenarioFacts wb=wb />
+    }
+}
+
+/// The plan's settings (planner, search time, turnaround), what the planner does, the
+/// plan's buttons and its progress.
+#[component]
+fn PlanControls(
+    wb: Workbench,
+    planning: PlanWorker,
+    policy_phase: Memo<PolicyPhase>,
+) -> impl IntoView {
+    view! {
+        <h2 class="subhead">"Plan"</h2>
+        <PlannerChoice wb=wb planning=planning policy_phase=policy_phase />
+        <ThinkForField wb=wb planning=planning />
+        <TurnaroundField wb=wb planning=planning />
+        <PlannerAbout wb=wb planning=planning />
+        <PlanButtons wb=wb planning=planning />
+    }
+}
+
+/// The planner chooser (`#planner`): a learned planner waits for its policy.
+#[component]
+fn PlannerChoice(
+    wb: Workbench,
+    planning: PlanWorker,
+    policy_phase: Memo<PolicyPhase>,
+) -> impl IntoView {
+    let on_planner_change = move |event: ev::Event| {
+        let chosen = event_target_value(&event);
+        wb.say(StatusLine::info(planner_chosen_message(&chosen)));
+        wb.planner.set(chosen);
+        forget_plan(wb, planning);
+        wb.save();
+    };
+    view! {
+        <div class="form">
+            <label for="planner">"Planner"</label>
+            <select id="planner" on:change=on_planner_change>
+                {planner_entries()
+                    .map(|entry| {
+                        let name = entry.name;
+                        let selected = wb.planner.with_untracked(|chosen| chosen == name);
+                        // A learned planner cannot be chosen until its policy is in.
+                        let waiting = move || {
+                            entry.needs_model && policy_phase.get() == PolicyPhase::Loading
+                        };
+                        let label = move || {
+                            policy_phase.get().planner_label(name, entry.needs_model)
+                        };
+                        view! {
+                            <option
+                                id=format!("planner-{name}")
+                                value=name
+                                title=entry.description
+                                selected=selected
+                                disabled=waiting
+                                data-learned=entry.needs_model.to_string()
+                            >
+                                {label}
+                            </option>
+                        }
+                    })
+                    .collect_view()}
+            </select>
+        </div>
+    }
+}
+
+/// How long the searching planners search when Plan is pressed (`#think-for`).
+#[component]
+fn ThinkForField(wb: Workbench, planning: PlanWorker) -> impl IntoView {
+    view! {
+        <div class="form">
+            <label
+                for="think-for"
+                title="How long the searching planners search when Plan is pressed (a re-plan after an edit: at most a second); 0: their own budget"
+            >
+                "Think for (s)"
+            </label>
+            <input
+                id="think-for"
+                type="number"
+                min="0"
+                max=MOST_THINK_FOR_S
+                step="0.5"
+                prop:value=move || planning.think_for_s.get().to_string()
+                disabled=move || wb.planner.with(|chosen| !searches(chosen))
+                on:change=move |event| match parse_think_for(&event_target_value(&event)) {
+                    Ok(seconds) => {
+                        planning.think_for_s.set(seconds);
+                        wb.say(StatusLine::info(think_for_message(seconds)));
+                    }
+                    Err(error) => {
+                        // The field shows the value still in force again.
+                        planning.think_for_s.notify();
+                        wb.say(StatusLine::error(error));
+                    }
+                }
+            />
+        </div>
+    }
+}
+
+/// A campaign's time between two sorties (`#turnaround`).
+#[component]
+fn TurnaroundField(wb: Workbench, planning: PlanWorker) -> impl IntoView {
+    view! {
+        <div class="form">
+            <label
+                for="turnaround"
+                title="A campaign's time between two sorties: batteries swapped, hoppers refilled"
+            >
+                "Turnaround (min)"
+            </label>
+            <input
+                id="turnaround"
+                type="number"
+                min="0"
+                max=MOST_TURNAROUND_MIN
+                step="1"
+                prop:value=move || (planning.turnaround_s.get() / 60.0).to_string()
+                on:change=move |event| match parse_turnaround_min(&event_target_value(&event)) {
+                    Ok(seconds) => {
+                        planning.turnaround_s.set(seconds);
+                        wb.say(StatusLine::info(format!(
+                            "Campaigns now take {} between sorties.",
+                            sward_core::units::duration(seconds)
+                        )));
+                    }
+                    Err(error) => {
+                        planning.turnaround_s.notify();
+                        wb.say(StatusLine::error(error));
+                    }
+                }
+            />
+        </div>
+    }
+}
+
+/// What the chosen planner does, and why a learned one cannot plan here when its policy
+/// failed to load.
+#[component]
+fn PlannerAbout(wb: Workbench, planning: PlanWorker) -> impl IntoView {
+    let policy = planning.policy;
+    let policy_failure =
+        Memo::new(move |_| policy.with(|state| state.failure().map(str::to_string)));
+    view! {
+        <p class="planner-about">
+            {move || wb.planner.with(|chosen| {
+                let entry = planner_entries().find(|entry| entry.name == chosen)?;
+                let failure = policy_failure.get().filter(|_| entry.needs_model);
+                Some(match failure {
+                    Some(reason) => format!(
+                        "{} — unavailable here ({reason}): {FALLBACK_PLANNER} plans instead",
+                        entry.description
+                    ),
+                    None => entry.description.to_string(),
+                })
+            })}
+        </p>
+    }
+}
+
+/// Plan, Plan campaign, Cancel, Prove bound, the re-plan box, and the progress bar.
+#[component]
+fn PlanButtons(wb: Workbench, planning: PlanWorker) -> impl IntoView {
+    // A plan that meets its bound is proven optimal: there is nothing left to prove.
+    let bound_to_prove = Memo::new(move |_| {
+        wb.last_run
+            .with(|run| run.as_ref().is_some_and(|run| !run.proven_optimal()))
+    });
+    let progress = Memo::new(move |_| {
+        planning
+            .requests
+            .with(|requests| requests.in_flight().map(|flight| flight.done))
+    });
+    let on_plan = move |_: ev::MouseEvent| {
+        if ready_to_plan(wb, planning) {
+            planning.plan(wb.planner.get_untracked(), false);
+        }
+    };
+    let on_campaign = move |_: ev::MouseEvent| {
+        if ready_to_plan(wb, planning) {
+            planning.plan_campaign(wb.planner.get_untracked());
+        }
+    };
+    view! {
+        <div class="buttons">
+            <button
+                id="plan-button"
+                class="primary"
+                type="button"
+                disabled=move || planning.busy()
+                on:click=on_plan
+            >
+                "Plan"
+            </button>
+            <button
+                id="campaign-button"
+                type="button"
+                title="Plan sorties until every eligible circle is restored (fewest sorties, then the shortest makespan): each sortie thinks as long as a plan"
+                disabled=move || planning.busy()
+                on:click=on_campaign
+            >
+                "Plan campaign"
+            </button>
+            <button
+                id="cancel-button"
+                type="button"
+                title="Stop the plan under way; the work stays as it is"
+                disabled=move || progress.get().is_none()
+                on:click=move |_| planning.cancel()
+            >
+                "Cancel"
+            </button>
+            <button
+                id="prove-bound-button"
+                type="button"
+                title=format!("Prove a tighter bound on the plan shown by column generation, in the planning worker, for up to {PROVE_FOR_S} s (Cancel stops it)")
+                disabled=move || planning.busy() || !bound_to_prove.get()
+                on:click=move |_| planning.prove_bound()
+            >
+                "Prove bound"
+            </button>
+            <label class="check" title="After an edit, plan again on its own when the last plan took at most a second">
+                <input
+                    id="auto-replan"
+                    type="checkbox"
+                    prop:checked=move || planning.auto_replan.get()
+                    on:change=move |event| planning.auto_replan.set(event_target_checked(&event))
+                />
+                "Re-plan on edit"
+            </label>
+        </div>
+        <progress
+            id="plan-progress"
+            max="1"
+            hidden=move || progress.get().is_none()
+            prop:value=move || progress.get().unwrap_or(0.0)
+            data-done=move || progress.get().map(|done| format!("{done:.3}"))
+        ></progress>
+    }
+}
+
+/// The selected region's panel, else a hint on how to select or draw one.
+#[component]
+fn RegionSection(wb: Workbench) -> impl IntoView {
+    let selected_region = Memo::new(move |_| wb.selection.get().map(|s| s.region));
+    move || {
+        match selected_region.get() {
+        Some(index) => view! { <RegionPanel wb=wb index=index /> }.into_any(),
+        None => {
+            view! {
+                <section class="region-hint" aria-label="Region">
+                    <h2>"Region"</h2>
+                    <p class="hint">
+                        "Select a region on the map to edit it, or draw one with the Polygon, Rectangle or Circle tool."
+                    </p>
+                    <div class="form chooser">
+                        <label for="region-choice">"Show"</label>
+                        <RegionChooser wb=wb />
+                    </div>
+                </section>
+            }
+                .into_any()
+        }
+    }
+    }
+}
+
+/// The plan's downloads in the files panel: its GeoJSON, and its missions in the chosen
+/// flown format.
+#[component]
+fn PlanExports(wb: Workbench, missions_format: RwSignal<String>) -> impl IntoView {
+    let has_plan = Memo::new(move |_| wb.last_run.with(Option::is_some));
+    // The size of the last zip of missions saved.
+    let missions_bytes = RwSignal::new(None::<usize>);
+    let on_missions = move |_: ev::MouseEvent| {
+        let origin = wb.doc.with_untracked(|doc| doc.origin);
+        let format = missions_format.get_untracked();
+        let zipped = wb
+            .last_run
+            .with_untracked(|run| missions_zip(run.as_ref(), origin, &format));
+        save_missions(wb, zipped, missions_bytes);
+    };
+    view! {
+        <button
+            id="export-button"
+            type="button"
+            title="The plan as GeoJSON (FORMATS.md)"
+            disabled=move || !has_plan.get()
+            data-exported-bytes=move || wb.exported_bytes.get().map(|bytes| bytes.to_string())
+            on:click=move |_| export_plan(wb)
+        >
+            "Export plan GeoJSON"
+        </button>
+        <div class="missions">
+            <label for="missions-format">"Missions"</label>
+            <select
+                id="missions-format"
+                title="The ground stations' files: one per flying UAV (docs/MISSIONS.md)"
+                on:change=move |event| missions_format.set(event_target_value(&event))
+            >
+                {mission_formats()
+                    .map(|info| {
+                        view! {
+                            <option
+                                value=info.name
+                                title=info.description
+                                selected=info.name == DEFAULT_MISSION_FORMAT
+                            >
+                                {info.description}
+                            </option>
+                        }
+                    })
+                    .collect_view()}
+            </select>
+        </div>
+        <button
+            id="missions-button"
+            type="button"
+            title="Every flying UAV's mission in the chosen format, in one zip"
+            disabled=move || !has_plan.get()
+            data-missions-bytes=move || missions_bytes.get().map(|bytes| bytes.to_string())
+            on:click=on_missions
+        >
+            "Download missions"
+        </button>
+    }
+}
+
+/// The status line (`#status`) over the map's top edge.
+#[component]
+fn PageStatus(
+    wb: Workbench,
+    planning: PlanWorker,
+    policy_phase: Memo<PolicyPhase>,
+) -> impl IntoView {
+    view! {
+        <p
+            id="status"
+            class="status"
+            class:error=move || wb.status.with(|line| line.is_error)
+            role="status"
+            aria-live="polite"
+            data-policy=move || policy_phase.get().data_value()
+            data-planning=move || planning.busy().to_string()
+            title=move || wb.status.with(|line| line.text.clone())
+        >
+            {move || wb.status.with(|line| line.text.clone())}
+        </p>
+    }
+}
+
+/// The results under the page: the campaign's panel, then the plan's metrics and
+/// mission, or a placeholder before the first plan.
+#[component]
+fn Results(wb: Workbench, missions_format: RwSignal<String>) -> impl IntoView {
+    let has_campaign = Memo::new(move |_| wb.campaign.with(Option::is_some));
+    let plan_report: Memo<Option<PlanReport>> =
+        Memo::new(move |_| wb.last_run.with(|run| run.as_ref().map(PlanReport::of)));
+    view! {
         <section class="results" aria-label="Plan metrics">
             // Outside the plan's view: a tab's click changes the plan, not the panel.
             <Show when=move || has_campaign.get()>
@@ -514,12 +624,7 @@ fn ScenarioFacts(wb: Workbench) -> impl IntoView {
         wb.built.with(|built| {
             let instance = &built.instance;
             let cells = instance.regions.len();
-            let circles: u64 = instance
-                .regions
-                .iter()
-                .filter(|r| r.is_eligible())
-                .map(|r| u64::from(r.circles))
-                .sum();
+            let circles = eligible_circles(instance);
             let regions_text = if cells == regions {
                 format!("{regions} ({restorable} restorable)")
             } else {
@@ -586,33 +691,32 @@ impl PlanReport {
     }
 }
 
-/// Totals of a plan and one row per UAV.
-#[component]
-fn MetricsTable(report: PlanReport) -> impl IntoView {
-    let PlanReport {
-        caption,
-        evaluation,
-        restorable_regions,
-        bound,
-        bound_method,
-        gap,
-        proven_optimal,
-        battery_j,
-    } = report;
-    let metrics = evaluation.metrics;
-    let share = |part: f64, whole: f64| {
-        if whole > 0.0 {
-            percent(part / whole)
-        } else {
-            percent(0.0)
-        }
-    };
-    let constraints = match evaluation.violations.split_first() {
+/// `part` as a share of `whole`, none of nothing.
+fn share(part: f64, whole: f64) -> String {
+    if whole > 0.0 {
+        percent(part / whole)
+    } else {
+        percent(0.0)
+    }
+}
+
+/// The constraints row: all met, else how many the evaluator found violated.
+fn constraints_text(violations: &[Violation]) -> String {
+    match violations.split_first() {
         None => "all met".to_string(),
         Some((first, [])) => format!("1 violated: {first}"),
         Some((first, rest)) => format!("{} violated, first: {first}", rest.len() + 1),
-    };
-    let totals = vec![
+    }
+}
+
+/// The totals rows after the objective and the bound: label, raw value (`data-value`)
+/// and what is shown.
+fn total_rows(
+    evaluation: &Evaluation,
+    restorable_regions: usize,
+) -> Vec<(&'static str, String, String)> {
+    let metrics = &evaluation.metrics;
+    vec![
         (
             "Circles restored",
             metrics.circles.to_string(),
@@ -659,34 +763,58 @@ fn MetricsTable(report: PlanReport) -> impl IntoView {
             metrics.planning_ms.to_string(),
             format!("{} ms", grouped(metrics.planning_ms, 1)),
         ),
-        ("Constraints", evaluation.feasible.to_string(), constraints),
-    ];
+        (
+            "Constraints",
+            evaluation.feasible.to_string(),
+            constraints_text(&evaluation.violations),
+        ),
+    ]
+}
+
+/// One UAV's row (`.uav-row`) of a plan whose UAVs carry `battery_j` each.
+fn uav_row(uav: usize, used: &UavMetrics, battery_j: f64) -> impl IntoView {
+    let colour = uav_colour(uav);
+    view! {
+        <tr class="uav-row" data-uav=uav class:idle=used.stops == 0>
+            <th scope="row">
+                <span class="swatch" style=format!("background: {colour};")></span>
+                {format!("UAV {uav}")}
+            </th>
+            <td>{used.stops}</td>
+            <td>{grouped(used.circles as f64, 0)}</td>
+            <td data-value=used.energy_j.to_string()>
+                {format!("{} Wh ({})", grouped(used.energy_j / J_PER_WH, 0), share(used.energy_j, battery_j))}
+            </td>
+            <td data-value=used.energy_left_j.to_string()>
+                {grouped(used.energy_left_j / J_PER_WH, 0)}
+            </td>
+            <td>{format!("{:.2}", used.payload_kg)}</td>
+            <td>{grouped(used.length_m, 0)}</td>
+            <td>{duration(used.mission_s)}</td>
+        </tr>
+    }
+}
+
+/// Totals of a plan and one row per UAV.
+#[component]
+fn MetricsTable(report: PlanReport) -> impl IntoView {
+    let PlanReport {
+        caption,
+        evaluation,
+        restorable_regions,
+        bound,
+        bound_method,
+        gap,
+        proven_optimal,
+        battery_j,
+    } = report;
+    let totals = total_rows(&evaluation, restorable_regions);
+    let metrics = evaluation.metrics;
     let uav_rows = metrics
         .uavs
         .iter()
         .enumerate()
-        .map(|(uav, used)| {
-            let colour = uav_colour(uav);
-            view! {
-                <tr class="uav-row" data-uav=uav class:idle=used.stops == 0>
-                    <th scope="row">
-                        <span class="swatch" style=format!("background: {colour};")></span>
-                        {format!("UAV {uav}")}
-                    </th>
-                    <td>{used.stops}</td>
-                    <td>{grouped(used.circles as f64, 0)}</td>
-                    <td data-value=used.energy_j.to_string()>
-                        {format!("{} Wh ({})", grouped(used.energy_j / J_PER_WH, 0), share(used.energy_j, battery_j))}
-                    </td>
-                    <td data-value=used.energy_left_j.to_string()>
-                        {grouped(used.energy_left_j / J_PER_WH, 0)}
-                    </td>
-                    <td>{format!("{:.2}", used.payload_kg)}</td>
-                    <td>{grouped(used.length_m, 0)}</td>
-                    <td>{duration(used.mission_s)}</td>
-                </tr>
-            }
-        })
+        .map(|(uav, used)| uav_row(uav, used, battery_j))
         .collect_view();
 
     view! {
