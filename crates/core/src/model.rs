@@ -152,10 +152,17 @@ impl Region {
         (ELIGIBLE_MIN..=ELIGIBLE_MAX).contains(&self.degradation)
     }
 
-    /// The ecological weight `w_i`: the priority override, else `1 + (l_i - 0.3)`.
+    /// The ecological weight `w_i`: the priority override, else
+    /// [`Region::weight_of_degradation`].
     pub fn weight(&self) -> f64 {
         self.priority
-            .unwrap_or(1.0 + (self.degradation - ELIGIBLE_MIN))
+            .unwrap_or_else(|| Region::weight_of_degradation(self.degradation))
+    }
+
+    /// The weight of a region of degradation `l_i` that no priority overrides:
+    /// `1 + (l_i - 0.3)` (the page shows it where the priority is left empty).
+    pub fn weight_of_degradation(degradation: f64) -> f64 {
+        1.0 + (degradation - ELIGIBLE_MIN)
     }
 }
 

@@ -1,11 +1,13 @@
 //! What the workbench's input fields show and accept, free of the DOM: numbers as short
 //! text and back, the optional overrides (empty means "computed"), and the table of
-//! MODEL.md's physics fields that the physics panel is built from, and the fields whose
-//! text was refused. Unit-tested natively.
+//! MODEL.md's physics fields that the physics panel is built from, the fleet's battery
+//! and hopper fields, and the fields whose text was refused. Unit-tested natively.
 
 use std::collections::BTreeMap;
 
-use sward_core::Physics;
+use sward_core::{Fleet, Physics};
+
+use crate::state::document::{joules_to_wh, wh_to_joules};
 
 use crate::state::history::Edit;
 
@@ -265,6 +267,63 @@ pub const PHYSICS_FIELDS: [PhysicsField; 12] = [
     },
 ];
 
+/// A fleet quantity with a unit, as the fleet panel shows it: the row's label (none for a
+/// second unit of the quantity above it), the input's id and label, the unit, the text
+/// shown for a fleet, and the fleet that typed text asks for.
+#[derive(Debug, Clone, Copy)]
+pub struct FleetField {
+    pub row: Option<&'static str>,
+    pub id: &'static str,
+    pub label: &'static str,
+    pub unit: &'static str,
+    pub shown: fn(Fleet) -> String,
+    pub typed: fn(Fleet, &str) -> Result<Fleet, String>,
+}
+
+/// The battery, in joules and in watt-hours, and the hopper, in the panel's order.
+pub const FLEET_FIELDS: [FleetField; 3] = [
+    FleetField {
+        row: Some("Battery"),
+        id: "energy-j",
+        label: "battery energy in joules",
+        unit: "J",
+        shown: |fleet| number_text(fleet.energy_j, 3),
+        typed: |fleet, text| {
+            Ok(Fleet {
+                energy_j: parse_number(text, "the battery energy")?,
+                ..fleet
+            })
+        },
+    },
+    FleetField {
+        row: None,
+        id: "energy-wh",
+        label: "battery energy in watt-hours",
+        unit: "Wh",
+        shown: |fleet| number_text(joules_to_wh(fleet.energy_j), 2),
+        // Whole joules: a watt-hour figure has no meaning below them.
+        typed: |fleet, text| {
+            Ok(Fleet {
+                energy_j: wh_to_joules(parse_number(text, "the battery energy")?).round(),
+                ..fleet
+            })
+        },
+    },
+    FleetField {
+        row: Some("Hopper"),
+        id: "payload-kg",
+        label: "payload",
+        unit: "kg",
+        shown: |fleet| number_text(fleet.payload_kg, 3),
+        typed: |fleet, text| {
+            Ok(Fleet {
+                payload_kg: parse_number(text, "the payload")?,
+                ..fleet
+            })
+        },
+    },
+];
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -322,6 +381,40 @@ mod tests {
             .expect("rotors");
         assert!(rotors.parse_into(Physics::default(), "4.5").is_err());
         assert_eq!(rotors.default_text(), "6");
+    }
+
+    /// Each fleet field sets only its own quantity, and reads back what it writes (the
+    /// watt-hours in whole joules).
+    #[test]
+    fn the_fleet_fields_read_back_what_they_write() {
+        let fleet = sward_core::model::DEFAULT_FLEET;
+        let by_id = |id: &str| {
+            FLEET_FIELDS
+                .iter()
+                .find(|field| field.id == id)
+                .expect("a fleet field")
+        };
+        let joules = (by_id("energy-j").typed)(fleet, "12345.5").expect("a number");
+        assert_eq!(
+            joules,
+            Fleet {
+                energy_j: 12_345.5,
+                ..fleet
+            }
+        );
+        assert_eq!((by_id("energy-j").shown)(joules), "12345.5");
+        let wh = (by_id("energy-wh").typed)(fleet, "1.5").expect("a number");
+        assert_eq!(wh.energy_j, 5_400.0);
+        assert_eq!((by_id("energy-wh").shown)(wh), "1.5");
+        let hopper = (by_id("payload-kg").typed)(fleet, "2.25").expect("a number");
+        assert_eq!(
+            hopper,
+            Fleet {
+                payload_kg: 2.25,
+                ..fleet
+            }
+        );
+        assert!((by_id("payload-kg").typed)(fleet, "lots").is_err());
     }
 
     /// A refused field is remembered until its text is accepted; the first in id order

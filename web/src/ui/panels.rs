@@ -10,15 +10,15 @@ use leptos::html;
 use leptos::prelude::*;
 use leptos::task::spawn_local;
 use sward_core::shape::CellRule;
-use sward_core::{Fleet, GeoOrigin};
+use sward_core::{GeoOrigin, Region};
 use wasm_bindgen::JsCast;
 use wasm_bindgen_futures::JsFuture;
 
 use crate::state::commands::fleet_of_size;
-use crate::state::document::{joules_to_wh, wh_to_joules, RegionInfo};
+use crate::state::document::{DocumentRegion, RegionInfo};
 use crate::state::fields::{
     capitalized, exact_text, number_text, parse_count, parse_number, parse_optional_count,
-    parse_optional_number, FieldEdit, PhysicsField, PHYSICS_FIELDS,
+    parse_optional_number, FieldEdit, FleetField, PhysicsField, FLEET_FIELDS, PHYSICS_FIELDS,
 };
 use crate::state::files::{export_instance, import_any, FileImport};
 use crate::state::format::grouped;
@@ -314,71 +314,7 @@ pub fn RegionChooser(wb: Workbench) -> impl IntoView {
 #[component]
 pub fn RegionPanel(wb: Workbench, index: usize) -> impl IntoView {
     let info = Memo::new(move |_| wb.info.with(|info| info.get(index).cloned()));
-    let field = move |read: fn(&crate::state::document::DocumentRegion) -> String| {
-        Signal::derive(move || {
-            wb.doc
-                .with(|doc| doc.regions.get(index).map(read).unwrap_or_default())
-        })
-    };
     let id = move || wb.region_id(index).unwrap_or_default();
-    // Each field's edit names the region by the id it has when the edit is made.
-    let region_edit = move |make: fn(String, &str) -> FieldEdit| {
-        Callback::new(move |text: String| match wb.region_id(index) {
-            Some(id) => make(id, &text),
-            None => Ok(None),
-        })
-    };
-    let name_edit = region_edit(|id, text| {
-        Ok(Some(Edit::SetName {
-            id,
-            name: text.to_string(),
-        }))
-    });
-    let degradation_edit = region_edit(|id, text| {
-        let degradation = parse_number(text, "degradation")?;
-        Ok(Some(Edit::SetDegradation { id, degradation }))
-    });
-    let circles_edit = region_edit(|id, text| {
-        let circles = parse_optional_count(text, "circles")?;
-        Ok(Some(Edit::SetCircles { id, circles }))
-    });
-    let priority_edit = region_edit(|id, text| {
-        let priority = parse_optional_number(text, "priority")?;
-        Ok(Some(Edit::SetPriority { id, priority }))
-    });
-    let summary = move || {
-        let rule = wb.doc.with(|doc| doc.cell_rule);
-        let radius = wb.doc.with(|doc| doc.physics.circle_radius_m);
-        let mut text = info
-            .get()
-            .map(|info| region_summary(&info, rule, radius))
-            .unwrap_or_default();
-        wb.last_run.with(|run| {
-            if let Some(run) = run {
-                let served = wb.built.with(|built| {
-                    served_summary(&run.solution_in(&built.instance), &built.source, index)
-                });
-                text.push(' ');
-                text.push_str(&served);
-            }
-        });
-        text
-    };
-    let circles_placeholder = move || match info.get() {
-        Some(RegionInfo {
-            circles_from_area: Some(count),
-            ..
-        }) => format!("{count} from the area"),
-        _ => "required".to_string(),
-    };
-    let priority_placeholder = move || {
-        wb.doc.with(|doc| {
-            doc.regions
-                .get(index)
-                .map(|region| format!("{:.2} from degradation", 1.0 + (region.degradation - 0.3)))
-                .unwrap_or_default()
-        })
-    };
     let on_delete = move |_| {
         if let Some(id) = wb.region_id(index) {
             if wb.edit(Edit::RemoveRegion { id: id.clone() }) {
@@ -399,74 +335,182 @@ pub fn RegionPanel(wb: Workbench, index: usize) -> impl IntoView {
                     {move || if eligible() { "restorable" } else { "not planned" }}
                 </span>
             </h2>
-            <div class="form">
-                <label for="region-choice">"Show"</label>
-                <RegionChooser wb=wb />
-                <label for="region-name">"Name"</label>
-                <BoundInput
-                    wb=wb
-                    id="region-name"
-                    kind="text"
-                    value=field(|region| region.name.clone())
-                    placeholder=Signal::derive(id)
-                    to_edit=name_edit
-                />
-                <label for="region-degradation">"Degradation"</label>
-                <div class="slider-row">
-                    <BoundInput
-                        wb=wb
-                        id="region-degradation"
-                        kind="range"
-                        min="0"
-                        max="1"
-                        step="0.01"
-                        label="degradation"
-                        value=field(|region| exact_text(region.degradation))
-                        to_edit=degradation_edit
-                    />
-                    <BoundInput
-                        wb=wb
-                        id="region-degradation-value"
-                        min="0"
-                        max="1"
-                        step="0.01"
-                        label="degradation"
-                        class="narrow"
-                        value=field(|region| number_text(region.degradation, 2))
-                        to_edit=degradation_edit
-                    />
-                </div>
-                <p class="hint span">"Planned from 0.3 to 0.8; outside, shown and hatched."</p>
-                <label for="region-circles">"Circles"</label>
-                <BoundInput
-                    wb=wb
-                    id="region-circles"
-                    min="1"
-                    step="1"
-                    label="circles"
-                    value=field(|region| region.circles.map(|c| c.to_string()).unwrap_or_default())
-                    placeholder=Signal::derive(circles_placeholder)
-                    to_edit=circles_edit
-                />
-                <label for="region-priority">"Priority"</label>
-                <BoundInput
-                    wb=wb
-                    id="region-priority"
-                    min="0"
-                    step="any"
-                    label="priority"
-                    value=field(|region| region.priority.map(exact_text).unwrap_or_default())
-                    placeholder=Signal::derive(priority_placeholder)
-                    to_edit=priority_edit
-                />
-            </div>
-            <p id="region-info" class="region-info" aria-live="polite">{summary}</p>
+            <RegionFields wb=wb index=index info=info />
+            <p id="region-info" class="region-info" aria-live="polite">
+                {move || region_text(wb, index, info)}
+            </p>
             <div class="buttons">
                 <button id="region-delete" type="button" class="danger" on:click=on_delete>
                     "Delete region"
                 </button>
             </div>
         </section>
+    }
+}
+
+/// What `#region-info` says about the region at `index`: its summary, and which UAVs the
+/// plan shown sends there.
+fn region_text(wb: Workbench, index: usize, info: Memo<Option<RegionInfo>>) -> String {
+    let rule = wb.doc.with(|doc| doc.cell_rule);
+    let radius = wb.doc.with(|doc| doc.physics.circle_radius_m);
+    let mut text = info
+        .get()
+        .map(|info| region_summary(&info, rule, radius))
+        .unwrap_or_default();
+    wb.last_run.with(|run| {
+        if let Some(run) = run {
+            let served = wb.built.with(|built| {
+                served_summary(&run.solution_in(&built.instance), &built.source, index)
+            });
+            text.push(' ');
+            text.push_str(&served);
+        }
+    });
+    text
+}
+
+/// The edit of the region at `index` that `make` builds from its id and the typed text.
+/// Each names the region by the id it has when the edit is made.
+fn region_edit(
+    wb: Workbench,
+    index: usize,
+    make: fn(String, &str) -> FieldEdit,
+) -> Callback<String, FieldEdit> {
+    Callback::new(move |text: String| match wb.region_id(index) {
+        Some(id) => make(id, &text),
+        None => Ok(None),
+    })
+}
+
+/// The text a field shows of the region at `index`, read from it by `read`.
+fn region_field(
+    wb: Workbench,
+    index: usize,
+) -> impl Fn(fn(&DocumentRegion) -> String) -> Signal<String> + Copy {
+    move |read| {
+        Signal::derive(move || {
+            wb.doc
+                .with(|doc| doc.regions.get(index).map(read).unwrap_or_default())
+        })
+    }
+}
+
+/// The selected region's fields: the chooser, its name, degradation, circles and
+/// priority.
+#[component]
+fn RegionFields(wb: Workbench, index: usize, info: Memo<Option<RegionInfo>>) -> impl IntoView {
+    let field = region_field(wb, index);
+    let id = move || wb.region_id(index).unwrap_or_default();
+    let name_edit = region_edit(wb, index, |id, text| {
+        Ok(Some(Edit::SetName {
+            id,
+            name: text.to_string(),
+        }))
+    });
+    let circles_edit = region_edit(wb, index, |id, text| {
+        let circles = parse_optional_count(text, "circles")?;
+        Ok(Some(Edit::SetCircles { id, circles }))
+    });
+    let priority_edit = region_edit(wb, index, |id, text| {
+        let priority = parse_optional_number(text, "priority")?;
+        Ok(Some(Edit::SetPriority { id, priority }))
+    });
+    let circles_placeholder = move || match info.get() {
+        Some(RegionInfo {
+            circles_from_area: Some(count),
+            ..
+        }) => format!("{count} from the area"),
+        _ => "required".to_string(),
+    };
+    // The weight the core gives the region's degradation when no priority overrides it.
+    let priority_placeholder = move || {
+        wb.doc.with(|doc| {
+            doc.regions
+                .get(index)
+                .map(|region| {
+                    format!(
+                        "{:.2} from degradation",
+                        Region::weight_of_degradation(region.degradation)
+                    )
+                })
+                .unwrap_or_default()
+        })
+    };
+    view! {
+        <div class="form">
+            <label for="region-choice">"Show"</label>
+            <RegionChooser wb=wb />
+            <label for="region-name">"Name"</label>
+            <BoundInput
+                wb=wb
+                id="region-name"
+                kind="text"
+                value=field(|region| region.name.clone())
+                placeholder=Signal::derive(id)
+                to_edit=name_edit
+            />
+            <DegradationFields wb=wb index=index />
+            <label for="region-circles">"Circles"</label>
+            <BoundInput
+                wb=wb
+                id="region-circles"
+                min="1"
+                step="1"
+                label="circles"
+                value=field(|region| region.circles.map(|c| c.to_string()).unwrap_or_default())
+                placeholder=Signal::derive(circles_placeholder)
+                to_edit=circles_edit
+            />
+            <label for="region-priority">"Priority"</label>
+            <BoundInput
+                wb=wb
+                id="region-priority"
+                min="0"
+                step="any"
+                label="priority"
+                value=field(|region| region.priority.map(exact_text).unwrap_or_default())
+                placeholder=Signal::derive(priority_placeholder)
+                to_edit=priority_edit
+            />
+        </div>
+    }
+}
+
+/// The region's degradation as a slider and as a number, both the same edit.
+#[component]
+fn DegradationFields(wb: Workbench, index: usize) -> impl IntoView {
+    let field = region_field(wb, index);
+    let degradation_edit = region_edit(wb, index, |id, text| {
+        let degradation = parse_number(text, "degradation")?;
+        Ok(Some(Edit::SetDegradation { id, degradation }))
+    });
+    view! {
+        <label for="region-degradation">"Degradation"</label>
+        <div class="slider-row">
+            <BoundInput
+                wb=wb
+                id="region-degradation"
+                kind="range"
+                min="0"
+                max="1"
+                step="0.01"
+                label="degradation"
+                value=field(|region| exact_text(region.degradation))
+                to_edit=degradation_edit
+            />
+            <BoundInput
+                wb=wb
+                id="region-degradation-value"
+                min="0"
+                max="1"
+                step="0.01"
+                label="degradation"
+                class="narrow"
+                value=field(|region| number_text(region.degradation, 2))
+                to_edit=degradation_edit
+            />
+        </div>
+        <p class="hint span">"Planned from 0.3 to 0.8; outside, shown and hatched."</p>
     }
 }
 
@@ -485,66 +529,115 @@ pub fn origin_from_texts(lon: &str, lat: &str) -> Result<Option<GeoOrigin>, Stri
 /// The fleet, its physics, the georeference and the cell rule.
 #[component]
 pub fn FleetPanel(wb: Workbench) -> impl IntoView {
-    let fleet = move || wb.doc.with(|doc| doc.fleet);
-    let fleet_edit = move |make: fn(Fleet, &str) -> Result<Fleet, String>| {
-        Callback::new(move |text: String| {
-            let current = wb.doc.with_untracked(|doc| doc.fleet);
-            Ok(Some(Edit::SetFleet(make(current, &text)?)))
-        })
+    view! {
+        <section class="fleet" aria-label="Fleet and physics">
+            <h2>"Fleet"</h2>
+            <div class="form">
+                <FleetFields wb=wb />
+                <GeoreferenceFields wb=wb />
+                <CellFields wb=wb />
+            </div>
+            <PhysicsDetails wb=wb />
+        </section>
+    }
+}
+
+/// The fleet's size, then its battery and hopper from [`FLEET_FIELDS`].
+#[component]
+fn FleetFields(wb: Workbench) -> impl IntoView {
+    let uavs_edit = Callback::new(move |text: String| {
+        let current = wb.doc.with_untracked(|doc| doc.fleet);
+        Ok(Some(Edit::SetFleet(fleet_of_size(current, &text)?)))
+    });
+    let quantities = FLEET_FIELDS
+        .iter()
+        .map(|field| fleet_row(wb, field))
+        .collect_view();
+    view! {
+        <label for="uav-count">"UAVs"</label>
+        <BoundInput
+            wb=wb
+            id="uav-count"
+            min=MIN_FLEET_SIZE_TEXT
+            max=MAX_FLEET_SIZE_TEXT
+            step="1"
+            label="fleet size"
+            value=Signal::derive(move || wb.doc.with(|doc| doc.fleet.uavs).to_string())
+            to_edit=uavs_edit
+        />
+        {quantities}
+    }
+}
+
+/// One fleet quantity with its unit; a second unit of the same quantity has an empty
+/// cell where the label goes.
+fn fleet_row(wb: Workbench, field: &'static FleetField) -> impl IntoView {
+    let to_edit = Callback::new(move |text: String| {
+        let current = wb.doc.with_untracked(|doc| doc.fleet);
+        Ok(Some(Edit::SetFleet((field.typed)(current, &text)?)))
+    });
+    let label = match field.row {
+        Some(row) => view! { <label for=field.id>{row}</label> }.into_any(),
+        None => view! { <span></span> }.into_any(),
     };
-    let uavs_edit = fleet_edit(fleet_of_size);
-    let joules_edit = fleet_edit(|fleet, text| {
-        Ok(Fleet {
-            energy_j: parse_number(text, "the battery energy")?,
-            ..fleet
-        })
-    });
-    let wh_edit = fleet_edit(|fleet, text| {
-        // Whole joules: a watt-hour figure has no meaning below them.
-        Ok(Fleet {
-            energy_j: wh_to_joules(parse_number(text, "the battery energy")?).round(),
-            ..fleet
-        })
-    });
-    let payload_edit = fleet_edit(|fleet, text| {
-        Ok(Fleet {
-            payload_kg: parse_number(text, "the payload")?,
-            ..fleet
-        })
-    });
-    let origin_edit = move |other: &'static str, this_is_lon: bool| {
-        Callback::new(move |text: String| {
-            let other_text = input_text(other);
-            let (lon, lat) = if this_is_lon {
-                (text, other_text)
-            } else {
-                (other_text, text)
-            };
-            // One of the two typed is half a georeference: wait for the other.
-            if lon.trim().is_empty() != lat.trim().is_empty() {
-                wb.say(StatusLine::info(format!(
-                    "Now the depot's {} too (or clear both).",
-                    if lon.trim().is_empty() {
-                        "longitude"
-                    } else {
-                        "latitude"
-                    }
-                )));
-                return Ok(None);
-            }
-            let origin = origin_from_texts(&lon, &lat)?;
-            // Said first: a refused edit says why instead.
-            wb.say(StatusLine::info(match origin {
-                Some(GeoOrigin { lon, lat }) => {
-                    format!(
-                        "The depot is at {lon}° E, {lat}° N: GeoJSON export places the work there."
-                    )
+    view! {
+        {label}
+        <span class="unit-field">
+            <BoundInput
+                wb=wb
+                id=field.id
+                min="0"
+                step="any"
+                label=field.label
+                value=Signal::derive(move || wb.doc.with(|doc| (field.shown)(doc.fleet)))
+                to_edit=to_edit
+            />
+            <span class="unit">{field.unit}</span>
+        </span>
+    }
+}
+
+/// The edit a georeference field asks for, given the other field's id: both typed set
+/// it, both cleared clear it, one of the two waits for the other. Says what it does.
+fn origin_edit(
+    wb: Workbench,
+    other: &'static str,
+    this_is_lon: bool,
+) -> Callback<String, FieldEdit> {
+    Callback::new(move |text: String| {
+        let other_text = input_text(other);
+        let (lon, lat) = if this_is_lon {
+            (text, other_text)
+        } else {
+            (other_text, text)
+        };
+        // One of the two typed is half a georeference: wait for the other.
+        if lon.trim().is_empty() != lat.trim().is_empty() {
+            wb.say(StatusLine::info(format!(
+                "Now the depot's {} too (or clear both).",
+                if lon.trim().is_empty() {
+                    "longitude"
+                } else {
+                    "latitude"
                 }
-                None => "The work is no longer placed on the Earth.".to_string(),
-            }));
-            Ok(Some(Edit::SetOrigin { origin }))
-        })
-    };
+            )));
+            return Ok(None);
+        }
+        let origin = origin_from_texts(&lon, &lat)?;
+        // Said first: a refused edit says why instead.
+        wb.say(StatusLine::info(match origin {
+            Some(GeoOrigin { lon, lat }) => {
+                format!("The depot is at {lon}° E, {lat}° N: GeoJSON export places the work there.")
+            }
+            None => "The work is no longer placed on the Earth.".to_string(),
+        }));
+        Ok(Some(Edit::SetOrigin { origin }))
+    })
+}
+
+/// The depot's longitude and latitude (`#origin-lon`, `#origin-lat`).
+#[component]
+fn GeoreferenceFields(wb: Workbench) -> impl IntoView {
     let origin_text = move |pick: fn(GeoOrigin) -> f64| {
         Signal::derive(move || {
             wb.doc.with(|doc| {
@@ -554,6 +647,47 @@ pub fn FleetPanel(wb: Workbench) -> impl IntoView {
             })
         })
     };
+    view! {
+        <h3 class="span">"Georeference"</h3>
+        <label for="origin-lon">"Depot lon"</label>
+        <span class="unit-field">
+            <BoundInput
+                wb=wb
+                id="origin-lon"
+                min="-180"
+                max="180"
+                step="any"
+                label="depot longitude"
+                placeholder="not set"
+                value=origin_text(|o| o.lon)
+                to_edit=origin_edit(wb, "origin-lat", true)
+            />
+            <span class="unit">"°E"</span>
+        </span>
+        <label for="origin-lat">"Depot lat"</label>
+        <span class="unit-field">
+            <BoundInput
+                wb=wb
+                id="origin-lat"
+                min="-90"
+                max="90"
+                step="any"
+                label="depot latitude"
+                placeholder="not set"
+                value=origin_text(|o| o.lat)
+                to_edit=origin_edit(wb, "origin-lon", false)
+            />
+            <span class="unit">"°N"</span>
+        </span>
+        <p class="hint span">
+            "The depot's place on the Earth, for GeoJSON. Drag the depot on the map to move it there."
+        </p>
+    }
+}
+
+/// The cell rule: how many circles one cell holds at most, and the rule in words.
+#[component]
+fn CellFields(wb: Workbench) -> impl IntoView {
     let cell_edit = Callback::new(move |text: String| {
         let max_circles_per_cell = parse_count(&text, "the circles per cell")?;
         Ok(Some(Edit::SetCellRule(CellRule {
@@ -564,6 +698,31 @@ pub fn FleetPanel(wb: Workbench) -> impl IntoView {
         wb.doc
             .with(|doc| format!("{}.", capitalized(&doc.cell_rule.describe())))
     };
+    view! {
+        <h3 class="span">"Cells"</h3>
+        <label for="cell-max-circles">"Cell size"</label>
+        <span class="unit-field">
+            <BoundInput
+                wb=wb
+                id="cell-max-circles"
+                min="1"
+                step="1"
+                label="circles per cell"
+                value=Signal::derive(move || {
+                    wb.doc.with(|doc| doc.cell_rule.max_circles_per_cell.to_string())
+                })
+                to_edit=cell_edit
+            />
+            <span class="unit">"circles"</span>
+        </span>
+        <p id="cell-rule" class="hint span">{rule_text}</p>
+    }
+}
+
+/// The physics of MODEL.md (`#physics`), one row per [`PHYSICS_FIELDS`] entry, and the
+/// reset to its defaults.
+#[component]
+fn PhysicsDetails(wb: Workbench) -> impl IntoView {
     let physics_rows = PHYSICS_FIELDS
         .iter()
         .map(|&field| physics_row(wb, field))
@@ -575,123 +734,16 @@ pub fn FleetPanel(wb: Workbench) -> impl IntoView {
             ));
         }
     };
-
     view! {
-        <section class="fleet" aria-label="Fleet and physics">
-            <h2>"Fleet"</h2>
-            <div class="form">
-                <label for="uav-count">"UAVs"</label>
-                <BoundInput
-                    wb=wb
-                    id="uav-count"
-                    min=MIN_FLEET_SIZE_TEXT
-                    max=MAX_FLEET_SIZE_TEXT
-                    step="1"
-                    label="fleet size"
-                    value=Signal::derive(move || fleet().uavs.to_string())
-                    to_edit=uavs_edit
-                />
-                <label for="energy-j">"Battery"</label>
-                <span class="unit-field">
-                    <BoundInput
-                        wb=wb
-                        id="energy-j"
-                        min="0"
-                        step="any"
-                        label="battery energy in joules"
-                        value=Signal::derive(move || number_text(fleet().energy_j, 3))
-                        to_edit=joules_edit
-                    />
-                    <span class="unit">"J"</span>
-                </span>
-                <span></span>
-                <span class="unit-field">
-                    <BoundInput
-                        wb=wb
-                        id="energy-wh"
-                        min="0"
-                        step="any"
-                        label="battery energy in watt-hours"
-                        value=Signal::derive(move || number_text(joules_to_wh(fleet().energy_j), 2))
-                        to_edit=wh_edit
-                    />
-                    <span class="unit">"Wh"</span>
-                </span>
-                <label for="payload-kg">"Hopper"</label>
-                <span class="unit-field">
-                    <BoundInput
-                        wb=wb
-                        id="payload-kg"
-                        min="0"
-                        step="any"
-                        label="payload"
-                        value=Signal::derive(move || number_text(fleet().payload_kg, 3))
-                        to_edit=payload_edit
-                    />
-                    <span class="unit">"kg"</span>
-                </span>
-                <h3 class="span">"Georeference"</h3>
-                <label for="origin-lon">"Depot lon"</label>
-                <span class="unit-field">
-                    <BoundInput
-                        wb=wb
-                        id="origin-lon"
-                        min="-180"
-                        max="180"
-                        step="any"
-                        label="depot longitude"
-                        placeholder="not set"
-                        value=origin_text(|o| o.lon)
-                        to_edit=origin_edit("origin-lat", true)
-                    />
-                    <span class="unit">"°E"</span>
-                </span>
-                <label for="origin-lat">"Depot lat"</label>
-                <span class="unit-field">
-                    <BoundInput
-                        wb=wb
-                        id="origin-lat"
-                        min="-90"
-                        max="90"
-                        step="any"
-                        label="depot latitude"
-                        placeholder="not set"
-                        value=origin_text(|o| o.lat)
-                        to_edit=origin_edit("origin-lon", false)
-                    />
-                    <span class="unit">"°N"</span>
-                </span>
-                <p class="hint span">
-                    "The depot's place on the Earth, for GeoJSON. Drag the depot on the map to move it there."
-                </p>
-                <h3 class="span">"Cells"</h3>
-                <label for="cell-max-circles">"Cell size"</label>
-                <span class="unit-field">
-                    <BoundInput
-                        wb=wb
-                        id="cell-max-circles"
-                        min="1"
-                        step="1"
-                        label="circles per cell"
-                        value=Signal::derive(move || {
-                            wb.doc.with(|doc| doc.cell_rule.max_circles_per_cell.to_string())
-                        })
-                        to_edit=cell_edit
-                    />
-                    <span class="unit">"circles"</span>
-                </span>
-                <p id="cell-rule" class="hint span">{rule_text}</p>
+        <details id="physics" class="physics">
+            <summary>"Physics (MODEL.md)"</summary>
+            <div class="form">{physics_rows}</div>
+            <div class="buttons">
+                <button id="physics-reset" type="button" on:click=on_reset>
+                    "Reset to defaults"
+                </button>
             </div>
-            <details id="physics" class="physics">
-                <summary>"Physics (MODEL.md)"</summary>
-                <div class="form">{physics_rows}</div>
-                <div class="buttons">
-                    <button id="physics-reset" type="button" on:click=on_reset>
-                        "Reset to defaults"
-                    </button>
-                </div>
-            </details>
-        </section>
+        </details>
     }
 }
 
