@@ -255,19 +255,7 @@ fn check_parameters(fleet: Fleet, physics: Physics) -> Result<(), EditError> {
 
 fn apply_to(document: &mut Document, edit: Edit) -> Result<(), EditError> {
     match edit {
-        Edit::AddRegion(region) => {
-            if region.id.trim().is_empty() {
-                return refuse("a region needs an id");
-            }
-            if document.region(&region.id).is_some() {
-                return refuse(format!("there is already a region {}", region.id));
-            }
-            check_degradation(region.degradation)?;
-            check_circles(region.circles)?;
-            check_priority(region.priority)?;
-            check_outline(&region, document)?;
-            document.regions.push(region);
-        }
+        Edit::AddRegion(region) => add_region(document, region)?,
         Edit::RemoveRegion { id } => {
             let (index, _) = document
                 .region(&id)
@@ -290,34 +278,8 @@ fn apply_to(document: &mut Document, edit: Edit) -> Result<(), EditError> {
                 Ok(())
             })?;
         }
-        Edit::InsertVertex { id, vertex, at } => {
-            finite_point(at, "the vertex")?;
-            edit_region(document, &id, |r| {
-                let polygon = polygon_mut(r)?;
-                if vertex > polygon.len() {
-                    return refuse(format!(
-                        "region {id} has {} vertices; cannot insert at {}",
-                        polygon.len(),
-                        vertex + 1
-                    ));
-                }
-                polygon.insert(vertex, at);
-                Ok(())
-            })?;
-        }
-        Edit::DeleteVertex { id, vertex } => {
-            edit_region(document, &id, |r| {
-                let polygon = polygon_mut(r)?;
-                vertex_in(polygon, vertex, &id)?;
-                if polygon.len() <= 3 {
-                    return refuse(format!(
-                        "region {id} has 3 vertices, the fewest a region can have: delete the region instead"
-                    ));
-                }
-                polygon.remove(vertex);
-                Ok(())
-            })?;
-        }
+        Edit::InsertVertex { id, vertex, at } => insert_vertex(document, &id, vertex, at)?,
+        Edit::DeleteVertex { id, vertex } => delete_vertex(document, &id, vertex)?,
         #[cfg(test)]
         Edit::SetPolygon { id, polygon } => {
             edit_region(document, &id, |r| {
@@ -369,16 +331,7 @@ fn apply_to(document: &mut Document, edit: Edit) -> Result<(), EditError> {
             }
             document.origin = origin;
         }
-        Edit::SetFleet(fleet) => {
-            if !(MIN_FLEET_SIZE..=MAX_FLEET_SIZE).contains(&fleet.uavs) {
-                return refuse(format!(
-                    "the fleet must have {MIN_FLEET_SIZE} to {MAX_FLEET_SIZE} UAVs, got {}",
-                    fleet.uavs
-                ));
-            }
-            check_parameters(fleet, document.physics)?;
-            document.fleet = fleet;
-        }
+        Edit::SetFleet(fleet) => set_fleet(document, fleet)?,
         Edit::SetPhysics(physics) => {
             check_parameters(document.fleet, physics)?;
             document.physics = physics;
@@ -402,6 +355,73 @@ fn apply_to(document: &mut Document, edit: Edit) -> Result<(), EditError> {
             *document = *replacement;
         }
     }
+    Ok(())
+}
+
+/// Adds `region`: a new id, and every field in range.
+fn add_region(document: &mut Document, region: DocumentRegion) -> Result<(), EditError> {
+    if region.id.trim().is_empty() {
+        return refuse("a region needs an id");
+    }
+    if document.region(&region.id).is_some() {
+        return refuse(format!("there is already a region {}", region.id));
+    }
+    check_degradation(region.degradation)?;
+    check_circles(region.circles)?;
+    check_priority(region.priority)?;
+    check_outline(&region, document)?;
+    document.regions.push(region);
+    Ok(())
+}
+
+/// Inserts the vertex `at` before vertex `vertex` of region `id` (at its end when
+/// `vertex` is its vertex count).
+fn insert_vertex(
+    document: &mut Document,
+    id: &str,
+    vertex: usize,
+    at: [f64; 2],
+) -> Result<(), EditError> {
+    finite_point(at, "the vertex")?;
+    edit_region(document, id, |r| {
+        let polygon = polygon_mut(r)?;
+        if vertex > polygon.len() {
+            return refuse(format!(
+                "region {id} has {} vertices; cannot insert at {}",
+                polygon.len(),
+                vertex + 1
+            ));
+        }
+        polygon.insert(vertex, at);
+        Ok(())
+    })
+}
+
+/// Deletes vertex `vertex` of region `id`, which keeps at least 3.
+fn delete_vertex(document: &mut Document, id: &str, vertex: usize) -> Result<(), EditError> {
+    edit_region(document, id, |r| {
+        let polygon = polygon_mut(r)?;
+        vertex_in(polygon, vertex, id)?;
+        if polygon.len() <= 3 {
+            return refuse(format!(
+                "region {id} has 3 vertices, the fewest a region can have: delete the region instead"
+            ));
+        }
+        polygon.remove(vertex);
+        Ok(())
+    })
+}
+
+/// Sets the fleet: a size the page allows, and parameters the core accepts.
+fn set_fleet(document: &mut Document, fleet: Fleet) -> Result<(), EditError> {
+    if !(MIN_FLEET_SIZE..=MAX_FLEET_SIZE).contains(&fleet.uavs) {
+        return refuse(format!(
+            "the fleet must have {MIN_FLEET_SIZE} to {MAX_FLEET_SIZE} UAVs, got {}",
+            fleet.uavs
+        ));
+    }
+    check_parameters(fleet, document.physics)?;
+    document.fleet = fleet;
     Ok(())
 }
 
