@@ -28,35 +28,52 @@ pub mod view;
 
 #[cfg(test)]
 mod tests {
-    /// The state layer stands on its own: no module of it uses a component, so all of it
-    /// is testable natively, without a browser.
+    use std::path::{Path, PathBuf};
+
+    /// Every `.rs` file under `folder`, its subfolders included.
+    fn rust_files(folder: &Path) -> Vec<PathBuf> {
+        let mut files = Vec::new();
+        let entries = std::fs::read_dir(folder)
+            .unwrap_or_else(|error| panic!("cannot list {}: {error}", folder.display()));
+        for entry in entries {
+            let path = entry.expect("a folder entry").path();
+            if path.is_dir() {
+                files.extend(rust_files(&path));
+            } else if path.extension().is_some_and(|extension| extension == "rs") {
+                files.push(path);
+            }
+        }
+        files
+    }
+
+    /// The state layer stands on its own: no module of it uses a component or Leptos, so
+    /// all of it is testable natively, without a browser. The modules are the folder's
+    /// own listing, so a new one cannot escape the check. (Natively only: the browser
+    /// has no file system.)
+    #[cfg(not(target_arch = "wasm32"))]
     #[test]
     fn no_state_module_uses_a_component() {
-        let modules = [
-            ("autosave", include_str!("autosave.rs")),
-            ("commands", include_str!("commands.rs")),
-            ("document", include_str!("document.rs")),
-            ("fields", include_str!("fields.rs")),
-            ("files", include_str!("files.rs")),
-            ("format", include_str!("format.rs")),
-            ("history", include_str!("history.rs")),
-            ("map_input", include_str!("map_input.rs")),
-            ("mission", include_str!("mission.rs")),
-            ("missions", include_str!("missions.rs")),
-            ("planning", include_str!("planning.rs")),
-            ("plots", include_str!("plots.rs")),
-            ("policy", include_str!("policy.rs")),
-            ("scene", include_str!("scene.rs")),
-            ("status", include_str!("status.rs")),
-            ("tiles", include_str!("tiles.rs")),
-            ("tools", include_str!("tools.rs")),
-            ("view", include_str!("view.rs")),
-        ];
-        for (name, text) in modules {
+        let folder = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/state");
+        let files = rust_files(&folder);
+        for path in &files {
+            let text = std::fs::read_to_string(path)
+                .unwrap_or_else(|error| panic!("cannot read {}: {error}", path.display()));
+            // This file's own tests name what they look for.
+            let code = if path.ends_with("state/mod.rs") {
+                text.split("#[cfg(test)]").next().unwrap_or_default()
+            } else {
+                text.as_str()
+            };
             assert!(
-                !text.contains("crate::ui") && !text.contains("leptos::"),
-                "state::{name} uses a component or Leptos"
+                !code.contains("crate::ui") && !code.contains("leptos"),
+                "{} uses a component or Leptos",
+                path.display()
             );
         }
+        assert!(
+            files.iter().any(|path| path.ends_with("state/view.rs")),
+            "the listing of {} misses view.rs",
+            folder.display()
+        );
     }
 }
