@@ -95,16 +95,23 @@ pub fn draw_chart(canvas: &HtmlCanvasElement, chart: &Chart) -> Result<(), Strin
 #[cfg(test)]
 mod tests {
     /// The charts drawn by plotters on a real canvas in headless Chromium (run-in-browser
-    /// is configured once for the binary, in `autosave::browser_tests`).
+    /// is configured once for the binary, in `autosave::browser_tests`), read back pixel
+    /// by pixel: a line colours the canvas in its UAV's colour where its points lie, and
+    /// a chart with no line has none of the UAVs' colours.
     #[cfg(target_arch = "wasm32")]
     mod in_browser {
-        use super::super::{draw_energy, draw_payload};
+        use super::super::{draw_chart, draw_energy, draw_payload};
+        use crate::state::plots::{rgb, Chart, LegendCorner, Series};
         use sward_core::planner::{self, PlanContext};
+        use sward_core::style::uav_colour;
         use sward_core::timeline::{timeline, UavTimeline};
         use sward_core::{Problem, Scenario};
         use wasm_bindgen::JsCast;
         use wasm_bindgen_test::wasm_bindgen_test;
-        use web_sys::HtmlCanvasElement;
+        use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+        const WIDTH: u32 = 480;
+        const HEIGHT: u32 = 240;
 
         fn canvas() -> HtmlCanvasElement {
             let document = web_sys::window()
@@ -115,9 +122,48 @@ mod tests {
                 .expect("a canvas element")
                 .dyn_into()
                 .expect("an HTML canvas");
-            canvas.set_width(480);
-            canvas.set_height(240);
+            canvas.set_width(WIDTH);
+            canvas.set_height(HEIGHT);
             canvas
+        }
+
+        /// The canvas' pixels as RGBA bytes, row by row from the top.
+        fn pixels(canvas: &HtmlCanvasElement) -> Vec<u8> {
+            let context: CanvasRenderingContext2d = canvas
+                .get_context("2d")
+                .expect("a context")
+                .expect("a 2D context")
+                .dyn_into()
+                .expect("a 2D context");
+            context
+                .get_image_data(0.0, 0.0, f64::from(WIDTH), f64::from(HEIGHT))
+                .expect("the canvas' pixels")
+                .data()
+                .0
+        }
+
+        /// Whether pixel `at` is `colour` (within what anti-aliasing blends in).
+        fn is_colour(pixels: &[u8], at: usize, colour: &str) -> bool {
+            let (r, g, b) = rgb(colour);
+            let near = |channel: u8, wanted: u8| channel.abs_diff(wanted) <= 12;
+            let pixel = &pixels[4 * at..4 * at + 4];
+            near(pixel[0], r) && near(pixel[1], g) && near(pixel[2], b) && pixel[3] == 255
+        }
+
+        /// How many pixels of each row are `colour`, top row first.
+        fn rows_of(pixels: &[u8], colour: &str) -> Vec<usize> {
+            let width = WIDTH as usize;
+            (0..HEIGHT as usize)
+                .map(|row| {
+                    (0..width)
+                        .filter(|column| is_colour(pixels, row * width + column, colour))
+                        .count()
+                })
+                .collect()
+        }
+
+        fn count_of(pixels: &[u8], colour: &str) -> usize {
+            rows_of(pixels, colour).iter().sum()
         }
 
         fn timelines(routes: Option<usize>) -> Vec<UavTimeline> {
@@ -136,23 +182,100 @@ mod tests {
             timeline(&problem, &routes)
         }
 
-        #[wasm_bindgen_test]
-        fn both_charts_draw_on_a_canvas() {
-            let timelines = timelines(None);
-            for draw in [draw_energy, draw_payload] {
-                let canvas = canvas();
-                let blank = canvas.to_data_url().expect("a data URL");
-                draw(&canvas, &timelines, 300.0).expect("the chart draws");
-                assert_ne!(canvas.to_data_url().expect("a data URL"), blank);
+        /// A chart of one level line of UAV 0 at `value` on a 0 to 10 axis, over ten
+        /// minutes.
+        fn level_chart(value: f64) -> Chart {
+            Chart {
+                caption: "Level",
+                y_label: "level".to_string(),
+                x_max_s: 600.0,
+                y_min: 0.0,
+                y_max: 10.0,
+                series: vec![Series {
+                    uav: 0,
+                    colour: uav_colour(0),
+                    points: vec![(0.0, value), (600.0, value)],
+                }],
+                now_s: 300.0,
+                legend: LegendCorner::UpperRight,
             }
         }
 
+        /// The row a level line is drawn along: the one with the most of its colour,
+        /// which spans most of the canvas' width (the legend's sample is short).
+        fn level_row(value: f64) -> usize {
+            let canvas = canvas();
+            draw_chart(&canvas, &level_chart(value)).expect("the chart draws");
+            let rows = rows_of(&pixels(&canvas), uav_colour(0));
+            let (row, &longest) = rows
+                .iter()
+                .enumerate()
+                .max_by_key(|&(_, count)| *count)
+                .expect("rows");
+            assert!(
+                longest > WIDTH as usize / 2,
+                "the line at {value} colours {longest} pixels of its longest row"
+            );
+            row
+        }
+
+        /// A level line lies across the plot at its height: higher values higher up,
+        /// the middle of the axis near the middle of the canvas.
+        #[wasm_bindgen_test]
+        fn a_line_is_drawn_where_its_points_lie() {
+            let low = level_row(2.0);
+            let middle = level_row(5.0);
+            let high = level_row(8.0);
+            assert!(
+                high < middle && middle < low,
+                "rows {high}, {middle}, {low}"
+            );
+            let height = HEIGHT as usize;
+            assert!(
+                (height / 4..3 * height / 4).contains(&middle),
+                "the middle of the axis is drawn on row {middle} of {height}"
+            );
+        }
+
+        /// Each flying UAV of a plan has its line in its colour on both charts, far more
+        /// of it than the legend's sample alone.
+        #[wasm_bindgen_test]
+        fn both_charts_draw_every_uav_line() {
+            let timelines = timelines(None);
+            let flying: Vec<usize> = timelines
+                .iter()
+                .filter(|timeline| !timeline.segments.is_empty())
+                .map(|timeline| timeline.uav)
+                .collect();
+            assert!(!flying.is_empty(), "the plan flies");
+            for draw in [draw_energy, draw_payload] {
+                let canvas = canvas();
+                draw(&canvas, &timelines, 300.0).expect("the chart draws");
+                let pixels = pixels(&canvas);
+                for &uav in &flying {
+                    let count = count_of(&pixels, uav_colour(uav));
+                    assert!(count > 100, "UAV {uav}'s line colours {count} pixels");
+                }
+            }
+        }
+
+        /// A plan that flies no UAV draws the axes and no line.
         #[wasm_bindgen_test]
         fn an_empty_plan_draws_empty_axes() {
             let timelines = timelines(Some(4));
-            let canvas = canvas();
-            draw_energy(&canvas, &timelines, 0.0).expect("the chart draws");
-            draw_payload(&canvas, &timelines, 0.0).expect("the chart draws");
+            for draw in [draw_energy, draw_payload] {
+                let canvas = canvas();
+                draw(&canvas, &timelines, 0.0).expect("the chart draws");
+                let pixels = pixels(&canvas);
+                for uav in 0..4 {
+                    assert_eq!(count_of(&pixels, uav_colour(uav)), 0, "UAV {uav}");
+                }
+                let inked = pixels
+                    .chunks_exact(4)
+                    .filter(|pixel| pixel[..3] != [255, 255, 255])
+                    .count();
+                assert!(inked > 100, "the axes are drawn: {inked} pixels not white");
+            }
         }
     }
 }
