@@ -10,7 +10,7 @@ use std::process::{Child, Command, Stdio};
 
 use anyhow::{bail, Context, Result};
 
-use crate::{cargo, root};
+use crate::process::{cargo, root};
 
 /// One fuzz target and where its seeds come from: every file of `dir` whose name ends
 /// with one of `suffixes`.

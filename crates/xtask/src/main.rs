@@ -4,23 +4,29 @@
 //! tests) Debian's Chromium, ChromeDriver and GDAL, and PyPI's `onnx` and `pymavlink`
 //! (`install.rs`).
 
+mod cycles;
 mod fuzz;
 mod install;
+mod process;
+mod standalone;
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::Command;
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
 
-const USAGE: &str = "usage: cargo xtask <serve | test | build | install>
+use process::{cargo, root, run};
+
+const USAGE: &str = "usage: cargo xtask <serve | test | build | install | fuzz | cycles>
   serve    install what is missing, build and serve the workbench on http://127.0.0.1:8080
   test     install what is missing, then run every test (native, wasm32 in headless
            Chromium, and the end-to-end browser test)
   build    install what is missing and build the site into dist/
   install  only install what is missing
   fuzz     [--seconds N] [TARGET ...]  build the core's libFuzzer targets (instance, plan,
-           geojson, top) and run each N seconds (60 unless told)";
+           geojson, top) and run each N seconds (60 unless told)
+  cycles   list the import circles between the files of each crate (and fail on one)";
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -30,6 +36,7 @@ fn main() {
         Some("build") => install::tools(false).and_then(|()| build_site()),
         Some("install") => install::tools(true),
         Some("fuzz") => fuzz::main(&args[1..]),
+        Some("cycles") => cycles::main(),
         _ => {
             eprintln!("{USAGE}");
             std::process::exit(2);
@@ -39,40 +46,6 @@ fn main() {
         eprintln!("xtask: error: {e:#}");
         std::process::exit(1);
     }
-}
-
-/// The workspace root (the folder above `crates/xtask`).
-pub fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .ancestors()
-        .nth(2)
-        .map(Path::to_path_buf)
-        .unwrap_or_else(|| PathBuf::from("."))
-}
-
-/// Runs a command in the workspace root, failing on a non-zero exit.
-pub fn run(cmd: &mut Command) -> Result<()> {
-    cmd.current_dir(root());
-    eprintln!("xtask: $ {}", describe(cmd));
-    let status = cmd
-        .status()
-        .with_context(|| format!("starting {}", describe(cmd)))?;
-    if !status.success() {
-        bail!("{} failed ({status})", describe(cmd));
-    }
-    Ok(())
-}
-
-fn describe(cmd: &Command) -> String {
-    std::iter::once(cmd.get_program())
-        .chain(cmd.get_args())
-        .map(|s| s.to_string_lossy().into_owned())
-        .collect::<Vec<_>>()
-        .join(" ")
-}
-
-fn cargo() -> Command {
-    Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string()))
 }
 
 fn build_site() -> Result<()> {
@@ -109,20 +82,24 @@ fn wasm_test(packages: &[&str], targets: &[&str], timeout_s: &str) -> Result<()>
         .env("WASM_BINDGEN_TEST_TIMEOUT", timeout_s))
 }
 
-/// The architecture invariants that lints and the dependency graph can check: every
-/// file formatted by rustfmt, the core's disallowed clocks, threads, IO and hash maps
-/// (`crates/core/clippy.toml`), and a page that links no tract.
+/// The architecture invariants that tools can check: every file formatted by rustfmt;
+/// no tracked file naming a folder beside the checkout (`standalone.rs`); no import
+/// circle between the files of a crate (`cycles.rs`); clippy clean on every target of
+/// every crate, with the workspace's lints and the core's disallowed clocks, threads, IO
+/// and hash maps (`crates/core/clippy.toml`); and a page that links no tract.
 fn invariants() -> Result<()> {
     run(cargo().args(["fmt", "--all", "--check"]))?;
     // The fuzz targets are a workspace of their own, so `--all` does not reach them.
     run(cargo()
         .args(["fmt", "--check", "--manifest-path"])
         .arg(root().join("crates/core/fuzz/Cargo.toml")))?;
+    standalone::check()?;
+    cycles::main()?;
+    // The page and the worker compile natively too, so `--workspace` covers them.
     run(cargo().args([
         "clippy",
-        "-p",
-        "sward-core",
-        "--lib",
+        "--workspace",
+        "--all-targets",
         "--",
         "-D",
         "warnings",
@@ -155,7 +132,11 @@ fn invariants() -> Result<()> {
     if !tree.lines().any(|l| l.starts_with("leptos ")) {
         bail!("cargo tree of the page lists no leptos: the check looks at the wrong graph");
     }
-    eprintln!("xtask: invariants hold: the core's lints pass and the page links no tract");
+    eprintln!(
+        "xtask: invariants hold: formatted, no tracked file names a folder beside the \
+         checkout, no import circles, clippy clean on every target of every crate, and \
+         the page links no tract"
+    );
     Ok(())
 }
 
@@ -229,7 +210,7 @@ fn test() -> Result<()> {
         Ok(())
     };
     step(
-        "invariants (formatting, clippy on the core, the page's dependencies)",
+        "invariants (formatting, a repository standing alone, no import circles, clippy on every crate, the page's dependencies)",
         &mut invariants,
     )?;
     // One cargo run for every crate, the page's pure modules (document, history, tools,
