@@ -10,6 +10,10 @@
 //! 0: `sisr::runs`); none runs the defaults. Timed runs vary with the machine's speed:
 //! compare settings within one run of the command.
 
+// A lab tool, not the core: the core's disallowed clocks, arguments and IO
+// (`clippy.toml`) do not bind it.
+#![allow(clippy::disallowed_methods, clippy::disallowed_types)]
+
 use std::time::Instant;
 
 use sward_core::planner::{local_search, sisr, Budget, Deadline, PlanContext};

@@ -14,6 +14,10 @@
 //!
 //! `cargo run --release -p sward-core --example campaign_goals` (`-- why`: that look alone)
 
+// A lab tool, not the core: the core's disallowed clocks, arguments and IO
+// (`clippy.toml`) do not bind it.
+#![allow(clippy::disallowed_methods, clippy::disallowed_types)]
+
 use std::time::Instant;
 
 use sward_core::bound::cg;

@@ -7,6 +7,10 @@
 //!
 //! `cargo run --release -p sward-core --example route_ceiling [ITERATIONS RESTARTS]`
 
+// A lab tool, not the core: the core's disallowed clocks, arguments and IO
+// (`clippy.toml`) do not bind it.
+#![allow(clippy::disallowed_methods, clippy::disallowed_types)]
+
 use std::time::Instant;
 
 use sward_core::planner::kc::{self, KcParams};

@@ -10,6 +10,10 @@
 //! `t_start`, `t_end`) `seeds` (runs a case, seeds 1..=seeds, averaged) and `restarts` (each run the
 //! best of that many, splitting the time); none runs the defaults.
 
+// A lab tool, not the core: the core's disallowed clocks, arguments and IO
+// (`clippy.toml`) do not bind it.
+#![allow(clippy::disallowed_methods, clippy::disallowed_types)]
+
 use std::time::Instant;
 
 use sward_core::planner::sisr::{improve_with, Params};

@@ -51,6 +51,8 @@ pub fn flight_j_per_m(tare_kg: f64, factor: f64, load_kg: f64) -> f64 {
 mod tests {
     use super::*;
 
+    // The platform's pow computes the expected value: a second opinion beside libm's.
+    #[allow(clippy::disallowed_methods)]
     #[test]
     fn empty_flight_matches_hand_computation() {
         let p = Physics::default();

@@ -80,6 +80,9 @@ fn quantile(sorted: &[f64], q: f64) -> f64 {
 
 /// The four metrics of the average table, as (paper's name, title, value of a run).
 type Metric = (&'static str, &'static str, fn(&super::grid::Run) -> f64);
+/// A row of a configuration's table: its label, the paper's metric, and our cell for a
+/// planner's column.
+type Row<'a> = (&'a str, &'a str, Box<dyn Fn(usize) -> String + 'a>);
 const METRICS: [Metric; 4] = [
     ("restoration areas", "Restored areas (circles)", |r| {
         r.circles as f64
@@ -153,7 +156,7 @@ pub(super) fn report(
                 .iter()
                 .map(|&c| r.aggs[c].objective)
                 .fold(f64::NEG_INFINITY, f64::max);
-            let rows: [(&str, &str, Box<dyn Fn(usize) -> String>); 4] = [
+            let rows: [Row<'_>; 4] = [
                 (
                     "Obj.",
                     "objective",

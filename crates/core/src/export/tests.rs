@@ -204,7 +204,7 @@ fn bad_input_is_refused_in_one_line() {
     let mut lost = field();
     lost.origin = None;
     let plan = plan();
-    let refused = |r: Result<Flight<'_>, InputError>| r.err().expect("refused").to_string();
+    let refused = |r: Result<Flight<'_>, InputError>| r.expect_err("refused").to_string();
     let no_origin = refused(Flight::new(&lost, &plan, ExportOptions::default()));
     assert!(no_origin.contains("no origin"), "{no_origin}");
     let instance = field();

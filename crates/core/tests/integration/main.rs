@@ -1,6 +1,10 @@
 //! The core's integration tests, one binary (one link, one compile of what they share),
 //! a module per concern. Only `tests/wasm.rs`, the browser's, is a binary of its own.
 
+// The core's disallowed methods (`clippy.toml`) bind the library, not its tests: they
+// read files and the environment, and compute expected values with the platform's libm.
+#![allow(clippy::disallowed_methods)]
+
 #[path = "../common/mod.rs"]
 mod common;
 #[path = "../../../../tests/pinned.rs"]

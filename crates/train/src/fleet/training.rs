@@ -252,17 +252,17 @@ fn loss<N: FleetNet>(
     let steps = ep.step_rewards.len();
     let mut to_go = vec![vec![0f32; b]; steps];
     let mut acc = vec![0f32; b];
-    for t in (0..steps).rev() {
-        for e in 0..b {
-            acc[e] += ep.step_rewards[t][e] * scale[e];
-            to_go[t][e] = acc[e];
+    for (t, row) in to_go.iter_mut().enumerate().rev() {
+        for ((a, r), s) in acc.iter_mut().zip(&ep.step_rewards[t]).zip(&scale) {
+            *a += r * s;
         }
+        row.copy_from_slice(&acc);
     }
     let graph = ep.graph.clone().detach();
     let mut actor: Tensor<1> = Tensor::zeros([b], device);
     let mut value_loss: Tensor<1> = Tensor::zeros([b], device);
-    for t in 0..steps {
-        let g = tensor1(to_go[t].clone(), device);
+    for (t, g) in to_go.into_iter().enumerate() {
+        let g = tensor1(g, device);
         let v = critic.forward(graph.clone(), ep.step_contexts[t].clone());
         let advantage = (g.clone() - v.clone()).detach();
         actor = actor + advantage * ep.step_log_probs[t].clone();
