@@ -10,8 +10,6 @@
 
 use std::path::{Path, PathBuf};
 use std::str::FromStr;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::Mutex;
 use std::time::Instant;
 
 use anyhow::{anyhow, bail, Context, Result};
@@ -27,11 +25,15 @@ use crate::io::write_text;
 
 mod grid;
 mod paper;
+mod parallel;
 mod report;
+mod setup;
 mod top;
 
 use grid::{aggregate, run_instance, summarize, Config, ConfigResult, InstanceResult};
 use report::{command_line, cpu_model, markdown, to_json};
+use parallel::parallel;
+use setup::Setup;
 use top::{run_top, top_inputs};
 
 #[derive(clap::Args, Debug)]
@@ -99,28 +101,6 @@ pub struct Args {
     /// lagrangian`].
     #[arg(long, value_name = "SECONDS", value_parser = crate::args::parse_time_limit)]
     bound_time_limit: Option<f64>,
-}
-
-/// What the report says about the run itself.
-#[derive(Debug, Clone)]
-pub(super) struct Setup {
-    pub(super) command: String,
-    pub(super) threads: usize,
-    pub(super) available: usize,
-    pub(super) cpu: Option<String>,
-    pub(super) planners: Vec<String>,
-    pub(super) skipped: Vec<String>,
-    pub(super) uavs: Vec<usize>,
-    pub(super) regions: Vec<usize>,
-    pub(super) workloads: Option<Vec<u32>>,
-    pub(super) instances: u64,
-    pub(super) iterations: u32,
-    pub(super) restarts: u32,
-    /// The time limits of the searching planners, none without `--time-limit`.
-    pub(super) time_limits: Vec<f64>,
-    /// The column generation's time limit an instance, `None` for the Lagrangian bound.
-    pub(super) bound_time_limit: Option<f64>,
-    pub(super) grid: bool,
 }
 
 pub fn run(args: Args) -> Result<()> {
@@ -546,59 +526,4 @@ fn check_output(flag: &str, path: &str) -> Result<()> {
         );
     }
     Ok(())
-}
-
-/// Runs `f` on every job with `threads` workers taking the next job in order; the results
-/// come back in the order of the jobs. The first error (in job order) stops the workers
-/// and is returned.
-pub(super) fn parallel<J, R, F>(jobs: &[J], threads: usize, f: F) -> Result<Vec<R>>
-where
-    J: Sync,
-    R: Send,
-    F: Fn(&J) -> Result<R> + Sync,
-{
-    let next = AtomicUsize::new(0);
-    let failed = AtomicBool::new(false);
-    let slots: Mutex<Vec<Option<Result<R>>>> = Mutex::new((0..jobs.len()).map(|_| None).collect());
-    let workers = threads.min(jobs.len()).max(1);
-    std::thread::scope(|scope| {
-        let handles: Vec<_> = (0..workers)
-            .map(|_| {
-                scope.spawn(|| loop {
-                    if failed.load(Ordering::Relaxed) {
-                        break;
-                    }
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(job) = jobs.get(i) else { break };
-                    let r = f(job);
-                    if r.is_err() {
-                        failed.store(true, Ordering::Relaxed);
-                    }
-                    if let Ok(mut slots) = slots.lock() {
-                        slots[i] = Some(r);
-                    }
-                })
-            })
-            .collect();
-        handles
-            .into_iter()
-            .map(|h| h.join().map_err(|_| anyhow!("a bench worker panicked")))
-            .collect::<Result<Vec<()>>>()
-    })?;
-    let slots = slots
-        .into_inner()
-        .map_err(|_| anyhow!("a bench worker panicked"))?;
-    let mut out = Vec::with_capacity(jobs.len());
-    let mut missing = false;
-    for slot in slots {
-        match slot {
-            Some(Ok(r)) => out.push(r),
-            Some(Err(e)) => return Err(e),
-            None => missing = true,
-        }
-    }
-    if missing {
-        bail!("a bench worker stopped before finishing its jobs");
-    }
-    Ok(out)
 }

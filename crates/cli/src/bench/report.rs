@@ -7,7 +7,7 @@ use serde_json::{json, Value};
 
 use super::grid::{gap_pct, is_best, ConfigResult, Summary};
 use super::top::TopReport;
-use super::Setup;
+use super::setup::Setup;
 
 /// The command line as typed, quoted for a POSIX shell, with the program named `sward`.
 pub(super) fn command_line() -> String {

@@ -10,7 +10,7 @@ use sward_core::planner::Budget;
 use sward_policy::Models;
 
 use super::grid::{gap_pct, mean, run_instance, Entry};
-use super::parallel;
+use super::parallel::parallel;
 use crate::io::read_text;
 
 #[derive(Debug, Clone)]
