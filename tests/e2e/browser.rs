@@ -609,7 +609,8 @@ fn the_shipped_worker_plans_every_pinned_instance_as_natively() -> Result<()> {
             differences.push(format!("{planner} on {name}: {} ran", answer["planner"]));
             continue;
         }
-        let solution: Vec<Vec<(usize, u32)>> = serde_json::from_value(answer["solution"].clone())?;
+        let solution: sward_core::planner::Solution =
+            serde_json::from_value(answer["solution"].clone())?;
         let instance = sward_core::Instance::from_json(text)?.instance;
         let problem = sward_core::Problem::new(&instance);
         let plan = sward_core::planner::to_plan(&problem, planner, &solution, 0.0);

@@ -63,7 +63,7 @@ fn allocation(c: &mut Criterion) {
         .min_by_key(|r| r.len().abs_diff(15))
         .cloned()
         .unwrap_or_default();
-    let order: Vec<usize> = route.iter().map(|&(site, _)| site).collect();
+    let order: Vec<usize> = route.iter().map(|stop| stop.region).collect();
     let mut group = c.benchmark_group("allocate");
     group
         .sampling_mode(SamplingMode::Flat)

@@ -22,6 +22,7 @@ use sward_core::campaign::{
     makespan_bound_s, plan_campaign, CampaignOptions, SortieGoal,
 };
 use sward_core::planner::{self, Deadline, PlanContext, PlanError, Registry};
+use sward_core::problem::IndexedStop;
 use sward_core::{Instance, Plan, Problem, Scenario};
 
 /// The time the column generation may take to prove a campaign's fewest sorties, s.
@@ -158,7 +159,11 @@ fn why_one_more() {
             let solution = Registry::core()
                 .solve("kc+ls", &problem, &PlanContext::seeded(1))
                 .expect("plans");
-            let restored: u64 = solution.iter().flatten().map(|&(_, n)| u64::from(n)).sum();
+            let restored: u64 = solution
+                .iter()
+                .flatten()
+                .map(|&IndexedStop { circles: n, .. }| u64::from(n))
+                .sum();
             100.0 * restored as f64 / eligible_circles(&instance) as f64
         };
         println!(

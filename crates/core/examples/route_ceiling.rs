@@ -64,7 +64,10 @@ impl RoutePlanner for SearchRoute {
             .unwrap_or_default();
         // The sub-problem is the fleet's own physics over fewer regions, so its route fits
         // here too (`main` checks every plan).
-        Ok(route.into_iter().map(|(k, n)| (sites[k], n)).collect())
+        Ok(route
+            .into_iter()
+            .map(|stop| IndexedStop::new(sites[stop.region], stop.circles))
+            .collect())
     }
 }
 

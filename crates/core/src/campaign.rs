@@ -11,7 +11,7 @@ use crate::error::{parse_json, InputError};
 use crate::eval::{evaluate, index_plan, Evaluation};
 use crate::model::Instance;
 use crate::plan::Plan;
-use crate::problem::Problem;
+use crate::problem::{IndexedStop, Problem};
 
 mod fold;
 
@@ -106,7 +106,11 @@ impl Campaign {
 fn add_restored(restored: &mut [u32], instance: &Instance, plan: &Plan) -> u64 {
     let (routes, _) = index_plan(instance, plan);
     let mut added = 0;
-    for &(site, circles) in routes.iter().flatten() {
+    for &IndexedStop {
+        region: site,
+        circles,
+    } in routes.iter().flatten()
+    {
         restored[site] = restored[site].saturating_add(circles);
         added += u64::from(circles);
     }
@@ -321,7 +325,7 @@ pub fn fewest_sorties_proven(
         .regions
         .iter()
         .enumerate()
-        .filter(|(i, r)| r.is_eligible() && whole.route_feasible(&[(*i, 1)]))
+        .filter(|(i, r)| r.is_eligible() && whole.route_feasible(&[IndexedStop::new(*i, 1)]))
         .map(|(_, r)| u64::from(r.circles))
         .sum();
     let options = crate::bound::cg::Options {
@@ -909,7 +913,7 @@ mod tests {
         assert_eq!(folded.len(), 1);
         assert_eq!(folded[0][0].len(), 4, "{:?}", folded[0][0]);
         assert!(
-            folded[0][0].contains(&(at(c), c.circles)),
+            folded[0][0].contains(&IndexedStop::new(at(c), c.circles)),
             "{:?}",
             folded[0][0]
         );
@@ -933,9 +937,9 @@ mod tests {
         instance.fleet.uavs = 1;
         instance.fleet.payload_kg = 1e6;
         let problem = Problem::new(&instance);
-        instance.fleet.energy_j = problem.route_cost(&[(0, 3)]).energy_j;
+        instance.fleet.energy_j = problem.route_cost(&[IndexedStop::new(0, 3)]).energy_j;
         let problem = Problem::new(&instance);
-        assert!(!problem.route_feasible(&[(0, 4)]));
+        assert!(!problem.route_feasible(&[IndexedStop::new(0, 4)]));
         let simple = fewest_sorties_bound(&instance);
         let campaign = plan_campaign(
             &instance,

@@ -160,7 +160,7 @@ pub fn index_plan(instance: &Instance, plan: &Plan) -> (Vec<Vec<IndexedStop>>, V
                     degradation: region.degradation,
                 });
             }
-            routes[uav].push((site, stop.circles));
+            routes[uav].push(IndexedStop::new(site, stop.circles));
         }
     }
     (routes, violations)
@@ -222,7 +222,10 @@ pub fn metrics_of(problem: &Problem, routes: &[Vec<IndexedStop>], planning_ms: f
     let mut served = 0;
     for route in routes {
         let cost = problem.route_cost(route);
-        let route_circles: u64 = route.iter().map(|&(_, n)| n as u64).sum();
+        let route_circles: u64 = route
+            .iter()
+            .map(|&IndexedStop { circles: n, .. }| n as u64)
+            .sum();
         let route_objective = problem.route_objective(route);
         objective += route_objective;
         circles += route_circles;

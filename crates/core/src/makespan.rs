@@ -18,7 +18,10 @@ const MOST_MOVES: usize = 10_000;
 
 /// The mission time of `route`: flight at the fleet's speed plus the hover per circle.
 pub fn mission_s(problem: &Problem, route: &[IndexedStop]) -> f64 {
-    let circles: u64 = route.iter().map(|&(_, n)| u64::from(n)).sum();
+    let circles: u64 = route
+        .iter()
+        .map(|&IndexedStop { circles: n, .. }| u64::from(n))
+        .sum();
     mission_seconds(
         &problem.instance.physics,
         problem.route_cost(route).length_m,

@@ -2,6 +2,8 @@
 //! and weight precomputed, and the route energy that both planners and the evaluator use,
 //! so that what a planner reasons and what the evaluator checks cannot drift apart.
 
+use serde::{Deserialize, Serialize};
+
 use crate::energy::flight_j_per_m;
 use crate::model::{Instance, Point};
 
@@ -20,8 +22,33 @@ pub struct Site {
     pub eligible: bool,
 }
 
-/// A stop of an indexed route: (site index, circles).
-pub type IndexedStop = (usize, u32);
+/// A stop of an indexed route: the region, by its index in the instance (and in
+/// [`Problem::sites`]), and the circles seeded there. Written as the pair
+/// `[region, circles]` where it is serialized (the page's worker messages).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+#[serde(from = "(usize, u32)", into = "(usize, u32)")]
+pub struct IndexedStop {
+    pub region: usize,
+    pub circles: u32,
+}
+
+impl IndexedStop {
+    pub const fn new(region: usize, circles: u32) -> Self {
+        IndexedStop { region, circles }
+    }
+}
+
+impl From<(usize, u32)> for IndexedStop {
+    fn from((region, circles): (usize, u32)) -> Self {
+        IndexedStop { region, circles }
+    }
+}
+
+impl From<IndexedStop> for (usize, u32) {
+    fn from(stop: IndexedStop) -> Self {
+        (stop.region, stop.circles)
+    }
+}
 
 /// Energy, take-off load and length of one route, as the evaluator computes them.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -167,7 +194,12 @@ impl<'a> Problem<'a> {
         // load less what was dropped so far, and the last leg flies empty.
         let load_kg: f64 = stops
             .clone()
-            .map(|(s, n)| self.sites[s].seed_kg * n as f64)
+            .map(
+                |IndexedStop {
+                     region: s,
+                     circles: n,
+                 }| self.sites[s].seed_kg * n as f64,
+            )
             .sum();
         let mut energy = 0.0;
         let mut task = 0.0;
@@ -175,7 +207,11 @@ impl<'a> Problem<'a> {
         let mut at = self.depot;
         let mut on_board = load_kg;
         let mut any = false;
-        for (s, n) in stops {
+        for IndexedStop {
+            region: s,
+            circles: n,
+        } in stops
+        {
             any = true;
             let site = &self.sites[s];
             let d = at.distance(site.pos);
@@ -191,7 +227,7 @@ impl<'a> Problem<'a> {
             visit(&RouteStep {
                 from: at,
                 to: site.pos,
-                stop: Some((s, n)),
+                stop: Some(IndexedStop::new(s, n)),
                 load_on_leg_kg,
                 leg_m: d,
                 flight_j_per_m,
@@ -256,7 +292,12 @@ impl<'a> Problem<'a> {
     pub fn route_objective(&self, stops: &[IndexedStop]) -> f64 {
         stops
             .iter()
-            .map(|&(s, n)| self.sites[s].weight * n as f64)
+            .map(
+                |&IndexedStop {
+                     region: s,
+                     circles: n,
+                 }| self.sites[s].weight * n as f64,
+            )
             .sum()
     }
 }
@@ -285,9 +326,17 @@ impl RouteLegs {
         let n = route.len();
         let drop: Vec<f64> = route
             .iter()
-            .map(|&(s, c)| problem.sites[s].seed_kg * c as f64)
+            .map(
+                |&IndexedStop {
+                     region: s,
+                     circles: c,
+                 }| problem.sites[s].seed_kg * c as f64,
+            )
             .collect();
-        let pos: Vec<Point> = route.iter().map(|&(s, _)| problem.pos(s)).collect();
+        let pos: Vec<Point> = route
+            .iter()
+            .map(|&IndexedStop { region: s, .. }| problem.pos(s))
+            .collect();
         let mut load = vec![0.0; n + 1];
         for k in (0..n).rev() {
             load[k] = load[k + 1] + drop[k];
@@ -301,7 +350,12 @@ impl RouteLegs {
         }
         let task = route
             .iter()
-            .map(|&(s, c)| problem.sites[s].task_j * c as f64)
+            .map(
+                |&IndexedStop {
+                     region: s,
+                     circles: c,
+                 }| problem.sites[s].task_j * c as f64,
+            )
             .sum();
         RouteLegs {
             prefix,
@@ -387,11 +441,14 @@ impl RouteLegs {
         let mut to = if b == n {
             problem.landing
         } else {
-            problem.pos(route[b].0)
+            problem.pos(route[b].region)
         };
         let mut flight = 0.0;
         for t in (a..b).rev() {
-            let (s, c) = stop(t);
+            let IndexedStop {
+                region: s,
+                circles: c,
+            } = stop(t);
             let here = problem.pos(s);
             flight += here.distance(to) * problem.flight_j_per_m(carried);
             carried += problem.sites[s].seed_kg * c as f64;
@@ -400,7 +457,7 @@ impl RouteLegs {
         let from = if a == 0 {
             problem.depot
         } else {
-            problem.pos(route[a - 1].0)
+            problem.pos(route[a - 1].region)
         };
         flight += from.distance(to) * problem.flight_j_per_m(carried);
         self.prefix[a] + flight + self.legs_from(b + 1) + self.task

@@ -216,7 +216,10 @@ pub fn uav_timeline(problem: &Problem, uav: usize, route: &[IndexedStop]) -> Uav
         });
         end_s = leg_end_s;
         match step.stop {
-            Some((site, circles)) => {
+            Some(IndexedStop {
+                region: site,
+                circles,
+            }) => {
                 let circles_after = circles_before + u64::from(circles);
                 let hover_end_s = mission_seconds(physics, step.length_m, circles_after);
                 segments.push(Segment {
@@ -307,7 +310,7 @@ pub fn unserved_reasons(
     routes: &[Vec<IndexedStop>],
 ) -> Vec<(usize, UnservedReason)> {
     let mut served = vec![false; problem.sites.len()];
-    for &(site, _) in routes.iter().flatten() {
+    for &IndexedStop { region: site, .. } in routes.iter().flatten() {
         if let Some(flag) = served.get_mut(site) {
             *flag = true;
         }
@@ -320,7 +323,9 @@ pub fn unserved_reasons(
         .map(|(site, info)| {
             let reason = if !info.eligible {
                 UnservedReason::Ineligible
-            } else if !problem.energy_fits(problem.route_cost(&[(site, 1)]).energy_j) {
+            } else if !problem
+                .energy_fits(problem.route_cost(&[IndexedStop::new(site, 1)]).energy_j)
+            {
                 UnservedReason::OutOfRange
             } else {
                 insertion_reason(problem, routes, site)
@@ -332,7 +337,7 @@ pub fn unserved_reasons(
 
 /// Whether one circle of `site` fits some route at some position, by energy and payload.
 fn insertion_reason(problem: &Problem, routes: &[Vec<IndexedStop>], site: usize) -> UnservedReason {
-    let extra: IndexedStop = (site, 1);
+    let extra: IndexedStop = IndexedStop::new(site, 1);
     let mut energy_fits_somewhere = false;
     for route in routes {
         for at in 0..=route.len() {

@@ -154,7 +154,7 @@ impl<'m> PolicyRoute<'m> {
                 })
             })
             .unwrap_or_default();
-        let order: Vec<usize> = best.iter().map(|s| s.0).collect();
+        let order: Vec<usize> = best.iter().map(|s| s.region).collect();
         let polished = allocate(problem, &order, &best, Search::POLISH);
         progress.report(1.0);
         Ok(
@@ -256,7 +256,7 @@ impl Planner for Bfprl {
                 ctx.progress
                     .span(u as f64 / m as f64, (u + 1) as f64 / m as f64),
             )?;
-            open.retain(|s| !r.iter().any(|stop| stop.0 == *s));
+            open.retain(|s| !r.iter().any(|stop| stop.region == *s));
             routes.push(r);
         }
         ctx.progress.report(1.0);

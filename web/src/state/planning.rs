@@ -21,6 +21,7 @@ use sward_worker::solve::{
 };
 
 use crate::state::format::{file_name_safe, grouped};
+use sward_core::problem::IndexedStop;
 
 /// The smallest fleet the page plans for.
 pub const MIN_FLEET_SIZE: usize = 1;
@@ -291,9 +292,9 @@ impl PlannedRun {
             .map(|route| {
                 route
                     .iter()
-                    .filter_map(|&(site, circles)| {
-                        let id = self.instance.regions.get(site)?.id.as_str();
-                        Some((*index.get(id)?, circles))
+                    .filter_map(|stop| {
+                        let id = self.instance.regions.get(stop.region)?.id.as_str();
+                        Some(IndexedStop::new(*index.get(id)?, stop.circles))
                     })
                     .collect()
             })
@@ -618,7 +619,9 @@ mod tests {
         let in_built = last.solution_in(&campaign.instance);
         for (route, built_route) in last.solution.iter().zip(&in_built) {
             assert_eq!(route.len(), built_route.len(), "no stop is lost");
-            for (&(site, circles), &(built_site, built_circles)) in route.iter().zip(built_route) {
+            for (stop, built) in route.iter().zip(built_route) {
+                let (site, circles) = (stop.region, stop.circles);
+                let (built_site, built_circles) = (built.region, built.circles);
                 assert_eq!(
                     last.instance.regions[site].id,
                     campaign.instance.regions[built_site].id

@@ -204,6 +204,7 @@ pub fn rgb(colour: &str) -> (u8, u8, u8) {
 mod tests {
     use super::*;
     use sward_core::planner::{self, PlanContext};
+    use sward_core::problem::IndexedStop;
     use sward_core::timeline::timeline;
     use sward_core::{Instance, Problem, Scenario};
 
@@ -262,7 +263,7 @@ mod tests {
     fn idle_uavs_have_no_line_and_repeated_points_are_dropped() {
         let instance = instance();
         let problem = Problem::new(&instance);
-        let timelines = timeline(&problem, &[vec![(0, 2)], vec![]]);
+        let timelines = timeline(&problem, &[vec![IndexedStop::new(0, 2)], vec![]]);
         let energy = energy_series(&timelines);
         assert_eq!(energy.len(), 1);
         // Start, leg out, hover, leg home; the only UAV lands at the mission end.

@@ -4,6 +4,7 @@
 //! scale bar's length and the metre grid's spacing. Unit-tested natively.
 
 use sward_core::planner::Solution;
+use sward_core::problem::IndexedStop;
 use sward_core::{Instance, Physics, Point, Region};
 
 /// An axis-aligned box in the local metric frame; empty until something is included.
@@ -316,7 +317,7 @@ pub fn route_polylines(instance: &Instance, solution: &Solution) -> Vec<RoutePol
             points.extend(
                 route
                     .iter()
-                    .filter_map(|&(region, _)| instance.regions.get(region))
+                    .filter_map(|&IndexedStop { region, .. }| instance.regions.get(region))
                     .map(Region::position),
             );
             points.push(instance.landing_point());
@@ -329,7 +330,7 @@ pub fn route_polylines(instance: &Instance, solution: &Solution) -> Vec<RoutePol
 pub fn serving_uavs(region_count: usize, solution: &Solution) -> Vec<Option<usize>> {
     let mut served = vec![None; region_count];
     for (uav, route) in solution.iter().enumerate() {
-        for &(region, _) in route {
+        for &IndexedStop { region, .. } in route {
             if let Some(slot) = served.get_mut(region) {
                 slot.get_or_insert(uav);
             }
@@ -450,7 +451,11 @@ mod tests {
         let instance = sward_core::Instance::from_json(text)
             .expect("demo loads")
             .instance;
-        let solution = vec![vec![(0, 3), (1, 2)], vec![], vec![(2, 1)]];
+        let solution = vec![
+            vec![IndexedStop::new(0, 3), IndexedStop::new(1, 2)],
+            vec![],
+            vec![IndexedStop::new(2, 1)],
+        ];
         let lines = route_polylines(&instance, &solution);
         assert_eq!(lines.len(), 2);
         assert_eq!(lines[0].uav, 0);

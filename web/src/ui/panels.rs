@@ -9,6 +9,7 @@
 use leptos::html;
 use leptos::prelude::*;
 use leptos::task::spawn_local;
+use sward_core::problem::IndexedStop;
 use sward_core::shape::CellRule;
 use sward_core::{Fleet, GeoOrigin};
 use wasm_bindgen::JsCast;
@@ -236,13 +237,13 @@ fn plural(count: u32) -> &'static str {
 }
 
 /// Which UAVs a plan sends to the document region `region`, in one sentence.
-pub fn served_summary(solution: &[Vec<(usize, u32)>], source: &[usize], region: usize) -> String {
+pub fn served_summary(solution: &[Vec<IndexedStop>], source: &[usize], region: usize) -> String {
     let mut uavs: Vec<usize> = Vec::new();
     let mut circles: u64 = 0;
     for (uav, route) in solution.iter().enumerate() {
-        for &(cell, planned) in route {
-            if source.get(cell) == Some(&region) {
-                circles += u64::from(planned);
+        for stop in route {
+            if source.get(stop.region) == Some(&region) {
+                circles += u64::from(stop.circles);
                 if !uavs.contains(&uav) {
                     uavs.push(uav);
                 }
@@ -891,7 +892,11 @@ mod tests {
 
     #[test]
     fn the_plan_sentence_maps_cells_back_to_their_region() {
-        let solution = vec![vec![(0, 3), (2, 4)], vec![], vec![(1, 5)]];
+        let solution = vec![
+            vec![IndexedStop::new(0, 3), IndexedStop::new(2, 4)],
+            vec![],
+            vec![IndexedStop::new(1, 5)],
+        ];
         let source = [0, 0, 1];
         assert_eq!(
             served_summary(&solution, &source, 0),

@@ -675,6 +675,7 @@ impl PlanWorker {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use sward_core::problem::IndexedStop;
 
     use crate::state::commands::demo_instance as demo;
 
@@ -728,7 +729,7 @@ mod tests {
         let mut requests = Requests::default();
         let plan = job("best", 2, false);
         let bound = Job {
-            task: Task::ProveBound(vec![vec![(0, 1)], vec![]]),
+            task: Task::ProveBound(vec![vec![IndexedStop::new(0, 1)], vec![]]),
             ..plan.clone()
         };
         assert_eq!(requests.submit(plan), Some(1));

@@ -77,6 +77,7 @@ pub fn decode<T: for<'de> Deserialize<'de>>(text: &str) -> Result<T, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use sward_core::problem::IndexedStop;
 
     #[test]
     fn every_message_survives_the_round_trip() {
@@ -90,7 +91,7 @@ mod tests {
         let bound = ToWorker::Bound {
             id: 8,
             instance: "{\"format\":\"sward-instance/1\"}".to_string(),
-            solution: vec![vec![(2, 5)]],
+            solution: vec![vec![IndexedStop::new(2, 5)]],
             time_limit_s: 30.0,
         };
         assert_eq!(decode::<ToWorker>(&encode(&bound)), Ok(bound));
@@ -114,7 +115,7 @@ mod tests {
                 solved: Solved {
                     planner: "kc".to_string(),
                     fell_back_from: Some("kc-bfprl".to_string()),
-                    solution: vec![vec![(0, 3), (4, 1)], vec![]],
+                    solution: vec![vec![IndexedStop::new(0, 3), IndexedStop::new(4, 1)], vec![]],
                     planning_ms: 0.1 + 0.2,
                 },
             },

@@ -10,6 +10,7 @@ use sward_core::bound::{cg, column_generation_bound};
 use sward_core::campaign::{plan_campaign, Campaign, CampaignOptions};
 use sward_core::eval::evaluate_on;
 use sward_core::planner::{self, kc_ls, Deadline, PlanContext, Registry, Solution};
+use sward_core::problem::IndexedStop;
 use sward_core::{Instance, Problem};
 use sward_policy::planners::is_learned;
 
@@ -221,7 +222,7 @@ pub fn prove_bound(
         && solution
             .iter()
             .flatten()
-            .all(|&(site, _)| site < problem.sites.len());
+            .all(|&IndexedStop { region: site, .. }| site < problem.sites.len());
     let feasible =
         fits && evaluate_on(&problem, &planner::to_plan(&problem, "", solution, 0.0)).feasible;
     let seeds = if feasible {
@@ -367,7 +368,7 @@ mod tests {
         let proved = prove_bound(&instance, &solution, &Deadline::new(&spent), &|| 0.0);
         assert!(proved.bound >= objective, "{proved:?} below {objective}");
         assert!(proved.bound <= lagrangian, "{proved:?} above {lagrangian}");
-        let stale = vec![vec![(instance.regions.len() + 3, 1)]];
+        let stale = vec![vec![IndexedStop::new(instance.regions.len() + 3, 1)]];
         checks.set(0);
         let unseeded = prove_bound(&instance, &stale, &Deadline::new(&spent), &|| 0.0);
         assert!(unseeded.bound >= objective && unseeded.bound <= lagrangian);

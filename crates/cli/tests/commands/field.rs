@@ -12,6 +12,7 @@ use sward_core::geo::LocalFrame;
 use sward_core::{Instance, Plan, Point};
 
 use crate::cli::{assert_refused, data, stderr, sward, sward_ok, temp};
+use sward_core::problem::IndexedStop;
 
 /// Plans `small.sward.json` with `kc+ls` into a file; returns (instance, plan, path).
 fn planned(tag: &str) -> (Instance, Plan, String) {
@@ -48,7 +49,7 @@ fn a_campaign_of_the_fewest_sorties_is_proven_so() {
     instance.fleet.uavs = 1;
     instance.fleet.payload_kg = 1e3;
     let energy_j = sward_core::Problem::new(&instance)
-        .route_cost(&[(0, 3)])
+        .route_cost(&[IndexedStop::new(0, 3)])
         .energy_j;
     instance.fleet.energy_j = energy_j;
     let field = temp("far-region.json");

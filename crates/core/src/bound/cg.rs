@@ -402,7 +402,7 @@ impl<'p, 'a> Pricer<'p, 'a> {
             .nodes
             .iter()
             .zip(&column.stops)
-            .map(|(&k, &(_, circles))| self.visit_dual(k as usize, circles, duals))
+            .map(|(&k, &IndexedStop { circles, .. })| self.visit_dual(k as usize, circles, duals))
             .sum();
         column.objective - paid - fleet
     }
@@ -430,7 +430,7 @@ impl<'p, 'a> Pricer<'p, 'a> {
     fn single(&self, k: usize) -> Option<Column> {
         let node = &self.nodes[k];
         (1..=node.most).rev().find_map(|circles| {
-            let stops = vec![(node.site, circles)];
+            let stops = vec![IndexedStop::new(node.site, circles)];
             self.problem.route_feasible(&stops).then(|| Column {
                 objective: self.problem.route_objective(&stops),
                 stops,
@@ -446,7 +446,7 @@ impl<'p, 'a> Pricer<'p, 'a> {
         }
         let nodes = route
             .iter()
-            .map(|&(site, _)| {
+            .map(|&IndexedStop { region: site, .. }| {
                 self.nodes
                     .iter()
                     .position(|n| n.site == site)
@@ -645,7 +645,10 @@ impl<'p, 'a> Pricer<'p, 'a> {
             while at != NONE {
                 let l = &labels[at as usize];
                 nodes.push(l.node);
-                stops.push((self.nodes[l.node as usize].site, l.circles));
+                stops.push(IndexedStop::new(
+                    self.nodes[l.node as usize].site,
+                    l.circles,
+                ));
                 at = l.parent;
             }
             // An ng-route may visit a region twice; the master counts both visits.

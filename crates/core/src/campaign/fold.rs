@@ -48,10 +48,17 @@ fn fold_last(problem: &Problem, sorties: &[Solution]) -> Option<Vec<Solution>> {
     let mut demands: Vec<IndexedStop> = last.iter().flatten().copied().collect();
     // The largest loads first, while the routes have the most room; remnants fill gaps.
     demands.sort_by(|a, b| {
-        let load = |&(site, n): &IndexedStop| problem.sites[site].seed_kg * f64::from(n);
-        load(b).total_cmp(&load(a)).then(a.0.cmp(&b.0))
+        let load = |&IndexedStop {
+                        region: site,
+                        circles: n,
+                    }: &IndexedStop| problem.sites[site].seed_kg * f64::from(n);
+        load(b).total_cmp(&load(a)).then(a.region.cmp(&b.region))
     });
-    for (site, circles) in demands {
+    for IndexedStop {
+        region: site,
+        circles,
+    } in demands
+    {
         if !serve(problem, &mut earlier, site, circles) {
             return None;
         }
@@ -67,11 +74,14 @@ fn serve(problem: &Problem, sorties: &mut [Solution], site: usize, mut circles: 
         if circles == 0 {
             break;
         }
-        if let Some(k) = route.iter().position(|&(s, _)| s == site) {
+        if let Some(k) = route
+            .iter()
+            .position(|&IndexedStop { region: s, .. }| s == site)
+        {
             // The stop's own circles fit already: the answer is at least those.
-            let before = route[k].1;
+            let before = route[k].circles;
             let most = most_circles_at(problem, route, k, before + circles).map_or(before, |m| m.0);
-            route[k].1 = most;
+            route[k].circles = most;
             circles -= most - before;
         }
     }
@@ -80,7 +90,11 @@ fn serve(problem: &Problem, sorties: &mut [Solution], site: usize, mut circles: 
         // The insertion that serves the most circles, the least energy added among those.
         let mut best: Option<(u32, f64, usize, usize, usize)> = None;
         for (j, sortie) in sorties.iter().enumerate() {
-            if sortie.iter().flatten().any(|&(s, _)| s == site) {
+            if sortie
+                .iter()
+                .flatten()
+                .any(|&IndexedStop { region: s, .. }| s == site)
+            {
                 continue;
             }
             for (u, route) in sortie.iter().enumerate() {
@@ -102,7 +116,7 @@ fn serve(problem: &Problem, sorties: &mut [Solution], site: usize, mut circles: 
         let Some((fits, _, j, u, p)) = best else {
             return false;
         };
-        sorties[j][u].insert(p, (site, fits));
+        sorties[j][u].insert(p, IndexedStop::new(site, fits));
         circles -= fits;
     }
     true

@@ -26,7 +26,7 @@
 use super::{Action, EnvConfig, SingleUavEnv, StepError, CONTEXT_FEATURES, DYNAMIC_FEATURES};
 use super::{NODE_FEATURES, STATIC_FEATURES};
 use crate::planner::context::Solution;
-use crate::problem::Problem;
+use crate::problem::{IndexedStop, Problem};
 
 /// Context features per agent: the single-UAV context, the landed flag, the fleet's share
 /// of the prize collected.
@@ -231,7 +231,7 @@ impl<'p> FleetEnv<'p> {
             let at = agent
                 .route()
                 .last()
-                .and_then(|&(site, _)| agent.node_of_site(site))
+                .and_then(|&IndexedStop { region: site, .. }| agent.node_of_site(site))
                 .unwrap_or(0);
             obs.at.push(at);
             obs.mask.extend_from_slice(&o.mask);
@@ -591,7 +591,10 @@ mod tests {
                 assert!(eval.violations.is_empty(), "seed {seed} {rule:?}: {eval:?}");
                 let metrics = eval.metrics;
                 let mut seen = std::collections::BTreeSet::new();
-                assert!(plan.iter().flatten().all(|&(s, _)| seen.insert(s)));
+                assert!(plan
+                    .iter()
+                    .flatten()
+                    .all(|&IndexedStop { region: s, .. }| seen.insert(s)));
                 assert!((metrics.objective - env.collected()).abs() < 1e-6);
             }
         }

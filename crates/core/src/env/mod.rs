@@ -233,7 +233,7 @@ impl<'p> SingleUavEnv<'p> {
         let circles = self.circles_at_level(sigma_max, action.level);
         let j = action.node - 1;
         let site = self.candidates[j];
-        self.route.push((site, circles));
+        self.route.push(IndexedStop::new(site, circles));
         let cost = self.problem.route_cost(&self.route);
         self.energy_used = cost.energy_j;
         self.load = cost.load_kg;
@@ -275,12 +275,17 @@ impl<'p> SingleUavEnv<'p> {
     /// The solution check: the route passes payload and energy, visits each region once.
     pub fn route_is_feasible(&self) -> bool {
         let mut seen = std::collections::BTreeSet::new();
-        self.route.iter().all(|&(s, n)| {
-            seen.insert(s)
-                && n >= 1
-                && n <= self.problem.sites[s].circles
-                && self.problem.sites[s].eligible
-        }) && self.problem.route_feasible(&self.route)
+        self.route.iter().all(
+            |&IndexedStop {
+                 region: s,
+                 circles: n,
+             }| {
+                seen.insert(s)
+                    && n >= 1
+                    && n <= self.problem.sites[s].circles
+                    && self.problem.sites[s].eligible
+            },
+        ) && self.problem.route_feasible(&self.route)
     }
 
     /// Recomputes `sigma_max` of every candidate for the current route.
@@ -293,7 +298,7 @@ impl<'p> SingleUavEnv<'p> {
             } else {
                 self.scratch.clear();
                 self.scratch.extend_from_slice(&self.route);
-                self.scratch.push((site, 1));
+                self.scratch.push(IndexedStop::new(site, 1));
                 let pos = self.scratch.len() - 1;
                 most_circles_at(self.problem, &mut self.scratch, pos, s.circles)
                     .map_or(0, |(n, _)| n)
@@ -305,7 +310,10 @@ impl<'p> SingleUavEnv<'p> {
     /// "go home" node, then the regions), the context, and the node mask.
     pub fn observe(&self) -> Observation {
         let p = self.problem;
-        let at = self.route.last().map_or(p.depot, |&(s, _)| p.pos(s));
+        let at = self
+            .route
+            .last()
+            .map_or(p.depot, |&IndexedStop { region: s, .. }| p.pos(s));
         let mut nodes = Vec::with_capacity((self.candidates.len() + 1) * NODE_FEATURES);
         nodes.extend_from_slice(&[
             (p.landing.x / self.scale) as f32,
@@ -365,7 +373,11 @@ impl<'p> SingleUavEnv<'p> {
 /// the episode ends with "go home". Returns the (observation, action) pairs taken.
 pub fn demonstrate(env: &mut SingleUavEnv, route: &[IndexedStop]) -> Vec<(Observation, Action)> {
     let mut pairs = Vec::new();
-    for &(site, circles) in route {
+    for &IndexedStop {
+        region: site,
+        circles,
+    } in route
+    {
         if env.is_done() {
             break;
         }

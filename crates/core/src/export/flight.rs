@@ -138,7 +138,11 @@ impl<'a> Flight<'a> {
 pub fn served_by(regions: usize, routes: &[Vec<IndexedStop>]) -> Vec<Option<(usize, u32)>> {
     let mut served = vec![None; regions];
     for (uav, route) in routes.iter().enumerate() {
-        for &(s, n) in route {
+        for &IndexedStop {
+            region: s,
+            circles: n,
+        } in route
+        {
             served[s].get_or_insert((uav, n));
         }
     }

@@ -23,7 +23,7 @@ use crate::eval::{index_plan, metrics_of, Violation};
 use crate::geo::LocalFrame;
 use crate::model::{GeoOrigin, Instance, Point};
 use crate::plan::Plan;
-use crate::problem::Problem;
+use crate::problem::{IndexedStop, Problem};
 use crate::shape::counter_clockwise;
 use crate::style::{degradation_colour, uav_colour};
 
@@ -353,7 +353,11 @@ pub fn export_layer(
         let um = &metrics.uavs[uav];
         if wanted(Layer::Routes) {
             let mut line = vec![position(&frame, problem.depot)];
-            line.extend(route.iter().map(|&(s, _)| position(&frame, problem.pos(s))));
+            line.extend(
+                route
+                    .iter()
+                    .map(|&IndexedStop { region: s, .. }| position(&frame, problem.pos(s))),
+            );
             line.push(position(&frame, problem.landing));
             push(
                 line_geometry(line),
@@ -369,7 +373,14 @@ pub fn export_layer(
             );
         }
         if wanted(Layer::Stops) {
-            for (order, &(s, n)) in route.iter().enumerate() {
+            for (
+                order,
+                &IndexedStop {
+                    region: s,
+                    circles: n,
+                },
+            ) in route.iter().enumerate()
+            {
                 let id = &instance.regions[s].id;
                 push(
                     Geometry::new_point(position(&frame, problem.pos(s))),

@@ -10,6 +10,7 @@ use super::flight::{file_name_safe, ExportFile, ExportFormat, Flight, FormatInfo
 use super::mission::hover_s;
 use crate::error::InputError;
 use crate::model::Point;
+use crate::problem::IndexedStop;
 use crate::shape::{circle_area_m2, counter_clockwise};
 use crate::style::{degradation_colour, uav_colour};
 use crate::units;
@@ -215,7 +216,7 @@ fn document(flight: &Flight<'_>) -> String {
         line.extend(
             route
                 .iter()
-                .map(|&(s, _)| coordinate(flight, problem.pos(s), altitude)),
+                .map(|&IndexedStop { region: s, .. }| coordinate(flight, problem.pos(s), altitude)),
         );
         line.push(coordinate(flight, problem.landing, altitude));
         let seed_kg = used.payload_kg;
@@ -250,7 +251,14 @@ fn document(flight: &Flight<'_>) -> String {
                 line.join(" ")
             ),
         ));
-        for (k, &(s, n)) in route.iter().enumerate() {
+        for (
+            k,
+            &IndexedStop {
+                region: s,
+                circles: n,
+            },
+        ) in route.iter().enumerate()
+        {
             let region = &instance.regions[s];
             kml.push_str(&placemark(
                 &format!("UAV {uav} stop {}: {}", k + 1, region.id),

@@ -78,7 +78,11 @@ pub fn items(flight: &Flight<'_>, uav: usize, route: &[IndexedStop]) -> Vec<Item
         flight.lon_lat(problem.depot),
         altitude,
     ));
-    for &(site, circles) in route {
+    for &IndexedStop {
+        region: site,
+        circles,
+    } in route
+    {
         let at = flight.lon_lat(problem.pos(site));
         // Acceptance radius: the stop is reached within one seeding circle of its point.
         items.push(Item::at(

@@ -5,6 +5,7 @@ use super::mission::{self, items};
 use super::*;
 use crate::model::{GeoOrigin, Instance, Point};
 use crate::plan::{Plan, Route, Stop};
+use crate::problem::IndexedStop;
 
 /// Three regions near Hulunbuir (one with a polygon, one outside the restorable band),
 /// two UAVs, a landing site.
@@ -78,7 +79,14 @@ fn a_mission_is_the_items_of_field_md_in_order() {
         "take-off, two stops of four items, land"
     );
     let local = |item: &mission::Item| flight.frame.to_local([item.params[5], item.params[4]]);
-    for (k, &(site, circles)) in route.iter().enumerate() {
+    for (
+        k,
+        &IndexedStop {
+            region: site,
+            circles,
+        },
+    ) in route.iter().enumerate()
+    {
         let (waypoint, open, loiter, close) = (
             &mission[1 + 4 * k],
             &mission[2 + 4 * k],

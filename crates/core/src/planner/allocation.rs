@@ -139,14 +139,21 @@ impl<'p, 'a> Route<'p, 'a> {
     }
 
     fn stops(&self, x: &[u32]) -> Vec<IndexedStop> {
-        self.order.iter().copied().zip(x.iter().copied()).collect()
+        self.order
+            .iter()
+            .zip(x)
+            .map(|(&region, &circles)| IndexedStop::new(region, circles))
+            .collect()
     }
 
     /// Whether integral circles fit, by the evaluator's own cost.
     fn fits(&self, x: &[u32]) -> bool {
-        let cost = self
-            .problem
-            .cost_of(self.order.iter().copied().zip(x.iter().copied()));
+        let cost = self.problem.cost_of(
+            self.order
+                .iter()
+                .zip(x)
+                .map(|(&region, &circles)| IndexedStop::new(region, circles)),
+        );
         self.problem.payload_fits(cost.load_kg) && self.problem.energy_fits(cost.energy_j)
     }
 
@@ -345,9 +352,10 @@ pub fn allocate(
     let lo = vec![1u32; n];
     let mut best: Vec<u32> = Vec::new();
     let mut best_objective = 0.0;
-    let same_order = incumbent.len() == n && incumbent.iter().zip(order).all(|(s, &o)| s.0 == o);
+    let same_order =
+        incumbent.len() == n && incumbent.iter().zip(order).all(|(s, &o)| s.region == o);
     if same_order {
-        let x: Vec<u32> = incumbent.iter().map(|s| s.1).collect();
+        let x: Vec<u32> = incumbent.iter().map(|s| s.circles).collect();
         if x.iter()
             .zip(&lo)
             .zip(&hi)

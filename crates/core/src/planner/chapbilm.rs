@@ -239,7 +239,10 @@ impl<'p, 'a> Local<'p, 'a> {
     }
 
     fn to_indexed(&self, route: &[LocalStop]) -> Vec<IndexedStop> {
-        route.iter().map(|&(k, s)| (self.sites[k], s)).collect()
+        route
+            .iter()
+            .map(|&(k, s)| IndexedStop::new(self.sites[k], s))
+            .collect()
     }
 
     /// The PBIL loop, reporting each generation done to `progress`; returns the best route
@@ -370,7 +373,9 @@ impl<'p, 'a> Local<'p, 'a> {
         s.load_in.clear();
         s.slope_sum.clear();
         let mut slope_sum = 0.0;
-        let stops = route.iter().map(|&(k, c)| (self.sites[k], c));
+        let stops = route
+            .iter()
+            .map(|&(k, c)| IndexedStop::new(self.sites[k], c));
         let cost = self.problem.walk_route(stops, |step| {
             if step.stop.is_some() {
                 let load = step.load_on_leg_kg;
@@ -562,11 +567,18 @@ mod tests {
         let route = route(&problem, &sites, 3);
         assert!(problem.route_feasible(&route));
         assert!(!route.is_empty());
-        let mut seen: Vec<usize> = route.iter().map(|&(s, _)| s).collect();
+        let mut seen: Vec<usize> = route
+            .iter()
+            .map(|&IndexedStop { region: s, .. }| s)
+            .collect();
         seen.sort_unstable();
         seen.dedup();
         assert_eq!(seen.len(), route.len());
-        for &(s, c) in &route {
+        for &IndexedStop {
+            region: s,
+            circles: c,
+        } in &route
+        {
             assert!(c >= 1 && c <= problem.sites[s].circles);
         }
     }
@@ -620,9 +632,9 @@ mod tests {
         let most = (problem.payload_kg / site.seed_kg).floor() as u32;
         assert_eq!(r.len(), 1);
         assert!(
-            r[0].1 + 1 >= most && r[0].1 <= most,
+            r[0].circles + 1 >= most && r[0].circles <= most,
             "{} of at most {most}",
-            r[0].1
+            r[0].circles
         );
     }
 

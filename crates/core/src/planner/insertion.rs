@@ -13,7 +13,9 @@ pub fn cheapest_detour(problem: &Problem, route: &[IndexedStop], j: usize) -> (u
     for pos in 0..=route.len() {
         let next = route
             .get(pos)
-            .map_or(problem.landing, |&(s, _)| problem.pos(s));
+            .map_or(problem.landing, |&IndexedStop { region: s, .. }| {
+                problem.pos(s)
+            });
         let detour = if route.is_empty() {
             // An empty route starts to fly only now: it pays the whole trip.
             prev.distance(p) + p.distance(next)
@@ -40,7 +42,7 @@ pub fn most_circles(
 ) -> Option<(u32, f64)> {
     scratch.clear();
     scratch.extend_from_slice(route);
-    scratch.insert(pos, (j, 1));
+    scratch.insert(pos, IndexedStop::new(j, 1));
     most_circles_at(problem, scratch, pos, max)
 }
 
@@ -53,7 +55,7 @@ pub fn most_circles_at(
     max: u32,
 ) -> Option<(u32, f64)> {
     let cost_with = |sigma: u32, route: &mut [IndexedStop]| {
-        route[pos].1 = sigma;
+        route[pos].circles = sigma;
         let c = problem.route_cost(route);
         (problem.payload_fits(c.load_kg) && problem.energy_fits(c.energy_j)).then_some(c.energy_j)
     };
@@ -76,7 +78,7 @@ pub fn most_circles_at(
             None => hi = mid,
         }
     }
-    route[pos].1 = lo;
+    route[pos].circles = lo;
     Some((lo, lo_energy))
 }
 
@@ -193,7 +195,7 @@ fn insert_by_ratio(
         for row in &mut table {
             row.remove(k);
         }
-        routes[u].insert(pos, (j, sigma));
+        routes[u].insert(pos, IndexedStop::new(j, sigma));
         energy[u] = new_energy;
         table[u] = scan(u, &routes[u], energy[u], open);
     }
@@ -221,10 +223,10 @@ mod tests {
             for route in &routes {
                 assert!(route.len() >= 5, "a route has {} stops", route.len());
                 for pos in 0..route.len() {
-                    let max = problem.sites[route[pos].0].circles;
+                    let max = problem.sites[route[pos].region].circles;
                     let fits = |sigma: u32| {
                         let mut r = route.clone();
-                        r[pos].1 = sigma;
+                        r[pos].circles = sigma;
                         problem.route_feasible(&r)
                     };
                     let want = (1..=max).rev().find(|&s| fits(s));
@@ -232,7 +234,7 @@ mod tests {
                     let got = most_circles_at(&problem, &mut r, pos, max);
                     assert_eq!(got.map(|g| g.0), want, "stop {pos} of {route:?}");
                     if let Some((sigma, energy)) = got {
-                        assert_eq!(r[pos].1, sigma);
+                        assert_eq!(r[pos].circles, sigma);
                         assert_eq!(energy, problem.route_cost(&r).energy_j);
                     }
                 }

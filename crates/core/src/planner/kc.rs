@@ -232,7 +232,13 @@ pub fn schedule(
     for round in 0..params.rounds {
         // Step 3: tentative reallocation.
         let anchors: Vec<Point> = (0..m)
-            .map(|u| centroid(problem, routes[u].iter().map(|&(s, _)| s)).unwrap_or(centres[u]))
+            .map(|u| {
+                centroid(
+                    problem,
+                    routes[u].iter().map(|&IndexedStop { region: s, .. }| s),
+                )
+                .unwrap_or(centres[u])
+            })
             .collect();
         let spare: Vec<f64> = routes
             .iter()
@@ -246,7 +252,7 @@ pub fn schedule(
             }
         }
         for r in &routes {
-            for &(s, _) in r {
+            for &IndexedStop { region: s, .. } in r {
                 served[s] = true;
             }
         }
@@ -313,7 +319,7 @@ fn execute(problem: &Problem, params: &KcParams, planned: Vec<Vec<IndexedStop>>)
         .unwrap_or(1.0 / physics.seconds_per_circle.max(1e-9));
     let mut served = vec![false; problem.sites.len()];
     for r in &planned {
-        for &(s, _) in r {
+        for &IndexedStop { region: s, .. } in r {
             served[s] = true;
         }
     }
@@ -326,7 +332,8 @@ fn execute(problem: &Problem, params: &KcParams, planned: Vec<Vec<IndexedStop>>)
     let mut at: Vec<Point> = vec![problem.depot; m];
     let mut done = vec![false; m];
     let semaphore = |from: Point, stop: IndexedStop| {
-        from.distance(problem.pos(stop.0)) / physics.speed_mps + params.rho * stop.1 as f64 / rate
+        from.distance(problem.pos(stop.region)) / physics.speed_mps
+            + params.rho * stop.circles as f64 / rate
     };
     loop {
         // The next task of each active UAV: its next planned stop, else the best claim.
@@ -356,11 +363,11 @@ fn execute(problem: &Problem, params: &KcParams, planned: Vec<Vec<IndexedStop>>)
         if planned_stop {
             next[u] += 1;
         } else {
-            pool.retain(|&j| j != stop.0);
+            pool.retain(|&j| j != stop.region);
         }
         flown[u].push(stop);
         clock[u] = t;
-        at[u] = problem.pos(stop.0);
+        at[u] = problem.pos(stop.region);
         if pool.is_empty() && (0..m).all(|v| next[v] >= planned[v].len()) {
             break;
         }
@@ -383,12 +390,12 @@ fn claim(
     });
     let mut scratch: Vec<IndexedStop> = route.to_vec();
     for j in ranked {
-        scratch.push((j, 1));
+        scratch.push(IndexedStop::new(j, 1));
         let pos = scratch.len() - 1;
         if let Some((sigma, _)) =
             most_circles_at(problem, &mut scratch, pos, problem.sites[j].circles)
         {
-            return Some((j, sigma));
+            return Some(IndexedStop::new(j, sigma));
         }
         scratch.pop();
     }

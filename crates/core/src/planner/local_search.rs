@@ -65,11 +65,14 @@ fn inter_route(problem: &Problem, routes: &mut [Vec<IndexedStop>], near: &Neighb
         let mut i = 0;
         while i < routes[a].len() {
             for (u, r) in routes.iter().enumerate() {
-                for &(s, _) in r {
+                for &IndexedStop { region: s, .. } in r {
                     route_of[s] = u;
                 }
             }
-            let (site, sigma) = routes[a][i];
+            let IndexedStop {
+                region: site,
+                circles: sigma,
+            } = routes[a][i];
             let p = problem.pos(site);
             let mut moved = false;
             let mut targets: Vec<usize> = near
@@ -94,7 +97,7 @@ fn inter_route(problem: &Problem, routes: &mut [Vec<IndexedStop>], near: &Neighb
                     ra.remove(i);
                     grow(problem, &mut ra);
                     let mut rb = routes[b].clone();
-                    rb.insert(pos, (site, n));
+                    rb.insert(pos, IndexedStop::new(site, n));
                     if better(pair_score(problem, &ra, &rb), base) {
                         routes[a] = ra;
                         routes[b] = rb;
@@ -106,15 +109,15 @@ fn inter_route(problem: &Problem, routes: &mut [Vec<IndexedStop>], near: &Neighb
                 // Swap with the nearest stops of b, in place, circles re-fitted.
                 let mut near: Vec<usize> = (0..routes[b].len()).collect();
                 near.sort_by(|&x, &y| {
-                    p.distance(problem.pos(routes[b][x].0))
-                        .total_cmp(&p.distance(problem.pos(routes[b][y].0)))
+                    p.distance(problem.pos(routes[b][x].region))
+                        .total_cmp(&p.distance(problem.pos(routes[b][y].region)))
                 });
                 for &k in near.iter().take(SWAP_NEIGHBOURS) {
-                    let (other, _) = routes[b][k];
+                    let IndexedStop { region: other, .. } = routes[b][k];
                     let mut ra = routes[a].clone();
                     let mut rb = routes[b].clone();
-                    ra[i] = (other, 1);
-                    rb[k] = (site, 1);
+                    ra[i] = IndexedStop::new(other, 1);
+                    rb[k] = IndexedStop::new(site, 1);
                     let fa = super::insertion::most_circles_at(
                         problem,
                         &mut ra,
@@ -254,12 +257,12 @@ fn perturb(
         touched[u0] = true;
         return touched;
     }
-    let centre = problem.pos(routes[u0][i0].0);
+    let centre = problem.pos(routes[u0][i0].region);
     let mut by_distance = all;
     by_distance.sort_by(|&(ua, ia), &(ub, ib)| {
         centre
-            .distance(problem.pos(routes[ua][ia].0))
-            .total_cmp(&centre.distance(problem.pos(routes[ub][ib].0)))
+            .distance(problem.pos(routes[ua][ia].region))
+            .total_cmp(&centre.distance(problem.pos(routes[ub][ib].region)))
     });
     let mut doomed: Vec<(usize, usize)> = by_distance.into_iter().take(k).collect();
     // Remove from the back of each route so that earlier indices stay valid.

@@ -26,7 +26,7 @@ pub mod sisr;
 
 use crate::eval::{metrics_of, Metrics};
 use crate::plan::{Plan, Route, Stop, PLAN_FORMAT};
-use crate::problem::Problem;
+use crate::problem::{IndexedStop, Problem};
 pub use api::{Planner, PlannerInfo};
 pub use context::{Budget, Deadline, PlanContext, PlanError, Solution};
 pub use progress::Progress;
@@ -42,10 +42,15 @@ pub fn to_plan(problem: &Problem, planner: &str, solution: &Solution, planning_m
             uav,
             stops: stops
                 .iter()
-                .map(|&(s, n)| Stop {
-                    region: regions[s].id.clone(),
-                    circles: n,
-                })
+                .map(
+                    |&IndexedStop {
+                         region: s,
+                         circles: n,
+                     }| Stop {
+                        region: regions[s].id.clone(),
+                        circles: n,
+                    },
+                )
                 .collect(),
         })
         .collect();

@@ -13,7 +13,7 @@ use crate::problem::{IndexedStop, Problem};
 pub(crate) fn unserved(problem: &Problem, routes: &[Vec<IndexedStop>]) -> Vec<usize> {
     let mut served = vec![false; problem.sites.len()];
     for r in routes {
-        for &(s, _) in r {
+        for &IndexedStop { region: s, .. } in r {
             served[s] = true;
         }
     }
@@ -36,7 +36,7 @@ fn reallocate(
         if deadline.is_over() {
             break;
         }
-        let order: Vec<usize> = r.iter().map(|&(s, _)| s).collect();
+        let order: Vec<usize> = r.iter().map(|&IndexedStop { region: s, .. }| s).collect();
         let current = problem.route_objective(r);
         // The route's own circles are the incumbent: the bound prunes what cannot beat them.
         let a = allocate(problem, &order, r, Search::POLISH);

@@ -72,7 +72,7 @@ pub fn improve_route(
 ) -> Vec<IndexedStop> {
     descend_route(problem, &mut route);
     let mut open = eligible(problem, sites);
-    open.retain(|j| !route.iter().any(|s| s.0 == *j));
+    open.retain(|j| !route.iter().any(|s| s.region == *j));
     let mut routes = vec![route];
     insert_greedily(problem, &mut routes, &mut open, &|_, _| true);
     routes.pop().unwrap_or_default()

@@ -91,22 +91,24 @@ fn or_opt(problem: &Problem, route: &mut Vec<IndexedStop>) -> bool {
 /// feasible, best weight per kilogram of seed first.
 pub(crate) fn grow(problem: &Problem, route: &mut [IndexedStop]) -> bool {
     let mut order: Vec<usize> = (0..route.len())
-        .filter(|&k| route[k].1 < problem.sites[route[k].0].circles)
+        .filter(|&k| route[k].circles < problem.sites[route[k].region].circles)
         .collect();
     order.sort_by(|&a, &b| {
-        let ra = problem.sites[route[a].0].weight / (problem.sites[route[a].0].task_j + 1.0);
-        let rb = problem.sites[route[b].0].weight / (problem.sites[route[b].0].task_j + 1.0);
+        let ra =
+            problem.sites[route[a].region].weight / (problem.sites[route[a].region].task_j + 1.0);
+        let rb =
+            problem.sites[route[b].region].weight / (problem.sites[route[b].region].task_j + 1.0);
         rb.total_cmp(&ra)
     });
     let mut improved = false;
     for k in order {
-        let before = route[k].1;
-        let max = problem.sites[route[k].0].circles;
+        let before = route[k].circles;
+        let max = problem.sites[route[k].region].circles;
         match super::insertion::most_circles_at(problem, route, k, max) {
             Some((sigma, _)) if sigma >= before => {
                 improved |= sigma > before;
             }
-            _ => route[k].1 = before,
+            _ => route[k].circles = before,
         }
     }
     improved

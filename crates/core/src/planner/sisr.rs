@@ -168,13 +168,16 @@ impl Legs {
         let n = route.len();
         let mut load = vec![0.0; n + 1];
         for k in (0..n).rev() {
-            let (s, c) = route[k];
+            let IndexedStop {
+                region: s,
+                circles: c,
+            } = route[k];
             load[k] = load[k + 1] + problem.sites[s].seed_kg * c as f64;
         }
         let mut slope = vec![0.0; n + 1];
         let mut at = problem.depot;
         for k in 0..n {
-            let here = problem.pos(route[k].0);
+            let here = problem.pos(route[k].region);
             slope[k + 1] = slope[k] + at.distance(here) * problem.flight_slope(load[k]);
             at = here;
         }
@@ -221,7 +224,7 @@ impl State {
     /// Recomputes route `r`'s legs and the places of its stops.
     fn refresh(&mut self, problem: &Problem, r: usize) {
         self.legs[r] = Legs::of(problem, &self.routes[r]);
-        for (i, &(s, _)) in self.routes[r].iter().enumerate() {
+        for (i, &IndexedStop { region: s, .. }) in self.routes[r].iter().enumerate() {
             self.at[s] = Some((r, i));
         }
     }
@@ -248,7 +251,7 @@ impl State {
         to: usize,
         removed: &mut Vec<usize>,
     ) {
-        for (s, _) in self.routes[r].drain(from..to) {
+        for IndexedStop { region: s, .. } in self.routes[r].drain(from..to) {
             self.at[s] = None;
             removed.push(s);
         }
@@ -370,7 +373,7 @@ impl State {
     /// (the estimate is a lower bound on the energy); not at all when not even one fits.
     fn insert(&mut self, problem: &Problem, j: usize, ins: Insertion) {
         let route = &mut self.routes[ins.route];
-        route.insert(ins.place, (j, ins.circles));
+        route.insert(ins.place, IndexedStop::new(j, ins.circles));
         if !problem.route_feasible(route)
             && most_circles_at(problem, route, ins.place, ins.circles).is_none()
         {
@@ -453,7 +456,7 @@ impl State {
             let r = open[rng.index(open.len())];
             let i = (0..self.routes[r].len())
                 .min_by(|&a, &b| {
-                    let d = |k: usize| centre.distance(problem.pos(self.routes[r][k].0));
+                    let d = |k: usize| centre.distance(problem.pos(self.routes[r][k].region));
                     d(a).total_cmp(&d(b))
                 })
                 .unwrap_or(0);
@@ -475,11 +478,13 @@ fn ends(problem: &Problem, route: &[IndexedStop], p: usize) -> (Point, Point) {
     let prev = if p == 0 {
         problem.depot
     } else {
-        problem.pos(route[p - 1].0)
+        problem.pos(route[p - 1].region)
     };
     let next = route
         .get(p)
-        .map_or(problem.landing, |&(s, _)| problem.pos(s));
+        .map_or(problem.landing, |&IndexedStop { region: s, .. }| {
+            problem.pos(s)
+        });
     (prev, next)
 }
 
@@ -654,7 +659,7 @@ mod tests {
                     for circles in [1, 5, problem.sites[j].circles] {
                         let estimate = state.added_energy(&problem, r, p, j, circles);
                         let mut route = state.routes[r].clone();
-                        route.insert(p, (j, circles));
+                        route.insert(p, IndexedStop::new(j, circles));
                         let exact = problem.route_cost(&route).energy_j - state.legs[r].energy;
                         assert!(
                             estimate <= exact * (1.0 + 1e-12) + 1e-6,
@@ -694,7 +699,11 @@ mod tests {
         };
         let solution = Sisr.solve(&problem, &ctx).unwrap_or_default();
         assert!(solution.iter().all(|r| problem.route_feasible(r)));
-        let mut seen: Vec<usize> = solution.iter().flatten().map(|&(s, _)| s).collect();
+        let mut seen: Vec<usize> = solution
+            .iter()
+            .flatten()
+            .map(|&IndexedStop { region: s, .. }| s)
+            .collect();
         let stops = seen.len();
         seen.sort_unstable();
         seen.dedup();

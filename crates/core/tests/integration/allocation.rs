@@ -7,6 +7,7 @@ use crate::common;
 use common::instance;
 use proptest::prelude::*;
 use sward_core::planner::allocation::{allocate, Search};
+use sward_core::problem::IndexedStop;
 use sward_core::Problem;
 
 /// The best objective over every choice of circles with at least one at every stop (or
@@ -17,11 +18,11 @@ fn exhaustive(problem: &Problem, order: &[usize]) -> f64 {
     let mut sigma = vec![lowest; order.len()];
     let mut best = 0.0f64;
     loop {
-        let stops: Vec<(usize, u32)> = order
+        let stops: Vec<IndexedStop> = order
             .iter()
             .zip(&sigma)
             .filter(|(_, &n)| n > 0)
-            .map(|(&s, &n)| (s, n))
+            .map(|(&s, &n)| IndexedStop::new(s, n))
             .collect();
         if problem.route_feasible(&stops) {
             best = best.max(problem.route_objective(&stops));
@@ -64,7 +65,7 @@ proptest! {
         prop_assert!((a.objective - best).abs() <= 1e-9 * best.max(1.0), "b&b {} exhaustive {}", a.objective, best);
         prop_assert!(a.bound >= best - 1e-9 * best.max(1.0));
         // From a feasible incumbent (one circle a stop, when that fits) the result is the same.
-        let ones: Vec<(usize, u32)> = order.iter().map(|&s| (s, 1)).collect();
+        let ones: Vec<IndexedStop> = order.iter().map(|&s| IndexedStop::new(s, 1)).collect();
         if problem.route_feasible(&ones) {
             let b = allocate(&problem, &order, &ones, Search::EXACT);
             prop_assert!((b.objective - best).abs() <= 1e-9 * best.max(1.0), "from ones {} vs {}", b.objective, best);
@@ -103,7 +104,10 @@ fn everything_fits_when_nothing_binds() {
     );
     let problem = Problem::new(&inst);
     let a = allocate(&problem, &[0, 1], &[], Search::EXACT);
-    assert_eq!(a.stops, vec![(0, 5), (1, 7)]);
+    assert_eq!(
+        a.stops,
+        vec![IndexedStop::new(0, 5), IndexedStop::new(1, 7)]
+    );
 }
 
 /// A payload limit is met exactly by the highest-weight circles per kilogram.
@@ -122,7 +126,12 @@ fn payload_binds_on_the_better_region() {
     let load: f64 = a
         .stops
         .iter()
-        .map(|&(s, n)| problem.sites[s].seed_kg * n as f64)
+        .map(
+            |&IndexedStop {
+                 region: s,
+                 circles: n,
+             }| problem.sites[s].seed_kg * n as f64,
+        )
         .sum();
     assert!(load <= 1.0);
     assert_eq!(a.objective, problem.route_objective(&a.stops));

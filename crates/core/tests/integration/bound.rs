@@ -9,6 +9,7 @@ use proptest::prelude::*;
 use sward_core::bound::{cg, column_generation_bound, upper_bound};
 use sward_core::planner::allocation::{allocate, Search};
 use sward_core::planner::Deadline;
+use sward_core::problem::IndexedStop;
 use sward_core::{Point, Problem};
 
 /// The best objective of one UAV over the regions of `mask`: every order of every subset
@@ -253,7 +254,7 @@ fn shared_regions_let_routes_split_a_region() {
     let problem = Problem::new(&inst);
     let one_route = (1..=10)
         .rev()
-        .find(|&n| problem.route_feasible(&[(0, n)]))
+        .find(|&n| problem.route_feasible(&[IndexedStop::new(0, n)]))
         .expect("a circle fits");
     assert_eq!(one_route, 4, "the hopper holds four circles");
     let bound = |shared_regions, pricing| {

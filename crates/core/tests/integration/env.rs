@@ -7,6 +7,7 @@ use proptest::prelude::*;
 use sward_core::env::batch::BatchEnv;
 use sward_core::env::generator::sub_instance;
 use sward_core::env::{Action, EnvConfig, SingleUavEnv, StepError, NODE_FEATURES};
+use sward_core::problem::IndexedStop;
 use sward_core::rng::SeededRng;
 use sward_core::Problem;
 
@@ -70,18 +71,18 @@ proptest! {
         #[allow(clippy::needless_range_loop)]
         for node in 1..mask.len() {
             let site = env.candidates()[node - 1];
-            if env.route().iter().any(|&(s, _)| s == site) { continue; }
+            if env.route().iter().any(|&IndexedStop { region: s, .. }| s == site) { continue; }
             let mut with = env.route().to_vec();
             let sigma_max = env.sigma_max(node);
             if mask[node] {
-                with.push((site, sigma_max));
+                with.push(IndexedStop::new(site, sigma_max));
                 prop_assert!(problem.route_feasible(&with));
                 if sigma_max < problem.sites[site].circles {
-                    with.last_mut().expect("pushed").1 += 1;
+                    with.last_mut().expect("pushed").circles += 1;
                     prop_assert!(!problem.route_feasible(&with));
                 }
             } else {
-                with.push((site, 1));
+                with.push(IndexedStop::new(site, 1));
                 prop_assert!(!problem.route_feasible(&with));
                 let refused = env.clone().step(Action { node, level: 0 });
                 let expected = if env.is_done() { StepError::Done } else { StepError::Masked { node } };

@@ -114,7 +114,14 @@ fn segments_chain_from_depot_through_the_stops_to_the_landing_site() {
                 assert_eq!(a.energy_end_j, b.energy_start_j);
                 assert_eq!(a.payload_end_kg, b.payload_start_kg);
             }
-            for (k, &(site, circles)) in route.iter().enumerate() {
+            for (
+                k,
+                &IndexedStop {
+                    region: site,
+                    circles,
+                },
+            ) in route.iter().enumerate()
+            {
                 let leg = &clock.segments[2 * k];
                 let hover = &clock.segments[2 * k + 1];
                 assert_eq!(leg.kind, SegmentKind::Fly);
@@ -181,7 +188,7 @@ fn a_single_stop_matches_a_hand_computation() {
     let task = 5.0e4 * q + 2.0e4;
     let load = 2.0 * q;
     let f = |l: f64| physics.flight_j_per_m(l);
-    let clock = uav_timeline(&problem, 0, &[(0, 2)]);
+    let clock = uav_timeline(&problem, 0, &[IndexedStop::new(0, 2)]);
     assert_eq!(clock.end_s, 40.0);
     let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs().max(1.0);
 
@@ -207,7 +214,7 @@ fn a_single_stop_matches_a_hand_computation() {
     assert_eq!(home.payload_kg, 0.0);
 
     let landed = clock.state_at(40.0);
-    let cost = problem.route_cost(&[(0, 2)]);
+    let cost = problem.route_cost(&[IndexedStop::new(0, 2)]);
     assert_eq!(landed.energy_j, 1.0e7 - cost.energy_j);
     assert!(close(
         landed.battery_fraction,
@@ -219,7 +226,7 @@ fn a_single_stop_matches_a_hand_computation() {
 fn a_uav_with_an_empty_route_waits_at_the_depot_with_a_full_battery() {
     let instance = common::instance(2, &[(100.0, 0.0, 0.5, 5)], 1.0e7, 10.0, None);
     let problem = Problem::new(&instance);
-    let clocks = timeline(&problem, &[vec![(0, 1)], vec![]]);
+    let clocks = timeline(&problem, &[vec![IndexedStop::new(0, 1)], vec![]]);
     let idle = &clocks[1];
     assert!(idle.segments.is_empty());
     assert_eq!(idle.end_s, 0.0);
@@ -246,7 +253,11 @@ fn zero_hover_time_gives_instant_stops() {
     );
     instance.physics.seconds_per_circle = 0.0;
     let problem = Problem::new(&instance);
-    let clock = uav_timeline(&problem, 0, &[(0, 3), (1, 2)]);
+    let clock = uav_timeline(
+        &problem,
+        0,
+        &[IndexedStop::new(0, 3), IndexedStop::new(1, 2)],
+    );
     let hover = &clock.segments[1];
     assert_eq!(hover.start_s, hover.end_s);
     assert!(hover.energy_end_j < hover.energy_start_j);
@@ -268,12 +279,12 @@ fn walking_a_route_visits_each_leg_and_totals_its_cost() {
         Some(Point::new(0.0, 300.0)),
     );
     let problem = Problem::new(&instance);
-    let route: Vec<IndexedStop> = vec![(0, 3), (1, 2)];
+    let route: Vec<IndexedStop> = vec![IndexedStop::new(0, 3), IndexedStop::new(1, 2)];
     let mut steps = Vec::new();
     let cost = problem.walk_route(route.iter().copied(), |step| steps.push(*step));
     assert_eq!(cost, problem.route_cost(&route));
     assert_eq!(steps.len(), 3);
-    assert_eq!(steps[0].stop, Some((0, 3)));
+    assert_eq!(steps[0].stop, Some(IndexedStop::new(0, 3)));
     assert_eq!(steps[2].stop, None);
     assert_eq!(steps[2].to, Point::new(0.0, 300.0));
     assert_eq!(steps[2].energy_after_task_j, cost.energy_j);
@@ -307,7 +318,7 @@ fn regions_outside_the_restorable_band_are_ineligible() {
         None,
     );
     let problem = Problem::new(&instance);
-    let reasons = unserved_reasons(&problem, &[vec![(2, 10)]]);
+    let reasons = unserved_reasons(&problem, &[vec![IndexedStop::new(2, 10)]]);
     assert_eq!(
         reasons,
         vec![
@@ -322,12 +333,12 @@ fn a_region_beyond_a_full_batterys_round_trip_is_out_of_range() {
     let far = (0.0, 20_000.0, 0.5, 1);
     let regions = [NEAR, far];
     // A battery that flies 10 circles of `near` with room to spare, but not 40 km.
-    let energy = 2.0 * energy_of(&regions, &[(0, 10)]);
-    assert!(energy < energy_of(&regions, &[(1, 1)]));
+    let energy = 2.0 * energy_of(&regions, &[IndexedStop::new(0, 10)]);
+    assert!(energy < energy_of(&regions, &[IndexedStop::new(1, 1)]));
     let instance = common::instance(2, &regions, energy, 1.0e3, None);
     let problem = Problem::new(&instance);
     assert_eq!(
-        unserved_reasons(&problem, &[vec![(0, 10)], vec![]]),
+        unserved_reasons(&problem, &[vec![IndexedStop::new(0, 10)], vec![]]),
         vec![(1, UnservedReason::OutOfRange)]
     );
 }
@@ -336,12 +347,15 @@ fn a_region_beyond_a_full_batterys_round_trip_is_out_of_range() {
 fn a_reachable_region_that_no_route_has_energy_left_for_is_no_energy() {
     let regions = [NEAR, WEST];
     // The battery holds exactly the route to `near`: one more circle anywhere overdraws.
-    let energy = energy_of(&regions, &[(0, 10)]);
-    assert!(energy_of(&regions, &[(1, 1)]) < energy, "west is in range");
+    let energy = energy_of(&regions, &[IndexedStop::new(0, 10)]);
+    assert!(
+        energy_of(&regions, &[IndexedStop::new(1, 1)]) < energy,
+        "west is in range"
+    );
     let instance = common::instance(1, &regions, energy, 1.0e3, None);
     let problem = Problem::new(&instance);
     assert_eq!(
-        unserved_reasons(&problem, &[vec![(0, 10)]]),
+        unserved_reasons(&problem, &[vec![IndexedStop::new(0, 10)]]),
         vec![(1, UnservedReason::NoEnergy)]
     );
 }
@@ -351,11 +365,13 @@ fn a_region_whose_seed_no_route_with_energy_can_carry_is_no_payload() {
     let regions = [NEAR, WEST];
     // Energy to spare, but the hopper holds exactly the route's 10 circles of `near`.
     let roomy = common::instance(1, &regions, 1.0e9, 1.0e3, None);
-    let load = Problem::new(&roomy).route_cost(&[(0, 10)]).load_kg;
+    let load = Problem::new(&roomy)
+        .route_cost(&[IndexedStop::new(0, 10)])
+        .load_kg;
     let instance = common::instance(1, &regions, 1.0e9, load, None);
     let problem = Problem::new(&instance);
     assert_eq!(
-        unserved_reasons(&problem, &[vec![(0, 10)]]),
+        unserved_reasons(&problem, &[vec![IndexedStop::new(0, 10)]]),
         vec![(1, UnservedReason::NoPayload)]
     );
 
@@ -375,14 +391,18 @@ fn a_region_whose_seed_no_route_with_energy_can_carry_is_no_payload() {
 fn a_region_that_would_still_fit_is_unplanned_and_served_regions_are_not_listed() {
     let regions = [NEAR, WEST];
     // The first UAV's battery is spent on `near`, but the second is idle and can fly west.
-    let energy = energy_of(&regions, &[(0, 10)]);
+    let energy = energy_of(&regions, &[IndexedStop::new(0, 10)]);
     let instance = common::instance(2, &regions, energy, 1.0e3, None);
     let problem = Problem::new(&instance);
     assert_eq!(
-        unserved_reasons(&problem, &[vec![(0, 10)], vec![]]),
+        unserved_reasons(&problem, &[vec![IndexedStop::new(0, 10)], vec![]]),
         vec![(1, UnservedReason::Unplanned)]
     );
-    assert!(unserved_reasons(&problem, &[vec![(0, 10)], vec![(1, 1)]]).is_empty());
+    assert!(unserved_reasons(
+        &problem,
+        &[vec![IndexedStop::new(0, 10)], vec![IndexedStop::new(1, 1)]]
+    )
+    .is_empty());
     for reason in [
         UnservedReason::Ineligible,
         UnservedReason::OutOfRange,

@@ -59,7 +59,9 @@ impl Master {
             .0
             .iter()
             .zip(&self.stops[k])
-            .map(|(&node, &(_, circles))| (node as usize, row_coefficient(self.shared, circles)))
+            .map(|(&node, &IndexedStop { circles, .. })| {
+                (node as usize, row_coefficient(self.shared, circles))
+            })
             .collect();
         rows.sort_by_key(|&(row, _)| row);
         let mut merged: Vec<(usize, f64)> = Vec::with_capacity(rows.len());
@@ -95,7 +97,7 @@ impl Master {
             let paid: f64 = nodes
                 .iter()
                 .zip(&self.stops[k])
-                .map(|(&node, &(_, circles))| {
+                .map(|(&node, &IndexedStop { circles, .. })| {
                     row_coefficient(self.shared, circles) * duals[node as usize]
                 })
                 .sum();

@@ -16,6 +16,7 @@
 
 use super::{Column, Pricer, NONE};
 use crate::planner::Deadline;
+use crate::problem::IndexedStop;
 
 /// The finest grid: at most this many load steps.
 const MOST_STEPS: usize = 2000;
@@ -224,7 +225,7 @@ fn evaluate(
         let mut first = true;
         loop {
             let v = value[at(node, step)][entry];
-            stops.push((nodes[node].site, v.circles));
+            stops.push(IndexedStop::new(nodes[node].site, v.circles));
             path.push(node as u32);
             let load = step as f64 * grid.step;
             if first {
