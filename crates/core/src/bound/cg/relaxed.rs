@@ -295,7 +295,7 @@ impl Tables {
         let mut first = true;
         loop {
             let v = self.value[self.at(node, step)][entry];
-            stops.push((nodes[node].site, v.circles));
+            stops.push(IndexedStop::new(nodes[node].site, v.circles));
             path.push(node as u32);
             let load = step as f64 * step_kg;
             if first {
