@@ -1,6 +1,9 @@
 //! Shared helpers for Sward's cross-crate and end-to-end tests: an RFC 7946 checker for
 //! exported GeoJSON, written apart from the exporter so that it checks, not repeats, it.
 
+// Tests may be long: `too_many_lines` (clippy.toml) binds the code they test.
+#![cfg_attr(test, allow(clippy::too_many_lines))]
+
 use serde_json::Value;
 
 /// What a checked GeoJSON file holds.

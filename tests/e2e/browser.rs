@@ -12,6 +12,9 @@
 //! plans a campaign of sorties in the worker and flies, downloads and checks each sortie.
 //! Run by `cargo xtask test`, which builds the site first.
 
+// Tests may be long: `too_many_lines` (clippy.toml) binds the crates' own code.
+#![allow(clippy::too_many_lines)]
+
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{TcpListener, TcpStream};
 use std::path::{Path, PathBuf};

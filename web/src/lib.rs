@@ -5,6 +5,9 @@
 //! Architecture invariant: the page does not link tract. It links `sward-worker` without
 //! its `runtime` feature; the page knows of the learned models what the worker reports.
 
+// Tests may be long: `too_many_lines` (clippy.toml) binds the code they test.
+#![cfg_attr(test, allow(clippy::too_many_lines))]
+
 // The pure state, natively unit-tested (the DOM only at its edges).
 mod state;
 // The Leptos components.

@@ -2,6 +2,9 @@
 //! error and a non-zero exit, never a panic or a backtrace. Each subcommand is a module
 //! with its `Args` and its `run`; this file parses and dispatches.
 
+// Tests may be long: `too_many_lines` (clippy.toml) binds the code they test.
+#![cfg_attr(test, allow(clippy::too_many_lines))]
+
 mod args;
 mod bench;
 mod bound;

@@ -7,6 +7,8 @@
 //! threads, files, processes and hash maps), and so do the print lints below.
 
 #![warn(clippy::print_stdout, clippy::print_stderr)]
+// Tests may be long: `too_many_lines` (clippy.toml) binds the code they test.
+#![cfg_attr(test, allow(clippy::too_many_lines))]
 
 pub mod bound;
 pub mod calibration;

@@ -2,6 +2,8 @@
 //! golden files written natively, bit for bit, JSON round-trips exactly, and every planner's
 //! plan passes the evaluator.
 #![cfg(target_arch = "wasm32")]
+// Tests may be long: `too_many_lines` (clippy.toml) binds the crates' own code.
+#![allow(clippy::too_many_lines)]
 
 mod common;
 

@@ -21,6 +21,9 @@
 //! it the crate is the contract and the planners' names only, with no tract, for a page
 //! that lists the learned planners while another program (its worker) runs them.
 
+// Tests may be long: `too_many_lines` (clippy.toml) binds the code they test.
+#![cfg_attr(test, allow(clippy::too_many_lines))]
+
 pub mod contract;
 #[cfg(feature = "runtime")]
 pub mod decode;

@@ -4,6 +4,9 @@
 //! ([`export`], written with the protobuf types of `tract_onnx::pb`); and the fleet-level
 //! baselines MAPDP and CAMP in the same layout ([`fleet`]).
 
+// Tests may be long: `too_many_lines` (clippy.toml) binds the code they test.
+#![cfg_attr(test, allow(clippy::too_many_lines))]
+
 pub mod curve;
 pub mod data;
 pub mod device;

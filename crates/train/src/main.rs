@@ -1,6 +1,9 @@
 //! `sward-train`: trains the default policy and writes it, with its log, curve and config,
 //! where the web page and `sward solve` find it.
 
+// Tests may be long: `too_many_lines` (clippy.toml) binds the code they test.
+#![cfg_attr(test, allow(clippy::too_many_lines))]
+
 use std::path::PathBuf;
 use std::process::ExitCode;
 

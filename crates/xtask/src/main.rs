@@ -4,6 +4,9 @@
 //! tests) Debian's Chromium, ChromeDriver and GDAL, and PyPI's `onnx` and `pymavlink`
 //! (`install.rs`).
 
+// Tests may be long: `too_many_lines` (clippy.toml) binds the code they test.
+#![cfg_attr(test, allow(clippy::too_many_lines))]
+
 mod cycles;
 mod fuzz;
 mod install;

@@ -9,6 +9,9 @@
 //! `runtime`, so the page links no tract and Trunk's build of the worker compiles none of
 //! the page's dependencies again under the worker's features.
 
+// Tests may be long: `too_many_lines` (clippy.toml) binds the code they test.
+#![cfg_attr(test, allow(clippy::too_many_lines))]
+
 // The shared edge: the clock and JavaScript errors, for the page and the worker.
 pub mod browser;
 // The messages between the page and the worker.

@@ -4,6 +4,8 @@
 // The core's disallowed methods (`clippy.toml`) bind the library, not its tests: they
 // read files and the environment, and compute expected values with the platform's libm.
 #![allow(clippy::disallowed_methods)]
+// Tests may be long: `too_many_lines` (clippy.toml) binds the crates' own code.
+#![allow(clippy::too_many_lines)]
 
 #[path = "../common/mod.rs"]
 mod common;
