@@ -7,6 +7,8 @@
 
 // Tests may be long: `too_many_lines` (clippy.toml) binds the code they test.
 #![cfg_attr(test, allow(clippy::too_many_lines))]
+// Tests sum what they check; the page itself computes no metric (web/clippy.toml).
+#![cfg_attr(test, allow(clippy::disallowed_methods))]
 
 // The pure state, natively unit-tested (the DOM only at its edges).
 mod state;

@@ -267,6 +267,8 @@ fn split_equal_area(polygon: &[[f64; 2]], cells: u32) -> Vec<Vec<[f64; 2]>> {
 
 /// Shares `total` among parts in proportion to `weights` (largest remainder, so the shares
 /// sum to `total` exactly), giving every part at least 1 while `total` allows.
+// Cells apportioned from areas, not a metric of a plan (web/clippy.toml).
+#[allow(clippy::disallowed_methods)]
 fn apportion(total: u32, weights: &[f64]) -> Vec<u32> {
     let n = weights.len();
     if n == 0 {

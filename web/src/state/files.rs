@@ -153,6 +153,8 @@ fn capitalised(text: &str) -> String {
 }
 
 /// A line saying how many regions the cell rule splits, when it splits any.
+// A count of cells for the status line, not a metric of a plan (web/clippy.toml).
+#[allow(clippy::disallowed_methods)]
 fn split_line(document: &Document) -> Option<String> {
     let info = document.region_info();
     let split: Vec<_> = info.iter().filter(|i| i.cells > 1).collect();

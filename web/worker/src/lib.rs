@@ -11,6 +11,8 @@
 
 // Tests may be long: `too_many_lines` (clippy.toml) binds the code they test.
 #![cfg_attr(test, allow(clippy::too_many_lines))]
+// Tests sum what they check; the page itself computes no metric (web/clippy.toml).
+#![cfg_attr(test, allow(clippy::disallowed_methods))]
 
 // The shared edge: the clock and JavaScript errors, for the page and the worker.
 pub mod browser;
