@@ -1,37 +1,35 @@
 //! The shipped learned models (`web/assets/policy/`), loaded as the worker and the command
-//! line load them: the BFPRL policy and both fleet models. Shared by the policy's tests and
-//! the worker's through `#[path]`.
+//! line load them: every model of `sward_policy::learned::MODELS`, from the files its
+//! description names. Shared by the policy's tests and the worker's through `#[path]`.
 
-use sward_policy::fleet_contract::{CAMP, MAPDP};
-use sward_policy::{FleetPolicy, Models, Policy};
+use std::path::PathBuf;
+
+use sward_policy::learned::MODELS;
+use sward_policy::Models;
+
+/// `web/assets/`, found above the crate whose test runs (the policy's or the worker's).
+fn assets() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .ancestors()
+        .map(|dir| dir.join("web/assets"))
+        .find(|assets| assets.is_dir())
+        .expect("web/assets lies above the crate")
+}
 
 /// Every shipped model; panics (in a test) if one does not load.
 pub fn shipped() -> Models {
-    let fleet = |model, encoder: &[u8], decoder: &[u8], levels: &[u8]| {
-        FleetPolicy::from_onnx(model, encoder, decoder, levels)
-            .expect("the shipped fleet model loads")
-    };
-    Models {
-        policy: Some(
-            Policy::from_onnx(
-                include_bytes!("../web/assets/policy/encoder.onnx"),
-                include_bytes!("../web/assets/policy/decoder.onnx"),
-            )
-            .expect("the shipped policy loads"),
-        ),
-        fleet: vec![
-            fleet(
-                MAPDP,
-                include_bytes!("../web/assets/policy/mapdp/encoder.onnx"),
-                include_bytes!("../web/assets/policy/mapdp/decoder.onnx"),
-                include_bytes!("../web/assets/policy/mapdp/levels.onnx"),
-            ),
-            fleet(
-                CAMP,
-                include_bytes!("../web/assets/policy/camp/encoder.onnx"),
-                include_bytes!("../web/assets/policy/camp/decoder.onnx"),
-                include_bytes!("../web/assets/policy/camp/levels.onnx"),
-            ),
-        ],
+    let assets = assets();
+    let mut models = Models::default();
+    for model in MODELS {
+        let graphs: Vec<Vec<u8>> = model
+            .asset_paths()
+            .iter()
+            .map(|path| std::fs::read(assets.join(path)).expect("the shipped graph reads"))
+            .collect();
+        let graphs: Vec<&[u8]> = graphs.iter().map(Vec::as_slice).collect();
+        models
+            .load(model, &graphs)
+            .expect("the shipped model loads");
     }
+    models
 }

@@ -67,6 +67,10 @@ pub const CLIP: f32 = 10.0;
 /// The logit given to masked nodes.
 pub const MASKED_LOGIT: f32 = -1e9;
 
+/// The file names of the policy's two graphs, in its folder
+/// (`crate::learned::LearnedModel::folder`): encoder, decoder step.
+pub const FILES: [&str; 2] = ["encoder.onnx", "decoder.onnx"];
+
 /// The encoder graph's names.
 pub mod encoder {
     /// Input `static_features`: f32 `[B, N, STATIC_FEATURES]`.

@@ -1,9 +1,10 @@
 //! Decoding the learned policy over `sward_core::env`: the autoregressive loop, greedy
 //! and best-of-K sampling (one greedy episode and `K` sampled ones, batched over one
 //! encoder run, each finished like the greedy route planner's route, the best kept), as a
-//! [`RoutePlanner`]; the planners built on it, `bfprl` (the policy plans the fleet one UAV
-//! after another), `kc-bfprl` (the policy inside the KC scheduler, then local search) and
-//! `kc-bfprl-raw`; and [`registry`], the core's planners with these.
+//! [`RoutePlanner`]; the ways a learned planner plans (`crate::learned::Method`): the
+//! policy plans the fleet one UAV after another (`bfprl`), inside the KC scheduler
+//! (`kc-bfprl-raw`), then with local search (`kc-bfprl`), and a fleet model's plans
+//! (`crate::fleet_decode`); and [`registry`], the core's planners with every learned one.
 
 use sward_core::env::{dynamic_columns, static_columns, Action, EnvConfig, SingleUavEnv};
 use sward_core::planner::allocation::{allocate, Search};
@@ -16,21 +17,11 @@ use sward_core::planner::{
 use sward_core::problem::{IndexedStop, Problem};
 use sward_core::rng::SeededRng;
 
+use crate::fleet_decode;
+use crate::learned::{self, LearnedPlanner, Method};
 use crate::models::Models;
-use crate::planners::{BFPRL, KC_BFPRL, KC_BFPRL_RAW};
 use crate::runtime::{Policy, PolicyError};
-
-/// Sampled episodes per route besides the greedy one, when the policy plans the fleet on
-/// its own (`bfprl`).
-pub const DEFAULT_SAMPLES: usize = 7;
-/// Sampled episodes per route inside KC, which replans each UAV several times while it
-/// reallocates regions: fewer samples keep `kc-bfprl` within its time target. On U8-R160
-/// (18 instances, one thread) 1 sample against 2 took 246 to 250 ms against 278 ms on
-/// average, at most 297 to 304 ms against 370 ms, for 0.05 % less objective (0.03 % on
-/// the full grid); 0 samples lose more (0.11 % on the grid) and were no faster at worst.
-/// (Measured before or-opt costed its moves incrementally, which took about 45 ms off the
-/// mean: `docs/BENCHMARKS.md` has today's times.)
-pub const KC_SAMPLES: usize = 1;
+use crate::sampling::{argmax, sample};
 
 /// The learned single-UAV planner.
 #[derive(Debug, Clone, Copy)]
@@ -192,142 +183,97 @@ impl RoutePlanner for PolicyRoute<'_> {
     }
 }
 
-/// The most probable allowed entry.
-pub fn argmax(log_probs: &[f32], allowed: &[bool]) -> usize {
-    log_probs
-        .iter()
-        .zip(allowed)
-        .enumerate()
-        .filter(|(_, (_, &a))| a)
-        .max_by(|a, b| a.1 .0.total_cmp(b.1 .0))
-        .map_or(0, |(i, _)| i)
-}
-
-/// A draw among the allowed entries, in proportion to their probabilities.
-pub fn sample(log_probs: &[f32], allowed: &[bool], rng: &mut SeededRng) -> usize {
-    let weights: Vec<f64> = log_probs
-        .iter()
-        .zip(allowed)
-        .map(|(&lp, &a)| if a { (lp as f64).exp() } else { 0.0 })
-        .collect();
-    let total: f64 = weights.iter().sum();
-    if total <= 0.0 || !total.is_finite() {
-        return argmax(log_probs, allowed);
-    }
-    let mut u = rng.unit() * total;
-    for (i, w) in weights.iter().enumerate() {
-        u -= w;
-        if u <= 0.0 && *w > 0.0 {
-            return i;
-        }
-    }
-    argmax(log_probs, allowed)
-}
-
 /// The share of `kc-bfprl`'s progress that its KC schedule stands for; the local search
 /// has the rest.
 const KC_SHARE: f64 = 0.5;
 
-/// `bfprl`: each UAV in turn plans over the regions still open, an equal part of the
-/// progress each.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct Bfprl;
-
-impl Planner for Bfprl {
-    fn info(&self) -> &'static PlannerInfo {
-        &BFPRL
-    }
-
-    fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
-        let route = PolicyRoute::new(
-            ctx.model::<Models>(BFPRL.name)?.policy(BFPRL.name)?,
-            DEFAULT_SAMPLES,
-        );
-        let mut open: Vec<usize> = (0..problem.sites.len())
-            .filter(|&s| problem.sites[s].eligible)
-            .collect();
-        let m = problem.uavs;
-        let mut routes = Vec::with_capacity(m);
-        for u in 0..m {
-            let r = route.plan_route(
-                problem,
-                &open,
-                ctx.seed.wrapping_add(u as u64),
-                ctx.progress
-                    .span(u as f64 / m as f64, (u + 1) as f64 / m as f64),
-            )?;
-            open.retain(|s| !r.iter().any(|stop| stop.0 == *s));
-            routes.push(r);
-        }
-        ctx.progress.report(1.0);
-        Ok(routes)
-    }
-}
-
-/// `kc-bfprl-raw`: the policy inside KC, without the local search.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct KcBfprlRaw;
-
-impl Planner for KcBfprlRaw {
-    fn info(&self) -> &'static PlannerInfo {
-        &KC_BFPRL_RAW
-    }
-
-    fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
-        let in_kc = PolicyRoute::new(
-            ctx.model::<Models>(KC_BFPRL_RAW.name)?
-                .policy(KC_BFPRL_RAW.name)?,
-            KC_SAMPLES,
-        );
-        kc::plan(
+/// Each UAV in turn plans over the regions still open, an equal part of the progress
+/// each (`bfprl`).
+fn plan_each_uav(
+    route: &PolicyRoute<'_>,
+    problem: &Problem,
+    ctx: &PlanContext<'_>,
+) -> Result<Solution, PlanError> {
+    let mut open: Vec<usize> = (0..problem.sites.len())
+        .filter(|&s| problem.sites[s].eligible)
+        .collect();
+    let m = problem.uavs;
+    let mut routes = Vec::with_capacity(m);
+    for u in 0..m {
+        let r = route.plan_route(
             problem,
-            &in_kc,
-            &KcParams::default(),
-            ctx.seed,
-            ctx.progress,
-        )
-    }
-}
-
-/// `kc-bfprl`: the policy inside KC (half the progress), then the local search.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct KcBfprl;
-
-impl Planner for KcBfprl {
-    fn info(&self) -> &'static PlannerInfo {
-        &KC_BFPRL
-    }
-
-    fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
-        let in_kc = PolicyRoute::new(
-            ctx.model::<Models>(KC_BFPRL.name)?.policy(KC_BFPRL.name)?,
-            KC_SAMPLES,
-        );
-        let scheduled = kc::plan(
-            problem,
-            &in_kc,
-            &KcParams::default(),
-            ctx.seed,
-            ctx.progress.span(0.0, KC_SHARE),
+            &open,
+            ctx.seed.wrapping_add(u as u64),
+            ctx.progress
+                .span(u as f64 / m as f64, (u + 1) as f64 / m as f64),
         )?;
-        Ok(local_search::improve(
-            problem,
-            scheduled,
-            &ctx.with_progress(ctx.progress.span(KC_SHARE, 1.0)),
-        ))
+        open.retain(|s| !r.iter().any(|stop| stop.0 == *s));
+        routes.push(r);
+    }
+    ctx.progress.report(1.0);
+    Ok(routes)
+}
+
+/// The policy inside KC (`kc-bfprl-raw`), then, if `searched`, the local search
+/// (`kc-bfprl`: half the progress each).
+fn plan_in_kc(
+    in_kc: &PolicyRoute<'_>,
+    searched: bool,
+    problem: &Problem,
+    ctx: &PlanContext<'_>,
+) -> Result<Solution, PlanError> {
+    if !searched {
+        return kc::plan(problem, in_kc, &KcParams::default(), ctx.seed, ctx.progress);
+    }
+    let scheduled = kc::plan(
+        problem,
+        in_kc,
+        &KcParams::default(),
+        ctx.seed,
+        ctx.progress.span(0.0, KC_SHARE),
+    )?;
+    Ok(local_search::improve(
+        problem,
+        scheduled,
+        &ctx.with_progress(ctx.progress.span(KC_SHARE, 1.0)),
+    ))
+}
+
+/// A learned planner runs as its [`Method`] says, with its model from
+/// [`PlanContext::models`] ([`Models`]).
+impl Planner for LearnedPlanner {
+    fn info(&self) -> &'static PlannerInfo {
+        self.info
+    }
+
+    fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
+        let name = self.info.name;
+        let models = ctx.model::<Models>(name)?;
+        match self.method {
+            Method::RouteEachUav { samples } => plan_each_uav(
+                &PolicyRoute::new(models.route(name)?, samples),
+                problem,
+                ctx,
+            ),
+            Method::RouteInKc { samples, searched } => plan_in_kc(
+                &PolicyRoute::new(models.route(name)?, samples),
+                searched,
+                problem,
+                ctx,
+            ),
+            Method::Fleet => fleet_decode::plan(models.fleet(name)?, problem, ctx.progress)
+                .map_err(|e| PlanError::model(name, e)),
+            Method::FleetSearched => {
+                fleet_decode::plan_searched(models.fleet(name)?, name, problem, ctx)
+            }
+        }
     }
 }
 
 /// Every planner this build runs: the core's, then the learned ones (which need their
 /// models in [`PlanContext::models`] as [`Models`]), as `planners::catalog` lists them.
 pub fn registry() -> Registry {
-    Registry::core()
-        .with(&Bfprl)
-        .with(&KcBfprlRaw)
-        .with(&KcBfprl)
-        .with(&crate::fleet_decode::MAPDP_PLANNER)
-        .with(&crate::fleet_decode::CAMP_PLANNER)
-        .with(&crate::fleet_decode::MapdpLs)
+    learned::planners().fold(Registry::core(), |registry, planner| registry.with(planner))
 }
 
 #[cfg(test)]
@@ -348,14 +294,7 @@ mod tests {
         }
         .generate(Some(10), 1);
         let problem = Problem::new(&instance);
-        for name in [
-            "bfprl",
-            "kc-bfprl",
-            "kc-bfprl-raw",
-            "mapdp",
-            "camp",
-            "mapdp+ls",
-        ] {
+        for name in crate::planners::learned().map(|i| i.name) {
             let err = registry()
                 .solve(name, &problem, &PlanContext::default())
                 .expect_err("no policy");

@@ -39,7 +39,7 @@
 //! `pointer_keys = E W_pk`, `amount_keys = E W_an`), and each step adds the agent's own
 //! dynamic features, projected by `D_*` (`[4, ·]`), so a step costs `O(B M N d)`.
 //!
-//! **MAPDP** ([`MAPDP`]): encoder
+//! **MAPDP** ([`MAPDP`], `crate::learned::mapdp`): encoder
 //! ```text
 //! h = S W_e + b_e                                                     [B, N, d]
 //! x_0 = h_0 W_land + b_land;  x_j = h_j W_pair + h_0 W_pair_land + b_pair  (j ≥ 1)
@@ -49,7 +49,7 @@
 //! query: `q = cur W_cur + ctx W_own + mean_M(ctx W_fleet) + b_q`, with `cur = last · E`
 //! (the communication embedding: the fleet's pooled state beside the agent's own).
 //!
-//! **CAMP** ([`CAMP`]): encoder over `M` agent tokens and `N` node tokens, pre-norm with
+//! **CAMP** ([`CAMP`], `crate::learned::camp`): encoder over `M` agent tokens and `N` node tokens, pre-norm with
 //! RMS normalization (gain only, `eps` [`RMS_EPS`]):
 //! ```text
 //! a = agent_codes W_ag + b_ag  [B, M, d];   h = S W_e  [B, N, d]
@@ -87,24 +87,8 @@ pub struct FleetModel {
     pub agent_tokens: bool,
 }
 
-/// MAPDP (Zong et al., AAAI 2022) adapted to RAMP.
-pub const MAPDP: FleetModel = FleetModel {
-    name: "mapdp",
-    conflicts: ConflictRule::Rechoose,
-    augmentations: 1,
-    agent_tokens: false,
-};
-
-/// CAMP (Hua, Berto et al., AAMAS 2025) adapted to RAMP.
-pub const CAMP: FleetModel = FleetModel {
-    name: "camp",
-    conflicts: ConflictRule::Wait,
-    augmentations: sward_core::env::fleet::SYMMETRIES,
-    agent_tokens: true,
-};
-
-/// The fleet models.
-pub const MODELS: [FleetModel; 2] = [MAPDP, CAMP];
+pub use crate::learned::camp::FLEET as CAMP;
+pub use crate::learned::mapdp::FLEET as MAPDP;
 
 /// The sinusoidal code of agent `k` (CAMP's agent position code), width `d`: channel `2i`
 /// is `sin(k / 10000^(2i/d))`, channel `2i + 1` its cosine.
@@ -128,8 +112,8 @@ pub fn agent_codes(batch: usize, agents: usize, d: usize) -> Vec<f32> {
     (0..batch).flat_map(|_| one.iter().copied()).collect()
 }
 
-/// The file names of a fleet model's three graphs, in the folder of its name (as
-/// `web/assets/policy/NAME/`): encoder, decoder step, levels step.
+/// The file names of a fleet model's three graphs, in its folder
+/// (`crate::learned::LearnedModel::folder`): encoder, decoder step, levels step.
 pub const FILES: [&str; 3] = ["encoder.onnx", "decoder.onnx", "levels.onnx"];
 
 /// The encoder graph's names.
@@ -196,11 +180,6 @@ pub mod levels {
 }
 
 impl FleetModel {
-    /// The model called `name`.
-    pub fn named(name: &str) -> Option<FleetModel> {
-        MODELS.into_iter().find(|m| m.name == name)
-    }
-
     /// The encoder's inputs, in order.
     pub fn encoder_inputs(&self) -> Vec<&'static str> {
         let mut v = vec![encoder::STATIC];

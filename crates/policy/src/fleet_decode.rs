@@ -1,9 +1,10 @@
-//! The fleet-level learned planners `mapdp` and `camp`: greedy parallel decoding of the
-//! fleet model over the core's fleet environment (every agent proposes each step, the
-//! model's conflict rule resolves, `sward_core::env::fleet::decide` as in training), under
-//! each of the model's symmetric augmentations (CAMP: the square's eight, as its source
-//! evaluates; MAPDP: one), the best plan kept. Plans are the decoding's as they come:
-//! no local search or allocation finish, as the baselines of the paper.
+//! The fleet models' plans: greedy parallel decoding of the fleet model over the core's
+//! fleet environment (every agent proposes each step, the model's conflict rule resolves,
+//! `sward_core::env::fleet::decide` as in training), under each of the model's symmetric
+//! augmentations (CAMP: the square's eight, as its source evaluates; MAPDP: one), the best
+//! plan kept ([`plan`], the planners `mapdp` and `camp`). Those plans are the decoding's as
+//! they come, no local search or allocation finish, as the baselines of the paper;
+//! [`plan_searched`] (`mapdp+ls`) hands one to the local search.
 
 use sward_core::env::fleet::{
     chosen_one_hot, decide_nodes, pick_levels, stack, AgentDecision, FleetEnv, Move, NodeDecision,
@@ -11,15 +12,12 @@ use sward_core::env::fleet::{
 use sward_core::env::EnvConfig;
 use sward_core::planner::kc_ls::best_of_restarts;
 use sward_core::planner::local_search;
-use sward_core::planner::{PlanContext, PlanError, Planner, PlannerInfo, Progress, Solution};
+use sward_core::planner::{PlanContext, PlanError, Progress, Solution};
 use sward_core::Problem;
 
-use crate::decode::argmax;
-use crate::fleet_contract::{FleetModel, CAMP, MAPDP};
 use crate::fleet_runtime::FleetPolicy;
-use crate::models::Models;
-use crate::planners;
-use crate::PolicyError;
+use crate::runtime::PolicyError;
+use crate::sampling::argmax;
 
 /// Plans `problem` with `policy`: greedy decoding under each augmentation, the best kept
 /// (ties to the lower augmentation). Progress is the share of regions settled.
@@ -162,62 +160,24 @@ pub fn plan_timed(
     Ok((best, times))
 }
 
-/// A fleet model as a planner.
-#[derive(Debug, Clone, Copy)]
-pub struct FleetPlanner {
-    model: FleetModel,
-    info: &'static PlannerInfo,
-}
-
-/// `mapdp`.
-pub const MAPDP_PLANNER: FleetPlanner = FleetPlanner {
-    model: MAPDP,
-    info: &planners::MAPDP,
-};
-
-/// `camp`.
-pub const CAMP_PLANNER: FleetPlanner = FleetPlanner {
-    model: CAMP,
-    info: &planners::CAMP,
-};
-
-impl Planner for FleetPlanner {
-    fn info(&self) -> &'static PlannerInfo {
-        self.info
-    }
-
-    fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
-        let policy = ctx
-            .model::<Models>(self.info.name)?
-            .fleet(self.model, self.info.name)?;
-        plan(policy, problem, ctx.progress).map_err(|e| PlanError::model(self.info.name, e))
-    }
-}
-
-/// The share of each `mapdp+ls` restart that the fleet model's decoding stands for in the
+/// The share of each searched restart that the fleet model's decoding stands for in the
 /// progress reports; the local search has the rest.
 const DECODE_SHARE: f64 = 0.2;
 
-/// `mapdp+ls`: the MAPDP plan as the start of the iterated local search of `kc+ls` (in
-/// place of KC's schedule), best of the budget's restarts.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct MapdpLs;
-
-impl Planner for MapdpLs {
-    fn info(&self) -> &'static PlannerInfo {
-        &planners::MAPDP_LS
-    }
-
-    fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
-        let name = planners::MAPDP_LS.name;
-        let policy = ctx.model::<Models>(name)?.fleet(MAPDP, name)?;
-        // The decoding is greedy, so one start serves every restart; each restart's
-        // search draws its own seed.
-        let start = plan(policy, problem, ctx.progress.span(0.0, DECODE_SHARE))
-            .map_err(|e| PlanError::model(name, e))?;
-        let searched = ctx.with_progress(ctx.progress.span(DECODE_SHARE, 1.0));
-        best_of_restarts(problem, &searched, |ctx| {
-            Ok(local_search::improve(problem, start.clone(), ctx))
-        })
-    }
+/// `policy`'s plan as the start of the iterated local search of `kc+ls` (in place of
+/// KC's schedule), best of the budget's restarts, for planner `name` (`mapdp+ls`).
+pub fn plan_searched(
+    policy: &FleetPolicy,
+    name: &'static str,
+    problem: &Problem,
+    ctx: &PlanContext<'_>,
+) -> Result<Solution, PlanError> {
+    // The decoding is greedy, so one start serves every restart; each restart's
+    // search draws its own seed.
+    let start = plan(policy, problem, ctx.progress.span(0.0, DECODE_SHARE))
+        .map_err(|e| PlanError::model(name, e))?;
+    let searched = ctx.with_progress(ctx.progress.span(DECODE_SHARE, 1.0));
+    best_of_restarts(problem, &searched, |ctx| {
+        Ok(local_search::improve(problem, start.clone(), ctx))
+    })
 }

@@ -1,9 +1,8 @@
-//! Loading a fleet model's three ONNX graphs (`crate::fleet_contract`) with tract and
-//! running them: the encoder once per episode batch, the decoder step once per fleet
-//! decision and the levels step after it, through a [`FleetSession`] that keeps tract's
-//! states between steps. A file
-//! that breaks the contract or inputs of the wrong length are a one-line
-//! [`PolicyError`], as for the BFPRL policy.
+//! A fleet model's three ONNX graphs (`crate::fleet_contract`) on the graph core of
+//! [`crate::graph`]: the encoder run once per episode batch, the decoder step once per
+//! fleet decision and the levels step after it, through a [`FleetSession`] that keeps
+//! tract's states between steps. A file that breaks the contract or inputs of the wrong
+//! length are a one-line [`PolicyError`], as for the BFPRL policy.
 
 use tract_onnx::prelude::*;
 
@@ -11,7 +10,9 @@ use crate::fleet_contract::{
     agent_codes, decoder, encoder, levels, FleetModel, DYNAMIC_FEATURES, FLEET_CONTEXT_FEATURES,
     STATIC_FEATURES,
 };
-use crate::runtime::{checked_output, input, output, run_error, Dim, Graph, Plan, PolicyError};
+use crate::graph::{
+    checked_output, input, output, positive, run, same_width, Dim, Graph, Plan, PolicyError, Runner,
+};
 
 /// A fleet model, loaded.
 #[derive(Debug)]
@@ -66,54 +67,24 @@ impl FleetPolicy {
         decoder: &[u8],
         level_step: &[u8],
     ) -> Result<FleetPolicy, PolicyError> {
-        use Dim::{Chosen, Fixed, Symbolic};
-        let (f32_, bool_) = (f32::datum_type(), bool::datum_type());
+        use Dim::{Fixed, Symbolic};
         let enc = Graph::load(
             "encoder",
             encoder,
             &model.encoder_inputs(),
             &model.encoder_outputs(),
         )?;
-        enc.check(
-            false,
-            0,
-            encoder::STATIC,
-            f32_,
-            &[Symbolic, Symbolic, Fixed(STATIC_FEATURES)],
-        )?;
-        let width = enc.check(
-            true,
-            0,
-            encoder::NODE_EMBEDDINGS,
-            f32_,
-            &[Symbolic, Symbolic, Chosen],
-        )?[0];
-        let d = Fixed(width);
+        let static_dims = [Symbolic, Symbolic, Fixed(STATIC_FEATURES)];
+        enc.input(0, encoder::STATIC, &static_dims)?;
+        let width = enc.width(true, 0, encoder::NODE_EMBEDDINGS)?;
+        let per_node = [Symbolic, Symbolic, Fixed(width)];
         for (ix, name) in encoder::OUTPUTS.iter().enumerate().skip(1).take(3) {
-            enc.check(true, ix, name, f32_, &[Symbolic, Symbolic, d])?;
+            enc.output(ix, name, &per_node)?;
         }
-        let amount_hidden = enc.check(
-            true,
-            4,
-            encoder::AMOUNT_KEYS,
-            f32_,
-            &[Symbolic, Symbolic, Chosen],
-        )?[0];
+        let amount_hidden = enc.width(true, 4, encoder::AMOUNT_KEYS)?;
         if model.agent_tokens {
-            enc.check(
-                false,
-                1,
-                encoder::AGENT_CODES,
-                f32_,
-                &[Symbolic, Symbolic, d],
-            )?;
-            enc.check(
-                true,
-                5,
-                encoder::AGENT_EMBEDDINGS,
-                f32_,
-                &[Symbolic, Symbolic, d],
-            )?;
+            enc.input(1, encoder::AGENT_CODES, &per_node)?;
+            enc.output(5, encoder::AGENT_EMBEDDINGS, &per_node)?;
         }
         let dec = Graph::load(
             "decoder",
@@ -122,6 +93,8 @@ impl FleetPolicy {
             &decoder::OUTPUTS,
         )?;
         let first = model.encoder_outputs().len();
+        let (f32_, bool_) = (f32::datum_type(), bool::datum_type());
+        let per_agent_node = [Symbolic, Symbolic, Symbolic];
         let step_inputs: [(&str, DatumType, &[Dim]); 4] = [
             (
                 decoder::DYNAMIC,
@@ -133,56 +106,31 @@ impl FleetPolicy {
                 f32_,
                 &[Symbolic, Symbolic, Fixed(FLEET_CONTEXT_FEATURES)],
             ),
-            (decoder::LAST, f32_, &[Symbolic, Symbolic, Symbolic]),
-            (decoder::MASK, bool_, &[Symbolic, Symbolic, Symbolic]),
+            (decoder::LAST, f32_, &per_agent_node),
+            (decoder::MASK, bool_, &per_agent_node),
         ];
         for (ix, (name, datum, dims)) in step_inputs.into_iter().enumerate() {
             dec.check(false, first + ix, name, datum, dims)?;
         }
-        let dec_width = dec.check(
-            false,
-            0,
-            encoder::NODE_EMBEDDINGS,
-            f32_,
-            &[Symbolic, Symbolic, Chosen],
-        )?[0];
-        if dec_width != width {
-            return Err(PolicyError::Contract(format!(
-                "the decoder takes embeddings of width {dec_width}, the encoder gives {width}"
-            )));
-        }
-        dec.check(
-            true,
-            0,
-            decoder::NODE_LOG_PROBS,
-            f32_,
-            &[Symbolic, Symbolic, Symbolic],
+        same_width(
+            "decoder",
+            dec.width(false, 0, encoder::NODE_EMBEDDINGS)?,
+            width,
         )?;
-        let a = Fixed(amount_hidden);
-        dec.check(
-            true,
-            1,
-            decoder::AMOUNT_QUERY,
-            f32_,
-            &[Symbolic, Symbolic, a],
-        )?;
+        dec.output(0, decoder::NODE_LOG_PROBS, &per_agent_node)?;
+        let per_agent_amount = [Symbolic, Symbolic, Fixed(amount_hidden)];
+        dec.output(1, decoder::AMOUNT_QUERY, &per_agent_amount)?;
         let lev = Graph::load("levels", level_step, &levels::INPUTS, &levels::OUTPUTS)?;
         let level_inputs: [&[Dim]; 4] = [
-            &[Symbolic, Symbolic, a],
-            &[Symbolic, Symbolic, a],
+            &per_agent_amount,
+            &per_agent_amount,
             &[Symbolic, Symbolic, Symbolic, Fixed(DYNAMIC_FEATURES)],
-            &[Symbolic, Symbolic, Symbolic],
+            &per_agent_node,
         ];
         for (ix, (name, dims)) in levels::INPUTS.iter().zip(level_inputs).enumerate() {
-            lev.check(false, ix, name, f32_, dims)?;
+            lev.input(ix, name, dims)?;
         }
-        let levels = lev.check(
-            true,
-            0,
-            levels::LEVEL_LOG_PROBS,
-            f32_,
-            &[Symbolic, Symbolic, Chosen],
-        )?[0];
+        let levels = lev.width(true, 0, levels::LEVEL_LOG_PROBS)?;
         Ok(FleetPolicy {
             model,
             encoder: enc.into_plan()?,
@@ -217,11 +165,7 @@ impl FleetPolicy {
         nodes: usize,
         static_features: &[f32],
     ) -> Result<FleetEncoded, PolicyError> {
-        if batch == 0 || agents == 0 || nodes == 0 {
-            return Err(PolicyError::Run(format!(
-                "batch {batch}, agents {agents} and nodes {nodes} must all be positive"
-            )));
-        }
+        positive(&[("batch", batch), ("agents", agents), ("nodes", nodes)])?;
         let mut inputs = tvec!(input(
             encoder::STATIC,
             &[batch, nodes, STATIC_FEATURES],
@@ -234,7 +178,7 @@ impl FleetPolicy {
                 &agent_codes(batch, agents, self.width),
             )?);
         }
-        let values = self.encoder.run(inputs).map_err(run_error)?;
+        let values = run(&self.encoder, inputs)?;
         let d = self.width;
         let mut lens = vec![batch * nodes * d; 4];
         lens.push(batch * nodes * self.amount_hidden);
@@ -256,8 +200,8 @@ impl FleetPolicy {
     pub fn session(&self) -> Result<FleetSession<'_>, PolicyError> {
         Ok(FleetSession {
             policy: self,
-            state: self.decoder.spawn().map_err(run_error)?,
-            level_state: self.level_step.spawn().map_err(run_error)?,
+            state: Runner::new(&self.decoder)?,
+            level_state: Runner::new(&self.level_step)?,
         })
     }
 }
@@ -266,8 +210,8 @@ impl FleetPolicy {
 #[derive(Debug)]
 pub struct FleetSession<'p> {
     policy: &'p FleetPolicy,
-    state: TypedSimpleState,
-    level_state: TypedSimpleState,
+    state: Runner,
+    level_state: Runner,
 }
 
 impl FleetSession<'_> {
@@ -296,7 +240,7 @@ impl FleetSession<'_> {
             input(decoder::LAST, &[b, m, n], last)?,
             input(decoder::MASK, &[b, m, n], mask)?,
         ]);
-        let out = self.state.run(inputs).map_err(run_error)?;
+        let out = self.state.run(inputs)?;
         // Checked in place: the levels step takes it as it is.
         checked_output(
             &out,
@@ -331,7 +275,7 @@ impl FleetSession<'_> {
             step.dynamic.clone(),
             input(levels::CHOSEN, &[b, m, n], chosen)?,
         );
-        let out = self.level_state.run(inputs).map_err(run_error)?;
+        let out = self.level_state.run(inputs)?;
         output(&out, 0, levels::LEVEL_LOG_PROBS, b * m * self.policy.levels)
     }
 }

@@ -13,13 +13,16 @@
 //!   core's.
 //! - [`fleet_contract`], [`fleet_runtime`], [`fleet_decode`]: the same three for the
 //!   fleet-level baselines MAPDP and CAMP (parallel decoding of every UAV at once).
+//! - [`sampling`]: the argmax and the proportional draw both decoders (and the trainer)
+//!   choose with.
 //! - [`models`]: [`Models`], every loaded model in one value for `PlanContext::with_models`.
 //! - [`planners`]: what the learned planners are (`PlannerInfo`), and the catalog of
 //!   every planner, known without the runtime.
 //!
 //! The runtime and the decoding come with the `runtime` feature (on by default); without
-//! it the crate is the contract and the planners' names only, with no tract, for a page
-//! that lists the learned planners while another program (its worker) runs them.
+//! it the crate is the contracts, the models' descriptions and the planners' names only,
+//! with no tract, for a page that lists the learned planners while another program (its
+//! worker) runs them.
 
 pub mod contract;
 #[cfg(feature = "runtime")]
@@ -30,14 +33,20 @@ pub mod fleet_decode;
 #[cfg(feature = "runtime")]
 pub mod fleet_runtime;
 #[cfg(feature = "runtime")]
+pub mod graph;
+pub mod learned;
+#[cfg(feature = "runtime")]
 pub mod models;
 pub mod planners;
 #[cfg(feature = "runtime")]
 pub mod runtime;
+pub mod sampling;
 
 #[cfg(feature = "runtime")]
 pub use fleet_runtime::{FleetEncoded, FleetPolicy, FleetSession, FleetStepOutput};
 #[cfg(feature = "runtime")]
-pub use models::Models;
+pub use graph::PolicyError;
 #[cfg(feature = "runtime")]
-pub use runtime::{Encoded, Policy, PolicyError, Session, StepOutput};
+pub use models::{Loaded, Models};
+#[cfg(feature = "runtime")]
+pub use runtime::{Encoded, Policy, Session, StepOutput};

@@ -8,7 +8,7 @@ use std::cell::RefCell;
 use sward_core::planner::{Budget, PlanContext, Progress};
 use sward_core::{Problem, Scenario};
 use sward_policy::decode::registry;
-use sward_policy::planners::{fleet_model_of, LEARNED};
+use sward_policy::planners::{self, fleet_model_of};
 
 use crate::shipped;
 use shipped::shipped;
@@ -30,7 +30,7 @@ fn the_learned_planners_report_monotone_progress_to_1_without_changing_their_pla
         ..PlanContext::seeded(3)
     }
     .with_models(&policy);
-    let names = LEARNED.iter().map(|i| i.name).chain(["kc+ls"]);
+    let names = planners::learned().map(|i| i.name).chain(["kc+ls"]);
     let registry = registry();
     for name in names {
         let seen = RefCell::new(Vec::new());

@@ -8,7 +8,7 @@ use proptest::prelude::*;
 use sward_core::planner::{self, PlanContext};
 use sward_core::{evaluate, Instance, Problem};
 use sward_policy::decode::registry;
-use sward_policy::planners::{fleet_model_of, LEARNED};
+use sward_policy::planners::{self, fleet_model_of};
 use sward_policy::Models;
 
 use crate::strategies;
@@ -17,7 +17,7 @@ use strategies::instance;
 use crate::shipped;
 use shipped::shipped;
 
-/// Checks every planner of `LEARNED` that `fleet` picks (the fleet models' or the route
+/// Checks every learned planner that `fleet` picks (the fleet models' or the route
 /// policy's) on `inst`: a plan per UAV, feasible, its metrics the evaluator's, never
 /// above the bound.
 fn check(inst: &Instance, seed: u64, fleet: bool) -> Result<(), TestCaseError> {
@@ -26,10 +26,7 @@ fn check(inst: &Instance, seed: u64, fleet: bool) -> Result<(), TestCaseError> {
     let bound = sward_core::bound::upper_bound(&problem).bound;
     let registry = registry();
     MODELS.with(|models| -> Result<(), TestCaseError> {
-        for info in LEARNED
-            .iter()
-            .filter(|i| fleet_model_of(i.name).is_some() == fleet)
-        {
+        for info in planners::learned().filter(|i| fleet_model_of(i.name).is_some() == fleet) {
             let ctx = PlanContext::seeded(seed).with_models(models);
             let solution = registry
                 .solve(info.name, &problem, &ctx)
