@@ -1080,10 +1080,7 @@ fn prove_bound(browser: &Browser, objective: f64) -> Result<String> {
 
 /// The learned planners, as the page lists them: the registry's catalog.
 fn learned_planners() -> Vec<&'static str> {
-    sward_policy::planners::LEARNED
-        .iter()
-        .map(|i| i.name)
-        .collect()
+    sward_policy::planners::learned().map(|i| i.name).collect()
 }
 
 /// Without usable policy files (missing, or not ONNX) the page says, in its status line,

@@ -708,8 +708,8 @@ mod tests {
                 "kc-bfprl-raw",
                 "kc-bfprl",
                 "mapdp",
-                "camp",
-                "mapdp+ls"
+                "mapdp+ls",
+                "camp"
             ]
         );
         assert!(entries.iter().all(|e| e.needs_model == is_learned(e.name)));

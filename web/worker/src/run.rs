@@ -1,5 +1,6 @@
-//! The planning worker: runs in a Web Worker beside the page, loads the learned policy
-//! (its two ONNX graphs, which Trunk copies into `dist/assets/policy/`), and answers the
+//! The planning worker: runs in a Web Worker beside the page, loads the learned models
+//! (those of `sward_policy::learned::MODELS`, their ONNX graphs fetched from where Trunk
+//! copies `web/assets/policy/`: `dist/assets/policy/`), and answers the
 //! page's plan requests ([`crate::protocol`]) with progress on the way. Planning holds
 //! this thread, not the page's; the page cancels a plan by ending the worker.
 //!
@@ -14,9 +15,9 @@ use js_sys::{ArrayBuffer, Uint8Array};
 use sward_core::planner::{Budget, Deadline, PlanContext, PlanError, Progress, Solution};
 use sward_core::{Instance, Problem};
 use sward_policy::decode::registry;
-use sward_policy::fleet_contract::{FleetModel, CAMP, MAPDP};
-use sward_policy::planners::{fleet_model_of, is_learned};
-use sward_policy::{FleetPolicy, Models, Policy};
+use sward_policy::learned::{Kind, LearnedModel, MODELS};
+use sward_policy::planners::is_learned;
+use sward_policy::{Loaded, Models};
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_futures::{spawn_local, JsFuture};
@@ -29,45 +30,24 @@ use crate::solve::{
     PolicyPhase, Solved, CAMPAIGN_PROOF_S,
 };
 
-/// The encoder graph, relative to the worker's script (the site's root), so the site
-/// works under any path.
-pub const ENCODER_URL: &str = "assets/policy/encoder.onnx";
-/// The decoder-step graph.
-pub const DECODER_URL: &str = "assets/policy/decoder.onnx";
-/// The fleet models' graphs (`fleet_contract::FILES`: encoder, decoder, levels), under
-/// `assets/policy/NAME/`.
-const FLEET_URLS: [(FleetModel, [&str; 3]); 2] = [
-    (
-        MAPDP,
-        [
-            "assets/policy/mapdp/encoder.onnx",
-            "assets/policy/mapdp/decoder.onnx",
-            "assets/policy/mapdp/levels.onnx",
-        ],
-    ),
-    (
-        CAMP,
-        [
-            "assets/policy/camp/encoder.onnx",
-            "assets/policy/camp/decoder.onnx",
-            "assets/policy/camp/levels.onnx",
-        ],
-    ),
-];
+/// The URL of a shipped graph, relative to the worker's script (the site's root, where
+/// Trunk copies `web/assets/` into `assets/`), so the site works under any path.
+fn asset_url(path: &str) -> String {
+    format!("assets/{path}")
+}
 
 /// Progress is posted at most this often: enough for a smooth bar, few messages.
 const PROGRESS_EVERY_MS: f64 = 50.0;
 
-/// The learned models, as far as the worker has them. The BFPRL policy loads first and
-/// the fleet models after it, so that the default planner is ready without waiting for
-/// them; a model that failed to load is absent, and its planner falls back.
+/// The learned models, as far as the worker has them. They load in the order of
+/// `learned::MODELS`, the BFPRL policy first, so that the default planner is ready
+/// without waiting for the others; a model that failed to load is absent, and its
+/// planner falls back.
 #[derive(Debug, Default)]
 struct WorkerPolicy {
     models: Models,
-    /// Whether the BFPRL policy's load has ended (loaded or failed).
-    policy_done: bool,
-    /// Whether the fleet models' loads have ended.
-    fleet_done: bool,
+    /// The models whose load has ended (loaded or failed), by name.
+    done: Vec<&'static str>,
 }
 
 impl WorkerPolicy {
@@ -76,18 +56,13 @@ impl WorkerPolicy {
     fn done(models: Models) -> Self {
         WorkerPolicy {
             models,
-            policy_done: true,
-            fleet_done: true,
+            done: MODELS.iter().map(|m| m.name).collect(),
         }
     }
 
     /// Where the model of `planner` stands.
     fn phase_for(&self, planner: &str) -> PolicyPhase {
-        let ended = if fleet_model_of(planner).is_some() {
-            self.fleet_done
-        } else {
-            self.policy_done
-        };
+        let ended = LearnedModel::serving(planner).is_none_or(|m| self.done.contains(&m.name));
         if !ended && is_learned(planner) {
             PolicyPhase::Loading
         } else if self.models.serves(planner) {
@@ -181,46 +156,56 @@ pub fn run() {
     spawn_local(async move {
         let started_ms = now_ms();
         // Every request goes out before any is awaited, so they download side by side.
-        let (encoder, decoder) = (fetch_bytes(ENCODER_URL), fetch_bytes(DECODER_URL));
-        let fleet: Vec<_> = FLEET_URLS
-            .iter()
-            .map(|&(model, urls)| (model, urls.map(fetch_bytes)))
+        let fetches: Vec<_> = MODELS
+            .into_iter()
+            .map(|model| {
+                let graphs: Vec<_> = model
+                    .asset_paths()
+                    .iter()
+                    .map(|path| fetch_bytes(asset_url(path)))
+                    .collect();
+                (model, graphs)
+            })
             .collect();
-        let policy = async {
-            let (encoder, decoder) = (encoder.await?, decoder.await?);
-            Policy::from_onnx(&encoder, &decoder).map_err(|error| error.to_string())
-        }
-        .await;
-        let took_ms = now_ms() - started_ms;
-        {
-            let mut state = worker.borrow_mut();
-            match policy {
-                Ok(policy) => {
-                    state.policy.models.policy = Some(policy);
-                    post(&FromWorker::PolicyLoaded { took_ms });
-                }
-                Err(reason) => post(&FromWorker::PolicyFailed { reason }),
-            }
-            state.policy.policy_done = true;
-        }
-        take_waiting(&worker);
-        for (model, [encoder, decoder, levels]) in fleet {
+        for (model, graphs) in fetches {
             let loaded = async {
-                let (encoder, decoder, levels) = (encoder.await?, decoder.await?, levels.await?);
-                FleetPolicy::from_onnx(model, &encoder, &decoder, &levels)
-                    .map_err(|error| format!("the {} model: {error}", model.name))
+                let mut bytes = Vec::with_capacity(graphs.len());
+                for graph in graphs {
+                    bytes.push(graph.await?);
+                }
+                let bytes: Vec<&[u8]> = bytes.iter().map(Vec::as_slice).collect();
+                Loaded::from_onnx(model, &bytes).map_err(|error| error.to_string())
             }
             .await;
-            match loaded {
-                Ok(model) => worker.borrow_mut().policy.models.fleet.push(model),
-                // Its planner falls back, as a learned planner without its policy does;
-                // the reason goes to the console.
-                Err(reason) => web_sys::console::warn_1(&format!("sward worker: {reason}").into()),
+            settle(&worker, model, loaded, now_ms() - started_ms);
+            take_waiting(&worker);
+        }
+    });
+}
+
+/// Keeps `model` if it loaded, and says how its load ended: the page hears of the route
+/// policy's (its status line); a fleet model that failed leaves its planner to fall
+/// back, as a learned planner without its policy does, the reason in the console.
+fn settle(
+    worker: &Rc<RefCell<Worker>>,
+    model: &'static LearnedModel,
+    loaded: Result<Loaded, String>,
+    took_ms: f64,
+) {
+    let mut state = worker.borrow_mut();
+    match (loaded, model.kind) {
+        (Ok(loaded), kind) => {
+            state.policy.models.insert(model, loaded);
+            if kind == Kind::Route {
+                post(&FromWorker::PolicyLoaded { took_ms });
             }
         }
-        worker.borrow_mut().policy.fleet_done = true;
-        take_waiting(&worker);
-    });
+        (Err(reason), Kind::Route) => post(&FromWorker::PolicyFailed { reason }),
+        (Err(reason), Kind::Fleet(_)) => web_sys::console::warn_1(
+            &format!("sward worker: the {} model: {reason}", model.name).into(),
+        ),
+    }
+    state.policy.done.push(model.name);
 }
 
 /// Takes again every request that waited for a model (those still waiting stay queued).
@@ -385,10 +370,10 @@ fn post(message: &FromWorker) {
 
 /// The body of `url`, refused unless the server answers 2xx. The request goes out when
 /// this is called, not when the future is first polled.
-fn fetch_bytes(url: &'static str) -> impl Future<Output = Result<Vec<u8>, String>> {
+fn fetch_bytes(url: String) -> impl Future<Output = Result<Vec<u8>, String>> {
     let request = js_sys::global()
         .dyn_into::<WorkerGlobalScope>()
-        .map(|scope| JsFuture::from(scope.fetch_with_str(url)))
+        .map(|scope| JsFuture::from(scope.fetch_with_str(&url)))
         .map_err(|_| format!("{url}: not in a worker, nothing to fetch with"));
     async move {
         let failed = |what: &str, error: JsValue| format!("{url}: {what}: {}", describe(&error));
@@ -484,7 +469,7 @@ mod tests {
     #[test]
     fn a_missing_fleet_model_falls_back_alone() {
         let mut models = shipped();
-        models.fleet.retain(|p| p.model() != CAMP);
+        models.remove("camp");
         let state = WorkerPolicy::done(models);
         assert_eq!(state.phase_for("camp"), PolicyPhase::Failed);
         assert_eq!(state.phase_for("mapdp"), PolicyPhase::Loaded);
