@@ -6,7 +6,7 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
-use crate::training::LogRow;
+use crate::log::LogRow;
 
 /// Plots the validation curves of `runs` (label, log) into `path`.
 pub fn plot(runs: &[(&str, &[LogRow])], path: &Path) -> Result<(), String> {
@@ -124,66 +124,19 @@ fn plot_metric(runs: &[(&str, &[LogRow])], chart: &Chart, path: &Path) -> Result
     root.present().map_err(|e| err(&e))
 }
 
-/// Reads a `train.csv` written by the trainer back into its rows.
-pub fn read_log(text: &str) -> Result<Vec<LogRow>, String> {
-    let opt = |v: &str| -> Result<Option<f64>, String> {
-        if v.is_empty() {
-            Ok(None)
-        } else {
-            v.parse()
-                .map(Some)
-                .map_err(|_| format!("{v:?} is not a number"))
-        }
-    };
-    text.lines()
-        .skip(1)
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty())
-        .map(|(i, line)| {
-            let f: Vec<&str> = line.split(',').collect();
-            let bad = |what: &str| format!("line {}: {what}", i + 2);
-            // Logs written before the U4-R60 column have 8 fields.
-            if f.len() != 8 && f.len() != 9 {
-                return Err(bad("expected 9 fields"));
-            }
-            let num = |k: usize| f[k].parse::<f64>().map_err(|_| bad("not a number"));
-            Ok(LogRow {
-                phase: f[0].to_string(),
-                step: f[1]
-                    .parse()
-                    .map_err(|_| bad("step is not a whole number"))?,
-                seconds: num(2)?,
-                instances: f[3]
-                    .parse()
-                    .map_err(|_| bad("instances is not a whole number"))?,
-                loss: num(4)?,
-                train_return: num(5)?,
-                validation_return: opt(f[6]).map_err(|e| bad(&e))?,
-                validation_vs_greedy: opt(f[7]).map_err(|e| bad(&e))?,
-                u4r60_circles: f.get(8).map_or(Ok(None), |v| opt(v)).map_err(|e| bad(&e))?,
-            })
-        })
-        .collect()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::log::read_log;
 
-    /// A log reads back with its optional validation columns, and a broken line is refused.
+    /// A log, read back, plots as both curves.
     #[test]
-    fn logs_read_back() {
+    fn logs_plot() {
         let text = "phase,step,seconds,instances,loss,train_return,validation_return,validation_vs_greedy\n\
                     imitation,1,0.6,32,5.1,0.5,,\n\
                     reinforce,2,1.2,64,-1.0,0.4,0.41,0.87\n\
                     reinforce,3,1.8,96,-1.0,0.4,0.42,0.88,612.5\n";
         let rows = read_log(text).expect("reads");
-        assert_eq!(rows.len(), 3);
-        assert_eq!(rows[1].u4r60_circles, None);
-        assert_eq!(rows[2].u4r60_circles, Some(612.5));
-        assert_eq!(rows[0].validation_return, None);
-        assert_eq!(rows[1].validation_vs_greedy, Some(0.87));
-        assert!(read_log("header\nimitation,1,2\n").is_err());
         let path = std::env::temp_dir().join(format!("sward-curve-{}.svg", std::process::id()));
         plot(&[("run", &rows)], &path).expect("plots");
         plot_field(&[("run", &rows)], &[("kc", 600.0)], &path).expect("plots the field curve");

@@ -1,8 +1,9 @@
 //! `sward-train`: native tooling for Sward's learned single-UAV policy, in the layout of
 //! burn's examples: the network ([`model`]), the data ([`data`]), episodes over the core's
-//! environment ([`rollout`]), training ([`training`], [`curve`], the paper's U4-R60 curve [`field`]) and the ONNX export
-//! ([`export`], written with the protobuf types of `tract_onnx::pb`); and the fleet-level
-//! baselines MAPDP and CAMP in the same layout ([`fleet`]).
+//! environment ([`rollout`]), training ([`training`], in the loop every model shares,
+//! [`trainer`]; its log [`log`], [`curve`], the paper's U4-R60 curve [`field`]) and the
+//! ONNX export ([`export`], written with the protobuf types of `tract_onnx::pb`); and the
+//! fleet-level baselines MAPDP and CAMP in the same layout ([`fleet`]).
 
 pub mod curve;
 pub mod data;
@@ -10,6 +11,8 @@ pub mod device;
 pub mod export;
 pub mod field;
 pub mod fleet;
+pub mod log;
 pub mod model;
 pub mod rollout;
+pub mod trainer;
 pub mod training;

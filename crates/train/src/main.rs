@@ -6,8 +6,11 @@ use std::process::ExitCode;
 
 use clap::Parser;
 use indicatif::{ProgressBar, ProgressStyle};
+use sward_policy::learned::{Kind, LearnedModel, MODELS};
 use sward_train::fleet::training::FleetTrainConfig;
-use sward_train::training::{self, Baseline, LogRow, Progress, TrainConfig};
+use sward_train::log::LogRow;
+use sward_train::trainer::Progress;
+use sward_train::training::{self, Baseline, TrainConfig};
 
 /// Train a learned planner: the single-UAV BFPRL policy (imitation warm start, then
 /// actor-critic), or a fleet-level baseline (MAPDP by cooperative A2C, CAMP by REINFORCE
@@ -16,8 +19,8 @@ use sward_train::training::{self, Baseline, LogRow, Progress, TrainConfig};
 #[command(name = "sward-train", version)]
 struct Args {
     /// The model to train.
-    #[arg(long, value_enum, default_value = "bfprl")]
-    model: ModelArg,
+    #[arg(long, default_value = "bfprl", value_parser = model_names())]
+    model: String,
     /// Output directory: encoder.onnx, decoder.onnx, config.json, train.csv, curve.svg,
     /// u4r60.svg, checkpoint/ [default: web/assets/policy, or web/assets/policy/MODEL for
     /// a fleet model].
@@ -75,11 +78,9 @@ struct Args {
     device: String,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-enum ModelArg {
-    Bfprl,
-    Mapdp,
-    Camp,
+/// The names `--model` takes: every learned model's.
+fn model_names() -> clap::builder::PossibleValuesParser {
+    clap::builder::PossibleValuesParser::new(MODELS.map(|m| m.name))
 }
 
 #[derive(Debug, Clone, Copy, clap::ValueEnum)]
@@ -128,7 +129,7 @@ fn compare(runs: &[String], out: &std::path::Path) -> Result<(), String> {
         let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
         logs.push((
             label.to_string(),
-            sward_train::curve::read_log(&text).map_err(|e| format!("{path}: {e}"))?,
+            sward_train::log::read_log(&text).map_err(|e| format!("{path}: {e}"))?,
         ));
     }
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
@@ -155,11 +156,7 @@ fn train_fleet(
     device: &burn::tensor::Device,
 ) -> Result<String, String> {
     let mut config = FleetTrainConfig {
-        model: match args.model {
-            ModelArg::Camp => "camp",
-            _ => "mapdp",
-        }
-        .into(),
+        model: args.model.clone(),
         ..FleetTrainConfig::default()
     };
     if let Some(v) = args.minutes {
@@ -202,11 +199,14 @@ fn train_fleet(
 
 fn main() -> ExitCode {
     let args = Args::parse();
-    let out = args.out.clone().unwrap_or_else(|| match args.model {
-        ModelArg::Bfprl => PathBuf::from("web/assets/policy"),
-        ModelArg::Mapdp => PathBuf::from("web/assets/policy/mapdp"),
-        ModelArg::Camp => PathBuf::from("web/assets/policy/camp"),
-    });
+    let Some(model) = LearnedModel::named(&args.model) else {
+        eprintln!("error: no learned model is called {:?}", args.model);
+        return ExitCode::FAILURE;
+    };
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("web/assets").join(model.asset_folder()));
     if !args.compare.is_empty() {
         return match compare(&args.compare, &out) {
             Ok(()) => ExitCode::SUCCESS,
@@ -239,7 +239,7 @@ fn main() -> ExitCode {
             }
         };
     }
-    if args.model != ModelArg::Bfprl {
+    if model.kind != Kind::Route {
         return match train_fleet(&args, &out, &device) {
             Ok(line) => {
                 println!("{line}");

@@ -10,7 +10,7 @@ use sward_core::env::{
     dynamic_columns, static_columns, Action, CONTEXT_FEATURES, DYNAMIC_FEATURES, STATIC_FEATURES,
 };
 use sward_core::rng::SeededRng;
-use sward_policy::decode::{argmax, sample};
+use sward_policy::sampling::{argmax, sample};
 
 use crate::model::PolicyNet;
 

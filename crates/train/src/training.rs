@@ -1,19 +1,17 @@
-//! The training run: the knowledge-guided warm start (behaviour cloning of the heuristic
-//! teacher's routes on the joint action), then actor-critic training (the paper's
-//! Algorithm 1: Adam, learning rate 3e-4, gradient clipping 0.5, a critic or Kool et
-//! al.'s greedy-rollout baseline), a fixed validation set decoded greedily after every
-//! few steps (and the paper's U4-R60 curve of restored circles, [`crate::field`]), the best
-//! model kept and exported, a CSV log, plotted curves, the config beside the weights and
-//! resumable checkpoints.
+//! The BFPRL policy's training run: the knowledge-guided warm start (behaviour cloning of
+//! the heuristic teacher's routes on the joint action), then actor-critic training (the
+//! paper's Algorithm 1: Adam, learning rate 3e-4, gradient clipping 0.5, a critic or Kool
+//! et al.'s greedy-rollout baseline), in the loop every model shares (`crate::trainer`):
+//! a fixed validation set decoded greedily after every few steps (and the paper's U4-R60
+//! curve of restored circles, [`crate::field`]), the best model kept and exported, a CSV
+//! log, plotted curves, the config beside the weights and resumable checkpoints.
 
 use std::fs;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::mpsc;
-use std::time::Instant;
 
 use burn::module::Module;
-use burn::optim::grad_clipping::GradientClippingConfig;
-use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
+use burn::optim::GradientsParams;
 use burn::tensor::{Device, Tensor, TensorData};
 use serde::{Deserialize, Serialize};
 use sward_core::env::batch::BatchEnv;
@@ -27,8 +25,12 @@ use sward_policy::contract::Shape;
 use crate::data::{self, Batch};
 use crate::export::policy::{decoder_bytes, encoder_bytes};
 use crate::field::{FieldCheck, FIELD_INSTANCES};
+use crate::log::LogRow;
 use crate::model::{Critic, PolicyNet};
 use crate::rollout::{self, Decode};
+use crate::trainer::{
+    io, mean, scalar, Learner, Phase, PhasePlan, Progress, RunState, Scores, Stepped, Trainee,
+};
 
 /// The baseline of the policy gradient.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -118,39 +120,6 @@ impl TrainConfig {
             ..EnvConfig::default()
         }
     }
-}
-
-/// One line of `train.csv`.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct LogRow {
-    pub phase: String,
-    pub step: u64,
-    pub seconds: f64,
-    pub instances: u64,
-    pub loss: f64,
-    /// Mean return of the step's episodes (share of the weight on offer).
-    pub train_return: f64,
-    /// Mean greedy return on the validation set, when validated at this step.
-    pub validation_return: Option<f64>,
-    /// The policy's validation objective over the greedy route planner's.
-    pub validation_vs_greedy: Option<f64>,
-    /// Mean circles restored on the paper's U4-R60 curve instances with the policy inside
-    /// KC ([`crate::field`]), when validated at this step.
-    pub u4r60_circles: Option<f64>,
-}
-
-/// Where a run stands, saved with each checkpoint.
-#[derive(Debug, Clone, Default, Serialize, Deserialize)]
-struct RunState {
-    phase: String,
-    step: u64,
-    /// Actor-critic steps taken (the critic's warm-up counts them).
-    reinforce_steps: u64,
-    instances: u64,
-    seconds_imitation: f64,
-    seconds_reinforce: f64,
-    best_validation: f64,
-    log: Vec<LogRow>,
 }
 
 /// A batch with the teacher's demonstrations (empty for actor-critic).
@@ -276,29 +245,6 @@ impl Validation {
     }
 }
 
-/// Paths of a run directory.
-pub(crate) struct RunDir(pub(crate) PathBuf);
-
-impl RunDir {
-    pub(crate) fn file(&self, name: &str) -> PathBuf {
-        self.0.join(name)
-    }
-    pub(crate) fn checkpoint(&self, name: &str) -> PathBuf {
-        self.0.join("checkpoint").join(name)
-    }
-}
-
-/// Adam with the given per-tensor gradient clipping (burn's `Norm` clips each tensor).
-pub(crate) fn adam(gradient_clip: f32) -> ModuleOptimizer {
-    AdamConfig::new()
-        .with_grad_clipping(Some(GradientClippingConfig::Norm(gradient_clip)))
-        .init()
-}
-
-pub(crate) fn io(e: impl std::fmt::Display, what: &Path) -> String {
-    format!("{}: {e}", what.display())
-}
-
 /// Writes the policy's ONNX files into `dir`.
 pub fn export(net: &PolicyNet, dir: &Path) -> Result<(), String> {
     let weights = net.to_weights();
@@ -310,32 +256,187 @@ pub fn export(net: &PolicyNet, dir: &Path) -> Result<(), String> {
     Ok(())
 }
 
-pub(crate) fn write_log(rows: &[LogRow], path: &Path) -> Result<(), String> {
-    let mut out = String::from(
-        "phase,step,seconds,instances,loss,train_return,validation_return,validation_vs_greedy,u4r60_circles\n",
-    );
-    for r in rows {
-        let opt = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v:.6}"));
-        out.push_str(&format!(
-            "{},{},{:.1},{},{:.6},{:.6},{},{},{}\n",
-            r.phase,
-            r.step,
-            r.seconds,
-            r.instances,
-            r.loss,
-            r.train_return,
-            opt(r.validation_return),
-            opt(r.validation_vs_greedy),
-            opt(r.u4r60_circles)
-        ));
-    }
-    fs::write(path, out).map_err(|e| io(e, path))
+/// The BFPRL policy's part of a run: behaviour cloning, then actor-critic training, the
+/// batches made ahead on another thread.
+struct Bfprl<'a> {
+    config: &'a TrainConfig,
+    /// The device validation and the greedy-rollout baseline run on (no autodiff).
+    device: &'a Device,
+    /// The training device (autodiff).
+    autodiff: &'a Device,
+    env_config: EnvConfig,
+    validation: Validation,
+    field: FieldCheck,
+    /// The greedy-rollout baseline: the best policy so far.
+    baseline_net: Option<PolicyNet>,
+    batches: Option<mpsc::Receiver<Prepared>>,
+    rng: SeededRng,
 }
 
-/// Progress reports, so that the command line can draw a bar.
-pub trait Progress {
-    fn phase(&mut self, name: &str, seconds: f64);
-    fn update(&mut self, seconds: f64, row: &LogRow);
+impl Bfprl<'_> {
+    /// One behaviour-cloning step on `prepared`'s demonstrations.
+    fn imitate(
+        &self,
+        mut learner: Learner<PolicyNet, Critic>,
+        prepared: &Prepared,
+        problems: &[Problem],
+    ) -> (Learner<PolicyNet, Critic>, f64, f64) {
+        let mut envs = envs_for(problems, self.env_config);
+        let ep = rollout::run(
+            &learner.net,
+            &mut envs,
+            Decode::Teacher(&prepared.demos),
+            self.autodiff,
+        );
+        let decisions: usize = ep.decisions.iter().sum();
+        let loss = ep.log_prob.sum().neg().div_scalar(decisions.max(1) as f32);
+        let value = scalar(&loss);
+        let grads = GradientsParams::from_grads(loss.backward(), &learner.net);
+        learner.net = learner
+            .opt_net
+            .step(self.config.learning_rate, learner.net, grads);
+        (learner, value, mean(&shares(&envs, problems)))
+    }
+
+    /// One actor-critic step on sampled episodes of `problems`.
+    fn reinforce(
+        &mut self,
+        mut learner: Learner<PolicyNet, Critic>,
+        problems: &[Problem],
+        state: &RunState,
+    ) -> (Learner<PolicyNet, Critic>, f64, f64) {
+        let (config, autodiff) = (self.config, self.autodiff);
+        let mut envs = envs_for(problems, self.env_config);
+        let mut sample_rng = SeededRng::new(self.rng.next_u64());
+        let ep = rollout::run(
+            &learner.net,
+            &mut envs,
+            Decode::Sample(&mut sample_rng),
+            autodiff,
+        );
+        let returns = shares(&envs, problems);
+        let b = returns.len();
+        let r = Tensor::<1>::from_data(TensorData::new(returns.clone(), [b]), autodiff);
+        let value = learner
+            .critic
+            .forward(ep.graph.clone().detach(), ep.first_context.clone());
+        let base = match (config.baseline, &self.baseline_net) {
+            (Baseline::GreedyRollout, Some(bn)) => {
+                let mut benvs = envs_for(problems, self.env_config);
+                rollout::run(bn, &mut benvs, Decode::Greedy, self.device);
+                let br = shares(&benvs, problems);
+                Tensor::<1>::from_data(TensorData::new(br, [b]), autodiff)
+            }
+            _ => value.clone().detach(),
+        };
+        // Advantages normalized per batch (zero mean, unit spread): the returns'
+        // scale varies with the instances, and so would the step size.
+        let advantage = (r.clone() - base).detach();
+        let centred = advantage.clone() - advantage.clone().mean().expand([b]);
+        let spread = centred
+            .clone()
+            .powi_scalar(2)
+            .mean()
+            .sqrt()
+            .add_scalar(1e-6);
+        let advantage = centred / spread.expand([b]);
+        let warming =
+            config.baseline == Baseline::Critic && state.reinforce_steps < config.critic_warmup;
+        let actor = (advantage * ep.log_prob).mean().neg();
+        let critic_loss = (value - r).powi_scalar(2).mean();
+        let loss = actor + critic_loss;
+        let v = scalar(&loss);
+        let mut grads = loss.backward();
+        let g_net = GradientsParams::from_module(&mut grads, &learner.net);
+        let g_critic = GradientsParams::from_module(&mut grads, &learner.critic);
+        if !warming {
+            learner.net = learner
+                .opt_net
+                .step(config.reinforce_learning_rate, learner.net, g_net);
+        }
+        learner.critic = learner
+            .opt_critic
+            .step(config.learning_rate, learner.critic, g_critic);
+        (learner, v, mean(&returns))
+    }
+}
+
+impl Trainee for Bfprl<'_> {
+    type Net = PolicyNet;
+    type Critic = Critic;
+
+    fn phases(&self) -> Vec<PhasePlan> {
+        vec![
+            PhasePlan {
+                phase: Phase::Imitation,
+                seconds: 60.0 * self.config.imitation_minutes,
+                label: Phase::Imitation.name(),
+            },
+            PhasePlan {
+                phase: Phase::Reinforce,
+                seconds: 60.0 * self.config.reinforce_minutes,
+                label: Phase::Reinforce.name(),
+            },
+        ]
+    }
+
+    fn validate_every(&self) -> u64 {
+        self.config.validate_every
+    }
+
+    fn scores_untrained(&self) -> bool {
+        false
+    }
+
+    fn start(&mut self, phase: Phase, step: u64) {
+        self.batches = Some(producer(self.config, step, phase == Phase::Imitation));
+        self.rng = SeededRng::new(self.config.seed ^ step ^ 0xac7);
+    }
+
+    fn step(
+        &mut self,
+        phase: Phase,
+        learner: Learner<PolicyNet, Critic>,
+        state: &RunState,
+    ) -> Result<(Learner<PolicyNet, Critic>, Stepped), String> {
+        let Some(Ok(prepared)) = self.batches.as_ref().map(mpsc::Receiver::recv) else {
+            return Err("the batch producer stopped".into());
+        };
+        let problems: Vec<Problem> = prepared.batch.instances.iter().map(Problem::new).collect();
+        let (learner, loss, train_return) = match phase {
+            Phase::Imitation => self.imitate(learner, &prepared, &problems),
+            Phase::Reinforce => self.reinforce(learner, &problems, state),
+        };
+        let stepped = Stepped {
+            loss,
+            train_return,
+            instances: self.config.batch as u64,
+        };
+        Ok((learner, stepped))
+    }
+
+    fn validate(&self, net: &PolicyNet) -> Result<Scores, String> {
+        let (share, vs_greedy) = self.validation.score(net, self.env_config, self.device);
+        Ok(Scores {
+            share,
+            vs_greedy,
+            circles: self.field.restored(&net.to_weights())?,
+        })
+    }
+
+    fn keep_best(&mut self, net: &PolicyNet, out: &Path) -> Result<(), String> {
+        export(net, out)?;
+        self.baseline_net = Some(net.valid());
+        Ok(())
+    }
+
+    fn label(&self) -> &str {
+        "this run"
+    }
+
+    fn references(&self) -> Vec<(&'static str, f64)> {
+        self.field.references.clone()
+    }
 }
 
 /// Trains into `out` (created if needed); with `resume`, continues from the checkpoint
@@ -347,244 +448,22 @@ pub fn train(
     device: &Device,
     progress: &mut dyn Progress,
 ) -> Result<Vec<LogRow>, String> {
-    let dir = RunDir(out.to_path_buf());
-    fs::create_dir_all(dir.0.join("checkpoint")).map_err(|e| io(e, out))?;
-    let config_path = dir.file("config.json");
-    let config_json = serde_json::to_string_pretty(config).map_err(|e| e.to_string())?;
-    fs::write(&config_path, config_json).map_err(|e| io(e, &config_path))?;
     let autodiff = device.clone().autodiff();
     autodiff.seed(config.seed);
     let shape = config.shape();
-    let mut net = PolicyNet::new(&shape, &autodiff);
-    let mut critic = Critic::new(shape.width, config.critic_hidden, &autodiff);
-    let mut opt_net = adam(config.gradient_clip);
-    let mut opt_critic = adam(config.gradient_clip);
-    let mut state = RunState {
-        phase: "imitation".into(),
-        best_validation: f64::NEG_INFINITY,
-        ..RunState::default()
+    let net = PolicyNet::new(&shape, &autodiff);
+    let critic = Critic::new(shape.width, config.critic_hidden, &autodiff);
+    let learner = Learner::new(net, critic, config.gradient_clip);
+    let mut bfprl = Bfprl {
+        config,
+        device,
+        autodiff: &autodiff,
+        env_config: config.env(),
+        validation: Validation::new(config.validation_per_size),
+        field: FieldCheck::new(FIELD_INSTANCES),
+        baseline_net: None,
+        batches: None,
+        rng: SeededRng::new(config.seed),
     };
-    if resume {
-        resume_into(
-            &dir,
-            &mut net,
-            &mut critic,
-            &mut opt_net,
-            &mut opt_critic,
-            &mut state,
-        )?;
-    }
-    let env_config = config.env();
-    let validation = Validation::new(config.validation_per_size);
-    let field = FieldCheck::new(FIELD_INSTANCES);
-    let mut baseline_net: Option<PolicyNet> = None;
-    for phase in ["imitation", "reinforce"] {
-        let budget = 60.0
-            * if phase == "imitation" {
-                config.imitation_minutes
-            } else {
-                config.reinforce_minutes
-            };
-        if state.phase == "reinforce" && phase == "imitation" {
-            continue;
-        }
-        if state.phase != phase {
-            state.phase = phase.to_string();
-        }
-        let spent = |s: &RunState| {
-            if phase == "imitation" {
-                s.seconds_imitation
-            } else {
-                s.seconds_reinforce
-            }
-        };
-        if spent(&state) >= budget {
-            continue;
-        }
-        progress.phase(phase, budget);
-        let batches = producer(config, state.step, phase == "imitation");
-        let mut rng = SeededRng::new(config.seed ^ state.step ^ 0xac7);
-        while spent(&state) < budget {
-            let start = Instant::now();
-            let Ok(prepared) = batches.recv() else {
-                return Err("the batch producer stopped".into());
-            };
-            let problems: Vec<Problem> =
-                prepared.batch.instances.iter().map(Problem::new).collect();
-            let mut envs = envs_for(&problems, env_config);
-            let (loss_value, train_return) = if phase == "imitation" {
-                let ep = rollout::run(&net, &mut envs, Decode::Teacher(&prepared.demos), &autodiff);
-                let decisions: usize = ep.decisions.iter().sum();
-                let loss = ep.log_prob.sum().neg().div_scalar(decisions.max(1) as f32);
-                let value = scalar(&loss);
-                let grads = GradientsParams::from_grads(loss.backward(), &net);
-                net = opt_net.step(config.learning_rate, net, grads);
-                (value, mean(&shares(&envs, &problems)))
-            } else {
-                let mut sample_rng = SeededRng::new(rng.next_u64());
-                let ep = rollout::run(&net, &mut envs, Decode::Sample(&mut sample_rng), &autodiff);
-                let returns = shares(&envs, &problems);
-                let b = returns.len();
-                let r = Tensor::<1>::from_data(TensorData::new(returns.clone(), [b]), &autodiff);
-                let value = critic.forward(ep.graph.clone().detach(), ep.first_context.clone());
-                let base = match (config.baseline, &baseline_net) {
-                    (Baseline::GreedyRollout, Some(bn)) => {
-                        let mut benvs = envs_for(&problems, env_config);
-                        rollout::run(bn, &mut benvs, Decode::Greedy, device);
-                        let br = shares(&benvs, &problems);
-                        Tensor::<1>::from_data(TensorData::new(br, [b]), &autodiff)
-                    }
-                    _ => value.clone().detach(),
-                };
-                // Advantages normalized per batch (zero mean, unit spread): the returns'
-                // scale varies with the instances, and so would the step size.
-                let advantage = (r.clone() - base).detach();
-                let centred = advantage.clone() - advantage.clone().mean().expand([b]);
-                let spread = centred
-                    .clone()
-                    .powi_scalar(2)
-                    .mean()
-                    .sqrt()
-                    .add_scalar(1e-6);
-                let advantage = centred / spread.expand([b]);
-                let warming = config.baseline == Baseline::Critic
-                    && state.reinforce_steps < config.critic_warmup;
-                let actor = (advantage * ep.log_prob).mean().neg();
-                let critic_loss = (value - r).powi_scalar(2).mean();
-                let loss = actor + critic_loss;
-                let v = scalar(&loss);
-                let mut grads = loss.backward();
-                let g_net = GradientsParams::from_module(&mut grads, &net);
-                let g_critic = GradientsParams::from_module(&mut grads, &critic);
-                if !warming {
-                    net = opt_net.step(config.reinforce_learning_rate, net, g_net);
-                }
-                critic = opt_critic.step(config.learning_rate, critic, g_critic);
-                state.reinforce_steps += 1;
-                (v, mean(&returns))
-            };
-            state.step += 1;
-            state.instances += config.batch as u64;
-            let elapsed = start.elapsed().as_secs_f64();
-            if phase == "imitation" {
-                state.seconds_imitation += elapsed;
-            } else {
-                state.seconds_reinforce += elapsed;
-            }
-            let mut row = LogRow {
-                phase: phase.to_string(),
-                step: state.step,
-                seconds: state.seconds_imitation + state.seconds_reinforce,
-                instances: state.instances,
-                loss: loss_value,
-                train_return,
-                validation_return: None,
-                validation_vs_greedy: None,
-                u4r60_circles: None,
-            };
-            let last = spent(&state) >= budget;
-            if state.step % config.validate_every == 0 || last {
-                let (share, vs_greedy) = validation.score(&net, env_config, device);
-                row.validation_return = Some(share);
-                row.validation_vs_greedy = Some(vs_greedy);
-                row.u4r60_circles = Some(field.restored(&net.to_weights())?);
-                if share > state.best_validation {
-                    state.best_validation = share;
-                    export(&net, out)?;
-                    baseline_net = Some(net.valid());
-                    let p = dir.checkpoint("best-actor.bpk");
-                    net.clone()
-                        .save_file(&p)
-                        .map_err(|e| io(format!("{e:?}"), &p))?;
-                }
-            }
-            progress.update(spent(&state), &row);
-            let validated = row.validation_return.is_some();
-            state.log.push(row);
-            // After the push: a resumed run's log then holds this step's row too.
-            if validated {
-                checkpoint(&dir, &net, &critic, &opt_net, &opt_critic, &state)?;
-            }
-            write_log(&state.log, &dir.file("train.csv"))?;
-        }
-    }
-    let runs = [("this run", state.log.as_slice())];
-    crate::curve::plot(&runs, &dir.file("curve.svg"))?;
-    crate::curve::plot_field(&runs, &field.references, &dir.file("u4r60.svg"))?;
-    Ok(state.log)
-}
-
-fn record_error(p: PathBuf) -> impl FnOnce(burn::store::RecordError) -> String {
-    move |e| io(format!("{e:?}"), &p)
-}
-
-/// Writes `dir/checkpoint/`: `actor.bpk`, `critic.bpk`, `adam-actor.bpk`,
-/// `adam-critic.bpk` and `state.json`.
-pub(crate) fn checkpoint<A: Module, C: Module, S: Serialize>(
-    dir: &RunDir,
-    net: &A,
-    critic: &C,
-    opt_net: &ModuleOptimizer,
-    opt_critic: &ModuleOptimizer,
-    state: &S,
-) -> Result<(), String> {
-    let p = dir.checkpoint("actor.bpk");
-    net.clone().save_file(&p).map_err(record_error(p.clone()))?;
-    let p = dir.checkpoint("critic.bpk");
-    critic
-        .clone()
-        .save_file(&p)
-        .map_err(record_error(p.clone()))?;
-    let p = dir.checkpoint("adam-actor.bpk");
-    opt_net.save(&p).map_err(record_error(p.clone()))?;
-    let p = dir.checkpoint("adam-critic.bpk");
-    opt_critic.save(&p).map_err(record_error(p.clone()))?;
-    let p = dir.checkpoint("state.json");
-    let text = serde_json::to_string(state).map_err(|e| e.to_string())?;
-    fs::write(&p, text).map_err(|e| io(e, &p))
-}
-
-/// Loads what [`checkpoint`] wrote over the run's modules, optimizers and state.
-pub(crate) fn resume_into<A: Module, C: Module, S: serde::de::DeserializeOwned>(
-    dir: &RunDir,
-    net: &mut A,
-    critic: &mut C,
-    opt_net: &mut ModuleOptimizer,
-    opt_critic: &mut ModuleOptimizer,
-    state: &mut S,
-) -> Result<(), String> {
-    let p = dir.checkpoint("state.json");
-    let text = fs::read_to_string(&p).map_err(|e| io(e, &p))?;
-    *state = serde_json::from_str(&text).map_err(|e| io(e, &p))?;
-    let p = dir.checkpoint("actor.bpk");
-    *net = net
-        .clone()
-        .try_load_file(&p)
-        .map_err(record_error(p.clone()))?;
-    let p = dir.checkpoint("critic.bpk");
-    *critic = critic
-        .clone()
-        .try_load_file(&p)
-        .map_err(record_error(p.clone()))?;
-    let p = dir.checkpoint("adam-actor.bpk");
-    *opt_net = opt_net.clone().load(&p).map_err(record_error(p.clone()))?;
-    let p = dir.checkpoint("adam-critic.bpk");
-    *opt_critic = opt_critic
-        .clone()
-        .load(&p)
-        .map_err(record_error(p.clone()))?;
-    Ok(())
-}
-
-pub(crate) fn scalar(t: &Tensor<1>) -> f64 {
-    t.clone()
-        .into_data()
-        .try_to_vec::<f32>()
-        .ok()
-        .and_then(|v| v.first().copied())
-        .unwrap_or(f32::NAN) as f64
-}
-
-pub(crate) fn mean(v: &[f32]) -> f64 {
-    v.iter().map(|&x| x as f64).sum::<f64>() / v.len().max(1) as f64
+    crate::trainer::train(&mut bfprl, learner, config, out, resume, progress)
 }

@@ -13,7 +13,7 @@ use tract_onnx::pb;
 
 use crate::export::onnx::{int_attribute, ints_attribute, model_bytes, value_info, DataType};
 use crate::export::policy::{Builder, Weights};
-use crate::training::io;
+use crate::trainer::io;
 
 /// A graph's exporter: the ONNX bytes of one of a model's graphs.
 type GraphBytes = fn(&Weights, FleetModel) -> Result<Vec<u8>, String>;

@@ -8,8 +8,8 @@ use burn::tensor::{Bool, Device, Int, Tensor, TensorData};
 use sward_core::env::fleet::{decide, stack, AgentDecision, ConflictRule, FleetEnv, Move};
 use sward_core::env::{DYNAMIC_FEATURES, STATIC_FEATURES};
 use sward_core::rng::SeededRng;
-use sward_policy::decode::{argmax, sample};
 use sward_policy::fleet_contract::{FLEET_CONTEXT_FEATURES, MASKED_LOGIT};
+use sward_policy::sampling::{argmax, sample};
 
 use super::model::FleetNet;
 

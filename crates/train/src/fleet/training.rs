@@ -6,13 +6,13 @@
 //!   critic's value of the fleet's state at every step, and per-step advantages (the
 //!   return still to come minus the value), the critic trained by mean squared error.
 //!
-//! Around both: Adam (3e-4, gradient clipping 0.5, the paper's), the fixed validation set
-//! decoded greedily every few steps, the paper's U4-R60 curve of restored circles, the
-//! best model kept and exported, the CSV log, and resumable checkpoints.
+//! Around both, the loop every model shares (`crate::trainer`): Adam (3e-4, gradient
+//! clipping 0.5, the paper's), the fixed validation set decoded greedily every few steps,
+//! the paper's U4-R60 curve of restored circles, the best model kept and exported, the
+//! CSV log, and resumable checkpoints.
 
 use std::fs;
 use std::path::Path;
-use std::time::Instant;
 
 use burn::optim::GradientsParams;
 use burn::tensor::{Device, Tensor, TensorData};
@@ -24,7 +24,8 @@ use sward_core::planner::{PlanContext, Registry};
 use sward_core::rng::SeededRng;
 use sward_core::{Instance, Problem};
 use sward_policy::contract::Shape;
-use sward_policy::fleet_contract::{FleetModel, CAMP, MAPDP, MODELS};
+use sward_policy::fleet_contract::{FleetModel, CAMP, MAPDP};
+use sward_policy::learned::{self, LearnedModel};
 
 use super::camp::CampNet;
 use super::data;
@@ -33,9 +34,12 @@ use super::mapdp::{FleetCritic, MapdpNet};
 use super::model::FleetNet;
 use super::rollout::{self, Decode};
 use crate::data::weight_on_offer;
+use crate::field::FieldCheck;
 use crate::field::{FIELD_INSTANCES, FIELD_SCENARIO};
-use crate::training::{
-    adam, checkpoint, io, mean, resume_into, scalar, write_log, LogRow, Progress, RunDir,
+use crate::log::LogRow;
+use crate::trainer::{
+    io, mean, scalar, Learner, Phase, PhasePlan, Progress, RunDir, RunState, Scores, Stepped,
+    Trainee,
 };
 
 /// Everything a run depends on, saved as `config.json` beside the weights.
@@ -106,16 +110,6 @@ impl FleetTrainConfig {
             ..EnvConfig::default()
         }
     }
-}
-
-/// Where a run stands, saved with each checkpoint.
-#[derive(Debug, Clone, Default, Serialize, Deserialize)]
-struct RunState {
-    step: u64,
-    instances: u64,
-    seconds: f64,
-    best_validation: f64,
-    log: Vec<LogRow>,
 }
 
 /// Fresh environments, one per (problem, symmetry).
@@ -286,12 +280,15 @@ fn with_net<T: NetTask>(
     device: &Device,
     task: T,
 ) -> Result<T::Output, String> {
-    match FleetModel::named(model) {
+    match LearnedModel::named(model).and_then(|m| m.fleet()) {
         Some(MAPDP) => task.run(MapdpNet::new(shape, device)),
         Some(CAMP) => task.run(CampNet::new(shape, device)),
         _ => Err(format!(
             "unknown fleet model {model:?}; known: {}",
-            MODELS.map(|m| m.name).join(", ")
+            learned::fleet_models()
+                .map(|m| m.name)
+                .collect::<Vec<_>>()
+                .join(", ")
         )),
     }
 }
@@ -364,118 +361,134 @@ pub fn export_best(out: &Path, device: &Device) -> Result<FleetModel, String> {
         .map_err(|e| format!("{}: {e}", config_path.display()))
 }
 
+/// A fleet model's part of a run: one reinforcement phase by its own algorithm.
+struct Fleet<'a, N: FleetNet> {
+    config: &'a FleetTrainConfig,
+    /// The device validation runs on (no autodiff).
+    device: &'a Device,
+    /// The training device (autodiff).
+    autodiff: &'a Device,
+    model: FleetModel,
+    validation: Validation,
+    /// Instances per step (CAMP decodes each under the eight symmetries).
+    per_batch: usize,
+    rng: SeededRng,
+    net: std::marker::PhantomData<N>,
+}
+
+impl<N: FleetNet> Trainee for Fleet<'_, N> {
+    type Net = N;
+    type Critic = FleetCritic;
+
+    fn phases(&self) -> Vec<PhasePlan> {
+        vec![PhasePlan {
+            phase: Phase::Reinforce,
+            seconds: 60.0 * self.config.minutes,
+            label: self.model.name,
+        }]
+    }
+
+    fn validate_every(&self) -> u64 {
+        self.config.validate_every
+    }
+
+    fn scores_untrained(&self) -> bool {
+        true
+    }
+
+    fn start(&mut self, _: Phase, step: u64) {
+        self.rng = SeededRng::new(self.config.seed ^ step ^ 0xf1ee7);
+    }
+
+    fn step(
+        &mut self,
+        _: Phase,
+        mut learner: Learner<N, FleetCritic>,
+        state: &RunState,
+    ) -> Result<(Learner<N, FleetCritic>, Stepped), String> {
+        let config = self.config;
+        let camp = self.model.agent_tokens;
+        let (_, instances) = data::training_batch(config.seed, state.step, self.per_batch);
+        let (loss, train_share) = loss(
+            &learner.net,
+            &learner.critic,
+            &instances,
+            config,
+            &mut self.rng,
+            self.autodiff,
+        );
+        let value = scalar(&loss);
+        let mut grads = loss.backward();
+        let g_net = GradientsParams::from_module(&mut grads, &learner.net);
+        let g_critic = GradientsParams::from_module(&mut grads, &learner.critic);
+        if camp || state.step >= config.critic_warmup {
+            learner.net = learner
+                .opt_net
+                .step(config.learning_rate, learner.net, g_net);
+        }
+        if !camp {
+            learner.critic =
+                learner
+                    .opt_critic
+                    .step(config.learning_rate, learner.critic, g_critic);
+        }
+        let stepped = Stepped {
+            loss: value,
+            train_return: train_share,
+            instances: (self.per_batch * if camp { SYMMETRIES } else { 1 }) as u64,
+        };
+        Ok((learner, stepped))
+    }
+
+    fn validate(&self, net: &N) -> Result<Scores, String> {
+        let (share, vs_greedy, circles) =
+            self.validation.score(net, self.config.env(), self.device);
+        Ok(Scores {
+            share,
+            vs_greedy,
+            circles,
+        })
+    }
+
+    fn keep_best(&mut self, net: &N, out: &Path) -> Result<(), String> {
+        export::write(&net.to_weights(), net.model(), out)
+    }
+
+    fn label(&self) -> &str {
+        self.model.name
+    }
+
+    fn references(&self) -> Vec<(&'static str, f64)> {
+        FieldCheck::new(FIELD_INSTANCES).references
+    }
+}
+
 /// Trains `net` (made on `autodiff`, the training device; `device` runs the validation).
 fn train_net<N: FleetNet>(
-    mut net: N,
+    net: N,
     config: &FleetTrainConfig,
     out: &Path,
     resume: bool,
     (device, autodiff): (&Device, &Device),
     progress: &mut dyn Progress,
 ) -> Result<Vec<LogRow>, String> {
-    let dir = RunDir(out.to_path_buf());
-    fs::create_dir_all(dir.0.join("checkpoint")).map_err(|e| io(e, out))?;
-    let config_path = dir.file("config.json");
-    let config_json = serde_json::to_string_pretty(config).map_err(|e| e.to_string())?;
-    fs::write(&config_path, config_json).map_err(|e| io(e, &config_path))?;
-    let mut critic = FleetCritic::new(config.width, config.critic_hidden, autodiff);
-    let mut opt_net = adam(config.gradient_clip);
-    let mut opt_critic = adam(config.gradient_clip);
-    let mut state = RunState {
-        best_validation: f64::NEG_INFINITY,
-        ..RunState::default()
-    };
-    if resume {
-        resume_into(
-            &dir,
-            &mut net,
-            &mut critic,
-            &mut opt_net,
-            &mut opt_critic,
-            &mut state,
-        )?;
-    }
-    let env_config = config.env();
-    let validation = Validation::new(config.validation_per_scenario);
-    let budget = 60.0 * config.minutes;
-    let camp = net.model().agent_tokens;
-    let per_batch = if camp {
+    let critic = FleetCritic::new(config.width, config.critic_hidden, autodiff);
+    let learner = Learner::new(net, critic, config.gradient_clip);
+    let model = learner.net.model();
+    let per_batch = if model.agent_tokens {
         (config.batch / SYMMETRIES).max(1)
     } else {
         config.batch
     };
-    progress.phase(net.model().name, budget);
-    if state.step == 0 {
-        // The untrained network's score: the curve's first point.
-        let (share, vs_greedy, circles) = validation.score(&net, env_config, device);
-        state.log.push(LogRow {
-            phase: "reinforce".into(),
-            step: 0,
-            seconds: 0.0,
-            instances: 0,
-            loss: 0.0,
-            train_return: 0.0,
-            validation_return: Some(share),
-            validation_vs_greedy: Some(vs_greedy),
-            u4r60_circles: Some(circles),
-        });
-    }
-    let mut rng = SeededRng::new(config.seed ^ state.step ^ 0xf1ee7);
-    while state.seconds < budget {
-        let start = Instant::now();
-        let (_, instances) = data::training_batch(config.seed, state.step, per_batch);
-        let (loss, train_share) = loss(&net, &critic, &instances, config, &mut rng, autodiff);
-        let value = scalar(&loss);
-        let mut grads = loss.backward();
-        let g_net = GradientsParams::from_module(&mut grads, &net);
-        let g_critic = GradientsParams::from_module(&mut grads, &critic);
-        if camp || state.step >= config.critic_warmup {
-            net = opt_net.step(config.learning_rate, net, g_net);
-        }
-        if !camp {
-            critic = opt_critic.step(config.learning_rate, critic, g_critic);
-        }
-        state.step += 1;
-        state.instances += (per_batch * if camp { SYMMETRIES } else { 1 }) as u64;
-        state.seconds += start.elapsed().as_secs_f64();
-        let mut row = LogRow {
-            phase: "reinforce".into(),
-            step: state.step,
-            seconds: state.seconds,
-            instances: state.instances,
-            loss: value,
-            train_return: train_share,
-            validation_return: None,
-            validation_vs_greedy: None,
-            u4r60_circles: None,
-        };
-        let last = state.seconds >= budget;
-        if state.step % config.validate_every == 0 || last {
-            let (share, vs_greedy, circles) = validation.score(&net, env_config, device);
-            row.validation_return = Some(share);
-            row.validation_vs_greedy = Some(vs_greedy);
-            row.u4r60_circles = Some(circles);
-            if share > state.best_validation {
-                state.best_validation = share;
-                export::write(&net.to_weights(), net.model(), out)?;
-                let p = dir.checkpoint("best-actor.bpk");
-                net.clone()
-                    .save_file(&p)
-                    .map_err(|e| io(format!("{e:?}"), &p))?;
-            }
-        }
-        progress.update(state.seconds, &row);
-        let validated = row.validation_return.is_some();
-        state.log.push(row);
-        // After the push: a resumed run's log then holds this step's row too.
-        if validated {
-            checkpoint(&dir, &net, &critic, &opt_net, &opt_critic, &state)?;
-        }
-        write_log(&state.log, &dir.file("train.csv"))?;
-    }
-    let runs = [(net.model().name, state.log.as_slice())];
-    crate::curve::plot(&runs, &dir.file("curve.svg"))?;
-    let field = crate::field::FieldCheck::new(FIELD_INSTANCES);
-    crate::curve::plot_field(&runs, &field.references, &dir.file("u4r60.svg"))?;
-    Ok(state.log)
+    let mut fleet = Fleet {
+        config,
+        device,
+        autodiff,
+        model,
+        validation: Validation::new(config.validation_per_scenario),
+        per_batch,
+        rng: SeededRng::new(config.seed),
+        net: std::marker::PhantomData,
+    };
+    crate::trainer::train(&mut fleet, learner, config, out, resume, progress)
 }

@@ -4,7 +4,8 @@
 //! checkpoint writes the same graphs again without training (`--export-best`).
 
 use sward_train::fleet::training::{export_best, train, FleetTrainConfig};
-use sward_train::training::{LogRow, Progress};
+use sward_train::log::LogRow;
+use sward_train::trainer::Progress;
 
 struct Quiet;
 
