@@ -360,61 +360,9 @@ pub fn encoder_bytes(w: &Weights) -> Result<Vec<u8>, String> {
 /// hidden, mask -> node_log_probs, level_log_probs, hidden_next`).
 pub fn decoder_bytes(w: &Weights) -> Result<Vec<u8>, String> {
     w.check()?;
-    let Shape {
-        width,
-        heads,
-        levels,
-        ..
-    } = w.shape;
     let mut b = Builder::new(w);
-    let (embeddings, mask) = (decoder::EMBEDDINGS, decoder::MASK);
-
-    // x = last·embeddings + context W_ctx + b_ctx: the one-hot picks the current node.
-    let last = b.unsqueeze(decoder::LAST, &[1], "current/last_row");
-    let current =
-        b.g.op("MatMul", &[&last, embeddings], "current/row", vec![]);
-    let current = b.squeeze(&current, &[1], "current/embedding");
-    let context = b.linear(
-        decoder::CONTEXT,
-        names::CONTEXT_W,
-        names::CONTEXT_B,
-        "context/projection",
-    );
-    let x = b.g.op("Add", &[&current, &context], "gru/x", vec![]);
-
-    // The GRU cell, PyTorch's equations.
-    let h = decoder::HIDDEN;
-    let gate_sum = |b: &mut Builder, gate: usize, tag: &str| {
-        let i = b.linear(
-            &x,
-            names::GRU_W_I[gate],
-            names::GRU_B_I[gate],
-            &format!("gru/{tag}/input"),
-        );
-        let hh = b.linear(
-            h,
-            names::GRU_W_H[gate],
-            names::GRU_B_H[gate],
-            &format!("gru/{tag}/hidden"),
-        );
-        (i, hh)
-    };
-    let (ir, hr) = gate_sum(&mut b, 0, "r");
-    let r = b.g.op("Add", &[&ir, &hr], "gru/r/sum", vec![]);
-    let r = b.g.op("Sigmoid", &[&r], "gru/r", vec![]);
-    let (iz, hz) = gate_sum(&mut b, 1, "z");
-    let z = b.g.op("Add", &[&iz, &hz], "gru/z/sum", vec![]);
-    let z = b.g.op("Sigmoid", &[&z], "gru/z", vec![]);
-    let (in_, hn) = gate_sum(&mut b, 2, "n");
-    let rhn = b.g.op("Mul", &[&r, &hn], "gru/n/reset", vec![]);
-    let n = b.g.op("Add", &[&in_, &rhn], "gru/n/sum", vec![]);
-    let n = b.g.op("Tanh", &[&n], "gru/n", vec![]);
-    let one = b.g.scalar("one", 1.0);
-    let keep = b.g.op("Sub", &[&one, &z], "gru/one_minus_z", vec![]);
-    let fresh = b.g.op("Mul", &[&keep, &n], "gru/fresh", vec![]);
-    let old = b.g.op("Mul", &[&z, h], "gru/old", vec![]);
-    let h_next = b.g.op("Add", &[&fresh, &old], decoder::HIDDEN_NEXT, vec![]);
-
+    let x = b.gru_input();
+    let h_next = b.gru(&x);
     // G = embeddings + dynamic W_dyn + b_dyn.
     let dynamic = b.linear(
         decoder::DYNAMIC,
@@ -422,79 +370,19 @@ pub fn decoder_bytes(w: &Weights) -> Result<Vec<u8>, String> {
         names::DYNAMIC_B,
         "dynamic/projection",
     );
-    let nodes = b.g.op("Add", &[embeddings, &dynamic], "nodes", vec![]);
+    let nodes =
+        b.g.op("Add", &[decoder::EMBEDDINGS, &dynamic], "nodes", vec![]);
+    let g = b.glimpse(&h_next, &nodes);
+    b.pointer(&g, &nodes);
+    b.amount(&g, &nodes);
+    let (inputs, outputs) = decoder_io(w.shape);
+    let graph = b.finish("sward-policy-decoder-step", inputs, outputs)?;
+    Ok(model_bytes(graph))
+}
 
-    // Glimpse: one query per row, [B, h, 1, d/h], against the masked nodes.
-    let head_width = width / heads;
-    let q = b.matmul(&h_next, names::GLIMPSE_Q, "glimpse/q");
-    let q_shape = b.g.ints(
-        "shape.query_heads",
-        &[0, heads as i64, 1, head_width as i64],
-    );
-    let q =
-        b.g.op("Reshape", &[&q, &q_shape], "glimpse/q_heads", vec![]);
-    let k = b.matmul(&nodes, names::GLIMPSE_K, "glimpse/k");
-    let k = b.split_heads(&k, true, "glimpse/k_heads");
-    let v = b.matmul(&nodes, names::GLIMPSE_V, "glimpse/v");
-    let v = b.split_heads(&v, false, "glimpse/v_heads");
-    let dots = b.g.op("MatMul", &[&q, &k], "glimpse/dots", vec![]);
-    let scale =
-        b.g.scalar("inv_sqrt_head_width", 1.0 / (head_width as f32).sqrt());
-    let scores = b.g.op("Mul", &[&dots, &scale], "glimpse/scores", vec![]);
-    let head_mask = b.unsqueeze(mask, &[1, 2], "glimpse/mask");
-    let scores = b.masked(&head_mask, &scores, "glimpse/masked");
-    let attn = b.g.op(
-        "Softmax",
-        &[&scores],
-        "glimpse/weights",
-        vec![int_attribute("axis", -1)],
-    );
-    let heads_out = b.g.op("MatMul", &[&attn, &v], "glimpse/heads", vec![]);
-    let concat_shape = b.g.ints("shape.rows", &[0, width as i64]);
-    let concat = b.g.op(
-        "Reshape",
-        &[&heads_out, &concat_shape],
-        "glimpse/concat",
-        vec![],
-    );
-    let g = b.matmul(&concat, names::GLIMPSE_O, "glimpse");
-
-    // Pointer: u_j = C tanh((g W_pq) · (G_j W_pk) / sqrt(d)), masked, log-softmaxed.
-    let pq = b.matmul(&g, names::POINTER_Q, "pointer/q");
-    let pq = b.unsqueeze(&pq, &[-1], "pointer/q_column");
-    let pk = b.matmul(&nodes, names::POINTER_K, "pointer/k");
-    let dots = b.g.op("MatMul", &[&pk, &pq], "pointer/dots_column", vec![]);
-    let dots = b.squeeze(&dots, &[-1], "pointer/dots");
-    let scale = b.g.scalar("inv_sqrt_width", 1.0 / (width as f32).sqrt());
-    let scaled = b.g.op("Mul", &[&dots, &scale], "pointer/scaled", vec![]);
-    let squashed = b.g.op("Tanh", &[&scaled], "pointer/tanh", vec![]);
-    let clip = b.g.scalar("clip", CLIP);
-    let logits = b.g.op("Mul", &[&squashed, &clip], "pointer/logits", vec![]);
-    let logits = b.masked(mask, &logits, "pointer/masked");
-    b.g.op(
-        "LogSoftmax",
-        &[&logits],
-        decoder::NODE_LOG_PROBS,
-        vec![int_attribute("axis", -1)],
-    );
-
-    // Amount head: relu(g W_ag + G_j W_an + b_a) W_ao + b_ao per node, log-softmaxed.
-    let ag = b.matmul(&g, names::AMOUNT_G, "amount/glimpse");
-    let ag = b.unsqueeze(&ag, &[1], "amount/glimpse_row");
-    let an = b.matmul(&nodes, names::AMOUNT_N, "amount/node");
-    let sum = b.g.op("Add", &[&ag, &an], "amount/sum", vec![]);
-    let bias = b.weight(names::AMOUNT_B);
-    let pre = b.g.op("Add", &[&sum, &bias], "amount/pre", vec![]);
-    let hidden = b.g.op("Relu", &[&pre], "amount/hidden", vec![]);
-    let level_logits = b.linear(&hidden, names::AMOUNT_O, names::AMOUNT_OB, "amount/logits");
-    b.g.op(
-        "LogSoftmax",
-        &[&level_logits],
-        decoder::LEVEL_LOG_PROBS,
-        vec![int_attribute("axis", -1)],
-    );
-
-    let d = width.to_string();
+/// The decoder step's inputs and outputs, as the contract names and shapes them.
+fn decoder_io(shape: Shape) -> (Vec<pb::ValueInfoProto>, Vec<pb::ValueInfoProto>) {
+    let d = shape.width.to_string();
     let f = |name: &str, dims: &[&str]| value_info(name, DataType::Float, dims);
     let inputs: Vec<pb::ValueInfoProto> = vec![
         f(decoder::EMBEDDINGS, &["B", "N", &d]),
@@ -506,9 +394,157 @@ pub fn decoder_bytes(w: &Weights) -> Result<Vec<u8>, String> {
     ];
     let outputs = vec![
         f(decoder::NODE_LOG_PROBS, &["B", "N"]),
-        f(decoder::LEVEL_LOG_PROBS, &["B", "N", &levels.to_string()]),
+        f(
+            decoder::LEVEL_LOG_PROBS,
+            &["B", "N", &shape.levels.to_string()],
+        ),
         f(decoder::HIDDEN_NEXT, &["B", &d]),
     ];
-    let graph = b.finish("sward-policy-decoder-step", inputs, outputs)?;
-    Ok(model_bytes(graph))
+    (inputs, outputs)
+}
+
+/// The decoder step's parts, in the order the graph adds them (which the bytes of the
+/// file follow).
+impl Builder<'_> {
+    /// x = last·embeddings + context W_ctx + b_ctx: the one-hot picks the current node.
+    fn gru_input(&mut self) -> String {
+        let last = self.unsqueeze(decoder::LAST, &[1], "current/last_row");
+        let current = self.g.op(
+            "MatMul",
+            &[&last, decoder::EMBEDDINGS],
+            "current/row",
+            vec![],
+        );
+        let current = self.squeeze(&current, &[1], "current/embedding");
+        let context = self.linear(
+            decoder::CONTEXT,
+            names::CONTEXT_W,
+            names::CONTEXT_B,
+            "context/projection",
+        );
+        self.g.op("Add", &[&current, &context], "gru/x", vec![])
+    }
+
+    /// The GRU cell over `x` and the `hidden` input, PyTorch's equations: `hidden_next`.
+    fn gru(&mut self, x: &str) -> String {
+        let h = decoder::HIDDEN;
+        let gate_sum = |b: &mut Builder, gate: usize, tag: &str| {
+            let i = b.linear(
+                x,
+                names::GRU_W_I[gate],
+                names::GRU_B_I[gate],
+                &format!("gru/{tag}/input"),
+            );
+            let hh = b.linear(
+                h,
+                names::GRU_W_H[gate],
+                names::GRU_B_H[gate],
+                &format!("gru/{tag}/hidden"),
+            );
+            (i, hh)
+        };
+        let (ir, hr) = gate_sum(self, 0, "r");
+        let r = self.g.op("Add", &[&ir, &hr], "gru/r/sum", vec![]);
+        let r = self.g.op("Sigmoid", &[&r], "gru/r", vec![]);
+        let (iz, hz) = gate_sum(self, 1, "z");
+        let z = self.g.op("Add", &[&iz, &hz], "gru/z/sum", vec![]);
+        let z = self.g.op("Sigmoid", &[&z], "gru/z", vec![]);
+        let (in_, hn) = gate_sum(self, 2, "n");
+        let rhn = self.g.op("Mul", &[&r, &hn], "gru/n/reset", vec![]);
+        let n = self.g.op("Add", &[&in_, &rhn], "gru/n/sum", vec![]);
+        let n = self.g.op("Tanh", &[&n], "gru/n", vec![]);
+        let one = self.g.scalar("one", 1.0);
+        let keep = self.g.op("Sub", &[&one, &z], "gru/one_minus_z", vec![]);
+        let fresh = self.g.op("Mul", &[&keep, &n], "gru/fresh", vec![]);
+        let old = self.g.op("Mul", &[&z, h], "gru/old", vec![]);
+        self.g
+            .op("Add", &[&fresh, &old], decoder::HIDDEN_NEXT, vec![])
+    }
+
+    /// Glimpse: one query per row, [B, h, 1, d/h], against the masked `nodes`.
+    fn glimpse(&mut self, h_next: &str, nodes: &str) -> String {
+        let Shape { width, heads, .. } = self.w.shape;
+        let mask = decoder::MASK;
+        let head_width = width / heads;
+        let q = self.matmul(h_next, names::GLIMPSE_Q, "glimpse/q");
+        let q_shape = self.g.ints(
+            "shape.query_heads",
+            &[0, heads as i64, 1, head_width as i64],
+        );
+        let q = self
+            .g
+            .op("Reshape", &[&q, &q_shape], "glimpse/q_heads", vec![]);
+        let k = self.matmul(nodes, names::GLIMPSE_K, "glimpse/k");
+        let k = self.split_heads(&k, true, "glimpse/k_heads");
+        let v = self.matmul(nodes, names::GLIMPSE_V, "glimpse/v");
+        let v = self.split_heads(&v, false, "glimpse/v_heads");
+        let dots = self.g.op("MatMul", &[&q, &k], "glimpse/dots", vec![]);
+        let scale = self
+            .g
+            .scalar("inv_sqrt_head_width", 1.0 / (head_width as f32).sqrt());
+        let scores = self.g.op("Mul", &[&dots, &scale], "glimpse/scores", vec![]);
+        let head_mask = self.unsqueeze(mask, &[1, 2], "glimpse/mask");
+        let scores = self.masked(&head_mask, &scores, "glimpse/masked");
+        let attn = self.g.op(
+            "Softmax",
+            &[&scores],
+            "glimpse/weights",
+            vec![int_attribute("axis", -1)],
+        );
+        let heads_out = self.g.op("MatMul", &[&attn, &v], "glimpse/heads", vec![]);
+        let concat_shape = self.g.ints("shape.rows", &[0, width as i64]);
+        let concat = self.g.op(
+            "Reshape",
+            &[&heads_out, &concat_shape],
+            "glimpse/concat",
+            vec![],
+        );
+        self.matmul(&concat, names::GLIMPSE_O, "glimpse")
+    }
+
+    /// Pointer: u_j = C tanh((g W_pq) · (G_j W_pk) / sqrt(d)), masked, log-softmaxed into
+    /// `node_log_probs`.
+    fn pointer(&mut self, g: &str, nodes: &str) {
+        let width = self.w.shape.width;
+        let pq = self.matmul(g, names::POINTER_Q, "pointer/q");
+        let pq = self.unsqueeze(&pq, &[-1], "pointer/q_column");
+        let pk = self.matmul(nodes, names::POINTER_K, "pointer/k");
+        let dots = self
+            .g
+            .op("MatMul", &[&pk, &pq], "pointer/dots_column", vec![]);
+        let dots = self.squeeze(&dots, &[-1], "pointer/dots");
+        let scale = self.g.scalar("inv_sqrt_width", 1.0 / (width as f32).sqrt());
+        let scaled = self.g.op("Mul", &[&dots, &scale], "pointer/scaled", vec![]);
+        let squashed = self.g.op("Tanh", &[&scaled], "pointer/tanh", vec![]);
+        let clip = self.g.scalar("clip", CLIP);
+        let logits = self
+            .g
+            .op("Mul", &[&squashed, &clip], "pointer/logits", vec![]);
+        let logits = self.masked(decoder::MASK, &logits, "pointer/masked");
+        self.g.op(
+            "LogSoftmax",
+            &[&logits],
+            decoder::NODE_LOG_PROBS,
+            vec![int_attribute("axis", -1)],
+        );
+    }
+
+    /// Amount head: relu(g W_ag + G_j W_an + b_a) W_ao + b_ao per node, log-softmaxed
+    /// into `level_log_probs`.
+    fn amount(&mut self, g: &str, nodes: &str) {
+        let ag = self.matmul(g, names::AMOUNT_G, "amount/glimpse");
+        let ag = self.unsqueeze(&ag, &[1], "amount/glimpse_row");
+        let an = self.matmul(nodes, names::AMOUNT_N, "amount/node");
+        let sum = self.g.op("Add", &[&ag, &an], "amount/sum", vec![]);
+        let bias = self.weight(names::AMOUNT_B);
+        let pre = self.g.op("Add", &[&sum, &bias], "amount/pre", vec![]);
+        let hidden = self.g.op("Relu", &[&pre], "amount/hidden", vec![]);
+        let level_logits = self.linear(&hidden, names::AMOUNT_O, names::AMOUNT_OB, "amount/logits");
+        self.g.op(
+            "LogSoftmax",
+            &[&level_logits],
+            decoder::LEVEL_LOG_PROBS,
+            vec![int_attribute("axis", -1)],
+        );
+    }
 }
