@@ -20,7 +20,7 @@ fn assets() -> PathBuf {
 pub fn shipped() -> Models {
     let assets = assets();
     let mut models = Models::default();
-    for model in MODELS {
+    for &model in MODELS {
         let graphs: Vec<Vec<u8>> = model
             .asset_paths()
             .iter()

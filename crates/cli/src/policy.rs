@@ -74,7 +74,7 @@ fn load_model(model: &LearnedModel, dir: Option<&Path>) -> Result<Loaded> {
 pub fn load(dir: Option<&Path>, names: &[&str]) -> (Models, Vec<anyhow::Error>) {
     let mut models = Models::default();
     let mut errors = Vec::new();
-    for model in MODELS {
+    for &model in MODELS {
         if names
             .iter()
             .any(|n| LearnedModel::serving(n) == Some(model))

@@ -80,7 +80,7 @@ struct Args {
 
 /// The names `--model` takes: every learned model's.
 fn model_names() -> clap::builder::PossibleValuesParser {
-    clap::builder::PossibleValuesParser::new(MODELS.map(|m| m.name))
+    clap::builder::PossibleValuesParser::new(MODELS.iter().map(|m| m.name))
 }
 
 #[derive(Debug, Clone, Copy, clap::ValueEnum)]

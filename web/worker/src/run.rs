@@ -157,7 +157,8 @@ pub fn run() {
         let started_ms = now_ms();
         // Every request goes out before any is awaited, so they download side by side.
         let fetches: Vec<_> = MODELS
-            .into_iter()
+            .iter()
+            .copied()
             .map(|model| {
                 let graphs: Vec<_> = model
                     .asset_paths()

@@ -18,30 +18,31 @@ pub use spec::{Kind, LearnedModel, LearnedPlanner, Method, ASSETS};
 use crate::fleet_contract::FleetModel;
 
 /// Every learned model, in the order their planners are listed and their graphs load.
-pub const MODELS: [&LearnedModel; 3] = [&bfprl::MODEL, &mapdp::MODEL, &camp::MODEL];
+pub const MODELS: &[&LearnedModel] = &[&bfprl::MODEL, &mapdp::MODEL, &camp::MODEL];
 
 impl LearnedModel {
     /// The model called `name`.
     pub fn named(name: &str) -> Option<&'static LearnedModel> {
-        MODELS.into_iter().find(|m| m.name == name)
+        MODELS.iter().copied().find(|m| m.name == name)
     }
 
     /// The model that planner `planner` runs, if it runs one.
     pub fn serving(planner: &str) -> Option<&'static LearnedModel> {
         MODELS
-            .into_iter()
+            .iter()
+            .copied()
             .find(|m| m.planners.iter().any(|p| p.info.name == planner))
     }
 }
 
 /// Every learned planner, model by model.
 pub fn planners() -> impl Iterator<Item = &'static LearnedPlanner> {
-    MODELS.into_iter().flat_map(|m| m.planners.iter())
+    MODELS.iter().copied().flat_map(|m| m.planners.iter())
 }
 
 /// The fleet models among [`MODELS`].
 pub fn fleet_models() -> impl Iterator<Item = FleetModel> {
-    MODELS.into_iter().filter_map(|m| m.fleet())
+    MODELS.iter().copied().filter_map(|m| m.fleet())
 }
 
 #[cfg(test)]
@@ -60,7 +61,7 @@ mod tests {
         planners.dedup();
         assert_eq!(planners.len(), super::planners().count());
         assert!(super::planners().all(|p| p.info.needs_model));
-        for m in MODELS {
+        for &m in MODELS {
             assert!(m
                 .planners
                 .iter()
