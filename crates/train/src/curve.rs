@@ -132,10 +132,7 @@ mod tests {
     /// A log, read back, plots as both curves.
     #[test]
     fn logs_plot() {
-        let text = "phase,step,seconds,instances,loss,train_return,validation_return,validation_vs_greedy\n\
-                    imitation,1,0.6,32,5.1,0.5,,\n\
-                    reinforce,2,1.2,64,-1.0,0.4,0.41,0.87\n\
-                    reinforce,3,1.8,96,-1.0,0.4,0.42,0.88,612.5\n";
+        let text = crate::log::tests::SAMPLE;
         let rows = read_log(text).expect("reads");
         let path = std::env::temp_dir().join(format!("sward-curve-{}.svg", std::process::id()));
         plot(&[("run", &rows)], &path).expect("plots");

@@ -92,16 +92,21 @@ pub fn read_log(text: &str) -> Result<Vec<LogRow>, String> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
+
+    /// A log of three rows: one not validated, then two validated, the first of them
+    /// without the U4-R60 column (as older logs are).
+    pub(crate) const SAMPLE: &str =
+        "phase,step,seconds,instances,loss,train_return,validation_return,validation_vs_greedy\n\
+                    imitation,1,0.6,32,5.1,0.5,,\n\
+                    reinforce,2,1.2,64,-1.0,0.4,0.41,0.87\n\
+                    reinforce,3,1.8,96,-1.0,0.4,0.42,0.88,612.5\n";
 
     /// A log reads back with its optional validation columns, and a broken line is refused.
     #[test]
     fn logs_read_back() {
-        let text = "phase,step,seconds,instances,loss,train_return,validation_return,validation_vs_greedy\n\
-                    imitation,1,0.6,32,5.1,0.5,,\n\
-                    reinforce,2,1.2,64,-1.0,0.4,0.41,0.87\n\
-                    reinforce,3,1.8,96,-1.0,0.4,0.42,0.88,612.5\n";
+        let text = SAMPLE;
         let rows = read_log(text).expect("reads");
         assert_eq!(rows.len(), 3);
         assert_eq!(rows[1].u4r60_circles, None);
