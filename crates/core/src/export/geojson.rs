@@ -19,9 +19,9 @@ use super::flight::{
 };
 use super::options::Layer;
 use crate::error::InputError;
-use crate::eval::{index_plan, metrics_of, Violation};
+use crate::eval::{index_plan, metrics_of, UavMetrics, Violation};
 use crate::geo::LocalFrame;
-use crate::model::{GeoOrigin, Instance, Point};
+use crate::model::{GeoOrigin, Instance, Point, Region};
 use crate::plan::Plan;
 use crate::problem::{IndexedStop, Problem};
 use crate::shape::counter_clockwise;
@@ -264,152 +264,202 @@ pub fn export_layer(
     let metrics = metrics_of(&problem, &routes, 0.0);
     let frame = LocalFrame::new(origin);
     let wanted = |kind: Layer| layer.is_none_or(|l| l == kind);
-    let mut features = Vec::new();
-    let mut push = |geometry: Geometry, properties: JsonValue| {
-        let properties = match (layer, properties) {
-            (Some(_), JsonValue::Object(map)) => JsonValue::Object(
-                map.into_iter()
-                    .map(|(k, v)| (short_name(&k).to_string(), v))
-                    .collect(),
-            ),
-            (_, properties) => properties,
-        };
-        features.push(feature(geometry, properties));
-    };
-
+    let mut shown: Vec<Shown> = Vec::new();
     if wanted(Layer::Stops) {
-        push(
-            Geometry::new_point(position(&frame, Point::ORIGIN)),
-            json!({"kind": "depot", "name": "depot", "title": "Depot: every UAV takes off here",
-                   "marker-color": "#222222", "marker-symbol": "airport"}),
-        );
-        if let Some(l) = instance.landing {
-            push(
-                Geometry::new_point(position(&frame, l)),
-                json!({"kind": "landing", "name": "landing site", "title": "Landing site: every UAV lands here",
-                       "marker-color": "#555555", "marker-symbol": "triangle"}),
-            );
-        }
+        shown.extend(ends(&frame, instance));
     }
-
     let served = served_by(instance.regions.len(), &routes);
-    for (i, r) in instance.regions.iter().enumerate() {
-        let fill = degradation_colour(r.degradation, r.is_eligible());
-        let (uav, planned) = match served[i] {
-            Some((u, n)) => (json!(u), n),
-            None => (JsonValue::Null, 0),
-        };
-        let title = match served[i] {
-            Some((u, n)) => format!(
-                "Region {}: degradation {:.2}, {n} of {} circles by UAV {u}",
-                r.id, r.degradation, r.circles
-            ),
-            None => format!(
-                "Region {}: degradation {:.2}, {} circles, not planned",
-                r.id, r.degradation, r.circles
-            ),
-        };
-        let stroke = served[i].map_or("#666666", |(u, _)| uav_colour(u));
-        let mut props = json!({
-            "kind": "region", "id": r.id, "name": format!("Region {}", r.id), "title": title,
-            "degradation": r.degradation,
-            "eligible": r.is_eligible(), "weight": r.weight(),
-            "circles": r.circles, "circles_planned": planned, "uav": uav,
-            "fill": fill, "fill-opacity": 0.55,
-            "stroke": stroke, "stroke-width": 1.5,
-        });
-        let polygon = r.polygon.as_ref().filter(|poly| poly.len() >= 3);
-        let as_point = |mut props: JsonValue| {
-            // Point renderers read `marker-color`, not `fill`.
-            props["marker-color"] = json!(fill);
-            (Geometry::new_point(position(&frame, r.position())), props)
-        };
-        let shown = match (polygon, layer) {
-            (_, Some(Layer::RegionPoints)) => Some(as_point(props)),
-            (Some(poly), None | Some(Layer::Regions)) => {
-                let ring = counter_clockwise(poly);
-                let mut positions: Vec<Vec<f64>> = ring
-                    .iter()
-                    .map(|&[x, y]| position(&frame, Point::new(x, y)))
-                    .collect();
-                positions.push(positions[0].clone());
-                Some((polygon_geometry(positions), props))
-            }
-            (None, None) => {
-                props["marker-size"] = json!("medium");
-                Some(as_point(props))
-            }
-            _ => None,
-        };
-        if let Some((geometry, props)) = shown {
-            push(geometry, props);
-        }
+    for (region, served) in instance.regions.iter().zip(served) {
+        shown.extend(region_feature(&frame, region, served, layer));
     }
-
     for (uav, route) in routes.iter().enumerate() {
         if route.is_empty() {
             continue;
         }
-        let um = &metrics.uavs[uav];
         if wanted(Layer::Routes) {
-            let mut line = vec![position(&frame, problem.depot)];
-            line.extend(
-                route
-                    .iter()
-                    .map(|&IndexedStop { region: s, .. }| position(&frame, problem.pos(s))),
-            );
-            line.push(position(&frame, problem.landing));
-            push(
-                line_geometry(line),
-                json!({
-                    "kind": "route", "uav": uav, "name": format!("UAV {uav} route"),
-                    "title": format!("UAV {uav}: {} stops, {} circles", route.len(), um.circles),
-                    "stops": route.len(),
-                    "energy_j": um.energy_j, "energy_left_j": um.energy_left_j,
-                    "payload_kg": um.payload_kg, "length_m": um.length_m,
-                    "circles": um.circles, "mission_s": um.mission_s,
-                    "stroke": uav_colour(uav), "stroke-width": 3, "stroke-opacity": 0.9,
-                }),
-            );
+            shown.push(route_feature(
+                &frame,
+                &problem,
+                uav,
+                route,
+                &metrics.uavs[uav],
+            ));
         }
         if wanted(Layer::Stops) {
-            for (
-                order,
-                &IndexedStop {
-                    region: s,
-                    circles: n,
-                },
-            ) in route.iter().enumerate()
-            {
-                let id = &instance.regions[s].id;
-                push(
-                    Geometry::new_point(position(&frame, problem.pos(s))),
-                    json!({
-                        "kind": "stop", "uav": uav, "order": order + 1,
-                        "name": format!("UAV {uav} stop {}: {id}", order + 1),
-                        "title": format!("UAV {uav}, stop {}: {n} circles of region {id}", order + 1),
-                        "region": id, "circles": n,
-                        "marker-color": uav_colour(uav), "marker-size": "small",
-                    }),
-                );
-            }
+            shown.extend(stop_features(&frame, &problem, instance, uav, route));
         }
     }
-
+    let features: Vec<Feature> = shown
+        .into_iter()
+        .map(|(geometry, properties)| feature(geometry, shortened(layer, properties)))
+        .collect();
     let mut collection = FeatureCollection::new(features);
+    let feasible = violations.is_empty()
+        && metrics
+            .uavs
+            .iter()
+            .all(|u| problem.energy_fits(u.energy_j) && problem.payload_fits(u.payload_kg));
     let mut meta = JsonObject::new();
     meta.insert(
         "sward".to_string(),
         json!({
             "instance": instance.name, "planner": plan.planner,
             "objective": metrics.objective, "circles": metrics.circles,
-            "feasible": violations.is_empty() && metrics.uavs.iter().all(|u| problem.energy_fits(u.energy_j) && problem.payload_fits(u.payload_kg)),
+            "feasible": feasible,
             "origin": {"lon": origin.lon, "lat": origin.lat},
             "layer": layer.map(Layer::name),
         }),
     );
     collection.foreign_members = Some(meta);
     Ok(collection)
+}
+
+/// A feature's geometry and properties, before [`feature`] makes one of them.
+type Shown = (Geometry, JsonValue);
+
+/// `properties` with a [`Layer`]'s short names, or as they are for the whole export.
+fn shortened(layer: Option<Layer>, properties: JsonValue) -> JsonValue {
+    match (layer, properties) {
+        (Some(_), JsonValue::Object(map)) => JsonValue::Object(
+            map.into_iter()
+                .map(|(k, v)| (short_name(&k).to_string(), v))
+                .collect(),
+        ),
+        (_, properties) => properties,
+    }
+}
+
+/// The depot, and the landing site where the instance has one.
+fn ends(frame: &LocalFrame, instance: &Instance) -> Vec<Shown> {
+    let mut ends = vec![(
+        Geometry::new_point(position(frame, Point::ORIGIN)),
+        json!({"kind": "depot", "name": "depot", "title": "Depot: every UAV takes off here",
+               "marker-color": "#222222", "marker-symbol": "airport"}),
+    )];
+    if let Some(l) = instance.landing {
+        ends.push((
+            Geometry::new_point(position(frame, l)),
+            json!({"kind": "landing", "name": "landing site", "title": "Landing site: every UAV lands here",
+                   "marker-color": "#555555", "marker-symbol": "triangle"}),
+        ));
+    }
+    ends
+}
+
+/// A region as `layer` shows it (`served`: the UAV that serves it and its circles): its
+/// polygon, or a point where it has none or the layer asks for points; `None` where the
+/// layer leaves it out.
+fn region_feature(
+    frame: &LocalFrame,
+    r: &Region,
+    served: Option<(usize, u32)>,
+    layer: Option<Layer>,
+) -> Option<Shown> {
+    let fill = degradation_colour(r.degradation, r.is_eligible());
+    let (uav, planned) = match served {
+        Some((u, n)) => (json!(u), n),
+        None => (JsonValue::Null, 0),
+    };
+    let title = match served {
+        Some((u, n)) => format!(
+            "Region {}: degradation {:.2}, {n} of {} circles by UAV {u}",
+            r.id, r.degradation, r.circles
+        ),
+        None => format!(
+            "Region {}: degradation {:.2}, {} circles, not planned",
+            r.id, r.degradation, r.circles
+        ),
+    };
+    let stroke = served.map_or("#666666", |(u, _)| uav_colour(u));
+    let mut props = json!({
+        "kind": "region", "id": r.id, "name": format!("Region {}", r.id), "title": title,
+        "degradation": r.degradation,
+        "eligible": r.is_eligible(), "weight": r.weight(),
+        "circles": r.circles, "circles_planned": planned, "uav": uav,
+        "fill": fill, "fill-opacity": 0.55,
+        "stroke": stroke, "stroke-width": 1.5,
+    });
+    let polygon = r.polygon.as_ref().filter(|poly| poly.len() >= 3);
+    let as_point = |mut props: JsonValue| {
+        // Point renderers read `marker-color`, not `fill`.
+        props["marker-color"] = json!(fill);
+        (Geometry::new_point(position(frame, r.position())), props)
+    };
+    match (polygon, layer) {
+        (_, Some(Layer::RegionPoints)) => Some(as_point(props)),
+        (Some(poly), None | Some(Layer::Regions)) => {
+            let ring = counter_clockwise(poly);
+            let mut positions: Vec<Vec<f64>> = ring
+                .iter()
+                .map(|&[x, y]| position(frame, Point::new(x, y)))
+                .collect();
+            positions.push(positions[0].clone());
+            Some((polygon_geometry(positions), props))
+        }
+        (None, None) => {
+            props["marker-size"] = json!("medium");
+            Some(as_point(props))
+        }
+        _ => None,
+    }
+}
+
+/// UAV `uav`'s route from the depot through its stops to the landing site, with its
+/// metrics `um`.
+fn route_feature(
+    frame: &LocalFrame,
+    problem: &Problem,
+    uav: usize,
+    route: &[IndexedStop],
+    um: &UavMetrics,
+) -> Shown {
+    let mut line = vec![position(frame, problem.depot)];
+    line.extend(
+        route
+            .iter()
+            .map(|stop| position(frame, problem.pos(stop.region))),
+    );
+    line.push(position(frame, problem.landing));
+    (
+        line_geometry(line),
+        json!({
+            "kind": "route", "uav": uav, "name": format!("UAV {uav} route"),
+            "title": format!("UAV {uav}: {} stops, {} circles", route.len(), um.circles),
+            "stops": route.len(),
+            "energy_j": um.energy_j, "energy_left_j": um.energy_left_j,
+            "payload_kg": um.payload_kg, "length_m": um.length_m,
+            "circles": um.circles, "mission_s": um.mission_s,
+            "stroke": uav_colour(uav), "stroke-width": 3, "stroke-opacity": 0.9,
+        }),
+    )
+}
+
+/// UAV `uav`'s stops, in order.
+fn stop_features(
+    frame: &LocalFrame,
+    problem: &Problem,
+    instance: &Instance,
+    uav: usize,
+    route: &[IndexedStop],
+) -> Vec<Shown> {
+    route
+        .iter()
+        .enumerate()
+        .map(|(order, stop)| {
+            let id = &instance.regions[stop.region].id;
+            let n = stop.circles;
+            (
+                Geometry::new_point(position(frame, problem.pos(stop.region))),
+                json!({
+                    "kind": "stop", "uav": uav, "order": order + 1,
+                    "name": format!("UAV {uav} stop {}: {id}", order + 1),
+                    "title": format!("UAV {uav}, stop {}: {n} circles of region {id}", order + 1),
+                    "region": id, "circles": n,
+                    "marker-color": uav_colour(uav), "marker-size": "small",
+                }),
+            )
+        })
+        .collect()
 }
 
 /// The export as a JSON string.

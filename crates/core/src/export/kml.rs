@@ -9,7 +9,7 @@ use std::fmt::Write;
 use super::flight::{file_name_safe, ExportFile, ExportFormat, Flight, FormatInfo};
 use super::mission::hover_s;
 use crate::error::InputError;
-use crate::model::Point;
+use crate::model::{Point, Region};
 use crate::problem::IndexedStop;
 use crate::shape::{circle_area_m2, counter_clockwise};
 use crate::style::{degradation_colour, uav_colour};
@@ -106,20 +106,33 @@ fn point_style(colour: &str) -> String {
     )
 }
 
-/// The whole document.
+/// The whole document: its name and summary, a folder of regions, a folder per flying
+/// UAV, and the depot and landing site.
 fn document(flight: &Flight<'_>) -> String {
-    let instance = flight.instance;
-    let problem = &flight.problem;
-    let physics = &instance.physics;
-    let metrics = &flight.evaluation.metrics;
-    let circle_m2 = circle_area_m2(physics.circle_radius_m);
-    let served = flight.served();
+    let circle_m2 = circle_area_m2(flight.instance.physics.circle_radius_m);
     let mut kml = String::from(
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n",
     );
-    let _ = writeln!(
-        kml,
-        "<name>{}</name><description>{}</description>",
+    kml.push_str(&heading(flight));
+    kml.push_str("<Folder><name>Regions</name>\n");
+    for (region, served) in flight.instance.regions.iter().zip(flight.served()) {
+        kml.push_str(&region_placemark(flight, region, served, circle_m2));
+    }
+    kml.push_str("</Folder>\n");
+    for (uav, route) in flight.flying() {
+        kml.push_str(&uav_folder(flight, uav, route, circle_m2));
+    }
+    kml.push_str(&ends(flight));
+    kml.push_str("</Document>\n</kml>\n");
+    kml
+}
+
+/// The document's name and its summary of the plan, one line.
+fn heading(flight: &Flight<'_>) -> String {
+    let instance = flight.instance;
+    let metrics = &flight.evaluation.metrics;
+    format!(
+        "<name>{}</name><description>{}</description>\n",
         escape(&format!("{} with {}", instance.name, flight.plan.planner)),
         escape(&format!(
             "Objective {:.2}; {} circles restored, {}; seed {}; {} UAVs, {} flying",
@@ -130,161 +143,199 @@ fn document(flight: &Flight<'_>) -> String {
             instance.fleet.uavs,
             flight.flying().count(),
         ))
-    );
+    )
+}
 
-    kml.push_str("<Folder><name>Regions</name>\n");
-    for (i, region) in instance.regions.iter().enumerate() {
-        let eligible = region.is_eligible();
-        let fill = degradation_colour(region.degradation, eligible);
-        let (planned, by) = match served[i] {
-            Some((u, n)) => (n, Some(u)),
-            None => (0, None),
-        };
-        let description = format!(
-            "Degradation {:.2}{}; {} circles on offer ({}); {}",
-            region.degradation,
-            if eligible {
-                ""
-            } else {
-                ", outside the restorable band"
-            },
-            region.circles,
-            units::area(f64::from(region.circles) * circle_m2),
-            match by {
-                Some(u) => format!(
-                    "{planned} planned by UAV {u} ({}, {})",
-                    units::area(f64::from(planned) * circle_m2),
-                    units::duration(hover_s(flight, planned))
-                ),
-                None => "not planned".to_string(),
-            }
-        );
-        let data = extended(&[
-            ("id", region.id.clone()),
-            ("degradation", region.degradation.to_string()),
-            ("eligible", eligible.to_string()),
-            ("weight", region.weight().to_string()),
-            ("circles", region.circles.to_string()),
-            ("circles_planned", planned.to_string()),
-            ("uav", by.map_or(String::new(), |u| u.to_string())),
-        ]);
-        let stroke = by.map_or("#666666", uav_colour);
-        let (style, geometry) = match &region.polygon {
-            Some(poly) if poly.len() >= 3 => {
-                let ring = counter_clockwise(poly);
-                let mut coordinates: Vec<String> = ring
-                    .iter()
-                    .map(|&[x, y]| coordinate(flight, Point::new(x, y), 0.0))
-                    .collect();
-                coordinates.push(coordinates[0].clone());
-                (
-                    format!(
-                        "<Style><LineStyle><color>{}</color><width>1.5</width></LineStyle><PolyStyle><color>{}</color></PolyStyle></Style>",
-                        kml_colour(stroke, 1.0),
-                        kml_colour(&fill, 0.55)
-                    ),
-                    format!(
-                        "<Polygon><outerBoundaryIs><LinearRing><coordinates>{}</coordinates></LinearRing></outerBoundaryIs></Polygon>",
-                        coordinates.join(" ")
-                    ),
-                )
-            }
-            _ => (
-                point_style(&fill),
-                format!(
-                    "<Point><coordinates>{}</coordinates></Point>",
-                    coordinate(flight, region.position(), 0.0)
-                ),
+/// A region's placemark: its polygon (or point), coloured by degradation and outlined in
+/// the colour of the UAV that serves it (`served`: the UAV and its circles).
+fn region_placemark(
+    flight: &Flight<'_>,
+    region: &Region,
+    served: Option<(usize, u32)>,
+    circle_m2: f64,
+) -> String {
+    let eligible = region.is_eligible();
+    let (planned, by) = match served {
+        Some((u, n)) => (n, Some(u)),
+        None => (0, None),
+    };
+    let description = format!(
+        "Degradation {:.2}{}; {} circles on offer ({}); {}",
+        region.degradation,
+        if eligible {
+            ""
+        } else {
+            ", outside the restorable band"
+        },
+        region.circles,
+        units::area(f64::from(region.circles) * circle_m2),
+        match by {
+            Some(u) => format!(
+                "{planned} planned by UAV {u} ({}, {})",
+                units::area(f64::from(planned) * circle_m2),
+                units::duration(hover_s(flight, planned))
             ),
-        };
-        kml.push_str(&placemark(
-            &format!("Region {}", region.id),
-            &description,
-            &style,
-            &data,
-            &geometry,
-        ));
-    }
-    kml.push_str("</Folder>\n");
-
-    for (uav, route) in flight.flying() {
-        let used = &metrics.uavs[uav];
-        let altitude = flight.options.altitude_of(uav);
-        let colour = uav_colour(uav);
-        let _ = writeln!(kml, "<Folder><name>UAV {uav}</name>");
-        let mut line = vec![coordinate(flight, problem.depot, altitude)];
-        line.extend(
-            route
-                .iter()
-                .map(|&IndexedStop { region: s, .. }| coordinate(flight, problem.pos(s), altitude)),
-        );
-        line.push(coordinate(flight, problem.landing, altitude));
-        let seed_kg = used.payload_kg;
-        let description = format!(
-            "{} stops, {} circles; {} at {altitude} m; {}; energy {}; seed {}",
-            route.len(),
-            units::grouped(used.circles as f64, 0),
-            units::length(used.length_m),
-            units::duration(used.mission_s),
-            units::battery(used.energy_j, problem.energy_j),
-            units::seed(seed_kg, used.circles as f64 * circle_m2),
-        );
-        kml.push_str(&placemark(
-            &format!("UAV {uav} route"),
-            &description,
-            &format!(
-                "<Style><LineStyle><color>{}</color><width>3</width></LineStyle></Style>",
-                kml_colour(colour, 0.9)
-            ),
-            &extended(&[
-                ("uav", uav.to_string()),
-                ("stops", route.len().to_string()),
-                ("circles", used.circles.to_string()),
-                ("length_m", used.length_m.to_string()),
-                ("energy_j", used.energy_j.to_string()),
-                ("payload_kg", used.payload_kg.to_string()),
-                ("mission_s", used.mission_s.to_string()),
-                ("altitude_m", altitude.to_string()),
-            ]),
-            &format!(
-                "<LineString><altitudeMode>relativeToGround</altitudeMode><coordinates>{}</coordinates></LineString>",
-                line.join(" ")
-            ),
-        ));
-        for (
-            k,
-            &IndexedStop {
-                region: s,
-                circles: n,
-            },
-        ) in route.iter().enumerate()
-        {
-            let region = &instance.regions[s];
-            kml.push_str(&placemark(
-                &format!("UAV {uav} stop {}: {}", k + 1, region.id),
-                &format!(
-                    "{n} circles ({}), hover {}",
-                    units::area(f64::from(n) * circle_m2),
-                    units::duration(hover_s(flight, n))
-                ),
-                &point_style(colour),
-                &extended(&[
-                    ("uav", uav.to_string()),
-                    ("order", (k + 1).to_string()),
-                    ("region", region.id.clone()),
-                    ("circles", n.to_string()),
-                    ("hover_s", hover_s(flight, n).to_string()),
-                ]),
-                &format!(
-                    "<Point><altitudeMode>relativeToGround</altitudeMode><coordinates>{}</coordinates></Point>",
-                    coordinate(flight, problem.pos(s), altitude)
-                ),
-            ));
+            None => "not planned".to_string(),
         }
-        kml.push_str("</Folder>\n");
-    }
+    );
+    let data = extended(&[
+        ("id", region.id.clone()),
+        ("degradation", region.degradation.to_string()),
+        ("eligible", eligible.to_string()),
+        ("weight", region.weight().to_string()),
+        ("circles", region.circles.to_string()),
+        ("circles_planned", planned.to_string()),
+        ("uav", by.map_or(String::new(), |u| u.to_string())),
+    ]);
+    let fill = degradation_colour(region.degradation, eligible);
+    let stroke = by.map_or("#666666", uav_colour);
+    let (style, geometry) = region_shape(flight, region, &fill, stroke);
+    placemark(
+        &format!("Region {}", region.id),
+        &description,
+        &style,
+        &data,
+        &geometry,
+    )
+}
 
-    kml.push_str(&placemark(
+/// A region's style and geometry: its polygon counter-clockwise where it has one of three
+/// vertices or more, else a point at its position.
+fn region_shape(
+    flight: &Flight<'_>,
+    region: &Region,
+    fill: &str,
+    stroke: &str,
+) -> (String, String) {
+    match &region.polygon {
+        Some(poly) if poly.len() >= 3 => {
+            let ring = counter_clockwise(poly);
+            let mut coordinates: Vec<String> = ring
+                .iter()
+                .map(|&[x, y]| coordinate(flight, Point::new(x, y), 0.0))
+                .collect();
+            coordinates.push(coordinates[0].clone());
+            (
+                format!(
+                    "<Style><LineStyle><color>{}</color><width>1.5</width></LineStyle><PolyStyle><color>{}</color></PolyStyle></Style>",
+                    kml_colour(stroke, 1.0),
+                    kml_colour(fill, 0.55)
+                ),
+                format!(
+                    "<Polygon><outerBoundaryIs><LinearRing><coordinates>{}</coordinates></LinearRing></outerBoundaryIs></Polygon>",
+                    coordinates.join(" ")
+                ),
+            )
+        }
+        _ => (
+            point_style(fill),
+            format!(
+                "<Point><coordinates>{}</coordinates></Point>",
+                coordinate(flight, region.position(), 0.0)
+            ),
+        ),
+    }
+}
+
+/// UAV `uav`'s folder: its route at its altitude, then its stops in order.
+fn uav_folder(flight: &Flight<'_>, uav: usize, route: &[IndexedStop], circle_m2: f64) -> String {
+    let mut folder = format!("<Folder><name>UAV {uav}</name>\n");
+    folder.push_str(&route_placemark(flight, uav, route, circle_m2));
+    for (k, stop) in route.iter().enumerate() {
+        folder.push_str(&stop_placemark(flight, uav, k, *stop, circle_m2));
+    }
+    folder.push_str("</Folder>\n");
+    folder
+}
+
+/// The line UAV `uav` flies, from the depot through its stops to the landing site, with
+/// its figures.
+fn route_placemark(
+    flight: &Flight<'_>,
+    uav: usize,
+    route: &[IndexedStop],
+    circle_m2: f64,
+) -> String {
+    let problem = &flight.problem;
+    let used = &flight.evaluation.metrics.uavs[uav];
+    let altitude = flight.options.altitude_of(uav);
+    let mut line = vec![coordinate(flight, problem.depot, altitude)];
+    line.extend(
+        route
+            .iter()
+            .map(|stop| coordinate(flight, problem.pos(stop.region), altitude)),
+    );
+    line.push(coordinate(flight, problem.landing, altitude));
+    let description = format!(
+        "{} stops, {} circles; {} at {altitude} m; {}; energy {}; seed {}",
+        route.len(),
+        units::grouped(used.circles as f64, 0),
+        units::length(used.length_m),
+        units::duration(used.mission_s),
+        units::battery(used.energy_j, problem.energy_j),
+        units::seed(used.payload_kg, used.circles as f64 * circle_m2),
+    );
+    placemark(
+        &format!("UAV {uav} route"),
+        &description,
+        &format!(
+            "<Style><LineStyle><color>{}</color><width>3</width></LineStyle></Style>",
+            kml_colour(uav_colour(uav), 0.9)
+        ),
+        &extended(&[
+            ("uav", uav.to_string()),
+            ("stops", route.len().to_string()),
+            ("circles", used.circles.to_string()),
+            ("length_m", used.length_m.to_string()),
+            ("energy_j", used.energy_j.to_string()),
+            ("payload_kg", used.payload_kg.to_string()),
+            ("mission_s", used.mission_s.to_string()),
+            ("altitude_m", altitude.to_string()),
+        ]),
+        &format!(
+            "<LineString><altitudeMode>relativeToGround</altitudeMode><coordinates>{}</coordinates></LineString>",
+            line.join(" ")
+        ),
+    )
+}
+
+/// Stop `k` (from 0) of UAV `uav`: the circles it seeds there and its hover.
+fn stop_placemark(
+    flight: &Flight<'_>,
+    uav: usize,
+    k: usize,
+    stop: IndexedStop,
+    circle_m2: f64,
+) -> String {
+    let region = &flight.instance.regions[stop.region];
+    let n = stop.circles;
+    let altitude = flight.options.altitude_of(uav);
+    placemark(
+        &format!("UAV {uav} stop {}: {}", k + 1, region.id),
+        &format!(
+            "{n} circles ({}), hover {}",
+            units::area(f64::from(n) * circle_m2),
+            units::duration(hover_s(flight, n))
+        ),
+        &point_style(uav_colour(uav)),
+        &extended(&[
+            ("uav", uav.to_string()),
+            ("order", (k + 1).to_string()),
+            ("region", region.id.clone()),
+            ("circles", n.to_string()),
+            ("hover_s", hover_s(flight, n).to_string()),
+        ]),
+        &format!(
+            "<Point><altitudeMode>relativeToGround</altitudeMode><coordinates>{}</coordinates></Point>",
+            coordinate(flight, flight.problem.pos(stop.region), altitude)
+        ),
+    )
+}
+
+/// The depot's placemark, and the landing site's where the instance has one.
+fn ends(flight: &Flight<'_>) -> String {
+    let problem = &flight.problem;
+    let mut kml = placemark(
         "Depot",
         "Take-off: every UAV starts here",
         &point_style("#222222"),
@@ -293,8 +344,8 @@ fn document(flight: &Flight<'_>) -> String {
             "<Point><coordinates>{}</coordinates></Point>",
             coordinate(flight, problem.depot, 0.0)
         ),
-    ));
-    if instance.landing.is_some() {
+    );
+    if flight.instance.landing.is_some() {
         kml.push_str(&placemark(
             "Landing site",
             "Every UAV lands here",
@@ -306,6 +357,5 @@ fn document(flight: &Flight<'_>) -> String {
             ),
         ));
     }
-    kml.push_str("</Document>\n</kml>\n");
     kml
 }
