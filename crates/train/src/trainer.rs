@@ -145,6 +145,9 @@ pub struct Scores {
     pub circles: f64,
 }
 
+/// A training step's outcome: the learner moved on, and what the step measured.
+pub type StepResult<N, C> = Result<(Learner<N, C>, Stepped), String>;
+
 /// What a model brings to [`train`]: everything the loop does not share.
 pub trait Trainee {
     type Net: Module;
@@ -164,7 +167,7 @@ pub trait Trainee {
         phase: Phase,
         learner: Learner<Self::Net, Self::Critic>,
         state: &RunState,
-    ) -> Result<(Learner<Self::Net, Self::Critic>, Stepped), String>;
+    ) -> StepResult<Self::Net, Self::Critic>;
     /// Scores `net` on the validation set.
     fn validate(&self, net: &Self::Net) -> Result<Scores, String>;
     /// Exports `net`, the best so far, into `out` (its ONNX graphs).

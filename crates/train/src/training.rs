@@ -29,7 +29,8 @@ use crate::log::LogRow;
 use crate::model::{Critic, PolicyNet};
 use crate::rollout::{self, Decode};
 use crate::trainer::{
-    io, mean, scalar, Learner, Phase, PhasePlan, Progress, RunState, Scores, Stepped, Trainee,
+    io, mean, scalar, Learner, Phase, PhasePlan, Progress, RunState, Scores, StepResult, Stepped,
+    Trainee,
 };
 
 /// The baseline of the policy gradient.
@@ -398,7 +399,7 @@ impl Trainee for Bfprl<'_> {
         phase: Phase,
         learner: Learner<PolicyNet, Critic>,
         state: &RunState,
-    ) -> Result<(Learner<PolicyNet, Critic>, Stepped), String> {
+    ) -> StepResult<PolicyNet, Critic> {
         let Some(Ok(prepared)) = self.batches.as_ref().map(mpsc::Receiver::recv) else {
             return Err("the batch producer stopped".into());
         };

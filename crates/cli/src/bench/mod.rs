@@ -31,8 +31,8 @@ mod setup;
 mod top;
 
 use grid::{aggregate, run_instance, summarize, Config, ConfigResult, InstanceResult};
-use report::{command_line, cpu_model, markdown, to_json};
 use parallel::parallel;
+use report::{command_line, cpu_model, markdown, to_json};
 use setup::Setup;
 use top::{run_top, top_inputs};
 

@@ -6,8 +6,8 @@ use std::fmt::Write as _;
 use serde_json::{json, Value};
 
 use super::grid::{gap_pct, is_best, ConfigResult, Summary};
-use super::top::TopReport;
 use super::setup::Setup;
+use super::top::TopReport;
 
 /// The command line as typed, quoted for a POSIX shell, with the program named `sward`.
 pub(super) fn command_line() -> String {

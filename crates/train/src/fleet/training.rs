@@ -38,8 +38,8 @@ use crate::field::FieldCheck;
 use crate::field::{FIELD_INSTANCES, FIELD_SCENARIO};
 use crate::log::LogRow;
 use crate::trainer::{
-    io, mean, scalar, Learner, Phase, PhasePlan, Progress, RunDir, RunState, Scores, Stepped,
-    Trainee,
+    io, mean, scalar, Learner, Phase, PhasePlan, Progress, RunDir, RunState, Scores, StepResult,
+    Stepped, Trainee,
 };
 
 /// Everything a run depends on, saved as `config.json` beside the weights.
@@ -405,7 +405,7 @@ impl<N: FleetNet> Trainee for Fleet<'_, N> {
         _: Phase,
         mut learner: Learner<N, FleetCritic>,
         state: &RunState,
-    ) -> Result<(Learner<N, FleetCritic>, Stepped), String> {
+    ) -> StepResult<N, FleetCritic> {
         let config = self.config;
         let camp = self.model.agent_tokens;
         let (_, instances) = data::training_batch(config.seed, state.step, self.per_batch);
