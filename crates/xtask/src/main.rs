@@ -85,11 +85,11 @@ fn wasm_test(packages: &[&str], targets: &[&str], timeout_s: &str) -> Result<()>
         .env("WASM_BINDGEN_TEST_TIMEOUT", timeout_s))
 }
 
-/// The architecture invariants that tools can check: every file formatted by rustfmt;
-/// no tracked file naming a folder beside the checkout (`standalone.rs`); no import
-/// circle between the files of a crate (`cycles.rs`); clippy clean on every target of
-/// every crate, with the workspace's lints and the core's disallowed clocks, threads, IO
-/// and hash maps (`crates/core/clippy.toml`); and a page that links no tract.
+/// The architecture invariants that tools can check before anything compiles: every file
+/// formatted by rustfmt; no tracked file naming a folder beside the checkout
+/// (`standalone.rs`); no import circle between the files of a crate (`cycles.rs`); and a
+/// page that links no tract. Clippy runs inside the native stage's build
+/// ([`native_cargo`]).
 fn invariants() -> Result<()> {
     run(cargo().args(["fmt", "--all", "--check"]))?;
     // The fuzz targets are a workspace of their own, so `--all` does not reach them.
@@ -98,15 +98,6 @@ fn invariants() -> Result<()> {
         .arg(root().join("crates/core/fuzz/Cargo.toml")))?;
     standalone::check()?;
     cycles::main()?;
-    // The page and the worker compile natively too, so `--workspace` covers them.
-    run(cargo().args([
-        "clippy",
-        "--workspace",
-        "--all-targets",
-        "--",
-        "-D",
-        "warnings",
-    ]))?;
     let out = cargo()
         .current_dir(root())
         .args([
@@ -137,8 +128,8 @@ fn invariants() -> Result<()> {
     }
     eprintln!(
         "xtask: invariants hold: formatted, no tracked file names a folder beside the \
-         checkout, no import circles, clippy clean on every target of every crate, and \
-         the page links no tract"
+         checkout, no import circles, and the page links no tract (clippy lints every \
+         target in the native stage's build)"
     );
     Ok(())
 }
@@ -146,11 +137,39 @@ fn invariants() -> Result<()> {
 /// The targets of the native stage's `cargo test`: every crate, every target.
 const NATIVE_TESTS: &[&str] = &["--workspace", "--all-targets"];
 
+/// Cargo for the native stage, with clippy linting every target of every crate as it
+/// compiles them (`-D warnings`: the workspace's lints, functions of at most 150 lines,
+/// the core's disallowed clocks, threads, IO and hash maps, the page's disallowed sums).
+/// `cargo clippy` is this same driver in check mode; a check build of every dependency
+/// (burn, tract, Leptos) that nothing else reuses cost CI about six minutes, so the
+/// lints ride on the test build instead. Every native cargo run of `cargo xtask test`
+/// goes through here, so the members are compiled once.
+fn native_cargo() -> Result<Command> {
+    let out = Command::new("rustc")
+        .args(["--print", "sysroot"])
+        .output()
+        .context("asking rustc for its sysroot")?;
+    let sysroot = String::from_utf8_lossy(&out.stdout).trim().to_string();
+    let driver = PathBuf::from(sysroot).join("bin").join("clippy-driver");
+    if !driver.is_file() {
+        bail!(
+            "clippy-driver is not at {}: install clippy (rustup component add clippy)",
+            driver.display()
+        );
+    }
+    let mut cmd = cargo();
+    cmd.env("RUSTC_WORKSPACE_WRAPPER", driver).env(
+        "CLIPPY_ARGS",
+        "-D__CLIPPY_HACKERY__warnings__CLIPPY_HACKERY__",
+    );
+    Ok(cmd)
+}
+
 /// The path of the test binary `name` as the native stage built it, asked of cargo with
 /// that stage's own arguments, so nothing is compiled again (a build of that one target
 /// alone would resolve it anew, and compile it again).
 fn native_test_binary(name: &str) -> Result<PathBuf> {
-    let out = cargo()
+    let out = native_cargo()?
         .current_dir(root())
         .args(["test", "--no-run", "--message-format=json"])
         .args(NATIVE_TESTS)
@@ -213,14 +232,15 @@ fn test() -> Result<()> {
         Ok(())
     };
     step(
-        "invariants (formatting, a repository standing alone, no import circles, clippy on every crate, the page's dependencies)",
+        "invariants (formatting, a repository standing alone, no import circles, the page's dependencies)",
         &mut invariants,
     )?;
     // One cargo run for every crate, the page's pure modules (document, history, tools,
     // view, ...) included: both cores stay busy while the slow crates compile.
-    step("native unit and integration tests", &mut || {
-        run(cargo().args(["test"]).args(NATIVE_TESTS))
-    })?;
+    step(
+        "native unit and integration tests, clippy on every target as they build",
+        &mut || run(native_cargo()?.args(["test"]).args(NATIVE_TESTS)),
+    )?;
     // Every wasm32 build uses the site's profile: tract's debug build runs the policy far
     // too slowly in the browser, and the site build below reuses these artifacts. First
     // the page's state in a real browser (localStorage, undo, splitting, imports), built
