@@ -80,7 +80,7 @@ pub fn tools(browser: bool) -> Result<()> {
     if !String::from_utf8_lossy(&targets.stdout).contains("wasm32-unknown-unknown") {
         run(Command::new("rustup").args(["target", "add", "wasm32-unknown-unknown"]))?;
     }
-    // The invariants stage of `cargo xtask test` runs clippy and rustfmt, which a
+    // `cargo xtask test` runs rustfmt (invariants) and clippy-driver (native stage), which a
     // minimal rustup profile leaves out.
     for component in ["clippy", "fmt"] {
         let present = Command::new("cargo")
