@@ -1032,7 +1032,11 @@ fn a_campaign_is_planned_in_the_worker_and_flown_sortie_by_sortie() -> Result<()
     Ok(())
 }
 
-/// Presses "Prove bound" on the plan shown (scoring `objective`) and waits for the worker's
+/// How long the end-to-end test lets "Prove bound" run, in seconds.
+const PROVE_FOR_S: &str = "3";
+
+/// Sets "prove for" to [`PROVE_FOR_S`], presses "Prove bound" on the plan shown (scoring
+/// `objective`) and waits for the worker's
 /// column generation: the bound it shows is no looser than the Lagrangian one before it
 /// and no lower than the plan, and the metrics table names its method. Returns the
 /// status line.
@@ -1055,6 +1059,23 @@ fn prove_bound(browser: &Browser, objective: f64) -> Result<String> {
         None,
         "Prove bound is off with the gap at {}",
         browser.text("#metric-gap-bound")?
+    );
+    // A "prove for" the page refuses leaves the one in force; the one it takes is how
+    // long the column generation runs, at most (a few seconds here, not the default 30).
+    browser.set_value("#prove-for", "0")?;
+    let refused = browser.status()?;
+    assert!(
+        refused.starts_with("Prove for: \"0\" is not") && !refused.contains('\n'),
+        "status: {refused:?}"
+    );
+    assert_eq!(
+        browser.script("return document.getElementById('prove-for').value")?,
+        "30"
+    );
+    browser.set_value("#prove-for", PROVE_FOR_S)?;
+    assert_eq!(
+        browser.status()?,
+        format!("Prove bound now runs the column generation for up to {PROVE_FOR_S} s.")
     );
     browser.click(&prove)?;
     let deadline = Instant::now() + Duration::from_secs(90);

@@ -10,7 +10,7 @@ use std::process::{Child, Command, Stdio};
 
 use anyhow::{bail, Context, Result};
 
-use crate::process::{cargo, root};
+use crate::process::{at_priority, cargo, root, run, Beside};
 
 /// One fuzz target and where its seeds come from: every file of `dir` whose name ends
 /// with one of `suffixes`.
@@ -80,7 +80,7 @@ pub fn main(args: &[String]) -> Result<()> {
         }
     }
     let chosen = chosen(&names)?;
-    Build::start(false)?.finish()?;
+    run(&mut build_command())?;
     run_targets(&chosen, seconds, false)
 }
 
@@ -100,77 +100,29 @@ fn chosen(names: &[&str]) -> Result<Vec<&'static Target>> {
         .collect()
 }
 
-/// A command running `program`, through `nice -n 19` where `background`: it then takes
-/// only the cores that other work leaves idle.
-fn at_priority(program: impl AsRef<std::ffi::OsStr>, background: bool) -> Command {
-    if background {
-        let mut nice = Command::new("nice");
-        nice.args(["-n", "19"]).arg(program);
-        nice
-    } else {
-        Command::new(program)
-    }
+/// The cargo command that builds the targets, with the instrumentation flags.
+fn build_command() -> Command {
+    let mut command = cargo();
+    command
+        .current_dir(root())
+        .args(["build", "--release", "--bins", "--target", HOST])
+        .arg("--manifest-path")
+        .arg(fuzz_dir().join("Cargo.toml"))
+        .arg("--target-dir")
+        .arg(out_dir().join("build"))
+        .env("RUSTFLAGS", RUSTFLAGS);
+    command
 }
 
-/// The build of the fuzz targets, running.
-pub struct Build {
-    child: Child,
-    log: PathBuf,
-}
-
-impl Build {
-    /// Starts building the targets; `background` builds at the lowest CPU priority into a
-    /// log, so that it only takes the cores another build leaves idle (`cargo xtask test`
-    /// starts it beside the native build), else in the foreground.
-    pub fn start(background: bool) -> Result<Build> {
-        fs::create_dir_all(out_dir())?;
-        let log = out_dir().join("build.log");
-        let mut command = at_priority(cargo().get_program(), background);
-        command
-            .current_dir(root())
-            .args(["build", "--release", "--bins", "--target", HOST])
-            .arg("--manifest-path")
-            .arg(fuzz_dir().join("Cargo.toml"))
-            .arg("--target-dir")
-            .arg(out_dir().join("build"))
-            .env("RUSTFLAGS", RUSTFLAGS);
-        if background {
-            let file =
-                fs::File::create(&log).with_context(|| format!("creating {}", log.display()))?;
-            command.stdout(file.try_clone()?).stderr(file);
-        }
-        eprintln!(
-            "xtask: building the fuzz targets{}",
-            if background { " in the background" } else { "" }
-        );
-        let child = command
-            .spawn()
-            .context("starting the fuzz targets' build")?;
-        Ok(Build { child, log })
-    }
-
-    /// Waits for the build; a failure shows the end of its log.
-    pub fn finish(mut self) -> Result<()> {
-        let status = self.child.wait().context("waiting for the fuzz build")?;
-        if !status.success() {
-            if let Ok(text) = fs::read_to_string(&self.log) {
-                let lines: Vec<&str> = text.lines().collect();
-                for line in &lines[lines.len().saturating_sub(40)..] {
-                    eprintln!("  {line}");
-                }
-            }
-            bail!("building the fuzz targets failed ({status})");
-        }
-        Ok(())
-    }
-}
-
-impl Drop for Build {
-    /// A build left behind (a stage before the fuzz stage failed) is stopped.
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
+/// Starts building the targets at the lowest CPU priority, into a log, so that the build
+/// only takes the cores another build leaves idle (`cargo xtask test` starts it beside
+/// the site build).
+pub fn build_beside() -> Result<Beside> {
+    Beside::start(
+        at_priority(&build_command(), true),
+        "the fuzz targets' build",
+        out_dir().join("build.log"),
+    )
 }
 
 /// Runs every target of `targets` for `seconds`, all at once (each is one process, and
@@ -246,7 +198,7 @@ fn start_target(target: &Target, seconds: u64, background: bool) -> Result<(Chil
     if seeded == 0 {
         bail!("fuzz target {} found no seed files", target.name);
     }
-    let child = at_priority(binary(target), background)
+    let child = at_priority(&Command::new(binary(target)), background)
         .current_dir(root())
         .arg(format!("-max_total_time={seconds}"))
         .arg("-seed=1")

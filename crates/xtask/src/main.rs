@@ -12,6 +12,7 @@ mod fuzz;
 mod install;
 mod process;
 mod standalone;
+mod state_layer;
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -19,7 +20,7 @@ use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
 
-use process::{cargo, root, run};
+use process::{cargo, root, run, Beside};
 
 const USAGE: &str = "usage: cargo xtask <serve | test | build | install | fuzz | cycles>
   serve    install what is missing, build and serve the workbench on http://127.0.0.1:8080
@@ -36,7 +37,7 @@ fn main() {
     let result = match args.first().map(String::as_str) {
         Some("serve") => serve(),
         Some("test") => test(),
-        Some("build") => install::tools(false).and_then(|()| build_site()),
+        Some("build") => install::tools(false).and_then(|()| build_site(false)),
         Some("install") => install::tools(true),
         Some("fuzz") => fuzz::main(&args[1..]),
         Some("cycles") => cycles::main(),
@@ -51,8 +52,14 @@ fn main() {
     }
 }
 
-fn build_site() -> Result<()> {
-    run(Command::new(install::cargo_bin("trunk")).args(["build", "--release"]))
+/// Builds the site into `dist/`; `linted`, with clippy linting the page and the worker as
+/// they compile (as `cargo xtask test` does, so that they reuse its browser tests' build).
+fn build_site(linted: bool) -> Result<()> {
+    let mut trunk = Command::new(install::cargo_bin("trunk"));
+    if linted {
+        lint(&mut trunk)?;
+    }
+    run(trunk.args(["build", "--release"]))
 }
 
 fn serve() -> Result<()> {
@@ -75,7 +82,7 @@ fn wasm_test(packages: &[&str], targets: &[&str], timeout_s: &str) -> Result<()>
     }
     args.extend(["--target", "wasm32-unknown-unknown"]);
     args.extend(targets);
-    run(cargo()
+    run(linted_cargo()?
         .args(args)
         .env(
             "CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER",
@@ -88,8 +95,8 @@ fn wasm_test(packages: &[&str], targets: &[&str], timeout_s: &str) -> Result<()>
 /// The architecture invariants that tools can check before anything compiles: every file
 /// formatted by rustfmt; no tracked file naming a folder beside the checkout
 /// (`standalone.rs`); no import circle between the files of a crate (`cycles.rs`); and a
-/// page that links no tract. Clippy runs inside the native stage's build
-/// ([`native_cargo`]).
+/// page that links no tract; no state module of the page naming a component
+/// (`state_layer.rs`). Clippy runs inside the builds of the later steps ([`lint`]).
 fn invariants() -> Result<()> {
     run(cargo().args(["fmt", "--all", "--check"]))?;
     // The fuzz targets are a workspace of their own, so `--all` does not reach them.
@@ -98,6 +105,7 @@ fn invariants() -> Result<()> {
         .arg(root().join("crates/core/fuzz/Cargo.toml")))?;
     standalone::check()?;
     cycles::main()?;
+    state_layer::check()?;
     let out = cargo()
         .current_dir(root())
         .args([
@@ -134,17 +142,23 @@ fn invariants() -> Result<()> {
     Ok(())
 }
 
-/// The targets of the native stage's `cargo test`: every crate, every target.
-const NATIVE_TESTS: &[&str] = &["--workspace", "--all-targets"];
+/// The targets of the native stage's `cargo test`: every crate but the page, every
+/// target. The page's tests run in headless Chromium instead (`wasm_test`), in the
+/// wasm32 build that the site reuses: a native build of Leptos and web-sys for them
+/// cost the clean CI run about a minute.
+const NATIVE_TESTS: &[&str] = &["--workspace", "--exclude", "sward-web", "--all-targets"];
 
-/// Cargo for the native stage, with clippy linting every target of every crate as it
-/// compiles them (`-D warnings`: the workspace's lints, functions of at most 150 lines,
-/// the core's disallowed clocks, threads, IO and hash maps, the page's disallowed sums).
-/// `cargo clippy` is this same driver in check mode; a check build of every dependency
-/// (burn, tract, Leptos) that nothing else reuses cost CI about six minutes, so the
-/// lints ride on the test build instead. Every native cargo run of `cargo xtask test`
-/// goes through here, so the members are compiled once.
-fn native_cargo() -> Result<Command> {
+/// Makes `cmd` (cargo, or Trunk, which runs cargo) compile with clippy linting every
+/// target of every workspace crate as it compiles it (`-D warnings`: the workspace's
+/// lints, functions of at most 150 lines, the core's disallowed clocks, threads, IO and
+/// hash maps, the page's disallowed sums). `cargo clippy` is this same driver in check
+/// mode; a check build of every dependency (burn, tract, Leptos) that nothing else
+/// reuses cost CI about six minutes, so the lints ride on the test and site builds
+/// instead: the native build lints the native crates, the browser tests' build the page
+/// (and the core and the worker on wasm32), and the site build the page's and the
+/// worker's programs. Every cargo run of `cargo xtask test` is linted, so the members
+/// are compiled once per target.
+fn lint(cmd: &mut Command) -> Result<&mut Command> {
     let out = Command::new("rustc")
         .args(["--print", "sysroot"])
         .output()
@@ -157,11 +171,16 @@ fn native_cargo() -> Result<Command> {
             driver.display()
         );
     }
-    let mut cmd = cargo();
-    cmd.env("RUSTC_WORKSPACE_WRAPPER", driver).env(
+    Ok(cmd.env("RUSTC_WORKSPACE_WRAPPER", driver).env(
         "CLIPPY_ARGS",
         "-D__CLIPPY_HACKERY__warnings__CLIPPY_HACKERY__",
-    );
+    ))
+}
+
+/// Cargo with clippy's lints ([`lint`]).
+fn linted_cargo() -> Result<Command> {
+    let mut cmd = cargo();
+    lint(&mut cmd)?;
     Ok(cmd)
 }
 
@@ -169,7 +188,7 @@ fn native_cargo() -> Result<Command> {
 /// that stage's own arguments, so nothing is compiled again (a build of that one target
 /// alone would resolve it anew, and compile it again).
 fn native_test_binary(name: &str) -> Result<PathBuf> {
-    let out = native_cargo()?
+    let out = linted_cargo()?
         .current_dir(root())
         .args(["test", "--no-run", "--message-format=json"])
         .args(NATIVE_TESTS)
@@ -235,45 +254,63 @@ fn test() -> Result<()> {
         "invariants (formatting, a repository standing alone, no import circles, the page's dependencies)",
         &mut invariants,
     )?;
-    // One cargo run for every crate, the page's pure modules (document, history, tools,
-    // view, ...) included: both cores stay busy while the slow crates compile.
+    // One cargo build for every native crate: both cores stay busy while the slow
+    // crates compile.
     step(
-        "native unit and integration tests, clippy on every target as they build",
-        &mut || run(native_cargo()?.args(["test"]).args(NATIVE_TESTS)),
+        "native build of every crate but the page, every target, clippy linting as it builds",
+        &mut || {
+            run(linted_cargo()?
+                .args(["test", "--no-run"])
+                .args(NATIVE_TESTS))
+        },
+    )?;
+    // The native tests then run beside the browser tests' build, on what its links and
+    // its slow crates leave idle (nothing is compiled again: the same arguments).
+    let mut native_tests = linted_cargo()?;
+    native_tests.args(["test"]).args(NATIVE_TESTS);
+    let native_tests = Beside::start(
+        native_tests,
+        "the native tests",
+        root().join("target/xtask/native-tests.log"),
     )?;
     // Every wasm32 build uses the site's profile: tract's debug build runs the policy far
     // too slowly in the browser, and the site build below reuses these artifacts. First
-    // the page's state in a real browser (localStorage, undo, splitting, imports), built
-    // as the page is (without tract); then the core's plans against the native ones,
-    // resolved with the page (`-p sward-web`, whose target filter matches nothing there)
-    // so that the core and its dependencies are the page's, not compiled again under the
-    // core's own feature set. The learned models in the browser are tested through the
-    // shipped worker itself, in the end-to-end test below.
+    // the page's own tests in a real browser (its state: localStorage, undo, splitting,
+    // imports; the plots' pixels), built as the page is (without tract); then the core's
+    // plans against the native ones, resolved with the page (`-p sward-web`, whose
+    // target filter matches nothing there) so that the core and its dependencies are the
+    // page's, not compiled again under the core's own feature set. The learned models in
+    // the browser are tested through the shipped worker itself, in the end-to-end test.
     step(
-        "the page and the core on wasm32 in headless Chromium",
+        "the page and the core on wasm32 in headless Chromium, the native tests beside",
         &mut || {
             wasm_test(&["sward-web"], &["--lib"], "120")?;
             wasm_test(&["sward-core", "sward-web"], &["--test", "wasm"], "120")
         },
     )?;
-    // The fuzz targets build in the background at the lowest priority beside the site
-    // build, on the core its single-threaded LTO links leave idle.
-    let mut fuzz_build = None;
+    // The fuzz targets build at the lowest priority beside the site build, on the core
+    // its single-threaded LTO links leave idle.
+    let fuzz_build = fuzz::build_beside()?;
     step(
         "site build (trunk), the fuzz targets' build beside it",
-        &mut || {
-            fuzz_build = Some(fuzz::Build::start(true)?);
-            build_site()
-        },
+        &mut || build_site(true),
     )?;
+    let (native_s, log) = native_tests.finish()?;
+    // What cargo would have printed of them: each binary and its count.
+    for line in log
+        .iter()
+        .map(|line| line.trim())
+        .filter(|line| line.starts_with("Running ") || line.starts_with("test result:"))
+    {
+        eprintln!("xtask:   {line}");
+    }
     // The end-to-end test mostly waits on the browser, so the fuzz targets run beside
-    // it at the lowest priority. It runs the test binary that the native stage built.
+    // it at the lowest priority. It runs the test binary that the native build built.
+    let mut fuzz_build = Some(fuzz_build);
     step(
         "end-to-end browser test, the core's readers fuzzed beside it (libFuzzer)",
         &mut || {
-            let build = fuzz_build
-                .take()
-                .context("the fuzz build was started with the site build")?;
+            let build = fuzz_build.take().context("the fuzz build runs once")?;
             let targets: Vec<_> = fuzz::TARGETS.iter().collect();
             let (fuzzed, e2e) = std::thread::scope(|scope| {
                 let fuzzing = scope.spawn(|| {
@@ -289,6 +326,14 @@ fn test() -> Result<()> {
             e2e.and(fuzzed)
         },
     )?;
+    steps.insert(
+        2,
+        (
+            "native tests, beside the two steps after the build",
+            native_s,
+            None,
+        ),
+    );
     // CPU time beside wall time: how busy the cores were (2.0 x wall is both, all along).
     for (name, secs, cpu) in &steps {
         let cpu = cpu.map_or_else(String::new, |c| format!(" (cpu {c:.0} s)"));

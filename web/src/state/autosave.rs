@@ -450,6 +450,8 @@ mod tests {
     use super::*;
     use crate::state::document::tests::{small_document, DEMO};
     use sward_core::Instance;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     /// A document with every optional field in use: a point region, overrides, a landing.
     fn rich_document() -> Document {

@@ -192,6 +192,8 @@ mod tests {
     use super::*;
     use crate::state::autosave::Saved;
     use crate::state::planning::plan_here;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     fn demo() -> Document {
         Document::from_instance(&scenario_named(DEMO_CHOICE).expect("the demo loads"))

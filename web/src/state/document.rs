@@ -601,6 +601,8 @@ impl Document {
 pub(crate) mod tests {
     use super::*;
     use crate::state::tools::{circle_ring, rectangle_ring};
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     pub(crate) const DEMO: &str = include_str!("../../assets/demo.sward.json");
 

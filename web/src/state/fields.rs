@@ -327,6 +327,8 @@ pub const FLEET_FIELDS: [FleetField; 3] = [
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
     fn numbers_show_short_and_parse_back() {

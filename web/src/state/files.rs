@@ -236,6 +236,8 @@ mod tests {
     use crate::state::history::{Edit, History};
     use crate::state::tools::rectangle_ring;
     use sward_core::Point;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     /// Three regions around a depot point, one of them refused, and a landing point.
     const SMALL_GEOJSON: &str = r#"{ "type": "FeatureCollection", "features": [

@@ -27,6 +27,8 @@ pub use sward_core::export::file_name_safe;
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
     fn groups_thousands() {

@@ -605,6 +605,8 @@ mod tests {
     use super::*;
     use crate::state::document::tests::small_document;
     use crate::state::tools::{circle_ring, rectangle_ring};
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     fn id() -> String {
         "r1".to_string()

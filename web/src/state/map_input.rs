@@ -210,6 +210,8 @@ mod tests {
     use crate::state::document::tests::DEMO;
     use crate::state::document::Document;
     use sward_core::Instance;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     fn demo() -> Document {
         Document::from_instance(&Instance::from_json(DEMO).expect("demo").instance)

@@ -261,6 +261,8 @@ mod tests {
     use sward_core::planner::{self, PlanContext};
     use sward_core::timeline::timeline;
     use sward_core::{Problem, Scenario};
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     fn planned_timelines() -> (Instance, Vec<UavTimeline>) {
         let instance = Scenario {

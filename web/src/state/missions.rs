@@ -141,6 +141,8 @@ fn zipped(entries: &[(String, &str)]) -> Result<Vec<u8>, String> {
 mod tests {
     use super::*;
     use crate::state::planning::plan_here;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     use crate::state::commands::demo_instance as demo;
 

@@ -41,14 +41,32 @@ pub const MOST_THINK_FOR_S: f64 = 600.0;
 /// Reads the "think for" field: seconds from 0 to [`MOST_THINK_FOR_S`], where 0 leaves
 /// the searching planners their own budget.
 pub fn parse_think_for(text: &str) -> Result<f64, String> {
+    parse_seconds(
+        text,
+        0.0,
+        MOST_THINK_FOR_S,
+        "Think for",
+        " (0: the planner's own budget)",
+    )
+}
+
+/// Reads a field of seconds from `least` to `most`; a refusal names the field, `label`,
+/// and ends with `hint`.
+fn parse_seconds(
+    text: &str,
+    least: f64,
+    most: f64,
+    label: &str,
+    hint: &str,
+) -> Result<f64, String> {
     let refuse = || {
         format!(
-            "Think for: {:?} is not a number of seconds from 0 to {MOST_THINK_FOR_S:.0} (0: the planner's own budget)",
+            "{label}: {:?} is not a number of seconds from {least} to {most:.0}{hint}",
             text.trim()
         )
     };
     let seconds: f64 = text.trim().parse().map_err(|_| refuse())?;
-    if seconds.is_finite() && (0.0..=MOST_THINK_FOR_S).contains(&seconds) {
+    if seconds.is_finite() && (least..=most).contains(&seconds) {
         Ok(seconds)
     } else {
         Err(refuse())
@@ -83,9 +101,18 @@ pub fn time_limit_for(planner: &str, think_for_s: f64, automatic: bool) -> Optio
     })
 }
 
-/// How long "Prove bound" lets the worker's column generation run, at most, in seconds:
-/// `sward bound`'s default. It ends sooner where it converges.
-pub const PROVE_FOR_S: f64 = 30.0;
+/// How long "Prove bound" lets the worker's column generation run on a fresh page, at
+/// most, in seconds: `sward bound`'s default. It ends sooner where it converges.
+pub const DEFAULT_PROVE_FOR_S: f64 = 30.0;
+
+/// The shortest and the longest "prove for" the page takes, in seconds.
+pub const PROVE_FOR_RANGE_S: (f64, f64) = (0.5, 600.0);
+
+/// Reads the "prove for" field: seconds within [`PROVE_FOR_RANGE_S`].
+pub fn parse_prove_for(text: &str) -> Result<f64, String> {
+    let (least, most) = PROVE_FOR_RANGE_S;
+    parse_seconds(text, least, most, "Prove for", "")
+}
 
 /// How the page names a bound's method (`sward_core::bound::Bound::method`).
 pub fn bound_method_label(method: &str) -> &'static str {
@@ -569,6 +596,8 @@ mod tests {
     use super::*;
     use sward_policy::planners::is_learned;
     use sward_worker::solve::FALLBACK_PLANNER;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     use crate::state::commands::demo_instance as demo;
 
@@ -730,6 +759,22 @@ mod tests {
             let error = parse_think_for(bad).expect_err(bad);
             assert!(
                 error.starts_with("Think for: ") && !error.contains('\n'),
+                "{error}"
+            );
+        }
+    }
+
+    /// "Prove for" takes seconds within its range, and refuses the rest in one line.
+    #[test]
+    fn prove_for_takes_seconds_and_refuses_the_rest() {
+        assert_eq!(parse_prove_for(" 2 "), Ok(2.0));
+        assert_eq!(parse_prove_for("600"), Ok(600.0));
+        for bad in ["", "0", "0.1", "-1", "601", "NaN", "inf", "ten"] {
+            let error = parse_prove_for(bad).expect_err(bad);
+            assert!(
+                error.starts_with("Prove for: ")
+                    && error.ends_with("from 0.5 to 600")
+                    && !error.contains('\n'),
                 "{error}"
             );
         }

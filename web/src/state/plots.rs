@@ -207,6 +207,8 @@ mod tests {
     use sward_core::problem::IndexedStop;
     use sward_core::timeline::timeline;
     use sward_core::{Instance, Problem, Scenario};
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     fn instance() -> Instance {
         Scenario {

@@ -91,6 +91,8 @@ mod tests {
     use crate::state::planning::plan_here;
     use crate::state::tools::rectangle_ring;
     use sward_core::Point;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     /// A document of one region split into cells (a 200 m square) and one small region.
     fn split_document() -> Document {

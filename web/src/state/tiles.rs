@@ -476,6 +476,8 @@ pub fn tile_note(layer: &TileLayer, failed: usize) -> String {
 mod tests {
     use super::*;
     use sward_core::Point;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     fn close(a: f64, b: f64, tolerance: f64) -> bool {
         (a - b).abs() <= tolerance

@@ -962,6 +962,8 @@ pub fn distance_to_ring(p: [f64; 2], ring: &[[f64; 2]]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     /// One metre of tolerance at 10 pixels per metre.
     const SCALE: PickScale = PickScale {

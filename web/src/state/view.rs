@@ -356,6 +356,8 @@ pub fn scale_bar_metres(max_metres: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     const AREA: ScreenRect = ScreenRect {
         left: 0.0,

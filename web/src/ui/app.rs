@@ -25,9 +25,9 @@ use crate::state::commands::{
 use crate::state::format::{duration, grouped, percent};
 use crate::state::missions::{mission_formats, missions_zip, DEFAULT_MISSION_FORMAT};
 use crate::state::planning::{
-    bound_method_label, parse_think_for, parse_turnaround_min, planner_entries, searches,
-    think_for_message, PlannedRun, DEFAULT_PLANNER, MOST_THINK_FOR_S, MOST_TURNAROUND_MIN,
-    PROVE_FOR_S,
+    bound_method_label, parse_prove_for, parse_think_for, parse_turnaround_min, planner_entries,
+    searches, think_for_message, PlannedRun, DEFAULT_PLANNER, MOST_THINK_FOR_S,
+    MOST_TURNAROUND_MIN, PROVE_FOR_RANGE_S,
 };
 use crate::state::policy::{PolicyPhase, PolicyState};
 use crate::ui::campaign::CampaignPanel;
@@ -227,7 +227,7 @@ fn ScenarioControls(wb: Workbench, planning: PlanWorker, restored: bool) -> impl
     }
 }
 
-/// The plan's settings (planner, search time, turnaround), what the planner does, the
+/// The plan's settings (planner, search time, turnaround, proof time), what the planner does, the
 /// plan's buttons and its progress.
 #[component]
 fn PlanControls(
@@ -240,6 +240,7 @@ fn PlanControls(
         <PlannerChoice wb=wb planning=planning policy_phase=policy_phase />
         <ThinkForField wb=wb planning=planning />
         <TurnaroundField wb=wb planning=planning />
+        <ProveForField wb=wb planning=planning />
         <PlannerAbout wb=wb planning=planning />
         <PlanButtons wb=wb planning=planning />
     }
@@ -364,6 +365,42 @@ fn TurnaroundField(wb: Workbench, planning: PlanWorker) -> impl IntoView {
     }
 }
 
+/// How long "Prove bound" runs the column generation, at most (`#prove-for`).
+#[component]
+fn ProveForField(wb: Workbench, planning: PlanWorker) -> impl IntoView {
+    let (least, most) = PROVE_FOR_RANGE_S;
+    view! {
+        <div class="form">
+            <label
+                for="prove-for"
+                title="How long Prove bound runs the column generation in the planning worker, at most (it ends sooner where it converges)"
+            >
+                "Prove for (s)"
+            </label>
+            <input
+                id="prove-for"
+                type="number"
+                min=least
+                max=most
+                step="1"
+                prop:value=move || planning.prove_for_s.get().to_string()
+                on:change=move |event| match parse_prove_for(&event_target_value(&event)) {
+                    Ok(seconds) => {
+                        planning.prove_for_s.set(seconds);
+                        wb.say(StatusLine::info(format!(
+                            "Prove bound now runs the column generation for up to {seconds} s."
+                        )));
+                    }
+                    Err(error) => {
+                        planning.prove_for_s.notify();
+                        wb.say(StatusLine::error(error));
+                    }
+                }
+            />
+        </div>
+    }
+}
+
 /// What the chosen planner does, and why a learned one cannot plan here when its policy
 /// failed to load.
 #[component]
@@ -443,7 +480,7 @@ fn PlanButtons(wb: Workbench, planning: PlanWorker) -> impl IntoView {
             <button
                 id="prove-bound-button"
                 type="button"
-                title=format!("Prove a tighter bound on the plan shown by column generation, in the planning worker, for up to {PROVE_FOR_S} s (Cancel stops it)")
+                title=move || format!("Prove a tighter bound on the plan shown by column generation, in the planning worker, for up to {} s (Cancel stops it)", planning.prove_for_s.get())
                 disabled=move || planning.busy() || !bound_to_prove.get()
                 on:click=move |_| planning.prove_bound()
             >

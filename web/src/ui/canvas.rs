@@ -903,6 +903,8 @@ impl Painter<'_> {
 mod tests {
     use super::*;
     use crate::state::document::Document;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     /// A field with nothing drawn opens at field scale, the depot in the middle, so a
     /// region drawn with a few clicks is tens of metres across, not a few.

@@ -906,6 +906,8 @@ mod tests {
     use super::*;
     use crate::state::document::tests::small_document;
     use crate::state::planning::{MAX_FLEET_SIZE, MIN_FLEET_SIZE};
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     /// The fleet-size input's `min` and `max` say the planning rule's bounds.
     #[test]

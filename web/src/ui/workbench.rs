@@ -468,6 +468,8 @@ mod tests {
     use super::*;
     use crate::state::document::tests::small_document;
     use sward_core::Point;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     /// A depot move shifts the frame by minus the move, its undo by the move, and the
     /// view that follows keeps every point where it was on the screen.

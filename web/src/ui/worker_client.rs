@@ -19,7 +19,7 @@ use web_sys::{ErrorEvent, Event, MessageEvent, Worker};
 
 use crate::state::planning::{
     fleet_instance, plan_campaign_here, plan_here, time_limit_for, CampaignRun, PlannedRun,
-    AUTO_REPLAN_LIMIT_S, DEFAULT_THINK_FOR_S, PROVE_FOR_S,
+    AUTO_REPLAN_LIMIT_S, DEFAULT_PROVE_FOR_S, DEFAULT_THINK_FOR_S,
 };
 use crate::state::policy::{failure_message, PolicyPhase, PolicyState};
 use crate::ui::results::follow_new_plan;
@@ -211,6 +211,9 @@ pub struct PlanWorker {
     /// How long the searching planners think when Plan is pressed, in seconds (0: their
     /// own budget): the "Think for" field.
     pub think_for_s: RwSignal<f64>,
+    /// How long "Prove bound" runs the column generation, at most, in seconds: the
+    /// "Prove for" field.
+    pub prove_for_s: RwSignal<f64>,
     /// A plan on the page's thread is under way (where the worker could not start).
     pub planning_here: RwSignal<bool>,
     /// The time between two sorties of a campaign, in seconds: the "Turnaround" field.
@@ -229,6 +232,7 @@ impl PlanWorker {
             auto_replan: RwSignal::new(true),
             last_ms: StoredValue::new(None),
             think_for_s: RwSignal::new(DEFAULT_THINK_FOR_S),
+            prove_for_s: RwSignal::new(DEFAULT_PROVE_FOR_S),
             planning_here: RwSignal::new(false),
             turnaround_s: RwSignal::new(sward_core::campaign::DEFAULT_TURNAROUND_S),
         };
@@ -366,9 +370,10 @@ impl PlanWorker {
             r.in_flight().map(|flight| {
                 if let Task::ProveBound(_) = flight.job.task {
                     return format!(
-                        "{} by column generation… {:.0} % of {PROVE_FOR_S} s",
+                        "{} by column generation… {:.0} % of {} s",
                         flight.job.doing(),
-                        flight.done * 100.0
+                        flight.done * 100.0,
+                        flight.job.time_limit_s.unwrap_or(DEFAULT_PROVE_FOR_S)
                     );
                 }
                 let what = match (&flight.job.task, flight.job.automatic) {
@@ -553,7 +558,7 @@ impl PlanWorker {
     }
 
     /// Proves the bound of the plan shown by column generation in the worker, for up to
-    /// [`PROVE_FOR_S`] (the "Prove bound" button).
+    /// the "Prove for" field's seconds (the "Prove bound" button).
     pub fn prove_bound(self) {
         if let WorkerHealth::Failed(reason) = self.health.get_untracked() {
             self.wb.say(StatusLine::error(format!(
@@ -566,7 +571,7 @@ impl PlanWorker {
                 requested: run.planner.clone(),
                 instance: run.instance.clone(),
                 automatic: false,
-                time_limit_s: Some(PROVE_FOR_S),
+                time_limit_s: Some(self.prove_for_s.get_untracked()),
                 task: Task::ProveBound(run.solution.clone()),
             })
         });
@@ -608,7 +613,7 @@ impl PlanWorker {
                 id,
                 instance,
                 solution: solution.clone(),
-                time_limit_s: job.time_limit_s.unwrap_or(PROVE_FOR_S),
+                time_limit_s: job.time_limit_s.unwrap_or(DEFAULT_PROVE_FOR_S),
             },
         });
         let sent = self.live.with_value(|live| {
@@ -676,6 +681,8 @@ impl PlanWorker {
 mod tests {
     use super::*;
     use sward_core::problem::IndexedStop;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     use crate::state::commands::demo_instance as demo;
 
