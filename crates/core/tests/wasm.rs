@@ -2,6 +2,9 @@
 //! golden files written natively, bit for bit, JSON round-trips exactly, and every planner's
 //! plan passes the evaluator.
 #![cfg(target_arch = "wasm32")]
+// The core's disallowed methods (`clippy.toml`) bind the library, not its tests (the
+// pinned plans' file is shared with the native tests, which bless it from disk).
+#![allow(clippy::disallowed_methods)]
 // Tests may be long: `too_many_lines` (clippy.toml) binds the crates' own code.
 #![allow(clippy::too_many_lines)]
 
