@@ -36,6 +36,10 @@ pub struct Args {
     json: bool,
 }
 
+/// The share of `--time-limit` that the `best` plan seeding the column generation may
+/// take, at most (it usually ends far sooner).
+const SEED_SHARE: f64 = 0.2;
+
 pub fn run(args: Args) -> Result<()> {
     let instance = read_instance(&args.instance)?;
     let problem = Problem::new(&instance);
@@ -43,15 +47,21 @@ pub fn run(args: Args) -> Result<()> {
     let (b, outcome) = match args.method {
         BoundMethod::Lagrangian => (upper_bound(&problem), None),
         BoundMethod::Cg => {
-            let seed =
-                planner::Planner::solve(&planner::best::Best, &problem, &PlanContext::seeded(1))?;
             let time_limit = args.time_limit;
             let clock = move || start.elapsed().as_secs_f64() / time_limit;
+            let deadline = Deadline::new(&clock);
+            // The seed plan gets the first part of the time limit, so that `--time-limit`
+            // holds for the whole command; the column generation has what is left.
+            let seeding = PlanContext {
+                deadline: deadline.until(SEED_SHARE),
+                ..PlanContext::seeded(1)
+            };
+            let seed = planner::Planner::solve(&planner::best::Best, &problem, &seeding)?;
             let (b, o) = column_generation_bound(
                 &problem,
                 &[seed],
                 &sward_core::bound::cg::Options::default(),
-                &Deadline::new(&clock),
+                &deadline,
             );
             (b, Some(o))
         }

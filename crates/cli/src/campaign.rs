@@ -7,7 +7,7 @@ use std::time::Instant;
 use anyhow::{bail, Result};
 use sward_core::campaign::{
     fewest_sorties_bound, fewest_sorties_proven, makespan_bound_given_s, plan_campaign,
-    CampaignMetrics, CampaignOptions, PlannedCampaign, SortieGoal,
+    CampaignMetrics, CampaignOptions, PlannedCampaign, SortieGoal, MOST_TURNAROUND_S,
 };
 use sward_core::planner::Deadline;
 use sward_core::{units, Instance};
@@ -52,10 +52,10 @@ fn goals(goal: &str) -> Result<Vec<SortieGoal>> {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    if !(args.turnaround.is_finite() && args.turnaround >= 0.0) {
+    if !(args.turnaround.is_finite() && (0.0..=MOST_TURNAROUND_S).contains(&args.turnaround)) {
         bail!(
-            "--turnaround {} is not a time of 0 s or more",
-            args.turnaround
+            "--turnaround {} is not a time from 0 to {MOST_TURNAROUND_S} s (a day)",
+            sward_core::error::short_number(args.turnaround)
         );
     }
     if args.max_sorties == 0 {

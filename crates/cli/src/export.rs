@@ -175,8 +175,93 @@ pub fn write_files(
         if files.len() == 1 { "" } else { "s" },
         names.join(", ")
     );
+    if format.per_uav {
+        remove_stale_missions(dir, &names)?;
+    }
     if format.per_uav && !idle.is_empty() {
         eprintln!("sward: no mission for UAV {} (no stops)", idle.join(", "));
     }
     Ok(())
+}
+
+/// Removes the files of `dir` that an earlier export of the same instance and format
+/// left for UAVs that fly no more, so that the folder holds exactly this export's
+/// missions of the instance; other files stay.
+fn remove_stale_missions(dir: &Path, written: &[&str]) -> Result<()> {
+    let listing = std::fs::read_dir(dir).with_context(|| format!("listing {}", dir.display()))?;
+    let mut removed = Vec::new();
+    for entry in listing {
+        let entry = entry.with_context(|| format!("listing {}", dir.display()))?;
+        let name = entry.file_name().to_string_lossy().into_owned();
+        if entry.path().is_file() && is_stale_mission(&name, written) {
+            std::fs::remove_file(entry.path())
+                .with_context(|| format!("removing the stale mission {name}"))?;
+            removed.push(name);
+        }
+    }
+    if !removed.is_empty() {
+        removed.sort();
+        eprintln!(
+            "sward: removed {} mission file{} of an earlier export of this instance: {}",
+            removed.len(),
+            if removed.len() == 1 { "" } else { "s" },
+            removed.join(", ")
+        );
+    }
+    Ok(())
+}
+
+/// Whether `name` is a mission of the same instance and format as `written`
+/// (`<stem>-uav<k>.<extension>`, as `per_uav_files` names them) for a UAV that is not
+/// among them.
+fn is_stale_mission(name: &str, written: &[&str]) -> bool {
+    let Some(first) = written.first() else {
+        return false;
+    };
+    let Some((stem, rest)) = first.rsplit_once("-uav") else {
+        return false;
+    };
+    let Some((_, extension)) = rest.split_once('.') else {
+        return false;
+    };
+    let Some(number) = name
+        .strip_prefix(stem)
+        .and_then(|n| n.strip_prefix("-uav"))
+        .and_then(|n| n.strip_suffix(extension))
+        .and_then(|n| n.strip_suffix('.'))
+    else {
+        return false;
+    };
+    !number.is_empty() && number.bytes().all(|b| b.is_ascii_digit()) && !written.contains(&name)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Another UAV's mission of the same instance and format is stale; this export's own
+    /// files, other formats, other instances and other files are not.
+    #[test]
+    fn only_missions_of_the_same_instance_and_format_are_stale() {
+        let written = ["field-uav0.waypoints", "field-uav2.waypoints"];
+        for stale in [
+            "field-uav1.waypoints",
+            "field-uav3.waypoints",
+            "field-uav12.waypoints",
+        ] {
+            assert!(is_stale_mission(stale, &written), "{stale}");
+        }
+        for kept in [
+            "field-uav0.waypoints",
+            "field-uav1.plan",
+            "field2-uav1.waypoints",
+            "other-uav1.waypoints",
+            "field-uav.waypoints",
+            "field-uavx.waypoints",
+            "notes.txt",
+        ] {
+            assert!(!is_stale_mission(kept, &written), "{kept}");
+        }
+        assert!(!is_stale_mission("field-uav1.waypoints", &[]));
+    }
 }

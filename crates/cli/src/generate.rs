@@ -53,5 +53,10 @@ pub fn run(args: Args) -> Result<()> {
     if args.polygons {
         scenario::add_square_polygons(&mut instance);
     }
+    // What the flags set is checked as the readers check a file (a landing site 1e308 m
+    // away, say): no instance is written that `solve` would refuse.
+    instance
+        .check()
+        .map_err(|e| anyhow::anyhow!("the instance these flags make is refused: {e}"))?;
     write_text(&args.output, &instance.to_json())
 }

@@ -1,8 +1,9 @@
 //! Reading and writing files or standard streams (`-`), and the human-readable report.
 
 use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result};
+use anyhow::{bail, Context, Result};
 use sward_core::bound::Bound;
 use sward_core::units;
 use sward_core::{Evaluation, Instance};
@@ -64,22 +65,34 @@ pub fn write_text(path: &str, text: &str) -> Result<()> {
         if !body.ends_with('\n') {
             body.push('\n');
         }
-        write_atomically(std::path::Path::new(path), body.as_bytes())
+        write_atomically(Path::new(path), body.as_bytes())
             .with_context(|| format!("writing {path}"))
     }
 }
 
 /// Writes `bytes` to a temporary file beside `path`, then renames it over `path`: a write
 /// that fails (a full disk, a file-size limit) leaves the old file as it was and no cut
-/// one, and a reader never sees half a file.
-fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> std::io::Result<()> {
+/// one, and a reader never sees half a file. A symbolic link is written through, to the
+/// file it names; a file replaced keeps its permissions; a read-only one is refused.
+fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
+    let path = &link_target(path)?;
+    let existing = std::fs::metadata(path).ok();
     // A device or a pipe (`-o /dev/stdout`) is written as it is, never replaced.
-    if std::fs::metadata(path).is_ok_and(|m| !m.is_file()) {
-        return std::fs::write(path, bytes);
+    if existing.as_ref().is_some_and(|m| !m.is_file()) {
+        return std::fs::write(path, bytes).map_err(Into::into);
+    }
+    if existing
+        .as_ref()
+        .is_some_and(|m| m.permissions().readonly())
+    {
+        bail!(
+            "{} is read-only: it is left as it is (make it writable, or write elsewhere)",
+            path.display()
+        );
     }
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => std::path::PathBuf::from("."),
+        _ => PathBuf::from("."),
     };
     let name = path
         .file_name()
@@ -88,6 +101,11 @@ fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> std::io::Result<()>
     let temporary = dir.join(format!(".{name}.{}.tmp", std::process::id()));
     let written = (|| {
         let mut file = std::fs::File::create(&temporary)?;
+        // The old file's permissions before any byte is written: a private file stays
+        // private.
+        if let Some(meta) = &existing {
+            file.set_permissions(meta.permissions())?;
+        }
         file.write_all(bytes)?;
         file.sync_all()?;
         std::fs::rename(&temporary, path)
@@ -95,7 +113,29 @@ fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> std::io::Result<()>
     if written.is_err() {
         let _ = std::fs::remove_file(&temporary);
     }
-    written
+    written.map_err(Into::into)
+}
+
+/// The file that `path` names, through any symbolic links (one that names a file not
+/// made yet included); `path` itself where it is no link.
+fn link_target(path: &Path) -> Result<PathBuf> {
+    let mut path = path.to_path_buf();
+    // As many hops as the kernel follows before it calls a loop a loop.
+    for _ in 0..40 {
+        let Ok(meta) = std::fs::symlink_metadata(&path) else {
+            return Ok(path);
+        };
+        if !meta.file_type().is_symlink() {
+            return Ok(path);
+        }
+        let target = std::fs::read_link(&path)
+            .with_context(|| format!("reading the link {}", path.display()))?;
+        path = match path.parent() {
+            Some(dir) if target.is_relative() => dir.join(target),
+            _ => target,
+        };
+    }
+    bail!("{} is a loop of symbolic links", path.display())
 }
 
 /// Whether an error is a closed pipe on standard output (`sward ... | head`).
@@ -145,8 +185,19 @@ pub fn describe(instance: &Instance, e: &Evaluation, bound: &Bound) -> String {
             um.mission_s
         ));
     }
-    for v in &e.violations {
+    for v in e.violations.iter().take(MOST_VIOLATIONS_SHOWN) {
         s.push_str(&format!("violation: {v}\n"));
+    }
+    if let Some(more) = e.violations.len().checked_sub(MOST_VIOLATIONS_SHOWN) {
+        if more > 0 {
+            s.push_str(&format!(
+                "and {more} more violations (--json lists every one)\n"
+            ));
+        }
     }
     s
 }
+
+/// The violations the terminal report lists, at most: a plan of a million bad stops
+/// reads in a screen, not in 68 MB.
+pub const MOST_VIOLATIONS_SHOWN: usize = 20;

@@ -19,6 +19,9 @@ mod fold;
 pub const CAMPAIGN_FORMAT: &str = "sward-campaign/1";
 /// The time between two sorties that docs/FIELD.md takes by default, seconds.
 pub const DEFAULT_TURNAROUND_S: f64 = 600.0;
+/// The longest time between two sorties a campaign is planned with, seconds: a day.
+/// Longer ones would make a makespan that a file cannot hold (beyond f64 at 1e308 s).
+pub const MOST_TURNAROUND_S: f64 = 86_400.0;
 /// The most sorties a campaign is planned for by default.
 pub const DEFAULT_MAX_SORTIES: usize = 20;
 

@@ -10,6 +10,7 @@ pub use crate::metrics::{Metrics, UavMetrics};
 use crate::model::Instance;
 use crate::plan::Plan;
 use crate::problem::{IndexedStop, Problem};
+use crate::sum::ExactSum;
 use crate::timeline::mission_seconds;
 
 /// One violated constraint of a plan.
@@ -218,7 +219,10 @@ pub fn evaluate_indexed(
 pub fn metrics_of(problem: &Problem, routes: &[Vec<IndexedStop>], planning_ms: f64) -> Metrics {
     let physics = &problem.instance.physics;
     let mut uavs = Vec::with_capacity(routes.len());
-    let (mut objective, mut circles, mut length, mut task, mut total) = (0.0, 0u64, 0.0, 0.0, 0.0);
+    // Compensated sums: a feasible plan's objective never exceeds a proven bound for
+    // want of the rounding of a running sum (crate::sum).
+    let [mut objective, mut length, mut task, mut total] = [ExactSum::default(); 4];
+    let mut circles = 0u64;
     let mut served = 0;
     for route in routes {
         let cost = problem.route_cost(route);
@@ -226,12 +230,17 @@ pub fn metrics_of(problem: &Problem, routes: &[Vec<IndexedStop>], planning_ms: f
             .iter()
             .map(|&IndexedStop { circles: n, .. }| n as u64)
             .sum();
-        let route_objective = problem.route_objective(route);
-        objective += route_objective;
+        let mut route_sum = ExactSum::default();
+        for &IndexedStop { region, circles: n } in route {
+            let term = problem.sites[region].weight * f64::from(n);
+            route_sum.add(term);
+            objective.add(term);
+        }
+        let route_objective = route_sum.value();
         circles += route_circles;
-        length += cost.length_m;
-        task += cost.task_j;
-        total += cost.energy_j;
+        length.add(cost.length_m);
+        task.add(cost.task_j);
+        total.add(cost.energy_j);
         served += route.len();
         uavs.push(UavMetrics {
             energy_j: cost.energy_j,
@@ -245,6 +254,12 @@ pub fn metrics_of(problem: &Problem, routes: &[Vec<IndexedStop>], planning_ms: f
         });
     }
     let r = physics.circle_radius_m;
+    let (objective, length, task, total) = (
+        objective.value(),
+        length.value(),
+        task.value(),
+        total.value(),
+    );
     Metrics {
         objective,
         circles,

@@ -67,6 +67,20 @@ impl LocalFrame {
         self.origin
     }
 
+    /// The distance over the ground from the origin to `[lon, lat]`, in metres (the
+    /// great circle of a sphere of the Earth's mean radius: within 0.5 % of the
+    /// ellipsoid's). Unlike the tangent plane's, it grows all the way to the antipode,
+    /// which the plane would put close to the origin.
+    pub fn ground_distance_m(&self, [lon, lat]: [f64; 2]) -> f64 {
+        const MEAN_RADIUS_M: f64 = 6_371_008.8;
+        let (lat0, lat1) = (self.origin.lat.to_radians(), lat.to_radians());
+        let half_dlat = (lat1 - lat0) / 2.0;
+        let half_dlon = (lon - self.origin.lon).to_radians() / 2.0;
+        let h = libm::sin(half_dlat).powi(2)
+            + libm::cos(lat0) * libm::cos(lat1) * libm::sin(half_dlon).powi(2);
+        2.0 * MEAN_RADIUS_M * libm::asin(h.clamp(0.0, 1.0).sqrt())
+    }
+
     /// A point of the tangent plane (height 0 above the origin's plane) to `[lon, lat]`.
     pub fn to_lon_lat(&self, p: Point) -> [f64; 2] {
         let (e, n) = (p.x, p.y);

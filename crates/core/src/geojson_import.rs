@@ -424,11 +424,14 @@ fn lon_lat(position: &Position) -> Result<[f64; 2], String> {
     }
 }
 
-/// A position in the local frame, checked to lie within [`MAX_DISTANCE_M`] of the depot.
+/// A position in the local frame, checked to lie within [`MAX_DISTANCE_M`] of the depot
+/// over the ground (the tangent plane alone would fold a point beyond it, up to the
+/// antipode, back near the depot).
 fn local(frame: &LocalFrame, position: &Position) -> Result<Point, String> {
-    let p = frame.to_local(lon_lat(position)?);
-    let d = p.distance(Point::ORIGIN);
-    if d.is_finite() && d <= MAX_DISTANCE_M {
+    let lon_lat = lon_lat(position)?;
+    let d = frame.ground_distance_m(lon_lat);
+    let p = frame.to_local(lon_lat);
+    if d.is_finite() && d <= MAX_DISTANCE_M && p.distance(Point::ORIGIN) <= MAX_DISTANCE_M {
         Ok(p)
     } else {
         Err(format!(
@@ -569,6 +572,8 @@ impl Ids {
 /// the file may hold. Never panics: a file that is not GeoJSON, or that yields no region,
 /// is an [`ImportError`] of one line.
 pub fn import(text: &str, base: &Instance) -> Result<Imported, ImportError> {
+    // A leading UTF-8 byte order mark is skipped, as the instance reader skips it.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let value: JsonValue =
         serde_json::from_str(text).map_err(|e| ImportError::NotJson(one_line(&e.to_string())))?;
     let Document {

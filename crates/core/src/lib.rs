@@ -32,6 +32,7 @@ pub mod rng;
 pub mod scenario;
 pub mod shape;
 pub mod style;
+pub mod sum;
 pub mod timeline;
 pub mod top;
 pub mod units;

@@ -523,19 +523,29 @@ pub mod limits {
     pub const MIN_POSITIVE: f64 = 1e-9;
     /// The largest magnitude of the seed-mass exponent `gamma` (`2^gamma` must stay finite).
     pub const MAX_EXPONENT: f64 = 16.0;
+    /// The smallest area of a region's polygon, m² (a 10 cm square): a smaller one is a
+    /// slip, and its vertices would meet in the exports' coordinates.
+    pub const MIN_POLYGON_AREA_M2: f64 = 0.01;
 }
 
-/// What is wrong with region `r`'s polygon, if anything: it must be a simple ring of
-/// positive area (the page's check of a drawn polygon, without its minimum area: an
-/// instance gives circles apart), around the region's position (within the polygon's
-/// bounding box grown by its own size and ten circle radii on every side).
+/// What is wrong with region `r`'s polygon, if anything: it must be a simple ring of at
+/// least [`limits::MIN_POLYGON_AREA_M2`] (the page's check of a drawn polygon, with a
+/// smaller least area: an instance gives circles apart), around the region's position
+/// (within the polygon's bounding box grown by its own size and ten circle radii on
+/// every side).
 fn polygon_problem(r: &Region, poly: &[[f64; 2]], circle_radius_m: f64) -> Option<String> {
     if poly.iter().any(|p| !(p[0].is_finite() && p[1].is_finite())) {
         return None; // the number check has said so
     }
-    match crate::shape::validate(poly, f64::MIN_POSITIVE) {
+    // `validate` asks for room for one circle of this radius: the least area.
+    let least_radius_m = (limits::MIN_POLYGON_AREA_M2 / std::f64::consts::PI).sqrt();
+    match crate::shape::validate(poly, least_radius_m) {
         Err(crate::shape::ShapeError::TooSmall { .. }) => {
-            return Some("the polygon has no area".to_string())
+            return Some(format!(
+                "the polygon's area {} m² is under the {} m² a region's polygon needs",
+                crate::error::short_number(crate::shape::area_m2(poly)),
+                limits::MIN_POLYGON_AREA_M2
+            ))
         }
         Err(e) => return Some(e.to_string()),
         Ok(()) => {}

@@ -566,7 +566,7 @@ pub(crate) fn ticking_ms() -> impl Fn() -> f64 {
 }
 
 /// The longest turnaround the page takes between two sorties, in minutes.
-pub const MOST_TURNAROUND_MIN: f64 = 24.0 * 60.0;
+pub const MOST_TURNAROUND_MIN: f64 = sward_core::campaign::MOST_TURNAROUND_S / 60.0;
 
 /// Reads the "Turnaround (min)" field: minutes from 0 to [`MOST_TURNAROUND_MIN`], as
 /// seconds.

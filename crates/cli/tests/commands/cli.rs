@@ -581,6 +581,161 @@ fn a_failed_output_write_keeps_the_old_file() {
         .contains("sward-plan/1"));
 }
 
+/// `-o` onto a file that exists keeps its permissions (a private file stays private),
+/// writes through a symbolic link to the file it names (the link stays a link), and
+/// refuses a read-only file in one line, leaving it as it was.
+#[test]
+fn output_writes_keep_modes_follow_links_and_spare_read_only_files() {
+    use std::os::unix::fs::{symlink, PermissionsExt};
+    let dir = PathBuf::from(temp("safe-writes"));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("dir");
+    let solve_to = |target: &std::path::Path| {
+        sward(
+            &[
+                "solve",
+                &data("small.sward.json"),
+                "-o",
+                &target.to_string_lossy(),
+            ],
+            None,
+        )
+    };
+    let mode = |path: &std::path::Path| {
+        std::fs::metadata(path).expect("stat").permissions().mode() & 0o777
+    };
+    let private = dir.join("private.json");
+    std::fs::write(&private, "old\n").expect("write");
+    std::fs::set_permissions(&private, std::fs::Permissions::from_mode(0o600)).expect("chmod");
+    let o = solve_to(&private);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(mode(&private), 0o600);
+    assert!(std::fs::read_to_string(&private)
+        .expect("read")
+        .contains("sward-plan/1"));
+
+    let real = dir.join("real.json");
+    std::fs::write(&real, "old\n").expect("write");
+    let link = dir.join("link.json");
+    symlink("real.json", &link).expect("symlink");
+    let o = solve_to(&link);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(std::fs::symlink_metadata(&link)
+        .expect("lstat")
+        .file_type()
+        .is_symlink());
+    assert!(std::fs::read_to_string(&real)
+        .expect("read")
+        .contains("sward-plan/1"));
+
+    let locked = dir.join("locked.json");
+    std::fs::write(&locked, "keep me\n").expect("write");
+    std::fs::set_permissions(&locked, std::fs::Permissions::from_mode(0o444)).expect("chmod");
+    let o = solve_to(&locked);
+    let err = stderr(&o);
+    assert!(!o.status.success() && err.lines().count() == 1, "{err}");
+    assert!(err.contains("is read-only"), "{err}");
+    assert_eq!(std::fs::read_to_string(&locked).expect("read"), "keep me\n");
+    assert_eq!(mode(&locked), 0o444);
+}
+
+/// A mission export into a folder that holds an earlier export of the same instance
+/// removes that export's missions of UAVs that fly no more, and leaves every other file
+/// (other formats, other instances, anything else) as it was.
+#[test]
+fn a_mission_export_replaces_the_earlier_export_of_its_instance() {
+    let dir = PathBuf::from(temp("stale-missions"));
+    let _ = std::fs::remove_dir_all(&dir);
+    let plan = temp("stale-missions.plan.json");
+    let o = sward(&["solve", &data("small.sward.json"), "-o", &plan], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let export = || {
+        sward(
+            &[
+                "export",
+                &data("small.sward.json"),
+                &plan,
+                "--format",
+                "wpl",
+                "-o",
+                &dir.to_string_lossy(),
+            ],
+            None,
+        )
+    };
+    let listing = || {
+        let mut names: Vec<String> = std::fs::read_dir(&dir)
+            .expect("list")
+            .flatten()
+            .map(|e| e.file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        names
+    };
+    let o = export();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let first = listing();
+    let stem = first[0]
+        .rsplit_once("-uav")
+        .expect("a mission name")
+        .0
+        .to_string();
+    let stale = format!("{stem}-uav29.waypoints");
+    let others = [
+        format!("{stem}-uav29.plan"),
+        format!("{stem}x-uav29.waypoints"),
+        "notes.txt".to_string(),
+    ];
+    for name in std::iter::once(&stale).chain(&others) {
+        std::fs::write(dir.join(name), "an earlier file\n").expect("write");
+    }
+    let o = export();
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains(&format!(
+            "removed 1 mission file of an earlier export of this instance: {stale}"
+        )),
+        "{}",
+        stderr(&o)
+    );
+    let mut expected: Vec<String> = first.iter().cloned().chain(others).collect();
+    expected.sort();
+    assert_eq!(listing(), expected);
+}
+
+/// An instance whose name is longer than a file name may be still exports its missions,
+/// under a shortened name.
+#[test]
+fn a_long_instance_name_still_exports_its_missions() {
+    let text = std::fs::read_to_string(data("small.sward.json")).expect("read");
+    let mut instance: serde_json::Value = serde_json::from_str(&text).expect("json");
+    instance["name"] = serde_json::Value::String("n".repeat(300));
+    let path = temp("long-name.sward.json");
+    std::fs::write(&path, instance.to_string()).expect("write");
+    let plan = temp("long-name.plan.json");
+    let o = sward(&["solve", &path, "-o", &plan], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let dir = temp("long-name-missions");
+    let _ = std::fs::remove_dir_all(&dir);
+    let o = sward(
+        &["export", &path, &plan, "--format", "wpl", "-o", &dir],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let names: Vec<String> = std::fs::read_dir(&dir)
+        .expect("list")
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .collect();
+    assert!(!names.is_empty());
+    assert!(
+        names
+            .iter()
+            .all(|n| n.starts_with(&"n".repeat(200)) && n.len() < 255),
+        "{names:?}"
+    );
+}
+
 /// A plan that meets the proven bound is called optimal by `solve` and `eval`
 /// (`tests/data/reach-all.top.txt`: one vehicle can reach both scoring nodes); one that
 /// falls short says by how much.
@@ -677,4 +832,58 @@ fn bound_proves_by_column_generation_by_default() {
         assert_refused(&o, needle);
         assert!(stdout(&o).is_empty(), "{bad:?} wrote {}", stdout(&o));
     }
+}
+
+/// `generate` writes no instance that `solve` would refuse: a landing site 1e308 m away
+/// is a one-line error, and nothing is written.
+#[test]
+fn generate_refuses_flags_that_make_a_bad_instance() {
+    let out = temp("far-landing.sward.json");
+    let _ = std::fs::remove_file(&out);
+    let o = sward(
+        &[
+            "generate",
+            "--scenario",
+            "U4-R60",
+            "--landing",
+            "1e308,0",
+            "-o",
+            &out,
+        ],
+        None,
+    );
+    assert_refused(&o, "the instance these flags make is refused");
+    assert!(!std::path::Path::new(&out).exists());
+}
+
+/// The terminal report of a plan with many violations lists the first 20 and counts the
+/// rest (a million bad stops printed 68 MB); `--json` still lists every one.
+#[test]
+fn eval_lists_the_first_violations_and_counts_the_rest() {
+    let stops: Vec<serde_json::Value> = (0..35)
+        .map(|k| serde_json::json!({"region": format!("nowhere-{k}"), "circles": 1}))
+        .collect();
+    let plan = serde_json::json!({"format": "sward-plan/1", "instance": "small", "planner": "hand",
+                                  "routes": [{"uav": 0, "stops": stops}, {"uav": 1, "stops": []}]});
+    let path = temp("many-violations.plan.json");
+    std::fs::write(&path, plan.to_string()).expect("write");
+    let o = sward(&["eval", &data("small.sward.json"), &path], None);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let text = stdout(&o);
+    let listed = text
+        .lines()
+        .filter(|l| l.starts_with("violation: "))
+        .count();
+    assert_eq!(listed, 20, "{text}");
+    let total = sward(&["eval", &data("small.sward.json"), &path, "--json"], None);
+    let e: serde_json::Value = serde_json::from_str(&stdout(&total)).expect("eval JSON");
+    let all = e["violations"].as_array().expect("violations").len();
+    assert!(all >= 35, "{all}");
+    assert!(
+        text.contains(&format!(
+            "and {} more violations (--json lists every one)",
+            all - 20
+        )),
+        "{text}"
+    );
 }

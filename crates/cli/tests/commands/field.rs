@@ -515,10 +515,14 @@ fn a_campaign_is_planned_checked_and_exported_by_sortie() {
         ),
         "sortie 99",
     );
-    assert_refused(
-        &sward(&["campaign", &field, "--turnaround", "-5"], None),
-        "--turnaround -5",
-    );
+    // A turnaround longer than a day (1e308 s made a makespan of infinity, written as
+    // null) is refused like a negative one.
+    for bad in ["-5", "1e308", "86401"] {
+        assert_refused(
+            &sward(&["campaign", &field, "--turnaround", bad], None),
+            &format!("--turnaround {bad} is not a time from 0 to 86400 s"),
+        );
+    }
     assert_refused(
         &sward(&["campaign", &field, "--max-sorties", "0"], None),
         "--max-sorties 0",

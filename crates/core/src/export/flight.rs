@@ -155,11 +155,18 @@ pub fn check_origin(origin: GeoOrigin) -> Result<(), InputError> {
     origin.check().map(|_| ()).map_err(InputError::Other)
 }
 
+/// The longest name [`file_name_safe`] gives, in characters (ASCII, so bytes): room for
+/// the suffixes the exports add (`-uav31.waypoints`, `-greedy-wpl-missions.zip`) within
+/// the 255 bytes a file name may have.
+pub const MOST_FILE_STEM: usize = 200;
+
 /// `text` as a file name on every system: ASCII letters, digits and `-_.+` kept, every
-/// other character `_`; `sward` when nothing is left. The page's downloads use it too.
+/// other character `_`, cut to [`MOST_FILE_STEM`] characters; `sward` when nothing is
+/// left. The page's downloads use it too.
 pub fn file_name_safe(text: &str) -> String {
     let safe: String = text
         .chars()
+        .take(MOST_FILE_STEM)
         .map(|c| {
             if c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.' | '+') {
                 c

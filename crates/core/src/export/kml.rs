@@ -45,7 +45,10 @@ impl ExportFormat for Kml {
     }
 }
 
-/// `&`, `<`, `>`, `"` and `'` escaped for XML text and attributes.
+/// `&`, `<`, `>`, `"` and `'` escaped for XML text and attributes, and each character
+/// that XML 1.0 does not allow in a document at all, escaped or not (the control
+/// characters but tab, line feed and carriage return, and U+FFFE and U+FFFF), written as
+/// U+FFFD, the replacement character: any name gives well-formed XML.
 pub fn escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for c in text.chars() {
@@ -55,6 +58,8 @@ pub fn escape(text: &str) -> String {
             '>' => out.push_str("&gt;"),
             '"' => out.push_str("&quot;"),
             '\'' => out.push_str("&apos;"),
+            '\t' | '\n' | '\r' => out.push(c),
+            c if c < ' ' || c == '\u{fffe}' || c == '\u{ffff}' => out.push('\u{fffd}'),
             c => out.push(c),
         }
     }

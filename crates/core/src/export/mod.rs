@@ -18,6 +18,7 @@ pub mod wpl;
 
 pub use flight::{
     check_origin, file_name_safe, served_by, ExportFile, ExportFormat, Flight, FormatInfo,
+    MOST_FILE_STEM,
 };
 pub use options::{ExportOptions, Firmware, Layer, MOST_ALTITUDE_M, PWM_RANGE_US, SERVO_CHANNELS};
 

@@ -291,11 +291,35 @@ fn bad_input_is_refused_in_one_line() {
     assert!("pixhawk".parse::<Firmware>().is_err());
 }
 
+/// Characters that XML 1.0 forbids even as references become U+FFFD, so that a name
+/// with control characters (which GeoJSON allows) still gives KML that parses.
+#[test]
+fn xml_text_holds_no_forbidden_character() {
+    assert_eq!(
+        kml::escape("a\u{1}b\u{1f}c\u{fffe}"),
+        "a\u{fffd}b\u{fffd}c\u{fffd}"
+    );
+    assert_eq!(
+        kml::escape("tab\tline\nreturn\r<&>"),
+        "tab\tline\nreturn\r&lt;&amp;&gt;"
+    );
+}
+
 #[test]
 fn file_names_keep_only_safe_characters() {
     assert_eq!(file_name_safe("field 7/north"), "field_7_north");
     assert_eq!(file_name_safe(""), "sward");
     assert_eq!(file_name_safe("greedy+ls"), "greedy+ls");
+}
+
+/// A name longer than a file system takes is cut, so that the mission export of an
+/// instance with a 300-character name still writes its files.
+#[test]
+fn file_names_are_cut_to_fit_a_file_system() {
+    let long = "é".repeat(300);
+    let safe = file_name_safe(&long);
+    assert_eq!(safe, "_".repeat(MOST_FILE_STEM));
+    assert!(format!("{safe}-uav31.waypoints").len() <= 255);
 }
 
 /// Every GeoJSON feature has a name and a title; a region without a polygon is a point

@@ -627,3 +627,35 @@ fn a_priority_beyond_the_limit_is_ignored_with_a_note() {
         report.notes
     );
 }
+
+/// A region near the depot's antipode is skipped with its distance over the ground
+/// (about 20,000 km), not folded by the tangent plane to a place near the depot.
+#[test]
+fn a_region_across_the_globe_is_skipped_with_its_distance() {
+    let (lon, lat) = (ORIGIN.lon - 180.0, -ORIGIN.lat);
+    let square = [
+        [lon, lat],
+        [lon + 0.001, lat],
+        [lon + 0.001, lat + 0.001],
+        [lon, lat + 0.001],
+        [lon, lat],
+    ];
+    let far = serde_json::json!({"type": "Feature", "properties": {"degradation": 0.5, "id": "far"},
+                                 "geometry": {"type": "Polygon", "coordinates": [square]}});
+    let mut document: serde_json::Value = serde_json::from_str(GOOD).expect("json");
+    document["features"]
+        .as_array_mut()
+        .expect("features")
+        .push(far);
+    let Imported { instance, report } = imported(&document.to_string());
+    assert!(!ids(&instance).contains(&"far"), "{:?}", ids(&instance));
+    let note = only_skip(&report);
+    assert!(note.contains("it lies 20015 km from the depot"), "{note}");
+}
+
+/// A file that starts with a UTF-8 byte order mark imports as the same file without it.
+#[test]
+fn a_byte_order_mark_is_skipped() {
+    let with_mark = format!("\u{feff}{GOOD}");
+    assert_eq!(imported(&with_mark).instance, imported(GOOD).instance);
+}

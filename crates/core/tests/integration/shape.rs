@@ -416,3 +416,27 @@ proptest! {
         }
     }
 }
+
+/// An instance's region polygon of less than 0.01 m² (here about 5e-19 m², whose
+/// vertices met in the exports' coordinates) is refused with its area; 0.04 m² is taken.
+#[test]
+fn a_degenerate_region_polygon_is_refused_by_the_reader() {
+    let field = |polygon: Vec<[f64; 2]>| {
+        serde_json::json!({
+            "format": "sward-instance/1", "name": "speck",
+            "fleet": {"uavs": 1, "energy_j": 2e6, "payload_kg": 20},
+            "regions": [{"id": "s", "x": 0, "y": 0, "degradation": 0.5, "circles": 1,
+                         "polygon": polygon}],
+        })
+        .to_string()
+    };
+    let speck = rect(0.0, 0.0, 1e-9, 5e-10);
+    let error = sward_core::Instance::from_json(&field(speck))
+        .expect_err("a speck of a polygon")
+        .to_string();
+    assert!(
+        error.contains("the polygon's area 5e-19 m² is under the 0.01 m² a region's polygon needs"),
+        "{error}"
+    );
+    assert!(sward_core::Instance::from_json(&field(rect(0.0, 0.0, 0.2, 0.2))).is_ok());
+}
