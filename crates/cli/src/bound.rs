@@ -71,7 +71,13 @@ pub fn run(args: Args) -> Result<()> {
         write_text("-", &as_json(&b, outcome.as_ref(), ms).to_string())
     } else {
         write_text("-", &format!("{:.6} ({})", b.bound, b.method))?;
-        if let Some(o) = &outcome {
+        if let Some(o) = outcome.as_ref().filter(|o| o.too_large) {
+            eprintln!(
+                "sward: column generation takes at most {} regions in reach (its distance table grows with their square), and this field has more: the Lagrangian bound stands ({} iterations, {ms:.0} ms)",
+                sward_core::bound::cg::MAX_REGIONS,
+                o.iterations
+            );
+        } else if let Some(o) = &outcome {
             eprintln!(
                 "sward: column generation: {} iterations, {} columns, master {:.4}, {}, {:.0} ms",
                 o.iterations,
@@ -91,16 +97,25 @@ pub fn run(args: Args) -> Result<()> {
 
 /// `sward bound --json`: the bound, its method and time, and the column generation's
 /// figures where it ran.
+/// The JSON report: numbers only where they are numbers. Where the column generation
+/// proved nothing (no pricing finished in the time) its `bound` is left out, and so is a
+/// master value that no master problem gave, never written as `null`.
 fn as_json(b: &Bound, outcome: Option<&Outcome>, ms: f64) -> serde_json::Value {
     let mut value = serde_json::json!({"bound": b.bound, "method": b.method, "ms": ms});
     if let Some(o) = outcome {
-        value["column_generation"] = serde_json::json!({
-            "bound": o.bound,
-            "master": o.master,
+        let mut cg = serde_json::json!({
             "iterations": o.iterations,
             "columns": o.columns,
             "converged": o.converged,
+            "too_large": o.too_large,
         });
+        if let Some(bound) = o.bound.filter(|v| v.is_finite()) {
+            cg["bound"] = bound.into();
+        }
+        if o.master.is_finite() {
+            cg["master"] = o.master.into();
+        }
+        value["column_generation"] = cg;
     }
     value
 }

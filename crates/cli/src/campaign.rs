@@ -7,7 +7,8 @@ use std::time::Instant;
 use anyhow::{bail, Result};
 use sward_core::campaign::{
     fewest_sorties_bound, fewest_sorties_proven, makespan_bound_given_s, plan_campaign,
-    CampaignMetrics, CampaignOptions, PlannedCampaign, SortieGoal, MOST_TURNAROUND_S,
+    unreachable_circles, CampaignMetrics, CampaignOptions, PlannedCampaign, SortieGoal,
+    MOST_TURNAROUND_S,
 };
 use sward_core::planner::Deadline;
 use sward_core::{units, Instance};
@@ -127,6 +128,17 @@ fn report_fewest(
     limit: f64,
     turnaround: f64,
 ) {
+    let (unreachable, regions) = unreachable_circles(instance);
+    if unreachable > 0 {
+        let shown: Vec<&str> = regions.iter().copied().take(5).collect();
+        eprintln!(
+            "sward: {unreachable} eligible circles in {} region{} ({}{}) lie beyond every UAV's reach (a flight to one of their circles and on to the landing takes more than a battery or the payload): no campaign restores them",
+            regions.len(),
+            if regions.len() == 1 { "" } else { "s" },
+            shown.join(", "),
+            if regions.len() > shown.len() { ", ..." } else { "" }
+        );
+    }
     let simple = fewest_sorties_bound(instance);
     if !(1..usize::MAX).contains(&simple) {
         return;
@@ -159,8 +171,13 @@ fn report_fewest(
     } else {
         ""
     };
+    let what = if unreachable > 0 {
+        "restores every circle in reach in"
+    } else {
+        "takes"
+    };
     eprintln!(
-        "sward: no campaign takes fewer than {fewest} sorties ({how}) or less than {} (hover shared by the fleet){verdict}",
+        "sward: no campaign {what} fewer than {fewest} sorties ({how}) or less than {} (hover shared by the fleet){verdict}",
         units::duration(makespan_bound_given_s(instance, turnaround, fewest))
     );
 }

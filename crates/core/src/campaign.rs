@@ -245,17 +245,21 @@ pub struct PlannedCampaign {
     pub tried: Vec<(SortieGoal, CampaignMetrics)>,
 }
 
-/// The fewest sorties any campaign of `instance` can take. A sortie carries at most the
-/// fleet's payload of seed. And each UAV's battery pays, in any route (`f` convex:
+/// The fewest sorties any campaign of `instance` can take to restore every circle that
+/// some route reaches ([`reachable_regions`]; no campaign restores the others). A
+/// sortie carries at most the fleet's payload of seed. And each UAV's battery pays, in any route (`f` convex:
 /// `f(L) >= f(0) + f'(0) L`), for its flight empty over the route's length, at least the
 /// shortest depot-region-landing tour, plus per circle served its task and its seed
 /// carried from the depot ([`Problem::min_energy_per_circle`]): what is left of a battery
 /// after that tour bounds the circles' energy a UAV serves in a sortie.
 pub fn fewest_sorties_bound(instance: &Instance) -> usize {
     let problem = Problem::new(instance);
+    let reachable = reachable_regions(&problem);
     let (mut seed_kg, mut circles_j, mut shortest_tour_m) = (0.0, 0.0, f64::INFINITY);
     for (site, region) in instance.regions.iter().enumerate() {
-        if !region.is_eligible() {
+        // Circles that no route can reach count for no sortie: the bound is on the
+        // sorties that restore all the others (no campaign restores those).
+        if !reachable[site] {
             continue;
         }
         let circles = f64::from(region.circles);
@@ -265,7 +269,7 @@ pub fn fewest_sorties_bound(instance: &Instance) -> usize {
         shortest_tour_m =
             shortest_tour_m.min(problem.depot.distance(at) + at.distance(problem.landing));
     }
-    if eligible_circles(instance) == 0 {
+    if seed_kg == 0.0 && circles_j == 0.0 {
         return 0;
     }
     let uavs = instance.fleet.uavs as f64;
@@ -281,6 +285,34 @@ pub fn fewest_sorties_bound(instance: &Instance) -> usize {
         }
     };
     by(seed_kg, instance.fleet.payload_kg).max(by(circles_j, battery_j))
+}
+
+/// Whether each region of `problem` is eligible and some route reaches it: a UAV can fly
+/// from the depot to one of its circles and on to the landing site within its battery
+/// and payload. No campaign restores the circles of the others.
+pub fn reachable_regions(problem: &Problem) -> Vec<bool> {
+    problem
+        .instance
+        .regions
+        .iter()
+        .enumerate()
+        .map(|(i, r)| r.is_eligible() && problem.route_feasible(&[IndexedStop::new(i, 1)]))
+        .collect()
+}
+
+/// The eligible circles that no route reaches ([`reachable_regions`]), and their regions'
+/// ids.
+pub fn unreachable_circles(instance: &Instance) -> (u64, Vec<&str>) {
+    let reachable = reachable_regions(&Problem::new(instance));
+    let mut circles = 0;
+    let mut ids = Vec::new();
+    for (region, &reached) in instance.regions.iter().zip(&reachable) {
+        if region.is_eligible() && !reached {
+            circles += u64::from(region.circles);
+            ids.push(region.id.as_str());
+        }
+    }
+    (circles, ids)
 }
 
 /// The fewest sorties any campaign of `instance` can take, proven by column generation,
@@ -323,13 +355,13 @@ pub fn fewest_sorties_proven(
         .collect();
     // The circles some route can reach: where k sorties cannot restore those, they
     // cannot restore every eligible one; and enough sorties can, so the count stops.
-    let whole = Problem::new(instance);
+    let reached = reachable_regions(&Problem::new(instance));
     let reachable: u64 = instance
         .regions
         .iter()
-        .enumerate()
-        .filter(|(i, r)| r.is_eligible() && whole.route_feasible(&[IndexedStop::new(*i, 1)]))
-        .map(|(_, r)| u64::from(r.circles))
+        .zip(&reached)
+        .filter(|(_, &reached)| reached)
+        .map(|(r, _)| u64::from(r.circles))
         .sum();
     let options = crate::bound::cg::Options {
         shared_regions: true,
@@ -371,11 +403,12 @@ pub struct ProvenSorties {
     pub most_circles: Option<f64>,
 }
 
-/// The shortest makespan any campaign of `instance` that restores every eligible circle
-/// can have: their hover shared evenly by the fleet, plus a turnaround between each two of
-/// the fewest sorties ([`fewest_sorties_bound`]). A sortie lasts its longest mission,
-/// which is at least the fleet's mean, and the hover alone is fixed by the circles.
-/// Infinite where no sortie can restore anything.
+/// The shortest makespan any campaign of `instance` that restores every circle in reach
+/// ([`reachable_regions`]) can have: their hover shared evenly by the fleet, plus a
+/// turnaround between each two of the fewest sorties ([`fewest_sorties_bound`]). A
+/// sortie lasts its longest mission, which is at least the fleet's mean, and the hover
+/// alone is fixed by the circles. Infinite where the circles in reach need more sorties
+/// than any count.
 pub fn makespan_bound_s(instance: &Instance, turnaround_s: f64) -> f64 {
     makespan_bound_given_s(instance, turnaround_s, fewest_sorties_bound(instance))
 }
@@ -383,7 +416,9 @@ pub fn makespan_bound_s(instance: &Instance, turnaround_s: f64) -> f64 {
 /// [`makespan_bound_s`] where no campaign takes fewer than `sorties` sorties (a count
 /// proven otherwise, such as by [`fewest_sorties_proven`]).
 pub fn makespan_bound_given_s(instance: &Instance, turnaround_s: f64, sorties: usize) -> f64 {
-    let hover_s = eligible_circles(instance) as f64 * instance.physics.seconds_per_circle;
+    // The circles in reach: no campaign restores the others.
+    let in_reach = eligible_circles(instance) - unreachable_circles(instance).0;
+    let hover_s = in_reach as f64 * instance.physics.seconds_per_circle;
     if sorties == usize::MAX {
         return f64::INFINITY;
     }
@@ -839,10 +874,12 @@ mod tests {
         assert!((3..usize::MAX).contains(&bound), "{bound}");
         instance.fleet.energy_j = 1e30;
         assert_eq!(fewest_sorties_bound(&instance), 1);
-        // A battery that the shortest tour empties serves nothing, in any number of sorties.
+        // A battery that the shortest tour empties reaches no circle: no campaign restores
+        // any, and no sortie is owed to the circles in reach (there are none).
         instance.fleet.energy_j = 1.0;
-        assert_eq!(fewest_sorties_bound(&instance), usize::MAX);
-        assert_eq!(makespan_bound_s(&instance, 600.0), f64::INFINITY);
+        assert_eq!(unreachable_circles(&instance).0, eligible_circles(&instance));
+        assert_eq!(fewest_sorties_bound(&instance), 0);
+        assert_eq!(makespan_bound_s(&instance, 600.0), 0.0);
         instance.regions.clear();
         assert_eq!(fewest_sorties_bound(&instance), 0);
     }

@@ -239,6 +239,11 @@ fn plan_in_kc(
     ))
 }
 
+/// The most regions a fleet model (MAPDP, CAMP) plans: its encoder attends over every
+/// pair of regions, so its memory grows with their square (CAMP asked 12.8 GB at
+/// 10,000 regions and 1.28 TB at 100,000); at this size it stays near half a gigabyte.
+pub const MAX_FLEET_REGIONS: usize = 2_000;
+
 /// A learned planner runs as its [`Method`] says, with its model from
 /// [`PlanContext::models`] ([`Models`]).
 impl Planner for LearnedPlanner {
@@ -248,6 +253,14 @@ impl Planner for LearnedPlanner {
 
     fn solve(&self, problem: &Problem, ctx: &PlanContext<'_>) -> Result<Solution, PlanError> {
         let name = self.info.name;
+        let fleet = matches!(self.method, Method::Fleet | Method::FleetSearched);
+        if fleet && problem.sites.len() > MAX_FLEET_REGIONS {
+            return Err(PlanError::TooLarge {
+                planner: name,
+                regions: problem.sites.len(),
+                most: MAX_FLEET_REGIONS,
+            });
+        }
         let models = ctx.model::<Models>(name)?;
         match self.method {
             Method::RouteEachUav { samples } => plan_each_uav(

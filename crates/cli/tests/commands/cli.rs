@@ -798,6 +798,9 @@ fn bound_proves_by_column_generation_by_default() {
         cg["column_generation"]["iterations"].as_u64() >= Some(1),
         "{cg}"
     );
+    // A number is a number or absent, never null (a bound the column generation did not
+    // prove is left out).
+    assert!(!stdout(&o).contains("null"), "{}", stdout(&o));
     let o = sward(
         &["bound", &instance, "--method", "lagrangian", "--json"],
         None,
@@ -885,5 +888,37 @@ fn eval_lists_the_first_violations_and_counts_the_rest() {
             all - 20
         )),
         "{text}"
+    );
+}
+
+/// A field of more regions than the column generation takes (its distance table grows
+/// with their square: 80 GB at 100,000) keeps its Lagrangian bound, says why, and still
+/// ends within its time limit instead of running out of memory.
+#[test]
+fn bound_keeps_the_lagrangian_bound_beyond_the_column_generation_limit() {
+    // Well over the limit, so that the regions out of reach (if any) do not matter.
+    let regions = sward_core::bound::cg::MAX_REGIONS + 3_000;
+    let instance = temp("too-large-for-cg.json");
+    let o = sward(
+        &[
+            "generate",
+            "--scenario",
+            &format!("U4-R{regions}"),
+            "-o",
+            &instance,
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = sward(&["bound", &instance, "--time-limit", "1", "--json"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let report: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("JSON");
+    assert_eq!(report["method"], "lagrangian-lp", "{report}");
+    assert_eq!(report["column_generation"]["too_large"], true, "{report}");
+    let o = sward(&["bound", &instance, "--time-limit", "1"], None);
+    assert!(
+        stderr(&o).contains("column generation takes at most 5000 regions in reach"),
+        "{}",
+        stderr(&o)
     );
 }

@@ -96,6 +96,47 @@ fn a_campaign_of_the_fewest_sorties_is_proven_so() {
     );
 }
 
+/// A field with a region beyond every UAV's reach: the campaign says which region no
+/// campaign restores, and bounds the sorties of the circles in reach only (it claimed
+/// that no campaign takes fewer than 25 sorties, counting circles none can restore).
+#[test]
+fn a_campaign_names_the_regions_out_of_reach() {
+    let text = std::fs::read_to_string(data("small.sward.json")).expect("read");
+    let mut instance = Instance::from_json(&text).expect("an instance").instance;
+    let far = instance.regions[0].clone();
+    instance.regions.push(sward_core::Region {
+        id: "beyond".to_string(),
+        x: 9.0e6,
+        y: 0.0,
+        polygon: None,
+        ..far
+    });
+    let field = temp("out-of-reach.json");
+    std::fs::write(&field, instance.to_json()).expect("write");
+    let o = sward_ok(&[
+        "campaign",
+        &field,
+        "--planner",
+        "greedy",
+        "--bound-time-limit",
+        "2",
+        "-o",
+        &temp("out-of-reach.campaign.json"),
+    ]);
+    let err = stderr(&o);
+    assert!(
+        err.contains(&format!(
+            "sward: {} eligible circles in 1 region (beyond) lie beyond every UAV's reach",
+            far.circles
+        )) && err.contains("no campaign restores them"),
+        "{err}"
+    );
+    assert!(
+        err.contains("sward: no campaign restores every circle in reach in fewer than "),
+        "{err}"
+    );
+}
+
 fn python() -> &'static str {
     ["python3", "python"]
         .into_iter()

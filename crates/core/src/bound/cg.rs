@@ -110,7 +110,16 @@ pub struct Outcome {
     /// Whether a pricing proved that no route improves the master: the bound is then the
     /// LP optimum over ng-routes.
     pub converged: bool,
+    /// Whether the field has more regions in reach than [`MAX_REGIONS`], so that the
+    /// column generation did not start (and proved nothing).
+    pub too_large: bool,
 }
+
+/// The most regions in reach that the column generation takes: its pricing keeps a
+/// table of their distances, which grows with their square (200 MB at 5,000; 80 GB at
+/// 100,000), and orders every region's neighbours. A larger field keeps its Lagrangian
+/// bound.
+pub const MAX_REGIONS: usize = 5_000;
 
 /// One region the labelling may visit.
 #[derive(Debug, Clone)]

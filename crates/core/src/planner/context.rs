@@ -214,6 +214,13 @@ pub enum PlanError {
     UnknownPlanner { name: String, known: String },
     #[error("planner {planner} needs the learned policy, and none is loaded")]
     NeedsModel { planner: &'static str },
+    /// A field larger than the planner's memory allows, refused before it allocates.
+    #[error("planner {planner} plans fields of at most {most} regions (it weighs every pair of regions, which would not fit in memory beyond), and this one has {regions}: plan it with best, sisr or kc+ls")]
+    TooLarge {
+        planner: &'static str,
+        regions: usize,
+        most: usize,
+    },
     /// A learned model failed while planning (it was checked when loaded, so this is a
     /// bug or a model file that lies about itself): never a silent empty route.
     #[error("planner {planner}: the learned model failed: {source}")]

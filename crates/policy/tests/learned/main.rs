@@ -11,6 +11,7 @@ mod shipped;
 #[path = "../../../../tests/strategies.rs"]
 mod strategies;
 
+mod limits;
 mod pinned;
 mod progress;
 mod properties;

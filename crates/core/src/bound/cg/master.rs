@@ -4,8 +4,10 @@
 //! top, beside `relaxed`, as both use the parent's pricer and the loop uses both.
 
 use super::relaxed::{self, LoadGrid};
-use super::{row_coefficient, Column, Options, Outcome, Pricer, Pricing, PricingChoice};
-use crate::bound::common::ROUND_UP;
+use super::{
+    row_coefficient, Column, Options, Outcome, Pricer, Pricing, PricingChoice, MAX_REGIONS,
+};
+use crate::bound::common::{servable, ROUND_UP};
 use crate::planner::Deadline;
 use crate::problem::{IndexedStop, Problem};
 
@@ -179,6 +181,16 @@ pub fn column_generation(
     options: &Options,
     deadline: &Deadline,
 ) -> Outcome {
+    if servable(problem).len() > MAX_REGIONS {
+        return Outcome {
+            bound: None,
+            master: 0.0,
+            iterations: 0,
+            columns: 0,
+            converged: false,
+            too_large: true,
+        };
+    }
     let pricer = Pricer::new(problem, options.ng_size, options.shared_regions);
     let n = pricer.nodes.len();
     let m = problem.uavs as f64;
@@ -189,6 +201,7 @@ pub fn column_generation(
             iterations: 0,
             columns: 0,
             converged: true,
+            too_large: false,
         };
     }
     let mut master = Master::new(pricer.row_limits(), problem.uavs, options.shared_regions);
@@ -208,6 +221,7 @@ pub fn column_generation(
         iterations: 0,
         columns: master.columns.len(),
         converged: false,
+        too_large: false,
     };
     let load_grid = LoadGrid::new(&pricer);
     // Many circles a region make the exact labelling's labels too many (each visit
