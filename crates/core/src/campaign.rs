@@ -877,7 +877,10 @@ mod tests {
         // A battery that the shortest tour empties reaches no circle: no campaign restores
         // any, and no sortie is owed to the circles in reach (there are none).
         instance.fleet.energy_j = 1.0;
-        assert_eq!(unreachable_circles(&instance).0, eligible_circles(&instance));
+        assert_eq!(
+            unreachable_circles(&instance).0,
+            eligible_circles(&instance)
+        );
         assert_eq!(fewest_sorties_bound(&instance), 0);
         assert_eq!(makespan_bound_s(&instance, 600.0), 0.0);
         instance.regions.clear();

@@ -215,9 +215,10 @@ fn native_test_binary(name: &str) -> Result<PathBuf> {
     bail!("cargo built no test binary named {name}")
 }
 
-/// The end-to-end WebDriver test against the built site (`dist/`).
-fn end_to_end() -> Result<()> {
-    run(Command::new(native_test_binary("e2e_browser")?)
+/// The end-to-end WebDriver test against the built site (`dist/`), run by its test
+/// binary `binary` ([`native_test_binary`]).
+fn end_to_end(binary: &std::path::Path) -> Result<()> {
+    run(Command::new(binary)
         .args(["--ignored", "--nocapture", "--test-threads=1"])
         .env("SWARD_DIST", root().join("dist"))
         .env("CHROMEDRIVER", install::CHROMEDRIVER)
@@ -264,12 +265,16 @@ fn test() -> Result<()> {
                 .args(NATIVE_TESTS))
         },
     )?;
-    // The native tests then run beside the browser tests' build, on what its links and
-    // its slow crates leave idle (nothing is compiled again: the same arguments).
+    // Asked of cargo now, before the native tests hold the build's folder.
+    let e2e_binary = native_test_binary("e2e_browser")?;
+    // The native tests then run beside every later step at the lowest priority, on what
+    // their builds' slow crates and links and the browser's waits leave idle (nothing is
+    // compiled again: the same arguments). At an equal priority they slowed the browser
+    // tests' build by as much as they ran.
     let mut native_tests = linted_cargo()?;
     native_tests.args(["test"]).args(NATIVE_TESTS);
     let native_tests = Beside::start(
-        native_tests,
+        process::at_priority(&native_tests, true),
         "the native tests",
         root().join("target/xtask/native-tests.log"),
     )?;
@@ -282,7 +287,7 @@ fn test() -> Result<()> {
     // page's, not compiled again under the core's own feature set. The learned models in
     // the browser are tested through the shipped worker itself, in the end-to-end test.
     step(
-        "the page and the core on wasm32 in headless Chromium, the native tests beside",
+        "the page and the core on wasm32 in headless Chromium",
         &mut || {
             wasm_test(&["sward-web"], &["--lib"], "120")?;
             wasm_test(&["sward-core", "sward-web"], &["--test", "wasm"], "120")
@@ -295,15 +300,6 @@ fn test() -> Result<()> {
         "site build (trunk), the fuzz targets' build beside it",
         &mut || build_site(true),
     )?;
-    let (native_s, log) = native_tests.finish()?;
-    // What cargo would have printed of them: each binary and its count.
-    for line in log
-        .iter()
-        .map(|line| line.trim())
-        .filter(|line| line.starts_with("Running ") || line.starts_with("test result:"))
-    {
-        eprintln!("xtask:   {line}");
-    }
     // The end-to-end test mostly waits on the browser, so the fuzz targets run beside
     // it at the lowest priority. It runs the test binary that the native build built.
     let mut fuzz_build = Some(fuzz_build);
@@ -317,7 +313,7 @@ fn test() -> Result<()> {
                     build.finish()?;
                     fuzz::run_targets(&targets, fuzz::CI_SECONDS, true)
                 });
-                let e2e = end_to_end();
+                let e2e = end_to_end(&e2e_binary);
                 let fuzzed = fuzzing
                     .join()
                     .unwrap_or_else(|_| Err(anyhow::anyhow!("the fuzzing thread panicked")));
@@ -326,10 +322,25 @@ fn test() -> Result<()> {
             e2e.and(fuzzed)
         },
     )?;
+    let waited = Instant::now();
+    let (native_s, log) = native_tests.finish()?;
+    // What cargo would have printed of them: each binary and its count.
+    for line in log
+        .iter()
+        .map(|line| line.trim())
+        .filter(|line| line.starts_with("Running ") || line.starts_with("test result:"))
+    {
+        eprintln!("xtask:   {line}");
+    }
+    steps.push((
+        "the native tests' end, waited for after the end-to-end test",
+        waited.elapsed().as_secs_f64(),
+        None,
+    ));
     steps.insert(
         2,
         (
-            "native tests, beside the two steps after the build",
+            "native tests, beside every later step at the lowest priority",
             native_s,
             None,
         ),
