@@ -267,14 +267,13 @@ fn test() -> Result<()> {
     )?;
     // Asked of cargo now, before the native tests hold the build's folder.
     let e2e_binary = native_test_binary("e2e_browser")?;
-    // The native tests then run beside every later step at the lowest priority, on what
-    // their builds' slow crates and links and the browser's waits leave idle (nothing is
-    // compiled again: the same arguments). At an equal priority they slowed the browser
-    // tests' build by as much as they ran.
+    // The native tests then run beside the browser tests' build (nothing is compiled
+    // again: the same arguments). At the lowest priority they starved until the end and
+    // then ran alone, longer than beside it; the build is slowed by about what they take.
     let mut native_tests = linted_cargo()?;
     native_tests.args(["test"]).args(NATIVE_TESTS);
     let native_tests = Beside::start(
-        process::at_priority(&native_tests, true),
+        native_tests,
         "the native tests",
         root().join("target/xtask/native-tests.log"),
     )?;
@@ -340,7 +339,7 @@ fn test() -> Result<()> {
     steps.insert(
         2,
         (
-            "native tests, beside every later step at the lowest priority",
+            "native tests, beside the steps after the native build",
             native_s,
             None,
         ),

@@ -31,7 +31,10 @@ fn a_fleet_run_resumes_where_it_stopped() {
         ..FleetTrainConfig::default()
     };
     let first = train(&config, &out, false, &device, &mut Quiet).expect("trains");
-    config.minutes = 0.02;
+    // The second run's budget lies a second past what the first spent, however slow the
+    // machine (a starved first step outlasted a fixed budget): it has steps to train.
+    let spent_s = first.last().map_or(0.0, |row| row.seconds);
+    config.minutes = (spent_s + 1.0) / 60.0;
     let second = train(&config, &out, true, &device, &mut Quiet).expect("resumes");
     let steps = |log: &[LogRow]| log.iter().map(|r| r.step).collect::<Vec<_>>();
     assert!(
