@@ -233,16 +233,22 @@ impl PlannedRun {
 
     /// What the status line says once the bound of this run has been `proved`.
     pub fn proved_summary(&self, proved: &Proved) -> String {
-        let how = if proved.converged {
-            "converged"
-        } else {
-            "stopped before converging"
-        };
         let verdict = sward_core::bound::Bound {
             bound: self.bound,
             method: bound_method_label(&self.bound_method),
         }
         .verdict(self.evaluation.metrics.objective);
+        if proved.too_large {
+            return format!(
+                "Column generation takes at most {} regions in reach, and this field has more: the plan is {verdict}",
+                grouped(sward_core::bound::cg::MAX_REGIONS as f64, 0)
+            );
+        }
+        let how = if proved.converged {
+            "converged"
+        } else {
+            "stopped before converging"
+        };
         format!(
             "Column generation {how} after {} ms: the plan is {verdict}",
             grouped(proved.ms, 0)
@@ -847,6 +853,7 @@ mod tests {
             bound,
             method: sward_core::bound::cg::METHOD.to_string(),
             converged,
+            too_large: false,
             ms: 1234.4,
         };
         let looser = run.clone().with_proved(&proved(run.bound + 1.0, false));
@@ -872,6 +879,18 @@ mod tests {
         assert!(met
             .proved_summary(&proved(objective, true))
             .starts_with("Column generation converged after 1,234 ms: the plan is proven optimal"));
+        // A field beyond the column generation's size keeps its Lagrangian bound, and
+        // the line says why rather than "stopped before converging after 0 ms".
+        let skipped = Proved {
+            too_large: true,
+            method: sward_core::bound::LAGRANGIAN_METHOD.to_string(),
+            ..proved(run.bound, false)
+        };
+        assert!(run
+            .clone()
+            .with_proved(&skipped)
+            .proved_summary(&skipped)
+            .starts_with("Column generation takes at most 5,000 regions in reach, and this field has more: the plan is "));
     }
 
     #[test]

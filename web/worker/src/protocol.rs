@@ -125,6 +125,7 @@ mod tests {
                     bound: 1005.5,
                     method: "column-generation".to_string(),
                     converged: false,
+                    too_large: false,
                     ms: 30000.25,
                 },
             },

@@ -204,6 +204,10 @@ pub struct Proved {
     pub method: String,
     /// Whether the column generation converged (its LP optimum over ng-routes).
     pub converged: bool,
+    /// Whether the field has more regions in reach than the column generation takes
+    /// ([`cg::MAX_REGIONS`]), so that it did not run.
+    #[serde(default)]
+    pub too_large: bool,
     pub ms: f64,
 }
 
@@ -236,6 +240,7 @@ pub fn prove_bound(
         bound: bound.bound,
         method: bound.method.to_string(),
         converged: outcome.converged,
+        too_large: outcome.too_large,
         ms: (now_ms() - started_ms).max(0.0),
     }
 }
