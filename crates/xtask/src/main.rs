@@ -10,6 +10,7 @@
 mod cycles;
 mod fuzz;
 mod install;
+mod pins;
 mod process;
 mod standalone;
 mod state_layer;
@@ -30,7 +31,9 @@ const USAGE: &str = "usage: cargo xtask <serve | test | build | install | fuzz |
   install  only install what is missing
   fuzz     [--seconds N] [TARGET ...]  build the core's libFuzzer targets (instance, plan,
            geojson, top) and run each N seconds (60 unless told)
-  cycles   list the import circles between the files of each crate (and fail on one)";
+  cycles   list the import circles between the files of each crate (and fail on one)
+  invariants  the checks that run before anything compiles (formatting, a repository
+           standing alone, no import circles, the page's state layer, the wasm32 graphs)";
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -41,6 +44,7 @@ fn main() {
         Some("install") => install::tools(true),
         Some("fuzz") => fuzz::main(&args[1..]),
         Some("cycles") => cycles::main(),
+        Some("invariants") => invariants(),
         _ => {
             eprintln!("{USAGE}");
             std::process::exit(2);
@@ -94,9 +98,9 @@ fn wasm_test(packages: &[&str], targets: &[&str], timeout_s: &str) -> Result<()>
 
 /// The architecture invariants that tools can check before anything compiles: every file
 /// formatted by rustfmt; no tracked file naming a folder beside the checkout
-/// (`standalone.rs`); no import circle between the files of a crate (`cycles.rs`); and a
-/// page that links no tract; no state module of the page naming a component
-/// (`state_layer.rs`). Clippy runs inside the builds of the later steps ([`lint`]).
+/// (`standalone.rs`); no import circle between the files of a crate (`cycles.rs`); no
+/// state module of the page naming a component (`state_layer.rs`); and a page that links
+/// no tract and resolves the dependencies it shares with the worker alike (`pins.rs`). Clippy runs inside the builds of the later steps ([`lint`]).
 fn invariants() -> Result<()> {
     run(cargo().args(["fmt", "--all", "--check"]))?;
     // The fuzz targets are a workspace of their own, so `--all` does not reach them.
@@ -106,38 +110,11 @@ fn invariants() -> Result<()> {
     standalone::check()?;
     cycles::main()?;
     state_layer::check()?;
-    let out = cargo()
-        .current_dir(root())
-        .args([
-            "tree",
-            "-p",
-            "sward-web",
-            "--target",
-            "wasm32-unknown-unknown",
-            "-e",
-            "normal",
-            "--prefix",
-            "none",
-        ])
-        .output()
-        .context("running cargo tree")?;
-    if !out.status.success() {
-        bail!(
-            "cargo tree failed: {}",
-            String::from_utf8_lossy(&out.stderr).trim()
-        );
-    }
-    let tree = String::from_utf8_lossy(&out.stdout);
-    if let Some(line) = tree.lines().find(|l| l.starts_with("tract")) {
-        bail!("the page (sward-web) links tract: {line}");
-    }
-    if !tree.lines().any(|l| l.starts_with("leptos ")) {
-        bail!("cargo tree of the page lists no leptos: the check looks at the wrong graph");
-    }
+    pins::check()?;
     eprintln!(
         "xtask: invariants hold: formatted, no tracked file names a folder beside the \
-         checkout, no import circles, and the page links no tract (clippy lints every \
-         target in the native stage's build)"
+         checkout, no import circles, a state layer apart, and the wasm32 graphs as \
+         pinned (clippy lints every target in the builds of the later steps)"
     );
     Ok(())
 }
@@ -146,7 +123,16 @@ fn invariants() -> Result<()> {
 /// target. The page's tests run in headless Chromium instead (`wasm_test`), in the
 /// wasm32 build that the site reuses: a native build of Leptos and web-sys for them
 /// cost the clean CI run about a minute.
-const NATIVE_TESTS: &[&str] = &["--workspace", "--exclude", "sward-web", "--all-targets"];
+/// The wasm32 feature pins (web/pins) are left out too: on the host they would turn on
+/// Leptos's proc-macro2 features in the native build.
+const NATIVE_TESTS: &[&str] = &[
+    "--workspace",
+    "--exclude",
+    "sward-web",
+    "--exclude",
+    "sward-wasm-pins",
+    "--all-targets",
+];
 
 /// Makes `cmd` (cargo, or Trunk, which runs cargo) compile with clippy linting every
 /// target of every workspace crate as it compiles it (`-D warnings`: the workspace's
