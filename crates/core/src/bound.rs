@@ -29,6 +29,7 @@ mod common;
 
 use crate::model::Point;
 use crate::problem::Problem;
+use crate::sum::exact_sum;
 use common::{servable, two_nearest, ROUND_UP};
 
 /// The share of `reference` (a bound, or the best plan's objective) that `objective`
@@ -52,14 +53,19 @@ pub struct Bound {
     pub method: &'static str,
 }
 
-/// How far below a bound a plan may score and still meet it: the bound's own upward
-/// rounding (a few units in the last place) and the objective's summation order.
-const MEETS_BOUND_TOLERANCE: f64 = 1e-9;
+/// How far below a bound a plan may score and still meet it, relative to the bound: the
+/// margin every bound is raised by ([`ROUND_UP`]) and a few units in the last place for
+/// the rounding of the objective's compensated sum and of this comparison. A plan farther
+/// below is not called optimal, however small the gap looks (this was 1e-9 once, a
+/// thousand times the margin: at 1e21 it let a gap of 1e12 pass). Where every weight is
+/// whole, the column generation's bound is rounded down to a whole number first
+/// ([`integral`]), so a plan at a whole-number optimum meets it exactly.
+const MEETS_BOUND_TOLERANCE: f64 = ROUND_UP + 2.0 * f64::EPSILON;
 
-/// Whether a plan scoring `objective` meets the proven `bound` (to rounding), which
-/// proves the plan optimal.
+/// Whether a plan scoring `objective` meets the proven `bound` (to its rounding margin),
+/// which proves the plan optimal.
 pub fn meets(bound: f64, objective: f64) -> bool {
-    objective >= bound - MEETS_BOUND_TOLERANCE * bound.abs().max(1.0)
+    objective >= bound - MEETS_BOUND_TOLERANCE * bound.abs()
 }
 
 impl Bound {
@@ -153,11 +159,13 @@ fn dual_for_lambda(items: &[Item], energy_budget: f64, seed_budget: f64, lambda:
         .collect();
     let base = lambda * seed_budget;
     // Items with no energy cost count in full whatever mu is.
-    let free: f64 = live
-        .iter()
-        .filter(|&&(_, e, _)| e <= 0.0)
-        .map(|&(w, _, c)| w * c)
-        .sum();
+    // Compensated sums: a plain one of 100,000 terms may err by more than the margin
+    // the bound is raised by (`ROUND_UP`).
+    let free = exact_sum(
+        live.iter()
+            .filter(|&&(_, e, _)| e <= 0.0)
+            .map(|&(w, _, c)| w * c),
+    );
     live.retain(|&(_, e, _)| e > 0.0);
     // g(mu) = mu B + sum c max(0, w - mu e): convex, breakpoints at mu = w / e. Its
     // minimum is at the breakpoint where the capacity of the items still above it
@@ -172,11 +180,8 @@ fn dual_for_lambda(items: &[Item], energy_budget: f64, seed_budget: f64, lambda:
             break;
         }
     }
-    let value: f64 = live
-        .iter()
-        .map(|&(w, e, c)| c * (w - mu * e).max(0.0))
-        .sum();
-    base + free + mu * energy_budget + value
+    let value = exact_sum(live.iter().map(|&(w, e, c)| c * (w - mu * e).max(0.0)));
+    exact_sum([base, free, mu * energy_budget, value])
 }
 
 /// A proven upper bound on the objective of any feasible plan.
@@ -185,7 +190,7 @@ pub fn upper_bound(problem: &Problem) -> Bound {
     let m = problem.uavs as f64;
     let energy_budget = m * problem.energy_j * (1.0 + crate::problem::ENERGY_RTOL);
     let seed_budget = m * problem.payload_kg;
-    let trivial: f64 = items.iter().map(|it| it.weight * it.cap).sum();
+    let trivial = exact_sum(items.iter().map(|it| it.weight * it.cap));
     let g = |lambda: f64| dual_for_lambda(&items, energy_budget, seed_budget, lambda);
     let mut best = g(0.0).min(trivial);
     let lambda_max = items
@@ -243,6 +248,7 @@ fn integral(problem: &Problem, bound: f64) -> f64 {
     let whole = problem
         .sites
         .iter()
+        .filter(|s| s.eligible)
         .all(|s| s.weight.fract() == 0.0 && s.weight.abs() < 1e15);
     if whole && bound.is_finite() {
         bound.floor()
@@ -279,6 +285,16 @@ mod tests {
             method: "empty",
         };
         assert!(zero.is_met_by(0.0));
+        // At 1e21 a plan at the raw bound (the bound less its margin) meets it; one 1e-11
+        // below it (1e10 in weight) does not, which the tolerance of 1e-9 once let pass.
+        let huge = Bound {
+            bound: 1.000_000_000_002_966_2e21,
+            method: LAGRANGIAN_METHOD,
+        };
+        let raw = huge.bound / (1.0 + ROUND_UP);
+        assert!(huge.is_met_by(raw));
+        assert!(!huge.is_met_by(raw * (1.0 - 1e-10)));
+        assert!(!huge.is_met_by(raw * (1.0 - 1e-11)));
     }
 
     /// The grid's two nearest distances are the pairwise scan's, for clustered, spread,
