@@ -25,6 +25,7 @@ pub mod kmeans;
 pub mod makespan;
 pub mod metrics;
 pub mod model;
+pub mod near;
 pub mod plan;
 pub mod planner;
 pub mod problem;
