@@ -158,6 +158,13 @@ impl RoutePlanner for Chapbilm {
             progress.report(1.0);
             return Ok(Vec::new());
         }
+        if candidates.len() > MAX_REGIONS_PER_UAV {
+            return Err(PlanError::PartTooLarge {
+                planner: INFO.name,
+                regions: candidates.len(),
+                most: MAX_REGIONS_PER_UAV,
+            });
+        }
         let local = Local::new(problem, candidates, self.params.distance_exponent);
         let route = local.pbil(&self.params, seed, progress);
         progress.report(1.0);
@@ -170,6 +177,12 @@ impl RoutePlanner for Chapbilm {
         })
     }
 }
+
+/// The most candidate regions a UAV's route takes: PBIL keeps a distance, an attraction
+/// and an edge probability for every pair (24 bytes each: 96 MB at 2,000), and each
+/// individual's order is sampled in time quadratic in its regions (`sward scale`
+/// measures it).
+pub const MAX_REGIONS_PER_UAV: usize = 2_000;
 
 /// A stop in local indices: (candidate index, circles).
 type LocalStop = (usize, u32);

@@ -221,6 +221,14 @@ pub enum PlanError {
         regions: usize,
         most: usize,
     },
+    /// A UAV's part of the field larger than the route planner takes, refused before it
+    /// allocates.
+    #[error("planner {planner} routes at most {most} regions a UAV (it weighs every pair of them), and a UAV's part of this field has {regions}: give the fleet more UAVs, or plan it with best, sisr or kc+ls")]
+    PartTooLarge {
+        planner: &'static str,
+        regions: usize,
+        most: usize,
+    },
     /// A learned model failed while planning (it was checked when loaded, so this is a
     /// bug or a model file that lies about itself): never a silent empty route.
     #[error("planner {planner}: the learned model failed: {source}")]
