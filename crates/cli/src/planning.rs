@@ -101,6 +101,10 @@ impl Planning {
         };
         if let Some(clock) = &clock {
             ctx.deadline = Deadline::new(clock);
+            // Searching until the time limit, a plan that meets the proven bound is
+            // optimal and ends the search (the budget's rounds alone keep the plan the
+            // same on every target, so they search on).
+            ctx = ctx.with_ceiling(sward_core::bound::upper_bound(&problem).bound);
         }
         if let Some(models) = &self.models {
             ctx = ctx.with_models(models);

@@ -352,6 +352,8 @@ fn solve_with(
     if deadline.is_set() {
         ctx.deadline = deadline;
         ctx.budget.iterations = Budget::UNTIL_DEADLINE;
+        // Searching until the deadline, a plan that meets the bound ends the search.
+        ctx = ctx.with_ceiling(sward_core::bound::upper_bound(problem).bound);
     }
     if let Some(models) = models {
         ctx = ctx.with_models(models);

@@ -12,6 +12,7 @@
 
 use super::api::{Planner, PlannerInfo};
 use super::context::{Budget, PlanContext, PlanError, Solution};
+use super::kc_ls::objective;
 use super::local_search;
 use super::sisr::Sisr;
 use crate::problem::Problem;
@@ -56,6 +57,11 @@ impl Planner for Best {
             ..*ctx
         };
         let start = Sisr.solve(problem, &annealing)?;
+        // A plan that meets the ceiling is optimal: nothing is left to search for.
+        if ctx.reached(objective(problem, &start)) {
+            ctx.progress.report(1.0);
+            return Ok(start);
+        }
         // The local search has the rest of the time, or the budget's own rounds.
         let searching = PlanContext {
             budget: Budget {

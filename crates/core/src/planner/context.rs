@@ -158,6 +158,10 @@ pub struct PlanContext<'a> {
     pub deadline: Deadline<'a>,
     pub progress: Progress<'a>,
     pub models: Option<&'a dyn Any>,
+    /// An objective that no plan can pass (a proven bound): a search whose plan meets it
+    /// (`bound::meets`) has a proven optimum and stops there, however much of its budget
+    /// or time is left.
+    pub ceiling: Option<f64>,
 }
 
 impl fmt::Debug for PlanContext<'_> {
@@ -168,6 +172,7 @@ impl fmt::Debug for PlanContext<'_> {
             .field("deadline", &self.deadline)
             .field("progress", &self.progress)
             .field("models", &self.models.is_some())
+            .field("ceiling", &self.ceiling)
             .finish()
     }
 }
@@ -184,6 +189,21 @@ impl<'a> PlanContext<'a> {
     /// The same context reporting to `progress`.
     pub fn with_progress(self, progress: Progress<'a>) -> Self {
         PlanContext { progress, ..self }
+    }
+
+    /// The same context stopping its searches at `bound` ([`PlanContext::ceiling`]).
+    pub fn with_ceiling(self, bound: f64) -> Self {
+        PlanContext {
+            ceiling: Some(bound),
+            ..self
+        }
+    }
+
+    /// Whether a plan scoring `objective` meets the ceiling, so that no search can do
+    /// better.
+    pub fn reached(&self, objective: f64) -> bool {
+        self.ceiling
+            .is_some_and(|bound| crate::bound::meets(bound, objective))
     }
 
     /// The same context with another seed.

@@ -82,6 +82,9 @@ pub fn best_of_restarts(
     let mut best = restart(0)?;
     let mut best_objective = objective(problem, &best);
     for r in 1..restarts {
+        if ctx.reached(best_objective) {
+            break;
+        }
         let candidate = restart(r)?;
         let o = objective(problem, &candidate);
         if o > best_objective {

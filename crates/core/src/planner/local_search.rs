@@ -14,6 +14,8 @@ use super::context::{PlanContext, Solution};
 use super::insertion::{insert_greedily, most_circles};
 use super::polish::{polish, unserved};
 use super::route_moves::{descend_route, energy, grow, EPS};
+use crate::model::Point;
+use crate::near::Grid;
 use crate::problem::{IndexedStop, Problem};
 use crate::rng::SeededRng;
 
@@ -165,23 +167,16 @@ impl Neighbours {
         let eligible: Vec<usize> = (0..problem.sites.len())
             .filter(|&j| problem.sites[j].eligible)
             .collect();
+        // By the grid (exact, ties by the lower index as the pairwise scan broke them):
+        // the scan was quadratic, ten billion distances at 100,000 regions.
+        let positions: Vec<Point> = eligible.iter().map(|&j| problem.pos(j)).collect();
+        let grid = Grid::new(&positions);
         let lists = (0..problem.sites.len())
             .map(|i| {
-                let p = problem.pos(i);
-                let mut others: Vec<(f64, usize)> = eligible
-                    .iter()
-                    .filter(|&&j| j != i)
-                    .map(|&j| (p.distance(problem.pos(j)), j))
-                    .collect();
-                let nearer =
-                    |a: &(f64, usize), b: &(f64, usize)| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1));
-                // Only the `size` nearest are sorted: the lists are built for every region.
-                if size < others.len() {
-                    others.select_nth_unstable_by(size, nearer);
-                    others.truncate(size);
-                }
-                others.sort_by(nearer);
-                others.into_iter().map(|(_, j)| j).collect()
+                grid.nearest(problem.pos(i), size, |e| eligible[e] != i)
+                    .into_iter()
+                    .map(|(_, e)| eligible[e])
+                    .collect()
             })
             .collect();
         Neighbours { lists }
@@ -304,7 +299,7 @@ pub fn improve(problem: &Problem, solution: Solution, ctx: &PlanContext<'_>) -> 
     };
     for it in 0..budget.iterations {
         let stops: usize = current.iter().map(Vec::len).sum();
-        if stops == 0 || deadline.is_over() {
+        if stops == 0 || deadline.is_over() || ctx.reached(best_score.0) {
             break;
         }
         let mut cand = current.clone();

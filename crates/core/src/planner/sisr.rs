@@ -576,7 +576,7 @@ fn anneal(
     let rounds = u64::from(budget.iterations).saturating_mul(ROUNDS_PER_ITERATION);
     let mut share = 0.0;
     let mut round = 0u64;
-    while round < rounds && !everything.is_empty() {
+    while round < rounds && !everything.is_empty() && !ctx.reached(best_score.0) {
         if round % CLOCK_EVERY == 0 {
             share = (round as f64 / rounds as f64).max(deadline.spent());
             if share >= 1.0 {
