@@ -56,10 +56,19 @@ pub fn run(args: Args) -> Result<()> {
                 deadline: deadline.until(SEED_SHARE),
                 ..PlanContext::seeded(1)
             };
-            let seed = planner::Planner::solve(&planner::best::Best, &problem, &seeding)?;
+            // Where the column generation will not start, no seed plan is made for it.
+            let seeds = if sward_core::bound::cg::too_large(&problem) {
+                Vec::new()
+            } else {
+                vec![planner::Planner::solve(
+                    &planner::best::Best,
+                    &problem,
+                    &seeding,
+                )?]
+            };
             let (b, o) = column_generation_bound(
                 &problem,
-                &[seed],
+                &seeds,
                 &sward_core::bound::cg::Options::default(),
                 &deadline,
             );

@@ -34,7 +34,7 @@
 mod master;
 mod relaxed;
 
-pub use master::column_generation;
+pub use master::{column_generation, too_large};
 
 use crate::model::Point;
 use crate::planner::Deadline;

@@ -172,6 +172,12 @@ impl Master {
     }
 }
 
+/// Whether `problem` has more regions in reach than the column generation takes
+/// ([`MAX_REGIONS`]): a caller can then skip what it would seed it with.
+pub fn too_large(problem: &Problem) -> bool {
+    servable(problem).len() > MAX_REGIONS
+}
+
 /// The column generation from the routes of `plans` (any feasible plans; the better they
 /// are, the sooner the duals are good), until it converges, runs `options.max_iterations`
 /// or the `deadline` is over.
@@ -181,7 +187,7 @@ pub fn column_generation(
     options: &Options,
     deadline: &Deadline,
 ) -> Outcome {
-    if servable(problem).len() > MAX_REGIONS {
+    if too_large(problem) {
         return Outcome {
             bound: None,
             master: 0.0,
