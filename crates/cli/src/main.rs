@@ -19,6 +19,7 @@ mod io;
 mod planning;
 mod policy;
 mod solve;
+mod stats;
 
 use std::process::ExitCode;
 
@@ -36,6 +37,10 @@ use crate::io::write_text;
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// After the command, print its wall time and peak resident memory on standard error
+    /// (one line, `sward: stats: wall_s=... peak_rss_bytes=...`).
+    #[arg(long, global = true)]
+    stats: bool,
 }
 
 #[derive(Subcommand, Debug)]
@@ -67,6 +72,9 @@ enum Command {
     Calibrate(calibrate::Args),
     /// The paper's tables: planners side by side over the scenario grid (and TOP files).
     Bench(bench::Args),
+    /// Every planner's and the bound's wall time and peak memory on fields of 1,000 to
+    /// 100,000 regions, each run a child process under a memory cap.
+    Scale(bench::scale::Args),
 }
 
 fn main() -> ExitCode {
@@ -84,7 +92,15 @@ fn main() -> ExitCode {
         Ok(cli) => cli,
         Err(e) => return argument_error(&e),
     };
-    match run(cli.command) {
+    let started = std::time::Instant::now();
+    let result = run(cli.command);
+    if cli.stats {
+        eprintln!(
+            "{}",
+            stats::Stats::now(started.elapsed().as_secs_f64()).line()
+        );
+    }
+    match result {
         Ok(code) => code,
         Err(e) => {
             if io::is_broken_pipe(&e) {
@@ -157,6 +173,7 @@ fn run(command: Command) -> Result<ExitCode> {
         Command::Planners => planners()?,
         Command::Calibrate(args) => calibrate::run(args)?,
         Command::Bench(args) => bench::run(args)?,
+        Command::Scale(args) => bench::scale::run(args)?,
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -27,6 +27,7 @@ mod grid;
 mod paper;
 mod parallel;
 mod report;
+pub mod scale;
 mod setup;
 mod top;
 
