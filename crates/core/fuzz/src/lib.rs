@@ -1,13 +1,24 @@
 //! What every fuzz target checks once a reader accepts its input: an accepted instance
-//! passes its own checks and survives the index, the bound, the evaluation of an empty
-//! plan and the GeoJSON export; a plan that reads evaluates against every seed instance
-//! to a finite objective. The targets (`fuzz_targets/`) only feed the readers.
+//! passes its own checks and survives the index, the bound and the evaluation of an empty
+//! plan, and its greedy plan and a short campaign of it are written in every format as
+//! files that Sward's readers (and an XML parser, for KML) read back; a plan that reads
+//! evaluates against every seed instance to a finite objective, and is written in every
+//! format that takes it. The targets (`fuzz_targets/`) only feed the readers.
 //!
 //! Built and run by `cargo xtask fuzz` (coverage-guided libFuzzer on stable Rust, the
 //! seed corpus and `hostile.dict` from the repository). The layout is cargo-fuzz's, for
 //! `cargo fuzz run -s none NAME` from `crates/core` (not tried: no cargo-fuzz here).
 
-use sward_core::{evaluate, geojson_export, GeoOrigin, Instance, Plan, Problem};
+use sward_core::campaign::{plan_campaign, Campaign, CampaignOptions};
+use sward_core::export::{ExportFile, ExportOptions, Flight, FORMATS};
+use sward_core::planner::{PlanContext, Planner};
+use sward_core::{evaluate, GeoOrigin, Instance, Plan, Problem};
+
+/// Where the exports of an instance without an origin are placed.
+const ORIGIN: GeoOrigin = GeoOrigin {
+    lon: 103.85,
+    lat: 36.05,
+};
 
 /// Instances that the plan target evaluates every plan it reads against, and the base
 /// that GeoJSON imports take their fleet from.
@@ -53,14 +64,106 @@ pub fn exercise(instance: &Instance) {
     };
     let evaluation = evaluate(instance, &empty);
     assert!(evaluation.metrics.objective.is_finite());
-    let origin = GeoOrigin {
-        lon: 103.85,
-        lat: 36.05,
+    // Fields the greedy plans in a moment (a fuzzed file may hold up to 100,000 regions).
+    if instance.regions.len() > 200 {
+        return;
+    }
+    let greedy = |left: &Instance| {
+        let problem = Problem::new(left);
+        let routes =
+            sward_core::planner::greedy::Greedy.solve(&problem, &PlanContext::default())?;
+        Ok::<_, sward_core::planner::PlanError>(sward_core::planner::to_plan(
+            &problem, "greedy", &routes, 0.0,
+        ))
     };
-    let _ = geojson_export::export_string(instance, &empty, Some(origin));
+    let plan = match greedy(instance) {
+        Ok(plan) => plan,
+        Err(e) => panic!("greedy fails on an accepted instance: {e}"),
+    };
+    write_everywhere(instance, &plan, true);
+    let options = CampaignOptions {
+        max_sorties: 3,
+        ..CampaignOptions::default()
+    };
+    match plan_campaign(instance, "greedy", &options, |left, _| greedy(left)) {
+        Ok(planned) => {
+            let text = planned.campaign.to_json();
+            if let Err(e) = Campaign::from_json(&text) {
+                panic!("a campaign Sward wrote does not read back: {e}\n{text}");
+            }
+        }
+        Err(e) => panic!("a campaign of an accepted instance fails: {e}"),
+    }
 }
 
-/// What a plan that reads must survive: evaluation against every seed instance.
+/// Writes `plan` of `instance` in every format that takes it (a flown format takes only a
+/// feasible plan), and checks that each file reads back: JSON for GeoJSON and
+/// QGroundControl plans, a well-formed XML document for KML, twelve tab-separated fields
+/// a line for MAVLink waypoint files. `all` says that every format must take it (a
+/// feasible plan).
+pub fn write_everywhere(instance: &Instance, plan: &Plan, all: bool) {
+    let options = ExportOptions {
+        origin: instance.origin.or(Some(ORIGIN)),
+        ..ExportOptions::default()
+    };
+    // Refused options (a fleet too large for the altitude steps, say) are one-line
+    // errors, not findings.
+    let Ok(flight) = Flight::new(instance, plan, options) else {
+        return;
+    };
+    for format in FORMATS {
+        match format.export(&flight) {
+            Ok(files) => files
+                .iter()
+                .for_each(|file| reads_back(format.info().name, file)),
+            Err(e) if all => panic!("{} refuses a greedy plan: {e}", format.info().name),
+            Err(_) => {}
+        }
+    }
+}
+
+/// Fails unless `file` of the format `format` reads back.
+fn reads_back(format: &str, file: &ExportFile) {
+    let text = &file.text;
+    let ok = match format {
+        "kml" => roxmltree::Document::parse(text)
+            .map(|_| ())
+            .map_err(|e| e.to_string()),
+        "wpl" => waypoint_lines(text),
+        _ => serde_json::from_str::<serde_json::Value>(text)
+            .map(|_| ())
+            .map_err(|e| e.to_string()),
+    };
+    if let Err(e) = ok {
+        panic!(
+            "the {format} file {} does not read back: {e}\n{text}",
+            file.name
+        );
+    }
+}
+
+/// The MAVLink waypoint file's shape: the header, then lines of 12 tab-separated fields,
+/// numbers all.
+fn waypoint_lines(text: &str) -> Result<(), String> {
+    let mut lines = text.lines();
+    if lines.next() != Some("QGC WPL 110") {
+        return Err("no QGC WPL 110 header".to_string());
+    }
+    for line in lines {
+        let fields: Vec<&str> = line.split('\t').collect();
+        if fields.len() != 12
+            || fields
+                .iter()
+                .any(|f| f.parse::<f64>().map_or(true, |v| !v.is_finite()))
+        {
+            return Err(format!("not 12 finite numbers: {line:?}"));
+        }
+    }
+    Ok(())
+}
+
+/// What a plan that reads must survive: evaluation against every seed instance, and the
+/// writers of every format that takes it.
 pub fn evaluate_everywhere(plan: &Plan, instances: &[Instance]) {
     for instance in instances {
         let e = evaluate(instance, plan);
@@ -70,5 +173,6 @@ pub fn evaluate_everywhere(plan: &Plan, instances: &[Instance]) {
             e.metrics.objective,
             instance.name
         );
+        write_everywhere(instance, plan, false);
     }
 }
