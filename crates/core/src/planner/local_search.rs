@@ -7,12 +7,12 @@
 //! swap of stops. Around the descent an iterated local search drops a few random stops
 //! (and so their circles), repairs by insertion and descends again, keeping the result when
 //! it is no worse. A plan is better when its objective is higher, or equal with less energy.
-//! Finally [`polish`]: the area allocation re-divides each route's circles for its final
+//! Finally the polish (`polish.rs`): the area allocation re-divides each route's circles for its final
 //! order, and what that freed is filled. The single-route moves are in `route_moves`.
 
-use super::context::{PlanContext, Solution};
+use super::context::{Deadline, PlanContext, Solution};
 use super::insertion::{insert_greedily, most_circles};
-use super::polish::{polish, unserved};
+use super::polish::{polish_within, unserved};
 use super::route_moves::{descend_route, energy, grow, EPS};
 use crate::model::Point;
 use crate::near::Grid;
@@ -188,14 +188,30 @@ impl Neighbours {
 }
 
 /// The full descent over the fleet: every route, insertion, inter-route moves.
-fn descend(problem: &Problem, routes: &mut [Vec<IndexedStop>], near: &Neighbours) {
+/// It ends early once `deadline` is over, between its steps (a step, on a large field,
+/// takes seconds).
+fn descend(
+    problem: &Problem,
+    routes: &mut [Vec<IndexedStop>],
+    near: &Neighbours,
+    deadline: Deadline<'_>,
+) {
     for _ in 0..5 {
         let before = score(problem, routes);
         for r in routes.iter_mut() {
+            if deadline.is_over() {
+                return;
+            }
             descend_route(problem, r);
+        }
+        if deadline.is_over() {
+            return;
         }
         let mut open = unserved(problem, routes);
         insert_greedily(problem, routes, &mut open, &|_, _| true);
+        if deadline.is_over() {
+            return;
+        }
         inter_route(problem, routes, near);
         if !better(score(problem, routes), before) {
             break;
@@ -270,7 +286,7 @@ fn perturb(
 }
 
 /// Where in [`improve`]'s span the first descent ends, the iterations end
-/// and the final descent ends; [`polish`] has the rest.
+/// and the final descent ends; the polish has the rest.
 const DESCENT_SHARE: f64 = 0.05;
 const ITERATIONS_SHARE: f64 = 0.95;
 const FINAL_DESCENT_SHARE: f64 = 0.97;
@@ -287,7 +303,7 @@ pub fn improve(problem: &Problem, solution: Solution, ctx: &PlanContext<'_>) -> 
     let mut rng = SeededRng::new(ctx.seed ^ 0x5eed_10ca_15ea_4c11);
     let near = Neighbours::new(problem, Neighbours::SIZE);
     let mut current = solution;
-    descend(problem, &mut current, &near);
+    descend(problem, &mut current, &near, deadline);
     iterations.report(0.0);
     let mut best = current.clone();
     let mut best_score = score(problem, &best);
@@ -327,8 +343,13 @@ pub fn improve(problem: &Problem, solution: Solution, ctx: &PlanContext<'_>) -> 
         iterations.report(share_done(it + 1));
     }
     iterations.report(1.0);
-    descend(problem, &mut best, &near);
+    descend(problem, &mut best, &near, deadline);
     progress.report(FINAL_DESCENT_SHARE);
-    polish(problem, &mut best, progress.span(FINAL_DESCENT_SHARE, 1.0));
+    polish_within(
+        problem,
+        &mut best,
+        progress.span(FINAL_DESCENT_SHARE, 1.0),
+        deadline,
+    );
     best
 }

@@ -632,6 +632,42 @@ mod tests {
         .generate(None, 4)
     }
 
+    /// With a battery and hopper that hold the whole field, the plan that serves every
+    /// circle meets the bound, and `best` and `sisr` searching until a deadline stop there:
+    /// the deadline, asked every few rounds, fails the test if it is asked on and on.
+    #[test]
+    fn a_search_stops_once_its_plan_meets_the_ceiling() {
+        let mut ample = instance();
+        ample.fleet.energy_j *= 1e3;
+        ample.fleet.payload_kg *= 1e3;
+        let problem = Problem::new(&ample);
+        let bound = crate::bound::upper_bound(&problem).bound;
+        let asked = std::cell::Cell::new(0u32);
+        let clock = || {
+            asked.set(asked.get() + 1);
+            assert!(asked.get() < 10_000, "the search went on past the ceiling");
+            0.0
+        };
+        for planner in [&Sisr as &dyn Planner, &super::super::best::Best] {
+            asked.set(0);
+            let ctx = PlanContext {
+                budget: Budget {
+                    iterations: Budget::UNTIL_DEADLINE,
+                    restarts: 4,
+                },
+                deadline: Deadline::new(&clock),
+                ..PlanContext::seeded(3)
+            }
+            .with_ceiling(bound);
+            let routes = planner.solve(&problem, &ctx).expect("plans");
+            let objective = crate::planner::kc_ls::objective(&problem, &routes);
+            assert!(
+                crate::bound::meets(bound, objective),
+                "{objective} against {bound}"
+            );
+        }
+    }
+
     /// At every place of real routes and for several circle counts, the constant-time
     /// estimate of the added energy is at most the exact one (the flight energy is convex
     /// in the load) and equal to it at the first place, where no leg carries the seed
