@@ -178,10 +178,27 @@ impl RoutePlanner for PolicyRoute<'_> {
         seed: u64,
         progress: Progress<'_>,
     ) -> Result<Vec<IndexedStop>, PlanError> {
+        let candidates = sites
+            .iter()
+            .filter(|&&s| problem.sites[s].eligible && problem.sites[s].circles > 0)
+            .count();
+        if candidates > MAX_ROUTE_REGIONS {
+            return Err(PlanError::PartTooLarge {
+                planner: self.name(),
+                regions: candidates,
+                most: MAX_ROUTE_REGIONS,
+            });
+        }
         self.try_plan(problem, sites, seed, progress)
             .map_err(|e| PlanError::model(self.name(), e))
     }
 }
+
+/// The most candidate regions the single-UAV policy routes at once (each UAV's part in
+/// KC, every open region in `bfprl`): its encoder attends over every pair of them, and
+/// `sward scale` measured 3.1 GB for parts of about 1,250 regions (`kc-bfprl` at 10,000
+/// regions, 8 UAVs).
+pub const MAX_ROUTE_REGIONS: usize = 1_500;
 
 /// The share of `kc-bfprl`'s progress that its KC schedule stands for; the local search
 /// has the rest.

@@ -179,10 +179,10 @@ impl RoutePlanner for Chapbilm {
 }
 
 /// The most candidate regions a UAV's route takes: PBIL keeps a distance, an attraction
-/// and an edge probability for every pair (24 bytes each: 96 MB at 2,000), and each
+/// and an edge probability for every pair (24 bytes each: 216 MB at 3,000), and each
 /// individual's order is sampled in time quadratic in its regions (`sward scale`
-/// measures it).
-pub const MAX_REGIONS_PER_UAV: usize = 2_000;
+/// measures it; KC's largest part of the 10,000-region field has 2,249).
+pub const MAX_REGIONS_PER_UAV: usize = 3_000;
 
 /// A stop in local indices: (candidate index, circles).
 type LocalStop = (usize, u32);
