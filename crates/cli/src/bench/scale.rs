@@ -124,15 +124,8 @@ fn measure_all(
         .collect();
     let time_limit = format!("{}", args.time_limit);
     for &n in sizes {
-        let scenario = Scenario {
-            uavs: args.uavs,
-            regions: n,
-        };
         let instance = folder.join(format!("U{}-R{n}.json", args.uavs));
-        write_text(
-            &instance.to_string_lossy(),
-            &scenario.generate(None, 1).to_json(),
-        )?;
+        write_text(&instance.to_string_lossy(), &field(args.uavs, n)?.to_json())?;
         let plan = folder.join("plan.json");
         for row in &mut rows {
             let mut cmd = Command::new(exe);
@@ -163,6 +156,31 @@ fn measure_all(
         }
     }
     Ok(rows)
+}
+
+/// The fields' fleet is the one the paper's generator calibrates for this many regions:
+/// a larger field keeps it (the generator's battery grows with the field, past the
+/// readers' 1e15 J at 100,000 regions), so that its routes are as long as on fields of
+/// this size and the field is more than a sortie.
+const FLEET_OF_REGIONS: usize = 1_000;
+
+/// The generated field of `n` regions for `uavs` UAVs (seed 1), with the fleet of
+/// [`FLEET_OF_REGIONS`] regions where it is larger.
+fn field(uavs: usize, n: usize) -> Result<sward_core::Instance> {
+    let mut instance = Scenario { uavs, regions: n }.generate(None, 1);
+    if n > FLEET_OF_REGIONS {
+        let fleet = Scenario {
+            uavs,
+            regions: FLEET_OF_REGIONS,
+        }
+        .generate(None, 1)
+        .fleet;
+        instance.fleet = fleet;
+    }
+    instance
+        .check()
+        .map_err(|e| anyhow::anyhow!("the generated field of {n} regions is refused: {e}"))?;
+    Ok(instance)
 }
 
 /// Runs `cmd` as a child under the address-space cap and the wall-clock limit.
@@ -288,7 +306,8 @@ fn short(message: &str) -> String {
 fn markdown(args: &Args, sizes: &[usize], rows: &[Row]) -> String {
     let mut md = format!(
         "Wall time and peak resident memory of each run (`{}`; {}; U{} fields of the paper's \
-         generator, seed 1; the searching planners and the bound with --time-limit {} s; \
+         generator, seed 1, with the fleet it calibrates for {FLEET_OF_REGIONS} regions; the \
+         searching planners and the bound with --time-limit {} s; \
          each run capped at {} GB of address space and stopped after {} s).\n\n",
         command_line(),
         cpu_model().unwrap_or_else(|| "CPU unknown".to_string()),
@@ -353,6 +372,14 @@ mod tests {
             cell(&Outcome::Refused("a | b".to_string())),
             "refused: a \\| b"
         );
+    }
+
+    #[test]
+    fn every_field_size_up_to_the_limit_is_one_the_readers_take() {
+        for n in [1, 1_000, 1_001, MAX_REGIONS] {
+            let instance = field(2, n).unwrap();
+            assert_eq!(instance.regions.len(), n);
+        }
     }
 
     #[test]
