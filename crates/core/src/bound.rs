@@ -25,11 +25,12 @@
 //! ternary search over `lambda`), so it is a bound whatever the search's accuracy.
 
 pub mod cg;
-mod common;
+pub(crate) mod common;
 
 use crate::model::Point;
 use crate::problem::Problem;
 use crate::sum::exact_sum;
+pub use common::meets;
 use common::{servable, two_nearest, ROUND_UP};
 
 /// The share of `reference` (a bound, or the best plan's objective) that `objective`
@@ -51,21 +52,6 @@ pub const LAGRANGIAN_METHOD: &str = "lagrangian-lp";
 pub struct Bound {
     pub bound: f64,
     pub method: &'static str,
-}
-
-/// How far below a bound a plan may score and still meet it, relative to the bound: the
-/// margin every bound is raised by ([`ROUND_UP`]) and a few units in the last place for
-/// the rounding of the objective's compensated sum and of this comparison. A plan farther
-/// below is not called optimal, however small the gap looks (this was 1e-9 once, a
-/// thousand times the margin: at 1e21 it let a gap of 1e12 pass). Where every weight is
-/// whole, the column generation's bound is rounded down to a whole number first
-/// ([`integral`]), so a plan at a whole-number optimum meets it exactly.
-const MEETS_BOUND_TOLERANCE: f64 = ROUND_UP + 2.0 * f64::EPSILON;
-
-/// Whether a plan scoring `objective` meets the proven `bound` (to its rounding margin),
-/// which proves the plan optimal.
-pub fn meets(bound: f64, objective: f64) -> bool {
-    objective >= bound - MEETS_BOUND_TOLERANCE * bound.abs()
 }
 
 impl Bound {

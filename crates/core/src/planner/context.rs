@@ -203,7 +203,7 @@ impl<'a> PlanContext<'a> {
     /// better.
     pub fn reached(&self, objective: f64) -> bool {
         self.ceiling
-            .is_some_and(|bound| crate::bound::meets(bound, objective))
+            .is_some_and(|bound| crate::bound::common::meets(bound, objective))
     }
 
     /// The same context with another seed.
