@@ -171,6 +171,19 @@ def criterion():
     return rows
 
 
+# What the memory table's refusals are: each a constant of the code, named here.
+MEMORY_NOTES = """The refusals are the documented limits, each a one-line error before anything large is
+allocated: the learned fleet planners take at most 2,000 regions
+(`sward_policy::decode::MAX_FLEET_REGIONS`: their encoders attend over every pair), the
+single-UAV policy at most 1,500 regions a route (`MAX_ROUTE_REGIONS`; KC's parts of the
+10,000-region field reach 2,249), CHAPBILM at most 3,000 a UAV
+(`chapbilm::MAX_REGIONS_PER_UAV`: its PBIL keeps 24 bytes for every pair), and the column
+generation of `sward bound` at most 5,000 regions in reach (`bound::cg::MAX_REGIONS`;
+beyond it the Lagrangian bound stands). `kc+ls` overruns its time limit on large
+fields: KC's construction and a descent's insertion step take no deadline.
+"""
+
+
 def main():
     run(["cargo", "build", "--release", "-q", "-p", "sward-cli"], ROOT)
     with tempfile.TemporaryDirectory() as tmp:
@@ -193,6 +206,10 @@ def main():
         grid_timed = bench(tmp, "grid_timed", ["--planners", searching, "--time-limit", "0.1,1", "--bound-time-limit", "10"])
         grid_10s = bench(tmp, "grid_10s", ["--planners", searching, "--time-limit", "10", "--instances", "1"])
         scale_rows = scale(tmp)
+        memory_md = os.path.join(tmp, "memory.md")
+        run([SWARD, "scale", "--time-limit", "5", "--wall-limit", "60", "-o", memory_md], ROOT)
+        with open(memory_md) as f:
+            memory = f.read()
         u8r160 = os.path.join(tmp, "u8r160.json")
         run([SWARD, "generate", "--scenario", "U8-R160", "--seed", "1", "-o", u8r160], ROOT)
         u8_bound = json.loads(run([SWARD, "bound", u8r160, "--json"], ROOT)[0])
@@ -430,6 +447,10 @@ and `sisr` groups: the search from KC's plan with 0 rounds and with 16 (`kc+ls`)
 | one round (ms) | 160 regions | 640 regions | 1280 regions | growth, 160 to 1280 |
 |---|---:|---:|---:|---:|
 {rounds_table}
+## Memory and time at 1,000 to 100,000 regions: `sward scale --time-limit 5 --wall-limit 60`
+
+{memory}
+{MEMORY_NOTES}
 ## U8-R160 planning time on one core: `{u8[3]}`
 
 {u8[0]}
