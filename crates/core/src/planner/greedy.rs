@@ -9,8 +9,8 @@
 //! found, each route's circles are re-divided by the area allocation ([`polish`]).
 
 use super::api::{Planner, PlannerInfo};
-use super::context::{PlanContext, PlanError, Solution};
-use super::insertion::insert_greedily;
+use super::context::{Deadline, PlanContext, PlanError, Solution};
+use super::insertion::insert_greedily_within;
 use super::polish::polish;
 use crate::problem::Problem;
 
@@ -49,10 +49,16 @@ const CONSTRUCT_SHARE: f64 = 0.5;
 
 /// The insertion alone, for planners that finish the plan their own way.
 pub(crate) fn construct(problem: &Problem) -> Solution {
+    construct_within(problem, Deadline::NONE)
+}
+
+/// [`construct`] that stops inserting once `deadline` is over, with the feasible plan of
+/// the insertions made so far.
+pub(crate) fn construct_within(problem: &Problem, deadline: Deadline<'_>) -> Solution {
     let mut routes: Solution = vec![Vec::new(); problem.uavs];
     let mut open: Vec<usize> = (0..problem.sites.len())
         .filter(|&j| problem.sites[j].eligible)
         .collect();
-    insert_greedily(problem, &mut routes, &mut open, &|_, _| true);
+    insert_greedily_within(problem, &mut routes, &mut open, &|_, _| true, deadline);
     routes
 }

@@ -3,8 +3,9 @@
 //! cheapest detour with the most circles that fit, choosing the insertion with the highest
 //! objective gained per joule added.
 
+use super::context::Deadline;
 use crate::model::Point;
-use crate::problem::{IndexedStop, Problem};
+use crate::problem::{IndexedStop, Problem, ENERGY_RTOL};
 
 /// The insertion position of site `j` in `route` with the shortest added distance.
 pub fn cheapest_detour(problem: &Problem, route: &[IndexedStop], j: usize) -> (usize, f64) {
@@ -131,8 +132,27 @@ pub fn insert_greedily(
     open: &mut Vec<usize>,
     allowed: &dyn Fn(usize, usize) -> bool,
 ) {
+    insert_greedily_within(problem, routes, open, allowed, Deadline::NONE);
+}
+
+/// [`insert_greedily`] that stops inserting once `deadline` is over: the routes stay
+/// feasible, with the insertions made so far (on a large field one insertion takes
+/// milliseconds and the whole of them seconds).
+pub fn insert_greedily_within(
+    problem: &Problem,
+    routes: &mut [Vec<IndexedStop>],
+    open: &mut Vec<usize>,
+    allowed: &dyn Fn(usize, usize) -> bool,
+    deadline: Deadline<'_>,
+) {
+    if deadline.is_over() {
+        return;
+    }
     let mut lazy = Lazy::new(problem, routes, open, allowed);
-    while let Some((u, k, candidate)) = lazy.best(routes) {
+    while !deadline.is_over() {
+        let Some((u, k, candidate)) = lazy.best(routes) else {
+            break;
+        };
         lazy.insert(routes, u, k, candidate);
     }
     let alive = &lazy.alive;
@@ -143,41 +163,33 @@ pub fn insert_greedily(
     });
 }
 
-/// What one entry of [`Lazy`]'s queue holds of the insertion of open site `k` into route
-/// `u`: an upper bound on its score (a valid one while `stamp` is the pair's), or its
-/// exact candidate as priced while the route was at `version`.
-#[derive(Debug, Clone, Copy)]
-enum Priced {
-    Bound { stamp: u32 },
-    Exact { version: u32, candidate: Candidate },
-}
-
+/// One entry of [`Lazy`]'s queue: a score for the pair `pair` (`u * n + k`: route `u`,
+/// open site `k`), an upper bound on its insertion's score or (`bound` false) the exact
+/// one that the pair's candidate holds, valid while `stamp` is the pair's. Small, since
+/// the queue holds millions on a large field and its pops were most of the time.
 #[derive(Debug, Clone, Copy)]
 struct Entry {
     score: f64,
-    u: usize,
-    k: usize,
-    priced: Priced,
+    pair: usize,
+    stamp: u32,
+    bound: bool,
 }
 
-impl Entry {
-    /// The queue's order: the highest score; then the lower route, the earlier open site;
-    /// then a bound before an exact price, so that an equal bound is priced first.
-    fn key(
-        &self,
-    ) -> (
-        f64,
-        std::cmp::Reverse<usize>,
-        std::cmp::Reverse<usize>,
-        bool,
-    ) {
-        let bound = matches!(self.priced, Priced::Bound { .. });
-        (
-            self.score,
-            std::cmp::Reverse(self.u),
-            std::cmp::Reverse(self.k),
-            bound,
-        )
+impl Ord for Entry {
+    /// The queue's order: the highest score; then the lower route, the earlier open site
+    /// (the lower pair); then a bound before an exact price, so that an equal bound is
+    /// priced first.
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.score
+            .total_cmp(&other.score)
+            .then(other.pair.cmp(&self.pair))
+            .then(self.bound.cmp(&other.bound))
+    }
+}
+
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
     }
 }
 
@@ -186,46 +198,49 @@ impl PartialEq for Entry {
         self.cmp(other) == std::cmp::Ordering::Equal
     }
 }
+
 impl Eq for Entry {}
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl Ord for Entry {
-    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
-        let (a, b) = (self.key(), other.key());
-        a.0.total_cmp(&b.0)
-            .then(a.1.cmp(&b.1))
-            .then(a.2.cmp(&b.2))
-            .then(a.3.cmp(&b.3))
-    }
-}
 
 /// The best-ratio insertion priced lazily. Each pair (route `u`, open site `k`) keeps its
 /// cheapest detour, updated in constant time when the route changes away from it, and an
-/// upper bound on its score from the detour alone: the added energy is at least the
-/// detour flown empty and one circle's task (the flight energy grows with the load), and
-/// the score at most all the site's circles over that. The queue pops the highest
-/// entry; a bound is priced exactly when it reaches the top, so only the insertions that
-/// could win are priced, and an exact price at the top is the best of all. A route's
-/// change makes its exact prices stale; the pairs it priced get their bounds back.
+/// upper bound on its score: the added energy is at least the detour flown at the seed
+/// aboard on the leg it replaces plus a task per circle (the flight energy grows with the
+/// load), the circles at most those that this leaves room for in the battery and the
+/// hopper. The queue pops the highest entry; a bound is priced exactly when it reaches the
+/// top, so only the insertions that could win are priced, and an exact price at the top
+/// is the best of all. A route's change makes its exact prices stale; the pairs it priced
+/// get their bounds back, and so do the pairs whose detour fell or moved to another leg.
+///
+/// A pair priced as not fitting stays out of the queue (dormant) until its cheapest leg
+/// changes: on the same leg of a route that only gained stops, it flies at least as far
+/// with at least as much seed aboard (every stop's load grows, and by the triangle
+/// inequality no leg shortens), so it fits no better, and the full re-pricing would
+/// find it not fitting again. On a large field where the batteries hold a few hundred
+/// of the regions, re-pricing those pairs after each insertion was nearly all the work.
 struct Lazy<'p, 'a> {
     problem: &'p Problem<'a>,
     sites: Vec<usize>,
     alive: Vec<bool>,
+    /// Per route: its energy, take-off load and the seed aboard on each leg (`[q]` on
+    /// the leg into position `q`, the last, home, empty).
     energy: Vec<f64>,
-    version: Vec<u32>,
+    load: Vec<f64>,
+    leg_load: Vec<Vec<f64>>,
     /// Per pair `u * n + k`: whether the route may take the site, the cheapest detour
-    /// `(pos, detour)`, and the stamp of its bound's entry.
+    /// `(pos, detour)`, the stamp of its live entry, its exact candidate (while its live
+    /// entry is exact), and whether it is dormant (priced as not fitting on its current
+    /// leg, and out of the queue).
     allowed: Vec<bool>,
     detour: Vec<(usize, f64)>,
     stamp: Vec<u32>,
-    /// Per route: the open sites priced exactly since the route last changed.
+    exact: Vec<Candidate>,
+    dormant: Vec<bool>,
+    /// Per route: the open sites priced as fitting since the route last changed.
     priced: Vec<Vec<usize>>,
     queue: std::collections::BinaryHeap<Entry>,
+    /// Pairs with a live entry in the queue, for its compaction.
+    live: usize,
     scratch: Vec<IndexedStop>,
-    f0: f64,
 }
 
 impl<'p, 'a> Lazy<'p, 'a> {
@@ -236,22 +251,23 @@ impl<'p, 'a> Lazy<'p, 'a> {
         allowed: &dyn Fn(usize, usize) -> bool,
     ) -> Self {
         let (m, n) = (routes.len(), open.len());
+        let costs: Vec<_> = routes.iter().map(|r| problem.route_cost(r)).collect();
         let mut lazy = Lazy {
             problem,
             sites: open.to_vec(),
             alive: vec![true; n],
-            energy: routes
-                .iter()
-                .map(|r| problem.route_cost(r).energy_j)
-                .collect(),
-            version: vec![0; m],
+            energy: costs.iter().map(|c| c.energy_j).collect(),
+            load: costs.iter().map(|c| c.load_kg).collect(),
+            leg_load: routes.iter().map(|r| leg_loads(problem, r)).collect(),
             allowed: vec![false; m * n],
             detour: vec![(0, f64::INFINITY); m * n],
             stamp: vec![0; m * n],
+            exact: vec![(0.0, 0, 0, 0.0); m * n],
+            dormant: vec![false; m * n],
             priced: vec![Vec::new(); m],
             queue: std::collections::BinaryHeap::new(),
+            live: 0,
             scratch: Vec::new(),
-            f0: problem.flight_j_per_m(0.0),
         };
         for (u, route) in routes.iter().enumerate() {
             for (k, &j) in open.iter().enumerate() {
@@ -259,73 +275,91 @@ impl<'p, 'a> Lazy<'p, 'a> {
                     lazy.allowed[u * n + k] = true;
                     lazy.detour[u * n + k] = cheapest_detour(problem, route, j);
                     lazy.push_bound(u, k);
+                    lazy.live += 1;
                 }
             }
         }
         lazy
     }
 
-    /// Queues the bound of pair `(u, k)` from its detour, replacing any earlier one.
-    fn push_bound(&mut self, u: usize, k: usize) {
-        let n = self.sites.len();
-        let site = &self.problem.sites[self.sites[k]];
-        let (_, detour) = self.detour[u * n + k];
-        let least = (detour.max(0.0) * self.f0 + site.task_j).max(1e-9);
-        // Above the exact score by more than its rounding (the energies' difference).
-        let score = site.weight * f64::from(site.circles) / least * (1.0 + 1e-9);
-        self.stamp[u * n + k] = self.stamp[u * n + k].wrapping_add(1);
+    /// Queues `score` for `pair` as its one live entry (an earlier one goes stale).
+    fn push(&mut self, pair: usize, score: f64, bound: bool) {
+        self.stamp[pair] = self.stamp[pair].wrapping_add(1);
         self.queue.push(Entry {
             score,
-            u,
-            k,
-            priced: Priced::Bound {
-                stamp: self.stamp[u * n + k],
-            },
+            pair,
+            stamp: self.stamp[pair],
+            bound,
         });
+    }
+
+    /// Queues the bound of pair `(u, k)` from its detour as its live entry.
+    fn push_bound(&mut self, u: usize, k: usize) {
+        let n = self.sites.len();
+        let problem = self.problem;
+        let site = &problem.sites[self.sites[k]];
+        let (pos, detour) = self.detour[u * n + k];
+        // The detour's legs carry at least the seed aboard on the leg they replace.
+        let flown = detour.max(0.0) * problem.flight_j_per_m(self.leg_load[u][pos]);
+        // The circles that could fit: the added energy is at least the detour flown at
+        // that load and a task per circle, the added seed a circle's seed per circle; one
+        // more than the division says, for its rounding. (While the detour keeps its leg,
+        // the leg's load and the route's energy only grow, so a bound queued earlier stays
+        // above the exact score.)
+        let room = |spare: f64, per_circle: f64| -> f64 {
+            if per_circle > 0.0 {
+                (spare / per_circle).floor() + 1.0
+            } else {
+                f64::INFINITY
+            }
+        };
+        let spare_energy = problem.energy_j * (1.0 + ENERGY_RTOL) - self.energy[u] - flown;
+        let fitting = f64::from(site.circles)
+            .min(room(spare_energy, site.task_j))
+            .min(room(problem.payload_kg - self.load[u], site.seed_kg))
+            .max(1.0);
+        // The score `w sigma / (flown + sigma t)` grows with sigma: at most that of the
+        // circles that could fit, above the exact score by more than its rounding.
+        let least = (flown + fitting * site.task_j).max(1e-9);
+        let score = site.weight * fitting / least * (1.0 + 1e-9);
+        let pair = u * n + k;
+        if self.dormant[pair] {
+            self.dormant[pair] = false;
+            self.live += 1;
+        }
+        // An earlier bound would still be above the exact score, but this one is tighter
+        // where it is lower (queued anyway: fewer pairs priced for nothing).
+        self.push(pair, score, true);
     }
 
     /// The best insertion now: route, open site and candidate; `None` when none fits.
     fn best(&mut self, routes: &[Vec<IndexedStop>]) -> Option<(usize, usize, Candidate)> {
         let n = self.sites.len();
         while let Some(entry) = self.queue.pop() {
-            let (u, k) = (entry.u, entry.k);
-            if !self.alive[k] {
+            let (u, k) = (entry.pair / n, entry.pair % n);
+            if !self.alive[k] || entry.stamp != self.stamp[entry.pair] {
                 continue;
             }
-            match entry.priced {
-                Priced::Exact { version, candidate } => {
-                    if version == self.version[u] {
-                        return Some((u, k, candidate));
-                    }
-                }
-                Priced::Bound { stamp } => {
-                    if stamp != self.stamp[u * n + k] {
-                        continue;
-                    }
-                    let (pos, detour) = self.detour[u * n + k];
-                    let j = self.sites[k];
-                    let priced = best_insertion_at(
-                        self.problem,
-                        &routes[u],
-                        self.energy[u],
-                        j,
-                        pos,
-                        detour,
-                        &mut self.scratch,
-                    );
-                    self.priced[u].push(k);
-                    if let Some(candidate) = priced {
-                        self.queue.push(Entry {
-                            score: candidate.0,
-                            u,
-                            k,
-                            priced: Priced::Exact {
-                                version: self.version[u],
-                                candidate,
-                            },
-                        });
-                    }
-                }
+            if !entry.bound {
+                return Some((u, k, self.exact[entry.pair]));
+            }
+            let (pos, detour) = self.detour[entry.pair];
+            let priced = best_insertion_at(
+                self.problem,
+                &routes[u],
+                self.energy[u],
+                self.sites[k],
+                pos,
+                detour,
+                &mut self.scratch,
+            );
+            if let Some(candidate) = priced {
+                self.priced[u].push(k);
+                self.exact[entry.pair] = candidate;
+                self.push(entry.pair, candidate.0, false);
+            } else {
+                self.dormant[entry.pair] = true;
+                self.live -= 1;
             }
         }
         None
@@ -344,10 +378,15 @@ impl<'p, 'a> Lazy<'p, 'a> {
         let was_empty = routes[u].is_empty();
         routes[u].insert(pos, IndexedStop::new(self.sites[k], sigma));
         self.energy[u] = new_energy;
-        self.version[u] = self.version[u].wrapping_add(1);
+        self.load[u] += self.problem.sites[self.sites[k]].seed_kg * f64::from(sigma);
+        self.leg_load[u] = leg_loads(self.problem, &routes[u]);
         self.alive[k] = false;
-        let route = &routes[u];
         let n = self.sites.len();
+        // The inserted site's pairs leave the queue's live count (their entries go stale).
+        self.live -= (0..routes.len())
+            .filter(|&v| self.allowed[v * n + k] && !self.dormant[v * n + k])
+            .count();
+        let route = &routes[u];
         let problem = self.problem;
         let at = |q: usize| {
             if q == 0 {
@@ -371,27 +410,35 @@ impl<'p, 'a> Lazy<'p, 'a> {
             }
             let j = self.sites[kk];
             let old = self.detour[u * n + kk];
-            let updated = if was_empty || old.0 == pos {
+            // The leg the detour was on is gone: the pair (a dormant one too) is bounded
+            // anew on its new leg.
+            let releg = was_empty || old.0 == pos;
+            let updated = if releg {
                 cheapest_detour(problem, route, j)
             } else {
                 let p = problem.pos(j);
                 let leg = |a: Point, b: Point| a.distance(p) + p.distance(b) - a.distance(b);
-                let shifted = if old.0 > pos { (old.0 + 1, old.1) } else { old };
-                // The first strict minimum in position order, as the full scan keeps.
-                let mut ranked = [(pos, leg(before, new)), (pos + 1, leg(new, next)), shifted];
-                ranked.sort_by_key(|&(q, _)| q);
+                let (split, after_new) = ((pos, leg(before, new)), (pos + 1, leg(new, next)));
+                // The first strict minimum in position order, as the full scan keeps: the
+                // old leg lies before the split one, or (shifted by the new stop) after both.
+                let ranked = if old.0 < pos {
+                    [old, split, after_new]
+                } else {
+                    [split, after_new, (old.0 + 1, old.1)]
+                };
                 ranked.into_iter().fold(
                     (0, f64::INFINITY),
                     |best, c| if c.1 < best.1 { c } else { best },
                 )
             };
             self.detour[u * n + kk] = updated;
-            if updated.1 < old.1 {
+            if releg || updated.1 < old.1 {
                 changed.push(kk);
             }
         }
-        // A pair whose detour fell has a higher bound; one priced since the route last
-        // changed has a stale price, and its bound back.
+        // A pair whose detour fell, or moved to another leg (whose load may be lower), has
+        // a new bound; one priced as fitting since the route last changed has a stale
+        // price, and its bound back.
         changed.extend(std::mem::take(&mut self.priced[u]));
         changed.sort_unstable();
         changed.dedup();
@@ -400,7 +447,36 @@ impl<'p, 'a> Lazy<'p, 'a> {
                 self.push_bound(u, kk);
             }
         }
+        self.compact();
     }
+
+    /// Drops the stale entries once they outnumber the live ones threefold, so that the
+    /// queue stays within a few times the pairs (each insertion re-queues thousands).
+    fn compact(&mut self) {
+        if self.queue.len() <= 4 * self.live + 1024 {
+            return;
+        }
+        let n = self.sites.len();
+        let mut entries = std::mem::take(&mut self.queue).into_vec();
+        entries.retain(|e| self.alive[e.pair % n] && e.stamp == self.stamp[e.pair]);
+        self.queue = entries.into();
+    }
+}
+
+/// The seed aboard on each leg of `route`: `[q]` on the leg into its position `q`, the
+/// last (home) empty.
+fn leg_loads(problem: &Problem, route: &[IndexedStop]) -> Vec<f64> {
+    let mut aboard: f64 = route
+        .iter()
+        .map(|s| problem.sites[s.region].seed_kg * f64::from(s.circles))
+        .sum();
+    let mut loads = Vec::with_capacity(route.len() + 1);
+    for s in route {
+        loads.push(aboard.max(0.0));
+        aboard -= problem.sites[s.region].seed_kg * f64::from(s.circles);
+    }
+    loads.push(0.0);
+    loads
 }
 
 /// The full re-pricing that [`insert_greedily`] finds lazily, kept as the reference of
@@ -412,17 +488,19 @@ fn insert_greedily_eagerly(
     open: &mut Vec<usize>,
     allowed: &dyn Fn(usize, usize) -> bool,
 ) {
-    insert_by_ratio(problem, routes, open, allowed, None);
+    insert_by_ratio(problem, routes, open, allowed, None, Deadline::NONE);
 }
 
 /// [`insert_greedily`] with each candidate's score multiplied by a random factor in
 /// `[1 - noise, 1 + noise]`, drawn once per candidate: a randomized repair for local search.
+/// It stops inserting once `deadline` is over.
 pub fn insert_noisily(
     problem: &Problem,
     routes: &mut [Vec<IndexedStop>],
     open: &mut Vec<usize>,
     rng: &mut crate::rng::SeededRng,
     noise: f64,
+    deadline: Deadline<'_>,
 ) {
     // The gain's exponent is drawn too: at 2 the repair prefers big gains over cheap ones.
     let exponent = [1.0, 1.0, 1.5, 2.0][rng.index(4)];
@@ -432,6 +510,7 @@ pub fn insert_noisily(
         open,
         &|_, _| true,
         Some((rng, noise, exponent)),
+        deadline,
     );
 }
 
@@ -441,6 +520,7 @@ fn insert_by_ratio(
     open: &mut Vec<usize>,
     allowed: &dyn Fn(usize, usize) -> bool,
     mut noise: Option<(&mut crate::rng::SeededRng, f64, f64)>,
+    deadline: Deadline<'_>,
 ) {
     let mut energy: Vec<f64> = routes
         .iter()
@@ -471,7 +551,7 @@ fn insert_by_ratio(
         .enumerate()
         .map(|(u, r)| scan(u, r, energy[u], open))
         .collect();
-    loop {
+    while !deadline.is_over() {
         // Highest score; ties to the lower route, then the earlier open site.
         let mut best: Option<(f64, usize, usize)> = None;
         for (u, row) in table.iter().enumerate() {

@@ -25,6 +25,10 @@ pub const INFO: PlannerInfo = PlannerInfo {
 /// reports; the local search has the rest.
 const SCHEDULE_SHARE: f64 = 0.05;
 
+/// The share of each restart's time limit after which the fleet-wide greedy start stops
+/// inserting (cut short, it is a worse start, and the KC schedule starts the search).
+const GREEDY_SHARE: f64 = 0.25;
+
 impl Planner for KcLs {
     fn info(&self) -> &'static PlannerInfo {
         &INFO
@@ -41,7 +45,9 @@ impl Planner for KcLs {
                 ctx.seed,
                 ctx.progress.span(0.0, SCHEDULE_SHARE),
             )?;
-            let greedy = greedy::construct(problem);
+            // Under a time limit the greedy plan may take only its share: on a large
+            // field it is seconds, and the search is what the limit is for.
+            let greedy = greedy::construct_within(problem, ctx.deadline.until(GREEDY_SHARE));
             let start = if objective(problem, &greedy) > objective(problem, &scheduled) {
                 greedy
             } else {

@@ -11,7 +11,7 @@
 //! order, and what that freed is filled. The single-route moves are in `route_moves`.
 
 use super::context::{Deadline, PlanContext, Solution};
-use super::insertion::{insert_greedily, most_circles};
+use super::insertion::{insert_greedily_within, most_circles};
 use super::polish::{polish_within, unserved};
 use super::route_moves::{descend_route, energy, grow, EPS};
 use crate::model::Point;
@@ -57,19 +57,27 @@ fn pair_score(problem: &Problem, a: &[IndexedStop], b: &[IndexedStop]) -> (f64, 
 /// routes together get better (after growing the circles of the route that lost a stop).
 /// Swaps are tried with the `SWAP_NEIGHBOURS` stops nearest to the moved one.
 /// Only routes that serve one of a stop's nearest regions are tried as its new route.
-fn inter_route(problem: &Problem, routes: &mut [Vec<IndexedStop>], near: &Neighbours) -> bool {
+fn inter_route(
+    problem: &Problem,
+    routes: &mut [Vec<IndexedStop>],
+    near: &Neighbours,
+    deadline: Deadline<'_>,
+) -> bool {
     const SWAP_NEIGHBOURS: usize = 6;
     let m = routes.len();
     let mut improved = false;
     let mut scratch = Vec::new();
     let mut route_of = vec![usize::MAX; problem.sites.len()];
+    for (u, r) in routes.iter().enumerate() {
+        for &IndexedStop { region: s, .. } in r {
+            route_of[s] = u;
+        }
+    }
     for a in 0..m {
         let mut i = 0;
         while i < routes[a].len() {
-            for (u, r) in routes.iter().enumerate() {
-                for &IndexedStop { region: s, .. } in r {
-                    route_of[s] = u;
-                }
+            if deadline.is_over() {
+                return improved;
             }
             let IndexedStop {
                 region: site,
@@ -103,6 +111,7 @@ fn inter_route(problem: &Problem, routes: &mut [Vec<IndexedStop>], near: &Neighb
                     if better(pair_score(problem, &ra, &rb), base) {
                         routes[a] = ra;
                         routes[b] = rb;
+                        route_of[site] = b;
                         moved = true;
                         improved = true;
                         break;
@@ -135,6 +144,7 @@ fn inter_route(problem: &Problem, routes: &mut [Vec<IndexedStop>], near: &Neighb
                     if fa.is_some() && fb.is_some() && better(pair_score(problem, &ra, &rb), base) {
                         routes[a] = ra;
                         routes[b] = rb;
+                        (route_of[site], route_of[other]) = (b, a);
                         moved = true;
                         improved = true;
                         break;
@@ -208,11 +218,11 @@ fn descend(
             return;
         }
         let mut open = unserved(problem, routes);
-        insert_greedily(problem, routes, &mut open, &|_, _| true);
+        insert_greedily_within(problem, routes, &mut open, &|_, _| true, deadline);
         if deadline.is_over() {
             return;
         }
-        inter_route(problem, routes, near);
+        inter_route(problem, routes, near, deadline);
         if !better(score(problem, routes), before) {
             break;
         }
@@ -220,16 +230,18 @@ fn descend(
 }
 
 /// The cheap descent of one ILS round: randomized insertion, the changed routes, then
-/// insertion into what they freed (only when the descent shortened a route).
+/// insertion into what they freed (only when the descent shortened a route). The
+/// insertions stop once `deadline` is over (the round's plan is then only less good).
 fn repair(
     problem: &Problem,
     routes: &mut [Vec<IndexedStop>],
     touched: &[bool],
     rng: &mut SeededRng,
+    deadline: Deadline<'_>,
 ) {
     let mut open = unserved(problem, routes);
     let before: Vec<usize> = routes.iter().map(Vec::len).collect();
-    super::insertion::insert_noisily(problem, routes, &mut open, rng, REPAIR_NOISE);
+    super::insertion::insert_noisily(problem, routes, &mut open, rng, REPAIR_NOISE, deadline);
     let mut freed = false;
     for ((r, &t), &n) in routes.iter_mut().zip(touched).zip(&before) {
         // Routes that lost stops, and routes that took new ones, are re-ordered.
@@ -240,7 +252,7 @@ fn repair(
         }
     }
     if freed {
-        insert_greedily(problem, routes, &mut open, &|_, _| true);
+        insert_greedily_within(problem, routes, &mut open, &|_, _| true, deadline);
     }
 }
 
@@ -321,7 +333,7 @@ pub fn improve(problem: &Problem, solution: Solution, ctx: &PlanContext<'_>) -> 
         let mut cand = current.clone();
         let k = 1 + rng.index((stops * 3 / 10).clamp(1, MAX_REMOVED));
         let touched = perturb(problem, &mut cand, k, &mut rng);
-        repair(problem, &mut cand, &touched, &mut rng);
+        repair(problem, &mut cand, &touched, &mut rng, deadline);
         let s = score(problem, &cand);
         let threshold = ACCEPT_THRESHOLD * (1.0 - share_done(it).min(1.0));
         if better(s, best_score) {

@@ -4,7 +4,7 @@
 
 use super::allocation::{allocate, Search};
 use super::context::{Deadline, Solution};
-use super::insertion::insert_greedily;
+use super::insertion::insert_greedily_within;
 use super::progress::{part, Progress};
 use super::route_moves::grow;
 use crate::problem::{IndexedStop, Problem};
@@ -55,8 +55,8 @@ pub(crate) fn polish(problem: &Problem, routes: &mut Solution, progress: Progres
     polish_within(problem, routes, progress, Deadline::NONE);
 }
 
-/// [`polish`] that re-divides the circles of no more routes once `deadline` is over (the
-/// insertion and the growth after it are cheap, and always run).
+/// [`polish`] that re-divides the circles of no more routes, and inserts no more
+/// regions, once `deadline` is over (the growth after them is cheap, and always runs).
 pub(crate) fn polish_within(
     problem: &Problem,
     routes: &mut Solution,
@@ -70,7 +70,7 @@ pub(crate) fn polish_within(
         deadline,
     );
     let mut open = unserved(problem, routes);
-    insert_greedily(problem, routes, &mut open, &|_, _| true);
+    insert_greedily_within(problem, routes, &mut open, &|_, _| true, deadline);
     for r in routes.iter_mut() {
         grow(problem, r);
     }
