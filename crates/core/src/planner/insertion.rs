@@ -632,6 +632,41 @@ mod tests {
         }
     }
 
+    /// A deadline stops the insertion between two insertions: spent before it starts,
+    /// nothing is inserted; spent at the fourth clock reading (one before the queue is
+    /// built, one before each insertion), two stops are, feasibly, of the many without
+    /// one.
+    #[test]
+    fn the_insertion_stops_at_its_deadline() {
+        let instance = Scenario {
+            uavs: 2,
+            regions: 60,
+        }
+        .generate(Some(10), 4);
+        let problem = Problem::new(&instance);
+        let everything: Vec<usize> = (0..problem.sites.len()).collect();
+        let insert = |deadline: Deadline<'_>| {
+            let (mut routes, mut open) = (vec![Vec::new(); 2], everything.clone());
+            insert_greedily_within(&problem, &mut routes, &mut open, &|_, _| true, deadline);
+            (routes, open)
+        };
+        let spent = || 1.0;
+        let (routes, open) = insert(Deadline::new(&spent));
+        assert!(routes.iter().all(Vec::is_empty));
+        assert_eq!(open, everything);
+        let readings = std::cell::Cell::new(0.0);
+        let clock = || {
+            readings.set(readings.get() + 1.0);
+            readings.get() / 4.0
+        };
+        let (cut, _) = insert(Deadline::new(&clock));
+        let (full, _) = insert(Deadline::NONE);
+        let stops = |routes: &[Vec<IndexedStop>]| routes.iter().map(Vec::len).sum::<usize>();
+        assert_eq!(stops(&cut), 2);
+        assert!(stops(&full) > 10);
+        assert!(cut.iter().all(|r| problem.route_feasible(r)));
+    }
+
     /// At every stop of real routes, the bisection finds the most circles that the
     /// evaluator accepts there, and leaves the route at them with their energy.
     #[test]

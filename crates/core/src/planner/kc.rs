@@ -25,7 +25,7 @@
 use nalgebra::Vector2;
 
 use super::api::{Planner, PlannerInfo};
-use super::context::{PlanContext, PlanError, Solution};
+use super::context::{Deadline, PlanContext, PlanError, Solution};
 use super::insertion::most_circles_at;
 use super::polish::polish;
 use super::progress::{part, Progress};
@@ -187,6 +187,27 @@ pub fn schedule(
     seed: u64,
     progress: Progress<'_>,
 ) -> Result<Solution, PlanError> {
+    schedule_within(
+        problem,
+        route_planner,
+        params,
+        seed,
+        progress,
+        Deadline::NONE,
+    )
+}
+
+/// [`schedule`] that plans no more UAVs' baseline routes (they start empty, and the
+/// execution gives them regions) and runs no more reallocation rounds once `deadline` is
+/// over: for a search whose time limit includes its start.
+pub fn schedule_within(
+    problem: &Problem,
+    route_planner: &dyn RoutePlanner,
+    params: &KcParams,
+    seed: u64,
+    progress: Progress<'_>,
+    deadline: Deadline<'_>,
+) -> Result<Solution, PlanError> {
     let m = problem.uavs;
     let eligible: Vec<usize> = (0..problem.sites.len())
         .filter(|&j| problem.sites[j].eligible)
@@ -218,6 +239,9 @@ pub fn schedule(
         .iter()
         .enumerate()
         .map(|(u, s)| {
+            if deadline.is_over() {
+                return Ok(Vec::new());
+            }
             route_planner.plan_route(
                 problem,
                 s,
@@ -230,6 +254,9 @@ pub fn schedule(
     let gain =
         |rs: &[Vec<IndexedStop>]| -> f64 { rs.iter().map(|r| problem.route_objective(r)).sum() };
     for round in 0..params.rounds {
+        if deadline.is_over() {
+            break;
+        }
         // Step 3: tentative reallocation.
         let anchors: Vec<Point> = (0..m)
             .map(|u| {
@@ -375,6 +402,30 @@ fn execute(problem: &Problem, params: &KcParams, planned: Vec<Vec<IndexedStop>>)
     flown
 }
 
+/// A claim's candidate: its matching cost and its place in the pool, in that order.
+#[derive(Debug, Clone, Copy)]
+struct Ranked(f64, usize);
+
+impl Ord for Ranked {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.0.total_cmp(&other.0).then(self.1.cmp(&other.1))
+    }
+}
+
+impl PartialOrd for Ranked {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl PartialEq for Ranked {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == std::cmp::Ordering::Equal
+    }
+}
+
+impl Eq for Ranked {}
+
 /// The unserved region of least matching cost that `route` can still take at its end,
 /// with the most circles that keep it feasible.
 fn claim(
@@ -384,12 +435,17 @@ fn claim(
     at: Point,
     pool: &[usize],
 ) -> Option<IndexedStop> {
-    let mut ranked: Vec<usize> = pool.to_vec();
-    ranked.sort_by(|&a, &b| {
-        matching_cost(params, problem, at, a).total_cmp(&matching_cost(params, problem, at, b))
-    });
+    // The pool in order of matching cost (ties in pool order), taken from a heap as far
+    // as the first that fits: sorting the whole pool for each claim was most of KC's
+    // time on a field of 100,000 regions.
+    let mut ranked: std::collections::BinaryHeap<std::cmp::Reverse<Ranked>> = pool
+        .iter()
+        .enumerate()
+        .map(|(i, &j)| std::cmp::Reverse(Ranked(matching_cost(params, problem, at, j), i)))
+        .collect();
     let mut scratch: Vec<IndexedStop> = route.to_vec();
-    for j in ranked {
+    while let Some(std::cmp::Reverse(Ranked(_, i))) = ranked.pop() {
+        let j = pool[i];
         scratch.push(IndexedStop::new(j, 1));
         let pos = scratch.len() - 1;
         if let Some((sigma, _)) =

@@ -5,7 +5,7 @@ use super::api::{Planner, PlannerInfo};
 use super::context::{PlanContext, PlanError, Solution};
 use super::kc::{self, KcParams};
 use super::progress::{self, Progress};
-use super::route::GreedyRoute;
+use super::route::GreedyRouteWithin;
 use super::{greedy, local_search};
 use crate::problem::Problem;
 
@@ -25,9 +25,10 @@ pub const INFO: PlannerInfo = PlannerInfo {
 /// reports; the local search has the rest.
 const SCHEDULE_SHARE: f64 = 0.05;
 
-/// The share of each restart's time limit after which the fleet-wide greedy start stops
-/// inserting (cut short, it is a worse start, and the KC schedule starts the search).
-const GREEDY_SHARE: f64 = 0.25;
+/// The shares of each restart's time limit after which its starts stop planning: the
+/// fleet-wide greedy plan, then the KC schedule.
+const GREEDY_SHARE: f64 = 0.2;
+const SCHEDULE_TIME: f64 = 0.4;
 
 impl Planner for KcLs {
     fn info(&self) -> &'static PlannerInfo {
@@ -38,16 +39,20 @@ impl Planner for KcLs {
         best_of_restarts(problem, ctx, |ctx| {
             // The search starts from the KC schedule, or from the fleet-wide greedy plan
             // where that is better (KC's partition can misfit, e.g. with a far landing site).
-            let scheduled = kc::schedule(
+            // Under a time limit each start takes at most its share of it: on a large
+            // field the greedy plan and KC's schedule are seconds, and the search is what
+            // the limit is for. Cut short, either is a worse start; the greedy plan,
+            // faster there, goes first.
+            let greedy = greedy::construct_within(problem, ctx.deadline.until(GREEDY_SHARE));
+            let scheduling = ctx.deadline.until(SCHEDULE_TIME);
+            let scheduled = kc::schedule_within(
                 problem,
-                &GreedyRoute,
+                &GreedyRouteWithin(scheduling),
                 &KcParams::default(),
                 ctx.seed,
                 ctx.progress.span(0.0, SCHEDULE_SHARE),
+                scheduling,
             )?;
-            // Under a time limit the greedy plan may take only its share: on a large
-            // field it is seconds, and the search is what the limit is for.
-            let greedy = greedy::construct_within(problem, ctx.deadline.until(GREEDY_SHARE));
             let start = if objective(problem, &greedy) > objective(problem, &scheduled) {
                 greedy
             } else {
@@ -100,4 +105,84 @@ pub fn best_of_restarts(
     }
     ctx.progress.report(1.0);
     Ok(best)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::planner::{Budget, Deadline};
+    use crate::problem::IndexedStop;
+    use crate::scenario::Scenario;
+
+    /// Every plan is feasible and serves each region at most once.
+    fn assert_valid(problem: &Problem, solution: &Solution) {
+        assert!(solution.iter().all(|r| problem.route_feasible(r)));
+        let mut seen: Vec<usize> = solution
+            .iter()
+            .flatten()
+            .map(|&IndexedStop { region, .. }| region)
+            .collect();
+        let stops = seen.len();
+        seen.sort_unstable();
+        seen.dedup();
+        assert_eq!(seen.len(), stops, "a region is served twice");
+    }
+
+    /// With its time spent before it starts, `kc+ls` still returns a feasible plan: its
+    /// starts insert nothing and plan no baseline, and KC's execution alone gives the
+    /// regions out.
+    #[test]
+    fn a_spent_deadline_still_gives_a_feasible_plan() {
+        let instance = Scenario {
+            uavs: 3,
+            regions: 60,
+        }
+        .generate(Some(15), 2);
+        let problem = Problem::new(&instance);
+        let spent = || 1.0;
+        let ctx = PlanContext {
+            deadline: Deadline::new(&spent),
+            ..PlanContext::seeded(1)
+        };
+        let solution = KcLs.solve(&problem, &ctx).unwrap_or_default();
+        assert_valid(&problem, &solution);
+        assert!(objective(&problem, &solution) > 0.0, "nothing planned");
+    }
+
+    /// On a field of more unserved regions than the repair offers everywhere
+    /// (`local_search`'s `REPAIR_EVERYWHERE`), the repair offers the regions near the
+    /// routes it touched, and the search still ends feasible and no worse than its start.
+    #[test]
+    fn a_large_field_is_searched_with_nearby_repairs() {
+        // Routes of a few dozen stops (the fleet of a field of 100 regions), so that the
+        // descents stay quick.
+        let mut instance = Scenario {
+            uavs: 2,
+            regions: 2_500,
+        }
+        .generate(Some(10), 3);
+        instance.fleet = Scenario {
+            uavs: 2,
+            regions: 100,
+        }
+        .generate(Some(10), 3)
+        .fleet;
+        let problem = Problem::new(&instance);
+        let start = greedy::construct(&problem);
+        let ctx = PlanContext {
+            budget: Budget {
+                iterations: 4,
+                restarts: 1,
+            },
+            ..PlanContext::seeded(5)
+        };
+        let searched = local_search::improve(&problem, start.clone(), &ctx);
+        assert_valid(&problem, &searched);
+        let unserved = crate::planner::polish::unserved(&problem, &start).len();
+        assert!(
+            unserved > 2_000,
+            "{unserved} unserved: the field is too small"
+        );
+        assert!(objective(&problem, &searched) >= objective(&problem, &start) * (1.0 - 1e-9));
+    }
 }

@@ -13,7 +13,7 @@
 use super::context::{Deadline, PlanContext, Solution};
 use super::insertion::{insert_greedily_within, most_circles};
 use super::polish::{polish_within, unserved};
-use super::route_moves::{descend_route, energy, grow, EPS};
+use super::route_moves::{descend_route_within, energy, grow, EPS};
 use crate::model::Point;
 use crate::near::Grid;
 use crate::problem::{IndexedStop, Problem};
@@ -195,6 +195,11 @@ impl Neighbours {
     pub(crate) fn of(&self, site: usize) -> &[usize] {
         &self.lists[site]
     }
+
+    /// The regions of the field (each has a list).
+    fn regions(&self) -> usize {
+        self.lists.len()
+    }
 }
 
 /// The full descent over the fleet: every route, insertion, inter-route moves.
@@ -212,7 +217,7 @@ fn descend(
             if deadline.is_over() {
                 return;
             }
-            descend_route(problem, r);
+            descend_route_within(problem, r, deadline);
         }
         if deadline.is_over() {
             return;
@@ -236,10 +241,14 @@ fn repair(
     problem: &Problem,
     routes: &mut [Vec<IndexedStop>],
     touched: &[bool],
+    near: &Neighbours,
     rng: &mut SeededRng,
     deadline: Deadline<'_>,
 ) {
     let mut open = unserved(problem, routes);
+    if open.len() > REPAIR_EVERYWHERE {
+        open = offered(routes, touched, near, open);
+    }
     let before: Vec<usize> = routes.iter().map(Vec::len).collect();
     super::insertion::insert_noisily(problem, routes, &mut open, rng, REPAIR_NOISE, deadline);
     let mut freed = false;
@@ -247,13 +256,43 @@ fn repair(
         // Routes that lost stops, and routes that took new ones, are re-ordered.
         if t || r.len() != n {
             let before = energy(problem, r);
-            descend_route(problem, r);
+            descend_route_within(problem, r, deadline);
             freed |= energy(problem, r) < before * (1.0 - EPS);
         }
     }
     if freed {
         insert_greedily_within(problem, routes, &mut open, &|_, _| true, deadline);
     }
+}
+
+/// Unserved regions above which a repair offers only those near the routes it touched:
+/// each of its insertions prices every region it offers in every route, which on a field
+/// of 100,000 regions took seconds a round. The paper's fields and the benchmark sets
+/// stay below it, so their plans are those of the repair that offers everything.
+const REPAIR_EVERYWHERE: usize = 2_000;
+
+/// The regions of `unserved` (in its order) that are among the nearest of a stop of a
+/// route that `touched` marks, or whose own nearest include one (a removed stop is near
+/// the stops it was removed among).
+fn offered(
+    routes: &[Vec<IndexedStop>],
+    touched: &[bool],
+    near: &Neighbours,
+    unserved: Vec<usize>,
+) -> Vec<usize> {
+    let mut close = vec![false; near.regions()];
+    for (r, _) in routes.iter().zip(touched).filter(|(_, &t)| t) {
+        for stop in r {
+            close[stop.region] = true;
+            for &k in near.of(stop.region) {
+                close[k] = true;
+            }
+        }
+    }
+    unserved
+        .into_iter()
+        .filter(|&j| close[j] || near.of(j).iter().any(|&k| close[k]))
+        .collect()
 }
 
 /// Removes a random stop and the `k - 1` stops nearest to it (ILS perturbation);
@@ -333,7 +372,7 @@ pub fn improve(problem: &Problem, solution: Solution, ctx: &PlanContext<'_>) -> 
         let mut cand = current.clone();
         let k = 1 + rng.index((stops * 3 / 10).clamp(1, MAX_REMOVED));
         let touched = perturb(problem, &mut cand, k, &mut rng);
-        repair(problem, &mut cand, &touched, &mut rng, deadline);
+        repair(problem, &mut cand, &touched, &near, &mut rng, deadline);
         let s = score(problem, &cand);
         let threshold = ACCEPT_THRESHOLD * (1.0 - share_done(it).min(1.0));
         if better(s, best_score) {

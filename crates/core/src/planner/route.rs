@@ -2,8 +2,8 @@
 //! hopper, depot and landing site come with the problem), return a feasible route with
 //! circles per stop. The KC scheduler calls it; the learned policy implements it too.
 
-use super::context::PlanError;
-use super::insertion::insert_greedily;
+use super::context::{Deadline, PlanError};
+use super::insertion::{insert_greedily, insert_greedily_within};
 use super::progress::Progress;
 use super::route_moves::descend_route;
 use crate::problem::{IndexedStop, Problem};
@@ -41,13 +41,37 @@ impl RoutePlanner for GreedyRoute {
         &self,
         problem: &Problem,
         sites: &[usize],
+        seed: u64,
+        progress: Progress<'_>,
+    ) -> Result<Vec<IndexedStop>, PlanError> {
+        GreedyRouteWithin(Deadline::NONE).plan_route(problem, sites, seed, progress)
+    }
+}
+
+/// [`GreedyRoute`] whose insertions stop once the deadline is over (the route stays
+/// feasible): for a search whose time limit includes its start.
+#[derive(Debug, Clone, Copy)]
+pub struct GreedyRouteWithin<'a>(pub Deadline<'a>);
+
+impl RoutePlanner for GreedyRouteWithin<'_> {
+    fn name(&self) -> &'static str {
+        GreedyRoute.name()
+    }
+
+    fn plan_route(
+        &self,
+        problem: &Problem,
+        sites: &[usize],
         _seed: u64,
         progress: Progress<'_>,
     ) -> Result<Vec<IndexedStop>, PlanError> {
         let mut routes = vec![Vec::new()];
         let mut open = eligible(problem, sites);
-        insert_greedily(problem, &mut routes, &mut open, &|_, _| true);
-        let route = improve_route(problem, routes.pop().unwrap_or_default(), sites);
+        insert_greedily_within(problem, &mut routes, &mut open, &|_, _| true, self.0);
+        let mut route = routes.pop().unwrap_or_default();
+        if !self.0.is_over() {
+            route = improve_route(problem, route, sites);
+        }
         progress.report(1.0);
         Ok(route)
     }

@@ -3,6 +3,7 @@
 //! chains them. The fleet-wide search (`local_search`) and the route finish of the route
 //! planners (`route::improve_route`) both descend routes with these.
 
+use super::context::Deadline;
 use crate::problem::{IndexedStop, Problem, RouteLegs};
 
 /// Relative margin below which a change of energy does not count as a gain.
@@ -15,7 +16,7 @@ pub(crate) fn energy(problem: &Problem, route: &[IndexedStop]) -> f64 {
 /// 2-opt: reverses a segment when that lowers the route's energy. A reversal changes
 /// only the legs in and around the segment (the loads before and after it stay), so each
 /// candidate is costed in time proportional to the segment ([`RouteLegs::reversal`]).
-fn two_opt(problem: &Problem, route: &mut [IndexedStop]) -> bool {
+fn two_opt(problem: &Problem, route: &mut [IndexedStop], deadline: Deadline<'_>) -> bool {
     let n = route.len();
     if n < 2 {
         return false;
@@ -24,6 +25,9 @@ fn two_opt(problem: &Problem, route: &mut [IndexedStop]) -> bool {
     let total = energy(problem, route);
     let mut legs = RouteLegs::of(problem, route);
     for i in 0..n {
+        if deadline.is_over() {
+            break;
+        }
         for j in i + 1..n {
             let (old, new) = legs.reversal(problem, i, j);
             if new < old - total * EPS {
@@ -55,13 +59,13 @@ fn moved_into(route: &[IndexedStop], i: usize, len: usize, pos: usize, out: &mut
 /// A move changes only the legs between the segment's old and new places (the loads on
 /// the legs before both and after both stay), so each candidate is costed over those legs
 /// alone, with the energy of the legs before and after them ([`RouteLegs::moved`]).
-fn or_opt(problem: &Problem, route: &mut Vec<IndexedStop>) -> bool {
+fn or_opt(problem: &Problem, route: &mut Vec<IndexedStop>, deadline: Deadline<'_>) -> bool {
     let mut improved = false;
     let mut legs = RouteLegs::of(problem, route);
     let mut buffer = Vec::with_capacity(route.len());
     for len in 1..=3usize {
         let mut i = 0;
-        while i + len <= route.len() {
+        while i + len <= route.len() && !deadline.is_over() {
             let rest = route.len() - len;
             let current = legs.total();
             let mut best: Option<(f64, usize)> = None;
@@ -116,8 +120,18 @@ pub(crate) fn grow(problem: &Problem, route: &mut [IndexedStop]) -> bool {
 
 /// Descends one route: shorter orders, then more circles.
 pub(crate) fn descend_route(problem: &Problem, route: &mut Vec<IndexedStop>) {
+    descend_route_within(problem, route, Deadline::NONE);
+}
+
+/// [`descend_route`] that tries no more orders once `deadline` is over (a pass of 2-opt
+/// over a route of hundreds of stops takes seconds: each reversal is costed along it).
+pub(crate) fn descend_route_within(
+    problem: &Problem,
+    route: &mut Vec<IndexedStop>,
+    deadline: Deadline<'_>,
+) {
     let mut rounds = 0;
-    while rounds < 20 && (two_opt(problem, route) | or_opt(problem, route)) {
+    while rounds < 20 && (two_opt(problem, route, deadline) | or_opt(problem, route, deadline)) {
         rounds += 1;
     }
     grow(problem, route);
