@@ -484,15 +484,20 @@ mod tests {
         );
     }
 
-    /// A time limit reaches the search: with a clock already past the limit, `kc+ls`
-    /// stops before its first round (its plan is the start's), and without one it runs
-    /// its rounds; both plans are feasible.
+    /// A time limit reaches the search on the caller's clock: `kc+ls` asks it, plans as
+    /// the core's registry plans with the same spent deadline (searching until it, with
+    /// the bound as its ceiling), and stops short of the plan it makes without one; both
+    /// plans are feasible.
     #[test]
     fn a_time_limit_ends_the_search_on_the_callers_clock() {
         let scenario = Instance::from_json(DEMO).expect("demo loads").instance;
         let instance = with_fleet(&scenario, 2);
         let problem = Problem::new(&instance);
-        let over = || 2.0;
+        let readings = std::cell::Cell::new(0u32);
+        let over = || {
+            readings.set(readings.get() + 1);
+            2.0
+        };
         let cut = solve_with(
             "kc+ls",
             &problem,
@@ -501,19 +506,24 @@ mod tests {
             Deadline::new(&over),
         )
         .expect("plans");
-        let zero_rounds = PlanContext {
+        assert!(readings.get() > 0, "the search never read the clock");
+        let spent = || 2.0;
+        let in_the_core = PlanContext {
+            deadline: Deadline::new(&spent),
             budget: Budget {
-                iterations: 0,
+                iterations: Budget::UNTIL_DEADLINE,
                 restarts: 1,
             },
             ..PlanContext::default()
-        };
-        let start = registry()
-            .solve("kc+ls", &problem, &zero_rounds)
+        }
+        .with_ceiling(sward_core::bound::upper_bound(&problem).bound);
+        let direct = registry()
+            .solve("kc+ls", &problem, &in_the_core)
             .expect("plans");
-        assert_eq!(cut, start, "a spent deadline runs no round");
+        assert_eq!(cut, direct, "the worker's deadline is not the core's");
         let full =
             solve_with("kc+ls", &problem, None, Progress::NONE, Deadline::NONE).expect("plans");
+        assert_ne!(cut, full, "a spent deadline did not cut the search short");
         for solution in [cut, full] {
             let plan = sward_core::planner::to_plan(&problem, "kc+ls", &solution, 0.0);
             assert!(sward_core::evaluate(&instance, &plan).feasible);
