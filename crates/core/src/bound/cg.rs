@@ -366,15 +366,23 @@ impl<'p, 'a> Pricer<'p, 'a> {
                 if s.seed_kg > 0.0 {
                     most = most.min((problem.payload_kg / s.seed_kg).floor() as u32);
                 }
-                let mut order: Vec<u32> = (0..n as u32).collect();
-                order.sort_by(|&a, &b| {
-                    distance[k * n + a as usize]
-                        .total_cmp(&distance[k * n + b as usize])
-                        .then(a.cmp(&b))
-                });
-                order.retain(|&j| j as usize != k);
+                // The ng-set: `k` and its nearest others (ties to the lower index), chosen
+                // by selection rather than by sorting all of them (which made the pricer's
+                // set-up n^2 log n: 1.4 s of a 1 s limit at 5,000 regions).
+                let closer = |a: &u32, b: &u32| {
+                    distance[k * n + *a as usize]
+                        .total_cmp(&distance[k * n + *b as usize])
+                        .then(a.cmp(b))
+                };
+                let mut order: Vec<u32> = (0..n as u32).filter(|&j| j as usize != k).collect();
+                let take = (ng_size - 1).min(order.len());
+                if take > 0 && take < order.len() {
+                    order.select_nth_unstable_by(take - 1, closer);
+                }
+                order.truncate(take);
+                order.sort_by(closer);
                 let mut ng = vec![k as u32];
-                ng.extend(order.into_iter().take(ng_size - 1));
+                ng.extend(order);
                 Node {
                     site: i,
                     seed: s.seed_kg,
