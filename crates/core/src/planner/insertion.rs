@@ -3,7 +3,10 @@
 //! cheapest detour with the most circles that fit, choosing the insertion with the highest
 //! objective gained per joule added.
 
+use std::cmp::Reverse;
+
 use super::context::Deadline;
+use super::order::Total;
 use crate::model::Point;
 use crate::problem::{IndexedStop, Problem, ENERGY_RTOL};
 
@@ -163,43 +166,19 @@ pub fn insert_greedily_within(
     });
 }
 
-/// One entry of [`Lazy`]'s queue: a score for the pair `pair` (`u * n + k`: route `u`,
-/// open site `k`), an upper bound on its insertion's score or (`bound` false) the exact
-/// one that the pair's candidate holds, valid while `stamp` is the pair's. Small, since
-/// the queue holds millions on a large field and its pops were most of the time.
-#[derive(Debug, Clone, Copy)]
+/// One entry of [`Lazy`]'s queue, in the queue's order: the highest score; then the lower
+/// route, the earlier open site (the lower `pair`, `u * n + k`: route `u`, open site `k`);
+/// then a bound before an exact price, so that an equal bound is priced first. The score
+/// is an upper bound on the pair's insertion score, or (`bound` false) the exact one that
+/// the pair's candidate holds, valid while `stamp` is the pair's. Small, since the queue
+/// holds millions on a large field and its pops were most of the time.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 struct Entry {
-    score: f64,
-    pair: usize,
-    stamp: u32,
+    score: Total,
+    pair: Reverse<usize>,
     bound: bool,
+    stamp: u32,
 }
-
-impl Ord for Entry {
-    /// The queue's order: the highest score; then the lower route, the earlier open site
-    /// (the lower pair); then a bound before an exact price, so that an equal bound is
-    /// priced first.
-    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
-        self.score
-            .total_cmp(&other.score)
-            .then(other.pair.cmp(&self.pair))
-            .then(self.bound.cmp(&other.bound))
-    }
-}
-
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
-        Some(self.cmp(other))
-    }
-}
-
-impl PartialEq for Entry {
-    fn eq(&self, other: &Self) -> bool {
-        self.cmp(other) == std::cmp::Ordering::Equal
-    }
-}
-
-impl Eq for Entry {}
 
 /// The best-ratio insertion priced lazily. Each pair (route `u`, open site `k`) keeps its
 /// cheapest detour, updated in constant time when the route changes away from it, and an
@@ -221,10 +200,9 @@ struct Lazy<'p, 'a> {
     problem: &'p Problem<'a>,
     sites: Vec<usize>,
     alive: Vec<bool>,
-    /// Per route: its energy, take-off load and the seed aboard on each leg (`[q]` on
-    /// the leg into position `q`, the last, home, empty).
+    /// Per route: its energy and the seed aboard on each leg (`[q]` on the leg into
+    /// position `q`, the last, home, empty; `[0]` the take-off load).
     energy: Vec<f64>,
-    load: Vec<f64>,
     leg_load: Vec<Vec<f64>>,
     /// Per pair `u * n + k`: whether the route may take the site, the cheapest detour
     /// `(pos, detour)`, the stamp of its live entry, its exact candidate (while its live
@@ -251,13 +229,14 @@ impl<'p, 'a> Lazy<'p, 'a> {
         allowed: &dyn Fn(usize, usize) -> bool,
     ) -> Self {
         let (m, n) = (routes.len(), open.len());
-        let costs: Vec<_> = routes.iter().map(|r| problem.route_cost(r)).collect();
         let mut lazy = Lazy {
             problem,
             sites: open.to_vec(),
             alive: vec![true; n],
-            energy: costs.iter().map(|c| c.energy_j).collect(),
-            load: costs.iter().map(|c| c.load_kg).collect(),
+            energy: routes
+                .iter()
+                .map(|r| problem.route_cost(r).energy_j)
+                .collect(),
             leg_load: routes.iter().map(|r| leg_loads(problem, r)).collect(),
             allowed: vec![false; m * n],
             detour: vec![(0, f64::INFINITY); m * n],
@@ -286,10 +265,10 @@ impl<'p, 'a> Lazy<'p, 'a> {
     fn push(&mut self, pair: usize, score: f64, bound: bool) {
         self.stamp[pair] = self.stamp[pair].wrapping_add(1);
         self.queue.push(Entry {
-            score,
-            pair,
-            stamp: self.stamp[pair],
+            score: Total(score),
+            pair: Reverse(pair),
             bound,
+            stamp: self.stamp[pair],
         });
     }
 
@@ -316,7 +295,7 @@ impl<'p, 'a> Lazy<'p, 'a> {
         let spare_energy = problem.energy_j * (1.0 + ENERGY_RTOL) - self.energy[u] - flown;
         let fitting = f64::from(site.circles)
             .min(room(spare_energy, site.task_j))
-            .min(room(problem.payload_kg - self.load[u], site.seed_kg))
+            .min(room(problem.payload_kg - self.leg_load[u][0], site.seed_kg))
             .max(1.0);
         // The score `w sigma / (flown + sigma t)` grows with sigma: at most that of the
         // circles that could fit, above the exact score by more than its rounding.
@@ -327,8 +306,6 @@ impl<'p, 'a> Lazy<'p, 'a> {
             self.dormant[pair] = false;
             self.live += 1;
         }
-        // An earlier bound would still be above the exact score, but this one is tighter
-        // where it is lower (queued anyway: fewer pairs priced for nothing).
         self.push(pair, score, true);
     }
 
@@ -336,14 +313,15 @@ impl<'p, 'a> Lazy<'p, 'a> {
     fn best(&mut self, routes: &[Vec<IndexedStop>]) -> Option<(usize, usize, Candidate)> {
         let n = self.sites.len();
         while let Some(entry) = self.queue.pop() {
-            let (u, k) = (entry.pair / n, entry.pair % n);
-            if !self.alive[k] || entry.stamp != self.stamp[entry.pair] {
+            let pair = entry.pair.0;
+            let (u, k) = (pair / n, pair % n);
+            if !self.alive[k] || entry.stamp != self.stamp[pair] {
                 continue;
             }
             if !entry.bound {
-                return Some((u, k, self.exact[entry.pair]));
+                return Some((u, k, self.exact[pair]));
             }
-            let (pos, detour) = self.detour[entry.pair];
+            let (pos, detour) = self.detour[pair];
             let priced = best_insertion_at(
                 self.problem,
                 &routes[u],
@@ -355,10 +333,10 @@ impl<'p, 'a> Lazy<'p, 'a> {
             );
             if let Some(candidate) = priced {
                 self.priced[u].push(k);
-                self.exact[entry.pair] = candidate;
-                self.push(entry.pair, candidate.0, false);
+                self.exact[pair] = candidate;
+                self.push(pair, candidate.0, false);
             } else {
-                self.dormant[entry.pair] = true;
+                self.dormant[pair] = true;
                 self.live -= 1;
             }
         }
@@ -378,7 +356,6 @@ impl<'p, 'a> Lazy<'p, 'a> {
         let was_empty = routes[u].is_empty();
         routes[u].insert(pos, IndexedStop::new(self.sites[k], sigma));
         self.energy[u] = new_energy;
-        self.load[u] += self.problem.sites[self.sites[k]].seed_kg * f64::from(sigma);
         self.leg_load[u] = leg_loads(self.problem, &routes[u]);
         self.alive[k] = false;
         let n = self.sites.len();
@@ -458,24 +435,22 @@ impl<'p, 'a> Lazy<'p, 'a> {
         }
         let n = self.sites.len();
         let mut entries = std::mem::take(&mut self.queue).into_vec();
-        entries.retain(|e| self.alive[e.pair % n] && e.stamp == self.stamp[e.pair]);
+        entries.retain(|e| self.alive[e.pair.0 % n] && e.stamp == self.stamp[e.pair.0]);
         self.queue = entries.into();
     }
 }
 
-/// The seed aboard on each leg of `route`: `[q]` on the leg into its position `q`, the
-/// last (home) empty.
+/// The seed aboard on each leg of `route` as the route cost's walk flies it: `[q]` on
+/// the leg into its position `q`, the last (home) empty.
 fn leg_loads(problem: &Problem, route: &[IndexedStop]) -> Vec<f64> {
-    let mut aboard: f64 = route
-        .iter()
-        .map(|s| problem.sites[s.region].seed_kg * f64::from(s.circles))
-        .sum();
     let mut loads = Vec::with_capacity(route.len() + 1);
-    for s in route {
-        loads.push(aboard.max(0.0));
-        aboard -= problem.sites[s.region].seed_kg * f64::from(s.circles);
+    problem.walk_route(route.iter().copied(), |step| {
+        loads.push(step.load_on_leg_kg.max(0.0));
+    });
+    // An empty route flies nothing: only its (empty) leg home.
+    if loads.is_empty() {
+        loads.push(0.0);
     }
-    loads.push(0.0);
     loads
 }
 

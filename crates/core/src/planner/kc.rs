@@ -22,11 +22,14 @@
 //! energy choose the UAV; in the execution they rank the regions a UAV claims (more
 //! degraded and larger first, at equal distance).
 
+use std::cmp::Reverse;
+
 use nalgebra::Vector2;
 
 use super::api::{Planner, PlannerInfo};
 use super::context::{Deadline, PlanContext, PlanError, Solution};
 use super::insertion::most_circles_at;
+use super::order::Total;
 use super::polish::polish;
 use super::progress::{part, Progress};
 use super::route::{GreedyRoute, RoutePlanner};
@@ -402,30 +405,6 @@ fn execute(problem: &Problem, params: &KcParams, planned: Vec<Vec<IndexedStop>>)
     flown
 }
 
-/// A claim's candidate: its matching cost and its place in the pool, in that order.
-#[derive(Debug, Clone, Copy)]
-struct Ranked(f64, usize);
-
-impl Ord for Ranked {
-    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
-        self.0.total_cmp(&other.0).then(self.1.cmp(&other.1))
-    }
-}
-
-impl PartialOrd for Ranked {
-    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
-        Some(self.cmp(other))
-    }
-}
-
-impl PartialEq for Ranked {
-    fn eq(&self, other: &Self) -> bool {
-        self.cmp(other) == std::cmp::Ordering::Equal
-    }
-}
-
-impl Eq for Ranked {}
-
 /// The unserved region of least matching cost that `route` can still take at its end,
 /// with the most circles that keep it feasible.
 fn claim(
@@ -438,13 +417,13 @@ fn claim(
     // The pool in order of matching cost (ties in pool order), taken from a heap as far
     // as the first that fits: sorting the whole pool for each claim was most of KC's
     // time on a field of 100,000 regions.
-    let mut ranked: std::collections::BinaryHeap<std::cmp::Reverse<Ranked>> = pool
+    let mut ranked: std::collections::BinaryHeap<Reverse<(Total, usize)>> = pool
         .iter()
         .enumerate()
-        .map(|(i, &j)| std::cmp::Reverse(Ranked(matching_cost(params, problem, at, j), i)))
+        .map(|(i, &j)| Reverse((Total(matching_cost(params, problem, at, j)), i)))
         .collect();
     let mut scratch: Vec<IndexedStop> = route.to_vec();
-    while let Some(std::cmp::Reverse(Ranked(_, i))) = ranked.pop() {
+    while let Some(Reverse((_, i))) = ranked.pop() {
         let j = pool[i];
         scratch.push(IndexedStop::new(j, 1));
         let pos = scratch.len() - 1;

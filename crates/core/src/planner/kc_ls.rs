@@ -27,7 +27,7 @@ const SCHEDULE_SHARE: f64 = 0.05;
 
 /// The shares of each restart's time limit after which its starts stop planning: the
 /// fleet-wide greedy plan, then the KC schedule.
-const GREEDY_SHARE: f64 = 0.2;
+const GREEDY_TIME: f64 = 0.2;
 const SCHEDULE_TIME: f64 = 0.4;
 
 impl Planner for KcLs {
@@ -43,7 +43,7 @@ impl Planner for KcLs {
             // field the greedy plan and KC's schedule are seconds, and the search is what
             // the limit is for. Cut short, either is a worse start; the greedy plan,
             // faster there, goes first.
-            let greedy = greedy::construct_within(problem, ctx.deadline.until(GREEDY_SHARE));
+            let greedy = greedy::construct_within(problem, ctx.deadline.until(GREEDY_TIME));
             let scheduling = ctx.deadline.until(SCHEDULE_TIME);
             let scheduled = kc::schedule_within(
                 problem,
@@ -111,21 +111,14 @@ pub fn best_of_restarts(
 mod tests {
     use super::*;
     use crate::planner::{Budget, Deadline};
-    use crate::problem::IndexedStop;
     use crate::scenario::Scenario;
 
-    /// Every plan is feasible and serves each region at most once.
+    /// The evaluator accepts the plan: every route feasible, each region served at most
+    /// once.
     fn assert_valid(problem: &Problem, solution: &Solution) {
-        assert!(solution.iter().all(|r| problem.route_feasible(r)));
-        let mut seen: Vec<usize> = solution
-            .iter()
-            .flatten()
-            .map(|&IndexedStop { region, .. }| region)
-            .collect();
-        let stops = seen.len();
-        seen.sort_unstable();
-        seen.dedup();
-        assert_eq!(seen.len(), stops, "a region is served twice");
+        let plan = crate::planner::to_plan(problem, INFO.name, solution, 0.0);
+        let evaluation = crate::eval::evaluate_on(problem, &plan);
+        assert!(evaluation.feasible, "{:?}", evaluation.violations);
     }
 
     /// With its time spent before it starts, `kc+ls` still returns a feasible plan: its

@@ -17,6 +17,7 @@ pub mod insertion;
 pub mod kc;
 pub mod kc_ls;
 pub mod local_search;
+mod order;
 pub mod polish;
 pub mod progress;
 pub mod registry;
