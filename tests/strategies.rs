@@ -95,6 +95,7 @@ pub fn paper_instance() -> impl Strategy<Value = Instance> {
     )
         .prop_map(
             |(uavs, regions, energy_j, payload_kg, landing, kappa)| Instance {
+                airspace: Default::default(),
                 format: "sward-instance/1".into(),
                 name: "prop".into(),
                 origin: None,

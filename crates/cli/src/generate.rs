@@ -1,6 +1,6 @@
 //! `sward generate`: a paper scenario (U{m}-R{N}, workload, seed) as a
-//! `sward-instance/1`, optionally georeferenced, with a landing site, ineligible regions
-//! and square polygons.
+//! `sward-instance/1`, optionally georeferenced, with a landing site, ineligible regions,
+//! no-fly zones and square polygons.
 
 use anyhow::{bail, Result};
 use sward_core::airframe::airframe;
@@ -28,6 +28,10 @@ pub struct Args {
     /// Add this many regions outside the restorable band (not counted in N).
     #[arg(long, default_value_t = 0)]
     ineligible: usize,
+    /// Scatter this many no-fly zones over the field (docs/AIRSPACE.md); the regions
+    /// under them stay, barred.
+    #[arg(long, value_name = "K", default_value_t = 0)]
+    no_fly: usize,
     /// Give every region a square polygon of its circles' area.
     #[arg(long)]
     polygons: bool,
@@ -55,6 +59,14 @@ pub fn run(args: Args) -> Result<()> {
         );
     }
     scenario::add_ineligible(&mut instance, args.ineligible, args.seed);
+    if args.no_fly > scenario::MAX_GENERATED_ZONES {
+        bail!(
+            "--no-fly must be at most {}, got {}",
+            scenario::MAX_GENERATED_ZONES,
+            args.no_fly
+        );
+    }
+    scenario::add_no_fly(&mut instance, args.no_fly, args.seed);
     if args.polygons {
         scenario::add_square_polygons(&mut instance);
     }

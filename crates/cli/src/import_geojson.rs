@@ -62,6 +62,7 @@ fn empty_field(file: &str) -> Instance {
         .filter(|s| !s.is_empty() && file != "-")
         .unwrap_or_else(|| "imported".to_string());
     Instance {
+        airspace: Default::default(),
         format: INSTANCE_FORMAT.to_string(),
         name: stem,
         origin: None,

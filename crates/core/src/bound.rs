@@ -38,7 +38,7 @@ pub mod cg;
 pub(crate) mod common;
 
 use crate::model::Point;
-use crate::problem::Problem;
+use crate::problem::{Place, Problem};
 use crate::sum::exact_sum;
 pub use common::meets;
 use common::{servable, two_nearest, ROUND_UP};
@@ -102,8 +102,6 @@ struct Item {
 
 fn items(problem: &Problem) -> Vec<Item> {
     let f0 = problem.flight_j_per_m(0.0);
-    let depot = problem.depot;
-    let landing = problem.landing;
     let servable = servable(problem);
     let positions: Vec<Point> = servable.iter().map(|&i| problem.sites[i].pos).collect();
     let nearest = two_nearest(&positions);
@@ -121,8 +119,8 @@ fn items(problem: &Problem) -> Vec<Item> {
                     e2 = d;
                 }
             };
-            push(depot.distance(s.pos));
-            push(landing.distance(s.pos));
+            push(problem.leg_m(Place::Depot, Place::Site(i)));
+            push(problem.leg_m(Place::Site(i), Place::Landing));
             let fixed = f0 * (e1 + e2) / 2.0;
             let per_circle = problem.min_energy_per_circle(i);
             let mut cap = s.circles as f64;

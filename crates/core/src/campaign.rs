@@ -11,7 +11,7 @@ use crate::error::{parse_json, InputError};
 use crate::eval::{evaluate, index_plan, Evaluation};
 use crate::model::Instance;
 use crate::plan::Plan;
-use crate::problem::{IndexedStop, Problem};
+use crate::problem::{IndexedStop, Place, Problem};
 
 mod fold;
 
@@ -265,9 +265,9 @@ pub fn fewest_sorties_bound(instance: &Instance) -> usize {
         let circles = f64::from(region.circles);
         seed_kg += circles * problem.sites[site].seed_kg;
         circles_j += circles * problem.min_energy_per_circle(site);
-        let at = problem.pos(site);
-        shortest_tour_m =
-            shortest_tour_m.min(problem.depot.distance(at) + at.distance(problem.landing));
+        let at = Place::Site(site);
+        shortest_tour_m = shortest_tour_m
+            .min(problem.leg_m(Place::Depot, at) + problem.leg_m(at, Place::Landing));
     }
     if seed_kg == 0.0 && circles_j == 0.0 {
         return 0;
@@ -909,7 +909,7 @@ mod tests {
             format: crate::plan::PLAN_FORMAT.to_string(),
             instance: instance.name.clone(),
             planner: "t".to_string(),
-            routes: vec![crate::plan::Route { uav: 0, stops }],
+            routes: vec![crate::plan::Route::new(0, stops)],
             metrics: None,
         };
         let (a, b, c, d) = (&four[0], &four[1], &four[2], &four[3]);

@@ -7,9 +7,9 @@ use std::fmt;
 use serde::{Deserialize, Serialize};
 
 pub use crate::metrics::{Metrics, UavMetrics};
-use crate::model::Instance;
+use crate::model::{Instance, Point};
 use crate::plan::Plan;
-use crate::problem::{IndexedStop, Problem};
+use crate::problem::{IndexedStop, Place, Problem};
 use crate::sum::ExactSum;
 
 /// One violated constraint of a plan.
@@ -60,6 +60,19 @@ pub enum Violation {
         region: String,
         reason: String,
     },
+    /// A stop at a region the airspace bars (docs/AIRSPACE.md): inside a no-fly zone,
+    /// outside the boundary, or joined to the depot and the landing site by no path.
+    Airspace {
+        uav: usize,
+        region: String,
+        reason: String,
+    },
+    /// A route's `legs` disagree with the shortest legs (how many, their lengths, a piece
+    /// through a zone or out of the boundary).
+    Legs {
+        uav: usize,
+        reason: String,
+    },
 }
 
 impl fmt::Display for Violation {
@@ -95,9 +108,11 @@ impl fmt::Display for Violation {
                 f,
                 "uav {uav} needs {energy_j} J, over its {capacity_j} J battery"
             ),
-            Violation::Points { uav, region, reason } => {
+            Violation::Points { uav, region, reason }
+            | Violation::Airspace { uav, region, reason } => {
                 write!(f, "uav {uav} at region {region:?}: {reason}")
             }
+            Violation::Legs { uav, reason } => write!(f, "uav {uav}'s legs: {reason}"),
         }
     }
 }
@@ -186,7 +201,67 @@ pub fn evaluate_on(problem: &Problem, plan: &Plan) -> Evaluation {
     let (routes, mut violations) = index_plan(problem.instance, plan);
     let planning_ms = plan.metrics.as_ref().map_or(0.0, |m| m.planning_ms);
     let points = plan_points(problem, plan, &routes, &mut violations);
+    if violations.is_empty() {
+        violations.extend(leg_problems(problem, plan, &routes));
+    }
     evaluate_over(problem, &routes, &points, violations, planning_ms)
+}
+
+/// The relative difference a plan's leg may have from the shortest one's length
+/// (docs/AIRSPACE.md).
+pub const LEG_RTOL: f64 = 1e-6;
+
+/// What is wrong with the `legs` the plan's routes carry, if any: one entry per leg and a
+/// corner list per leg, each leg as long as the shortest (to [`LEG_RTOL`]) and clear of
+/// the zones and the boundary.
+fn leg_problems(problem: &Problem, plan: &Plan, routes: &[Vec<IndexedStop>]) -> Vec<Violation> {
+    let mut out = Vec::new();
+    for route in &plan.routes {
+        let (Some(legs), Some(stops)) = (&route.legs, routes.get(route.uav)) else {
+            continue;
+        };
+        let uav = route.uav;
+        let want = if stops.is_empty() { 0 } else { stops.len() + 1 };
+        if legs.len() != want {
+            out.push(Violation::Legs {
+                uav,
+                reason: format!("{} legs given, the route has {want}", legs.len()),
+            });
+            continue;
+        }
+        let places: Vec<Place> = std::iter::once(Place::Depot)
+            .chain(stops.iter().map(|s| Place::Site(s.region)))
+            .chain(std::iter::once(Place::Landing))
+            .collect();
+        for (k, (ends, corners)) in places.windows(2).zip(legs).enumerate() {
+            let mut path = vec![problem.at(ends[0])];
+            path.extend(corners.iter().map(|&[x, y]| Point::new(x, y)));
+            path.push(problem.at(ends[1]));
+            let given: f64 = path.windows(2).map(|w| w[0].distance(w[1])).sum();
+            let shortest = problem.leg_m(ends[0], ends[1]);
+            let clear = problem
+                .leg_table()
+                .is_none_or(|t| path.windows(2).all(|w| t.obstacles().is_clear(w[0], w[1])));
+            let reason = if !clear {
+                Some("crosses a no-fly zone or leaves the boundary".to_string())
+            } else if (given - shortest).abs() > LEG_RTOL * shortest.max(1.0) {
+                Some(format!(
+                    "is {} m long, the shortest {} m",
+                    crate::error::short_number(given),
+                    crate::error::short_number(shortest)
+                ))
+            } else {
+                None
+            };
+            if let Some(reason) = reason {
+                out.push(Violation::Legs {
+                    uav,
+                    reason: format!("leg {k} {reason}"),
+                });
+            }
+        }
+    }
+    out
 }
 
 /// [`crate::stop_points::of_plan`], its bad points as [`Violation::Points`].
@@ -241,6 +316,15 @@ fn judge(
     for (uav, (route, um)) in routes.iter().zip(&metrics.uavs).enumerate() {
         if route.is_empty() {
             continue;
+        }
+        for stop in route {
+            if let Some(barred) = problem.sites[stop.region].barred {
+                violations.push(Violation::Airspace {
+                    uav,
+                    region: problem.instance.regions[stop.region].id.clone(),
+                    reason: barred.reason(problem.instance),
+                });
+            }
         }
         if !problem.payload_fits(um.payload_kg) {
             violations.push(Violation::Payload {

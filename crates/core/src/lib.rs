@@ -11,6 +11,7 @@
 #![cfg_attr(test, allow(clippy::too_many_lines))]
 
 pub mod airframe;
+pub mod airspace;
 pub mod bound;
 pub mod calibration;
 pub mod campaign;
@@ -23,6 +24,7 @@ pub mod geo;
 pub mod geojson_export;
 pub mod geojson_import;
 pub mod kmeans;
+pub mod legs;
 pub mod makespan;
 pub mod metrics;
 pub mod model;

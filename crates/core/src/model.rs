@@ -3,6 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::airspace::{Airspace, NoFlyZone};
 use crate::error::InputError;
 
 /// The `format` tag of an instance file.
@@ -312,6 +313,9 @@ pub struct Instance {
     pub fleet: Fleet,
     pub physics: Physics,
     pub regions: Vec<Region>,
+    /// No-fly zones and the boundary (docs/AIRSPACE.md), written only where there are any.
+    #[serde(flatten)]
+    pub airspace: Airspace,
 }
 
 /// An instance read from a file, with the physics fields that the file lacked and
@@ -358,6 +362,10 @@ struct InstanceFile {
     #[serde(default)]
     physics: PhysicsFile,
     regions: Vec<Region>,
+    #[serde(default)]
+    no_fly: Vec<NoFlyZone>,
+    #[serde(default)]
+    boundary: Option<Vec<[f64; 2]>>,
 }
 
 impl PhysicsFile {
@@ -469,6 +477,10 @@ impl Instance {
             fleet: file.fleet,
             physics,
             regions: file.regions,
+            airspace: Airspace {
+                no_fly: file.no_fly,
+                boundary: file.boundary,
+            },
         };
         instance.check()?;
         Ok(LoadedInstance {
@@ -524,6 +536,7 @@ impl Instance {
             out.push("fleet.uavs must be at least 1".to_string());
         }
         self.region_problems(&mut out);
+        self.airspace_problems(&mut out);
         out
     }
 
@@ -619,6 +632,81 @@ impl Instance {
         }
     }
 
+    /// The no-fly zones and the boundary (docs/AIRSPACE.md): numbers, ids, simple rings of
+    /// positive area, and the depot and the landing site free of them.
+    fn airspace_problems(&self, out: &mut Vec<String>) {
+        let a = &self.airspace;
+        if a.is_open() {
+            return;
+        }
+        if a.no_fly.len() > limits::MAX_ZONES {
+            out.push(format!(
+                "an instance has at most {} no-fly zones, this one {}",
+                limits::MAX_ZONES,
+                a.no_fly.len()
+            ));
+            return;
+        }
+        let eligible = self.regions.iter().filter(|r| r.is_eligible()).count();
+        if eligible > limits::MAX_REGIONS_WITH_AIRSPACE {
+            out.push(format!(
+                "a field with no-fly zones or a boundary has at most {} eligible regions, this one {eligible}",
+                limits::MAX_REGIONS_WITH_AIRSPACE
+            ));
+        }
+        let before = out.len();
+        let mut ids = std::collections::BTreeSet::new();
+        let mut vertices = 0;
+        for (k, zone) in a.no_fly.iter().enumerate() {
+            let at = if zone.id.is_empty() {
+                out.push(format!("no_fly[{k}] has an empty id"));
+                format!("no_fly[{k}]")
+            } else {
+                if !ids.insert(zone.id.as_str()) {
+                    out.push(format!("no_fly[{k}]: id {:?} is used twice", zone.id));
+                }
+                format!("no-fly zone {:?}", zone.id)
+            };
+            if let Some(m) = zone.margin_m {
+                check_number(out, &format!("{at}.margin_m"), m, Rule::Quantity);
+            }
+            vertices += zone.polygon.len();
+            if let Some(problem) = ring_problem(&zone.polygon, &at) {
+                out.push(problem);
+            }
+        }
+        if let Some(ring) = &a.boundary {
+            vertices += ring.len();
+            if let Some(problem) = ring_problem(ring, "the boundary") {
+                out.push(problem);
+            }
+        }
+        if vertices > limits::MAX_AIRSPACE_VERTICES {
+            out.push(format!(
+                "the no-fly zones and the boundary have at most {} vertices together, these {vertices}",
+                limits::MAX_AIRSPACE_VERTICES
+            ));
+        }
+        if out.len() > before {
+            return; // the places below need sound polygons
+        }
+        let obstacles = crate::airspace::Obstacles::new(a);
+        let landing = self.landing.map(|p| ("the landing site", p));
+        for (what, p) in std::iter::once(("the depot", Point::ORIGIN)).chain(landing) {
+            if let Some(z) = obstacles.zone_holding(p) {
+                out.push(format!(
+                    "{what} ({}, {}) lies inside no-fly zone {:?}",
+                    p.x, p.y, a.no_fly[z].id
+                ));
+            } else if obstacles.outside_boundary(p) {
+                out.push(format!(
+                    "{what} ({}, {}) lies outside the boundary",
+                    p.x, p.y
+                ));
+            }
+        }
+    }
+
     /// Ids, circles and polygons of every region, and the vertices of all polygons.
     fn region_problems(&self, out: &mut Vec<String>) {
         let mut ids = std::collections::BTreeSet::new();
@@ -707,6 +795,13 @@ pub mod limits {
     pub const MAX_POLYGON_VERTICES: usize = 2_000;
     /// Vertices of all polygons together.
     pub const MAX_TOTAL_VERTICES: usize = 200_000;
+    /// No-fly zones of an instance.
+    pub const MAX_ZONES: usize = 1_000;
+    /// Vertices of the no-fly zones and the boundary together (the leg table's corners).
+    pub const MAX_AIRSPACE_VERTICES: usize = 10_000;
+    /// Eligible regions of a field with zones or a boundary: its legs are tabled, one
+    /// number per pair (at most 36 MB).
+    pub const MAX_REGIONS_WITH_AIRSPACE: usize = 3_000;
     /// Rotors of a UAV.
     pub const MAX_ROTORS: u32 = 64;
     /// Metres from the depot of any position: 10,000 km.
@@ -761,6 +856,52 @@ fn polygon_problem(r: &Region, poly: &[[f64; 2]], circle_radius_m: f64) -> Optio
             r.x, r.y, lo[0], hi[0], lo[1], hi[1]
         )
     })
+}
+
+/// What is wrong with a zone's or the boundary's ring `ring`, called `what`: too few or
+/// too many vertices, a coordinate out of range, a crossing, no area.
+fn ring_problem(ring: &[[f64; 2]], what: &str) -> Option<String> {
+    if ring.len() < 3 {
+        return Some(format!(
+            "{what}: a polygon needs at least 3 vertices, got {}",
+            ring.len()
+        ));
+    }
+    if ring.len() > limits::MAX_POLYGON_VERTICES {
+        return Some(format!(
+            "{what}: a polygon has at most {} vertices, this one {}",
+            limits::MAX_POLYGON_VERTICES,
+            ring.len()
+        ));
+    }
+    let mut numbers = Vec::new();
+    for (v, [x, y]) in ring.iter().enumerate() {
+        check_number(
+            &mut numbers,
+            &format!("{what}.polygon[{v}].x"),
+            *x,
+            Rule::Coordinate,
+        );
+        check_number(
+            &mut numbers,
+            &format!("{what}.polygon[{v}].y"),
+            *y,
+            Rule::Coordinate,
+        );
+    }
+    if let Some(first) = numbers.into_iter().next() {
+        return Some(first);
+    }
+    let least_radius_m = (limits::MIN_POLYGON_AREA_M2 / std::f64::consts::PI).sqrt();
+    match crate::shape::validate(ring, least_radius_m) {
+        Err(crate::shape::ShapeError::TooSmall { .. }) => Some(format!(
+            "{what}: the polygon's area {} m² is under the {} m² a zone needs",
+            crate::error::short_number(crate::shape::area_m2(ring)),
+            limits::MIN_POLYGON_AREA_M2
+        )),
+        Err(e) => Some(format!("{what}: {e}")),
+        Ok(()) => None,
+    }
 }
 
 /// The physical model's fields against docs/PHYSICS.md's ranges.

@@ -37,6 +37,23 @@ impl Stop {
 pub struct Route {
     pub uav: usize,
     pub stops: Vec<Stop>,
+    /// On a field with no-fly zones or a boundary (docs/AIRSPACE.md), each leg's inner
+    /// corners `[x, y]` in flight order, from the depot to the first stop to the landing
+    /// site (empty for a straight leg). For information: the evaluator recomputes them
+    /// and compares the lengths.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub legs: Option<Vec<Vec<[f64; 2]>>>,
+}
+
+impl Route {
+    /// A route of `stops` with no legs given.
+    pub fn new(uav: usize, stops: Vec<Stop>) -> Self {
+        Route {
+            uav,
+            stops,
+            legs: None,
+        }
+    }
 }
 
 /// A whole plan as stored in a `sward-plan/1` file.

@@ -4,7 +4,11 @@
 
 use serde::{Deserialize, Serialize};
 
+use std::sync::Arc;
+
+use crate::airspace::Obstacles;
 use crate::energy::{flight_j_per_m, Powers};
+use crate::legs::LegTable;
 use crate::model::{Instance, Physics, Point};
 use crate::pattern;
 
@@ -24,7 +28,49 @@ pub struct Site {
     pub least_j_per_circle: f64,
     /// Circles on offer `c_i`.
     pub circles: u32,
+    /// Whether a route may serve it: its degradation is in `[0.3, 0.8]` and the airspace
+    /// does not bar it ([`Site::barred`]).
     pub eligible: bool,
+    /// Why the airspace keeps routes from it, if it does (docs/AIRSPACE.md).
+    pub barred: Option<Barred>,
+}
+
+/// Why no route may serve a region of a field with no-fly zones or a boundary.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Barred {
+    /// Its point lies inside this no-fly zone (its index in the instance's `no_fly`).
+    InZone(usize),
+    /// Its point lies outside the boundary.
+    OutsideBoundary,
+    /// No path around the zones and inside the boundary joins it to the depot and to the
+    /// landing site.
+    Unreachable,
+}
+
+impl Barred {
+    /// Why the airspace bars a site of `instance`, for an operator: "in no-fly zone
+    /// ...", "outside the field's boundary", "unreachable ...".
+    pub fn reason(self, instance: &Instance) -> String {
+        match self {
+            Barred::InZone(z) => match instance.airspace.no_fly.get(z) {
+                Some(zone) => format!("in no-fly zone {:?}", zone.label()),
+                None => "in a no-fly zone".to_string(),
+            },
+            Barred::OutsideBoundary => "outside the field's boundary".to_string(),
+            Barred::Unreachable => {
+                "unreachable: no path around the no-fly zones joins it to the depot and the landing site"
+                    .to_string()
+            }
+        }
+    }
+}
+
+/// A place a leg starts or ends at: the depot, a region's point, the landing site.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Place {
+    Depot,
+    Site(usize),
+    Landing,
 }
 
 /// A stop of an indexed route: the region, by its index in the instance (and in
@@ -76,6 +122,9 @@ pub struct RouteCost {
 pub struct RouteStep {
     pub from: Point,
     pub to: Point,
+    /// The places the leg joins ([`Problem::leg_path`] gives its corners).
+    pub from_place: Place,
+    pub to_place: Place,
     /// The stop reached (site, circles), or `None` on the leg home.
     pub stop: Option<IndexedStop>,
     /// Seed on board while flying this leg, kg (zero on the leg home).
@@ -123,6 +172,9 @@ pub struct Problem<'a> {
     /// Per site, the path over its first `k + 1` circles ([`pattern`]) for the stops that
     /// could fit the hopper; empty in the paper's model, which does not charge them.
     patterns: Vec<Vec<f64>>,
+    /// The legs around the no-fly zones and inside the boundary, `None` on an open field
+    /// (every leg straight). Shared: cloning a problem does not copy the table.
+    legs: Option<Arc<LegTable>>,
 }
 
 /// Relative slack on the energy comparison that docs/MODEL.md allows for rounding.
@@ -133,7 +185,7 @@ impl<'a> Problem<'a> {
         let p = &instance.physics;
         let powers = p.powers();
         let hover_empty_j = powers.map_or(0.0, |w| w.hover_w(0.0) * p.seconds_per_circle);
-        let sites: Vec<Site> = instance
+        let mut sites: Vec<Site> = instance
             .regions
             .iter()
             .map(|r| {
@@ -147,9 +199,11 @@ impl<'a> Problem<'a> {
                     least_j_per_circle: task_j + hover_empty_j,
                     circles: r.circles,
                     eligible: r.is_eligible(),
+                    barred: None,
                 }
             })
             .collect();
+        let legs = (!instance.airspace.is_open()).then(|| bar_sites(instance, &mut sites));
         Problem {
             instance,
             depot: Point::ORIGIN,
@@ -170,6 +224,68 @@ impl<'a> Problem<'a> {
                 Some(w) => Energy::Physical(w),
             },
             sites,
+            legs,
+        }
+    }
+
+    /// Where a place lies.
+    #[inline]
+    pub fn at(&self, place: Place) -> Point {
+        match place {
+            Place::Depot => self.depot,
+            Place::Site(s) => self.sites[s].pos,
+            Place::Landing => self.landing,
+        }
+    }
+
+    /// The length of the leg from `a` to `b`, m: the straight segment on an open field,
+    /// else the shortest path around the zones and inside the boundary (docs/AIRSPACE.md;
+    /// infinite where none joins them). Every planner's and the evaluator's distance.
+    #[inline]
+    pub fn leg_m(&self, a: Place, b: Place) -> f64 {
+        match &self.legs {
+            None => self.at(a).distance(self.at(b)),
+            Some(table) => table.leg_m(self.place_index(a), self.place_index(b)),
+        }
+    }
+
+    /// The inner corners of the leg from `a` to `b`, in flight order: empty for a straight
+    /// leg (docs/AIRSPACE.md's `legs` of a plan).
+    pub fn leg_path(&self, a: Place, b: Place) -> Vec<Point> {
+        match &self.legs {
+            None => Vec::new(),
+            Some(table) => table.path(self.place_index(a), self.place_index(b)),
+        }
+    }
+
+    /// The inner corners of every leg of a route, from the depot to its first stop to
+    /// the landing site (none for an empty route).
+    pub fn route_paths(&self, stops: &[IndexedStop]) -> Vec<Vec<Point>> {
+        if stops.is_empty() {
+            return Vec::new();
+        }
+        let places: Vec<Place> = std::iter::once(Place::Depot)
+            .chain(stops.iter().map(|s| Place::Site(s.region)))
+            .chain(std::iter::once(Place::Landing))
+            .collect();
+        places
+            .windows(2)
+            .map(|w| self.leg_path(w[0], w[1]))
+            .collect()
+    }
+
+    /// The leg table, `None` on an open field.
+    pub fn leg_table(&self) -> Option<&LegTable> {
+        self.legs.as_deref()
+    }
+
+    /// A place's index among the leg table's points: the sites, the depot, the landing.
+    #[inline]
+    fn place_index(&self, place: Place) -> usize {
+        match place {
+            Place::Site(s) => s,
+            Place::Depot => self.sites.len(),
+            Place::Landing => self.sites.len() + 1,
         }
     }
 
@@ -407,7 +523,7 @@ impl<'a> Problem<'a> {
         let mut length = 0.0;
         let mut pattern_total = 0.0;
         let mut circles = 0u64;
-        let mut at = self.depot;
+        let mut at = Place::Depot;
         let mut on_board = load_kg;
         let mut any = false;
         for (
@@ -420,7 +536,7 @@ impl<'a> Problem<'a> {
         {
             any = true;
             let site = &self.sites[s];
-            let d = at.distance(site.pos);
+            let d = self.leg_m(at, Place::Site(s));
             let flight_j_per_m = self.flight_j_per_m(on_board);
             energy += d * flight_j_per_m + climb;
             climb = 0.0;
@@ -440,8 +556,10 @@ impl<'a> Problem<'a> {
             let load_on_leg_kg = on_board;
             on_board -= site.seed_kg * n as f64;
             visit(&RouteStep {
-                from: at,
+                from: self.at(at),
                 to: site.pos,
+                from_place: at,
+                to_place: Place::Site(s),
                 stop: Some(IndexedStop::new(s, n)),
                 load_on_leg_kg,
                 leg_m: d,
@@ -452,18 +570,20 @@ impl<'a> Problem<'a> {
                 energy_after_task_j: energy,
                 pattern_m,
             });
-            at = site.pos;
+            at = Place::Site(s);
         }
         if !any {
             return RouteCost::default();
         }
-        let d = at.distance(self.landing);
+        let d = self.leg_m(at, Place::Landing);
         let flight_j_per_m = self.flight_j_per_m(0.0);
         energy += d * flight_j_per_m + descent;
         length += d;
         visit(&RouteStep {
-            from: at,
+            from: self.at(at),
             to: self.landing,
+            from_place: at,
+            to_place: Place::Landing,
             stop: None,
             load_on_leg_kg: 0.0,
             leg_m: d,
@@ -489,7 +609,8 @@ impl<'a> Problem<'a> {
     /// kilogram and metre (the upper bound and the area allocation's pruning rest on it).
     pub fn min_energy_per_circle(&self, site: usize) -> f64 {
         let s = &self.sites[site];
-        s.least_j_per_circle + self.flight_slope(0.0) * s.seed_kg * self.depot.distance(s.pos)
+        s.least_j_per_circle
+            + self.flight_slope(0.0) * s.seed_kg * self.leg_m(Place::Depot, Place::Site(site))
     }
 
     /// Whether a route satisfies the energy and payload limits.
@@ -518,6 +639,34 @@ impl<'a> Problem<'a> {
             )
             .sum()
     }
+}
+
+/// Bars the sites the airspace keeps routes from (in a zone, outside the boundary, joined
+/// to neither the depot nor the landing site) and tables the legs of the others.
+fn bar_sites(instance: &Instance, sites: &mut [Site]) -> Arc<LegTable> {
+    let obstacles = Obstacles::new(&instance.airspace);
+    for site in sites.iter_mut() {
+        site.barred = match obstacles.zone_holding(site.pos) {
+            Some(z) => Some(Barred::InZone(z)),
+            None if obstacles.outside_boundary(site.pos) => Some(Barred::OutsideBoundary),
+            None => None,
+        };
+        site.eligible &= site.barred.is_none();
+    }
+    let n = sites.len();
+    let mut points: Vec<Point> = sites.iter().map(|s| s.pos).collect();
+    points.push(Point::ORIGIN);
+    points.push(instance.landing_point());
+    let mut tabled: Vec<bool> = sites.iter().map(|s| s.eligible).collect();
+    tabled.extend([true, true]);
+    let table = LegTable::new(obstacles, points, &tabled);
+    for (k, site) in sites.iter_mut().enumerate() {
+        if site.eligible && !(table.leg_m(n, k).is_finite() && table.leg_m(k, n + 1).is_finite()) {
+            site.barred = Some(Barred::Unreachable);
+            site.eligible = false;
+        }
+    }
+    Arc::new(table)
 }
 
 /// A UAV's mission time for a route of `length_m` metres and `circles` circles seeded:
@@ -568,8 +717,8 @@ pub struct RouteLegs {
     load: Vec<f64>,
     /// Seed dropped at stop `k`.
     drop: Vec<f64>,
-    /// Where stop `k` is.
-    pos: Vec<Point>,
+    /// Stop `k`'s node.
+    pos: Vec<Place>,
     /// [`Problem::dwell_m`] of stop `k` (0 for `k = n`, home): the leg into a stop costs
     /// its length and these metres at its load.
     dwell: Vec<f64>,
@@ -591,9 +740,9 @@ impl RouteLegs {
                  }| problem.sites[s].seed_kg * c as f64,
             )
             .collect();
-        let pos: Vec<Point> = route
+        let pos: Vec<Place> = route
             .iter()
-            .map(|&IndexedStop { region: s, .. }| problem.pos(s))
+            .map(|&IndexedStop { region: s, .. }| Place::Site(s))
             .collect();
         let mut dwell: Vec<f64> = route.iter().map(|&stop| problem.dwell_m(stop)).collect();
         dwell.push(0.0);
@@ -602,11 +751,11 @@ impl RouteLegs {
             load[k] = load[k + 1] + drop[k];
         }
         let mut prefix = vec![0.0; n + 2];
-        let mut at = problem.depot;
+        let mut at = Place::Depot;
         for k in 0..=n {
-            let to = pos.get(k).copied().unwrap_or(problem.landing);
+            let to = pos.get(k).copied().unwrap_or(Place::Landing);
             prefix[k + 1] =
-                prefix[k] + (at.distance(to) + dwell[k]) * problem.flight_j_per_m(load[k]);
+                prefix[k] + (problem.leg_m(at, to) + dwell[k]) * problem.flight_j_per_m(load[k]);
             at = to;
         }
         let task = route
@@ -640,17 +789,17 @@ impl RouteLegs {
     }
 
     /// Where the leg into stop `k` starts: the depot or stop `k - 1`.
-    fn before(&self, problem: &Problem, k: usize) -> Point {
+    fn before(&self, k: usize) -> Place {
         if k == 0 {
-            problem.depot
+            Place::Depot
         } else {
             self.pos[k - 1]
         }
     }
 
     /// Where the leg out of stop `k` ends: stop `k + 1` or the landing site.
-    fn after(&self, problem: &Problem, k: usize) -> Point {
-        self.pos.get(k + 1).copied().unwrap_or(problem.landing)
+    fn after(&self, k: usize) -> Place {
+        self.pos.get(k + 1).copied().unwrap_or(Place::Landing)
     }
 
     /// The flight energy of the legs that reversing stops `i..=j` changes, before and
@@ -660,19 +809,20 @@ impl RouteLegs {
     pub fn reversal(&self, problem: &Problem, i: usize, j: usize) -> (f64, f64) {
         let (pos, load, dwell) = (&self.pos, &self.load, &self.dwell);
         let f = |load: f64| problem.flight_j_per_m(load);
-        let mut old = (self.before(problem, i).distance(pos[i]) + dwell[i]) * f(load[i]);
+        let leg = |a: Place, b: Place| problem.leg_m(a, b);
+        let mut old = (leg(self.before(i), pos[i]) + dwell[i]) * f(load[i]);
         for k in i..j {
-            old += (pos[k].distance(pos[k + 1]) + dwell[k + 1]) * f(load[k + 1]);
+            old += (leg(pos[k], pos[k + 1]) + dwell[k + 1]) * f(load[k + 1]);
         }
         let out = dwell[j + 1];
-        old += (pos[j].distance(self.after(problem, j)) + out) * f(load[j + 1]);
+        old += (leg(pos[j], self.after(j)) + out) * f(load[j + 1]);
         let mut carried = load[i];
-        let mut new = (self.before(problem, i).distance(pos[j]) + dwell[j]) * f(carried);
+        let mut new = (leg(self.before(i), pos[j]) + dwell[j]) * f(carried);
         for k in (i + 1..=j).rev() {
             carried -= self.drop[k];
-            new += (pos[k].distance(pos[k - 1]) + dwell[k - 1]) * f(carried);
+            new += (leg(pos[k], pos[k - 1]) + dwell[k - 1]) * f(carried);
         }
-        new += (pos[i].distance(self.after(problem, j)) + out) * f(load[j + 1]);
+        new += (leg(pos[i], self.after(j)) + out) * f(load[j + 1]);
         (old, new)
     }
 
@@ -704,9 +854,9 @@ impl RouteLegs {
         };
         let mut carried = self.load[b];
         let mut to = if b == n {
-            problem.landing
+            Place::Landing
         } else {
-            problem.pos(route[b].region)
+            Place::Site(route[b].region)
         };
         let mut to_dwell = self.dwell[b];
         let mut flight = 0.0;
@@ -716,18 +866,18 @@ impl RouteLegs {
                 region: s,
                 circles: c,
             } = here_stop;
-            let here = problem.pos(s);
-            flight += (here.distance(to) + to_dwell) * problem.flight_j_per_m(carried);
+            let here = Place::Site(s);
+            flight += (problem.leg_m(here, to) + to_dwell) * problem.flight_j_per_m(carried);
             carried += problem.sites[s].seed_kg * c as f64;
             to = here;
             to_dwell = problem.dwell_m(here_stop);
         }
         let from = if a == 0 {
-            problem.depot
+            Place::Depot
         } else {
-            problem.pos(route[a - 1].region)
+            Place::Site(route[a - 1].region)
         };
-        flight += (from.distance(to) + to_dwell) * problem.flight_j_per_m(carried);
+        flight += (problem.leg_m(from, to) + to_dwell) * problem.flight_j_per_m(carried);
         self.prefix[a] + flight + self.legs_from(b + 1) + self.task
     }
 }

@@ -113,6 +113,7 @@ impl Scenario {
             None => format!("{self}-wmix-s{seed}"),
         };
         Instance {
+            airspace: Default::default(),
             format: INSTANCE_FORMAT.to_string(),
             name,
             origin: None,
@@ -149,6 +150,60 @@ pub fn add_ineligible(instance: &mut Instance, count: usize, seed: u64) {
             circles: WORKLOADS[rng.index(WORKLOADS.len())],
             priority: None,
             polygon: None,
+        });
+    }
+}
+
+/// The most no-fly zones [`add_no_fly`] scatters.
+pub const MAX_GENERATED_ZONES: usize = 1_000;
+
+/// Scatters `count` no-fly zones over the field (docs/AIRSPACE.md), for benchmarks and
+/// tests: star-shaped polygons of 3 to 8 vertices, of radius 1 to 3 % of the field's side,
+/// none over the depot or the landing site (a zone that would be is drawn again). The
+/// regions under them are then barred by the planners, not removed.
+pub fn add_no_fly(instance: &mut Instance, count: usize, seed: u64) {
+    let mut rng = SeededRng::new(seed ^ 0x70f1_7a11_20e5_0b57);
+    let side = instance
+        .regions
+        .iter()
+        .map(|r| r.x.max(r.y))
+        .fold(field_side_m(instance.regions.len()), f64::max);
+    let keep_clear = [Point::ORIGIN, instance.landing_point()];
+    let first = instance.airspace.no_fly.len();
+    let mut made = 0;
+    while made < count.min(MAX_GENERATED_ZONES) {
+        let centre = Point::new(
+            rng.uniform(0.05, 0.95) * side,
+            rng.uniform(0.05, 0.95) * side,
+        );
+        let radius = rng.uniform(0.01, 0.03) * side;
+        let vertices = 3 + rng.index(6);
+        let mut angles: Vec<f64> = (0..vertices)
+            .map(|_| rng.uniform(0.0, std::f64::consts::TAU))
+            .collect();
+        angles.sort_by(f64::total_cmp);
+        let polygon: Vec<[f64; 2]> = angles
+            .iter()
+            .map(|&a| {
+                let (sin, cos) = libm::sincos(a);
+                let r = radius * rng.uniform(0.6, 1.0);
+                [centre.x + r * cos, centre.y + r * sin]
+            })
+            .collect();
+        // The depot and the landing site stay a radius clear of every zone, and a zone
+        // with too little area (angles bunched on one side: under half a circle of 0.4
+        // radii) is drawn again.
+        let clear = keep_clear.iter().all(|p| p.distance(centre) > 2.0 * radius);
+        let sound = crate::shape::validate(&polygon, radius * 0.4).is_ok();
+        if !clear || !sound {
+            continue;
+        }
+        made += 1;
+        instance.airspace.no_fly.push(crate::airspace::NoFlyZone {
+            id: format!("z{}", first + made),
+            name: None,
+            margin_m: None,
+            polygon,
         });
     }
 }

@@ -14,7 +14,7 @@
 //! During a stop the UAV is over its circles in turn (docs/FIELD.md's points).
 
 use crate::model::Point;
-use crate::problem::{IndexedStop, Problem, RouteStep};
+use crate::problem::{Barred, IndexedStop, Problem, RouteStep};
 
 pub use crate::problem::mission_seconds;
 
@@ -89,8 +89,9 @@ pub struct UavState {
 #[derive(Debug, Clone, PartialEq)]
 pub struct UavTimeline {
     pub uav: usize,
-    /// Two segments per stop (the leg to it, the hover over it) and the leg home; empty
-    /// for a UAV that does not fly.
+    /// Two segments per stop (the leg to it, the hover over it) and the leg home, a leg
+    /// around no-fly zones one segment per straight piece; empty for a UAV that does not
+    /// fly.
     pub segments: Vec<Segment>,
     /// When the UAV lands, s: the evaluator's `mission_s` (zero for an empty route).
     pub end_s: f64,
@@ -233,6 +234,40 @@ impl UavTimeline {
     }
 }
 
+/// Pushes the leg `leg` as one [`SegmentKind::Fly`] segment per straight piece through
+/// `corners` (docs/AIRSPACE.md), its time and energy shared by the pieces' lengths.
+fn fly_leg(segments: &mut Vec<Segment>, corners: &[Point], leg: Segment) {
+    if corners.is_empty() {
+        segments.push(leg);
+        return;
+    }
+    let mut path = Vec::with_capacity(corners.len() + 2);
+    path.push(leg.from);
+    path.extend_from_slice(corners);
+    path.push(leg.to);
+    let total: f64 = path.windows(2).map(|w| w[0].distance(w[1])).sum();
+    let mut flown = 0.0;
+    for (k, w) in path.windows(2).enumerate() {
+        let start = if total > 0.0 { flown / total } else { 0.0 };
+        flown += w[0].distance(w[1]);
+        let last = k + 2 == path.len();
+        let end = if last || total <= 0.0 {
+            1.0
+        } else {
+            flown / total
+        };
+        segments.push(Segment {
+            start_s: between(leg.start_s, leg.end_s, start),
+            end_s: between(leg.start_s, leg.end_s, end),
+            from: w[0],
+            to: w[1],
+            energy_start_j: between(leg.energy_start_j, leg.energy_end_j, start),
+            energy_end_j: between(leg.energy_start_j, leg.energy_end_j, end),
+            ..leg
+        });
+    }
+}
+
 /// `part / whole`, or zero for a whole of zero (a fleet with no battery or no hopper).
 fn ratio(part: f64, whole: f64) -> f64 {
     if whole > 0.0 {
@@ -319,17 +354,21 @@ pub fn uav_timeline_over(
         };
         let leg_start_s = clock(length_before, circles_before, pattern_before, climbs_before);
         let leg_end_s = clock(step.length_m, circles_before, pattern_before, climbs_before);
-        segments.push(Segment {
-            kind: SegmentKind::Fly,
-            start_s: leg_start_s,
-            end_s: leg_end_s,
-            from: step.from,
-            to: step.to,
-            energy_start_j: capacity - used_before,
-            energy_end_j: capacity - (step.energy_after_flight_j - descent),
-            payload_start_kg: step.load_on_leg_kg,
-            payload_end_kg: step.load_on_leg_kg,
-        });
+        fly_leg(
+            &mut segments,
+            &problem.leg_path(step.from_place, step.to_place),
+            Segment {
+                kind: SegmentKind::Fly,
+                start_s: leg_start_s,
+                end_s: leg_end_s,
+                from: step.from,
+                to: step.to,
+                energy_start_j: capacity - used_before,
+                energy_end_j: capacity - (step.energy_after_flight_j - descent),
+                payload_start_kg: step.load_on_leg_kg,
+                payload_end_kg: step.load_on_leg_kg,
+            },
+        );
         end_s = leg_end_s;
         match step.stop {
             Some(IndexedStop {
@@ -363,11 +402,12 @@ pub fn uav_timeline_over(
                 // The UAV took off with exactly what its route drops, so the hopper is empty
                 // after the last stop; the running subtraction can leave a rounding residue
                 // (even a negative one) that the leg home, flown empty, does not have.
-                let last_hover = segments.len().checked_sub(2);
-                if let Some(hover) = last_hover.and_then(|k| segments.get_mut(k)) {
-                    if matches!(hover.kind, SegmentKind::Seed { .. }) {
-                        hover.payload_end_kg = 0.0;
-                    }
+                let last_hover = segments
+                    .iter_mut()
+                    .rev()
+                    .find(|s| matches!(s.kind, SegmentKind::Seed { .. }));
+                if let Some(hover) = last_hover {
+                    hover.payload_end_kg = 0.0;
                 }
                 if let Some(w) = &powers {
                     let landed_s = leg_end_s + w.climb_s();
@@ -409,6 +449,8 @@ pub fn uav_timeline_over(
 pub enum UnservedReason {
     /// Its degradation lies outside `[0.3, 0.8]`: UAV seeding does not restore it.
     Ineligible,
+    /// The airspace bars it: inside a no-fly zone, outside the boundary, or unreachable.
+    Airspace(Barred),
     /// No UAV reaches it: a flight from the depot, one circle, and on to the landing site
     /// needs more than a full battery.
     OutOfRange,
@@ -430,6 +472,11 @@ impl UnservedReason {
             UnservedReason::Ineligible => {
                 "degradation outside 0.3–0.8: UAV seeding does not restore it"
             }
+            UnservedReason::Airspace(Barred::InZone(_)) => "in a no-fly zone",
+            UnservedReason::Airspace(Barred::OutsideBoundary) => "outside the field's boundary",
+            UnservedReason::Airspace(Barred::Unreachable) => {
+                "unreachable: no path around the no-fly zones joins it to the depot"
+            }
             UnservedReason::OutOfRange => {
                 "out of range: one circle there and back needs more than a full battery"
             }
@@ -442,9 +489,20 @@ impl UnservedReason {
     }
 }
 
+impl UnservedReason {
+    /// [`Self::explanation`], naming the zone that bars a region.
+    pub fn describe(self, instance: &crate::model::Instance) -> String {
+        match self {
+            UnservedReason::Airspace(barred) => barred.reason(instance),
+            other => other.explanation().to_string(),
+        }
+    }
+}
+
 /// Every site of `problem` that no route of `routes` serves, in site order, with why.
 ///
-/// The reasons are tried in this order: [`UnservedReason::Ineligible`], then
+/// The reasons are tried in this order: [`UnservedReason::Airspace`],
+/// [`UnservedReason::Ineligible`], then
 /// [`UnservedReason::OutOfRange`] (a route of that one stop with one circle, costed with
 /// [`Problem::route_cost`], exceeds the battery), then, inserting one circle of the site at
 /// every position of every route: none fits the battery, [`UnservedReason::NoEnergy`];
@@ -466,7 +524,9 @@ pub fn unserved_reasons(
         .enumerate()
         .filter(|&(site, _)| !served[site])
         .map(|(site, info)| {
-            let reason = if !info.eligible {
+            let reason = if let Some(barred) = info.barred {
+                UnservedReason::Airspace(barred)
+            } else if !info.eligible {
                 UnservedReason::Ineligible
             } else if !problem
                 .energy_fits(problem.route_cost(&[IndexedStop::new(site, 1)]).energy_j)

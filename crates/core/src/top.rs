@@ -109,6 +109,7 @@ pub fn import_top(name: &str, text: &str) -> Result<Instance, InputError> {
         })
         .collect();
     let instance = Instance {
+        airspace: Default::default(),
         format: INSTANCE_FORMAT.to_string(),
         name: name.to_string(),
         origin: None,

@@ -448,6 +448,7 @@ impl Document {
         }
         BuiltInstance {
             instance: Instance {
+                airspace: Default::default(),
                 format: INSTANCE_FORMAT.to_string(),
                 name: self.name.clone(),
                 origin: self.origin,

@@ -60,6 +60,7 @@ pub fn import_any(text: &str, current: &Document) -> Result<FileImport, String> 
 pub fn import_geojson(text: &str, current: &Document) -> Result<FileImport, String> {
     let base = current.to_instance();
     let unanchored = Instance {
+        airspace: Default::default(),
         origin: None,
         ..base.clone()
     };

@@ -248,6 +248,7 @@ fn vertex_in(polygon: &[[f64; 2]], vertex: usize, id: &str) -> Result<(), EditEr
 /// exactly what the planners would.
 fn check_parameters(fleet: Fleet, physics: Physics) -> Result<(), EditError> {
     let probe = Instance {
+        airspace: Default::default(),
         format: sward_core::model::INSTANCE_FORMAT.to_string(),
         name: String::new(),
         origin: None,

@@ -164,7 +164,7 @@ pub fn MissionResults(wb: Workbench) -> impl IntoView {
                             .regions
                             .get(site)
                             .map_or_else(|| format!("#{site}"), |region| region.id.clone());
-                        (id, reason.explanation())
+                        (id, reason.describe(&run.instance))
                     })
                     .collect::<Vec<_>>()
             })

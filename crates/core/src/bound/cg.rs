@@ -38,7 +38,7 @@ pub use master::{column_generation, too_large};
 
 use crate::model::Point;
 use crate::planner::Deadline;
-use crate::problem::{IndexedStop, Problem};
+use crate::problem::{IndexedStop, Place, Problem};
 
 /// The method name the bound reports.
 pub const METHOD: &str = "column-generation";
@@ -339,7 +339,7 @@ impl<'p, 'a> Pricer<'p, 'a> {
         let mut distance = vec![0.0; n * n];
         for a in 0..n {
             for b in 0..n {
-                distance[a * n + b] = positions[a].distance(positions[b]);
+                distance[a * n + b] = problem.leg_m(Place::Site(sites[a]), Place::Site(sites[b]));
             }
         }
         // At least three: a region a route comes back to from `k` without `k` remembering it
@@ -352,8 +352,8 @@ impl<'p, 'a> Pricer<'p, 'a> {
                 let s = &problem.sites[i];
                 let (mut e1, mut e2) = nearest[k];
                 for d in [
-                    problem.depot.distance(s.pos),
-                    problem.landing.distance(s.pos),
+                    problem.leg_m(Place::Depot, Place::Site(i)),
+                    problem.leg_m(Place::Site(i), Place::Landing),
                 ] {
                     if d < e1 {
                         e2 = e1;
@@ -390,8 +390,8 @@ impl<'p, 'a> Pricer<'p, 'a> {
                     // model an empty hover): the labels under-cost every route.
                     task: s.least_j_per_circle,
                     weight: s.weight,
-                    from_depot: problem.depot.distance(s.pos),
-                    to_landing: problem.landing.distance(s.pos),
+                    from_depot: problem.leg_m(Place::Depot, Place::Site(i)),
+                    to_landing: problem.leg_m(Place::Site(i), Place::Landing),
                     half_legs: (e1 + e2) / 2.0,
                     most,
                     ng,

@@ -5,7 +5,7 @@
 
 use crate::model::Point;
 use crate::near::Grid;
-use crate::problem::Problem;
+use crate::problem::{Place, Problem};
 
 /// The relative margin every reported bound is raised by, so that the rounding of its
 /// sums (a few units in the last place) can never put it below a plan's objective.
@@ -51,9 +51,9 @@ pub(super) fn servable(problem: &Problem) -> Vec<usize> {
                 && s.circles >= 1
                 && problem.payload_fits(s.seed_kg)
                 && problem.energy_fits(
-                    problem.depot.distance(s.pos) * problem.flight_j_per_m(s.seed_kg)
+                    problem.leg_m(Place::Depot, Place::Site(i)) * problem.flight_j_per_m(s.seed_kg)
                         + s.least_j_per_circle
-                        + s.pos.distance(problem.landing) * f0,
+                        + problem.leg_m(Place::Site(i), Place::Landing) * f0,
                 )
         })
         .collect()

@@ -25,7 +25,7 @@ pub mod fleet;
 pub mod generator;
 
 use crate::planner::insertion::most_circles_at;
-use crate::problem::{IndexedStop, Problem};
+use crate::problem::{IndexedStop, Place, Problem};
 
 /// Number of static features per node: x, y (normalized), degradation, circles on offer
 /// (normalized); the paper's `d_in = 4`.
@@ -313,7 +313,9 @@ impl<'p> SingleUavEnv<'p> {
         let at = self
             .route
             .last()
-            .map_or(p.depot, |&IndexedStop { region: s, .. }| p.pos(s));
+            .map_or(Place::Depot, |&IndexedStop { region: s, .. }| {
+                Place::Site(s)
+            });
         let mut nodes = Vec::with_capacity((self.candidates.len() + 1) * NODE_FEATURES);
         nodes.extend_from_slice(&[
             (p.landing.x / self.scale) as f32,
@@ -323,7 +325,7 @@ impl<'p> SingleUavEnv<'p> {
             1.0,
             0.0,
             1.0,
-            (at.distance(p.landing) / self.scale) as f32,
+            (p.leg_m(at, Place::Landing) / self.scale) as f32,
         ]);
         for (node, &site) in self.candidates.iter().enumerate() {
             let s = &p.sites[site];
@@ -337,7 +339,7 @@ impl<'p> SingleUavEnv<'p> {
                 remaining,
                 if self.visited[node] { 1.0 } else { 0.0 },
                 (self.feasible[node] as f64 / s.circles.max(1) as f64) as f32,
-                (at.distance(s.pos) / self.scale) as f32,
+                (p.leg_m(at, Place::Site(site)) / self.scale) as f32,
             ]);
         }
         let energy_left = if p.energy_j > 0.0 {
@@ -353,8 +355,8 @@ impl<'p> SingleUavEnv<'p> {
         let context = [
             energy_left as f32,
             payload_left as f32,
-            (at.x / self.scale) as f32,
-            (at.y / self.scale) as f32,
+            (p.at(at).x / self.scale) as f32,
+            (p.at(at).y / self.scale) as f32,
             (p.landing.x / self.scale) as f32,
             (p.landing.y / self.scale) as f32,
             (self.route.len() as f64 / self.candidates.len().max(1) as f64) as f32,

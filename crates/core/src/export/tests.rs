@@ -30,14 +30,8 @@ fn plan() -> Plan {
         instance: "tiny field".to_string(),
         planner: "hand".to_string(),
         routes: vec![
-            Route {
-                uav: 0,
-                stops: vec![Stop::new("a", 5), Stop::new("b&c", 2)],
-            },
-            Route {
-                uav: 1,
-                stops: vec![],
-            },
+            Route::new(0, vec![Stop::new("a", 5), Stop::new("b&c", 2)]),
+            Route::new(1, vec![]),
         ],
         metrics: None,
     }

@@ -28,7 +28,7 @@
 //! ([`Search::POLISH`]); the result carries the best bound proven, so every allocation
 //! says how far from optimal it can be.
 
-use crate::problem::{IndexedStop, Problem, ENERGY_RTOL};
+use crate::problem::{IndexedStop, Place, Problem, ENERGY_RTOL};
 
 /// How hard the search tries: it stops proving once every open box's bound is within a
 /// relative `gap` of the incumbent, or after `nodes` boxes.
@@ -97,12 +97,12 @@ impl<'p, 'a> Route<'p, 'a> {
     fn new(problem: &'p Problem<'a>, order: &'p [usize]) -> Self {
         let sites: Vec<_> = order.iter().map(|&s| problem.sites[s]).collect();
         let mut legs = Vec::with_capacity(order.len() + 1);
-        let mut at = problem.depot;
-        for s in &sites {
-            legs.push(at.distance(s.pos));
-            at = s.pos;
+        let mut at = Place::Depot;
+        for &s in order {
+            legs.push(problem.leg_m(at, Place::Site(s)));
+            at = Place::Site(s);
         }
-        legs.push(at.distance(problem.landing));
+        legs.push(problem.leg_m(at, Place::Landing));
         Route {
             problem,
             order,

@@ -54,7 +54,7 @@ use super::context::{PlanContext, PlanError, Solution};
 use super::kc::{self, KcParams};
 use super::progress::Progress;
 use super::route::RoutePlanner;
-use crate::problem::{IndexedStop, Problem};
+use crate::problem::{IndexedStop, Place, Problem};
 use crate::rng::SeededRng;
 
 /// CHAPBILM's parameters.
@@ -209,19 +209,19 @@ fn better(a: Fitness, b: Fitness) -> bool {
 impl<'p, 'a> Local<'p, 'a> {
     fn new(problem: &'p Problem<'a>, sites: Vec<usize>, beta: u32) -> Self {
         let n = sites.len();
-        let point = |k: usize| {
+        let place = |k: usize| {
             if k < n {
-                problem.pos(sites[k])
+                Place::Site(sites[k])
             } else if k == n {
-                problem.depot
+                Place::Depot
             } else {
-                problem.landing
+                Place::Landing
             }
         };
         let mut dist = vec![0.0; (n + 2) * (n + 2)];
         for a in 0..n + 2 {
             for b in 0..n + 2 {
-                dist[a * (n + 2) + b] = point(a).distance(point(b));
+                dist[a * (n + 2) + b] = problem.leg_m(place(a), place(b));
             }
         }
         let mut attraction = vec![0.0; (n + 1) * n];

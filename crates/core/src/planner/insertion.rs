@@ -7,25 +7,25 @@ use std::cmp::Reverse;
 
 use super::context::Deadline;
 use super::order::Total;
-use crate::model::Point;
-use crate::problem::{IndexedStop, Problem, ENERGY_RTOL};
+use crate::problem::{IndexedStop, Place, Problem, ENERGY_RTOL};
 
 /// The insertion position of site `j` in `route` with the shortest added distance.
 pub fn cheapest_detour(problem: &Problem, route: &[IndexedStop], j: usize) -> (usize, f64) {
-    let p = problem.pos(j);
+    let p = Place::Site(j);
+    let leg = |a: Place, b: Place| problem.leg_m(a, b);
     let mut best = (0, f64::INFINITY);
-    let mut prev = problem.depot;
+    let mut prev = Place::Depot;
     for pos in 0..=route.len() {
         let next = route
             .get(pos)
-            .map_or(problem.landing, |&IndexedStop { region: s, .. }| {
-                problem.pos(s)
+            .map_or(Place::Landing, |&IndexedStop { region: s, .. }| {
+                Place::Site(s)
             });
         let detour = if route.is_empty() {
             // An empty route starts to fly only now: it pays the whole trip.
-            prev.distance(p) + p.distance(next)
+            leg(prev, p) + leg(p, next)
         } else {
-            prev.distance(p) + p.distance(next) - prev.distance(next)
+            leg(prev, p) + leg(p, next) - leg(prev, next)
         };
         if detour < best.1 {
             best = (pos, detour);
@@ -368,19 +368,19 @@ impl<'p, 'a> Lazy<'p, 'a> {
         let problem = self.problem;
         let at = |q: usize| {
             if q == 0 {
-                problem.depot
+                Place::Depot
             } else {
-                problem.pos(route[q - 1].region)
+                Place::Site(route[q - 1].region)
             }
         };
         let after = |q: usize| {
             route
                 .get(q)
-                .map_or(problem.landing, |s| problem.pos(s.region))
+                .map_or(Place::Landing, |s| Place::Site(s.region))
         };
         // The legs that replace the one the insertion split: `pos` (before the new stop)
         // and `pos + 1` (after it), as `cheapest_detour` computes them.
-        let (before, new, next) = (at(pos), problem.pos(route[pos].region), after(pos + 1));
+        let (before, new, next) = (at(pos), Place::Site(route[pos].region), after(pos + 1));
         let mut changed = Vec::new();
         for kk in 0..n {
             if !self.alive[kk] || !self.allowed[u * n + kk] {
@@ -394,8 +394,9 @@ impl<'p, 'a> Lazy<'p, 'a> {
             let updated = if releg {
                 cheapest_detour(problem, route, j)
             } else {
-                let p = problem.pos(j);
-                let leg = |a: Point, b: Point| a.distance(p) + p.distance(b) - a.distance(b);
+                let p = Place::Site(j);
+                let d = |a: Place, b: Place| problem.leg_m(a, b);
+                let leg = |a: Place, b: Place| d(a, p) + d(p, b) - d(a, b);
                 let (split, after_new) = ((pos, leg(before, new)), (pos + 1, leg(new, next)));
                 // The first strict minimum in position order, as the full scan keeps: the
                 // old leg lies before the split one, or (shifted by the new stop) after both.

@@ -35,7 +35,7 @@ use super::progress::{part, Progress};
 use super::route::{GreedyRoute, RoutePlanner};
 use crate::kmeans::kmeans;
 use crate::model::Point;
-use crate::problem::{IndexedStop, Problem};
+use crate::problem::{IndexedStop, Place, Problem};
 
 /// The scheduler's parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -362,10 +362,10 @@ fn execute(problem: &Problem, params: &KcParams, planned: Vec<Vec<IndexedStop>>)
     let mut flown: Vec<Vec<IndexedStop>> = vec![Vec::new(); m];
     let mut next = vec![0usize; m];
     let mut clock = vec![0.0f64; m];
-    let mut at: Vec<Point> = vec![problem.depot; m];
+    let mut at: Vec<Place> = vec![Place::Depot; m];
     let mut done = vec![false; m];
-    let semaphore = |from: Point, stop: IndexedStop| {
-        from.distance(problem.pos(stop.region)) / physics.speed_mps
+    let semaphore = |from: Place, stop: IndexedStop| {
+        problem.leg_m(from, Place::Site(stop.region)) / physics.speed_mps
             + params.rho * stop.circles as f64 / rate
     };
     loop {
@@ -378,7 +378,7 @@ fn execute(problem: &Problem, params: &KcParams, planned: Vec<Vec<IndexedStop>>)
             let task = if next[u] < planned[u].len() {
                 Some((planned[u][next[u]], true))
             } else {
-                claim(problem, params, &flown[u], at[u], &pool).map(|s| (s, false))
+                claim(problem, params, &flown[u], problem.at(at[u]), &pool).map(|s| (s, false))
             };
             match task {
                 Some((stop, planned_stop)) => {
@@ -400,7 +400,7 @@ fn execute(problem: &Problem, params: &KcParams, planned: Vec<Vec<IndexedStop>>)
         }
         flown[u].push(stop);
         clock[u] = t;
-        at[u] = problem.pos(stop.region);
+        at[u] = Place::Site(stop.region);
         if pool.is_empty() && (0..m).all(|v| next[v] >= planned[v].len()) {
             break;
         }

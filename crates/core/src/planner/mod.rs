@@ -17,7 +17,7 @@ pub mod insertion;
 pub mod kc;
 pub mod kc_ls;
 pub mod local_search;
-mod order;
+pub(crate) mod order;
 pub mod polish;
 pub mod progress;
 pub mod registry;
@@ -41,6 +41,13 @@ pub fn to_plan(problem: &Problem, planner: &str, solution: &Solution, planning_m
         .enumerate()
         .map(|(uav, stops)| Route {
             uav,
+            legs: problem.leg_table().map(|_| {
+                problem
+                    .route_paths(stops)
+                    .into_iter()
+                    .map(|path| path.into_iter().map(|p| [p.x, p.y]).collect())
+                    .collect()
+            }),
             stops: stops
                 .iter()
                 .map(

@@ -29,8 +29,7 @@ use super::insertion::most_circles_at;
 use super::kc_ls::best_of_restarts;
 use super::local_search::{better, Neighbours};
 use super::polish::polish_within;
-use crate::model::Point;
-use crate::problem::{IndexedStop, Problem};
+use crate::problem::{IndexedStop, Place, Problem};
 use crate::rng::SeededRng;
 use std::convert::Infallible;
 
@@ -169,13 +168,14 @@ impl Legs {
             load[k] = load[k + 1] + problem.sites[s].seed_kg * c as f64;
         }
         let mut slope = vec![0.0; n + 1];
-        let mut at = problem.depot;
+        let mut at = Place::Depot;
         for k in 0..n {
-            let here = problem.pos(route[k].region);
+            let here = Place::Site(route[k].region);
             // A stop's hover follows the load it arrives with: its dwell metres
             // (`Problem::dwell_m`, none in the paper's model) count with the leg into it.
             slope[k + 1] = slope[k]
-                + (at.distance(here) + problem.dwell_m(route[k])) * problem.flight_slope(load[k]);
+                + (problem.leg_m(at, here) + problem.dwell_m(route[k]))
+                    * problem.flight_slope(load[k]);
             at = here;
         }
         Legs {
@@ -260,13 +260,13 @@ impl State {
         let route = &self.routes[r];
         let legs = &self.legs[r];
         let site = &problem.sites[j];
-        let (prev, next) = ends(problem, route, p);
+        let (prev, next) = ends(route, p);
         let load = legs.load[p];
         let extra = site.seed_kg * circles as f64;
         let old = if route.is_empty() {
             0.0
         } else {
-            prev.distance(next) * problem.flight_j_per_m(load)
+            problem.leg_m(prev, next) * problem.flight_j_per_m(load)
         };
         // The physical model's hover and path at the new stop and its climb (nothing in
         // the paper's).
@@ -277,8 +277,8 @@ impl State {
             problem.climb_j(legs.takeoff + extra) - problem.climb_j(legs.takeoff)
         };
         extra * legs.slope[p]
-            + prev.distance(site.pos) * problem.flight_j_per_m(load + extra)
-            + site.pos.distance(next) * problem.flight_j_per_m(load)
+            + problem.leg_m(prev, Place::Site(j)) * problem.flight_j_per_m(load + extra)
+            + problem.leg_m(Place::Site(j), next) * problem.flight_j_per_m(load)
             - old
             + site.task_j * circles as f64
             + (problem.stop_extra_j(stop, load + extra) + climb)
@@ -479,17 +479,17 @@ struct Ruin {
     removed: Vec<usize>,
 }
 
-/// The points before and after place `p` of `route`.
-fn ends(problem: &Problem, route: &[IndexedStop], p: usize) -> (Point, Point) {
+/// The nodes before and after place `p` of `route`.
+fn ends(route: &[IndexedStop], p: usize) -> (Place, Place) {
     let prev = if p == 0 {
-        problem.depot
+        Place::Depot
     } else {
-        problem.pos(route[p - 1].region)
+        Place::Site(route[p - 1].region)
     };
     let next = route
         .get(p)
-        .map_or(problem.landing, |&IndexedStop { region: s, .. }| {
-            problem.pos(s)
+        .map_or(Place::Landing, |&IndexedStop { region: s, .. }| {
+            Place::Site(s)
         });
     (prev, next)
 }
@@ -498,7 +498,7 @@ fn ends(problem: &Problem, route: &[IndexedStop], p: usize) -> (Point, Point) {
 /// first, or near first (weights 4, 4, 2, 1).
 fn order(problem: &Problem, candidates: &mut [usize], rng: &mut SeededRng) {
     let prize = |j: usize| problem.sites[j].weight * problem.sites[j].circles as f64;
-    let depot = |j: usize| problem.depot.distance(problem.pos(j));
+    let depot = |j: usize| problem.leg_m(Place::Depot, Place::Site(j));
     match rng.index(11) {
         0..=3 => {
             for i in (1..candidates.len()).rev() {

@@ -78,6 +78,7 @@ pub fn instance(
     landing: Option<Point>,
 ) -> Instance {
     Instance {
+        airspace: Default::default(),
         format: "sward-instance/1".into(),
         name: "test".into(),
         origin: None,

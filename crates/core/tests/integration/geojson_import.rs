@@ -37,6 +37,7 @@ fn base() -> Instance {
 
 fn base_with_origin(origin: GeoOrigin) -> Instance {
     Instance {
+        airspace: Default::default(),
         origin: Some(origin),
         ..base()
     }
@@ -444,7 +445,7 @@ fn empty_plan(inst: &Instance) -> Plan {
         instance: inst.name.clone(),
         planner: "none".to_string(),
         routes: (0..inst.fleet.uavs)
-            .map(|uav| Route { uav, stops: vec![] })
+            .map(|uav| Route::new(uav, vec![]))
             .collect(),
         metrics: None,
     }
@@ -494,6 +495,7 @@ fn export_then_import_gives_the_same_regions() {
     let original = exportable();
     let text = export_string(&original, &empty_plan(&original), None).expect("exports");
     let base = Instance {
+        airspace: Default::default(),
         regions: vec![],
         landing: None,
         ..original.clone()
@@ -536,11 +538,13 @@ fn full_precision_coordinates_come_back_within_a_millimetre() {
         .collect();
     let text = serde_json::json!({"type": "FeatureCollection", "features": features}).to_string();
     let base = Instance {
+        airspace: Default::default(),
         regions: vec![],
         ..original.clone()
     };
     let Imported { instance, .. } = import(&text, &base).expect("imports");
     let polygons = Instance {
+        airspace: Default::default(),
         regions: original
             .regions
             .iter()

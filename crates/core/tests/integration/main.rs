@@ -14,6 +14,7 @@ mod pinned_plans;
 #[path = "../../../../tests/strategies.rs"]
 mod strategies;
 
+mod airspace;
 mod allocation;
 mod bound;
 mod env;

@@ -41,6 +41,7 @@ proptest! {
 #[test]
 fn tiny_battery_plans_nothing() {
     let inst = Instance {
+        airspace: Default::default(),
         format: "sward-instance/1".into(),
         name: "tiny-battery".into(),
         origin: None,

@@ -71,10 +71,7 @@ fn the_export_turns_a_clockwise_ring_counter_clockwise() {
         format: sward_core::plan::PLAN_FORMAT.to_string(),
         instance: instance.name.clone(),
         planner: "none".to_string(),
-        routes: vec![sward_core::Route {
-            uav: 0,
-            stops: vec![],
-        }],
+        routes: vec![sward_core::Route::new(0, vec![])],
         metrics: None,
     };
     let text = sward_core::geojson_export::export_string(&instance, &plan, None).expect("exports");
