@@ -13,6 +13,9 @@
 //! - A `Point` whose `role`, `kind` or `name` is `depot` or `landing` (also `landing site`)
 //!   is the depot or the landing site. A `Point` with a `degradation` is a region without a
 //!   polygon; it needs `circles`.
+//! - A `Polygon` or `MultiPolygon` whose `kind` is `no-fly` is a no-fly zone (its `id`,
+//!   `name` and `margin_m` kept), one whose `kind` is `boundary` the field's boundary
+//!   (docs/AIRSPACE.md); the file's zones and boundary replace the base's.
 //! - What Sward's own export writes is read back: regions (`kind: region`, with `weight`
 //!   standing for a priority when it differs from the ecological weight), the depot and
 //!   landing points, and the origin it records; its routes and stops are skipped.
@@ -31,6 +34,7 @@ use std::fmt;
 use geojson::{Feature, Geometry, GeometryValue, JsonObject, JsonValue, Position};
 use thiserror::Error;
 
+use crate::airspace::NoFlyZone;
 use crate::geo::LocalFrame;
 use crate::model::{GeoOrigin, Instance, Point, Region, ELIGIBLE_MIN};
 use crate::shape;
@@ -223,6 +227,10 @@ enum Role {
     Landing(Position),
     /// Polygons (outer ring first), and whether they came as a `MultiPolygon`.
     Polygons(Vec<Vec<Vec<Position>>>, bool),
+    /// A no-fly zone's polygons (`"kind": "no-fly"`, docs/AIRSPACE.md).
+    Zone(Vec<Vec<Vec<Position>>>),
+    /// The boundary's polygon (`"kind": "boundary"`).
+    Boundary(Vec<Vec<Vec<Position>>>),
     PointRegion(Position),
     Skip(String),
 }
@@ -306,8 +314,10 @@ fn read_entry(index: usize, feature: Result<Feature, String>) -> Entry {
                     .to_string(),
             ),
         },
-        Some(GeometryValue::Polygon { coordinates }) => Role::Polygons(vec![coordinates], false),
-        Some(GeometryValue::MultiPolygon { coordinates }) => Role::Polygons(coordinates, true),
+        Some(GeometryValue::Polygon { coordinates }) => {
+            polygon_role(kind, vec![coordinates], false)
+        }
+        Some(GeometryValue::MultiPolygon { coordinates }) => polygon_role(kind, coordinates, true),
         Some(GeometryValue::LineString { .. }) if kind == Some("route") => {
             Role::Skip("a plan's route, not a region".to_string())
         }
@@ -319,6 +329,15 @@ fn read_entry(index: usize, feature: Result<Feature, String>) -> Entry {
         id,
         properties,
         role,
+    }
+}
+
+/// What a feature's polygons are, by its `kind`: no-fly zones, the boundary, else regions.
+fn polygon_role(kind: Option<&str>, parts: Vec<Vec<Vec<Position>>>, multi: bool) -> Role {
+    match kind.map(|k| k.trim().to_ascii_lowercase()).as_deref() {
+        Some("no-fly" | "no_fly" | "nofly") => Role::Zone(parts),
+        Some("boundary") => Role::Boundary(parts),
+        _ => Role::Polygons(parts, multi),
     }
 }
 
@@ -492,7 +511,8 @@ fn positive_integer(value: &JsonValue) -> Option<u32> {
 
 fn attributes(entry: &Entry, notes: &mut Vec<String>) -> Result<Attributes, String> {
     let p = &entry.properties;
-    let degradation = match p.get("degradation") {
+    // A layer export writes `degrad`, which a Shapefile's ten characters hold.
+    let degradation = match p.get("degradation").or_else(|| p.get("degrad")) {
         None | Some(JsonValue::Null) => return Err("missing degradation".to_string()),
         Some(v) => match v.as_f64() {
             None => return Err(format!("degradation {v} is not a number")),
@@ -616,6 +636,9 @@ pub fn import(text: &str, base: &Instance) -> Result<Imported, ImportError> {
         georeference,
         ids: Ids(BTreeSet::new()),
         regions: Vec::new(),
+        zones: Vec::new(),
+        zone_ids: Ids(BTreeSet::new()),
+        boundary: None,
         landing: None,
         report,
     };
@@ -625,6 +648,8 @@ pub fn import(text: &str, base: &Instance) -> Result<Imported, ImportError> {
     let Placing {
         regions,
         landing,
+        zones,
+        boundary,
         mut report,
         ..
     } = placing;
@@ -636,6 +661,10 @@ pub fn import(text: &str, base: &Instance) -> Result<Imported, ImportError> {
     let mut instance = base.clone();
     instance.origin = Some(origin);
     instance.regions = regions;
+    instance.airspace = crate::airspace::Airspace {
+        no_fly: zones,
+        boundary,
+    };
     if let Some(l) = landing {
         instance.landing = Some(l);
         report.landing_from_file = true;
@@ -688,6 +717,9 @@ struct Placing {
     georeference: Georeference,
     ids: Ids,
     regions: Vec<Region>,
+    zones: Vec<NoFlyZone>,
+    zone_ids: Ids,
+    boundary: Option<Vec<[f64; 2]>>,
     landing: Option<Point>,
     report: ImportReport,
 }
@@ -700,7 +732,81 @@ impl Placing {
             Role::Landing(position) => self.landing(entry, position),
             Role::PointRegion(position) => self.point_region(entry, position),
             Role::Polygons(parts, multi) => self.polygons(entry, parts, *multi),
+            Role::Zone(parts) => self.zones(entry, parts),
+            Role::Boundary(parts) => self.boundary(entry, parts),
         }
+    }
+
+    /// A no-fly zone per polygon (ids suffixed `-1`, `-2`, ... for several parts): its
+    /// `id`, `name` and `margin_m` kept; holes ignored and reported.
+    fn zones(&mut self, entry: &Entry, parts: &[Vec<Vec<Position>>]) {
+        let base_id = entry
+            .id
+            .clone()
+            .unwrap_or_else(|| format!("z{}", entry.index + 1));
+        let margin_m = entry
+            .properties
+            .get("margin_m")
+            .and_then(JsonValue::as_f64)
+            .filter(|m| m.is_finite() && *m >= 0.0);
+        for (k, rings) in parts.iter().enumerate() {
+            let wanted = if parts.len() > 1 {
+                format!("{base_id}-{}", k + 1)
+            } else {
+                base_id.clone()
+            };
+            let polygon = match self.airspace_ring(rings) {
+                Ok(polygon) => polygon,
+                Err(reason) => {
+                    self.report.skip(entry, Some(&wanted), reason);
+                    continue;
+                }
+            };
+            let (id, renamed) = self.zone_ids.claim(wanted.clone());
+            let mut adjustments = Vec::new();
+            if renamed {
+                adjustments.push(format!("zone id {wanted} is used twice; renamed {id}"));
+            }
+            if rings.len() > 1 {
+                adjustments.push("holes ignored: the zone is its outer ring".to_string());
+            }
+            self.report.adjust(entry, Some(&id), &adjustments);
+            self.zones.push(NoFlyZone {
+                id,
+                name: text_of(entry.properties.get("name")).filter(|n| *n != base_id),
+                margin_m,
+                polygon,
+            });
+        }
+    }
+
+    /// The boundary: the first boundary polygon; a second one is skipped, saying why.
+    fn boundary(&mut self, entry: &Entry, parts: &[Vec<Vec<Position>>]) {
+        if self.boundary.is_some() || parts.len() != 1 {
+            let reason = if parts.len() == 1 {
+                "a second boundary; the first is the field's"
+            } else {
+                "a boundary of several polygons; a field has one"
+            };
+            return self.report.skip(entry, None, reason.to_string());
+        }
+        match self.airspace_ring(&parts[0]) {
+            Ok(polygon) => self.boundary = Some(polygon),
+            Err(reason) => self.report.skip(entry, None, reason),
+        }
+    }
+
+    /// A zone's or the boundary's outer ring in the local frame: a simple ring of at least
+    /// the least area a zone has, counter-clockwise.
+    fn airspace_ring(&self, rings: &[Vec<Position>]) -> Result<Vec<[f64; 2]>, String> {
+        let outer = rings
+            .first()
+            .ok_or_else(|| "a polygon without coordinates".to_string())?;
+        let ring = local_ring(&self.frame, outer)?;
+        let least_radius_m =
+            (crate::model::limits::MIN_POLYGON_AREA_M2 / std::f64::consts::PI).sqrt();
+        shape::validate(&ring, least_radius_m).map_err(|e| e.to_string())?;
+        Ok(shape::counter_clockwise(&shape::dedup_ring(&ring)))
     }
 
     /// A depot point: the first one is the depot (where it placed the frame, or where the

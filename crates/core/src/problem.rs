@@ -274,6 +274,20 @@ impl<'a> Problem<'a> {
             .collect()
     }
 
+    /// The line a route flies: the depot, each leg's corners, each stop, the landing
+    /// site (the depot and the landing site alone for an empty route).
+    pub fn route_line(&self, stops: &[IndexedStop]) -> Vec<Point> {
+        let paths = self.route_paths(stops);
+        let mut line = vec![self.depot];
+        for (k, stop) in stops.iter().enumerate() {
+            line.extend(paths.get(k).into_iter().flatten().copied());
+            line.push(self.pos(stop.region));
+        }
+        line.extend(paths.get(stops.len()).into_iter().flatten().copied());
+        line.push(self.landing);
+        line
+    }
+
     /// The leg table, `None` on an open field.
     pub fn leg_table(&self) -> Option<&LegTable> {
         self.legs.as_deref()

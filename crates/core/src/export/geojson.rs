@@ -1,5 +1,6 @@
-//! The GeoJSON export of docs/FORMATS.md (RFC 7946): depot, landing site, regions, one
-//! `LineString` per flying UAV and one `Point` per stop, in WGS84 `[lon, lat]` with at
+//! The GeoJSON export of docs/FORMATS.md (RFC 7946): depot, landing site, regions, the
+//! no-fly zones and the boundary, one `LineString` per flying UAV (through its legs'
+//! corners) and one `Point` per stop, in WGS84 `[lon, lat]` with at
 //! most 7 decimals, exterior rings closed and counter-clockwise, simplestyle properties.
 //!
 //! For GIS tools (docs/FIELD.md's issue: GDAL, shapely, QGIS): every feature has a `name` and
@@ -272,6 +273,9 @@ pub fn export_layer(
     for (region, served) in instance.regions.iter().zip(served) {
         shown.extend(region_feature(&frame, region, served, layer));
     }
+    if wanted(Layer::Airspace) {
+        shown.extend(airspace_features(&frame, instance));
+    }
     for (uav, route) in routes.iter().enumerate() {
         if route.is_empty() {
             continue;
@@ -387,21 +391,57 @@ fn region_feature(
     };
     match (polygon, layer) {
         (_, Some(Layer::RegionPoints)) => Some(as_point(props)),
-        (Some(poly), None | Some(Layer::Regions)) => {
-            let ring = counter_clockwise(poly);
-            let mut positions: Vec<Vec<f64>> = ring
-                .iter()
-                .map(|&[x, y]| position(frame, Point::new(x, y)))
-                .collect();
-            positions.push(positions[0].clone());
-            Some((polygon_geometry(positions), props))
-        }
+        (Some(poly), None | Some(Layer::Regions)) => Some((ring_geometry(frame, poly), props)),
         (None, None) => {
             props["marker-size"] = json!("medium");
             Some(as_point(props))
         }
         _ => None,
     }
+}
+
+/// A ring of the local frame as a closed counter-clockwise GeoJSON ring's geometry.
+fn ring_geometry(frame: &LocalFrame, ring: &[[f64; 2]]) -> Geometry {
+    let mut positions: Vec<Vec<f64>> = counter_clockwise(ring)
+        .iter()
+        .map(|&[x, y]| position(frame, Point::new(x, y)))
+        .collect();
+    positions.push(positions[0].clone());
+    polygon_geometry(positions)
+}
+
+/// The no-fly zones (`"kind": "no-fly"`, with their id, name and margin) and the boundary
+/// (`"kind": "boundary"`), docs/AIRSPACE.md.
+fn airspace_features(frame: &LocalFrame, instance: &Instance) -> Vec<Shown> {
+    let mut out: Vec<Shown> = instance
+        .airspace
+        .no_fly
+        .iter()
+        .map(|z| {
+            (
+                ring_geometry(frame, &z.polygon),
+                json!({
+                    "kind": "no-fly", "id": z.id, "name": z.label(),
+                    "title": format!("No-fly zone {}", z.label()),
+                    "margin_m": z.margin_m,
+                    "fill": "#d62728", "fill-opacity": 0.35,
+                    "stroke": "#d62728", "stroke-width": 2,
+                }),
+            )
+        })
+        .collect();
+    if let Some(ring) = &instance.airspace.boundary {
+        out.push((
+            ring_geometry(frame, ring),
+            json!({
+                "kind": "boundary", "id": "boundary", "name": "boundary",
+                "title": "Field boundary: the fleet flies inside it",
+                "fill": "#000000", "fill-opacity": 0.0,
+                "stroke": "#222222", "stroke-width": 2,
+            }),
+        ));
+    }
+    out
 }
 
 /// UAV `uav`'s route from the depot through its stops to the landing site, with its
@@ -413,13 +453,11 @@ fn route_feature(
     route: &[IndexedStop],
     um: &UavMetrics,
 ) -> Shown {
-    let mut line = vec![position(frame, problem.depot)];
-    line.extend(
-        route
-            .iter()
-            .map(|stop| position(frame, problem.pos(stop.region))),
-    );
-    line.push(position(frame, problem.landing));
+    let line: Vec<Vec<f64>> = problem
+        .route_line(route)
+        .into_iter()
+        .map(|p| position(frame, p))
+        .collect();
     (
         line_geometry(line),
         json!({

@@ -1,6 +1,7 @@
 //! OGC KML 2.2 (docs/FIELD.md): one `Document` with a folder of regions (polygons, or points
-//! where no polygon is known) coloured by degradation, a folder per flying UAV with its
-//! route at its altitude and its stops in order, and the depot and landing site; every
+//! where no polygon is known) coloured by degradation, a folder of the no-fly zones and the
+//! boundary, a folder per flying UAV with its route at its altitude (through its legs'
+//! corners) and its stops in order, and the depot and landing site; every
 //! placemark named, described in units for people, its figures in `ExtendedData`, its
 //! style inline, so Google Earth and GIS programs show it alike.
 
@@ -124,6 +125,7 @@ fn document(flight: &Flight<'_>) -> String {
         kml.push_str(&region_placemark(flight, region, served, circle_m2));
     }
     kml.push_str("</Folder>\n");
+    kml.push_str(&airspace_folder(flight));
     for (uav, route) in flight.flying() {
         kml.push_str(&uav_folder(flight, uav, route, circle_m2));
     }
@@ -204,6 +206,67 @@ fn region_placemark(
     )
 }
 
+/// A ring of the local frame as a KML `Polygon` on the ground, counter-clockwise and
+/// closed.
+fn ring_polygon(flight: &Flight<'_>, ring: &[[f64; 2]]) -> String {
+    let mut coordinates: Vec<String> = counter_clockwise(ring)
+        .iter()
+        .map(|&[x, y]| coordinate(flight, Point::new(x, y), 0.0))
+        .collect();
+    coordinates.push(coordinates[0].clone());
+    format!(
+        "<Polygon><outerBoundaryIs><LinearRing><coordinates>{}</coordinates></LinearRing></outerBoundaryIs></Polygon>",
+        coordinates.join(" ")
+    )
+}
+
+/// The no-fly zones (`kind` `no-fly`, their id, name and margin) and the boundary
+/// (`kind` `boundary`) in a folder of their own (docs/AIRSPACE.md); nothing on an open
+/// field.
+fn airspace_folder(flight: &Flight<'_>) -> String {
+    let airspace = &flight.instance.airspace;
+    if airspace.is_open() {
+        return String::new();
+    }
+    let mut folder = String::from("<Folder><name>Airspace</name>\n");
+    let style = |stroke: &str, fill_alpha: f64| {
+        format!(
+            "<Style><LineStyle><color>{}</color><width>2</width></LineStyle><PolyStyle><color>{}</color></PolyStyle></Style>",
+            kml_colour(stroke, 1.0),
+            kml_colour(stroke, fill_alpha)
+        )
+    };
+    for zone in &airspace.no_fly {
+        let margin = zone.margin_m.map_or_else(String::new, |m| m.to_string());
+        let description = match zone.margin_m {
+            Some(m) => format!("No-fly zone, a margin of {} included", units::length(m)),
+            None => "No-fly zone".to_string(),
+        };
+        folder.push_str(&placemark(
+            &format!("No-fly zone {}", zone.label()),
+            &description,
+            &style("#d62728", 0.35),
+            &extended(&[
+                ("kind", "no-fly".to_string()),
+                ("id", zone.id.clone()),
+                ("margin_m", margin),
+            ]),
+            &ring_polygon(flight, &zone.polygon),
+        ));
+    }
+    if let Some(ring) = &airspace.boundary {
+        folder.push_str(&placemark(
+            "Field boundary",
+            "The fleet flies inside it",
+            &style("#222222", 0.0),
+            &extended(&[("kind", "boundary".to_string())]),
+            &ring_polygon(flight, ring),
+        ));
+    }
+    folder.push_str("</Folder>\n");
+    folder
+}
+
 /// A region's style and geometry: its polygon counter-clockwise where it has one of three
 /// vertices or more, else a point at its position.
 fn region_shape(
@@ -213,25 +276,14 @@ fn region_shape(
     stroke: &str,
 ) -> (String, String) {
     match &region.polygon {
-        Some(poly) if poly.len() >= 3 => {
-            let ring = counter_clockwise(poly);
-            let mut coordinates: Vec<String> = ring
-                .iter()
-                .map(|&[x, y]| coordinate(flight, Point::new(x, y), 0.0))
-                .collect();
-            coordinates.push(coordinates[0].clone());
-            (
-                format!(
-                    "<Style><LineStyle><color>{}</color><width>1.5</width></LineStyle><PolyStyle><color>{}</color></PolyStyle></Style>",
-                    kml_colour(stroke, 1.0),
-                    kml_colour(fill, 0.55)
-                ),
-                format!(
-                    "<Polygon><outerBoundaryIs><LinearRing><coordinates>{}</coordinates></LinearRing></outerBoundaryIs></Polygon>",
-                    coordinates.join(" ")
-                ),
-            )
-        }
+        Some(poly) if poly.len() >= 3 => (
+            format!(
+                "<Style><LineStyle><color>{}</color><width>1.5</width></LineStyle><PolyStyle><color>{}</color></PolyStyle></Style>",
+                kml_colour(stroke, 1.0),
+                kml_colour(fill, 0.55)
+            ),
+            ring_polygon(flight, poly),
+        ),
         _ => (
             point_style(fill),
             format!(
@@ -264,13 +316,11 @@ fn route_placemark(
     let problem = &flight.problem;
     let used = &flight.evaluation.metrics.uavs[uav];
     let altitude = flight.options.altitude_of(uav);
-    let mut line = vec![coordinate(flight, problem.depot, altitude)];
-    line.extend(
-        route
-            .iter()
-            .map(|stop| coordinate(flight, problem.pos(stop.region), altitude)),
-    );
-    line.push(coordinate(flight, problem.landing, altitude));
+    let line: Vec<String> = problem
+        .route_line(route)
+        .into_iter()
+        .map(|p| coordinate(flight, p, altitude))
+        .collect();
     let description = format!(
         "{} stops, {} circles; {} at {altitude} m; {}; energy {}; seed {}",
         route.len(),

@@ -1,8 +1,8 @@
 //! A UAV's mission as docs/FIELD.md fixes it ("Missions flown as seeded"), item by item,
 //! in MAVLink's common commands: take off beside the depot (UAV `k` offset by `k` launch
-//! spacings east), set the model's ground speed, then for each stop fly to its first
-//! circle, open the seeder, hover there for a circle's time, fly to and hover over each
-//! further circle, close the seeder; land beside the landing site. The seeder is the
+//! spacings east), set the model's ground speed, then for each stop fly round the no-fly
+//! zones (a waypoint at each corner of the leg, docs/AIRSPACE.md) to its first circle, open the seeder, hover there for a circle's time, fly to and hover over each
+//! further circle, close the seeder; fly the leg home's corners and land beside the landing site. The seeder is the
 //! command each firmware obeys in a mission: `DO_SET_SERVO` for ArduPilot,
 //! `DO_SET_ACTUATOR` for PX4 (which ignores `DO_SET_SERVO` in missions). The
 //! QGroundControl plan and the waypoint file write these same items.
@@ -146,7 +146,20 @@ pub fn items(flight: &Flight<'_>, uav: usize, route: &[IndexedStop]) -> Vec<Item
     ));
     items.push(Item::speed(physics.speed_mps));
     let no_points = Vec::new();
+    // Around the no-fly zones, a waypoint at each corner of a leg (docs/AIRSPACE.md).
+    let legs = problem.route_paths(route);
+    let corners = |items: &mut Vec<Item>, leg: usize| {
+        for &p in legs.get(leg).into_iter().flatten() {
+            items.push(Item::at(
+                NAV_WAYPOINT,
+                [0.0; 4],
+                flight.lon_lat(p),
+                altitude,
+            ));
+        }
+    };
     for (k, stop) in route.iter().enumerate() {
+        corners(&mut items, k);
         let points = flight
             .points
             .points
@@ -176,6 +189,7 @@ pub fn items(flight: &Flight<'_>, uav: usize, route: &[IndexedStop]) -> Vec<Item
         }
         items.push(seeder(flight, false));
     }
+    corners(&mut items, route.len());
     items.push(Item::at(
         NAV_LAND,
         [0.0; 4],

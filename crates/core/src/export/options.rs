@@ -49,14 +49,17 @@ pub enum Layer {
     Routes,
     /// The stops, the depot and the landing site, as Points.
     Stops,
+    /// The no-fly zones and the boundary (docs/AIRSPACE.md), as (Multi)Polygons.
+    Airspace,
 }
 
 impl Layer {
-    pub const ALL: [Layer; 4] = [
+    pub const ALL: [Layer; 5] = [
         Layer::Regions,
         Layer::RegionPoints,
         Layer::Routes,
         Layer::Stops,
+        Layer::Airspace,
     ];
 
     pub fn name(self) -> &'static str {
@@ -65,6 +68,7 @@ impl Layer {
             Layer::RegionPoints => "region-points",
             Layer::Routes => "routes",
             Layer::Stops => "stops",
+            Layer::Airspace => "airspace",
         }
     }
 }

@@ -1,5 +1,6 @@
 //! QGroundControl's plan file (`.plan`, docs/FIELD.md): its documented JSON, one file per flying
-//! UAV, the mission of [`super::mission`] as `SimpleItem`s.
+//! UAV, the mission of [`super::mission`] as `SimpleItem`s, the no-fly zones and the
+//! boundary as its geofence (docs/AIRSPACE.md).
 
 use serde_json::{json, Value};
 
@@ -44,6 +45,28 @@ impl ExportFormat for Qgc {
     }
 }
 
+/// The geofence of docs/AIRSPACE.md: each no-fly zone an exclusion polygon, the boundary
+/// an inclusion one, `[lat, lon]` vertices, so that the autopilot enforces them.
+fn geofence(flight: &Flight<'_>) -> Vec<Value> {
+    let airspace = &flight.instance.airspace;
+    let polygon = |ring: &[[f64; 2]], inclusion: bool| {
+        let vertices: Vec<[f64; 2]> = ring
+            .iter()
+            .map(|&[x, y]| {
+                let [lon, lat] = flight.lon_lat(crate::model::Point::new(x, y));
+                [lat, lon]
+            })
+            .collect();
+        json!({"inclusion": inclusion, "polygon": vertices, "version": 1})
+    };
+    airspace
+        .no_fly
+        .iter()
+        .map(|z| polygon(&z.polygon, false))
+        .chain(airspace.boundary.iter().map(|b| polygon(b, true)))
+        .collect()
+}
+
 /// A `.plan` of `mission`.
 fn plan_text(flight: &Flight<'_>, mission: &[Item]) -> String {
     let [lon, lat] = flight.lon_lat(flight.problem.depot);
@@ -84,7 +107,7 @@ fn plan_text(flight: &Flight<'_>, mission: &[Item]) -> String {
             "plannedHomePosition": [lat, lon, 0.0],
             "items": simple,
         },
-        "geoFence": {"version": 2, "circles": [], "polygons": []},
+        "geoFence": {"version": 2, "circles": [], "polygons": geofence(flight)},
         "rallyPoints": {"version": 2, "points": []},
     });
     // The plan holds numbers (a NaN parameter, left as it is, written `null`) and

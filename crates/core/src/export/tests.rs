@@ -360,7 +360,7 @@ fn file_names_are_cut_to_fit_a_file_system() {
 /// with `marker-color`; each layer holds one geometry type with names a Shapefile keeps.
 #[test]
 fn geojson_features_are_named_and_layers_hold_one_geometry() {
-    let (instance, plan) = (field(), plan());
+    let (instance, plan) = (walled_field(), plan());
     let all = crate::geojson_export::export(&instance, &plan, None).expect("exports");
     for f in &all.features {
         let props = f.properties.as_ref().expect("properties");
@@ -450,4 +450,98 @@ fn lines_and_polygons_across_the_antimeridian_are_cut() {
         route.geometry.as_ref().map(|g| g.value.type_name()),
         Some("MultiLineString")
     );
+}
+
+/// The tiny field with a wall between the depot and region `a` and a boundary round it.
+fn walled_field() -> Instance {
+    let mut instance = field();
+    instance.airspace = crate::airspace::Airspace {
+        no_fly: vec![crate::airspace::NoFlyZone {
+            id: "wall".into(),
+            name: Some("tree row".into()),
+            margin_m: Some(5.0),
+            polygon: vec![[60.0, 20.0], [70.0, 20.0], [70.0, 150.0], [60.0, 150.0]],
+        }],
+        boundary: Some(vec![
+            [-300.0, -300.0],
+            [300.0, -300.0],
+            [300.0, 300.0],
+            [-300.0, 300.0],
+        ]),
+    };
+    instance
+}
+
+/// Around a no-fly zone (docs/AIRSPACE.md) a mission flies a waypoint at each corner of a
+/// leg before the stop's items; the `.plan`'s geofence holds the zone as an exclusion and
+/// the boundary as an inclusion polygon; GeoJSON and KML carry both, and the route's line
+/// runs through the corners.
+#[test]
+fn exports_fly_round_the_zones_and_fence_them() {
+    let instance = walled_field();
+    let plan = plan();
+    let flight = Flight::new(&instance, &plan, ExportOptions::default()).expect("fits");
+    let route = &flight.routes[0];
+    let corners = flight.problem.route_paths(route);
+    assert!(!corners[0].is_empty(), "the wall bends the first leg");
+    let mission = items(&flight, 0, route);
+    let commands: Vec<u32> = mission.iter().map(|i| i.command).collect();
+    // Take-off and speed, then a waypoint per corner, then the first circle's waypoint.
+    let bends = corners[0].len();
+    assert_eq!(commands[2..2 + bends], vec![16; bends][..]);
+    let [lon, lat] = flight.lon_lat(corners[0][0]);
+    assert_eq!([mission[2].params[5], mission[2].params[4]], [lon, lat]);
+    let legs_after: usize = corners[1..].iter().map(Vec::len).sum();
+    assert_eq!(
+        commands.len(),
+        expected_commands(route, 187).len() + bends + legs_after
+    );
+
+    let plans = format("qgc")
+        .expect("qgc")
+        .export(&flight)
+        .expect("exports");
+    let doc: serde_json::Value = serde_json::from_str(&plans[0].text).expect("json");
+    let fence = doc["geoFence"]["polygons"].as_array().expect("polygons");
+    assert_eq!(fence.len(), 2);
+    assert_eq!(fence[0]["inclusion"], false);
+    assert_eq!(fence[1]["inclusion"], true);
+    assert_eq!(fence[0]["polygon"].as_array().map(Vec::len), Some(4));
+    assert_eq!(fence[0]["version"], 1);
+
+    let geojson = format("geojson")
+        .expect("geojson")
+        .export(&flight)
+        .expect("exports");
+    let doc: serde_json::Value = serde_json::from_str(&geojson[0].text).expect("json");
+    let features = doc["features"].as_array().expect("features");
+    let kinds: Vec<&str> = features
+        .iter()
+        .filter_map(|f| f["properties"]["kind"].as_str())
+        .collect();
+    assert!(
+        kinds.contains(&"no-fly") && kinds.contains(&"boundary"),
+        "{kinds:?}"
+    );
+    let zone = features
+        .iter()
+        .find(|f| f["properties"]["kind"] == "no-fly")
+        .expect("the zone");
+    assert_eq!(zone["properties"]["id"], "wall");
+    assert_eq!(zone["properties"]["name"], "tree row");
+    assert_eq!(zone["properties"]["margin_m"], 5.0);
+    let line = features
+        .iter()
+        .find(|f| f["properties"]["kind"] == "route")
+        .and_then(|f| f["geometry"]["coordinates"].as_array())
+        .expect("the route's line");
+    assert_eq!(line.len(), route.len() + 2 + bends + legs_after);
+
+    let kml = format("kml")
+        .expect("kml")
+        .export(&flight)
+        .expect("exports");
+    assert!(kml[0].text.contains("<Folder><name>Airspace</name>"));
+    assert!(kml[0].text.contains("No-fly zone tree row"));
+    assert!(kml[0].text.contains("Field boundary"));
 }

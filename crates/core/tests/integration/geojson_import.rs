@@ -488,6 +488,84 @@ fn assert_same_regions(original: &Instance, back: &Instance, tolerance_m: f64) -
     worst
 }
 
+/// [`exportable`] with a no-fly zone and a boundary (docs/AIRSPACE.md).
+fn walled() -> Instance {
+    let mut inst = exportable();
+    inst.airspace.no_fly.push(sward_core::airspace::NoFlyZone {
+        id: "line".into(),
+        name: Some("110 kV line".into()),
+        margin_m: Some(8.0),
+        polygon: vec![
+            [200.0, -50.0],
+            [216.0, -50.0],
+            [216.0, 150.0],
+            [200.0, 150.0],
+        ],
+    });
+    inst.airspace.boundary = Some(vec![
+        [-400.0, -400.0],
+        [600.0, -400.0],
+        [600.0, 1000.0],
+        [-400.0, 1000.0],
+    ]);
+    inst.check().expect("a valid instance");
+    inst
+}
+
+/// Zones and the boundary come back from Sward's GeoJSON: ids, names and margins exactly,
+/// vertices within the export's 7 decimals; and from the `airspace` and `regions` layers
+/// (short field names: `degrad`), merged, the same field.
+#[test]
+fn zones_and_the_boundary_come_back_from_the_export() {
+    let original = walled();
+    let base = Instance {
+        regions: vec![],
+        landing: None,
+        airspace: Default::default(),
+        ..original.clone()
+    };
+    let near = |a: &[[f64; 2]], b: &[[f64; 2]]| {
+        a.len() == b.len()
+            && shape::counter_clockwise(a)
+                .iter()
+                .zip(b)
+                .all(|(u, v)| (u[0] - v[0]).hypot(u[1] - v[1]) < 1e-2)
+    };
+    let text = export_string(&original, &empty_plan(&original), None).expect("exports");
+    let back = import(&text, &base).expect("imports").instance;
+    let (zone, again) = (&original.airspace.no_fly[0], &back.airspace.no_fly[0]);
+    assert_eq!(
+        (&again.id, &again.name, again.margin_m),
+        (&zone.id, &zone.name, zone.margin_m)
+    );
+    assert!(near(&zone.polygon, &again.polygon), "{:?}", again.polygon);
+    assert!(near(
+        original.airspace.boundary.as_deref().expect("boundary"),
+        back.airspace.boundary.as_deref().expect("boundary back")
+    ));
+    // The layers a Shapefile holds, merged into one collection, read back the same.
+    use sward_core::geojson_export::{export_layer, Layer};
+    let mut features = Vec::new();
+    for layer in [Layer::Regions, Layer::Airspace] {
+        let fc =
+            export_layer(&original, &empty_plan(&original), None, Some(layer)).expect("exports");
+        features.extend(fc.features);
+    }
+    let merged = geojson::FeatureCollection::new(features).to_string();
+    let back = import(&merged, &base).expect("the layers import").instance;
+    assert_eq!(back.airspace.no_fly.len(), 1);
+    assert!(back.airspace.boundary.is_some());
+    let polygons: Vec<_> = original
+        .regions
+        .iter()
+        .filter(|r| r.polygon.is_some())
+        .collect();
+    assert_eq!(back.regions.len(), polygons.len());
+    for (a, b) in polygons.iter().zip(&back.regions) {
+        assert_eq!((a.degradation, &a.id), (b.degradation, &b.id));
+    }
+}
+
 /// The export of an instance, imported into a base with the same origin, gives the same
 /// regions and landing site; the 7 decimals of the export (about 5 mm) bound the error.
 #[test]
