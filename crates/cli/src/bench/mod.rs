@@ -106,6 +106,10 @@ pub struct Args {
     /// scales with the preset's physics, battery, hopper and reserve.
     #[arg(long, value_name = "NAME")]
     airframe: Option<String>,
+    /// Scatter K no-fly zones over every generated field (`sward generate --no-fly`,
+    /// docs/AIRSPACE.md): legs go round them, the regions under them are barred.
+    #[arg(long, value_name = "K", default_value_t = 0)]
+    no_fly: usize,
 }
 
 pub fn run(args: Args) -> Result<()> {
@@ -149,6 +153,13 @@ pub fn run(args: Args) -> Result<()> {
         iterations,
         restarts,
     };
+    if args.no_fly > sward_core::scenario::MAX_GENERATED_ZONES {
+        bail!(
+            "--no-fly must be at most {}, got {}",
+            sward_core::scenario::MAX_GENERATED_ZONES,
+            args.no_fly
+        );
+    }
     let airframe = match &args.airframe {
         Some(name) => Some(sward_core::airframe::airframe(name).map_err(anyhow::Error::msg)?),
         None => None,
@@ -160,6 +171,7 @@ pub fn run(args: Args) -> Result<()> {
         policy: Some(&chosen.models),
         threads,
         airframe,
+        no_fly: args.no_fly,
     };
     let grid_runs = configs.len() as u64 * args.instances * entries.len() as u64;
     let top_runs = top_files
@@ -214,6 +226,7 @@ pub fn run(args: Args) -> Result<()> {
         bound_time_limit: args.bound_time_limit,
         grid: scales.grid,
         airframe: airframe.map(|a| a.name),
+        no_fly: args.no_fly,
     };
     if let Some(path) = json_out {
         let value = to_json(&setup, &config_results, &summary, top.as_ref());
@@ -363,6 +376,8 @@ struct Run<'a> {
     threads: usize,
     /// The preset every generated instance flies, if any.
     airframe: Option<&'static sward_core::airframe::Airframe>,
+    /// The no-fly zones scattered over every generated field.
+    no_fly: usize,
 }
 
 fn progress_bar(runs: u64) -> ProgressBar {
@@ -406,6 +421,7 @@ fn run_grid(
         if let Some(a) = run.airframe {
             a.apply(&mut instance);
         }
+        sward_core::scenario::add_no_fly(&mut instance, run.no_fly, seed);
         progress.set_message(instance.name.clone());
         run_instance(
             &instance,

@@ -144,6 +144,13 @@ pub(super) fn markdown(
                 100.0 * sward_core::airframe::PRESET_RESERVE
             );
         }
+        if setup.no_fly > 0 {
+            let _ = writeln!(
+                md,
+                "- No-fly zones: {} a field (`sward generate --no-fly {}`), legs round them, the regions under them barred",
+                setup.no_fly, setup.no_fly
+            );
+        }
     }
     if setup.grid {
         let _ = writeln!(
@@ -438,6 +445,7 @@ pub(super) fn to_json(
             "time_limits_s": setup.time_limits,
             "grid": setup.grid,
             "airframe": setup.airframe,
+            "no_fly": setup.no_fly,
         },
         "configurations": configurations,
         "summary": summary,

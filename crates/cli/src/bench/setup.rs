@@ -22,4 +22,6 @@ pub(crate) struct Setup {
     pub(crate) grid: bool,
     /// The airframe preset the grid flies (`--airframe`), if any.
     pub(crate) airframe: Option<&'static str>,
+    /// The no-fly zones of every generated field (`--no-fly`).
+    pub(crate) no_fly: usize,
 }
