@@ -166,6 +166,19 @@ fn bad_instances_are_refused_in_one_line() {
             "physical-field-under-paper.json",
             "belongs to the physical model",
         ),
+        (
+            "zone-crossing-itself.json",
+            "no-fly zone \"bow\": the polygon crosses itself",
+        ),
+        ("zone-without-area.json", "no-fly zone \"fence\""),
+        (
+            "depot-in-zone.json",
+            "the depot (0, 0) lies inside no-fly zone \"yard\"",
+        ),
+        (
+            "boundary-without-depot.json",
+            "the depot (0, 0) lies outside the boundary",
+        ),
     ] {
         let o = sward(&["solve", &data(file)], None);
         assert_refused(&o, needle);

@@ -306,6 +306,19 @@ impl<'p> SingleUavEnv<'p> {
         }
     }
 
+    /// How far the UAV at `at` is from `site`, for the observation: the leg round the
+    /// no-fly zones to a site a route may serve, the straight line to one it may not
+    /// (barred: in a zone, outside the boundary or cut off, where no leg is finite; its
+    /// node is masked, and the network must never read an infinity).
+    fn distance_feature_m(&self, at: Place, site: usize) -> f64 {
+        let p = self.problem;
+        if p.sites[site].eligible {
+            p.leg_m(at, Place::Site(site))
+        } else {
+            p.at(at).distance(p.sites[site].pos)
+        }
+    }
+
     /// The observation: `n + 1` node rows of [`NODE_FEATURES`] (the landing site as the
     /// "go home" node, then the regions), the context, and the node mask.
     pub fn observe(&self) -> Observation {
@@ -339,7 +352,7 @@ impl<'p> SingleUavEnv<'p> {
                 remaining,
                 if self.visited[node] { 1.0 } else { 0.0 },
                 (self.feasible[node] as f64 / s.circles.max(1) as f64) as f32,
-                (p.leg_m(at, Place::Site(site)) / self.scale) as f32,
+                (self.distance_feature_m(at, site) / self.scale) as f32,
             ]);
         }
         let energy_left = if p.energy_j > 0.0 {

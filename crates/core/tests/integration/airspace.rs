@@ -563,3 +563,43 @@ fn airspace_round_trips_through_the_instance_file() {
         .instance;
     assert_eq!(back, inst);
 }
+
+/// The learned planners' observation stays finite on a field whose regions the airspace
+/// bars (no leg reaches a region inside a zone: its distance feature is the straight
+/// line, and its node is masked), and it reads the legs round the zones for the others.
+#[test]
+fn the_observation_is_finite_where_no_leg_reaches() {
+    let mut inst = instance(
+        2,
+        &[(50.0, 50.0, 0.5, 2), (200.0, 0.0, 0.5, 2)],
+        1e9,
+        100.0,
+        None,
+    );
+    inst.airspace
+        .no_fly
+        .push(zone("pond", &rect(40.0, 40.0, 60.0, 60.0)));
+    inst.airspace
+        .no_fly
+        .push(zone("wall", &rect(100.0, -50.0, 116.0, 600.0)));
+    let problem = Problem::new(&inst);
+    assert_eq!(problem.sites[0].barred, Some(Barred::InZone(0)));
+    let fleet = sward_core::env::fleet::FleetEnv::new(&problem, Default::default());
+    let o = fleet.observe();
+    assert!(o
+        .static_features
+        .iter()
+        .chain(&o.dynamic)
+        .chain(&o.context)
+        .all(|v| v.is_finite()));
+    let single = sward_core::env::SingleUavEnv::new(&problem, &[0, 1], Default::default());
+    let o = single.observe();
+    assert!(o.nodes.iter().all(|v| v.is_finite()));
+    // Node 2 (region 1): its distance is the leg round the wall, not the straight line.
+    let features = sward_core::env::NODE_FEATURES;
+    let scale = 200.0;
+    let leg = problem.leg_m(Place::Depot, Place::Site(1));
+    assert!(leg > 200.0 + 1.0);
+    assert!((f64::from(o.nodes[2 * features + features - 1]) - leg / scale).abs() < 1e-5);
+    assert!(!o.mask[1], "the barred region is masked");
+}
