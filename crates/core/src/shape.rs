@@ -258,6 +258,56 @@ pub fn validate(polygon: &[[f64; 2]], circle_radius_m: f64) -> Result<(), ShapeE
     Ok(())
 }
 
+/// The largest angle one piece of a rounded corner of [`grown`] turns through: 22.5°, so
+/// that the arc stays within 2 % of the margin of the true circle.
+const ARC_STEP_RAD: f64 = std::f64::consts::PI / 8.0;
+
+/// `polygon` grown outward by `margin_m` (a no-fly zone's safety margin, docs/AIRSPACE.md):
+/// each edge pushed out by the margin, convex corners rounded by arcs of at most 22.5°,
+/// concave ones mitred. Counter-clockwise, not closed; the polygon itself for a margin
+/// that is not positive. A margin wide against the polygon's concave notches can make
+/// the ring cross itself: callers check it with [`validate`].
+pub fn grown(polygon: &[[f64; 2]], margin_m: f64) -> Vec<[f64; 2]> {
+    let ring = counter_clockwise(&dedup_ring(polygon));
+    let n = ring.len();
+    if !(margin_m > 0.0 && margin_m.is_finite()) || n < 3 {
+        return ring;
+    }
+    // The outward normal of the edge from vertex `k` (to the right of a counter-clockwise
+    // edge).
+    let normal = |k: usize| {
+        let ([xa, ya], [xb, yb]) = (ring[k % n], ring[(k + 1) % n]);
+        let (dx, dy) = (xb - xa, yb - ya);
+        let length = (dx * dx + dy * dy).sqrt();
+        [dy / length, -dx / length]
+    };
+    let mut out = Vec::with_capacity(2 * n);
+    for k in 0..n {
+        let [x, y] = ring[k];
+        let (before, after) = (normal(k + n - 1), normal(k));
+        let turn = before[0] * after[1] - before[1] * after[0];
+        let dot = before[0] * after[0] + before[1] * after[1];
+        if turn > 1e-12 {
+            // A convex corner: the arc from one edge's offset to the next one's.
+            let start = libm::atan2(before[1], before[0]);
+            let sweep = libm::atan2(turn, dot);
+            let pieces = (sweep / ARC_STEP_RAD).ceil().max(1.0) as usize;
+            for j in 0..=pieces {
+                let (sin, cos) = libm::sincos(start + sweep * j as f64 / pieces as f64);
+                out.push([x + margin_m * cos, y + margin_m * sin]);
+            }
+        } else if 1.0 + dot > 1e-9 {
+            // A concave (or straight) corner: where the two offset edges meet.
+            let scale = margin_m / (1.0 + dot);
+            out.push([
+                x + scale * (before[0] + after[0]),
+                y + scale * (before[1] + after[1]),
+            ]);
+        }
+    }
+    dedup_ring(&out)
+}
+
 /// The default of [`CellRule::max_circles_per_cell`]: the largest workload of the paper's
 /// scenarios (10 to 35 circles per region), so a generated region is never split and a
 /// drawn one is cut into cells of the size the planners were tuned on.

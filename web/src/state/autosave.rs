@@ -14,10 +14,13 @@
 //!                 "cell_rule": { "max_circles_per_cell": 35 },
 //!                 "regions": [ { "id": "r1", "name": "north slope", "degradation": 0.55,
 //!                                "polygon": [[x, y], ...] or "point": [x, y],
-//!                                "circles": 20, "priority": 2.0 } ] } }
+//!                                "circles": 20, "priority": 2.0 } ],
+//!                 "airspace": { "no_fly": [ { "id": "z1", "polygon": [[x, y], ...] } ],
+//!                               "boundary": [[x, y], ...] } } }
 //! ```
 //!
-//! `origin`, `landing`, `planner`, and a region's `circles` and `priority` are optional;
+//! `origin`, `landing`, `airspace`, `planner`, and a region's `circles` and `priority` are
+//! optional;
 //! every other field is required (a save is written whole). Readers ignore fields they do
 //! not know, so later versions may add some without a new `format`.
 //!
@@ -30,6 +33,7 @@
 //! exists only in test builds.
 
 use serde_json::{json, Map, Value};
+use sward_core::airspace::Airspace;
 use sward_core::shape::CellRule;
 use sward_core::{AirframeName, Fleet, GeoOrigin, Physics, Point, Rotorcraft};
 
@@ -110,6 +114,12 @@ fn document_value(document: &Document) -> Value {
         }
         if let Some(Point { x, y }) = document.landing {
             map.insert("landing".to_string(), json!({ "x": x, "y": y }));
+        }
+        if !document.airspace.is_open() {
+            map.insert(
+                "airspace".to_string(),
+                serde_json::to_value(&document.airspace).unwrap_or(Value::Null),
+            );
         }
     }
     value
@@ -337,6 +347,14 @@ fn read_document(value: &Value) -> Result<Document, String> {
         .enumerate()
         .map(|(k, v)| read_region(v, &format!("document.regions[{k}]")))
         .collect::<Result<Vec<_>, _>>()?;
+    // The zones and the boundary are the core's own serialization, absent when there are
+    // none (saves written before them have neither).
+    let airspace = match object.get("airspace") {
+        None | Some(Value::Null) => Airspace::default(),
+        Some(value) => {
+            serde_json::from_value(value.clone()).map_err(|e| format!("document.airspace: {e}"))?
+        }
+    };
     Ok(Document {
         name: text(object, "name", path)?,
         origin,
@@ -345,6 +363,7 @@ fn read_document(value: &Value) -> Result<Document, String> {
         physics,
         cell_rule,
         regions,
+        airspace,
     })
 }
 
@@ -468,6 +487,14 @@ mod tests {
         point.degradation = 0.95;
         document.regions.push(point);
         document.physics.gamma = 1.2345678901234567;
+        let zone = document.new_zone(&[[300.0, 0.0], [330.0, 0.0], [330.0, 40.0]], 2.5);
+        document.airspace.no_fly.push(zone);
+        document.airspace.boundary = Some(vec![
+            [-900.0, -900.0],
+            [900.0, -900.0],
+            [900.0, 900.0],
+            [-900.0, 900.0],
+        ]);
         document
     }
 

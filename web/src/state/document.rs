@@ -18,6 +18,7 @@
 
 use std::collections::BTreeSet;
 
+use sward_core::airspace::{Airspace, NoFlyZone};
 use sward_core::geo::LocalFrame;
 use sward_core::model::{ELIGIBLE_MAX, ELIGIBLE_MIN, INSTANCE_FORMAT};
 use sward_core::shape::{self, CellRule};
@@ -225,6 +226,17 @@ pub struct Document {
     pub physics: Physics,
     pub cell_rule: CellRule,
     pub regions: Vec<DocumentRegion>,
+    /// The no-fly zones and the boundary (docs/AIRSPACE.md), as the instance holds them.
+    pub airspace: Airspace,
+}
+
+/// What a ring of the map's shapes is: the map's tools know every shape by its place in
+/// one list, the regions first, then the no-fly zones, then the boundary.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ShapeIndex {
+    Region(usize),
+    Zone(usize),
+    Boundary,
 }
 
 /// The preset a drawn field starts from: the best-sourced one (the maker's own figures).
@@ -253,6 +265,7 @@ impl Default for Document {
             physics: Physics::default(),
             cell_rule: CellRule::default(),
             regions: Vec::new(),
+            airspace: Airspace::default(),
         })
     }
 }
@@ -339,6 +352,7 @@ impl Document {
             name: "New field".to_string(),
             landing: None,
             regions: Vec::new(),
+            airspace: Airspace::default(),
             ..self.clone()
         };
         // A field to draw flies a real airframe: the paper's drone keeps to its scenarios.
@@ -390,6 +404,7 @@ impl Document {
             physics: instance.physics,
             cell_rule: CellRule::default(),
             regions,
+            airspace: instance.airspace.clone(),
         }
     }
 
@@ -448,7 +463,7 @@ impl Document {
         }
         BuiltInstance {
             instance: Instance {
-                airspace: Default::default(),
+                airspace: self.airspace.clone(),
                 format: INSTANCE_FORMAT.to_string(),
                 name: self.name.clone(),
                 origin: self.origin,
@@ -517,6 +532,80 @@ impl Document {
         self.regions.iter().enumerate().find(|(_, r)| r.id == id)
     }
 
+    /// Every shape's ring in the map tools' order ([`ShapeIndex`]): the regions' polygons
+    /// (an empty ring for a point region, which has no vertices to pick), the zones', the
+    /// boundary's.
+    pub fn shape_rings(&self) -> Vec<Vec<[f64; 2]>> {
+        let mut rings: Vec<Vec<[f64; 2]>> = self
+            .regions
+            .iter()
+            .map(|r| {
+                r.outline
+                    .polygon()
+                    .map(<[[f64; 2]]>::to_vec)
+                    .unwrap_or_default()
+            })
+            .collect();
+        rings.extend(self.airspace.no_fly.iter().map(|z| z.polygon.clone()));
+        rings.extend(self.airspace.boundary.clone());
+        rings
+    }
+
+    /// What the map tools' shape `index` is, if the document has it.
+    pub fn shape_at(&self, index: usize) -> Option<ShapeIndex> {
+        let regions = self.regions.len();
+        let zones = self.airspace.no_fly.len();
+        if index < regions {
+            Some(ShapeIndex::Region(index))
+        } else if index < regions + zones {
+            Some(ShapeIndex::Zone(index - regions))
+        } else if index == regions + zones && self.airspace.boundary.is_some() {
+            Some(ShapeIndex::Boundary)
+        } else {
+            None
+        }
+    }
+
+    /// The ring of the zone or the boundary at `shape`, `None` for a region.
+    pub fn airspace_ring(&self, shape: ShapeIndex) -> Option<&[[f64; 2]]> {
+        match shape {
+            ShapeIndex::Region(_) => None,
+            ShapeIndex::Zone(k) => self.airspace.no_fly.get(k).map(|z| z.polygon.as_slice()),
+            ShapeIndex::Boundary => self.airspace.boundary.as_deref(),
+        }
+    }
+
+    /// A fresh no-fly zone id: `z<k>` with `k` one more than the largest already used.
+    pub fn fresh_zone_id(&self) -> String {
+        let taken = |id: &str| self.airspace.no_fly.iter().any(|z| z.id == id);
+        let largest = self
+            .airspace
+            .no_fly
+            .iter()
+            .filter_map(|z| z.id.strip_prefix('z')?.parse::<u64>().ok())
+            .max()
+            .unwrap_or(0);
+        let mut k = largest.saturating_add(1);
+        loop {
+            let id = format!("z{k}");
+            if !taken(&id) {
+                return id;
+            }
+            k = k.saturating_add(1);
+        }
+    }
+
+    /// A new no-fly zone of the drawn `ring` grown by `margin_m` (the polygon it stores
+    /// holds the margin, docs/AIRSPACE.md), with a fresh id.
+    pub fn new_zone(&self, ring: &[[f64; 2]], margin_m: f64) -> NoFlyZone {
+        NoFlyZone {
+            id: self.fresh_zone_id(),
+            name: None,
+            margin_m: (margin_m > 0.0).then_some(margin_m),
+            polygon: shape::grown(ring, margin_m),
+        }
+    }
+
     /// A fresh region id: `r<k>` with `k` one more than the largest already used.
     pub fn fresh_region_id(&self) -> String {
         let largest = self
@@ -562,6 +651,17 @@ impl Document {
         }
         for region in &mut self.regions {
             region.outline = region.outline.translated(-to.x, -to.y);
+        }
+        let shift = |ring: &mut Vec<[f64; 2]>| {
+            for p in ring.iter_mut() {
+                *p = [p[0] - to.x, p[1] - to.y];
+            }
+        };
+        for zone in &mut self.airspace.no_fly {
+            shift(&mut zone.polygon);
+        }
+        if let Some(boundary) = &mut self.airspace.boundary {
+            shift(boundary);
         }
         if let Some(landing) = &mut self.landing {
             *landing = Point::new(landing.x - to.x, landing.y - to.y);

@@ -13,6 +13,7 @@
 use std::collections::VecDeque;
 use std::fmt;
 
+use sward_core::airspace::NoFlyZone;
 use sward_core::shape::{self, CellRule};
 use sward_core::{Fleet, GeoOrigin, Instance, Physics, Point};
 
@@ -101,6 +102,18 @@ pub enum Edit {
     RenameScenario(String),
     /// The whole document at once: an import, or a restored save.
     ReplaceAll(Box<Document>),
+    /// A no-fly zone drawn (its id must be new; see [`Document::new_zone`]).
+    AddZone(NoFlyZone),
+    RemoveZone {
+        id: String,
+    },
+    /// A zone's polygon changed (a vertex moved, inserted or deleted, the zone moved).
+    ReshapeZone {
+        id: String,
+        polygon: Vec<[f64; 2]>,
+    },
+    /// The field's boundary drawn, changed or (`None`) removed.
+    SetBoundary(Option<Vec<[f64; 2]>>),
 }
 
 impl Edit {
@@ -129,6 +142,11 @@ impl Edit {
             Edit::SetCellRule(_) => "set cell rule",
             Edit::RenameScenario(_) => "rename scenario",
             Edit::ReplaceAll(_) => "replace all",
+            Edit::AddZone(_) => "add no-fly zone",
+            Edit::RemoveZone { .. } => "delete no-fly zone",
+            Edit::ReshapeZone { .. } => "reshape no-fly zone",
+            Edit::SetBoundary(Some(_)) => "set boundary",
+            Edit::SetBoundary(None) => "remove boundary",
         }
     }
 }
@@ -325,12 +343,14 @@ fn apply_to(document: &mut Document, edit: Edit) -> Result<(), EditError> {
             if let Some(origin) = document.origin {
                 check_origin(origin)?;
             }
+            check_airspace(document)?;
         }
         Edit::MoveLanding { to } => {
             if let Some(p) = to {
                 finite_point([p.x, p.y], "the landing site")?;
             }
             document.landing = to;
+            check_airspace(document)?;
         }
         Edit::SetOrigin { origin } => {
             if let Some(o) = origin {
@@ -366,8 +386,57 @@ fn apply_to(document: &mut Document, edit: Edit) -> Result<(), EditError> {
             replacement.check().map_err(EditError)?;
             *document = *replacement;
         }
+        Edit::AddZone(zone) => {
+            if zone.id.trim().is_empty() {
+                return refuse("a no-fly zone needs an id");
+            }
+            if document.airspace.no_fly.iter().any(|z| z.id == zone.id) {
+                return refuse(format!("there is already a no-fly zone {}", zone.id));
+            }
+            document.airspace.no_fly.push(zone);
+            check_airspace(document)?;
+        }
+        Edit::RemoveZone { id } => {
+            let index = zone_index(document, &id)?;
+            document.airspace.no_fly.remove(index);
+        }
+        Edit::ReshapeZone { id, polygon } => {
+            let index = zone_index(document, &id)?;
+            document.airspace.no_fly[index].polygon = polygon;
+            check_airspace(document)?;
+        }
+        Edit::SetBoundary(boundary) => {
+            document.airspace.boundary = boundary;
+            check_airspace(document)?;
+        }
     }
     Ok(())
+}
+
+fn zone_index(document: &Document, id: &str) -> Result<usize, EditError> {
+    document
+        .airspace
+        .no_fly
+        .iter()
+        .position(|z| z.id == id)
+        .ok_or_else(|| EditError(format!("there is no no-fly zone {id}")))
+}
+
+/// Checks the zones and the boundary as the core's instance check does (simple rings,
+/// the depot and the landing site free of them), on their own: a region's problem is not
+/// the zone's.
+fn check_airspace(document: &Document) -> Result<(), EditError> {
+    let probe = Instance {
+        airspace: document.airspace.clone(),
+        format: sward_core::model::INSTANCE_FORMAT.to_string(),
+        name: String::new(),
+        origin: None,
+        landing: document.landing,
+        fleet: document.fleet,
+        physics: document.physics,
+        regions: Vec::new(),
+    };
+    probe.check().map_err(|e| EditError(e.to_string()))
 }
 
 /// Adds `region`: a new id, and every field in range.
@@ -619,6 +688,52 @@ mod tests {
     use crate::state::tools::{circle_ring, rectangle_ring};
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    /// A zone over the depot is refused with the core's reason and leaves the document as
+    /// it was; a sound one is added, reshaped, undone and removed like a region.
+    #[test]
+    fn zones_are_checked_edited_and_undone() {
+        let mut document = small_document();
+        let before = document.clone();
+        let mut history = History::default();
+        let over_depot =
+            document.new_zone(&[[-5.0, -5.0], [5.0, -5.0], [5.0, 5.0], [-5.0, 5.0]], 0.0);
+        let refused = history.apply(&mut document, Edit::AddZone(over_depot));
+        assert!(refused.is_err_and(|e| e.0.contains("the depot (0, 0) lies inside no-fly zone")));
+        assert_eq!(document, before);
+        let zone = document.new_zone(&[[300.0, 300.0], [340.0, 300.0], [340.0, 340.0]], 0.0);
+        let id = zone.id.clone();
+        history
+            .apply(&mut document, Edit::AddZone(zone))
+            .expect("added");
+        let polygon = vec![[300.0, 300.0], [360.0, 300.0], [360.0, 360.0]];
+        history
+            .apply(
+                &mut document,
+                Edit::ReshapeZone {
+                    id: id.clone(),
+                    polygon: polygon.clone(),
+                },
+            )
+            .expect("reshaped");
+        assert_eq!(document.airspace.no_fly[0].polygon, polygon);
+        assert_eq!(history.undo_label(), Some("reshape no-fly zone"));
+        assert!(history.undo(&mut document));
+        assert_ne!(document.airspace.no_fly[0].polygon, polygon);
+        history
+            .apply(&mut document, Edit::RemoveZone { id })
+            .expect("removed");
+        assert!(document.airspace.no_fly.is_empty());
+        let crossing = Edit::SetBoundary(Some(vec![
+            [-500.0, -500.0],
+            [500.0, 500.0],
+            [500.0, -500.0],
+            [-500.0, 500.0],
+        ]));
+        assert!(history
+            .apply(&mut document, crossing)
+            .is_err_and(|e| e.0.contains("the boundary")));
+    }
 
     fn id() -> String {
         "r1".to_string()

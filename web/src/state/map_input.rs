@@ -5,7 +5,7 @@
 
 use sward_core::Point;
 
-use crate::state::document::{Document, Outline};
+use crate::state::document::{Document, Outline, ShapeIndex};
 use crate::state::history::Edit;
 use crate::state::tools::{Key, Tool, ToolOutcome};
 
@@ -14,6 +14,78 @@ pub const ARROW_PAN_PX: f64 = 60.0;
 
 /// The pixels of one wheel "line" (`DOM_DELTA_LINE`).
 const WHEEL_LINE_PX: f64 = 16.0;
+
+/// What a finished shape becomes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DrawTarget {
+    #[default]
+    Region,
+    /// A no-fly zone, grown by the margin (docs/AIRSPACE.md).
+    NoFly,
+    /// The field's boundary (it replaces the one there was).
+    Boundary,
+}
+
+impl DrawTarget {
+    pub const ALL: [DrawTarget; 3] = [DrawTarget::Region, DrawTarget::NoFly, DrawTarget::Boundary];
+
+    /// The value of the page's "Draw" choice.
+    pub fn value(self) -> &'static str {
+        match self {
+            DrawTarget::Region => "region",
+            DrawTarget::NoFly => "no-fly",
+            DrawTarget::Boundary => "boundary",
+        }
+    }
+
+    pub fn label(self) -> &'static str {
+        match self {
+            DrawTarget::Region => "Region to seed",
+            DrawTarget::NoFly => "No-fly zone",
+            DrawTarget::Boundary => "Field boundary",
+        }
+    }
+
+    pub fn from_value(value: &str) -> Option<DrawTarget> {
+        DrawTarget::ALL.into_iter().find(|t| t.value() == value)
+    }
+}
+
+/// How the drawing tools' shapes land in the document: as what, and a no-fly zone's
+/// safety margin.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DrawAs {
+    pub target: DrawTarget,
+    /// Metres the polygon of a drawn no-fly zone grows by.
+    pub margin_m: f64,
+}
+
+impl Default for DrawAs {
+    fn default() -> Self {
+        DrawAs {
+            target: DrawTarget::Region,
+            margin_m: DEFAULT_ZONE_MARGIN_M,
+        }
+    }
+}
+
+/// The safety margin a drawn no-fly zone starts with, m: a rotor's span plus a GNSS
+/// error, about what agricultural drones keep from an obstacle.
+pub const DEFAULT_ZONE_MARGIN_M: f64 = 5.0;
+
+/// The largest safety margin a drawn zone takes, m: wider is a slip of the unit.
+pub const MAX_ZONE_MARGIN_M: f64 = 1_000.0;
+
+/// The margin field's text as metres, or why not, in one line.
+pub fn parse_zone_margin(text: &str) -> Result<f64, String> {
+    let text = text.trim();
+    match text.parse::<f64>() {
+        Ok(m) if (0.0..=MAX_ZONE_MARGIN_M).contains(&m) => Ok(m),
+        _ => Err(format!(
+            "The margin {text:?} is not a number of metres from 0 to {MAX_ZONE_MARGIN_M}; it stays as it was."
+        )),
+    }
+}
 
 /// What one tool outcome asks of the workbench.
 #[derive(Debug, Clone, PartialEq)]
@@ -24,6 +96,9 @@ pub enum MapAction {
     AddRegion { id: String, edit: Edit },
     /// Delete a region (said in the status line when it is done).
     DeleteRegion { id: String, edit: Edit },
+    /// A no-fly zone or the boundary drawn, changed or deleted: the edit, and what the
+    /// status line says once it is done.
+    Airspace { edit: Edit, said: String },
     /// Any other edit of the document.
     Edit(Edit),
     /// Move the depot (the workbench keeps the map still on the ground).
@@ -32,22 +107,54 @@ pub enum MapAction {
     Pan([f64; 2]),
 }
 
-/// What `outcome` asks of the workbench editing `doc`: outcomes that name a region the
-/// document no longer has ask for nothing.
-pub fn map_action(outcome: ToolOutcome, doc: &Document) -> MapAction {
+/// What `outcome` asks of the workbench editing `doc`, drawing as `draw`: outcomes that
+/// name a shape the document no longer has ask for nothing. The tools know every shape by
+/// its place in [`Document::shape_rings`]; a zone's or the boundary's change is one edit
+/// of its whole ring.
+pub fn map_action(outcome: ToolOutcome, doc: &Document, draw: DrawAs) -> MapAction {
+    let shape_index = match &outcome {
+        ToolOutcome::MoveVertex { region, .. }
+        | ToolOutcome::InsertVertex { region, .. }
+        | ToolOutcome::DeleteVertex { region, .. }
+        | ToolOutcome::MoveRegion { region, .. }
+        | ToolOutcome::DeleteRegion { region } => doc.shape_at(*region),
+        _ => None,
+    };
+    if let Some(shape @ (ShapeIndex::Zone(_) | ShapeIndex::Boundary)) = shape_index {
+        return airspace_action(outcome, doc, shape);
+    }
     let id_of = |index: usize| doc.regions.get(index).map(|region| region.id.clone());
     let edit_of = |index: usize, edit: &dyn Fn(String) -> Edit| {
         id_of(index).map_or(MapAction::Nothing, |id| MapAction::Edit(edit(id)))
     };
     match outcome {
         ToolOutcome::None | ToolOutcome::Preview | ToolOutcome::Select(_) => MapAction::Nothing,
-        ToolOutcome::Finished(ring) => {
-            let region = doc.new_region(Outline::Polygon(ring));
-            MapAction::AddRegion {
-                id: region.id.clone(),
-                edit: Edit::AddRegion(region),
+        ToolOutcome::Finished(ring) => match draw.target {
+            DrawTarget::Region => {
+                let region = doc.new_region(Outline::Polygon(ring));
+                MapAction::AddRegion {
+                    id: region.id.clone(),
+                    edit: Edit::AddRegion(region),
+                }
             }
-        }
+            DrawTarget::NoFly => {
+                let zone = doc.new_zone(&ring, draw.margin_m);
+                let said = format!(
+                    "Added no-fly zone {}{}: routes go round it. Ctrl+Z undoes.",
+                    zone.id,
+                    zone.margin_m
+                        .map_or_else(String::new, |m| format!(" with a {m} m margin"))
+                );
+                MapAction::Airspace {
+                    edit: Edit::AddZone(zone),
+                    said,
+                }
+            }
+            DrawTarget::Boundary => MapAction::Airspace {
+                edit: Edit::SetBoundary(Some(ring)),
+                said: "Set the field's boundary: routes stay inside it. Ctrl+Z undoes.".to_string(),
+            },
+        },
         ToolOutcome::MoveVertex { region, vertex, to } => {
             edit_of(region, &|id| Edit::MoveVertex { id, vertex, to })
         }
@@ -77,6 +184,52 @@ pub fn map_action(outcome: ToolOutcome, doc: &Document) -> MapAction {
         ToolOutcome::MoveLanding { to } => MapAction::Edit(Edit::MoveLanding { to: Some(to) }),
         ToolOutcome::Pan { by_screen } => MapAction::Pan(by_screen),
     }
+}
+
+/// A tool's change of a no-fly zone or of the boundary (`shape`) as one edit of its ring.
+fn airspace_action(outcome: ToolOutcome, doc: &Document, shape: ShapeIndex) -> MapAction {
+    let Some(ring) = doc.airspace_ring(shape) else {
+        return MapAction::Nothing;
+    };
+    let mut ring = ring.to_vec();
+    match outcome {
+        ToolOutcome::MoveVertex { vertex, to, .. } if vertex < ring.len() => ring[vertex] = to,
+        ToolOutcome::InsertVertex { after, at, .. } if after < ring.len() => {
+            ring.insert(after + 1, at);
+        }
+        ToolOutcome::DeleteVertex { vertex, .. } if vertex < ring.len() && ring.len() > 3 => {
+            ring.remove(vertex);
+        }
+        ToolOutcome::MoveRegion { by, .. } => {
+            for p in &mut ring {
+                *p = [p[0] + by[0], p[1] + by[1]];
+            }
+        }
+        ToolOutcome::DeleteRegion { .. } => {
+            return match shape {
+                ShapeIndex::Zone(k) => {
+                    let id = doc.airspace.no_fly[k].id.clone();
+                    MapAction::Airspace {
+                        said: format!("Deleted no-fly zone {id}. Ctrl+Z brings it back."),
+                        edit: Edit::RemoveZone { id },
+                    }
+                }
+                _ => MapAction::Airspace {
+                    edit: Edit::SetBoundary(None),
+                    said: "Removed the field's boundary. Ctrl+Z brings it back.".to_string(),
+                },
+            };
+        }
+        _ => return MapAction::Nothing,
+    }
+    let edit = match shape {
+        ShapeIndex::Zone(k) => Edit::ReshapeZone {
+            id: doc.airspace.no_fly[k].id.clone(),
+            polygon: ring,
+        },
+        _ => Edit::SetBoundary(Some(ring)),
+    };
+    MapAction::Edit(edit)
 }
 
 /// The status line after a region was added with `circles` circles.
@@ -213,6 +366,133 @@ mod tests {
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
 
+    /// Drawn as a no-fly zone, a finished ring becomes one AddZone edit of the ring grown
+    /// by the margin; as the boundary, one SetBoundary edit of the ring itself.
+    #[test]
+    fn a_finished_ring_becomes_a_zone_or_the_boundary_as_chosen() {
+        let doc = demo();
+        let ring = vec![
+            [400.0, 400.0],
+            [450.0, 400.0],
+            [450.0, 450.0],
+            [400.0, 450.0],
+        ];
+        let zone = DrawAs {
+            target: DrawTarget::NoFly,
+            margin_m: 5.0,
+        };
+        let MapAction::Airspace {
+            edit: Edit::AddZone(added),
+            said,
+        } = map_action(ToolOutcome::Finished(ring.clone()), &doc, zone)
+        else {
+            panic!("a zone should be added");
+        };
+        assert_eq!(added.margin_m, Some(5.0));
+        assert!(sward_core::shape::area_m2(&added.polygon) > 50.0 * 50.0 + 4.0 * 50.0 * 5.0);
+        assert!(
+            said.contains(&added.id) && said.contains("5 m margin"),
+            "{said}"
+        );
+        let boundary = DrawAs {
+            target: DrawTarget::Boundary,
+            ..zone
+        };
+        assert!(matches!(
+            map_action(ToolOutcome::Finished(ring.clone()), &doc, boundary),
+            MapAction::Airspace { edit: Edit::SetBoundary(Some(ref b)), .. } if *b == ring
+        ));
+    }
+
+    /// The tools' outcomes on a zone (after the regions in their list) become one edit of
+    /// its whole ring, and Delete removes it; on the boundary likewise.
+    #[test]
+    fn zone_and_boundary_outcomes_edit_their_rings() {
+        let mut doc = demo();
+        let square = vec![
+            [400.0, 400.0],
+            [450.0, 400.0],
+            [450.0, 450.0],
+            [400.0, 450.0],
+        ];
+        let zone = doc.new_zone(&square, 0.0);
+        let id = zone.id.clone();
+        doc.airspace.no_fly.push(zone);
+        doc.airspace.boundary = Some(vec![
+            [-2000.0, -2000.0],
+            [3000.0, -2000.0],
+            [3000.0, 3000.0],
+            [-2000.0, 3000.0],
+        ]);
+        let at = doc.regions.len();
+        let draw = DrawAs::default();
+        let moved = map_action(
+            ToolOutcome::MoveVertex {
+                region: at,
+                vertex: 1,
+                to: [460.0, 400.0],
+            },
+            &doc,
+            draw,
+        );
+        let mut want = square.clone();
+        want[1] = [460.0, 400.0];
+        assert_eq!(
+            moved,
+            MapAction::Edit(Edit::ReshapeZone {
+                id: id.clone(),
+                polygon: want
+            })
+        );
+        let shifted = map_action(
+            ToolOutcome::MoveRegion {
+                region: at,
+                by: [1.0, 2.0],
+            },
+            &doc,
+            draw,
+        );
+        assert!(
+            matches!(shifted, MapAction::Edit(Edit::ReshapeZone { ref polygon, .. }) if polygon[0] == [401.0, 402.0])
+        );
+        assert!(matches!(
+            map_action(ToolOutcome::DeleteRegion { region: at }, &doc, draw),
+            MapAction::Airspace { edit: Edit::RemoveZone { id: ref gone }, .. } if *gone == id
+        ));
+        assert!(matches!(
+            map_action(ToolOutcome::DeleteRegion { region: at + 1 }, &doc, draw),
+            MapAction::Airspace {
+                edit: Edit::SetBoundary(None),
+                ..
+            }
+        ));
+        // A triangle keeps its three vertices.
+        let mut triangle = doc.clone();
+        triangle.airspace.no_fly[0].polygon.pop();
+        assert_eq!(
+            map_action(
+                ToolOutcome::DeleteVertex {
+                    region: at,
+                    vertex: 0
+                },
+                &triangle,
+                draw
+            ),
+            MapAction::Nothing
+        );
+    }
+
+    /// The margin field takes metres from 0 to 1,000 and says why it refuses anything else.
+    #[test]
+    fn the_margin_is_metres_in_range() {
+        assert_eq!(parse_zone_margin(" 7.5 "), Ok(7.5));
+        assert_eq!(parse_zone_margin("0"), Ok(0.0));
+        for bad in ["-1", "abc", "1e9", "NaN", ""] {
+            let why = parse_zone_margin(bad).expect_err("refused");
+            assert!(why.contains("metres"), "{why}");
+        }
+    }
+
     fn demo() -> Document {
         Document::from_instance(&Instance::from_json(DEMO).expect("demo").instance)
     }
@@ -222,7 +502,8 @@ mod tests {
     fn a_finished_ring_adds_a_region_with_a_fresh_id() {
         let doc = demo();
         let ring = vec![[0.0, 0.0], [50.0, 0.0], [50.0, 50.0]];
-        let MapAction::AddRegion { id, edit } = map_action(ToolOutcome::Finished(ring), &doc)
+        let MapAction::AddRegion { id, edit } =
+            map_action(ToolOutcome::Finished(ring), &doc, DrawAs::default())
         else {
             panic!("a finished ring should add a region");
         };
@@ -242,7 +523,8 @@ mod tests {
                     region: 0,
                     by: [1.0, 2.0]
                 },
-                &doc
+                &doc,
+                DrawAs::default()
             ),
             MapAction::Edit(Edit::MoveRegion {
                 id: first.clone(),
@@ -257,7 +539,8 @@ mod tests {
                     after: 2,
                     at: [3.0, 4.0]
                 },
-                &doc
+                &doc,
+                DrawAs::default()
             ),
             MapAction::Edit(Edit::InsertVertex {
                 id: first.clone(),
@@ -266,7 +549,11 @@ mod tests {
             })
         );
         assert_eq!(
-            map_action(ToolOutcome::DeleteRegion { region: 0 }, &doc),
+            map_action(
+                ToolOutcome::DeleteRegion { region: 0 },
+                &doc,
+                DrawAs::default()
+            ),
             MapAction::DeleteRegion {
                 id: first.clone(),
                 edit: Edit::RemoveRegion { id: first }
@@ -274,7 +561,11 @@ mod tests {
         );
         let past = doc.regions.len();
         assert_eq!(
-            map_action(ToolOutcome::DeleteRegion { region: past }, &doc),
+            map_action(
+                ToolOutcome::DeleteRegion { region: past },
+                &doc,
+                DrawAs::default()
+            ),
             MapAction::Nothing
         );
         assert_eq!(
@@ -283,7 +574,8 @@ mod tests {
                     region: past,
                     vertex: 0
                 },
-                &doc
+                &doc,
+                DrawAs::default()
             ),
             MapAction::Nothing
         );
@@ -295,11 +587,11 @@ mod tests {
         let doc = demo();
         let to = Point::new(5.0, 6.0);
         assert_eq!(
-            map_action(ToolOutcome::MoveDepot { to }, &doc),
+            map_action(ToolOutcome::MoveDepot { to }, &doc, DrawAs::default()),
             MapAction::MoveDepot(to)
         );
         assert_eq!(
-            map_action(ToolOutcome::MoveLanding { to }, &doc),
+            map_action(ToolOutcome::MoveLanding { to }, &doc, DrawAs::default()),
             MapAction::Edit(Edit::MoveLanding { to: Some(to) })
         );
         assert_eq!(
@@ -307,13 +599,17 @@ mod tests {
                 ToolOutcome::Pan {
                     by_screen: [3.0, -4.0]
                 },
-                &doc
+                &doc,
+                DrawAs::default()
             ),
             MapAction::Pan([3.0, -4.0])
         );
-        assert_eq!(map_action(ToolOutcome::Preview, &doc), MapAction::Nothing);
         assert_eq!(
-            map_action(ToolOutcome::Select(Some(0)), &doc),
+            map_action(ToolOutcome::Preview, &doc, DrawAs::default()),
+            MapAction::Nothing
+        );
+        assert_eq!(
+            map_action(ToolOutcome::Select(Some(0)), &doc, DrawAs::default()),
             MapAction::Nothing
         );
     }

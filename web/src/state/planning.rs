@@ -21,6 +21,7 @@ use sward_worker::solve::{
 };
 
 use crate::state::format::{file_name_safe, grouped};
+use crate::state::view::{route_polylines, RoutePolyline};
 use sward_core::problem::IndexedStop;
 
 /// The smallest fleet the page plans for.
@@ -159,6 +160,8 @@ pub struct PlannedRun {
     pub timelines: Vec<UavTimeline>,
     /// The regions no route serves, with why.
     pub unserved: Vec<(usize, UnservedReason)>,
+    /// Each flying UAV's line as the map draws it, round the no-fly zones.
+    pub routes: Vec<RoutePolyline>,
     /// Where this run is a sortie of a campaign: which, of how many (its `instance` is
     /// then what the sorties before it left).
     pub sortie: Option<Sortie>,
@@ -205,6 +208,7 @@ impl PlannedRun {
         let bound = upper_bound(&problem);
         let timelines = timeline(&problem, &solved.solution);
         let unserved = unserved_reasons(&problem, &solved.solution);
+        let routes = route_polylines(&problem, &solved.solution);
         PlannedRun {
             instance,
             planner: solved.planner,
@@ -217,6 +221,7 @@ impl PlannedRun {
             bound_method: bound.method.to_string(),
             timelines,
             unserved,
+            routes,
             sortie: None,
         }
     }

@@ -7,10 +7,11 @@
 use sward_core::planner::Solution;
 use sward_core::Instance;
 
-use crate::state::document::{BuiltInstance, Document};
+use crate::state::document::{BuiltInstance, Document, ShapeIndex};
 use crate::state::mission::{markers_at, Marker};
 use crate::state::planning::PlannedRun;
 use crate::state::tools::Selection;
+use crate::state::view::RoutePolyline;
 
 /// The selected document region as the map draws it.
 #[derive(Debug, Clone, PartialEq)]
@@ -30,6 +31,8 @@ pub struct MapLayers<'a> {
     pub instance: &'a Instance,
     /// The plan's routes, while a plan is shown.
     pub solution: Option<&'a Solution>,
+    /// Their lines round the no-fly zones (empty without a plan).
+    pub routes: &'a [RoutePolyline],
     /// The polygons of document regions drawn as several cells.
     pub split_outlines: Vec<&'a [[f64; 2]]>,
     pub selection: Option<SelectedRegion<'a>>,
@@ -50,17 +53,25 @@ pub fn map_layers<'a>(
 ) -> MapLayers<'a> {
     let instance = run.map_or(&built.instance, |run| &run.instance);
     let selection = selection.and_then(|selection| {
-        let region = doc.regions.get(selection.region)?;
+        let (ring, cells) = match doc.shape_at(selection.region)? {
+            ShapeIndex::Region(k) => (
+                doc.regions.get(k)?.outline.polygon(),
+                drawn_cells(built, instance, built.cells_of(k)),
+            ),
+            // A zone or the boundary: its ring, no cells.
+            shape => (doc.airspace_ring(shape), Vec::new()),
+        };
         Some(SelectedRegion {
             region: selection.region,
             vertex: selection.vertex,
-            ring: region.outline.polygon(),
-            cells: drawn_cells(built, instance, built.cells_of(selection.region)),
+            ring,
+            cells,
         })
     });
     MapLayers {
         instance,
         solution: run.map(|run| &run.solution),
+        routes: run.map_or(&[], |run| run.routes.as_slice()),
         split_outlines: built.split_outlines(doc),
         selection,
         markers: run.map_or_else(Vec::new, |run| markers_at(&run.timelines, t_s)),

@@ -5,7 +5,7 @@
 
 use sward_core::planner::Solution;
 use sward_core::problem::IndexedStop;
-use sward_core::{Instance, Physics, Point, Region};
+use sward_core::{Instance, Physics, Point, Problem, Region};
 
 /// An axis-aligned box in the local metric frame; empty until something is included.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -287,41 +287,42 @@ pub fn content_bounds(instance: &Instance) -> Bounds {
     bounds
 }
 
-/// One UAV's flight as drawn: depot, its stops in order, landing site.
+/// One UAV's flight as drawn: depot, its stops in order (and each leg's corners round
+/// the no-fly zones), landing site.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RoutePolyline {
     pub uav: usize,
-    /// Depot first, landing site last, the stops between.
+    /// The line flown: depot first, landing site last, the stops and corners between.
     pub points: Vec<Point>,
+    /// The stops, in order.
+    pub stops: Vec<Point>,
 }
 
 impl RoutePolyline {
     /// The stops, without the depot and the landing site.
     pub fn stops(&self) -> &[Point] {
-        match self.points.len() {
-            0..=2 => &[],
-            n => &self.points[1..n - 1],
-        }
+        &self.stops
     }
 }
 
-/// The polylines of every UAV that flies (empty routes are skipped).
-pub fn route_polylines(instance: &Instance, solution: &Solution) -> Vec<RoutePolyline> {
+/// The polylines of every UAV that flies (empty routes are skipped), through the legs'
+/// corners ([`Problem::route_line`]).
+pub fn route_polylines(problem: &Problem, solution: &Solution) -> Vec<RoutePolyline> {
     solution
         .iter()
         .enumerate()
         .filter(|(_, route)| !route.is_empty())
         .map(|(uav, route)| {
-            let mut points = Vec::with_capacity(route.len() + 2);
-            points.push(Point::ORIGIN);
-            points.extend(
-                route
-                    .iter()
-                    .filter_map(|&IndexedStop { region, .. }| instance.regions.get(region))
-                    .map(Region::position),
-            );
-            points.push(instance.landing_point());
-            RoutePolyline { uav, points }
+            let route: Vec<IndexedStop> = route
+                .iter()
+                .copied()
+                .filter(|s| s.region < problem.sites.len())
+                .collect();
+            RoutePolyline {
+                uav,
+                points: problem.route_line(&route),
+                stops: route.iter().map(|s| problem.pos(s.region)).collect(),
+            }
         })
         .collect()
 }
@@ -458,7 +459,7 @@ mod tests {
             vec![],
             vec![IndexedStop::new(2, 1)],
         ];
-        let lines = route_polylines(&instance, &solution);
+        let lines = route_polylines(&sward_core::Problem::new(&instance), &solution);
         assert_eq!(lines.len(), 2);
         assert_eq!(lines[0].uav, 0);
         assert_eq!(lines[1].uav, 2);

@@ -22,7 +22,9 @@ use crate::state::commands::{
     chosen_document, geojson_export, loaded_message, opening, paper_scenarios,
     planner_chosen_message, rename_edit, DEMO_CHOICE, EMPTY_CHOICE, GENERATED_SEED,
 };
+use crate::state::document::ShapeIndex;
 use crate::state::format::{duration, grouped, percent};
+use crate::state::history::Edit;
 use crate::state::missions::{mission_formats, missions_zip, DEFAULT_MISSION_FORMAT};
 use crate::state::planning::{
     bound_method_label, parse_prove_for, parse_think_for, parse_turnaround_min, planner_entries,
@@ -506,12 +508,74 @@ fn PlanButtons(wb: Workbench, planning: PlanWorker) -> impl IntoView {
     }
 }
 
+/// The selected no-fly zone or boundary (`#airspace-panel`): what it is, its area and
+/// margin, how many regions it bars, and a Delete button.
+#[component]
+fn AirspacePanel(wb: Workbench, shape: ShapeIndex) -> impl IntoView {
+    let about = move || {
+        wb.doc.with(|doc| {
+            let ring = doc.airspace_ring(shape).unwrap_or_default();
+            let area = area(sward_core::shape::area_m2(ring));
+            match shape {
+                ShapeIndex::Zone(k) => {
+                    let zone = doc.airspace.no_fly.get(k);
+                    let title = zone.map_or_else(String::new, |z| format!("No-fly zone {}", z.label()));
+                    let margin = zone
+                        .and_then(|z| z.margin_m)
+                        .map_or_else(|| "no margin".to_string(), |m| format!("a {m} m margin included"));
+                    (title, format!("{area}, {margin}. Routes go round it; regions under it are not planned."))
+                }
+                _ => (
+                    "Field boundary".to_string(),
+                    format!("{area}. Routes stay inside it; regions outside are not planned."),
+                ),
+            }
+        })
+    };
+    let on_delete = move |_| {
+        let edit = wb.doc.with_untracked(|doc| match shape {
+            ShapeIndex::Zone(k) => doc.airspace.no_fly.get(k).map(|z| {
+                (
+                    Edit::RemoveZone { id: z.id.clone() },
+                    format!("Deleted no-fly zone {}. Ctrl+Z brings it back.", z.id),
+                )
+            }),
+            _ => Some((
+                Edit::SetBoundary(None),
+                "Removed the field's boundary. Ctrl+Z brings it back.".to_string(),
+            )),
+        });
+        if let Some((edit, said)) = edit {
+            if wb.edit(edit) {
+                wb.select_region(None);
+                wb.say(StatusLine::info(said));
+            }
+        }
+    };
+    view! {
+        <section id="airspace-panel" aria-label="No-fly zone or boundary">
+            <h2>{move || about().0}</h2>
+            <p class="hint">{move || about().1}</p>
+            <button id="delete-airspace" type="button" on:click=on_delete>"Delete"</button>
+        </section>
+    }
+}
+
 /// The selected region's panel, else a hint on how to select or draw one.
 #[component]
 fn RegionSection(wb: Workbench) -> impl IntoView {
     let selected_region = Memo::new(move |_| wb.selection.get().map(|s| s.region));
+    let selected_shape = Memo::new(move |_| {
+        selected_region
+            .get()
+            .and_then(|index| wb.doc.with(|doc| doc.shape_at(index)))
+    });
     move || {
         match selected_region.get() {
+        Some(_) if matches!(selected_shape.get(), Some(ShapeIndex::Zone(_) | ShapeIndex::Boundary)) => {
+            let shape = selected_shape.get().unwrap_or(ShapeIndex::Boundary);
+            view! { <AirspacePanel wb=wb shape=shape /> }.into_any()
+        }
         Some(index) => view! { <RegionPanel wb=wb index=index /> }.into_any(),
         None => {
             view! {

@@ -16,8 +16,8 @@ use crate::state::format::text_colour_on;
 use crate::state::mission::{battery_colour, Marker};
 use crate::state::tools::{edge_midpoints, ToolPreview};
 use crate::state::view::{
-    content_bounds, grid_lines, region_disc_radius_m, route_polylines, scale_bar_metres,
-    serving_uavs, ScreenRect, View,
+    content_bounds, grid_lines, region_disc_radius_m, scale_bar_metres, serving_uavs,
+    RoutePolyline, ScreenRect, View,
 };
 use sward_worker::browser::describe;
 
@@ -35,6 +35,11 @@ const INELIGIBLE_FILL: &str = "#dcdcdc";
 const INELIGIBLE_HATCH: &str = "#8a8a8a";
 const INELIGIBLE_OUTLINE: &str = "#616161";
 const LANDING_FILL: &str = "#555555";
+/// No-fly zones: a red wash under red hatching and outline (docs/AIRSPACE.md).
+const NO_FLY: &str = "#c0392b";
+const NO_FLY_FILL: &str = "rgba(192, 57, 43, 0.14)";
+/// The field's boundary: a dark dashed line.
+const BOUNDARY: &str = "#2b302c";
 const GRID_LINE: &str = "#e6e3d8";
 /// Laid over the background tiles so the regions and routes stay readable on them.
 const TILE_WASH: &str = "rgba(251, 250, 244, 0.45)";
@@ -61,6 +66,8 @@ pub const MAP_AREA: ScreenRect = ScreenRect {
 pub struct MapScene<'a> {
     pub instance: &'a Instance,
     pub solution: Option<&'a Solution>,
+    /// The solution's lines, round the no-fly zones.
+    pub routes: &'a [RoutePolyline],
 }
 
 /// What the workbench draws over the scenario: where the map is looking, the grid, the
@@ -184,14 +191,12 @@ pub fn draw_map_with(
     for outline in overlay.split_outlines {
         painter.split_outline(outline);
     }
-    let polylines = scene
-        .solution
-        .map(|solution| route_polylines(scene.instance, solution))
-        .unwrap_or_default();
-    for polyline in &polylines {
+    painter.airspace(&scene.instance.airspace)?;
+    let polylines = scene.routes;
+    for polyline in polylines {
         painter.route_line(uav_colour(polyline.uav), &polyline.points);
     }
-    for polyline in &polylines {
+    for polyline in polylines {
         painter.stop_markers(uav_colour(polyline.uav), polyline.stops())?;
     }
     painter.depot()?;
@@ -626,6 +631,73 @@ impl Painter<'_> {
     }
 
     /// The outline of a region split into cells, over the cells.
+    /// The no-fly zones hatched in red, the boundary dashed.
+    fn airspace(&self, airspace: &sward_core::airspace::Airspace) -> Result<(), String> {
+        let c = self.context;
+        for zone in &airspace.no_fly {
+            if zone.polygon.len() < 3 {
+                continue;
+            }
+            self.trace_ring(&zone.polygon);
+            c.set_fill_style_str(NO_FLY_FILL);
+            c.fill();
+            c.save();
+            c.clip();
+            self.hatch(&zone.polygon);
+            c.restore();
+            self.trace_ring(&zone.polygon);
+            c.set_line_join("round");
+            c.set_stroke_style_str(NO_FLY);
+            c.set_line_width(1.8);
+            c.stroke();
+        }
+        if let Some(ring) = airspace.boundary.as_deref().filter(|r| r.len() >= 3) {
+            self.trace_ring(ring);
+            c.set_stroke_style_str(BOUNDARY);
+            c.set_line_width(2.0);
+            c.set_line_dash(&dashes(&[9.0, 5.0]))
+                .map_err(js_error("cannot dash a line"))?;
+            c.stroke();
+            c.set_line_dash(&dashes(&[]))
+                .map_err(js_error("cannot dash a line"))?;
+        }
+        Ok(())
+    }
+
+    /// Lines rising to the right every 7 pixels across `ring`'s screen box (the caller
+    /// clips to the ring).
+    fn hatch(&self, ring: &[[f64; 2]]) {
+        let c = self.context;
+        let corners: Vec<(f64, f64)> = ring
+            .iter()
+            .map(|&[x, y]| self.view.to_screen(Point::new(x, y)))
+            .collect();
+        let (mut left, mut top, mut right, mut bottom) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+        for &(x, y) in &corners {
+            left = left.min(x);
+            right = right.max(x);
+            top = top.min(y);
+            bottom = bottom.max(y);
+        }
+        // A zone far larger than the map is hatched over the map alone.
+        let (left, right) = (left.max(-10.0), right.min(MAP_SIZE_CSS_PX + 10.0));
+        let (top, bottom) = (top.max(-10.0), bottom.min(MAP_SIZE_CSS_PX + 10.0));
+        if !(left < right && top < bottom) {
+            return;
+        }
+        let height = bottom - top;
+        c.begin_path();
+        let mut x = left - height;
+        while x <= right {
+            c.move_to(x, bottom);
+            c.line_to(x + height, top);
+            x += 7.0;
+        }
+        c.set_stroke_style_str(NO_FLY);
+        c.set_line_width(0.9);
+        c.stroke();
+    }
+
     fn split_outline(&self, ring: &[[f64; 2]]) {
         if ring.len() < 3 {
             return;

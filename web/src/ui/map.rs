@@ -28,8 +28,8 @@ use web_sys::{KeyboardEvent, MouseEvent, PointerEvent, WheelEvent};
 
 use crate::state::autosave::{load, store};
 use crate::state::map_input::{
-    added_region_message, arrow_pan, map_action, reopened_polygon_message, shortcut, wheel_pixels,
-    KeyPress, MapAction, Shortcut, WheelMode,
+    added_region_message, arrow_pan, map_action, parse_zone_margin, reopened_polygon_message,
+    shortcut, wheel_pixels, DrawTarget, KeyPress, MapAction, Shortcut, WheelMode,
 };
 use crate::state::scene::map_layers;
 use crate::state::tiles::{
@@ -152,7 +152,8 @@ fn typing_into(target: Option<&web_sys::Element>) -> bool {
 
 /// Carries out what a tool reported ([`map_action`]): an edit, a depot move, a pan.
 fn apply_outcome(wb: Workbench, outcome: ToolOutcome) {
-    match wb.doc.with_untracked(|doc| map_action(outcome, doc)) {
+    let draw = wb.draw.get_untracked();
+    match wb.doc.with_untracked(|doc| map_action(outcome, doc, draw)) {
         MapAction::Nothing => {}
         MapAction::AddRegion { id, edit } => {
             if wb.edit(edit) {
@@ -179,6 +180,15 @@ fn apply_outcome(wb: Workbench, outcome: ToolOutcome) {
                 wb.say(StatusLine::info(format!(
                     "Deleted region {id}. Ctrl+Z brings it back."
                 )));
+            }
+        }
+        MapAction::Airspace { edit, said } => {
+            if wb.edit(edit) {
+                wb.say(StatusLine::info(said));
+            } else if wb.tools.with_value(|tools| tools.tool()) == Tool::Polygon {
+                wb.tools.update_value(|tools| tools.reopen_last_polygon());
+                let refused = wb.status.with_untracked(|line| line.text.clone());
+                wb.say(StatusLine::error(reopened_polygon_message(&refused)));
             }
         }
         MapAction::Edit(edit) => {
@@ -364,6 +374,7 @@ fn draw_map(wb: Workbench, canvas: &web_sys::HtmlCanvasElement, ratio: f64, bg: 
                         MapScene {
                             instance: layers.instance,
                             solution: layers.solution,
+                            routes: layers.routes,
                         },
                         MapOverlay {
                             view: Some(view),
@@ -565,6 +576,7 @@ fn Toolbar(
     view! {
         <div class="toolbar" role="toolbar" aria-label="Map tools" aria-orientation="vertical">
             <ToolButtons wb=wb />
+            <DrawChoice wb=wb />
             <ZoomButtons wb=wb />
             <HistoryButtons wb=wb />
             <button
@@ -610,6 +622,61 @@ fn ToolButtons(wb: Workbench) -> impl IntoView {
     view! {
         <div class="tool-group" role="group" aria-label="Tools">
             {tool_buttons}
+        </div>
+    }
+}
+
+/// What a drawn shape becomes (a region, a no-fly zone grown by its margin, the field's
+/// boundary), and the margin.
+#[component]
+fn DrawChoice(wb: Workbench) -> impl IntoView {
+    let options = DrawTarget::ALL
+        .iter()
+        .map(|&target| {
+            view! {
+                <option value=target.value() selected=move || wb.draw.get().target == target>
+                    {target.label()}
+                </option>
+            }
+        })
+        .collect_view();
+    let on_target = move |event: ev::Event| {
+        if let Some(target) = DrawTarget::from_value(&event_target_value(&event)) {
+            wb.draw.update(|draw| draw.target = target);
+        }
+    };
+    let on_margin = move |event: ev::Event| {
+        let text = event_target_value(&event);
+        match parse_zone_margin(&text) {
+            Ok(margin_m) => wb.draw.update(|draw| draw.margin_m = margin_m),
+            Err(why) => {
+                wb.say(StatusLine::error(why));
+                // The field shows the margin in use again.
+                wb.draw.update(|_| {});
+            }
+        }
+    };
+    view! {
+        <div class="tool-group draw-as" role="group" aria-label="Draw">
+            <label for="draw-target">"Draw"</label>
+            <select
+                id="draw-target"
+                title="What the drawing tools make: a region to seed, a no-fly zone the routes go round, or the field's boundary"
+                on:change=on_target
+            >
+                {options}
+            </select>
+            <label for="zone-margin">"Margin (m)"</label>
+            <input
+                id="zone-margin"
+                type="number"
+                min="0"
+                step="1"
+                title="The safety margin a drawn no-fly zone grows by"
+                prop:value=move || wb.draw.get().margin_m.to_string()
+                disabled=move || wb.draw.get().target != DrawTarget::NoFly
+                on:change=on_margin
+            />
         </div>
     }
 }

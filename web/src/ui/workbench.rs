@@ -14,9 +14,10 @@ use leptos::prelude::*;
 use sward_core::{Instance, Point};
 
 use crate::state::autosave::{save_string, store, SaveGate, AUTOSAVE_KEY};
-use crate::state::document::{BuiltInstance, Document, Outline, RegionInfo};
+use crate::state::document::{BuiltInstance, Document, RegionInfo};
 use crate::state::fields::{capitalized, RefusedFields};
 use crate::state::history::{Edit, History};
+use crate::state::map_input::DrawAs;
 use crate::state::mission::Playback;
 use crate::state::planning::{CampaignRun, PlannedRun};
 pub use crate::state::status::StatusLine;
@@ -63,19 +64,6 @@ pub fn view_after_shift(view: View, shift: [f64; 2]) -> View {
     )
 }
 
-/// The document regions' outlines as the editing tools hit-test them: a polygon's ring,
-/// or an empty ring for a region known by its position (not pickable on the map).
-pub fn tool_rings(document: &Document) -> Vec<Vec<[f64; 2]>> {
-    document
-        .regions
-        .iter()
-        .map(|region| match &region.outline {
-            Outline::Polygon(ring) => ring.clone(),
-            Outline::Point(_) => Vec::new(),
-        })
-        .collect()
-}
-
 /// Every signal of the page's state, `Copy` so handlers can capture it whole.
 #[derive(Clone, Copy)]
 pub struct Workbench {
@@ -108,7 +96,8 @@ pub struct Workbench {
     pub built: Memo<BuiltInstance>,
     /// What the region panel shows about each document region.
     pub info: Memo<Vec<RegionInfo>>,
-    /// The document's outlines for the tools' hit-testing ([`tool_rings`]).
+    /// The document's shapes for the tools' hit-testing ([`Document::shape_rings`]: the
+    /// regions, the no-fly zones, the boundary).
     pub shapes: Memo<Vec<Vec<[f64; 2]>>>,
     /// Where the map looks.
     pub view: RwSignal<View>,
@@ -117,6 +106,9 @@ pub struct Workbench {
     pub tool: RwSignal<Tool>,
     pub selection: RwSignal<Option<Selection>>,
     pub preview: RwSignal<Option<ToolPreview>>,
+    /// What a drawn shape becomes (a region, a no-fly zone, the boundary) and a zone's
+    /// margin.
+    pub draw: RwSignal<DrawAs>,
 }
 
 impl Workbench {
@@ -145,7 +137,8 @@ impl Workbench {
             playback: RwSignal::new(Playback::default()),
             built,
             info: Memo::new(move |_| doc.with(Document::region_info)),
-            shapes: Memo::new(move |_| doc.with(tool_rings)),
+            shapes: Memo::new(move |_| doc.with(Document::shape_rings)),
+            draw: RwSignal::new(DrawAs::default()),
             view,
             tools: StoredValue::new(ToolState::new()),
             tool: RwSignal::new(Tool::Select),
@@ -467,6 +460,7 @@ fn sentence(text: &str) -> String {
 mod tests {
     use super::*;
     use crate::state::document::tests::small_document;
+    use crate::state::document::Outline;
     use sward_core::Point;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -507,17 +501,31 @@ mod tests {
         assert_eq!(frame_shift(&before, &after), Some([-4.0, -2.0]));
     }
 
-    /// Point regions have no ring to pick; polygons keep theirs.
+    /// Point regions have no ring to pick; polygons keep theirs; the zones and the
+    /// boundary follow the regions.
     #[test]
     fn tools_see_polygons_and_empty_rings_for_points() {
         let mut document = small_document();
         let mut point = document.new_region(Outline::Point([5.0, 5.0]));
         point.circles = Some(3);
         document.regions.push(point);
-        let rings = tool_rings(&document);
-        assert_eq!(rings.len(), 2);
+        let zone = document.new_zone(&[[300.0, 0.0], [320.0, 0.0], [320.0, 20.0]], 0.0);
+        document.airspace.no_fly.push(zone);
+        document.airspace.boundary = Some(vec![[-900.0, -900.0], [900.0, -900.0], [900.0, 900.0]]);
+        let rings = document.shape_rings();
+        assert_eq!(rings.len(), 4);
         assert_eq!(rings[0].len(), 4);
         assert!(rings[1].is_empty());
+        assert_eq!(rings[2].len(), 3);
+        assert_eq!(
+            document.shape_at(2),
+            Some(crate::state::document::ShapeIndex::Zone(0))
+        );
+        assert_eq!(
+            document.shape_at(3),
+            Some(crate::state::document::ShapeIndex::Boundary)
+        );
+        assert_eq!(document.shape_at(4), None);
     }
 
     #[test]

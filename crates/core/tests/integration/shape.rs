@@ -3,6 +3,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use proptest::prelude::*;
+use sward_core::shape;
 use sward_core::shape::{
     area_m2, centroid, circle_area_m2, circles_for_area, counter_clockwise, dedup_ring,
     is_counter_clockwise, signed_area2, split_into_cells, validate, CellRule, ShapeError,
@@ -436,4 +437,40 @@ fn a_degenerate_region_polygon_is_refused_by_the_reader() {
         "{error}"
     );
     assert!(sward_core::Instance::from_json(&field(rect(0.0, 0.0, 0.2, 0.2))).is_ok());
+}
+
+/// A zone's safety margin grows its polygon: a 10 m square by 2 m has the area of the
+/// square, its four edges pushed out and a disc of 2 m at its corners (within the 2 % the
+/// 22.5° arcs lose), and every new vertex lies 2 m out; an L-shape keeps its notch
+/// mitred and stays simple; no margin leaves the polygon as it is.
+#[test]
+fn a_margin_grows_a_polygon_by_its_width() {
+    let square = [[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]];
+    let grown = shape::grown(&square, 2.0);
+    let want = 100.0 + 4.0 * 10.0 * 2.0 + std::f64::consts::PI * 4.0;
+    let area = shape::area_m2(&grown);
+    assert!(area < want && area > 0.98 * want, "{area} against {want}");
+    for [x, y] in &grown {
+        let outside = (x.clamp(0.0, 10.0) - x).hypot(y.clamp(0.0, 10.0) - y);
+        assert!(
+            (outside - 2.0).abs() < 1e-9,
+            "({x}, {y}) lies {outside} m out"
+        );
+    }
+    shape::validate(&grown, 0.1).expect("simple");
+    let notched = [
+        [0.0, 0.0],
+        [20.0, 0.0],
+        [20.0, 10.0],
+        [10.0, 10.0],
+        [10.0, 20.0],
+        [0.0, 20.0],
+    ];
+    let grown = shape::grown(&notched, 1.0);
+    shape::validate(&grown, 0.1).expect("simple");
+    assert!(
+        grown.iter().any(|&p| p == [11.0, 11.0]),
+        "the notch's corner mitred"
+    );
+    assert_eq!(shape::grown(&square, 0.0), square.to_vec());
 }
