@@ -1423,6 +1423,26 @@ fn a_whole_campaign_of_five_regions_and_four_drones_survives_a_reload() -> Resul
     assert_eq!(degradation()?, 0.55, "redo applies it again");
     browser.screenshot(&out.join("3-degradation.png"))?;
 
+    // A no-fly zone drawn with the rectangle tool between the first two regions, with
+    // its safety margin (docs/AIRSPACE.md): the routes go round it.
+    browser.set_value("#draw-target", "no-fly")?;
+    browser.set_value("#zone-margin", "6")?;
+    browser.click(&browser.find("#tool-rectangle")?)?;
+    browser.drag_canvas(&map, (-60, -170), (60, -110))?;
+    browser.wait_for_number(&map, "data-zones", 1, "the drawn no-fly zone")?;
+    let said = browser.status()?;
+    assert!(
+        said.starts_with("Added no-fly zone z1 with a 6 m margin"),
+        "status: {said:?}"
+    );
+    assert_eq!(
+        browser.number_attribute(&map, "data-regions")?,
+        Some(CAMPAIGN.len()),
+        "a zone is no region"
+    );
+    browser.set_value("#draw-target", "region")?;
+    browser.click(&browser.find("#tool-select")?)?;
+
     // A fleet size the document refuses holds Plan back, saying why, until mended.
     browser.set_value("#uav-count", "0")?;
     browser.click(&browser.find("#plan-button")?)?;
@@ -1549,6 +1569,11 @@ fn a_whole_campaign_of_five_regions_and_four_drones_survives_a_reload() -> Resul
         browser.number_attribute(&map, "data-regions")?,
         Some(CAMPAIGN.len()),
         "the drawn regions are restored after a reload"
+    );
+    assert_eq!(
+        browser.number_attribute(&map, "data-zones")?,
+        Some(1),
+        "the no-fly zone is restored after a reload"
     );
     let status = browser.status()?;
     assert!(

@@ -561,6 +561,7 @@ pub fn MapPanel(wb: Workbench, children: Children) -> impl IntoView {
         {children()}
         <MapCanvas wb=wb background=background />
         </div>
+        <DrawChoice wb=wb />
         <TilesControl background=background />
         <ShortcutsDialog dialog_ref=dialog_ref help_open=help_open />
     }
@@ -576,7 +577,6 @@ fn Toolbar(
     view! {
         <div class="toolbar" role="toolbar" aria-label="Map tools" aria-orientation="vertical">
             <ToolButtons wb=wb />
-            <DrawChoice wb=wb />
             <ZoomButtons wb=wb />
             <HistoryButtons wb=wb />
             <button
@@ -657,8 +657,9 @@ fn DrawChoice(wb: Workbench) -> impl IntoView {
         }
     };
     view! {
-        <div class="tool-group draw-as" role="group" aria-label="Draw">
-            <label for="draw-target">"Draw"</label>
+        <fieldset id="draw-control" class="draw-control">
+            <legend>"Drawing tools make"</legend>
+            <label for="draw-target" class="label">"Draw"</label>
             <select
                 id="draw-target"
                 title="What the drawing tools make: a region to seed, a no-fly zone the routes go round, or the field's boundary"
@@ -666,7 +667,7 @@ fn DrawChoice(wb: Workbench) -> impl IntoView {
             >
                 {options}
             </select>
-            <label for="zone-margin">"Margin (m)"</label>
+            <label for="zone-margin">"Zone margin (m)"</label>
             <input
                 id="zone-margin"
                 type="number"
@@ -677,7 +678,7 @@ fn DrawChoice(wb: Workbench) -> impl IntoView {
                 disabled=move || wb.draw.get().target != DrawTarget::NoFly
                 on:change=on_margin
             />
-        </div>
+        </fieldset>
     }
 }
 
@@ -790,6 +791,7 @@ fn MapCanvas(wb: Workbench, background: Background) -> impl IntoView {
             data-tiles-drawn="0"
             data-mission-time=move || format!("{:.1}", wb.playback.with(|playback| playback.t_s))
             data-regions=move || wb.doc.with(|doc| doc.regions.len()).to_string()
+            data-zones=move || wb.doc.with(|doc| doc.airspace.no_fly.len()).to_string()
             data-selected=move || {
                 wb.selection.get().map(|selection| selection.region.to_string()).unwrap_or_default()
             }
