@@ -50,6 +50,12 @@ pub struct Args {
     /// (DO_SET_ACTUATOR) or ardupilot (DO_SET_SERVO) [default: px4].
     #[arg(long)]
     firmware: Option<String>,
+    /// What the missions' altitudes are above: relative (the take-off point,
+    /// MAV_FRAME_GLOBAL_RELATIVE_ALT) or terrain (the ground under the drone,
+    /// MAV_FRAME_GLOBAL_TERRAIN_ALT: ArduPilot with terrain data or a rangefinder,
+    /// docs/MISSIONS.md) [default: relative].
+    #[arg(long, value_name = "FRAME")]
+    altitude_frame: Option<String>,
     /// With a campaign file for PLAN: the sortie (from 1) to export, on the instance
     /// of what the sorties before it left.
     #[arg(long, value_name = "K")]
@@ -98,6 +104,10 @@ fn options(args: &Args) -> Result<ExportOptions> {
         firmware: match &args.firmware {
             Some(name) => name.parse()?,
             None => defaults.firmware,
+        },
+        altitude_frame: match &args.altitude_frame {
+            Some(name) => name.parse()?,
+            None => defaults.altitude_frame,
         },
     })
 }

@@ -664,6 +664,12 @@ impl Painter<'_> {
         Ok(())
     }
 
+    /// The world point under the canvas point `(left, top)`.
+    fn world_of(&self, left: f64, top: f64) -> [f64; 2] {
+        let p = self.view.to_world(left, top);
+        [p.x, p.y]
+    }
+
     /// Lines rising to the right every 7 pixels across `ring`'s screen box (the caller
     /// clips to the ring).
     fn hatch(&self, ring: &[[f64; 2]]) {
@@ -959,6 +965,27 @@ impl Painter<'_> {
             bar_top + 6.0,
         )
         .map_err(js_error("cannot draw the legend"))?;
+
+        // The no-fly swatch under it, hatched as the zones are.
+        let zone_top = text_top - 6.0;
+        c.set_fill_style_str(NO_FLY_FILL);
+        c.fill_rect(swatch_left, zone_top, swatch_width, 12.0);
+        c.save();
+        c.begin_path();
+        c.rect(swatch_left, zone_top, swatch_width, 12.0);
+        c.clip();
+        self.hatch(&[
+            self.world_of(swatch_left, zone_top + 12.0),
+            self.world_of(swatch_left + swatch_width, zone_top),
+        ]);
+        c.restore();
+        c.set_stroke_style_str(NO_FLY);
+        c.set_line_width(1.0);
+        c.stroke_rect(swatch_left, zone_top, swatch_width, 12.0);
+        c.set_fill_style_str(INK);
+        c.set_text_align("left");
+        c.fill_text("no-fly zone", swatch_left + swatch_width + 8.0, text_top)
+            .map_err(js_error("cannot draw the legend"))?;
 
         // The scale bar, at most 140 px long, flush right.
         let metres = scale_bar_metres(140.0 / self.view.pixels_per_metre);

@@ -44,11 +44,18 @@ pub struct Item {
 }
 
 impl Item {
-    fn at(command: u32, first: [f64; 4], [lon, lat]: [f64; 2], altitude_m: f64) -> Item {
+    /// A navigation item to `[lon, lat]` at `altitude_m` in `frame`.
+    fn at(
+        command: u32,
+        first: [f64; 4],
+        [lon, lat]: [f64; 2],
+        altitude_m: f64,
+        frame: u32,
+    ) -> Item {
         let [p1, p2, p3, p4] = first;
         Item {
             command,
-            frame: FRAME_GLOBAL_RELATIVE_ALT,
+            frame,
             params: [p1, p2, p3, p4, lat, lon, altitude_m],
         }
     }
@@ -100,7 +107,7 @@ impl Item {
 
     /// Whether it flies somewhere (its parameters 5 to 7 are a position).
     pub fn is_navigation(&self) -> bool {
-        self.frame == FRAME_GLOBAL_RELATIVE_ALT
+        self.frame != FRAME_MISSION
     }
 }
 
@@ -136,9 +143,12 @@ pub fn items(flight: &Flight<'_>, uav: usize, route: &[IndexedStop]) -> Vec<Item
     let physics = &flight.instance.physics;
     let options = &flight.options;
     let altitude = options.altitude_of(uav);
+    let frame = options.altitude_frame.mav_frame();
+    let nav =
+        |command, first, lon_lat, altitude_m| Item::at(command, first, lon_lat, altitude_m, frame);
     let circles: usize = route.iter().map(|s| s.circles as usize).sum();
     let mut items = Vec::with_capacity(4 + 3 * route.len() + 2 * circles);
-    items.push(Item::at(
+    items.push(nav(
         NAV_TAKEOFF,
         [0.0; 4],
         flight.lon_lat(launch_point(flight, uav, problem.depot)),
@@ -150,12 +160,7 @@ pub fn items(flight: &Flight<'_>, uav: usize, route: &[IndexedStop]) -> Vec<Item
     let legs = problem.route_paths(route);
     let corners = |items: &mut Vec<Item>, leg: usize| {
         for &p in legs.get(leg).into_iter().flatten() {
-            items.push(Item::at(
-                NAV_WAYPOINT,
-                [0.0; 4],
-                flight.lon_lat(p),
-                altitude,
-            ));
+            items.push(nav(NAV_WAYPOINT, [0.0; 4], flight.lon_lat(p), altitude));
         }
     };
     for (k, stop) in route.iter().enumerate() {
@@ -171,7 +176,7 @@ pub fn items(flight: &Flight<'_>, uav: usize, route: &[IndexedStop]) -> Vec<Item
         for (n, &p) in points.iter().enumerate() {
             let at = flight.lon_lat(p);
             // Acceptance radius: a circle is reached within its radius of its centre.
-            items.push(Item::at(
+            items.push(nav(
                 NAV_WAYPOINT,
                 [0.0, physics.circle_radius_m, 0.0, 0.0],
                 at,
@@ -180,7 +185,7 @@ pub fn items(flight: &Flight<'_>, uav: usize, route: &[IndexedStop]) -> Vec<Item
             if n == 0 {
                 items.push(seeder(flight, true));
             }
-            items.push(Item::at(
+            items.push(nav(
                 NAV_LOITER_TIME,
                 [physics.seconds_per_circle, 0.0, 0.0, 0.0],
                 at,
@@ -190,7 +195,7 @@ pub fn items(flight: &Flight<'_>, uav: usize, route: &[IndexedStop]) -> Vec<Item
         items.push(seeder(flight, false));
     }
     corners(&mut items, route.len());
-    items.push(Item::at(
+    items.push(nav(
         NAV_LAND,
         [0.0; 4],
         flight.lon_lat(launch_point(flight, uav, problem.landing)),

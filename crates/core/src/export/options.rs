@@ -37,6 +37,51 @@ impl std::str::FromStr for Firmware {
     }
 }
 
+/// What the missions' altitudes are measured from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum AltitudeFrame {
+    /// Above the take-off point (`MAV_FRAME_GLOBAL_RELATIVE_ALT`, 3; QGroundControl's
+    /// "relative to launch").
+    #[default]
+    Relative,
+    /// Above the ground under the drone (`MAV_FRAME_GLOBAL_TERRAIN_ALT`, 10;
+    /// QGroundControl's terrain frame): the autopilot needs the terrain's height there,
+    /// from terrain data or a downward rangefinder (docs/MISSIONS.md).
+    Terrain,
+}
+
+impl AltitudeFrame {
+    /// The MAVLink frame of the navigation items.
+    pub fn mav_frame(self) -> u32 {
+        match self {
+            AltitudeFrame::Relative => 3,
+            AltitudeFrame::Terrain => 10,
+        }
+    }
+
+    /// QGroundControl's `AltitudeMode` (its `AltMode` enum: 1 relative, 4 terrain frame).
+    pub fn qgc_altitude_mode(self) -> u32 {
+        match self {
+            AltitudeFrame::Relative => 1,
+            AltitudeFrame::Terrain => 4,
+        }
+    }
+}
+
+impl std::str::FromStr for AltitudeFrame {
+    type Err = InputError;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.to_ascii_lowercase().as_str() {
+            "relative" => Ok(AltitudeFrame::Relative),
+            "terrain" => Ok(AltitudeFrame::Terrain),
+            _ => Err(InputError::Other(format!(
+                "unknown altitude frame {s:?}: relative or terrain"
+            ))),
+        }
+    }
+}
+
 /// One kind of feature alone, for formats that hold one geometry type a layer and short
 /// field names (a Shapefile: ten characters).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -82,7 +127,7 @@ impl std::str::FromStr for Layer {
             .find(|l| l.name() == s)
             .ok_or_else(|| {
                 InputError::Other(format!(
-                    "unknown layer {s:?}: one of regions, region-points, routes, stops"
+                    "unknown layer {s:?}: one of regions, region-points, routes, stops, airspace"
                 ))
             })
     }
@@ -114,6 +159,8 @@ pub struct ExportOptions {
     /// within the reserve).
     pub launch_spacing_m: f64,
     pub firmware: Firmware,
+    /// What the altitudes are above: the take-off point or the terrain.
+    pub altitude_frame: AltitudeFrame,
 }
 
 impl Default for ExportOptions {
@@ -129,6 +176,7 @@ impl Default for ExportOptions {
             actuator: 1,
             launch_spacing_m: 5.0,
             firmware: Firmware::Px4,
+            altitude_frame: AltitudeFrame::Relative,
         }
     }
 }
@@ -188,6 +236,12 @@ impl ExportOptions {
             return refuse(format!(
                 "launch spacing {spacing} m is not from 0 to {MOST_LAUNCH_SPACING_M} m"
             ));
+        }
+        if self.altitude_frame == AltitudeFrame::Terrain && self.firmware == Firmware::Px4 {
+            return refuse(
+                "--altitude-frame terrain is MAVLink's GLOBAL_TERRAIN_ALT, which ArduPilot flies and PX4's missions do not take: use --firmware ardupilot, or relative altitudes"
+                    .to_string(),
+            );
         }
         for (what, pwm) in [("open", self.pwm_open_us), ("closed", self.pwm_closed_us)] {
             if !PWM_RANGE_US.contains(&pwm) {

@@ -30,8 +30,6 @@ fn vehicle_type(rotors: u32) -> u32 {
         _ => 13,
     }
 }
-/// QGroundControl's altitude mode "relative to launch".
-const ALTITUDE_RELATIVE: u32 = 1;
 
 impl ExportFormat for Qgc {
     fn info(&self) -> &'static FormatInfo {
@@ -71,6 +69,9 @@ fn geofence(flight: &Flight<'_>) -> Vec<Value> {
 fn plan_text(flight: &Flight<'_>, mission: &[Item]) -> String {
     let [lon, lat] = flight.lon_lat(flight.problem.depot);
     let speed = flight.instance.physics.speed_mps;
+    // QGroundControl's altitude mode of the options' frame: relative to launch, or its
+    // terrain frame.
+    let altitude_mode = flight.options.altitude_frame.qgc_altitude_mode();
     let simple: Vec<Value> = mission
         .iter()
         .enumerate()
@@ -88,7 +89,7 @@ fn plan_text(flight: &Flight<'_>, mission: &[Item]) -> String {
                 "frame": item.frame,
                 "params": item.params,
                 "Altitude": altitude,
-                "AltitudeMode": ALTITUDE_RELATIVE,
+                "AltitudeMode": altitude_mode,
                 "AMSLAltAboveTerrain": null,
             })
         })
@@ -103,7 +104,7 @@ fn plan_text(flight: &Flight<'_>, mission: &[Item]) -> String {
             "vehicleType": vehicle_type(flight.instance.physics.rotors),
             "cruiseSpeed": speed,
             "hoverSpeed": speed,
-            "globalPlanAltitudeMode": ALTITUDE_RELATIVE,
+            "globalPlanAltitudeMode": altitude_mode,
             "plannedHomePosition": [lat, lon, 0.0],
             "items": simple,
         },

@@ -545,3 +545,40 @@ fn exports_fly_round_the_zones_and_fence_them() {
     assert!(kml[0].text.contains("No-fly zone tree row"));
     assert!(kml[0].text.contains("Field boundary"));
 }
+
+/// `--altitude-frame terrain`: every navigation item of an ArduPilot mission flies in
+/// MAVLink's terrain frame (10) and the `.plan` says QGroundControl's terrain frame (4);
+/// PX4, whose missions do not take it, is refused in one line.
+#[test]
+fn the_terrain_frame_is_for_ardupilot() {
+    let terrain = ExportOptions {
+        firmware: super::options::Firmware::ArduPilot,
+        altitude_frame: super::options::AltitudeFrame::Terrain,
+        ..ExportOptions::default()
+    };
+    let (instance, plan) = (field(), plan());
+    let flight = Flight::new(&instance, &plan, terrain).expect("fits");
+    let mission = items(&flight, 0, &flight.routes[0]);
+    assert!(mission
+        .iter()
+        .filter(|i| i.is_navigation())
+        .all(|i| i.frame == 10));
+    assert!(mission
+        .iter()
+        .filter(|i| !i.is_navigation())
+        .all(|i| i.frame == mission::FRAME_MISSION));
+    let plans = files("qgc", terrain).expect("exports");
+    let doc: serde_json::Value = serde_json::from_str(&plans[0].text).expect("json");
+    assert_eq!(doc["mission"]["globalPlanAltitudeMode"], 4);
+    assert!(doc["mission"]["items"]
+        .as_array()
+        .expect("items")
+        .iter()
+        .all(|i| i["AltitudeMode"] == 4));
+    let px4 = ExportOptions {
+        firmware: super::options::Firmware::Px4,
+        ..terrain
+    };
+    let err = files("qgc", px4).expect_err("refused").to_string();
+    assert!(err.contains("PX4") && !err.contains('\n'), "{err}");
+}
