@@ -282,8 +282,7 @@ pub fn grown(polygon: &[[f64; 2]], margin_m: f64) -> Vec<[f64; 2]> {
         [dy / length, -dx / length]
     };
     let mut out = Vec::with_capacity(2 * n);
-    for k in 0..n {
-        let [x, y] = ring[k];
+    for (k, &[x, y]) in ring.iter().enumerate() {
         let (before, after) = (normal(k + n - 1), normal(k));
         let turn = before[0] * after[1] - before[1] * after[0];
         let dot = before[0] * after[0] + before[1] * after[1];
