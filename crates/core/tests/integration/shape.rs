@@ -468,9 +468,6 @@ fn a_margin_grows_a_polygon_by_its_width() {
     ];
     let grown = shape::grown(&notched, 1.0);
     shape::validate(&grown, 0.1).expect("simple");
-    assert!(
-        grown.contains(&[11.0, 11.0]),
-        "the notch's corner mitred"
-    );
+    assert!(grown.contains(&[11.0, 11.0]), "the notch's corner mitred");
     assert_eq!(shape::grown(&square, 0.0), square.to_vec());
 }
