@@ -4,7 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::model::Point;
+use crate::point::Point;
 
 /// A place the fleet must not fly over: a simple polygon in the local frame, its safety
 /// margin already in it.

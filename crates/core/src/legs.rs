@@ -13,8 +13,8 @@ use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
 use crate::airspace::{Corner, Obstacles};
-use crate::model::Point;
 use crate::planner::order::Total;
+use crate::point::Point;
 
 /// No corner (a path's start, an untabled node).
 const NONE: u32 = u32::MAX;

@@ -32,6 +32,7 @@ pub mod near;
 pub mod pattern;
 pub mod plan;
 pub mod planner;
+pub mod point;
 pub mod problem;
 pub mod rng;
 pub mod scenario;

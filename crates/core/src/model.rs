@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::airspace::{Airspace, NoFlyZone};
 use crate::error::InputError;
+pub use crate::point::Point;
 
 /// The `format` tag of an instance file.
 pub const INSTANCE_FORMAT: &str = "sward-instance/1";
@@ -18,29 +19,6 @@ pub const ELIGIBLE_MAX: f64 = 0.8;
 /// the default of [`Physics::seed_kg_per_circle`]; calibrated by `sward calibrate`
 /// (docs/CALIBRATION.md) and re-exported by `calibration`.
 pub const SEED_KG_PER_CIRCLE: f64 = 0.15;
-
-/// A point of the depot's local metric frame (x east, y north, metres).
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct Point {
-    pub x: f64,
-    pub y: f64,
-}
-
-impl Point {
-    pub const ORIGIN: Point = Point { x: 0.0, y: 0.0 };
-
-    pub fn new(x: f64, y: f64) -> Self {
-        Point { x, y }
-    }
-
-    /// Euclidean distance in metres, in `f64` as docs/MODEL.md fixes: `sqrt(dx^2 + dy^2)`,
-    /// correctly rounded on every target (unlike `hypot`, which differs between libms).
-    #[inline]
-    pub fn distance(self, other: Point) -> f64 {
-        let (dx, dy) = (self.x - other.x, self.y - other.y);
-        (dx * dx + dy * dy).sqrt()
-    }
-}
 
 /// Where the local frame's origin (the depot) lies on the WGS84 ellipsoid.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
