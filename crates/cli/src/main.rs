@@ -14,7 +14,7 @@ mod campaign;
 mod eval;
 mod export;
 mod generate;
-mod import_geojson;
+mod import;
 mod import_top;
 mod io;
 mod planning;
@@ -62,9 +62,11 @@ enum Command {
     /// Export a plan for the tools that map and fly it: GeoJSON (RFC 7946), KML 2.2, and
     /// flight missions (QGroundControl plans, MAVLink waypoint files), docs/FIELD.md's items.
     Export(export::Args),
-    /// Read regions drawn in a GIS or on a web map (GeoJSON, WGS84) into a
-    /// sward-instance/1, saying what was skipped and why.
-    ImportGeojson(import_geojson::Args),
+    /// Read a field from the tools crews use (GeoJSON, KML, KMZ, an ESRI Shapefile in any
+    /// CRS its .prj names, or a zip of one) into a sward-instance/1: regions, no-fly
+    /// zones, the boundary, the depot; saying what was skipped and why.
+    #[command(alias = "import-geojson")]
+    Import(import::Args),
     /// Convert a Chao team-orienteering file into a sward-instance/1.
     ImportTop(import_top::Args),
     /// List the planners.
@@ -172,7 +174,7 @@ fn run(command: Command) -> Result<ExitCode> {
         Command::Eval(args) => return eval::run(args),
         Command::Bound(args) => bound::run(args)?,
         Command::Export(args) => export::run(args)?,
-        Command::ImportGeojson(args) => import_geojson::run(args)?,
+        Command::Import(args) => import::run(args)?,
         Command::ImportTop(args) => import_top::run(args)?,
         Command::Planners => planners()?,
         Command::Airframes(args) => airframes::run(args)?,

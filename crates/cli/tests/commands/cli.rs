@@ -1011,3 +1011,62 @@ fn an_airframe_field_plans_within_its_reserve() {
     );
     assert_refused(&o, "unknown airframe");
 }
+
+/// A field file of `sward-import`'s test data.
+fn field_file(name: &str) -> String {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../import/tests/data")
+        .join(name)
+        .to_string_lossy()
+        .into_owned()
+}
+
+/// `sward import` reads a projected Shapefile beside its .dbf and .prj (saying the CRS),
+/// a KMZ, and GeoJSON under its old name `import-geojson`, with the degradation in an
+/// attribute of another name; each gives the field's three regions and its no-fly zone,
+/// and the instance plans.
+#[test]
+fn import_reads_shapefiles_kmz_and_geojson() {
+    for (file, says) in [
+        ("field-utm.shp", "reprojected from WGS_1984_UTM_Zone_50N"),
+        ("field.kmz", "imported 3 regions"),
+        ("field.geojson", "imported 3 regions"),
+    ] {
+        let command = if file.ends_with(".geojson") {
+            "import-geojson"
+        } else {
+            "import"
+        };
+        let o = sward(
+            &[
+                command,
+                &field_file(file),
+                "--degradation-field",
+                "degr_level",
+            ],
+            None,
+        );
+        assert_eq!(o.status.code(), Some(0), "{file}: {}", stderr(&o));
+        assert!(stderr(&o).contains(says), "{file}: {}", stderr(&o));
+        let instance = sward_core::Instance::from_json(&stdout(&o))
+            .expect("an instance")
+            .instance;
+        assert_eq!(instance.regions.len(), 3, "{file}");
+        assert_eq!(instance.airspace.no_fly.len(), 1, "{file}");
+        let plan = sward(&["solve", "-", "--planner", "greedy"], Some(&stdout(&o)));
+        assert_eq!(plan.status.code(), Some(0), "{file}: {}", stderr(&plan));
+    }
+}
+
+/// A Shapefile in metres without its .prj, and a KMZ without a KML, are refused in one
+/// line that says what is missing.
+#[test]
+fn import_refuses_what_it_cannot_place() {
+    let o = sward(&["import", &field_file("no-prj.shp")], None);
+    assert_refused(
+        &o,
+        "has no .prj and its coordinates are not longitudes and latitudes",
+    );
+    let o = sward(&["import", &field_file("no-kml.kmz")], None);
+    assert_refused(&o, "holds no .kml document");
+}
