@@ -3,6 +3,8 @@
 
 use proj4rs::proj::Proj;
 
+use crate::error::one_line;
+
 /// How one CRS's coordinates become WGS84's.
 #[derive(Debug)]
 enum Method {
@@ -48,13 +50,13 @@ impl ToWgs84 {
         let proj = proj4wkt::wkt_to_projstring(wkt).map_err(|e| {
             format!(
                 "the .prj's CRS {name:?} is not one Sward can reproject ({})",
-                super::one_line(&e.to_string())
+                one_line(&e.to_string())
             )
         })?;
         let from = Proj::from_proj_string(&proj).map_err(|e| {
             format!(
                 "the .prj's CRS {name:?} ({proj}) is not one Sward can reproject ({})",
-                super::one_line(&e.to_string())
+                one_line(&e.to_string())
             )
         })?;
         let to = Proj::from_proj_string(WGS84).map_err(|e| e.to_string())?;

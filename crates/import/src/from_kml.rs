@@ -8,7 +8,7 @@ use kml::types::{Element, Geometry, LinearRing, Placemark};
 use kml::Kml;
 use serde_json::Value;
 
-use crate::{one_line, refuse, ImportError};
+use crate::error::{one_line, refuse, ImportError};
 
 /// The placemarks of `text` as features, in document order.
 pub fn features(text: &str) -> Result<Vec<Feature>, ImportError> {

@@ -10,7 +10,7 @@ use shapefile::dbase::FieldValue;
 use shapefile::{PolygonRing, Shape};
 
 use crate::crs::ToWgs84;
-use crate::{one_line, refuse, ImportError};
+use crate::error::{one_line, refuse, ImportError};
 
 /// A Shapefile's files, as bytes: the `.shp`, and the `.dbf` and `.prj` where they came.
 #[derive(Debug, Clone)]

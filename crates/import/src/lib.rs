@@ -10,6 +10,7 @@
 //! the same whatever the file. Like the core it does no IO: files arrive as bytes.
 
 mod crs;
+mod error;
 mod from_kml;
 mod from_shapefile;
 
@@ -19,7 +20,9 @@ use geojson::{Feature, FeatureCollection};
 use serde_json::Value;
 use sward_core::geojson_import::{self, Imported};
 use sward_core::Instance;
-use thiserror::Error;
+
+pub use crate::error::ImportError;
+use crate::error::{one_line, refuse};
 
 /// One file as it arrived: its name (which says its format) and its bytes.
 #[derive(Debug, Clone, Copy)]
@@ -78,19 +81,6 @@ pub struct Mapping {
 pub struct FieldImport {
     pub imported: Imported,
     pub notes: Vec<String>,
-}
-
-/// Why a field file was refused, in one line.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum ImportError {
-    #[error("{0}")]
-    Core(#[from] geojson_import::ImportError),
-    #[error("{0}")]
-    File(String),
-}
-
-fn refuse<T>(reason: impl Into<String>) -> Result<T, ImportError> {
-    Err(ImportError::File(reason.into()))
 }
 
 /// Imports `main` (with `companions`: a Shapefile's `.shx`, `.dbf` and `.prj`) into a copy
@@ -214,11 +204,6 @@ fn mapped(mut feature: Feature, mapping: &Mapping) -> Feature {
         rename_attributes(properties, mapping);
     }
     feature
-}
-
-/// Text on one line.
-fn one_line(text: &str) -> String {
-    text.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
 /// The archive's entries, each name with its bytes, or why it cannot be read.

@@ -1,5 +1,5 @@
-//! Files in and out of the document: GeoJSON import through the core (its report as lines
-//! for the page), the instance file (`sward-instance/1`) read and written, and a reader
+//! Files in and out of the document: field imports (GeoJSON through the core, KML, KMZ and
+//! Shapefiles through `sward-import`; their report as lines for the page), the instance file (`sward-instance/1`) read and written, and a reader
 //! that tells the two apart. Every import builds a new document and leaves the current one
 //! alone: a bad file is `Err(one line)` and the page keeps its work; a good one is applied
 //! as one `ReplaceAll` edit, so undo brings the old work back.
@@ -9,6 +9,7 @@ use sward_core::geo::LocalFrame;
 use sward_core::geojson_import::{self, Georeference, ImportError, Imported, NoteKind};
 use sward_core::shape;
 use sward_core::{Instance, Point};
+use sward_import::{Format, Mapping, Source};
 
 use crate::state::document::{Document, Outline};
 use crate::state::format::{file_name_safe, grouped};
@@ -31,6 +32,48 @@ pub struct ExportedFile {
     pub file_name: String,
     pub text: String,
     pub media_type: &'static str,
+}
+
+/// Reads the files chosen or dropped together: a Sward instance (a `.json` whose `format`
+/// says so), GeoJSON, KML, KMZ, or a Shapefile with its `.shx`, `.dbf` and `.prj` (or a
+/// zip of them), through `sward-import`.
+pub fn import_files(
+    files: &[(String, Vec<u8>)],
+    current: &Document,
+    mapping: &Mapping,
+) -> Result<FileImport, String> {
+    let companion = |name: &str| {
+        let lower = name.to_ascii_lowercase();
+        [".shx", ".dbf", ".prj", ".cpg"]
+            .iter()
+            .any(|e| lower.ends_with(e))
+    };
+    let Some((name, bytes)) = files
+        .iter()
+        .find(|(name, _)| !companion(name) && Format::of_name(name).is_some())
+    else {
+        return Err(match files.first() {
+            Some((name, _)) if companion(name) => format!(
+                "{name} is one part of a Shapefile: choose its .shp with it (or a zip of them)"
+            ),
+            _ => format!("Not a field file: Sward reads {}", sward_import::ACCEPTED),
+        });
+    };
+    if Format::of_name(name) == Some(Format::GeoJson) && mapping == &Mapping::default() {
+        let text = std::str::from_utf8(bytes).map_err(|_| format!("{name} is not UTF-8 text"))?;
+        return import_any(text, current);
+    }
+    let others: Vec<Source<'_>> = files
+        .iter()
+        .filter(|(other, _)| other != name)
+        .map(|(other, bytes)| Source { name: other, bytes })
+        .collect();
+    let main = Source { name, bytes };
+    import_field(current, |base| {
+        sward_import::import(main, &others, base, mapping)
+            .map(|done| (done.imported, done.notes))
+            .map_err(|e| one_line(&e.to_string()))
+    })
 }
 
 /// Reads `text` as whichever file it is: a Sward instance (its `format` says so) or
@@ -58,21 +101,34 @@ pub fn import_any(text: &str, current: &Document) -> Result<FileImport, String> 
 /// landing site is carried over to the new frame (or dropped, without a georeference),
 /// unless the file gives one.
 pub fn import_geojson(text: &str, current: &Document) -> Result<FileImport, String> {
+    import_field(current, |base| {
+        geojson_import::import(text, base)
+            .map(|imported| (imported, Vec::new()))
+            .map_err(|e| import_error(&e))
+    })
+}
+
+/// A field imported by `import` (the core's GeoJSON import, or `sward-import`'s of
+/// another format, with its conversion notes) into a document, the depot placed as
+/// [`import_geojson`] says.
+fn import_field(
+    current: &Document,
+    import: impl Fn(&Instance) -> Result<(Imported, Vec<String>), String>,
+) -> Result<FileImport, String> {
     let base = current.to_instance();
     let unanchored = Instance {
         airspace: Default::default(),
         origin: None,
         ..base.clone()
     };
-    let own = geojson_import::import(text, &unanchored).map_err(|e| import_error(&e))?;
+    let (own, conversion) = import(&unanchored)?;
     let mut lines = Vec::new();
     let imported = match (own.report.georeference, current.origin) {
-        (Some(Georeference::FirstRegion), Some(_)) => match geojson_import::import(text, &base) {
-            Ok(kept) => kept,
+        (Some(Georeference::FirstRegion), Some(_)) => match import(&base) {
+            Ok((kept, _)) => kept,
             Err(error) => {
                 lines.push(format!(
-                        "The regions do not fit around the current depot ({}): the first region became the depot",
-                        one_line(&error.to_string())
+                        "The regions do not fit around the current depot ({error}): the first region became the depot"
                     ));
                 own
             }
@@ -110,6 +166,7 @@ pub fn import_geojson(text: &str, current: &Document) -> Result<FileImport, Stri
         .map_err(|e| format!("The imported regions are not usable: {e}"))?;
 
     let mut all = vec![capitalised(&report.summary())];
+    all.extend(conversion.iter().map(|note| capitalised(note)));
     all.extend(report.notes.iter().map(|note| {
         let kind = match note.kind {
             NoteKind::Skipped => "Skipped",
@@ -239,6 +296,56 @@ mod tests {
     use sward_core::Point;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    /// A Shapefile chosen with its companions, and a KMZ, import as fields with their
+    /// regions and no-fly zone (`sward-import`'s test data); a .dbf alone says what is
+    /// missing.
+    #[test]
+    fn shapefiles_and_kmz_import_as_fields() {
+        let data = |name: &str| -> (String, Vec<u8>) {
+            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../crates/import/tests/data")
+                .join(name);
+            (name.to_string(), std::fs::read(&path).expect("test data"))
+        };
+        let current = Document::default();
+        let mapping = Mapping {
+            degradation_field: Some("degr_level".to_string()),
+            kind_field: None,
+        };
+        let shapefile = [
+            "field-utm.dbf",
+            "field-utm.shp",
+            "field-utm.prj",
+            "field-utm.shx",
+        ]
+        .map(data);
+        let kmz = [data("field.kmz")];
+        for files in [&shapefile[..], &kmz[..]] {
+            let file = import_files(files, &current, &mapping).expect("imports");
+            assert_eq!(file.document.airspace.no_fly.len(), 1);
+            assert_eq!(file.document.regions.len(), 3);
+            assert!(
+                file.lines[0].starts_with("Imported 3 regions"),
+                "{:?}",
+                file.lines
+            );
+        }
+        let reprojected = import_files(&shapefile, &current, &mapping).expect("imports");
+        assert!(
+            reprojected
+                .lines
+                .iter()
+                .any(|l| l.starts_with("Reprojected from")),
+            "{:?}",
+            reprojected.lines
+        );
+        let alone =
+            import_files(&[data("field-utm.dbf")], &current, &mapping).expect_err("refused");
+        let unmapped = import_files(&kmz, &current, &Mapping::default()).expect_err("refused");
+        assert!(unmapped.contains("missing degradation"), "{unmapped}");
+        assert!(alone.contains("one part of a Shapefile"), "{alone}");
+    }
 
     /// Three regions around a depot point, one of them refused, and a landing point.
     const SMALL_GEOJSON: &str = r#"{ "type": "FeatureCollection", "features": [

@@ -23,11 +23,12 @@ use crate::state::fields::{
     parse_optional_number, FieldEdit, FleetField, PhysicsField, FLEET_FIELDS, PHYSICS_FIELDS,
     ROTORCRAFT_FIELDS,
 };
-use crate::state::files::{export_instance, import_any, FileImport};
+use crate::state::files::{export_instance, import_files, FileImport};
 use crate::state::format::grouped;
 use crate::state::history::Edit;
 use crate::ui::download::download_text;
 use crate::ui::workbench::{StatusLine, Workbench};
+use sward_import::Mapping;
 
 /// Whether `element` has the keyboard focus.
 fn has_focus(element: &web_sys::Element) -> bool {
@@ -857,12 +858,78 @@ fn physics_row(wb: Workbench, field: PhysicsField) -> impl IntoView {
     }
 }
 
-/// Import a GeoJSON or instance file, export the instance; the plan's GeoJSON export
+/// Reads every file of `files` (chosen together or dropped) and imports them as one field
+/// ([`import_files`]); a refused field changes nothing, and says why.
+fn import_file_list(
+    wb: Workbench,
+    files: web_sys::FileList,
+    report: RwSignal<Vec<String>>,
+    mapping: Mapping,
+) {
+    let files: Vec<web_sys::File> = (0..files.length()).filter_map(|k| files.get(k)).collect();
+    let Some(first) = files.first() else {
+        return;
+    };
+    let name = first.name();
+    wb.say(StatusLine::info(format!("Reading {name}…")));
+    spawn_local(async move {
+        let mut read = Vec::with_capacity(files.len());
+        for file in &files {
+            let buffer = JsFuture::from(file.array_buffer()).await;
+            match buffer {
+                Ok(buffer) => read.push((file.name(), js_sys::Uint8Array::new(&buffer).to_vec())),
+                Err(_) => {
+                    wb.say(StatusLine::error(format!(
+                        "Could not read {}: nothing was imported.",
+                        file.name()
+                    )));
+                    return;
+                }
+            }
+        }
+        let current = wb.doc.get_untracked();
+        let outcome =
+            import_files(&read, &current, &mapping).and_then(|FileImport { document, lines }| {
+                let regions = document.regions.len();
+                wb.replace_document(document)
+                    .map(|_| (regions, lines))
+                    .map_err(|e| e.to_string())
+            });
+        match outcome {
+            Ok((regions, lines)) => {
+                let mut lines = lines.into_iter();
+                let first = lines
+                    .next()
+                    .unwrap_or_else(|| format!("Imported {name}: {regions} regions."));
+                wb.say(StatusLine::info(format!(
+                    "{} Ctrl+Z brings back what was there.",
+                    sentence_of(&first)
+                )));
+                report.set(lines.collect());
+            }
+            Err(error) => {
+                wb.say(StatusLine::error(format!(
+                    "Not imported ({name}): {error}; your work is unchanged."
+                )));
+                report.set(Vec::new());
+            }
+        }
+    });
+}
+
+/// Import a field or instance file, export the instance; the plan's GeoJSON export
 /// button comes in as `children`.
 #[component]
 pub fn FilesPanel(wb: Workbench, children: Children) -> impl IntoView {
     let report = RwSignal::new(Vec::<String>::new());
     let instance_bytes = RwSignal::new(None::<usize>);
+    // The attribute that holds the degradation, where the file calls it otherwise.
+    let degradation_field = RwSignal::new(String::new());
+    let mapping = move || Mapping {
+        degradation_field: Some(degradation_field.get_untracked().trim().to_string())
+            .filter(|name| !name.is_empty()),
+        kind_field: None,
+    };
     let on_import = move |event: leptos::ev::Event| {
         let Some(input) = event
             .target()
@@ -870,56 +937,17 @@ pub fn FilesPanel(wb: Workbench, children: Children) -> impl IntoView {
         else {
             return;
         };
-        let Some(file) = input.files().and_then(|files| files.get(0)) else {
-            return;
-        };
-        let name = file.name();
-        wb.say(StatusLine::info(format!("Reading {name}…")));
-        spawn_local(async move {
-            let text = JsFuture::from(file.text()).await;
-            // The same file can be chosen again after a fix.
-            input.set_value("");
-            let text = match text.map(|value| value.as_string()) {
-                Ok(Some(text)) => text,
-                _ => {
-                    wb.say(StatusLine::error(format!(
-                        "Could not read {name}: nothing was imported."
-                    )));
-                    return;
-                }
-            };
-            let current = wb.doc.get_untracked();
-            match import_any(&text, &current) {
-                Ok(FileImport { document, lines }) => {
-                    let regions = document.regions.len();
-                    match wb.replace_document(document) {
-                        Ok(_) => {
-                            let mut lines = lines.into_iter();
-                            let first = lines
-                                .next()
-                                .unwrap_or_else(|| format!("Imported {name}: {regions} regions."));
-                            wb.say(StatusLine::info(format!(
-                                "{} Ctrl+Z brings back what was there.",
-                                sentence_of(&first)
-                            )));
-                            report.set(lines.collect());
-                        }
-                        Err(error) => {
-                            wb.say(StatusLine::error(format!(
-                                "Not imported ({name}): {error}; your work is unchanged."
-                            )));
-                            report.set(Vec::new());
-                        }
-                    }
-                }
-                Err(error) => {
-                    wb.say(StatusLine::error(format!(
-                        "Not imported ({name}): {error}; your work is unchanged."
-                    )));
-                    report.set(Vec::new());
-                }
-            }
-        });
+        if let Some(files) = input.files() {
+            import_file_list(wb, files, report, mapping());
+        }
+        // The same file can be chosen again after a fix.
+        input.set_value("");
+    };
+    let on_drop = move |event: web_sys::DragEvent| {
+        event.prevent_default();
+        if let Some(files) = event.data_transfer().and_then(|data| data.files()) {
+            import_file_list(wb, files, report, mapping());
+        }
     };
     let on_export_instance = move |_| {
         let file = wb.doc.with_untracked(export_instance);
@@ -936,16 +964,31 @@ pub fn FilesPanel(wb: Workbench, children: Children) -> impl IntoView {
         }
     };
     view! {
-        <section class="files" aria-label="Files">
+        <section
+            class="files"
+            aria-label="Files"
+            on:dragover=move |event: web_sys::DragEvent| event.prevent_default()
+            on:drop=on_drop
+        >
             <h2>"Files"</h2>
             <label for="import-file" class="file-label">
-                "Import GeoJSON or a Sward instance"
+                "Import a field (GeoJSON, KML, KMZ, a Shapefile with its .shx, .dbf and .prj, or a zip) or a Sward instance; or drop the files here"
             </label>
             <input
                 id="import-file"
                 type="file"
-                accept=".geojson,.json,application/geo+json,application/json"
+                multiple=true
+                accept=".geojson,.json,.kml,.kmz,.shp,.shx,.dbf,.prj,.cpg,.zip,application/geo+json,application/json,application/vnd.google-earth.kml+xml,application/vnd.google-earth.kmz,application/zip"
                 on:change=on_import
+            />
+            <label for="degradation-field">"Degradation attribute"</label>
+            <input
+                id="degradation-field"
+                type="text"
+                placeholder="degradation"
+                title="The attribute of the file's features that holds each region's degradation, where it is not called degradation"
+                prop:value=move || degradation_field.get()
+                on:change=move |event| degradation_field.set(event_target_value(&event))
             />
             <ul id="import-report" class="report" aria-live="polite">
                 {move || {
