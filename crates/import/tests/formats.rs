@@ -54,13 +54,12 @@ fn read(name: &str, companions: &[&str]) -> Result<FieldImport, ImportError> {
     import(Source { name, bytes: &main }, &sources, &base(), &mapping())
 }
 
+/// A region's id, degradation and area; a zone's id, name and margin.
+type Regions = Vec<(String, f64, f64)>;
+type Zones = Vec<(String, Option<String>, Option<f64>)>;
+
 /// Each region's id, degradation and area, and the zones' ids, names and margins.
-fn summary(
-    instance: &Instance,
-) -> (
-    Vec<(String, f64, f64)>,
-    Vec<(String, Option<String>, Option<f64>)>,
-) {
+fn summary(instance: &Instance) -> (Regions, Zones) {
     let regions = instance
         .regions
         .iter()
