@@ -221,6 +221,104 @@ fn valid_origin(o: GeoOrigin) -> bool {
     o.problem().is_none()
 }
 
+/// How near two longitudes or latitudes are the same, degrees: the export writes 7
+/// decimals, and both halves of a cut write its crossing points alike.
+const SAME_DEGREES: f64 = 1e-9;
+
+/// The parts of a polygon that an export cut at the antimeridian (RFC 7946 3.1.9, as
+/// Sward's export and GDAL's write them) joined back: the part written at -180 is moved
+/// by 360°, then two parts that share an edge along longitude 180, each the other's way
+/// round, become one ring (their outer rings: the import reads no holes). `None` when the
+/// polygon touches no antimeridian or no part joins another.
+fn joined_at_antimeridian(parts: &[Vec<Vec<Position>>]) -> Option<Vec<Vec<Vec<Position>>>> {
+    if parts.len() < 2 {
+        return None;
+    }
+    let on_cut = |lon: f64| (lon.abs() - 180.0).abs() <= SAME_DEGREES;
+    let mut rings: Vec<Vec<[f64; 2]>> = Vec::with_capacity(parts.len());
+    for part in parts {
+        let mut ring: Vec<[f64; 2]> = part
+            .first()?
+            .iter()
+            .filter_map(|p| match p.as_slice() {
+                [lon, lat, ..] => Some([*lon, *lat]),
+                _ => None,
+            })
+            .collect();
+        if ring.len() > 1 && ring.first() == ring.last() {
+            ring.pop();
+        }
+        // The eastern half, written from -180: carried past 180.
+        if ring.iter().any(|p| on_cut(p[0]) && p[0] < 0.0) && ring.iter().all(|p| p[0] <= 0.0) {
+            for p in &mut ring {
+                p[0] += 360.0;
+            }
+        }
+        rings.push(ring);
+    }
+    if !rings.iter().flatten().any(|p| on_cut(p[0])) {
+        return None;
+    }
+    let before = rings.len();
+    while let Some(merged) = merge_one_pair(&mut rings) {
+        rings.push(merged);
+    }
+    if rings.len() == before {
+        return None;
+    }
+    Some(
+        rings
+            .into_iter()
+            .map(|mut ring| {
+                if let Some(&first) = ring.first() {
+                    ring.push(first);
+                }
+                // Back within [-180, 180]: the local frame joins the two sides itself.
+                let wrap = |lon: f64| if lon > 180.0 { lon - 360.0 } else { lon };
+                vec![ring
+                    .into_iter()
+                    .map(|p| Position::from(vec![wrap(p[0]), p[1]]))
+                    .collect()]
+            })
+            .collect(),
+    )
+}
+
+/// Finds two rings of `rings` that share an edge on longitude 180 (one's `p → q`, the
+/// other's `q → p`), removes them and returns their union; `None` when no two do.
+fn merge_one_pair(rings: &mut Vec<Vec<[f64; 2]>>) -> Option<Vec<[f64; 2]>> {
+    let same = |a: [f64; 2], b: [f64; 2]| {
+        (a[0] - b[0]).abs() <= SAME_DEGREES && (a[1] - b[1]).abs() <= SAME_DEGREES
+    };
+    let on_cut = |p: [f64; 2]| (p[0] - 180.0).abs() <= SAME_DEGREES;
+    for i in 0..rings.len() {
+        for j in 0..rings.len() {
+            if i == j {
+                continue;
+            }
+            let (a, b) = (&rings[i], &rings[j]);
+            let (n, m) = (a.len(), b.len());
+            for k in 0..n {
+                let (p, q) = (a[k], a[(k + 1) % n]);
+                if !(on_cut(p) && on_cut(q)) {
+                    continue;
+                }
+                let Some(l) = (0..m).find(|&l| same(b[l], q) && same(b[(l + 1) % m], p)) else {
+                    continue;
+                };
+                // From q round `a` to p, then from p round `b` to q, the shared edge out.
+                let mut merged: Vec<[f64; 2]> = (1..=n).map(|t| a[(k + t) % n]).collect();
+                merged.extend((2..m).map(|t| b[(l + t) % m]));
+                let (hi, lo) = if i > j { (i, j) } else { (j, i) };
+                rings.remove(hi);
+                rings.remove(lo);
+                return Some(merged);
+            }
+        }
+    }
+    None
+}
+
 /// A feature's role in the file, from its geometry and properties.
 enum Role {
     Depot(Position),
@@ -740,6 +838,8 @@ impl Placing {
     /// A no-fly zone per polygon (ids suffixed `-1`, `-2`, ... for several parts): its
     /// `id`, `name` and `margin_m` kept; holes ignored and reported.
     fn zones(&mut self, entry: &Entry, parts: &[Vec<Vec<Position>>]) {
+        let joined = joined_at_antimeridian(parts);
+        let parts = joined.as_deref().unwrap_or(parts);
         let base_id = entry
             .id
             .clone()
@@ -895,6 +995,16 @@ impl Placing {
             Ok(a) => a,
             Err(reason) => return self.report.skip(entry, None, reason),
         };
+        // The halves of a region that an export cut at the antimeridian are one region.
+        let joined = joined_at_antimeridian(parts);
+        if let Some(whole) = &joined {
+            shared.push(format!(
+                "its {} parts cut at the antimeridian joined into {}",
+                parts.len(),
+                whole.len()
+            ));
+        }
+        let parts = joined.as_deref().unwrap_or(parts);
         let base_id = entry.wanted_id();
         let suffixed = multi && parts.len() > 1;
         if parts.is_empty() {

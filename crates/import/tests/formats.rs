@@ -222,3 +222,65 @@ fn broken_field_files_are_refused_in_one_line() {
     );
     assert!(!err.contains('\n'), "{err}");
 }
+
+/// Sward's own KML of a field across the antimeridian comes back as the same field: the
+/// export cuts each crossing polygon into a `MultiGeometry` of two parts within
+/// [-180, 180] (as its GeoJSON does), and the import joins them into one region again.
+#[test]
+fn sward_kml_across_the_antimeridian_comes_back_whole() {
+    let geojson = read("field.geojson", &[])
+        .expect("imports")
+        .imported
+        .instance;
+    // The same field with its depot 100 m west of the antimeridian: `north` (x from 73 to
+    // 218 m) crosses it.
+    let mut field = geojson.clone();
+    let metres_per_degree = 111_320.0 * 49.2f64.to_radians().cos();
+    field.origin = Some(GeoOrigin {
+        lon: 180.0 - 100.0 / metres_per_degree,
+        lat: 49.2,
+    });
+    let plan = sward_core::Plan {
+        format: "sward-plan/1".into(),
+        instance: field.name.clone(),
+        planner: "none".into(),
+        routes: (0..field.fleet.uavs)
+            .map(|u| sward_core::Route::new(u, vec![]))
+            .collect(),
+        metrics: None,
+    };
+    let flight = sward_core::export::Flight::new(&field, &plan, Default::default()).expect("fits");
+    let files = sward_core::export::format("kml")
+        .expect("kml")
+        .export(&flight)
+        .expect("exports");
+    let kml = &files[0].text;
+    assert!(kml.contains("<MultiGeometry><Polygon>"), "nothing was cut");
+    assert!(kml.contains("<Schema name=\"region\""), "typed data");
+    let back = import(
+        Source {
+            name: "field.kml",
+            bytes: kml.as_bytes(),
+        },
+        &[],
+        &Instance {
+            origin: field.origin,
+            ..base()
+        },
+        &Mapping::default(),
+    )
+    .expect("imports")
+    .imported
+    .instance;
+    let (want, _) = summary(&field);
+    let (got, zones) = summary(&back);
+    assert_eq!(got.len(), want.len(), "{got:?}");
+    for ((id, level, area), (want_id, want_level, want_area)) in got.iter().zip(&want) {
+        assert_eq!((id, level), (want_id, want_level));
+        assert!(
+            (area - want_area).abs() <= 1e-3 * want_area,
+            "{id}: {area} against {want_area}"
+        );
+    }
+    assert_eq!(zones.len(), 1);
+}

@@ -33,7 +33,7 @@ fn round7(v: f64) -> f64 {
     (v * 1e7).round() / 1e7
 }
 
-fn position(frame: &LocalFrame, p: Point) -> Vec<f64> {
+pub(super) fn position(frame: &LocalFrame, p: Point) -> Vec<f64> {
     let [lon, lat] = frame.to_lon_lat(p);
     vec![round7(lon), round7(lat)]
 }
@@ -91,7 +91,7 @@ fn crossing(a: [f64; 2], b: [f64; 2], at: f64) -> [f64; 2] {
 }
 
 /// A line cut at the antimeridian: its parts, each within [-180, 180].
-fn split_line(line: Vec<Vec<f64>>) -> Vec<Vec<Vec<f64>>> {
+pub(super) fn split_line(line: Vec<Vec<f64>>) -> Vec<Vec<Vec<f64>>> {
     // Which side of the cut an unwrapped longitude lies: beyond 180, beyond -180, within.
     let side = |x: f64| {
         if x > 180.0 {
@@ -142,7 +142,7 @@ fn wrapped_position(c: [f64; 2], side: i32) -> Vec<f64> {
 /// ring that does not cross comes back whole). Each part is the ring clipped to one side
 /// of the cut (Sutherland and Hodgman), so a field's ring, which is simple, gives one
 /// part a side.
-fn split_ring(ring: Vec<Vec<f64>>) -> Vec<Vec<Vec<f64>>> {
+pub(super) fn split_ring(ring: Vec<Vec<f64>>) -> Vec<Vec<Vec<f64>>> {
     let points = unwrapped(&ring);
     let (lo, hi) = points
         .iter()

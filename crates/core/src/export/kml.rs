@@ -8,6 +8,7 @@
 use std::fmt::Write;
 
 use super::flight::{file_name_safe, ExportFile, ExportFormat, Flight, FormatInfo};
+use super::geojson::{position, split_line, split_ring};
 use super::mission::hover_s;
 use crate::error::InputError;
 use crate::model::{Point, Region};
@@ -81,18 +82,77 @@ fn coordinate(flight: &Flight<'_>, p: Point, altitude_m: f64) -> String {
     format!("{lon:.7},{lat:.7},{altitude_m:.1}")
 }
 
-/// `<ExtendedData>` of `(name, value)` pairs.
-fn extended(data: &[(&str, String)]) -> String {
-    let mut out = String::from("<ExtendedData>");
-    for (name, value) in data {
+/// The typed schemas of the placemarks' data (KML 2.2's `Schema`, which GDAL reads as
+/// typed fields): per kind of placemark, each field's name and type.
+const SCHEMAS: [(&str, &[(&str, &str)]); 5] = [
+    (
+        "region",
+        &[
+            ("id", "string"),
+            ("degradation", "double"),
+            ("eligible", "bool"),
+            ("weight", "double"),
+            ("circles", "int"),
+            ("circles_planned", "int"),
+            ("uav", "int"),
+        ],
+    ),
+    (
+        "route",
+        &[
+            ("uav", "int"),
+            ("stops", "int"),
+            ("circles", "int"),
+            ("length_m", "double"),
+            ("energy_j", "double"),
+            ("payload_kg", "double"),
+            ("mission_s", "double"),
+            ("altitude_m", "double"),
+        ],
+    ),
+    (
+        "stop",
+        &[
+            ("uav", "int"),
+            ("order", "int"),
+            ("region", "string"),
+            ("circles", "int"),
+            ("hover_s", "double"),
+        ],
+    ),
+    (
+        "zone",
+        &[("kind", "string"), ("id", "string"), ("margin_m", "double")],
+    ),
+    ("boundary", &[("kind", "string")]),
+];
+
+/// The `<Schema>` declarations of [`SCHEMAS`], at the document's head.
+fn schemas() -> String {
+    let mut out = String::new();
+    for (schema, fields) in SCHEMAS {
+        let _ = write!(out, "<Schema name=\"{schema}\" id=\"{schema}\">");
+        for (name, kind) in fields {
+            let _ = write!(out, "<SimpleField name=\"{name}\" type=\"{kind}\"/>");
+        }
+        out.push_str("</Schema>\n");
+    }
+    out
+}
+
+/// `<ExtendedData>` of `(name, value)` pairs as typed `SimpleData` of `schema` (one of
+/// [`SCHEMAS`]); an empty value is left out (a null, not an empty number).
+fn extended(schema: &str, data: &[(&str, String)]) -> String {
+    let mut out = format!("<ExtendedData><SchemaData schemaUrl=\"#{schema}\">");
+    for (name, value) in data.iter().filter(|(_, value)| !value.is_empty()) {
         let _ = write!(
             out,
-            "<Data name=\"{}\"><value>{}</value></Data>",
+            "<SimpleData name=\"{}\">{}</SimpleData>",
             escape(name),
             escape(value)
         );
     }
-    out.push_str("</ExtendedData>");
+    out.push_str("</SchemaData></ExtendedData>");
     out
 }
 
@@ -105,12 +165,17 @@ fn placemark(name: &str, description: &str, style: &str, data: &str, geometry: &
     )
 }
 
+/// A point's style: Google Earth's round icon in `colour`. The icon is named, not left
+/// to the viewer: GDAL's LIBKML driver refuses an `IconStyle` with a colour and no `Icon`.
 fn point_style(colour: &str) -> String {
     format!(
-        "<Style><IconStyle><color>{}</color></IconStyle></Style>",
+        "<Style><IconStyle><color>{}</color><Icon><href>{POINT_ICON}</href></Icon></IconStyle></Style>",
         kml_colour(colour, 1.0)
     )
 }
+
+/// The icon of every point: Google Earth's own round placemark.
+const POINT_ICON: &str = "http://maps.google.com/mapfiles/kml/shapes/placemark_circle.png";
 
 /// The whole document: its name and summary, a folder of regions, a folder per flying
 /// UAV, and the depot and landing site.
@@ -120,6 +185,7 @@ fn document(flight: &Flight<'_>) -> String {
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n",
     );
     kml.push_str(&heading(flight));
+    kml.push_str(&schemas());
     kml.push_str("<Folder><name>Regions</name>\n");
     for (region, served) in flight.instance.regions.iter().zip(flight.served()) {
         kml.push_str(&region_placemark(flight, region, served, circle_m2));
@@ -185,15 +251,18 @@ fn region_placemark(
             None => "not planned".to_string(),
         }
     );
-    let data = extended(&[
-        ("id", region.id.clone()),
-        ("degradation", region.degradation.to_string()),
-        ("eligible", eligible.to_string()),
-        ("weight", region.weight().to_string()),
-        ("circles", region.circles.to_string()),
-        ("circles_planned", planned.to_string()),
-        ("uav", by.map_or(String::new(), |u| u.to_string())),
-    ]);
+    let data = extended(
+        "region",
+        &[
+            ("id", region.id.clone()),
+            ("degradation", region.degradation.to_string()),
+            ("eligible", eligible.to_string()),
+            ("weight", region.weight().to_string()),
+            ("circles", region.circles.to_string()),
+            ("circles_planned", planned.to_string()),
+            ("uav", by.map_or(String::new(), |u| u.to_string())),
+        ],
+    );
     let fill = degradation_colour(region.degradation, eligible);
     let stroke = by.map_or("#666666", uav_colour);
     let (style, geometry) = region_shape(flight, region, &fill, stroke);
@@ -209,15 +278,40 @@ fn region_placemark(
 /// A ring of the local frame as a KML `Polygon` on the ground, counter-clockwise and
 /// closed.
 fn ring_polygon(flight: &Flight<'_>, ring: &[[f64; 2]]) -> String {
-    let mut coordinates: Vec<String> = counter_clockwise(ring)
+    let mut positions: Vec<Vec<f64>> = counter_clockwise(ring)
         .iter()
-        .map(|&[x, y]| coordinate(flight, Point::new(x, y), 0.0))
+        .map(|&[x, y]| position(&flight.frame, Point::new(x, y)))
         .collect();
-    coordinates.push(coordinates[0].clone());
-    format!(
-        "<Polygon><outerBoundaryIs><LinearRing><coordinates>{}</coordinates></LinearRing></outerBoundaryIs></Polygon>",
-        coordinates.join(" ")
-    )
+    positions.push(positions[0].clone());
+    // Cut at the antimeridian as the GeoJSON is (each part within [-180, 180]).
+    let parts: Vec<String> = split_ring(positions)
+        .into_iter()
+        .map(|part| {
+            format!(
+                "<Polygon><outerBoundaryIs><LinearRing><coordinates>{}</coordinates></LinearRing></outerBoundaryIs></Polygon>",
+                lon_lat_text(&part, 0.0)
+            )
+        })
+        .collect();
+    multi(parts)
+}
+
+/// `lon,lat,alt` of each `[lon, lat]` position, 7 decimals, space-separated.
+fn lon_lat_text(positions: &[Vec<f64>], altitude_m: f64) -> String {
+    positions
+        .iter()
+        .map(|p| format!("{:.7},{:.7},{altitude_m:.1}", p[0], p[1]))
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// One geometry, or several in a `MultiGeometry`.
+fn multi(mut parts: Vec<String>) -> String {
+    if parts.len() == 1 {
+        parts.remove(0)
+    } else {
+        format!("<MultiGeometry>{}</MultiGeometry>", parts.concat())
+    }
 }
 
 /// The no-fly zones (`kind` `no-fly`, their id, name and margin) and the boundary
@@ -246,11 +340,14 @@ fn airspace_folder(flight: &Flight<'_>) -> String {
             &format!("No-fly zone {}", zone.label()),
             &description,
             &style("#d62728", 0.35),
-            &extended(&[
-                ("kind", "no-fly".to_string()),
-                ("id", zone.id.clone()),
-                ("margin_m", margin),
-            ]),
+            &extended(
+                "zone",
+                &[
+                    ("kind", "no-fly".to_string()),
+                    ("id", zone.id.clone()),
+                    ("margin_m", margin),
+                ],
+            ),
             &ring_polygon(flight, &zone.polygon),
         ));
     }
@@ -259,7 +356,7 @@ fn airspace_folder(flight: &Flight<'_>) -> String {
             "Field boundary",
             "The fleet flies inside it",
             &style("#222222", 0.0),
-            &extended(&[("kind", "boundary".to_string())]),
+            &extended("boundary", &[("kind", "boundary".to_string())]),
             &ring_polygon(flight, ring),
         ));
     }
@@ -316,11 +413,22 @@ fn route_placemark(
     let problem = &flight.problem;
     let used = &flight.evaluation.metrics.uavs[uav];
     let altitude = flight.options.altitude_of(uav);
-    let line: Vec<String> = problem
+    let line: Vec<Vec<f64>> = problem
         .route_line(route)
         .into_iter()
-        .map(|p| coordinate(flight, p, altitude))
+        .map(|p| position(&flight.frame, p))
         .collect();
+    let geometry = multi(
+        split_line(line)
+            .into_iter()
+            .map(|part| {
+                format!(
+                    "<LineString><altitudeMode>relativeToGround</altitudeMode><coordinates>{}</coordinates></LineString>",
+                    lon_lat_text(&part, altitude)
+                )
+            })
+            .collect(),
+    );
     let description = format!(
         "{} stops, {} circles; {} at {altitude} m; {}; energy {}; seed {}",
         route.len(),
@@ -337,20 +445,20 @@ fn route_placemark(
             "<Style><LineStyle><color>{}</color><width>3</width></LineStyle></Style>",
             kml_colour(uav_colour(uav), 0.9)
         ),
-        &extended(&[
-            ("uav", uav.to_string()),
-            ("stops", route.len().to_string()),
-            ("circles", used.circles.to_string()),
-            ("length_m", used.length_m.to_string()),
-            ("energy_j", used.energy_j.to_string()),
-            ("payload_kg", used.payload_kg.to_string()),
-            ("mission_s", used.mission_s.to_string()),
-            ("altitude_m", altitude.to_string()),
-        ]),
-        &format!(
-            "<LineString><altitudeMode>relativeToGround</altitudeMode><coordinates>{}</coordinates></LineString>",
-            line.join(" ")
+        &extended(
+            "route",
+            &[
+                ("uav", uav.to_string()),
+                ("stops", route.len().to_string()),
+                ("circles", used.circles.to_string()),
+                ("length_m", used.length_m.to_string()),
+                ("energy_j", used.energy_j.to_string()),
+                ("payload_kg", used.payload_kg.to_string()),
+                ("mission_s", used.mission_s.to_string()),
+                ("altitude_m", altitude.to_string()),
+            ],
         ),
+        &geometry,
     )
 }
 
@@ -373,7 +481,7 @@ fn stop_placemark(
             units::duration(hover_s(flight, n))
         ),
         &point_style(uav_colour(uav)),
-        &extended(&[
+        &extended("stop", &[
             ("uav", uav.to_string()),
             ("order", (k + 1).to_string()),
             ("region", region.id.clone()),

@@ -741,3 +741,61 @@ fn a_byte_order_mark_is_skipped() {
     let with_mark = format!("\u{feff}{GOOD}");
     assert_eq!(imported(&with_mark).instance, imported(GOOD).instance);
 }
+
+/// A field across the antimeridian: the export cuts the polygons that cross it into two
+/// parts (RFC 7946 3.1.9), and the import joins the parts back into one region each, with
+/// the areas and circles of the field (and the no-fly zone across it, whole too).
+#[test]
+fn regions_cut_at_the_antimeridian_come_back_whole() {
+    let mut original = walled();
+    // The depot 120 m west of the antimeridian: it runs through the square r1 (x from 100
+    // to 140 m) and the zone moved onto it.
+    original.origin = Some(GeoOrigin {
+        lon: 180.0 - 120.0 / (111_320.0 * (35.5f64).to_radians().cos()),
+        lat: -35.5,
+    });
+    original.airspace.no_fly[0].polygon = vec![
+        [110.0, -50.0],
+        [130.0, -50.0],
+        [130.0, 150.0],
+        [110.0, 150.0],
+    ];
+    original.check().expect("a valid instance");
+    let text = export_string(&original, &empty_plan(&original), None).expect("exports");
+    assert!(
+        text.contains("MultiPolygon"),
+        "nothing was cut at the antimeridian"
+    );
+    let base = Instance {
+        regions: vec![],
+        landing: None,
+        airspace: Default::default(),
+        ..original.clone()
+    };
+    let Imported { instance, report } = import(&text, &base).expect("imports");
+    assert_eq!(ids(&instance), ids(&original), "{:?}", report.notes);
+    for (a, b) in original.regions.iter().zip(&instance.regions) {
+        assert_eq!(a.circles, b.circles, "{}", a.id);
+        if let (Some(pa), Some(pb)) = (&a.polygon, &b.polygon) {
+            let (aa, ab) = (shape::area_m2(pa), shape::area_m2(pb));
+            assert!(
+                (aa - ab).abs() <= 1e-4 * aa,
+                "{}: {aa} m² came back {ab} m²",
+                a.id
+            );
+        }
+    }
+    assert_eq!(
+        instance.airspace.no_fly.len(),
+        1,
+        "the zone came back whole"
+    );
+    assert!(
+        report
+            .notes
+            .iter()
+            .any(|n| n.to_string().contains("cut at the antimeridian joined")),
+        "{:?}",
+        report.notes
+    );
+}
