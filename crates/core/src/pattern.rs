@@ -14,16 +14,28 @@ use crate::model::{Point, Region};
 
 /// The centres of the first `count` circles of `region` in flight order.
 pub fn circle_centres(region: &Region, circle_radius_m: f64, count: usize) -> Vec<Point> {
+    circle_centres_where(region, circle_radius_m, count, &|_| true)
+}
+
+/// [`circle_centres`] among the points `free` keeps (outside the no-fly zones, inside the
+/// boundary: docs/AIRSPACE.md): the grids skip the others, and the grid around a point
+/// reaches farther out for them.
+pub fn circle_centres_where(
+    region: &Region,
+    circle_radius_m: f64,
+    count: usize,
+    free: &dyn Fn(Point) -> bool,
+) -> Vec<Point> {
     let centre = region.position();
     if count == 0 {
         return Vec::new();
     }
     if let Some(polygon) = region.polygon.as_deref() {
-        if let Some(points) = clipped_grid(polygon, circle_radius_m, region.circles, count) {
+        if let Some(points) = clipped_grid(polygon, circle_radius_m, region.circles, count, free) {
             return points;
         }
     }
-    grid_around(centre, 2.0 * circle_radius_m, count)
+    grid_around(centre, 2.0 * circle_radius_m, count, free)
 }
 
 /// The length of the path centre, `points` in order, centre, m.
@@ -58,7 +70,13 @@ fn spacings(r: f64) -> Vec<f64> {
 
 /// The serpentine grid inside `polygon` at the largest spacing that holds `circles`
 /// centres, cut to its first `count`; `None` when no spacing down to `r` does.
-fn clipped_grid(polygon: &[[f64; 2]], r: f64, circles: u32, count: usize) -> Option<Vec<Point>> {
+fn clipped_grid(
+    polygon: &[[f64; 2]],
+    r: f64,
+    circles: u32,
+    count: usize,
+    free: &dyn Fn(Point) -> bool,
+) -> Option<Vec<Point>> {
     let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
     for v in polygon {
         for a in 0..2 {
@@ -83,7 +101,7 @@ fn clipped_grid(polygon: &[[f64; 2]], r: f64, circles: u32, count: usize) -> Opt
             let y = y0 + row as f64 * s;
             let mut line: Vec<Point> = (0..columns)
                 .map(|c| Point::new(x0 + c as f64 * s, y))
-                .filter(|p| inside(polygon, *p))
+                .filter(|p| inside(polygon, *p) && free(*p))
                 .collect();
             if row % 2 == 1 {
                 line.reverse();
@@ -98,11 +116,44 @@ fn clipped_grid(polygon: &[[f64; 2]], r: f64, circles: u32, count: usize) -> Opt
     None
 }
 
-/// `count` points of the square grid of spacing `s` around `centre`, nearest first, ties
-/// by bearing counter-clockwise from east.
-fn grid_around(centre: Point, s: f64, count: usize) -> Vec<Point> {
+/// `count` points of the square grid of spacing `s` around `centre` that `free` keeps,
+/// nearest first, ties by bearing counter-clockwise from east. Where `free` leaves too few
+/// within four times the reach a free field needs, the nearest others make up the count
+/// (the stop's region then lies almost wholly in a zone, which bars its position first).
+fn grid_around(centre: Point, s: f64, count: usize, free: &dyn Fn(Point) -> bool) -> Vec<Point> {
+    let at = |i: i64, j: i64| Point::new(centre.x + i as f64 * s, centre.y + j as f64 * s);
     // Every cell within `k` of the centre, where `pi k^2` well exceeds `count`.
-    let k = (count as f64).sqrt().ceil() as i64 + 1;
+    let mut k = (count as f64).sqrt().ceil() as i64 + 1;
+    let most = 4 * k;
+    loop {
+        let cells = cells_by_distance(k);
+        let kept: Vec<Point> = cells
+            .iter()
+            .map(|&(i, j)| at(i, j))
+            .filter(|&p| free(p))
+            .take(count)
+            .collect();
+        if kept.len() == count {
+            return kept;
+        }
+        if k >= most {
+            let mut out = kept;
+            out.extend(
+                cells
+                    .iter()
+                    .map(|&(i, j)| at(i, j))
+                    .filter(|&p| !free(p))
+                    .take(count - out.len()),
+            );
+            return out;
+        }
+        k = (2 * k).min(most);
+    }
+}
+
+/// The cells `(i, j)` within `k` of the origin, nearest first, ties by bearing
+/// counter-clockwise from east.
+fn cells_by_distance(k: i64) -> Vec<(i64, i64)> {
     let mut cells: Vec<(i64, f64, i64, i64)> =
         Vec::with_capacity(((2 * k + 1) * (2 * k + 1)) as usize);
     for i in -k..=k {
@@ -117,11 +168,7 @@ fn grid_around(centre: Point, s: f64, count: usize) -> Vec<Point> {
         }
     }
     cells.sort_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
-    cells
-        .into_iter()
-        .take(count)
-        .map(|(_, _, i, j)| Point::new(centre.x + i as f64 * s, centre.y + j as f64 * s))
-        .collect()
+    cells.into_iter().map(|(_, _, i, j)| (i, j)).collect()
 }
 
 /// Whether `p` lies inside the ring `polygon` (even-odd rule; a point on an edge may fall

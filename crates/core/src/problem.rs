@@ -214,7 +214,7 @@ impl<'a> Problem<'a> {
             payload_kg: instance.fleet.payload_kg,
             patterns: match powers {
                 None => Vec::new(),
-                Some(_) => stop_patterns(instance, &sites),
+                Some(_) => stop_patterns(instance, legs.as_deref(), &sites),
             },
             energy: match powers {
                 None => Energy::Paper {
@@ -366,11 +366,7 @@ impl<'a> Problem<'a> {
     /// Where a stop of `circles` circles at `site` seeds them, in flight order
     /// ([`pattern`]'s rule).
     pub fn stop_points(&self, site: usize, circles: u32) -> Vec<Point> {
-        pattern::circle_centres(
-            &self.instance.regions[site],
-            self.instance.physics.circle_radius_m,
-            circles as usize,
-        )
+        centres(self.instance, self.legs.as_deref(), site, circles as usize)
     }
 
     /// What a stop costs beyond the paper's task energy, arriving with `load_kg` aboard:
@@ -689,15 +685,29 @@ pub fn mission_seconds(physics: &Physics, length_m: f64, circles: u64) -> f64 {
     length_m / physics.speed_mps + circles as f64 * physics.seconds_per_circle
 }
 
+/// The first `count` circle centres of site `site` ([`pattern`]'s rule), outside the
+/// no-fly zones and inside the boundary where `legs` holds them.
+fn centres(instance: &Instance, legs: Option<&LegTable>, site: usize, count: usize) -> Vec<Point> {
+    let region = &instance.regions[site];
+    let r = instance.physics.circle_radius_m;
+    match legs {
+        None => pattern::circle_centres(region, r, count),
+        Some(table) => {
+            let free = |p: Point| table.obstacles().is_free(p);
+            pattern::circle_centres_where(region, r, count, &free)
+        }
+    }
+}
+
 /// Per site, [`pattern::path_lengths`] of the circles a stop there could seed: all of
 /// them, or as many as the hopper holds and one more (a stop of more never fits).
-fn stop_patterns(instance: &Instance, sites: &[Site]) -> Vec<Vec<f64>> {
-    let r = instance.physics.circle_radius_m;
+fn stop_patterns(instance: &Instance, legs: Option<&LegTable>, sites: &[Site]) -> Vec<Vec<f64>> {
     instance
         .regions
         .iter()
         .zip(sites)
-        .map(|(region, site)| {
+        .enumerate()
+        .map(|(k, (region, site))| {
             if !site.eligible {
                 return Vec::new();
             }
@@ -709,7 +719,7 @@ fn stop_patterns(instance: &Instance, sites: &[Site]) -> Vec<Vec<f64>> {
             let count = f64::from(site.circles)
                 .min(hopper)
                 .min(MAX_PATTERN_CIRCLES as f64) as usize;
-            let points = pattern::circle_centres(region, r, count);
+            let points = centres(instance, legs, k, count);
             pattern::path_lengths(region.position(), &points)
         })
         .collect()

@@ -146,6 +146,18 @@ fn problem_of(problem: &Problem, stop: IndexedStop, points: &[Point]) -> Option<
     if let Some(k) = outside {
         return Some(format!("points[{k}] lies outside the region"));
     }
+    if let Some(table) = problem.leg_table() {
+        let obstacles = table.obstacles();
+        if let Some(k) = points.iter().position(|&p| !obstacles.is_free(p)) {
+            let zone = obstacles
+                .zone_holding(points[k])
+                .and_then(|z| problem.instance.airspace.no_fly.get(z));
+            return Some(match zone {
+                Some(zone) => format!("points[{k}] lies in no-fly zone {:?}", zone.label()),
+                None => format!("points[{k}] lies outside the field's boundary"),
+            });
+        }
+    }
     closest_pair_below(points, r * (1.0 - 1e-9)).map(|(a, b)| {
         format!("points[{a}] and points[{b}] are closer than the circle radius {r} m")
     })

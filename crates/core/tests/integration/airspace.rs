@@ -603,3 +603,34 @@ fn the_observation_is_finite_where_no_leg_reaches() {
     assert!((f64::from(o.nodes[2 * features + features - 1]) - leg / scale).abs() < 1e-5);
     assert!(!o.mask[1], "the barred region is masked");
 }
+
+/// A stop seeds no circle inside a no-fly zone: the rule's points of a region half under
+/// a zone all lie outside it (docs/FIELD.md's points, docs/AIRSPACE.md), and a plan whose
+/// own point lies inside is refused with the zone's name.
+#[test]
+fn no_circle_is_seeded_inside_a_zone() {
+    let square = rect(0.0, 100.0, 60.0, 160.0);
+    let mut inst = instance(1, &[(30.0, 130.0, 0.5, 12)], 1e9, 100.0, None);
+    inst.regions[0].polygon = Some(square);
+    // The zone covers the region's eastern half, its position (30, 130) on the edge.
+    inst.airspace.no_fly.push(NoFlyZone {
+        name: Some("orchard".into()),
+        ..zone("orchard", &rect(30.0, 90.0, 80.0, 170.0))
+    });
+    let problem = Problem::new(&inst);
+    assert_eq!(problem.sites[0].barred, None);
+    let points = problem.stop_points(0, 12);
+    assert_eq!(points.len(), 12);
+    let obstacles = problem.leg_table().expect("zones").obstacles();
+    assert!(points.iter().all(|&p| obstacles.is_free(p)), "{points:?}");
+    let solution = vec![vec![sward_core::problem::IndexedStop::new(0, 12)]];
+    let mut plan = planner::to_plan(&problem, "hand", &solution, 0.0);
+    assert!(evaluate(&inst, &plan).feasible);
+    plan.routes[0].stops[0].points[0] = [50.0, 130.0];
+    let e = evaluate(&inst, &plan);
+    assert!(
+        e.violations.iter().any(|v| matches!(v, Violation::Points { reason, .. } if reason.contains("no-fly zone \"orchard\""))),
+        "{:?}",
+        e.violations
+    );
+}
