@@ -270,6 +270,23 @@ impl Default for Document {
     }
 }
 
+/// `<prefix><k>` with `k` one more than the largest such number among `ids`, and free.
+fn fresh_id<'a>(prefix: char, ids: impl Iterator<Item = &'a str> + Clone) -> String {
+    let largest = ids
+        .clone()
+        .filter_map(|id| id.strip_prefix(prefix)?.parse::<u64>().ok())
+        .max()
+        .unwrap_or(0);
+    let mut k = largest.saturating_add(1);
+    loop {
+        let id = format!("{prefix}{k}");
+        if !ids.clone().any(|taken| taken == id) {
+            return id;
+        }
+        k = k.saturating_add(1);
+    }
+}
+
 /// The number of cells a region offering `circles` needs under `rule`.
 fn cells_needed(circles: u32, rule: CellRule) -> u32 {
     circles.div_ceil(rule.max_circles_per_cell.max(1)).max(1)
@@ -577,22 +594,7 @@ impl Document {
 
     /// A fresh no-fly zone id: `z<k>` with `k` one more than the largest already used.
     pub fn fresh_zone_id(&self) -> String {
-        let taken = |id: &str| self.airspace.no_fly.iter().any(|z| z.id == id);
-        let largest = self
-            .airspace
-            .no_fly
-            .iter()
-            .filter_map(|z| z.id.strip_prefix('z')?.parse::<u64>().ok())
-            .max()
-            .unwrap_or(0);
-        let mut k = largest.saturating_add(1);
-        loop {
-            let id = format!("z{k}");
-            if !taken(&id) {
-                return id;
-            }
-            k = k.saturating_add(1);
-        }
+        fresh_id('z', self.airspace.no_fly.iter().map(|z| z.id.as_str()))
     }
 
     /// A new no-fly zone of the drawn `ring` grown by `margin_m` (the polygon it stores
@@ -608,20 +610,7 @@ impl Document {
 
     /// A fresh region id: `r<k>` with `k` one more than the largest already used.
     pub fn fresh_region_id(&self) -> String {
-        let largest = self
-            .regions
-            .iter()
-            .filter_map(|r| r.id.strip_prefix('r')?.parse::<u64>().ok())
-            .max()
-            .unwrap_or(0);
-        let mut k = largest.saturating_add(1);
-        loop {
-            let id = format!("r{k}");
-            if self.region(&id).is_none() {
-                return id;
-            }
-            k = k.saturating_add(1);
-        }
+        fresh_id('r', self.regions.iter().map(|r| r.id.as_str()))
     }
 
     /// A new region with a fresh id, the default degradation and circles from its area,

@@ -302,11 +302,25 @@ mod tests {
     /// missing.
     #[test]
     fn shapefiles_and_kmz_import_as_fields() {
+        // Built in, for the browser's run of these tests too (it reads no files).
         let data = |name: &str| -> (String, Vec<u8>) {
-            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join("../crates/import/tests/data")
-                .join(name);
-            (name.to_string(), std::fs::read(&path).expect("test data"))
+            let bytes: &[u8] = match name {
+                "field-utm.shp" => {
+                    include_bytes!("../../../crates/import/tests/data/field-utm.shp")
+                }
+                "field-utm.shx" => {
+                    include_bytes!("../../../crates/import/tests/data/field-utm.shx")
+                }
+                "field-utm.dbf" => {
+                    include_bytes!("../../../crates/import/tests/data/field-utm.dbf")
+                }
+                "field-utm.prj" => {
+                    include_bytes!("../../../crates/import/tests/data/field-utm.prj")
+                }
+                "field.kmz" => include_bytes!("../../../crates/import/tests/data/field.kmz"),
+                other => panic!("no test file {other}"),
+            };
+            (name.to_string(), bytes.to_vec())
         };
         let current = Document::default();
         let mapping = Mapping {
