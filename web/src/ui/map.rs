@@ -561,8 +561,8 @@ pub fn MapPanel(wb: Workbench, children: Children) -> impl IntoView {
         {children()}
         <MapCanvas wb=wb background=background />
         </div>
-        <DrawChoice wb=wb />
         <TilesControl background=background />
+        <DrawChoice wb=wb />
         <ShortcutsDialog dialog_ref=dialog_ref help_open=help_open />
     }
 }
