@@ -256,7 +256,8 @@ fn region_placemark(
         &[
             ("id", region.id.clone()),
             ("degradation", region.degradation.to_string()),
-            ("eligible", eligible.to_string()),
+            // XML Schema's boolean as 1 or 0, which GDAL reads as the integer it maps `bool` to.
+            ("eligible", if eligible { "1" } else { "0" }.to_string()),
             ("weight", region.weight().to_string()),
             ("circles", region.circles.to_string()),
             ("circles_planned", planned.to_string()),
