@@ -194,11 +194,6 @@ impl LegTable {
         back
     }
 
-    /// The corners a leg may bend at (for tests and the page's drawing).
-    pub fn corners(&self) -> impl Iterator<Item = Point> + '_ {
-        self.corners.iter().map(|c| c.at)
-    }
-
     /// The geometry of the zones and the boundary.
     pub fn obstacles(&self) -> &Obstacles {
         &self.obstacles

@@ -426,6 +426,10 @@ fn zone_index(document: &Document, id: &str) -> Result<usize, EditError> {
 /// the depot and the landing site free of them), on their own: a region's problem is not
 /// the zone's.
 fn check_airspace(document: &Document) -> Result<(), EditError> {
+    // An open field has nothing to check (the depot and landing edits ask on every drag).
+    if document.airspace.is_open() {
+        return Ok(());
+    }
     let probe = Instance {
         airspace: document.airspace.clone(),
         format: sward_core::model::INSTANCE_FORMAT.to_string(),
